@@ -1,0 +1,40 @@
+"""modalmotion: modal analysis of non-rigid motion in 3D images.
+
+The package root re-exports the core mathematics; images, files, animation
+and the command line live in their own subpackages (see the README).
+"""
+
+from __future__ import annotations
+
+from modalmotion.core import (
+    TOPOLOGIES,
+    DispersionCurve,
+    Lattice,
+    ModeSet,
+    dispersion_along_axis,
+    mode_energy,
+    mode_order,
+    numeric_modes,
+    spring_matrices,
+    truncation_error,
+)
+from modalmotion.errors import InputError, ModalMotionError, NumericalError
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "TOPOLOGIES",
+    "DispersionCurve",
+    "InputError",
+    "Lattice",
+    "ModalMotionError",
+    "ModeSet",
+    "NumericalError",
+    "__version__",
+    "dispersion_along_axis",
+    "mode_energy",
+    "mode_order",
+    "numeric_modes",
+    "spring_matrices",
+    "truncation_error",
+]

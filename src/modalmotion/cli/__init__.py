@@ -1,0 +1,1 @@
+"""The ``modalmotion`` command line: argparse and rich; the only layer that prints."""

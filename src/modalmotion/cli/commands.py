@@ -1,0 +1,274 @@
+"""The subcommands ``modes``, ``dispersion``, ``transform`` and ``demo``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from rich.console import Console
+from rich.table import Table
+
+from modalmotion.cli.options import add_lattice_options, check_count, lattice_from_args
+from modalmotion.core import Lattice, ModeSet, dispersion_along_axis, truncation_error
+from modalmotion.errors import InputError
+from modalmotion.io import load_field, refuse_overwrite, save_npy, save_npz
+
+__all__ = ["register"]
+
+_MAX_ROWS = 40
+
+
+def _console() -> Console:
+    return Console(highlight=False)
+
+
+def _modes_table(modes: ModeSet, title: str, *, max_rows: int = _MAX_ROWS) -> Table:
+    table = Table(title=title)
+    for name in ("#", "omega^2", "omega", "wavenumbers", "multiplicity"):
+        table.add_column(name, justify="right")
+    for i in range(min(modes.n_modes, max_rows)):
+        k = ", ".join(str(int(v)) for v in modes.wavenumbers[i])
+        table.add_row(
+            str(i),
+            f"{modes.omega2[i]:.10g}",
+            f"{modes.omega[i]:.10g}",
+            f"({k})",
+            str(int(modes.multiplicity[i])),
+        )
+    if modes.n_modes > max_rows:
+        table.caption = (
+            f"... {modes.n_modes - max_rows} more modes (use --json for all)"
+        )
+    return table
+
+
+def _lattice_json(lattice: Lattice) -> dict[str, Any]:
+    return {
+        "topology": lattice.topology,
+        "shape": list(lattice.shape),
+        "closed": list(lattice.closed),
+        "stiffness": list(lattice.stiffness),
+        "mass": lattice.mass,
+    }
+
+
+def _cut_note(modes: ModeSet) -> str:
+    last = int(modes.multiplicity[-1])
+    return (
+        f"note: the last mode belongs to a {last}-fold degenerate cluster that --count "
+        f"{modes.n_modes} cuts; the subspace of the lowest {modes.n_modes} modes is "
+        "not "
+        "unique (the tie rule picks by wave index)"
+    )
+
+
+def run_modes(args: argparse.Namespace) -> int:
+    """Print the lowest modes of a lattice."""
+    lattice = lattice_from_args(args)
+    count = check_count(args.count, lattice)
+    if args.save is not None:
+        refuse_overwrite([args.save], [])
+    modes = lattice.lowest_modes(count)
+    if args.save is not None:
+        save_npz(
+            args.save,
+            omega2=np.asarray(modes.omega2),
+            vectors=np.asarray(modes.vectors),
+            wavenumbers=np.asarray(modes.wavenumbers),
+            multiplicity=np.asarray(modes.multiplicity),
+            shape=np.asarray(lattice.shape, dtype=np.int64),
+            closed=np.asarray(lattice.closed, dtype=bool),
+            stiffness=np.asarray(lattice.stiffness),
+            mass=np.asarray(lattice.mass),
+        )
+    if args.json:
+        payload = {
+            **_lattice_json(lattice),
+            "n_modes": modes.n_modes,
+            "omega2": modes.omega2.tolist(),
+            "omega": modes.omega.tolist(),
+            "wavenumbers": modes.wavenumbers.tolist(),
+            "multiplicity": modes.multiplicity.tolist(),
+            "cuts_cluster": modes.cuts_cluster,
+        }
+        print(json.dumps(payload))
+        return 0
+    console = _console()
+    shape = "x".join(map(str, lattice.shape))
+    console.print(
+        _modes_table(
+            modes, f"lowest {modes.n_modes} modes of the {lattice.topology} {shape}"
+        )
+    )
+    if modes.cuts_cluster:
+        console.print(_cut_note(modes))
+    if args.save is not None:
+        console.print(f"saved {args.save}")
+    return 0
+
+
+def run_dispersion(args: argparse.Namespace) -> int:
+    """Plot (and optionally print) the dispersion curves along each axis."""
+    from modalmotion.io.figures import plot_dispersion
+
+    lattice = lattice_from_args(args)
+    curves = [dispersion_along_axis(lattice, a) for a in range(lattice.ndim)]
+    labels = [
+        f"axis {c.axis} ({'closed' if c.closed else 'open'}, "
+        f"N={lattice.shape[c.axis]}, "
+        f"K={lattice.stiffness[c.axis]:g})"
+        for c in curves
+    ]
+    shape = "x".join(map(str, lattice.shape))
+    if args.out is not None:
+        plot_dispersion(
+            curves,
+            args.out,
+            title=f"dispersion of the {lattice.topology} {shape}",
+            labels=labels,
+        )
+    if args.json:
+        print(
+            json.dumps(
+                {
+                    **_lattice_json(lattice),
+                    "axes": [
+                        {
+                            "axis": c.axis,
+                            "closed": c.closed,
+                            "k_modes": c.k_modes.tolist(),
+                            "omega_modes": c.omega_modes.tolist(),
+                        }
+                        for c in curves
+                    ],
+                }
+            )
+        )
+        return 0
+    console = _console()
+    for c, label in zip(curves, labels, strict=True):
+        table = Table(title=label)
+        table.add_column("k (rad/spacing)", justify="right")
+        table.add_column("omega", justify="right")
+        for k, w in zip(c.k_modes[:_MAX_ROWS], c.omega_modes[:_MAX_ROWS], strict=True):
+            table.add_row(f"{k:.6g}", f"{w:.6g}")
+        console.print(table)
+    if args.out is not None:
+        console.print(f"wrote {args.out}")
+    return 0
+
+
+def run_transform(args: argparse.Namespace) -> int:
+    """Project a displacement field onto the lowest modes."""
+    refuse_overwrite([args.out], [args.field])
+    lattice = lattice_from_args(args)
+    count = check_count(args.count, lattice)
+    field = load_field(args.field)
+    try:
+        modes = lattice.lowest_modes(count)
+        amplitudes = modes.project(field)
+        error = float(truncation_error(lattice, field)[count])
+    except InputError as exc:
+        raise InputError(f"{args.field}: {exc}") from None
+    if args.out is not None:
+        save_npy(args.out, amplitudes)
+    if args.json:
+        print(
+            json.dumps(
+                {
+                    **_lattice_json(lattice),
+                    "n_modes": count,
+                    "amplitudes": amplitudes.tolist(),
+                    "wavenumbers": modes.wavenumbers.tolist(),
+                    "relative_error": error,
+                }
+            )
+        )
+        return 0
+    console = _console()
+    table = Table(
+        title=f"amplitudes of {Path(args.field).name} on the lowest {count} modes"
+    )
+    for name in (
+        "#",
+        "wavenumbers",
+        "omega^2",
+        *[f"q[{c}]" for c in range(amplitudes.shape[1])],
+    ):
+        table.add_column(name, justify="right")
+    for i in range(min(count, _MAX_ROWS)):
+        k = ", ".join(str(int(v)) for v in modes.wavenumbers[i])
+        table.add_row(
+            str(i),
+            f"({k})",
+            f"{modes.omega2[i]:.6g}",
+            *[f"{v:.6g}" for v in amplitudes[i]],
+        )
+    console.print(table)
+    console.print(
+        f"relative reconstruction error with {count} modes: {100 * error:.4g} %"
+    )
+    if args.out is not None:
+        console.print(f"saved {args.out} (shape {amplitudes.shape})")
+    return 0
+
+
+def run_demo(args: argparse.Namespace) -> int:
+    """Run the tour of modes, dispersion curves and transform timings."""
+    from modalmotion.cli.demo import run
+
+    return run(Path(args.out), console=_console(), quick=args.quick)
+
+
+def register(sub: Any) -> None:
+    """Add the subcommands to an argparse subparsers object."""
+    p = sub.add_parser(
+        "modes",
+        help="lowest analytic vibration modes of a lattice",
+        description="Lowest analytic vibration modes of a lattice (ascending omega, "
+        "ties by wave index).",
+    )
+    add_lattice_options(p)
+    p.add_argument("--count", type=int, required=True, help="number of modes, 1..N")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument(
+        "--save", metavar="MODES.npz", help="write omega2, vectors, wavenumbers"
+    )
+    p.set_defaults(run=run_modes)
+
+    p = sub.add_parser(
+        "dispersion",
+        help="dispersion curves omega(k) along each axis",
+        description="Dispersion curves omega(k) along each lattice axis, with the "
+        "lattice's modes marked.",
+    )
+    add_lattice_options(p)
+    p.add_argument("--out", metavar="CURVE.png", help="write the plot as PNG")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=run_dispersion)
+
+    p = sub.add_parser(
+        "transform",
+        help="modal amplitudes of a displacement field",
+        description="Project a displacement field (.npy, (N, 3) or (*shape, 3)) onto "
+        "the lowest modes and report the reconstruction error.",
+    )
+    p.add_argument("field", metavar="FIELD.npy", help="the displacement field")
+    add_lattice_options(p)
+    p.add_argument("--count", type=int, required=True, help="number of modes p, 1..N")
+    p.add_argument("--out", metavar="COEFFS.npy", help="write the (p, 3) amplitudes")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=run_transform)
+
+    p = sub.add_parser(
+        "demo",
+        help="tour of modes, dispersion curves and transform timings",
+        description="Write a tour of the analytic modes, dispersion curves and fast "
+        "transform timings to a folder.",
+    )
+    p.add_argument("--out", default="demo-out", help="output folder (default demo-out)")
+    p.add_argument("--quick", action="store_true", help="smaller sizes, for tests")
+    p.set_defaults(run=run_demo)

@@ -1,0 +1,216 @@
+"""``modalmotion demo``: a tour of the analytic modes, dispersion and fast transform.
+
+Every file is written atomically, so an interrupted demo keeps what it
+finished. Later issues extend this into the full imaging pipeline.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import scipy.fft
+from rich.console import Console
+from rich.progress import Progress
+from rich.table import Table
+
+from modalmotion.core import (
+    Lattice,
+    dispersion_along_axis,
+    numeric_modes,
+    truncation_error,
+)
+from modalmotion.errors import InputError
+from modalmotion.io import save_json
+from modalmotion.io.figures import (
+    plot_dispersion,
+    plot_mode_shapes,
+    plot_truncation_error,
+)
+
+__all__ = ["run"]
+
+
+def _median_time(fn: Any, repeats: int) -> float:
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return float(np.median(times))
+
+
+def _smooth_field(shape: tuple[int, ...], rng: np.random.Generator) -> np.ndarray:
+    """A smooth displacement field (mm): a few broad Gaussian bumps plus 1 % noise."""
+    grids = np.meshgrid(*[np.linspace(0.0, 1.0, n) for n in shape], indexing="ij")
+    field = np.zeros((*shape, 3))
+    for _ in range(4):
+        centre = rng.uniform(0.2, 0.8, size=len(shape))
+        width = rng.uniform(0.15, 0.3)
+        r2 = sum((g - c) ** 2 for g, c in zip(grids, centre, strict=True))
+        field += np.exp(-r2 / (2 * width**2))[..., None] * rng.normal(0.0, 2.0, size=3)
+    return field + 0.01 * rng.standard_normal(field.shape)
+
+
+def run(out: Path, *, console: Console, quick: bool = False) -> int:
+    """Write the tour to ``out`` and print a summary; return the exit status."""
+    if out.exists() and not out.is_dir():
+        raise InputError(f"--out {str(out)!r} is a file; give a folder")
+    out.mkdir(parents=True, exist_ok=True)
+    rng = np.random.default_rng(2026)
+    summary: dict[str, Any] = {"files": []}
+    lattices = {
+        "open-chain": Lattice.chain(6, closed=False),
+        "closed-chain": Lattice.chain(6, closed=True),
+        "plane": Lattice.plane(20, 20),
+        "cylinder": Lattice.cylinder(16, 32),
+        "torus": Lattice.torus(32, 32),
+        "volume": Lattice.volume(8, 8, 8, closed=(False, False, True)),
+    }
+    fast_shape = (128, 128) if quick else (512, 512)
+    with Progress(console=console, transient=True) as progress:
+        task = progress.add_task("demo", total=5)
+
+        progress.update(task, description="lowest modes, checked against eigsh/eigh")
+        modes_summary = {}
+        for name, lat in lattices.items():
+            p = min(12, lat.n_nodes)
+            modes = lat.lowest_modes(p)
+            ref = numeric_modes(lat.stiffness_matrix(), lat.mass_matrix(), p, rng=0)
+            modes_summary[name] = {
+                "shape": list(lat.shape),
+                "closed": list(lat.closed),
+                "omega2": modes.omega2.tolist(),
+                "multiplicity": modes.multiplicity.tolist(),
+                "max_abs_error_vs_numeric": float(
+                    np.abs(ref.omega2 - modes.omega2).max()
+                ),
+            }
+        summary["modes"] = modes_summary
+        progress.advance(task)
+
+        progress.update(task, description="dispersion curves")
+        for name, lat in (
+            ("closed-chain", lattices["closed-chain"]),
+            ("open-chain", lattices["open-chain"]),
+        ):
+            path = out / f"dispersion_{name}.png"
+            plot_dispersion(
+                [dispersion_along_axis(lat, 0)],
+                path,
+                title=f"dispersion curve of an {name.replace('-', ' ')} (N=6)",
+                labels=[name],
+            )
+            summary["files"].append(path.name)
+        aniso = Lattice.cylinder(12, 24, stiffness=(1.0, 2.5))
+        path = out / "dispersion_cylinder_anisotropic.png"
+        plot_dispersion(
+            [dispersion_along_axis(aniso, a) for a in range(2)],
+            path,
+            title="cylinder 12x24, stiffness (1, 2.5)",
+            labels=["axis 0 open, K=1", "axis 1 closed, K=2.5"],
+        )
+        summary["files"].append(path.name)
+        progress.advance(task)
+
+        progress.update(task, description="mode shapes")
+        for name, lat in (
+            ("plane", Lattice.plane(24, 24)),
+            ("cylinder", Lattice.cylinder(24, 48)),
+            ("torus", Lattice.torus(32, 32)),
+        ):
+            path = out / f"modes_{name}.png"
+            shape = "x".join(map(str, lat.shape))
+            plot_mode_shapes(
+                lat,
+                lat.lowest_modes(12),
+                path,
+                title=f"lowest 12 modes of the {name} {shape}",
+            )
+            summary["files"].append(path.name)
+        progress.advance(task)
+
+        progress.update(task, description=f"fast transform on {fast_shape}")
+        timings = {}
+        errors = {}
+        for name in ("plane", "cylinder", "torus"):
+            lat = Lattice.from_topology(name, fast_shape)
+            field = _smooth_field(fast_shape, rng).reshape(lat.n_nodes, 3)
+            modes = lat.lowest_modes(50)
+            basis = modes.vectors
+            t_fast = _median_time(lambda lat=lat, f=field: lat.transform(f), 5)
+            t_inv = _median_time(lambda lat=lat, f=field: lat.inverse_transform(f), 5)
+            t_dct = _median_time(
+                lambda f=field: scipy.fft.dctn(
+                    f.reshape(*fast_shape, 3), axes=(0, 1), norm="ortho"
+                ),
+                5,
+            )
+            t_dense = _median_time(lambda b=basis, f=field: b.T @ f, 5)
+            err = truncation_error(lat, field)
+            errors[name] = err
+            timings[name] = {
+                "forward_over_bare_dctn": t_fast / t_dct,
+                "inverse_over_bare_dctn": t_inv / t_dct,
+                "dense_projection_50_modes_over_forward_all_modes": t_dense / t_fast,
+                "relative_error_at_p": {
+                    str(p): float(err[p]) for p in (10, 50, 200, 1000)
+                },
+                "p_for_1_percent_error": int(np.argmax(err <= 0.01)),
+            }
+        summary["transform"] = {"shape": list(fast_shape), "timings": timings}
+        path = out / "truncation_error.png"
+        plot_truncation_error(
+            errors, path, title=f"smooth field on {fast_shape}: error vs p"
+        )
+        summary["files"].append(path.name)
+        progress.advance(task)
+
+        progress.update(task, description="summary")
+        save_json(out / "summary.json", summary)
+        summary["files"].append("summary.json")
+        progress.advance(task)
+
+    table = Table(title="lowest modes (omega^2) of the report's topologies")
+    table.add_column("topology")
+    table.add_column("shape")
+    table.add_column("lowest omega^2 (multiplicity)")
+    table.add_column("max |analytic - numeric|", justify="right")
+    for name, info in modes_summary.items():
+        firsts = ", ".join(
+            f"{w:.4g}({m})"
+            for w, m in list(zip(info["omega2"], info["multiplicity"], strict=True))[:6]
+        )
+        table.add_row(
+            name,
+            "x".join(map(str, info["shape"])),
+            firsts,
+            f"{info['max_abs_error_vs_numeric']:.1e}",
+        )
+    console.print(table)
+    t = Table(
+        title=f"fast modal transform of a (N, 3) field on {fast_shape} (median of 5)"
+    )
+    for col in (
+        "topology",
+        "forward / bare dctn",
+        "inverse / bare dctn",
+        "dense 50-mode projection / forward",
+        "p for 1 % error",
+    ):
+        t.add_column(col, justify="right")
+    for name, info in timings.items():
+        t.add_row(
+            name,
+            f"{info['forward_over_bare_dctn']:.2f}",
+            f"{info['inverse_over_bare_dctn']:.2f}",
+            f"{info['dense_projection_50_modes_over_forward_all_modes']:.2f}",
+            str(info["p_for_1_percent_error"]),
+        )
+    console.print(t)
+    console.print(
+        f"wrote {len(summary['files'])} files to {out}/ (open {out / 'summary.json'})"
+    )
+    return 0

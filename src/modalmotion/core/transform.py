@@ -1,0 +1,275 @@
+r"""The fast modal transform: projection onto all analytic modes by DCT and real DFT.
+
+For a lattice with mass ``M`` per node the mode matrix ``Phi`` (mass-
+orthonormal columns, :mod:`modalmotion.core.modes`) is a Kronecker product of
+per-axis orthonormal bases divided by ``sqrt(M)``, so
+
+- :func:`forward` ``C = Phi^T M U`` is ``sqrt(M)`` times the orthonormal
+  DCT-II (``scipy.fft.dctn(norm="ortho")``) along the open axes and the
+  orthonormal real DFT along the closed axes;
+- :func:`inverse` ``U = Phi C`` is the transposed operation divided by
+  ``sqrt(M)``.
+
+**Coefficient layout.** The coefficients have the layout of the field:
+``(*shape, C)`` for a gridded field, ``(N, C)`` (C-order rows) for a flat one.
+Entry ``[k_0, ..., k_{d-1}, c]`` belongs to the mode with per-axis indices
+``k_a``: the DCT index on an open axis; on a closed axis ``k = 0`` is the
+constant mode, ``k = 2j - 1`` the cosine and ``k = 2j`` the sine of frequency
+``j``, and ``k = N_a - 1`` the Nyquist mode when ``N_a`` is even (the
+"half-complex" packing of FFTPACK). :meth:`Lattice.omega2_grid
+<modalmotion.core.lattice.Lattice.omega2_grid>` gives ``omega^2`` in the
+same layout. Cost ``O(N log N)``; no ``N x N`` or ``N x p`` matrix is formed.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+import scipy.fft
+
+from modalmotion._typing import FloatArray, IntArray
+from modalmotion.core._validate import as_field
+from modalmotion.errors import InputError
+
+if TYPE_CHECKING:
+    from modalmotion.core.lattice import Lattice
+
+__all__ = [
+    "forward",
+    "inverse",
+    "mode_energy",
+    "project",
+    "reconstruct",
+    "truncation_error",
+]
+
+_SQRT2 = math.sqrt(2.0)
+
+
+def _grid(lattice: Lattice, name: str, field: Any) -> tuple[FloatArray, bool]:
+    """Field as a read-only ``(*shape, C)`` array, and whether it came in gridded."""
+    arr = np.asarray(field)
+    gridded = arr.ndim == lattice.ndim + 1 and lattice.ndim > 1
+    flat = as_field(name, field, n_nodes=lattice.n_nodes, grid_shape=lattice.shape)
+    return flat.reshape(*lattice.shape, flat.shape[-1]), gridded
+
+
+def _rdft_pack(x: FloatArray, axis: int) -> FloatArray:
+    """Orthonormal real DFT along ``axis``, packed: const, (cos, sin) pairs, Nyquist.
+
+    The (cos, sin) pair of frequency ``j`` is ``sqrt(2) (Re X_j, -Im X_j)``
+    of the orthonormal ``rfft``.
+    """
+    n = x.shape[axis]
+    spectrum = np.moveaxis(scipy.fft.rfft(x, axis=axis, norm="ortho"), axis, 0)
+    out = np.empty(x.shape)
+    o = np.moveaxis(out, axis, 0)
+    h = (n - 1) // 2
+    o[0] = spectrum[0].real
+    np.multiply(spectrum[1 : h + 1].real, _SQRT2, out=o[1 : 2 * h : 2])
+    np.multiply(spectrum[1 : h + 1].imag, -_SQRT2, out=o[2 : 2 * h + 1 : 2])
+    if n % 2 == 0 and n > 1:
+        o[n - 1] = spectrum[n // 2].real
+    return out
+
+
+def _rdft_unpack(c: FloatArray, axis: int) -> FloatArray:
+    """Inverse of :func:`_rdft_pack` along ``axis``."""
+    n = c.shape[axis]
+    src = np.moveaxis(c, axis, 0)
+    shape = list(c.shape)
+    shape[axis] = n // 2 + 1
+    spectrum = np.empty(shape, dtype=np.complex128)
+    s = np.moveaxis(spectrum, axis, 0)
+    h = (n - 1) // 2
+    s[0] = src[0]
+    np.multiply(src[1 : 2 * h : 2], 1.0 / _SQRT2, out=s[1 : h + 1].real)
+    np.multiply(src[2 : 2 * h + 1 : 2], -1.0 / _SQRT2, out=s[1 : h + 1].imag)
+    if n % 2 == 0 and n > 1:
+        s[n // 2] = src[n - 1]
+    return np.asarray(scipy.fft.irfft(spectrum, n=n, axis=axis, norm="ortho"))
+
+
+def forward(lattice: Lattice, field: Any) -> FloatArray:
+    """All modal coefficients ``Phi^T M U`` of a nodal field.
+
+    Parameters
+    ----------
+    lattice : Lattice
+        The lattice whose analytic modes are used.
+    field : array_like, shape (N, C) or (*lattice.shape, C)
+        Nodal field, usually displacements ``(N, 3)`` in mm. Not modified.
+
+    Returns
+    -------
+    ndarray of float64, same shape as ``field``
+        Coefficients in the layout of the module notes.
+
+    Examples
+    --------
+    >>> from modalmotion import Lattice
+    >>> lat = Lattice.chain(4, closed=False)
+    >>> forward(lat, np.ones((4, 1))).round(12).ravel().tolist()
+    [2.0, 0.0, 0.0, 0.0]
+    """
+    x, gridded = _grid(lattice, "field", field)
+    open_axes = [a for a in range(lattice.ndim) if not lattice.closed[a]]
+    closed_axes = [a for a in range(lattice.ndim) if lattice.closed[a]]
+    # Every step writes a new array (ndim >= 1), so the input is never touched.
+    out = x
+    if open_axes:
+        out = np.asarray(scipy.fft.dctn(x, type=2, axes=open_axes, norm="ortho"))
+    for a in closed_axes:
+        out = _rdft_pack(out, a)
+    if lattice.mass != 1.0:
+        np.multiply(out, math.sqrt(lattice.mass), out=out)
+    return out if gridded else out.reshape(lattice.n_nodes, -1)
+
+
+def inverse(lattice: Lattice, coefficients: Any) -> FloatArray:
+    """Nodal field ``U = Phi C`` from all modal coefficients (inverse of ``forward``).
+
+    Parameters
+    ----------
+    lattice : Lattice
+        The lattice whose analytic modes are used.
+    coefficients : array_like, shape (N, C) or (*lattice.shape, C)
+        Coefficients in the layout of the module notes. Not modified.
+
+    Returns
+    -------
+    ndarray of float64, same shape as ``coefficients``
+        The nodal field.
+    """
+    c, gridded = _grid(lattice, "coefficients", coefficients)
+    open_axes = [a for a in range(lattice.ndim) if not lattice.closed[a]]
+    closed_axes = [a for a in range(lattice.ndim) if lattice.closed[a]]
+    out = c
+    for a in closed_axes:
+        out = _rdft_unpack(out, a)
+    if open_axes:
+        out = np.asarray(scipy.fft.idctn(out, type=2, axes=open_axes, norm="ortho"))
+    if lattice.mass != 1.0:
+        np.divide(out, math.sqrt(lattice.mass), out=out)
+    return out if gridded else out.reshape(lattice.n_nodes, -1)
+
+
+def _check_wavenumbers(lattice: Lattice, wavenumbers: Any) -> tuple[IntArray, ...]:
+    k = np.asarray(wavenumbers)
+    if (
+        k.ndim != 2
+        or k.shape[1] != lattice.ndim
+        or not np.issubdtype(k.dtype, np.integer)
+    ):
+        raise InputError(
+            f"wavenumbers of shape {k.shape} and dtype {k.dtype} must be integers of "
+            f"shape (p, {lattice.ndim})"
+        )
+    if k.size and (np.any(k < 0) or np.any(k >= np.asarray(lattice.shape))):
+        raise InputError(
+            f"wavenumbers must lie in 0..shape-1 per axis, shape={lattice.shape}"
+        )
+    return tuple(np.asarray(k[:, a], dtype=np.int64) for a in range(lattice.ndim))
+
+
+def project(lattice: Lattice, field: Any, wavenumbers: Any) -> FloatArray:
+    """Amplitudes of a field on selected modes (truncated projection).
+
+    Parameters
+    ----------
+    lattice : Lattice
+        The lattice.
+    field : array_like, shape (N, C) or (*lattice.shape, C)
+        Nodal field.
+    wavenumbers : array_like of int, shape (p, d)
+        Per-axis indices of the modes (as in ``ModeSet.wavenumbers``).
+
+    Returns
+    -------
+    ndarray of float64, shape (p, C)
+        ``Phi_p^T M U`` computed through :func:`forward`.
+    """
+    index = _check_wavenumbers(lattice, wavenumbers)
+    coefficients, _ = _grid(lattice, "coefficients", forward(lattice, field))
+    return np.ascontiguousarray(coefficients[index])
+
+
+def reconstruct(lattice: Lattice, amplitudes: Any, wavenumbers: Any) -> FloatArray:
+    """Nodal field from the amplitudes of selected modes.
+
+    Parameters
+    ----------
+    lattice : Lattice
+        The lattice.
+    amplitudes : array_like, shape (p, C)
+        Amplitude of each selected mode, per component.
+    wavenumbers : array_like of int, shape (p, d)
+        Per-axis indices of the modes, all distinct.
+
+    Returns
+    -------
+    ndarray of float64, shape (N, C)
+        ``Phi_p q`` computed through :func:`inverse`.
+    """
+    index = _check_wavenumbers(lattice, wavenumbers)
+    p = index[0].size
+    q = as_field("amplitudes", amplitudes, n_nodes=p)
+    if np.unique(np.ravel_multi_index(index, lattice.shape)).size != p:
+        raise InputError(
+            "wavenumbers name the same mode twice; each row must be distinct"
+        )
+    full = np.zeros((*lattice.shape, q.shape[1]))
+    full[index] = q
+    return inverse(lattice, full.reshape(lattice.n_nodes, -1))
+
+
+def mode_energy(lattice: Lattice, field: Any) -> FloatArray:
+    """Share of the field's mass-weighted squared norm carried by each mode.
+
+    Parameters
+    ----------
+    lattice : Lattice
+        The lattice.
+    field : array_like, shape (N, C) or (*lattice.shape, C)
+        Nodal field.
+
+    Returns
+    -------
+    ndarray of float64, shape lattice.shape
+        ``sum_c C[k, c]^2`` in the coefficient layout; the total equals
+        ``sum(M U * U)`` (Parseval). The strain energy of mode ``k`` is
+        ``0.5 * omega2_grid()[k] * mode_energy()[k]``.
+    """
+    c, _ = _grid(lattice, "coefficients", forward(lattice, field))
+    return np.asarray(np.einsum("...c,...c->...", c, c), dtype=np.float64)
+
+
+def truncation_error(lattice: Lattice, field: Any) -> FloatArray:
+    """Relative reconstruction error of a field from its lowest ``p`` modes, all p.
+
+    Parameters
+    ----------
+    lattice : Lattice
+        The lattice.
+    field : array_like, shape (N, C) or (*lattice.shape, C)
+        Nodal field, not all zero.
+
+    Returns
+    -------
+    ndarray of float64, shape (N + 1,)
+        Entry ``p`` is ``|U - Phi_p Phi_p^T M U|_M / |U|_M`` (equal to the
+        relative RMS error, since ``M = m I``) when the ``p`` lowest modes are
+        kept, in the order of :func:`~modalmotion.core.modes.mode_order`;
+        entry 0 is 1 and entry N is 0.
+    """
+    from modalmotion.core.modes import mode_order
+
+    energy = mode_energy(lattice, field).ravel()
+    total = float(energy.sum())
+    if total == 0.0:
+        raise InputError("field is zero everywhere; its relative error is undefined")
+    order, _ = mode_order(lattice)
+    tail = np.concatenate((np.cumsum(energy[order][::-1])[::-1], [0.0]))
+    return np.sqrt(np.maximum(tail / total, 0.0))

@@ -1,0 +1,100 @@
+"""Figures as PNG files (matplotlib, Agg backend), written atomically."""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from modalmotion.io.atomic import atomic_path
+
+if TYPE_CHECKING:
+    from modalmotion.core import DispersionCurve, Lattice, ModeSet
+
+__all__ = ["plot_dispersion", "plot_mode_shapes", "plot_truncation_error"]
+
+
+def _pyplot() -> Any:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _save(fig: Any, path: str | os.PathLike[str]) -> Path:
+    target = Path(path)
+    with atomic_path(target) as tmp:
+        fig.savefig(tmp, format="png", dpi=120, bbox_inches="tight")
+    _pyplot().close(fig)
+    return target
+
+
+def plot_dispersion(
+    curves: Sequence[DispersionCurve],
+    path: str | os.PathLike[str],
+    *,
+    title: str,
+    labels: Sequence[str] | None = None,
+) -> Path:
+    """Plot dispersion curves ``omega(k)`` with the lattice's modes as dots."""
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for i, curve in enumerate(curves):
+        label = labels[i] if labels is not None else f"axis {curve.axis}"
+        (line,) = ax.plot(curve.k, curve.omega, lw=1.5, label=label)
+        ax.plot(curve.k_modes, curve.omega_modes, "o", color=line.get_color(), ms=5)
+    ax.set_xlabel("wave number k (rad per node spacing)")
+    ax.set_ylabel("angular frequency omega")
+    ax.set_title(title)
+    ax.axhline(0.0, color="0.6", lw=0.6)
+    ax.legend(loc="lower right", fontsize=8)
+    ax.grid(alpha=0.3)
+    return _save(fig, path)
+
+
+def plot_mode_shapes(
+    lattice: Lattice, modes: ModeSet, path: str | os.PathLike[str], *, title: str
+) -> Path:
+    """Show the first modes of a 2D lattice as images over the node grid."""
+    plt = _pyplot()
+    count = min(modes.n_modes, 12)
+    cols = min(count, 6)
+    rows = (count + cols - 1) // cols
+    fig, axes = plt.subplots(
+        rows, cols, figsize=(2.0 * cols, 2.1 * rows), squeeze=False
+    )
+    vectors = modes.vectors
+    for i, ax in enumerate(axes.ravel()):
+        ax.set_axis_off()
+        if i >= count:
+            continue
+        img = vectors[:, i].reshape(lattice.shape[0], -1)
+        lim = float(np.abs(img).max()) or 1.0
+        ax.imshow(img, cmap="RdBu_r", vmin=-lim, vmax=lim, interpolation="nearest")
+        k = ",".join(str(int(v)) for v in modes.wavenumbers[i])
+        ax.set_title(f"({k}) w2={modes.omega2[i]:.3g}", fontsize=7)
+    fig.suptitle(title, fontsize=9)
+    return _save(fig, path)
+
+
+def plot_truncation_error(
+    errors: dict[str, np.ndarray], path: str | os.PathLike[str], *, title: str
+) -> Path:
+    """Plot relative reconstruction error against the number of modes ``p``."""
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for label, err in errors.items():
+        p = np.arange(err.size)
+        ax.semilogy(p[1:], np.maximum(err[1:], 1e-17), label=label)
+    ax.set_xscale("log")
+    ax.set_xlabel("number of modes p")
+    ax.set_ylabel("relative reconstruction error")
+    ax.set_title(title)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    return _save(fig, path)

@@ -1,0 +1,264 @@
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose, assert_array_equal
+
+from modalmotion import Lattice
+from modalmotion.cli.main import main
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_modes_json(capsys):
+    code, out, err = run(
+        capsys,
+        "modes",
+        "--topology",
+        "cylinder",
+        "--shape",
+        "7x9",
+        "--stiffness",
+        "1.0,2.0",
+        "--count",
+        "20",
+        "--json",
+    )
+    assert code == 0, err
+    data = json.loads(out)
+    ref = Lattice.cylinder(7, 9, stiffness=(1.0, 2.0)).lowest_modes(20)
+    assert_allclose(data["omega2"], ref.omega2)
+    assert_allclose(data["omega"], ref.omega)
+    assert data["wavenumbers"] == ref.wavenumbers.tolist()
+    assert data["multiplicity"] == ref.multiplicity.tolist()
+    assert data["omega2"] == sorted(data["omega2"])
+
+
+def test_modes_table_and_save(capsys, tmp_path):
+    path = tmp_path / "modes.npz"
+    code, out, _ = run(
+        capsys,
+        "modes",
+        "--topology",
+        "volume",
+        "--shape",
+        "4,5,6",
+        "--closed",
+        "0,1,1",
+        "--count",
+        "7",
+        "--save",
+        str(path),
+    )
+    assert code == 0
+    assert "lowest 7 modes of the volume 4x5x6" in out
+    with np.load(path) as f:
+        assert set(f.files) >= {"omega2", "vectors", "wavenumbers", "shape", "closed"}
+        ref = Lattice.volume(4, 5, 6, closed=(False, True, True)).lowest_modes(7)
+        assert_allclose(f["vectors"], ref.vectors)
+        assert f["vectors"].shape == (120, 7)
+        assert_array_equal(f["shape"], [4, 5, 6])
+        assert_array_equal(f["closed"], [False, True, True])
+    assert not list(tmp_path.glob(".*tmp*"))
+
+
+def test_modes_note_when_count_cuts_a_cluster(capsys):
+    code, out, _ = run(
+        capsys, "modes", "--topology", "torus", "--shape", "8x8", "--count", "3"
+    )
+    assert code == 0
+    assert "4-fold degenerate cluster" in out
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["--topology", "sphere", "--shape", "7"], "--topology 'sphere' is unknown"),
+        (["--topology", "plane", "--shape", "7x0"], "size 0 is below 1"),
+        (["--topology", "plane", "--shape", "7x2.5"], "'2.5' is not an integer"),
+        (
+            ["--topology", "plane", "--shape", "7"],
+            "has 1 axes, but topology 'plane' needs 2",
+        ),
+        (
+            ["--topology", "plane", "--shape", "3x3", "--count", "10"],
+            "--count 10 is outside 1..9",
+        ),
+        (
+            ["--topology", "plane", "--shape", "3x3", "--count", "0"],
+            "--count 0 is outside 1..9",
+        ),
+        (
+            ["--topology", "plane", "--shape", "3x3", "--stiffness", "-1"],
+            "'-1' must be a finite",
+        ),
+        (
+            ["--topology", "plane", "--shape", "3x3", "--mass", "nan"],
+            "'nan' must be a finite",
+        ),
+        (
+            ["--topology", "plane", "--shape", "3x3", "--closed", "0,1"],
+            "--closed is only for",
+        ),
+        (["--topology", "volume", "--shape", "3x3x3"], "needs --closed"),
+        (
+            ["--topology", "volume", "--shape", "3x3x3", "--closed", "0,2,1"],
+            "'2' is not 0 or 1",
+        ),
+    ],
+)
+def test_bad_input_is_one_line_exit_2(capsys, argv, message):
+    if "--count" not in argv:
+        argv = [*argv, "--count", "1"]
+    code, out, err = run(capsys, "modes", *argv)
+    assert code == 2
+    assert out == ""
+    assert err.count("\n") == 1
+    assert err.startswith("error: ")
+    assert message in err
+
+
+def test_no_traceback_from_the_installed_command():
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "modalmotion.cli",
+            "modes",
+            "--topology",
+            "plane",
+            "--shape",
+            "0x3",
+            "--count",
+            "1",
+        ],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert proc.returncode == 2
+    assert "Traceback" not in proc.stderr
+    assert proc.stderr.strip().startswith("error: --shape '0x3'")
+
+
+def test_memory_refusal(capsys, tmp_path):
+    code, _, err = run(
+        capsys,
+        "modes",
+        "--topology",
+        "plane",
+        "--shape",
+        "100000x100000",
+        "--count",
+        "1000",
+        "--save",
+        str(tmp_path / "m.npz"),
+    )
+    assert code == 2
+    assert "would need 72.8 TiB" in err
+    assert not (tmp_path / "m.npz").exists()
+
+
+def test_transform(capsys, tmp_path):
+    lat = Lattice.torus(6, 8)
+    U = np.random.default_rng(0).standard_normal((48, 3))
+    field, out = tmp_path / "u.npy", tmp_path / "c.npy"
+    np.save(field, U)
+    code, stdout, err = run(
+        capsys,
+        "transform",
+        str(field),
+        "--topology",
+        "torus",
+        "--shape",
+        "6x8",
+        "--count",
+        "10",
+        "--out",
+        str(out),
+        "--json",
+    )
+    assert code == 0, err
+    data = json.loads(stdout)
+    modes = lat.lowest_modes(10)
+    assert_allclose(np.load(out), modes.project(U))
+    R = modes.reconstruct(modes.project(U))
+    assert data["relative_error"] == pytest.approx(
+        np.linalg.norm(U - R) / np.linalg.norm(U)
+    )
+    code, stdout, _ = run(
+        capsys,
+        "transform",
+        str(field),
+        "--topology",
+        "torus",
+        "--shape",
+        "6x8",
+        "--count",
+        "10",
+    )
+    assert "relative reconstruction error with 10 modes" in stdout
+
+
+def test_transform_bad_files(capsys, tmp_path):
+    field = tmp_path / "u.npy"
+    np.save(field, np.zeros((5, 3)))
+    base = ["--topology", "torus", "--shape", "6x8", "--count", "3"]
+    code, _, err = run(capsys, "transform", str(field), *base)
+    assert code == 2
+    assert "does not match the lattice's (48, C)" in err
+    code, _, err = run(capsys, "transform", str(tmp_path / "missing.npy"), *base)
+    assert code == 2
+    assert "does not exist" in err
+    code, _, err = run(capsys, "transform", str(field), *base, "--out", str(field))
+    assert code == 2
+    assert "is also an input" in err
+    assert np.load(field).shape == (5, 3)  # input untouched
+    (tmp_path / "junk.npy").write_bytes(b"not numpy")
+    code, _, err = run(capsys, "transform", str(tmp_path / "junk.npy"), *base)
+    assert code == 2
+    assert "is not a readable .npy array" in err
+
+
+def test_dispersion(capsys, tmp_path):
+    png = tmp_path / "curve.png"
+    code, out, _ = run(
+        capsys,
+        "dispersion",
+        "--topology",
+        "closed-chain",
+        "--shape",
+        "6",
+        "--out",
+        str(png),
+        "--json",
+    )
+    assert code == 0
+    data = json.loads(out)
+    assert len(data["axes"][0]["k_modes"]) == 6
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.mark.parametrize("sub", ["modes", "dispersion", "transform", "demo"])
+def test_help_on_every_subcommand(capsys, sub):
+    with pytest.raises(SystemExit) as exc:
+        main([sub, "--help"])
+    assert exc.value.code == 0
+    assert "usage: modalmotion" in capsys.readouterr().out
+
+
+@pytest.mark.slow
+def test_demo_quick(capsys, tmp_path):
+    code, _out, _ = run(capsys, "demo", "--out", str(tmp_path / "d"), "--quick")
+    assert code == 0
+    summary = json.loads((tmp_path / "d" / "summary.json").read_text())
+    for name, info in summary["modes"].items():
+        assert info["max_abs_error_vs_numeric"] < 1e-10, name
+    for name in summary["files"]:
+        assert (tmp_path / "d" / name).exists()
