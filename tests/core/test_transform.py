@@ -192,3 +192,17 @@ def test_bad_coefficients_and_wavenumbers():
         modes.reconstruct(np.zeros((2, 3)))
     with pytest.raises(InputError, match="zero everywhere"):
         truncation_error(lat, np.zeros((12, 3)))
+
+
+@pytest.mark.parametrize(("shape", "closed"), SHAPES)
+def test_separable_projection_equals_fft_path(shape, closed):
+    from modalmotion.core import transform as T
+
+    lat = Lattice(shape, closed=closed, mass=1.7)
+    modes = lat.lowest_modes(max(1, lat.n_nodes * 2 // 3))
+    U = _field(lat.n_nodes, seed=7)
+    index = tuple(modes.wavenumbers.T)
+    separable = T._separable_project(lat, U.reshape(*shape, 3), index)
+    via_fft = lat.transform(U)[np.ravel_multi_index(index, shape)]
+    assert_allclose(separable, via_fft, rtol=1e-12, atol=1e-13)
+    assert_allclose(separable, modes.vectors.T @ (lat.mass_matrix() @ U), atol=1e-12)

@@ -132,6 +132,8 @@ def available_memory() -> int:
 
 def check_fits_in_memory(nbytes: int, what: str, hint: str) -> None:
     """Refuse up front a request whose result would not fit in available memory."""
+    if nbytes < 64 * 2**20:  # small requests: not worth reading /proc/meminfo
+        return
     avail = available_memory()
     if nbytes > avail:
         raise InputError(

@@ -365,28 +365,17 @@ class ModeSet:
             "ask for fewer modes, or use project()/reconstruct(), which never "
             "form the matrix",
         )
-        factors = [
-            axis_vectors(lat.shape[a], self.wavenumbers[:, a], closed=lat.closed[a])
-            for a in range(lat.ndim)
-        ]
+        factors = []
+        for a in range(lat.ndim):
+            # evaluate each distinct per-axis mode once, then gather the columns
+            unique, where = np.unique(self.wavenumbers[:, a], return_inverse=True)
+            columns = axis_vectors(lat.shape[a], unique, closed=lat.closed[a])
+            factors.append(columns[:, where.ravel()])
         factors[0] = factors[0] * (1.0 / np.sqrt(lat.mass))
         out = np.empty((n, p))
-        if lat.ndim == 1:
-            out[...] = factors[0]
-        elif lat.ndim == 2:
-            np.multiply(
-                factors[0][:, None, :],
-                factors[1][None, :, :],
-                out=out.reshape(*lat.shape, p),
-            )
-        else:
-            n0, n1, n2 = lat.shape
-            plane = factors[0][:, None, :] * factors[1][None, :, :]
-            np.multiply(
-                plane[:, :, None, :],
-                factors[2][None, None, :, :],
-                out=out.reshape(n0, n1, n2, p),
-            )
+        # Khatri-Rao (column-wise Kronecker) product, written once into ``out``
+        subscripts = ["ij", "ij,kj->ikj", "ij,kj,lj->iklj"][lat.ndim - 1]
+        np.einsum(subscripts, *factors, out=out.reshape(*lat.shape, p))
         out.flags.writeable = False
         return out
 

@@ -189,11 +189,53 @@ def project(lattice: Lattice, field: Any, wavenumbers: Any) -> FloatArray:
     Returns
     -------
     ndarray of float64, shape (p, C)
-        ``Phi_p^T M U`` computed through :func:`forward`.
+        ``Phi_p^T M U``.
+
+    Notes
+    -----
+    Two exact methods, picked by their operation counts: the full
+    :func:`forward` transform (``~5 N log2 N`` per component) followed by a
+    gather, or a separable contraction axis by axis (``~2 N u`` per
+    component, ``u`` the number of distinct indices on axis 0; for the
+    lowest p modes of a 2D lattice ``u`` is about ``sqrt(p)``). Neither
+    forms an ``N x p`` matrix.
     """
     index = _check_wavenumbers(lattice, wavenumbers)
+    u_first = np.unique(index[0]).size
+    if 2 * u_first < 5 * math.log2(max(lattice.n_nodes, 2)):
+        x, _ = _grid(lattice, "field", field)
+        return _separable_project(lattice, x, index)
     coefficients, _ = _grid(lattice, "coefficients", forward(lattice, field))
     return np.ascontiguousarray(coefficients[index])
+
+
+def _separable_project(
+    lattice: Lattice, x: FloatArray, index: tuple[IntArray, ...]
+) -> FloatArray:
+    """``Phi_p^T M U`` by contracting one axis at a time (mode prefixes shared).
+
+    After axis ``a`` the partial sums are indexed by the distinct prefixes
+    ``(k_0, ..., k_a)`` of the requested modes; each prefix group is one
+    matrix product of the per-axis vectors with the partial sum it extends.
+    """
+    from modalmotion.core.modes import axis_vectors
+
+    c = x.shape[-1]
+    partial = x.reshape(1, *lattice.shape, c)  # one group: the empty prefix
+    group = np.zeros(index[0].size, dtype=np.int64)  # prefix group of each mode
+    for a, n in enumerate(lattice.shape):
+        keys = group * n + index[a]
+        unique_keys, inverse = np.unique(keys, return_inverse=True)
+        parents, ks = unique_keys // n, unique_keys % n
+        vectors = axis_vectors(n, ks, closed=lattice.closed[a])  # (n, n_prefixes)
+        rest = partial.shape[2:]
+        out = np.empty((unique_keys.size, *rest))
+        for g in np.unique(parents):
+            members = np.flatnonzero(parents == g)
+            block = partial[g].reshape(n, -1)
+            out[members] = (vectors[:, members].T @ block).reshape(members.size, *rest)
+        partial, group = out, inverse.ravel()
+    return np.ascontiguousarray(partial[group] * math.sqrt(lattice.mass))
 
 
 def reconstruct(lattice: Lattice, amplitudes: Any, wavenumbers: Any) -> FloatArray:

@@ -1,0 +1,112 @@
+"""Run the benchmarks and print tables of ratios to baselines measured in the same run.
+
+Usage: ``python benchmarks/run.py [--quick] [--only modes|transform]``. Results
+also go to ``bench-out/results.json`` and ``bench-out/tables.md``. Times are
+medians of up to 7 repeats (fewer for baselines slower than 20 s); a baseline
+still running after 180 s is stopped and printed as ``>180 s``. Peak memory is
+what tracemalloc traces (numpy/scipy allocations) in one extra run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).parent))
+
+import bench_modes
+import bench_transform
+import numpy as np
+import scipy
+
+
+def _ms(x):
+    if x is None:
+        return ">180 s"
+    if isinstance(x, str):
+        return x
+    return f"{1e3 * x:.2f}"
+
+
+def _ratio(base, ours):
+    if base is None:
+        return ">180 s"
+    if isinstance(base, str):
+        return base
+    return f"{base / ours:.1f}"
+
+
+def modes_table(rows):
+    lines = [
+        "| lowest 50 modes + vectors | ours ms | MiB | eigsh / ours | dense eigh / ours "
+        "| LaplacianNd / ours | ours / bare write |",
+        "|---|---:|---:|---:|---:|---:|---:|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['case']} | {_ms(r['ours_s'])} | {r['ours_mib']:.1f} "
+            f"| {_ratio(r.get('eigsh_s', 'n/a'), r['ours_s'])} "
+            f"| {_ratio(r.get('dense_s', 'n/a'), r['ours_s'])} "
+            f"| {_ratio(r.get('laplaciannd_s', 'n/a'), r['ours_s'])} "
+            f"| {r['ours_s'] / r['bare_write_s']:.2f} |"
+        )
+    return "\n".join(lines)
+
+
+def transform_table(rows):
+    lines = [
+        "| field | forward ms | forward / bare dctn | inverse / bare idctn | MiB (ours / bare) "
+        "| dense 50-mode projection / forward | project onto 50 / forward |",
+        "|---|---:|---:|---:|---:|---:|---:|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['case']} | {_ms(r['forward_s'])} "
+            f"| {r['forward_s'] / r['bare_dctn_s']:.2f} "
+            f"| {r['inverse_s'] / r['bare_idctn_s']:.2f} "
+            f"| {r['forward_mib']:.0f} / {r['bare_mib']:.0f} "
+            f"| {r['dense_50_s'] / r['forward_s']:.2f} "
+            f"| {r['project_50_s'] / r['forward_s']:.2f} |"
+        )
+    return "\n".join(lines)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="small sizes only")
+    parser.add_argument("--only", choices=["modes", "transform"])
+    args = parser.parse_args()
+    out = Path("bench-out")
+    out.mkdir(exist_ok=True)
+    env = {
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "scipy": scipy.__version__,
+        "cpus": os.cpu_count(),
+        "date": time.strftime("%Y-%m-%d"),
+    }
+    results = {"env": env}
+    tables = []
+    if args.only in (None, "transform"):
+        results["transform"] = bench_transform.rows(quick=args.quick)
+        tables.append(transform_table(results["transform"]))
+    if args.only in (None, "modes"):
+        results["modes"] = bench_modes.rows(quick=args.quick)
+        tables.append(modes_table(results["modes"]))
+    text = "\n\n".join(tables)
+    print()
+    print(
+        f"python {env['python']}, numpy {env['numpy']}, scipy {env['scipy']}, {env['cpus']} CPUs"
+    )
+    print(text)
+    (out / "results.json").write_text(json.dumps(results, indent=2) + "\n")
+    (out / "tables.md").write_text(text + "\n")
+
+
+if __name__ == "__main__":
+    main()
