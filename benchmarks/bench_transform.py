@@ -27,6 +27,9 @@ def rows(*, quick: bool = False):
         dense = measure(lambda b=basis: b.T @ field)
         modes = lat.lowest_modes(P)
         trunc = measure(lambda m=modes: m.project(field))
+        q = rng.standard_normal((P, 3))
+        synth = measure(lambda m=modes, q=q: m.reconstruct(q))
+        dense_synth = measure(lambda b=basis, q=q: b @ q)
         out.append(
             {
                 "case": f"{topology} ({n}x{n}, 3)",
@@ -39,6 +42,8 @@ def rows(*, quick: bool = False):
                 "bare_mib": bare_fwd[1],
                 "dense_50_s": dense[0],
                 "project_50_s": trunc[0],
+                "reconstruct_50_s": synth[0],
+                "dense_synth_50_s": dense_synth[0],
                 "repeats": fwd[2],
             }
         )

@@ -60,9 +60,10 @@ def modes_table(rows):
 
 def transform_table(rows):
     lines = [
-        "| field | forward ms | forward / bare dctn | inverse / bare idctn | MiB (ours / bare) "
-        "| dense 50-mode projection / forward | project onto 50 / forward |",
-        "|---|---:|---:|---:|---:|---:|---:|",
+        "| field | forward ms | forward / bare dctn | inverse / bare idctn "
+        "| MiB ours / bare | dense 50-mode projection / project(50) "
+        "| dense 50-mode synthesis / reconstruct(50) | dense 50-mode projection / forward (all N) |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for r in rows:
         lines.append(
@@ -70,8 +71,9 @@ def transform_table(rows):
             f"| {r['forward_s'] / r['bare_dctn_s']:.2f} "
             f"| {r['inverse_s'] / r['bare_idctn_s']:.2f} "
             f"| {r['forward_mib']:.0f} / {r['bare_mib']:.0f} "
-            f"| {r['dense_50_s'] / r['forward_s']:.2f} "
-            f"| {r['project_50_s'] / r['forward_s']:.2f} |"
+            f"| {r['dense_50_s'] / r['project_50_s']:.1f} "
+            f"| {r['dense_synth_50_s'] / r['reconstruct_50_s']:.1f} "
+            f"| {r['dense_50_s'] / r['forward_s']:.2f} |"
         )
     return "\n".join(lines)
 

@@ -206,3 +206,16 @@ def test_separable_projection_equals_fft_path(shape, closed):
     via_fft = lat.transform(U)[np.ravel_multi_index(index, shape)]
     assert_allclose(separable, via_fft, rtol=1e-12, atol=1e-13)
     assert_allclose(separable, modes.vectors.T @ (lat.mass_matrix() @ U), atol=1e-12)
+
+
+@pytest.mark.parametrize(("shape", "closed"), SHAPES)
+def test_separable_reconstruction_equals_explicit_synthesis(shape, closed):
+    from modalmotion.core import transform as T
+
+    lat = Lattice(shape, closed=closed, mass=0.6)
+    modes = lat.lowest_modes(max(1, lat.n_nodes * 2 // 3))
+    q = _field(modes.n_modes, seed=8)
+    index = tuple(modes.wavenumbers.T)
+    assert_allclose(
+        T._separable_reconstruct(lat, q, index), modes.vectors @ q, atol=1e-12
+    )

@@ -43,7 +43,7 @@ def _median_time(fn: Any, repeats: int) -> float:
 
 
 def _smooth_field(shape: tuple[int, ...], rng: np.random.Generator) -> np.ndarray:
-    """A smooth displacement field (mm): a few broad Gaussian bumps plus 1 % noise."""
+    """A smooth displacement field (mm): a few broad Gaussian bumps plus 0.1 % noise."""
     grids = np.meshgrid(*[np.linspace(0.0, 1.0, n) for n in shape], indexing="ij")
     field = np.zeros((*shape, 3))
     for _ in range(4):
@@ -51,7 +51,7 @@ def _smooth_field(shape: tuple[int, ...], rng: np.random.Generator) -> np.ndarra
         width = rng.uniform(0.15, 0.3)
         r2 = sum((g - c) ** 2 for g, c in zip(grids, centre, strict=True))
         field += np.exp(-r2 / (2 * width**2))[..., None] * rng.normal(0.0, 2.0, size=3)
-    return field + 0.01 * rng.standard_normal(field.shape)
+    return field + 1e-3 * rng.standard_normal(field.shape)
 
 
 def run(out: Path, *, console: Console, quick: bool = False) -> int:
@@ -158,6 +158,7 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
                 "relative_error_at_p": {
                     str(p): float(err[p]) for p in (10, 50, 200, 1000)
                 },
+                "p_for_5_percent_error": int(np.argmax(err <= 0.05)),
                 "p_for_1_percent_error": int(np.argmax(err <= 0.01)),
             }
         summary["transform"] = {"shape": list(fast_shape), "timings": timings}
@@ -198,6 +199,7 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
         "forward / bare dctn",
         "inverse / bare dctn",
         "dense 50-mode projection / forward",
+        "p for 5 % error",
         "p for 1 % error",
     ):
         t.add_column(col, justify="right")
@@ -207,6 +209,7 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
             f"{info['forward_over_bare_dctn']:.2f}",
             f"{info['inverse_over_bare_dctn']:.2f}",
             f"{info['dense_projection_50_modes_over_forward_all_modes']:.2f}",
+            str(info["p_for_5_percent_error"]),
             str(info["p_for_1_percent_error"]),
         )
     console.print(t)

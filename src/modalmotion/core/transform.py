@@ -56,15 +56,18 @@ def _grid(lattice: Lattice, name: str, field: Any) -> tuple[FloatArray, bool]:
     return flat.reshape(*lattice.shape, flat.shape[-1]), gridded
 
 
-def _rdft_pack(x: FloatArray, axis: int) -> FloatArray:
+def _rdft_pack(x: FloatArray, axis: int, *, owned: bool) -> FloatArray:
     """Orthonormal real DFT along ``axis``, packed: const, (cos, sin) pairs, Nyquist.
 
     The (cos, sin) pair of frequency ``j`` is ``sqrt(2) (Re X_j, -Im X_j)``
-    of the orthonormal ``rfft``.
+    of the orthonormal ``rfft``. With ``owned=True`` the caller gives up ``x``,
+    whose buffer then receives the result.
     """
     n = x.shape[axis]
-    spectrum = np.moveaxis(scipy.fft.rfft(x, axis=axis, norm="ortho"), axis, 0)
-    out = np.empty(x.shape)
+    spectrum = np.moveaxis(
+        scipy.fft.rfft(x, axis=axis, norm="ortho", overwrite_x=owned), axis, 0
+    )
+    out = x if owned else np.empty(x.shape)  # an owned input is free once transformed
     o = np.moveaxis(out, axis, 0)
     h = (n - 1) // 2
     o[0] = spectrum[0].real
@@ -89,7 +92,9 @@ def _rdft_unpack(c: FloatArray, axis: int) -> FloatArray:
     np.multiply(src[2 : 2 * h + 1 : 2], -1.0 / _SQRT2, out=s[1 : h + 1].imag)
     if n % 2 == 0 and n > 1:
         s[n // 2] = src[n - 1]
-    return np.asarray(scipy.fft.irfft(spectrum, n=n, axis=axis, norm="ortho"))
+    return np.asarray(
+        scipy.fft.irfft(spectrum, n=n, axis=axis, norm="ortho", overwrite_x=True)
+    )
 
 
 def forward(lattice: Lattice, field: Any) -> FloatArray:
@@ -122,7 +127,7 @@ def forward(lattice: Lattice, field: Any) -> FloatArray:
     if open_axes:
         out = np.asarray(scipy.fft.dctn(x, type=2, axes=open_axes, norm="ortho"))
     for a in closed_axes:
-        out = _rdft_pack(out, a)
+        out = _rdft_pack(out, a, owned=out is not x)
     if lattice.mass != 1.0:
         np.multiply(out, math.sqrt(lattice.mass), out=out)
     return out if gridded else out.reshape(lattice.n_nodes, -1)
@@ -150,7 +155,11 @@ def inverse(lattice: Lattice, coefficients: Any) -> FloatArray:
     for a in closed_axes:
         out = _rdft_unpack(out, a)
     if open_axes:
-        out = np.asarray(scipy.fft.idctn(out, type=2, axes=open_axes, norm="ortho"))
+        out = np.asarray(
+            scipy.fft.idctn(
+                out, type=2, axes=open_axes, norm="ortho", overwrite_x=out is not c
+            )
+        )
     if lattice.mass != 1.0:
         np.divide(out, math.sqrt(lattice.mass), out=out)
     return out if gridded else out.reshape(lattice.n_nodes, -1)
@@ -201,12 +210,17 @@ def project(lattice: Lattice, field: Any, wavenumbers: Any) -> FloatArray:
     forms an ``N x p`` matrix.
     """
     index = _check_wavenumbers(lattice, wavenumbers)
-    u_first = np.unique(index[0]).size
-    if 2 * u_first < 5 * math.log2(max(lattice.n_nodes, 2)):
+    if _prefer_separable(lattice, index):
         x, _ = _grid(lattice, "field", field)
         return _separable_project(lattice, x, index)
     coefficients, _ = _grid(lattice, "coefficients", forward(lattice, field))
     return np.ascontiguousarray(coefficients[index])
+
+
+def _prefer_separable(lattice: Lattice, index: tuple[IntArray, ...]) -> bool:
+    """Whether the separable contraction costs fewer operations than the FFT."""
+    distinct_first = np.unique(index[0]).size
+    return bool(2 * distinct_first < 5 * math.log2(max(lattice.n_nodes, 2)))
 
 
 def _separable_project(
@@ -253,7 +267,8 @@ def reconstruct(lattice: Lattice, amplitudes: Any, wavenumbers: Any) -> FloatArr
     Returns
     -------
     ndarray of float64, shape (N, C)
-        ``Phi_p q`` computed through :func:`inverse`.
+        ``Phi_p q``, by the separable synthesis or the full :func:`inverse`
+        (whichever costs fewer operations, as in :func:`project`).
     """
     index = _check_wavenumbers(lattice, wavenumbers)
     p = index[0].size
@@ -262,9 +277,44 @@ def reconstruct(lattice: Lattice, amplitudes: Any, wavenumbers: Any) -> FloatArr
         raise InputError(
             "wavenumbers name the same mode twice; each row must be distinct"
         )
+    if _prefer_separable(lattice, index):
+        return _separable_reconstruct(lattice, q, index)
     full = np.zeros((*lattice.shape, q.shape[1]))
     full[index] = q
     return inverse(lattice, full.reshape(lattice.n_nodes, -1))
+
+
+def _separable_reconstruct(
+    lattice: Lattice, q: FloatArray, index: tuple[IntArray, ...]
+) -> FloatArray:
+    """``Phi_p q`` by expanding one axis at a time, last axis first.
+
+    The transpose of :func:`_separable_project`: partial fields indexed by
+    the distinct prefixes ``(k_0, ..., k_a)`` are expanded along axis ``a``
+    and summed into their parent prefix, one matrix product per parent.
+    """
+    from modalmotion.core.modes import axis_vectors
+
+    keys = np.zeros(index[0].size, dtype=np.int64)
+    for a, n in enumerate(lattice.shape):
+        keys = keys * n + index[a]
+    unique_keys, inverse_of = np.unique(keys, return_inverse=True)
+    partial = np.zeros((unique_keys.size, q.shape[1]))
+    partial[inverse_of.ravel()] = q / math.sqrt(lattice.mass)
+    for a in range(lattice.ndim - 1, -1, -1):
+        n = lattice.shape[a]
+        parents, ks = unique_keys // n, unique_keys % n
+        unique_parents, parent_of = np.unique(parents, return_inverse=True)
+        parent_of = parent_of.ravel()
+        vectors = axis_vectors(n, ks, closed=lattice.closed[a])  # (n, n_prefixes)
+        rest = partial.shape[1:]
+        out = np.empty((unique_parents.size, n, *rest))
+        for g in range(unique_parents.size):
+            members = np.flatnonzero(parent_of == g)
+            block = partial[members].reshape(members.size, -1)
+            out[g] = (vectors[:, members] @ block).reshape(n, *rest)
+        partial, unique_keys = out, unique_parents
+    return np.ascontiguousarray(partial[0].reshape(lattice.n_nodes, q.shape[1]))
 
 
 def mode_energy(lattice: Lattice, field: Any) -> FloatArray:
