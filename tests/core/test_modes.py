@@ -155,24 +155,28 @@ def test_size_one_lattice_has_the_rigid_mode_only():
 def test_best_first_search_equals_sorting_all_modes(
     shape, closed_bits, stiffness, mass, frac
 ):
+    from modalmotion.core.modes import _cluster_ids, _search
+
     closed = tuple(bool(closed_bits >> a & 1) for a in range(len(shape)))
     lat = Lattice(shape, closed=closed, stiffness=stiffness[: len(shape)], mass=mass)
     n = lat.n_nodes
     p = max(1, min(n, int(frac * n)))
     flat, values = mode_order(lat)
-    from modalmotion.core.modes import _search
+    ids = _cluster_ids(values)
+    r = int(np.searchsorted(ids, ids[p - 1], side="right"))  # p plus the cut cluster
+    from modalmotion.core.modes import _order
 
     index, vals = _search(lat, p)
     got = np.ravel_multi_index(tuple(index.T), lat.shape)
-    from modalmotion.core.modes import _order
-
     order = _order(vals, got)
-    assert_array_equal(got[order][:p], flat[:p])
+    got, vals = got[order], vals[order]
+    assert_array_equal(got, flat[:r])
+    assert_allclose(vals, values[:r], rtol=1e-15, atol=0)
     modes = lat.lowest_modes(p)
     assert_array_equal(
         np.ravel_multi_index(tuple(modes.wavenumbers.T), lat.shape), flat[:p]
     )
-    assert_allclose(modes.omega2, values[:p], rtol=0, atol=0)
+    assert_allclose(modes.omega2, values[:p], rtol=1e-15, atol=0)
 
 
 @given(

@@ -6,6 +6,7 @@ throughout modalmotion.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Literal, get_args
@@ -246,7 +247,7 @@ class Lattice:
     @property
     def n_nodes(self) -> int:
         """Number of nodes ``N = prod(shape)``."""
-        return int(np.prod(self.shape, dtype=np.int64))
+        return math.prod(self.shape)
 
     @property
     def topology(self) -> str:

@@ -31,6 +31,7 @@ their C-order position in the coefficient layout of
 from __future__ import annotations
 
 import heapq
+import math
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import TYPE_CHECKING, Any
@@ -137,24 +138,20 @@ def axis_vectors(n: int, k: Any, *, closed: bool) -> FloatArray:
     if kk.size and (kk.min() < 0 or kk.max() >= n):
         raise ValueError(f"mode indices must lie in 0..{n - 1}")
     i = np.arange(n, dtype=np.int64)[:, None]
-    if not closed:
+    # Every basis vector is cos(pi m / 2n) with an integer phase m reduced mod 4n:
+    # open m = k (2i + 1); closed m = 4 j i, minus n for a sine (cos(x - pi/2)).
+    # The constant and Nyquist modes come out of the closed formula (j = 0, n/2).
+    if closed:
+        j = (kk + 1) // 2
+        sine = (kk % 2 == 0) & (kk > 0) & ~((n % 2 == 0) & (kk == n - 1))
+        phase = (4 * j[None, :] * i - n * sine[None, :]) % (4 * n)
+        single = (j == 0) | (2 * j == n)
+    else:
         phase = (kk[None, :] * (2 * i + 1)) % (4 * n)
-        out = np.cos((np.pi / (2 * n)) * phase)
-        norm = np.full(kk.shape, np.sqrt(2.0 / n))
-        norm[kk == 0] = np.sqrt(1.0 / n)
-        out *= norm[None, :]
-        return np.asarray(out, dtype=np.float64)
-    j = (kk + 1) // 2
-    phase = (j[None, :] * i) % n
-    angle = (2.0 * np.pi / n) * phase
-    is_sine = (kk % 2 == 0) & (kk > 0)
-    nyquist = (n % 2 == 0) & (kk == n - 1)
-    out = np.where(is_sine[None, :], np.sin(angle), np.cos(angle)) * np.sqrt(2.0 / n)
-    flat = (kk == 0) | nyquist
-    if np.any(flat):
-        sign = np.where(nyquist[None, :], 1.0 - 2.0 * (i % 2), 1.0)
-        out = np.where(flat[None, :], sign / np.sqrt(n), out)
-    return np.asarray(out, dtype=np.float64)
+        single = kk == 0
+    out: FloatArray = np.cos((np.pi / (2 * n)) * phase)
+    out *= np.where(single, math.sqrt(1.0 / n), math.sqrt(2.0 / n))[None, :]
+    return out
 
 
 # -- order of modes ---------------------------------------------------------------
@@ -219,27 +216,27 @@ def _best_first(
     The cost is ``O(q d log q)`` for ``q`` returned indices, independent of N.
     """
     d = len(axis_values)
-    start = (0,) * d
+    values = [v.tolist() for v in axis_values]  # Python floats: fast scalar access
     heap: list[tuple[float, tuple[int, ...], int]] = [
-        (float(sum(v[0] for v in axis_values)), start, 0)
+        (sum(v[0] for v in values), (0,) * d, 0)
     ]
     found_index: list[tuple[int, ...]] = []
     found_value: list[float] = []
+    push, pop = heapq.heappush, heapq.heappop
     while heap:
         value, index, first_axis = heap[0]
-        if len(found_value) >= n_modes:
-            last = found_value[-1]
-            if value - last > CLUSTER_RTOL * abs(value):
-                break
-        heapq.heappop(heap)
+        if len(found_value) >= n_modes and value - found_value[-1] > CLUSTER_RTOL * abs(
+            value
+        ):
+            break
+        pop(heap)
         found_index.append(index)
         found_value.append(value)
         for a in range(first_axis, d):
-            if index[a] + 1 < shape[a]:
-                child = list(index)
-                child[a] += 1
-                step = axis_values[a][child[a]] - axis_values[a][index[a]]
-                heapq.heappush(heap, (value + float(step), tuple(child), a))
+            k = index[a]
+            if k + 1 < shape[a]:
+                step = values[a][k + 1] - values[a][k]
+                push(heap, (value + step, (*index[:a], k + 1, *index[a + 1 :]), a))
     # Re-sum each candidate from scratch so the value does not depend on the path.
     idx = np.array(found_index, dtype=np.int64).reshape(-1, d)
     vals = np.zeros(len(idx))
@@ -351,8 +348,9 @@ class ModeSet:
         r"""Mode shapes as mass-orthonormal columns, shape ``(N, p)``.
 
         ``vectors.T @ M @ vectors == I``. For analytic modes the array is
-        built on first access (refused up front, with the size it needs, if
-        it would not fit in memory) and then cached, read-only.
+        Fortran-ordered (each mode contiguous in memory), built on first
+        access (refused up front, with the size it needs, if it would not fit
+        in memory) and then cached, read-only.
         """
         if self.explicit_vectors is not None:
             return self.explicit_vectors
@@ -370,12 +368,14 @@ class ModeSet:
             # evaluate each distinct per-axis mode once, then gather the columns
             unique, where = np.unique(self.wavenumbers[:, a], return_inverse=True)
             columns = axis_vectors(lat.shape[a], unique, closed=lat.closed[a])
-            factors.append(columns[:, where.ravel()])
-        factors[0] = factors[0] * (1.0 / np.sqrt(lat.mass))
-        out = np.empty((n, p))
-        # Khatri-Rao (column-wise Kronecker) product, written once into ``out``
-        subscripts = ["ij", "ij,kj->ikj", "ij,kj,lj->iklj"][lat.ndim - 1]
-        np.einsum(subscripts, *factors, out=out.reshape(*lat.shape, p))
+            factors.append(np.ascontiguousarray(columns[:, where.ravel()].T))
+        factors[0] *= 1.0 / np.sqrt(lat.mass)
+        # Column-wise Kronecker (Khatri-Rao) product, written once, one mode per
+        # contiguous row of a (p, N) array: the (N, p) result is its transpose.
+        rows = np.empty((p, n))
+        subscripts = ["ji->ji", "ji,jk->jik", "ji,jk,jl->jikl"][lat.ndim - 1]
+        np.einsum(subscripts, *factors, out=rows.reshape(p, *lat.shape))
+        out = rows.T
         out.flags.writeable = False
         return out
 
@@ -404,6 +404,28 @@ class ModeSet:
         return np.asarray(
             self.explicit_vectors.T @ (self.mass_matrix @ u), dtype=np.float64
         )
+
+    def project_force(self, force: Any) -> FloatArray:
+        """Modal forces ``Phi^T F`` of nodal forces (no mass weighting).
+
+        Parameters
+        ----------
+        force : array_like, shape (N, C) or (*lattice.shape, C)
+            Nodal forces (force units per node).
+
+        Returns
+        -------
+        ndarray of float64, shape (p, C)
+            The generalised force on each mode: the right-hand side ``f_i``
+            of ``q_i'' + c_i q_i' + omega_i^2 q_i = f_i``.
+        """
+        if self.lattice is not None:
+            return self.project(force) / self.lattice.mass
+        from modalmotion.core._validate import as_field
+
+        f = as_field("force", force, n_nodes=self.n_nodes)
+        assert self.explicit_vectors is not None
+        return np.asarray(self.explicit_vectors.T @ f, dtype=np.float64)
 
     def reconstruct(self, amplitudes: Any) -> FloatArray:
         """Nodal field ``Phi q`` from modal amplitudes.

@@ -299,7 +299,7 @@ def _separable_reconstruct(
     for a, n in enumerate(lattice.shape):
         keys = keys * n + index[a]
     unique_keys, inverse_of = np.unique(keys, return_inverse=True)
-    partial = np.zeros((unique_keys.size, q.shape[1]))
+    partial: FloatArray = np.zeros((unique_keys.size, q.shape[1]))
     partial[inverse_of.ravel()] = q / math.sqrt(lattice.mass)
     for a in range(lattice.ndim - 1, -1, -1):
         n = lattice.shape[a]
@@ -308,12 +308,12 @@ def _separable_reconstruct(
         parent_of = parent_of.ravel()
         vectors = axis_vectors(n, ks, closed=lattice.closed[a])  # (n, n_prefixes)
         rest = partial.shape[1:]
-        out = np.empty((unique_parents.size, n, *rest))
+        expanded = np.empty((unique_parents.size, n, *rest))
         for g in range(unique_parents.size):
             members = np.flatnonzero(parent_of == g)
             block = partial[members].reshape(members.size, -1)
-            out[g] = (vectors[:, members] @ block).reshape(n, *rest)
-        partial, unique_keys = out, unique_parents
+            expanded[g] = (vectors[:, members] @ block).reshape(n, *rest)
+        partial, unique_keys = expanded, unique_parents
     return np.ascontiguousarray(partial[0].reshape(lattice.n_nodes, q.shape[1]))
 
 
