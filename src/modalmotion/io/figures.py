@@ -14,7 +14,13 @@ from modalmotion.io.atomic import atomic_path
 if TYPE_CHECKING:
     from modalmotion.core import DispersionCurve, Lattice, ModeSet
 
-__all__ = ["plot_dispersion", "plot_mode_shapes", "plot_truncation_error"]
+__all__ = [
+    "plot_amplitudes",
+    "plot_dispersion",
+    "plot_energy",
+    "plot_mode_shapes",
+    "plot_truncation_error",
+]
 
 
 def _pyplot() -> Any:
@@ -97,4 +103,39 @@ def plot_truncation_error(
     ax.set_title(title)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
+    return _save(fig, path)
+
+
+def plot_amplitudes(
+    times: np.ndarray,
+    amplitudes: np.ndarray,
+    labels: Sequence[str],
+    path: str | os.PathLike[str],
+    *,
+    title: str,
+) -> Path:
+    """Plot the magnitude of modal amplitudes ``|q_i(t)|`` (one line per mode)."""
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for series, label in zip(amplitudes, labels, strict=True):
+        ax.plot(times, series, lw=1.2, label=label)
+    ax.set_xlabel("time")
+    ax.set_ylabel("|q| (per mode, over x, y, z)")
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="upper right")
+    return _save(fig, path)
+
+
+def plot_energy(
+    times: np.ndarray, energy: np.ndarray, path: str | os.PathLike[str], *, title: str
+) -> Path:
+    """Plot the total modal energy over time."""
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(6.4, 3.6))
+    ax.plot(times, energy, lw=1.4)
+    ax.set_xlabel("time")
+    ax.set_ylabel("energy (kinetic + potential)")
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
     return _save(fig, path)
