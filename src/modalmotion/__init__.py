@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from modalmotion.core import (
     TOPOLOGIES,
+    Couplings,
     DispersionCurve,
     Lattice,
     ModeSet,
@@ -24,6 +25,7 @@ __version__ = "0.1.0"
 
 __all__ = [
     "TOPOLOGIES",
+    "Couplings",
     "DispersionCurve",
     "InputError",
     "Lattice",

@@ -262,3 +262,92 @@ def test_demo_quick(capsys, tmp_path):
         assert info["max_abs_error_vs_numeric"] < 1e-10, name
     for name in summary["files"]:
         assert (tmp_path / "d" / name).exists()
+
+
+EXAMPLES = __import__("pathlib").Path(__file__).resolve().parents[2] / "examples"
+
+
+def test_dispersion_couplings_all_k_json(capsys):
+    code, out, err = run(
+        capsys,
+        "dispersion",
+        "--couplings",
+        str(EXAMPLES / "simple_cubic.json"),
+        "--cells",
+        "4x4x4",
+        "--all-k",
+        "--json",
+    )
+    assert code == 0, err
+    data = json.loads(out)
+    assert len(data["kpoints"]) == 64
+    assert all(len(w) == 3 and w == sorted(w) for w in data["omega2"])
+    from modalmotion.core.dynmat import allowed_kpoints, bands
+    from modalmotion.io.couplings import load_couplings
+
+    ref = bands(
+        load_couplings(EXAMPLES / "simple_cubic.json"), allowed_kpoints((4, 4, 4))
+    )
+    assert_allclose(data["omega2"], ref.omega2)
+
+
+def test_dispersion_couplings_path_plot(capsys, tmp_path):
+    png = tmp_path / "b.png"
+    code, out, _ = run(
+        capsys,
+        "dispersion",
+        "--couplings",
+        str(EXAMPLES / "bcc.json"),
+        "--path",
+        "G-H-N-G-P-H",
+        "--out",
+        str(png),
+    )
+    assert code == 0
+    assert "branches along G-H-N-G-P-H" in out
+    assert png.read_bytes()[:4] == b"\x89PNG"
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["--path", "G-Q"], "unknown points ['Q']"),
+        (["--all-k"], "--all-k needs --cells"),
+        (
+            ["--all-k", "--cells", "4x4"],
+            "has 2 counts for a lattice with 3 primitive vectors",
+        ),
+        ([], "give exactly one of --path"),
+        (["--path", "G-X", "--topology", "plane"], "not both"),
+    ],
+)
+def test_dispersion_couplings_bad_input(capsys, argv, message):
+    code, _, err = run(
+        capsys, "dispersion", "--couplings", str(EXAMPLES / "simple_cubic.json"), *argv
+    )
+    assert code == 2
+    assert message in err
+
+
+def test_coupling_file_errors(capsys, tmp_path):
+    bad = tmp_path / "c.json"
+    bad.write_text(
+        json.dumps(
+            {
+                "primitive_vectors": [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
+                "couplings": [
+                    {"offset": [1, 0, 0], "block": [[1, 2, 0], [0, 1, 0], [0, 0, 1]]}
+                ],
+            }
+        )
+    )
+    code, _, err = run(capsys, "dispersion", "--couplings", str(bad), "--path", "G-X")
+    assert code == 2
+    assert "block at offset [1, 0, 0] is not symmetric" in err
+    bad.write_text("{not json")
+    code, _, err = run(capsys, "dispersion", "--couplings", str(bad), "--path", "G-X")
+    assert code == 2
+    assert "is not valid JSON" in err
+    bad.write_text(json.dumps({"couplings": []}))
+    code, _, err = run(capsys, "dispersion", "--couplings", str(bad), "--path", "G-X")
+    assert "lacks primitive_vectors" in err

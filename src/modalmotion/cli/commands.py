@@ -114,6 +114,17 @@ def run_dispersion(args: argparse.Namespace) -> int:
     """Plot (and optionally print) the dispersion curves along each axis."""
     from modalmotion.io.figures import plot_dispersion
 
+    if args.couplings is not None:
+        from modalmotion.cli.phonons import run_phonon_dispersion
+
+        return run_phonon_dispersion(args)
+    if args.topology is None or args.shape is None:
+        raise InputError(
+            "dispersion needs --topology and --shape (a spring lattice) or --couplings "
+            "with --cells (3x3 couplings)"
+        )
+    if args.cells is not None or args.path is not None or args.all_k:
+        raise InputError("--cells, --path and --all-k go with --couplings")
     lattice = lattice_from_args(args)
     curves = [dispersion_along_axis(lattice, a) for a in range(lattice.ndim)]
     labels = [
@@ -244,11 +255,23 @@ def register(sub: Any) -> None:
 
     p = sub.add_parser(
         "dispersion",
-        help="dispersion curves omega(k) along each axis",
-        description="Dispersion curves omega(k) along each lattice axis, with the "
-        "lattice's modes marked.",
+        help="dispersion curves omega(k): spring lattices or 3x3 couplings",
+        description="Dispersion curves omega(k): along each axis of a spring lattice "
+        "(--topology, --shape), or the three branches of a lattice with 3x3 couplings "
+        "(--couplings FILE.json with --path G-X-M-G-R, or --all-k with --cells 8x8x8).",
     )
-    add_lattice_options(p)
+    add_lattice_options(p, required=False)
+    group = p.add_argument_group("3x3 couplings (dynamical matrix)")
+    group.add_argument(
+        "--couplings", metavar="FILE.json", help="coupling file (examples/*.json)"
+    )
+    group.add_argument("--cells", help="cells per axis, as 8x8x8 (Born-von Karman)")
+    group.add_argument("--path", help="named points joined by '-', as G-X-M-G-R")
+    group.add_argument(
+        "--all-k",
+        action="store_true",
+        help="every allowed wave vector of the first Brillouin zone (needs --cells)",
+    )
     p.add_argument("--out", metavar="CURVE.png", help="write the plot as PNG")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=run_dispersion)

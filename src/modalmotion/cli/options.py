@@ -57,18 +57,20 @@ def _parse_closed(text: str) -> tuple[bool, ...]:
     return tuple(flags)
 
 
-def add_lattice_options(parser: argparse.ArgumentParser) -> None:
+def add_lattice_options(
+    parser: argparse.ArgumentParser, *, required: bool = True
+) -> None:
     """Add ``--topology --shape --closed --stiffness --mass`` to a subcommand."""
     group = parser.add_argument_group("lattice")
     group.add_argument(
         "--topology",
-        required=True,
+        required=required,
         metavar="NAME",
         help=f"one of {', '.join(TOPOLOGIES)}",
     )
     group.add_argument(
         "--shape",
-        required=True,
+        required=required,
         help="nodes per axis, as 7x9 or 7,9 (one size per axis)",
     )
     group.add_argument(

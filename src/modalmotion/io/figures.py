@@ -16,6 +16,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "plot_amplitudes",
+    "plot_branches",
     "plot_dispersion",
     "plot_energy",
     "plot_mode_shapes",
@@ -138,4 +139,28 @@ def plot_energy(
     ax.set_ylabel("energy (kinetic + potential)")
     ax.set_title(title)
     ax.grid(alpha=0.3)
+    return _save(fig, path)
+
+
+def plot_branches(
+    distance: np.ndarray,
+    omega: np.ndarray,
+    ticks: Sequence[tuple[float, str]],
+    path: str | os.PathLike[str],
+    *,
+    title: str,
+) -> Path:
+    """Plot the three branches ``omega_s(k)`` along a path of wave vectors."""
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for s in range(omega.shape[1]):
+        ax.plot(distance, omega[:, s], lw=1.5, label=f"branch {s + 1}")
+    for t, _ in ticks:
+        ax.axvline(t, color="0.7", lw=0.7)
+    ax.set_xticks([t for t, _ in ticks], [("Γ" if n == "G" else n) for _, n in ticks])
+    ax.set_xlim(distance[0], distance[-1])
+    ax.set_ylabel("angular frequency omega")
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3, axis="y")
     return _save(fig, path)
