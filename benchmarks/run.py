@@ -19,6 +19,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
 
+import bench_dynamics
 import bench_modes
 import bench_transform
 import numpy as np
@@ -78,10 +79,50 @@ def transform_table(rows):
     return "\n".join(lines)
 
 
+def dynamics_table(frame_rows, dynmat_rows):
+    lines = [
+        "| modal dynamics per frame | exact step + reconstruct ms | step alone us "
+        "| dense-basis reconstruct / ours | implicit nodal Newmark step / ours |",
+        "|---|---:|---:|---:|---:|",
+    ]
+    for r in frame_rows:
+        lines.append(
+            f"| {r['case']} | {1e3 * r['ours_s']:.2f} | {1e6 * r['step_s']:.0f} "
+            f"| {r['dense_s'] / r['ours_s']:.2f} | {r['nodal_newmark_s'] / r['ours_s']:.1f} |"
+        )
+    lines += [
+        "",
+        "| dynamical matrix | bands (all k, 3x3 eigh) ms | MiB | dense eigh (3N) / normal_modes "
+        "| dense eigvalsh (3N) / bands | phonopy run_mesh / bands |",
+        "|---|---:|---:|---:|---:|---:|",
+    ]
+    for r in dynmat_rows:
+        dense = (
+            f"{r['dense_eigh_s'] / r['normal_modes_s']:.1f}"
+            if "dense_eigh_s" in r
+            else "infeasible"
+        )
+        dense_v = (
+            f"{r['dense_eigvalsh_s'] / r['bands_s']:.0f}"
+            if "dense_eigvalsh_s" in r
+            else "infeasible"
+        )
+        peer = (
+            "not installed"
+            if r["phonopy_mesh_s"] is None
+            else f"{r['phonopy_mesh_s'] / r['bands_s']:.1f}"
+        )
+        lines.append(
+            f"| {r['case']} | {1e3 * r['bands_s']:.1f} | {r['bands_mib']:.0f} | {dense} "
+            f"| {dense_v} | {peer} |"
+        )
+    return "\n".join(lines)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="small sizes only")
-    parser.add_argument("--only", choices=["modes", "transform"])
+    parser.add_argument("--only", choices=["modes", "transform", "dynamics"])
     args = parser.parse_args()
     out = Path("bench-out")
     out.mkdir(exist_ok=True)
@@ -97,6 +138,10 @@ def main():
     if args.only in (None, "transform"):
         results["transform"] = bench_transform.rows(quick=args.quick)
         tables.append(transform_table(results["transform"]))
+    if args.only in (None, "dynamics"):
+        results["frames"] = bench_dynamics.frame_rows(quick=args.quick)
+        results["dynmat"] = bench_dynamics.dynmat_rows(quick=args.quick)
+        tables.append(dynamics_table(results["frames"], results["dynmat"]))
     if args.only in (None, "modes"):
         results["modes"] = bench_modes.rows(quick=args.quick)
         tables.append(modes_table(results["modes"]))

@@ -15,6 +15,7 @@ from modalmotion.core.dynmat import (
     allowed_kpoints,
     bands,
     dynamical_matrix,
+    force_constant_matrix,
     kpath,
     lattice_couplings,
     normal_modes,
@@ -62,6 +63,7 @@ def test_normal_modes_match_dense_3n_eigensolver(name, cells):
     c = example(name)
     phi = dense_force_matrix(c, cells)
     assert_allclose(phi, phi.T, atol=1e-13)
+    assert_allclose(force_constant_matrix(c, cells).toarray(), phi, atol=1e-14)
     w2_ref, vec_ref = np.linalg.eigh(phi / c.mass)
     vec_ref = vec_ref / math.sqrt(c.mass)  # mass-orthonormal
     w2, vec = normal_modes(c, cells)

@@ -54,6 +54,85 @@ def _smooth_field(shape: tuple[int, ...], rng: np.random.Generator) -> np.ndarra
     return field + 1e-3 * rng.standard_normal(field.shape)
 
 
+def _dynamics(out: Path, files: list[str]) -> dict[str, Any]:
+    """Tap the centre of a 32x32 membrane and let 40 damped modes ring down."""
+    from modalmotion.dynamics import damping_coefficients, simulate, static_response
+    from modalmotion.io.figures import plot_amplitudes, plot_energy
+
+    lat = Lattice.plane(32, 32)
+    modes = lat.lowest_modes(40)
+    tap = np.zeros((lat.n_nodes, 3))
+    tap[np.ravel_multi_index((16, 16), lat.shape), 2] = 1.0
+    tap[:, 2] -= tap[:, 2].mean()  # no net force: the membrane does not drift away
+    steps, dt = 400, 0.25
+    times = dt * np.arange(steps + 1)
+    force = (times <= 2.0).astype(float)[:, None, None] * tap[None]
+    damping = damping_coefficients(modes.omega2, alpha=0.02, beta=0.05)
+    traj = simulate(modes, dt=dt, n_steps=steps, force=force, damping=damping)
+    magnitude = np.linalg.norm(traj.amplitudes, axis=-1).T
+    top = np.argsort(-magnitude.max(axis=1), kind="stable")[:6]
+    labels = [f"mode {i} ({', '.join(map(str, modes.wavenumbers[i]))})" for i in top]
+    plot_amplitudes(
+        times,
+        magnitude[top],
+        labels,
+        out / "dynamics_amplitudes.png",
+        title="membrane 32x32 tapped at its centre: dominant modes",
+    )
+    plot_energy(
+        times,
+        traj.energy,
+        out / "dynamics_energy.png",
+        title="energy: input during the tap, then Rayleigh damping",
+    )
+    files += ["dynamics_amplitudes.png", "dynamics_energy.png"]
+    static = static_response(modes, tap)
+    return {
+        "lattice": "plane 32x32",
+        "n_modes": 40,
+        "peak_energy": float(traj.energy.max()),
+        "final_energy": float(traj.energy[-1]),
+        "static_peak_displacement": float(np.abs(static.displacements).max()),
+    }
+
+
+def _phonons(out: Path, files: list[str]) -> None:
+    """Branches of the bundled coupling examples along the usual paths."""
+    from modalmotion.core.dynmat import Couplings, bands, kpath
+    from modalmotion.io.figures import plot_branches
+
+    examples = {
+        "simple cubic (1st + 2nd neighbours)": (_SC, "G-X-M-G-R"),
+    }
+    for title, (pairs, path) in examples.items():
+        couplings = Couplings.from_blocks(np.eye(3), pairs)
+        k, distance, ticks = kpath(couplings, path)
+        plot_branches(
+            distance,
+            bands(couplings, k).omega,
+            ticks,
+            out / "phonons_simple_cubic.png",
+            title=f"{title}: {path}",
+        )
+        files.append("phonons_simple_cubic.png")
+
+
+def _central(direction: tuple[int, int, int], k: float) -> np.ndarray:
+    u = np.asarray(direction, dtype=float)
+    u /= np.linalg.norm(u)
+    return np.asarray(-k * np.outer(u, u))
+
+
+_SC = [
+    ((1, 0, 0), _central((1, 0, 0), 1.0)),
+    ((0, 1, 0), _central((0, 1, 0), 1.0)),
+    ((0, 0, 1), _central((0, 0, 1), 1.0)),
+] + [
+    (r, _central(r, 0.5))
+    for r in ((1, 1, 0), (1, -1, 0), (1, 0, 1), (1, 0, -1), (0, 1, 1), (0, 1, -1))
+]
+
+
 def run(out: Path, *, console: Console, quick: bool = False) -> int:
     """Write the tour to ``out`` and print a summary; return the exit status."""
     if out.exists() and not out.is_dir():
@@ -71,7 +150,7 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
     }
     fast_shape = (128, 128) if quick else (512, 512)
     with Progress(console=console, transient=True) as progress:
-        task = progress.add_task("demo", total=5)
+        task = progress.add_task("demo", total=7)
 
         progress.update(task, description="lowest modes, checked against eigsh/eigh")
         modes_summary = {}
@@ -167,6 +246,14 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
             errors, path, title=f"smooth field on {fast_shape}: error vs p"
         )
         summary["files"].append(path.name)
+        progress.advance(task)
+
+        progress.update(task, description="modal dynamics: a tap on a membrane")
+        summary["dynamics"] = _dynamics(out, summary["files"])
+        progress.advance(task)
+
+        progress.update(task, description="phonon branches of 3x3 couplings")
+        _phonons(out, summary["files"])
         progress.advance(task)
 
         progress.update(task, description="summary")

@@ -51,6 +51,7 @@ __all__ = [
     "allowed_kpoints",
     "bands",
     "dynamical_matrix",
+    "force_constant_matrix",
     "kpath",
     "lattice_couplings",
     "normal_modes",
@@ -424,3 +425,38 @@ def normal_modes(
     vecs = np.stack(columns, axis=1)
     order = np.argsort(w2, kind="stable")
     return np.asarray(w2[order]), np.asarray(vecs[:, order])
+
+
+def force_constant_matrix(couplings: Couplings, cells: Sequence[int]) -> Any:
+    """The assembled ``3N x 3N`` matrix of the periodic lattice (sparse CSR).
+
+    Block ``(a, b)`` is the sum of ``D(R)`` over the offsets that take node
+    ``a`` to node ``b`` (with wrap-around), plus ``D(0)`` on the diagonal;
+    rows ``3 * node + component``. The eigenproblem
+    ``Phi u = omega^2 M u`` is the one :func:`normal_modes` solves in closed
+    form per wave vector.
+    """
+    import scipy.sparse as sp
+
+    sizes = [as_count(f"cells[{i}]", n) for i, n in enumerate(cells)]
+    if len(sizes) != couplings.ndim:
+        raise InputError(f"cells {sizes} must have {couplings.ndim} entries")
+    n = math.prod(sizes)
+    nodes = np.stack(
+        np.meshgrid(*[np.arange(s) for s in sizes], indexing="ij"), -1
+    ).reshape(n, len(sizes))
+    offsets = np.vstack(
+        [np.zeros((1, couplings.ndim), dtype=np.int64), couplings.offsets]
+    )
+    blocks = np.concatenate([couplings.onsite[None], couplings.blocks])
+    targets = (nodes[:, None, :] + offsets[None, :, :]) % np.array(sizes)  # (n, r, d)
+    col_node = np.ravel_multi_index(tuple(np.moveaxis(targets, -1, 0)), sizes)  # (n, r)
+    i, j = np.meshgrid(np.arange(3), np.arange(3), indexing="ij")
+    rows = (3 * np.arange(n)[:, None, None, None] + i[None, None]).repeat(
+        offsets.shape[0], 1
+    )
+    cols = 3 * col_node[:, :, None, None] + j[None, None]
+    vals = np.broadcast_to(blocks[None], (n, *blocks.shape))
+    return sp.coo_array(
+        (vals.ravel(), (rows.ravel(), cols.ravel())), shape=(3 * n, 3 * n)
+    ).tocsr()
