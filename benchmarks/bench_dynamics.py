@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
@@ -19,14 +18,13 @@ from modalmotion.core.dynmat import (
     normal_modes,
 )
 from modalmotion.dynamics import damping_coefficients, exact_step_map
+from modalmotion.io.couplings import load_couplings
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
 
 def _example(name):
-    data = json.loads((EXAMPLES / name).read_text())
-    pairs = [(c["offset"], c["block"]) for c in data["couplings"]]
-    return Couplings.from_blocks(data["primitive_vectors"], pairs, mass=data["mass"])
+    return load_couplings(EXAMPLES / name)
 
 
 def frame_rows(*, quick: bool = False):

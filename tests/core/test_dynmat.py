@@ -1,6 +1,5 @@
 """The dynamical matrix vs the dense 3N x 3N matrix, the scalar lattice, phonopy."""
 
-import json
 import math
 from pathlib import Path
 
@@ -20,14 +19,13 @@ from modalmotion.core.dynmat import (
     lattice_couplings,
     normal_modes,
 )
+from modalmotion.io.couplings import load_couplings
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
 def example(name):
-    data = json.loads((EXAMPLES / name).read_text())
-    pairs = [(c["offset"], c["block"]) for c in data["couplings"]]
-    return Couplings.from_blocks(data["primitive_vectors"], pairs, mass=data["mass"])
+    return load_couplings(EXAMPLES / name)
 
 
 def dense_force_matrix(c, cells):

@@ -20,6 +20,7 @@ from modalmotion.errors import InputError
 __all__ = [
     "as_count",
     "as_field",
+    "as_non_negative",
     "as_positive",
     "check_fits_in_memory",
     "format_bytes",
@@ -58,6 +59,18 @@ def as_positive(name: str, value: Any) -> float:
         raise InputError(f"{name}={shown} must be a finite number > 0") from None
     if not (math.isfinite(x) and x > 0.0):
         raise InputError(f"{name}={shown} must be a finite number > 0")
+    return x
+
+
+def as_non_negative(name: str, value: Any) -> float:
+    """Return ``value`` as a finite ``float >= 0`` or raise InputError."""
+    shown = _show(value)
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise InputError(f"{name}={shown} must be a finite number >= 0") from None
+    if isinstance(value, bool | np.bool_) or not (math.isfinite(x) and x >= 0.0):
+        raise InputError(f"{name}={shown} must be a finite number >= 0")
     return x
 
 

@@ -373,8 +373,21 @@ class ModeSet:
         # Column-wise Kronecker (Khatri-Rao) product, written once, one mode per
         # contiguous row of a (p, N) array: the (N, p) result is its transpose.
         rows = np.empty((p, n))
-        subscripts = ["ji->ji", "ji,jk->jik", "ji,jk,jl->jikl"][lat.ndim - 1]
-        np.einsum(subscripts, *factors, out=rows.reshape(p, *lat.shape))
+        if lat.ndim == 1:
+            rows[...] = factors[0]
+        elif lat.ndim == 2:
+            np.multiply(
+                factors[0][:, :, None],
+                factors[1][:, None, :],
+                out=rows.reshape(p, *lat.shape),
+            )
+        else:
+            plane = factors[0][:, :, None] * factors[1][:, None, :]
+            np.multiply(
+                plane[:, :, :, None],
+                factors[2][:, None, None, :],
+                out=rows.reshape(p, *lat.shape),
+            )
         out = rows.T
         out.flags.writeable = False
         return out

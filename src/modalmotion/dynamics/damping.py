@@ -2,25 +2,15 @@
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 import numpy as np
 
 from modalmotion._typing import FloatArray
+from modalmotion.core._validate import as_non_negative
 from modalmotion.errors import InputError
 
 __all__ = ["damping_coefficients"]
-
-
-def _non_negative(name: str, value: Any) -> float:
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise InputError(f"{name}={value!r} must be a finite number >= 0") from None
-    if not (math.isfinite(x) and x >= 0.0):
-        raise InputError(f"{name}={value!r} must be a finite number >= 0")
-    return x
 
 
 def damping_coefficients(
@@ -59,8 +49,8 @@ def damping_coefficients(
     w2 = np.asarray(omega2, dtype=np.float64)
     if w2.ndim != 1 or not np.all(np.isfinite(w2)):
         raise InputError(f"omega2 of shape {w2.shape} must be a finite 1D array")
-    a = _non_negative("alpha", alpha)
-    b = _non_negative("beta", beta)
+    a = as_non_negative("alpha", alpha)
+    b = as_non_negative("beta", beta)
     if ratio is not None:
         if a or b:
             raise InputError("give either ratio or alpha/beta (Rayleigh), not both")

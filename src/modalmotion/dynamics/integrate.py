@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Literal
@@ -11,7 +10,7 @@ import numpy as np
 
 from modalmotion._typing import FloatArray
 from modalmotion.core import ModeSet
-from modalmotion.core._validate import as_count, check_fits_in_memory
+from modalmotion.core._validate import as_count, as_positive, check_fits_in_memory
 from modalmotion.dynamics.oscillator import StepMap, exact_step_map, newmark_step_map
 from modalmotion.errors import InputError, ModalMotionError
 
@@ -92,16 +91,6 @@ class SimulationInterrupted(ModalMotionError):
     def __init__(self, partial: ModalTrajectory) -> None:
         super().__init__(f"simulation interrupted after {partial.times.size - 1} steps")
         self.partial = partial
-
-
-def _positive_float(name: str, value: Any) -> float:
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise InputError(f"{name}={value!r} must be a finite number > 0") from None
-    if not (math.isfinite(x) and x > 0):
-        raise InputError(f"{name}={value!r} must be a finite number > 0")
-    return x
 
 
 def _state(name: str, value: Any, p: int, c: int) -> FloatArray:
@@ -230,7 +219,7 @@ def simulate(
     the step is redone with the force linear between the two values. Each
     step evaluates the callable twice.
     """
-    h = _positive_float("dt", dt)
+    h = as_positive("dt", dt)
     steps = as_count("n_steps", n_steps, low=0)
     c = as_count("n_components", n_components)
     p = modes.n_modes

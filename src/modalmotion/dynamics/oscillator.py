@@ -30,7 +30,6 @@ with a period error that grows with ``omega h``.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -38,6 +37,7 @@ import numpy as np
 import scipy.linalg
 
 from modalmotion._typing import FloatArray
+from modalmotion.core._validate import as_positive
 from modalmotion.errors import InputError
 
 __all__ = ["StepMap", "exact_step_map", "newmark_step_map"]
@@ -102,13 +102,7 @@ def _check(omega2: Any, damping: Any, dt: Any) -> tuple[FloatArray, FloatArray, 
         raise InputError("omega2 must be finite and >= 0")
     if not np.all(np.isfinite(c)) or np.any(c < 0):
         raise InputError("damping must be finite and >= 0 for every mode")
-    try:
-        h = float(dt)
-    except (TypeError, ValueError):
-        raise InputError(f"dt={dt!r} must be a finite number > 0") from None
-    if not (math.isfinite(h) and h > 0):
-        raise InputError(f"dt={dt!r} must be a finite number > 0")
-    return np.maximum(w2, 0.0), c, h
+    return np.maximum(w2, 0.0), c, as_positive("dt", dt)
 
 
 def _sinhc(x: FloatArray) -> FloatArray:
