@@ -59,6 +59,11 @@ __all__ = [
 #: Relative tolerance under which two squared frequencies form one degenerate cluster.
 CLUSTER_RTOL = 1e-12
 
+# Mode matrices up to this size are built by einsum (faster while the output stays
+# in cache, measured 1.7x at 100x100 x 50 modes); larger ones by a broadcast
+# multiply, whose streaming writes win out of cache (1.1-1.3x from 160x160 up).
+_EINSUM_BYTES = 8 * 2**20
+
 
 # -- one axis -----------------------------------------------------------------
 
@@ -375,6 +380,9 @@ class ModeSet:
         rows = np.empty((p, n))
         if lat.ndim == 1:
             rows[...] = factors[0]
+        elif 8 * n * p <= _EINSUM_BYTES:  # in cache, einsum's kernel is the faster
+            subscripts = "ji,jk->jik" if lat.ndim == 2 else "ji,jk,jl->jikl"
+            np.einsum(subscripts, *factors, out=rows.reshape(p, *lat.shape))
         elif lat.ndim == 2:
             np.multiply(
                 factors[0][:, :, None],
