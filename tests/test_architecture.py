@@ -8,7 +8,10 @@ import pytest
 HEAVY = ["nibabel", "SimpleITK", "meshio", "rich", "matplotlib"]
 
 
-@pytest.mark.parametrize("module", ["modalmotion", "modalmotion.core"])
+@pytest.mark.parametrize(
+    "module",
+    ["modalmotion", "modalmotion.core", "modalmotion.dynamics", "modalmotion.imaging"],
+)
 def test_core_does_not_import_heavy_dependencies(module):
     code = f"import {module}, sys; print([m for m in {HEAVY!r} if m in sys.modules])"
     out = subprocess.run(

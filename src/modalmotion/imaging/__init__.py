@@ -1,0 +1,11 @@
+"""Imaging: synthetic and real 3D+time images as arrays with a voxel-to-mm affine.
+
+Builds on :mod:`modalmotion.core` and :mod:`modalmotion.dynamics`; takes and
+returns arrays (never paths): reading and writing files is :mod:`modalmotion.io`.
+"""
+
+from __future__ import annotations
+
+from modalmotion.imaging.phantom import HeartPhantom, HeartTruth, heart_phantom
+
+__all__ = ["HeartPhantom", "HeartTruth", "heart_phantom"]

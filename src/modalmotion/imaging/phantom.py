@@ -1,0 +1,384 @@
+r"""A beating left-ventricle phantom with known motion (3D+time, MR-like).
+
+No real 3D+time cardiac sequence ships in any installable package, so the
+tests and the demo use this phantom, whose motion is known exactly.
+
+**Geometry.** The left-ventricular cavity and the epicardium are truncated
+prolate spheroids sharing their long axis (world ``z``, apex down) and a base
+plane at ``z = beta c`` of the cavity (``beta = 1/2``). At end-diastole the
+cavity has semi-axes ``a0`` (short) and ``c0`` (long) chosen for the
+end-diastolic volume, and the wall is ``thickness`` mm thick. A right
+ventricle (an ellipsoidal blood pool) lies beside the septum, on ``-x``.
+
+**Kinematics** over one cycle (phase ``phi`` in ``[0, 1)``, end-diastole at
+0): the volume fraction ``v(phi) = V / EDV`` is a periodic monotone cubic
+(PCHIP) through fast ejection (to ``1 - EF`` at ``phi = 0.35``), rapid filling,
+diastasis and the atrial kick. With the contraction ``e = (1 - v) / EF`` in
+``[0, 1]``: the long axes shorten by ``shortening * e`` (the epicardial apex
+stays fixed, the base descends), the wall thickens by ``thickening * e``,
+the cavity's short semi-axis follows from the volume (so ``V = EDV v``
+exactly), and the wall twists by ``twist * e`` (apex counter-clockwise,
+base clockwise seen from the apex, linear in height). A material point has
+fixed coordinates ``(lam, h, psi)``: transmural depth, normalised height from
+apex to base, and angle; its position at each frame is known in closed form.
+
+**Image formation.** Labels (blood 1.0, myocardium 0.35, background 0.08)
+are averaged over ``supersample^3`` points per voxel (partial volume), blurred
+by a Gaussian (``blur`` voxels), and corrupted by Rician noise
+``sqrt((I + n1)^2 + n2^2)`` with ``n ~ N(0, noise)``. Twist is invisible in
+the image (the shapes are surfaces of revolution), as in untagged MR; it is
+in the material-point ground truth.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import scipy.ndimage
+from scipy.interpolate import PchipInterpolator
+
+from modalmotion._typing import FloatArray
+from modalmotion.core._validate import as_count, as_non_negative, as_positive
+from modalmotion.errors import InputError
+
+__all__ = ["HeartPhantom", "HeartTruth", "heart_phantom"]
+
+_BETA = 0.5  # base plane of the cavity at z = beta c
+_BLOOD, _MYO, _BACKGROUND = 1.0, 0.35, 0.08
+
+
+def _cap_factor(beta: float | FloatArray) -> Any:
+    """``V / (pi a^2 c)`` of a prolate spheroid cut at ``z = beta c`` (apex at -c)."""
+    return (beta + 1.0) - (beta**3 + 1.0) / 3.0
+
+
+@dataclass(frozen=True)
+class HeartPhantom:
+    """Parameters of the phantom (lengths in mm, volumes in mL, angles in degrees).
+
+    Attributes
+    ----------
+    edv_ml, ef : float
+        End-diastolic volume and ejection fraction (``0 < ef < 1``).
+    thickness : float
+        End-diastolic wall thickness.
+    thickening : float
+        Fractional wall thickening at end-systole (0.4: 40 %).
+    shortening : float
+        Fractional long-axis shortening at end-systole.
+    twist : float
+        Apex-to-base twist at end-systole.
+    long_axis : float
+        End-diastolic cavity long semi-axis ``c0``.
+    period_s : float
+        Cardiac cycle length (s).
+    """
+
+    edv_ml: float = 120.0
+    ef: float = 0.6
+    thickness: float = 9.0
+    thickening: float = 0.4
+    shortening: float = 0.15
+    twist: float = 12.0
+    long_axis: float = 45.0
+    period_s: float = 0.8
+
+    def __post_init__(self) -> None:
+        """Validate the parameters."""
+        for name in ("edv_ml", "thickness", "long_axis", "period_s"):
+            as_positive(name, getattr(self, name))
+        for name in ("thickening", "shortening", "twist"):
+            as_non_negative(name, getattr(self, name))
+        if not 0.0 < self.ef < 1.0:
+            raise InputError(f"ef={self.ef!r} must lie strictly between 0 and 1")
+        if self.shortening >= 0.5:
+            raise InputError(f"shortening={self.shortening!r} must be below 0.5")
+
+    # -- kinematics -----------------------------------------------------------
+
+    def volume_fraction(self, phase: Any) -> FloatArray:
+        """``V(phi) / EDV``: 1 at end-diastole, ``1 - ef`` at end-systole (0.35)."""
+        es = 1.0 - self.ef
+        knots = np.array([0.0, 0.10, 0.30, 0.35, 0.45, 0.55, 0.80, 0.90, 1.0])
+        # fast ejection, end-systole, rapid filling, diastasis, atrial kick
+        frac = np.array([0.0, 0.40, 0.97, 1.0, 0.62, 0.22, 0.16, 0.02, 0.0])
+        values = 1.0 - frac * (1.0 - es)
+        # monotone cubic between the knots (no overshoot past ED or ES), with the
+        # knots wrapped once on each side so that the curve is smooth at phi = 0
+        curve = PchipInterpolator(
+            np.concatenate((knots[-3:-1] - 1.0, knots, knots[1:3] + 1.0)),
+            np.concatenate((values[-3:-1], values, values[1:3])),
+        )
+        p = np.mod(np.asarray(phase, dtype=np.float64), 1.0)
+        return np.asarray(curve(p))
+
+    def contraction(self, phase: Any) -> FloatArray:
+        """``e = (1 - v) / ef`` in ``[0, 1]``."""
+        return np.asarray((1.0 - self.volume_fraction(phase)) / self.ef)
+
+    def shape_at(self, phase: float) -> dict[str, float]:
+        """Semi-axes, base plane and axial shift of cavity and epicardium."""
+        v = float(self.volume_fraction(phase))
+        e = float(self.contraction(phase))
+        s = 1.0 - self.shortening * e
+        c0 = self.long_axis
+        a0 = math.sqrt(self.edv_ml * 1e3 / (math.pi * c0 * _cap_factor(_BETA)))
+        c = c0 * s
+        a = math.sqrt(self.edv_ml * 1e3 * v / (math.pi * c * _cap_factor(_BETA)))
+        wall = self.thickness * (1.0 + self.thickening * e)
+        a_epi = a + wall
+        c_epi = c + self.thickness * (1.0 + self.thickening * e)
+        c_epi0 = c0 + self.thickness
+        shift = c_epi - c_epi0  # moves the epicardial apex back to -c_epi0
+        return {
+            "a": a,
+            "c": c,
+            "a_epi": a_epi,
+            "c_epi": c_epi,
+            "z_base": _BETA * c,
+            "shift": shift,
+            "a0": a0,
+            "e": e,
+            "v": v,
+        }
+
+    def material_points(
+        self, lam: Any, height: Any, psi: Any, phase: float
+    ) -> FloatArray:
+        """Positions (mm) of material points at one phase, shape ``(..., 3)``.
+
+        ``lam`` in [0, 1] (endocardium to epicardium), ``height`` in [0, 1]
+        (apex to base), ``psi`` an angle (rad); broadcast together.
+        """
+        g = self.shape_at(phase)
+        lam, height, psi = np.broadcast_arrays(
+            np.asarray(lam, float), np.asarray(height, float), np.asarray(psi, float)
+        )
+        a_l = g["a"] + lam * (g["a_epi"] - g["a"])
+        c_l = g["c"] + lam * (g["c_epi"] - g["c"])
+        u_base = np.arccos(np.clip(-g["z_base"] / c_l, -1.0, 1.0))
+        u = height * u_base
+        theta = np.deg2rad(self.twist) * g["e"] * (0.5 - height)
+        r = a_l * np.sin(u)
+        return np.stack(
+            [
+                r * np.cos(psi + theta),
+                r * np.sin(psi + theta),
+                -c_l * np.cos(u) + g["shift"],
+            ],
+            axis=-1,
+        )
+
+    def labels(self, xyz: FloatArray, phase: float) -> FloatArray:
+        """Intensities (blood, myocardium, background) at world points ``(..., 3)``."""
+        g = self.shape_at(phase)
+        x, y, z = xyz[..., 0], xyz[..., 1], xyz[..., 2] - g["shift"]
+        rho2 = x * x + y * y
+        below = z <= g["z_base"]
+        cavity = below & (rho2 / g["a"] ** 2 + z * z / g["c"] ** 2 <= 1.0)
+        wall = (
+            below & (rho2 / g["a_epi"] ** 2 + z * z / g["c_epi"] ** 2 <= 1.0) & ~cavity
+        )
+        # right ventricle: an ellipsoid beside the septum, shrinking with contraction
+        k = 1.0 - 0.3 * g["e"]
+        rv_c = np.array([-(g["a_epi"] + 14.0 * k), 0.0, -8.0])
+        rv = ((x - rv_c[0]) / (14.0 * k)) ** 2 + ((y - rv_c[1]) / (26.0 * k)) ** 2 + (
+            (z - rv_c[2]) / (34.0 * k)
+        ) ** 2 <= 1.0
+        out = np.full(x.shape, _BACKGROUND)
+        out[rv & ~wall] = _BLOOD
+        out[wall] = _MYO
+        out[cavity] = _BLOOD
+        return out
+
+    def cavity_mask(self, xyz: FloatArray, phase: float) -> Any:
+        """Boolean cavity mask at world points ``(..., 3)``."""
+        g = self.shape_at(phase)
+        x, y, z = xyz[..., 0], xyz[..., 1], xyz[..., 2] - g["shift"]
+        return (z <= g["z_base"]) & (
+            (x * x + y * y) / g["a"] ** 2 + z * z / g["c"] ** 2 <= 1.0
+        )
+
+
+@dataclass(frozen=True, eq=False)
+class HeartTruth:
+    """Ground truth of a phantom sequence (mm, mL, seconds).
+
+    Attributes
+    ----------
+    times : ndarray, shape (T,)
+    volumes_ml : ndarray, shape (T,)
+        Exact cavity volume per frame.
+    endocardium, epicardium : ndarray, shape (T, n_height, n_angle, 3)
+        Material points on the two surfaces (the same points in every frame).
+    trajectories : ndarray, shape (T, n_points, 3)
+        Random material points in the wall.
+    wall_thickness : ndarray, shape (T,)
+        Wall thickness at mid-height.
+    long_axis_length : ndarray, shape (T,)
+        Cavity length from apex to base plane.
+    """
+
+    times: FloatArray
+    volumes_ml: FloatArray
+    endocardium: FloatArray
+    epicardium: FloatArray
+    trajectories: FloatArray
+    wall_thickness: FloatArray
+    long_axis_length: FloatArray
+    params: dict[str, float] = field(default_factory=dict)
+
+    def as_arrays(self) -> dict[str, Any]:
+        """The truth as a flat dict of arrays (for ``.npz`` files)."""
+        out: dict[str, Any] = {
+            k: getattr(self, k)
+            for k in (
+                "times",
+                "volumes_ml",
+                "endocardium",
+                "epicardium",
+                "trajectories",
+                "wall_thickness",
+                "long_axis_length",
+            )
+        }
+        out.update({f"param_{k}": np.asarray(v) for k, v in self.params.items()})
+        return out
+
+
+def heart_phantom(
+    *,
+    frames: int = 20,
+    size: int = 96,
+    spacing: Any = None,
+    noise: float = 0.05,
+    blur: float = 0.6,
+    supersample: int = 2,
+    rng: np.random.Generator | int | None = 0,
+    params: HeartPhantom | None = None,
+    grid: tuple[int, int] = (24, 48),
+    n_points: int = 500,
+    on_frame: Callable[[int, FloatArray], None] | None = None,
+) -> tuple[FloatArray, FloatArray, Any, HeartTruth]:
+    """Generate the beating-heart sequence, its first-frame cavity mask and the truth.
+
+    Parameters
+    ----------
+    frames : int, default 20
+        Frames over one cardiac cycle (end-diastole first).
+    size : int, default 96
+        Voxels along x and y (and along z for isotropic spacing); the field
+        of view is 144 mm in each direction.
+    spacing : sequence of 3 floats, optional
+        Voxel size (mm), for instance ``(1.5, 1.5, 3.0)``; default isotropic
+        ``144 / size``. The number of voxels per axis is ``144 / spacing``.
+    noise : float, default 0.05
+        Rician noise level (standard deviation of each Gaussian part).
+    blur : float, default 0.6
+        Gaussian blur in voxels (point-spread function).
+    supersample : int, default 2
+        Sub-voxel points per axis for partial volume.
+    rng : numpy.random.Generator, int or None
+        Noise and material-point seed.
+    params : HeartPhantom, optional
+        Kinematic parameters (defaults: EDV 120 mL, EF 60 %, ...).
+    grid : (int, int)
+        Material points of the true surfaces: heights x angles.
+    n_points : int
+        Random material points in the wall.
+    on_frame : callable, optional
+        ``on_frame(t, image)`` after each frame (progress, streaming writes);
+        frames are built one at a time.
+
+    Returns
+    -------
+    images : ndarray of float32, shape (X, Y, Z, T)
+        The sequence (nibabel's axis order).
+    affine : ndarray, shape (4, 4)
+        Voxel to world (mm) transform, the same for every frame.
+    mask0 : ndarray of uint8, shape (X, Y, Z)
+        The cavity at the first frame (voxel centre inside).
+    truth : HeartTruth
+        The ground truth.
+    """
+    t_count = as_count("frames", frames, low=2)
+    p = params if params is not None else HeartPhantom()
+    fov = 144.0
+    if spacing is None:
+        n = as_count("size", size, low=8)
+        h = np.full(3, fov / n)
+    else:
+        h = np.array([as_positive(f"spacing[{i}]", v) for i, v in enumerate(spacing)])
+        if h.shape != (3,):
+            raise InputError(f"spacing={spacing!r} must have 3 values (mm)")
+    dims = np.maximum(8, np.rint(fov / h).astype(int))
+    noise_sd = as_non_negative("noise", noise)
+    blur_sd = as_non_negative("blur", blur)
+    ss = as_count("supersample", supersample)
+    gen = np.random.default_rng(rng)
+    origin = -0.5 * (dims - 1) * h + np.array([-12.0, 0.0, -14.0])  # centre on LV + RV
+    affine = np.eye(4)
+    affine[:3, :3] = np.diag(h)
+    affine[:3, 3] = origin
+    # sub-voxel offsets (in voxels) for partial volume
+    sub = (np.arange(ss) + 0.5) / ss - 0.5
+    offsets = np.stack(np.meshgrid(sub, sub, sub, indexing="ij"), -1).reshape(-1, 3)
+    axes = [origin[a] + h[a] * np.arange(dims[a]) for a in range(3)]
+    centres = np.stack(np.meshgrid(*axes, indexing="ij"), -1)  # (X, Y, Z, 3) mm
+    images = np.empty((*dims, t_count), dtype=np.float32)
+    times = np.arange(t_count) * p.period_s / t_count
+    phases = np.arange(t_count) / t_count
+    for t, phase in enumerate(phases):
+        acc = np.zeros(tuple(dims))
+        for off in offsets:
+            acc += p.labels(centres + off * h, phase)
+        img = acc / len(offsets)
+        if blur_sd > 0:
+            img = scipy.ndimage.gaussian_filter(img, blur_sd)
+        if noise_sd > 0:
+            n1 = gen.normal(0.0, noise_sd, img.shape)
+            n2 = gen.normal(0.0, noise_sd, img.shape)
+            img = np.sqrt((img + n1) ** 2 + n2**2)
+        images[..., t] = img.astype(np.float32)
+        if on_frame is not None:
+            on_frame(t, images[..., t])
+    mask0 = p.cavity_mask(centres, 0.0).astype(np.uint8)
+    nh, na = grid
+    hh = np.linspace(0.0, 1.0, nh)[:, None]
+    psi = np.linspace(0.0, 2 * np.pi, na, endpoint=False)[None, :]
+    lam_r = gen.uniform(0.0, 1.0, n_points)
+    h_r = gen.uniform(0.05, 1.0, n_points)
+    psi_r = gen.uniform(0.0, 2 * np.pi, n_points)
+    endo, epi, traj, thick, length, vols = [], [], [], [], [], []
+    for phase in phases:
+        endo.append(p.material_points(0.0, hh, psi, phase))
+        epi.append(p.material_points(1.0, hh, psi, phase))
+        traj.append(p.material_points(lam_r, h_r, psi_r, phase))
+        g = p.shape_at(phase)
+        thick.append(g["a_epi"] - g["a"])
+        length.append(g["c"] + g["z_base"])
+        vols.append(p.edv_ml * g["v"])
+    truth = HeartTruth(
+        times=times,
+        volumes_ml=np.array(vols),
+        endocardium=np.array(endo),
+        epicardium=np.array(epi),
+        trajectories=np.array(traj),
+        wall_thickness=np.array(thick),
+        long_axis_length=np.array(length),
+        params={
+            "edv_ml": p.edv_ml,
+            "ef": p.ef,
+            "thickness": p.thickness,
+            "thickening": p.thickening,
+            "shortening": p.shortening,
+            "twist": p.twist,
+            "noise": noise_sd,
+            "blur": blur_sd,
+        },
+    )
+    return images, affine, mask0, truth

@@ -1,0 +1,71 @@
+import gzip
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose, assert_array_equal
+
+from modalmotion import InputError
+from modalmotion.io.images import load_volume, open_sequence, save_sequence, save_volume
+
+
+def test_sequence_round_trip_frame_by_frame(tmp_path):
+    rng = np.random.default_rng(0)
+    images = rng.random((5, 6, 7, 4)).astype(np.float32)
+    affine = np.diag([1.5, 1.5, 3.0, 1.0])
+    affine[:3, 3] = [-10.0, 5.0, 2.0]
+    path = save_sequence(tmp_path / "s.nii.gz", images, affine, frame_duration=0.04)
+    seq = open_sequence(path)
+    assert seq.shape == (5, 6, 7)
+    assert seq.n_frames == 4
+    assert seq.frame_duration == pytest.approx(0.04)
+    assert_allclose(seq.affine, affine)
+    assert_allclose(seq.spacing, [1.5, 1.5, 3.0])
+    for t in range(4):
+        assert_allclose(seq.frame(t), images[..., t], rtol=1e-7)
+    assert not list(tmp_path.glob(".*"))
+
+
+def test_volume_round_trip_keeps_dtype(tmp_path):
+    mask = np.zeros((4, 5, 6), dtype=np.uint8)
+    mask[1:3, 2:4, 3:5] = 1
+    save_volume(tmp_path / "m.nii.gz", mask, np.eye(4))
+    data, affine = load_volume(tmp_path / "m.nii.gz")
+    assert_array_equal(data, mask)
+    assert_allclose(affine, np.eye(4))
+
+
+def test_bad_images(tmp_path):
+    save_volume(tmp_path / "v.nii", np.zeros((3, 3, 3)), np.eye(4))
+    with pytest.raises(InputError, match=r"a 3D\+time sequence must be 4D"):
+        open_sequence(tmp_path / "v.nii")
+    save_sequence(
+        tmp_path / "s.nii", np.zeros((3, 3, 3, 2)), np.eye(4), frame_duration=1.0
+    )
+    with pytest.raises(InputError, match="a volume must be 3D"):
+        load_volume(tmp_path / "s.nii")
+    (tmp_path / "junk.nii.gz").write_bytes(gzip.compress(b"not an image"))
+    with pytest.raises(InputError, match="is not a readable NIfTI image"):
+        open_sequence(tmp_path / "junk.nii.gz")
+    with pytest.raises(InputError, match="does not exist"):
+        load_volume(tmp_path / "missing.nii.gz")
+    with pytest.raises(InputError, match=r"must end in \.nii or \.nii\.gz"):
+        save_volume(tmp_path / "v.png", np.zeros((3, 3, 3)), np.eye(4))
+    nan = np.zeros((3, 3, 3, 2), dtype=np.float32)
+    nan[1, 1, 1, 1] = np.nan
+    save_sequence(tmp_path / "n.nii", nan, np.eye(4), frame_duration=1.0)
+    seq = open_sequence(tmp_path / "n.nii")
+    seq.frame(0)
+    with pytest.raises(InputError, match="frame 1 has NaN"):
+        seq.frame(1)
+
+
+def test_truncated_sequence(tmp_path):
+    save_sequence(
+        tmp_path / "s.nii", np.ones((8, 8, 8, 4)), np.eye(4), frame_duration=1.0
+    )
+    raw = (tmp_path / "s.nii").read_bytes()
+    (tmp_path / "t.nii").write_bytes(raw[: len(raw) // 2])
+    seq = open_sequence(tmp_path / "t.nii")
+    seq.frame(0)
+    with pytest.raises(InputError, match="truncated"):
+        seq.frame(3)
