@@ -6,6 +6,15 @@ returns arrays (never paths): reading and writing files is :mod:`modalmotion.io`
 
 from __future__ import annotations
 
+from modalmotion.imaging.edges import EdgeMap, canny_edges, edge_map, mask_boundary
 from modalmotion.imaging.phantom import HeartPhantom, HeartTruth, heart_phantom
 
-__all__ = ["HeartPhantom", "HeartTruth", "heart_phantom"]
+__all__ = [
+    "EdgeMap",
+    "HeartPhantom",
+    "HeartTruth",
+    "canny_edges",
+    "edge_map",
+    "heart_phantom",
+    "mask_boundary",
+]

@@ -1,0 +1,122 @@
+"""3D edges and nearest-edge forces on planted spheres (known boundaries)."""
+
+import numpy as np
+import pytest
+import scipy.ndimage as ndi
+from numpy.testing import assert_allclose
+
+from modalmotion import InputError
+from modalmotion.imaging import canny_edges, edge_map, heart_phantom, mask_boundary
+
+
+def grid(shape, spacing):
+    shape, spacing = np.asarray(shape), np.asarray(spacing, float)
+    affine = np.diag([*spacing, 1.0])
+    affine[:3, 3] = -(shape - 1) / 2 * spacing
+    idx = np.indices(shape).reshape(3, -1).T
+    xyz = (affine @ np.column_stack([idx, np.ones(len(idx))]).T).T[:, :3]
+    return affine, xyz.reshape(*shape, 3)
+
+
+@pytest.mark.parametrize(
+    ("shape", "spacing"),
+    [
+        ((40, 40, 40), (1, 1, 1)),
+        ((48, 48, 24), (1.0, 1.0, 2.0)),
+        ((30, 40, 50), (1.5, 1.2, 0.9)),
+    ],
+)
+def test_sphere_edges_lie_on_the_sphere(shape, spacing):
+    affine, xyz = grid(shape, spacing)
+    r = np.linalg.norm(xyz, axis=-1)
+    radius = 11.0
+    # partial-volume sphere (supersampled), then a little blur
+    image = np.zeros(shape)
+    for off in np.stack(np.meshgrid(*[[-0.25, 0.25]] * 3, indexing="ij"), -1).reshape(
+        -1, 3
+    ):
+        image += np.linalg.norm(xyz + off * np.asarray(spacing), axis=-1) < radius
+    image /= 8
+    edges, grad = canny_edges(image, affine, sigma=1.0)
+    err = np.abs(r[edges] - radius)
+    assert err.mean() < 0.5 * min(spacing)
+    assert err.max() < 1.5 * max(spacing)
+    # thin: about one voxel layer (the sphere's area over the voxel face area)
+    area = 4 * np.pi * radius**2
+    assert edges.sum() < 2.5 * area / np.prod(spacing) ** (2 / 3)
+    # the gradient points inward (toward the bright inside) on the edges
+    directions = affine[:3, :3] / np.asarray(spacing)[None, :]
+    g = grad[edges] @ directions.T
+    assert np.all(np.einsum("ij,ij->i", g, xyz[edges]) < 0)
+
+
+def test_hysteresis_drops_weak_isolated_edges():
+    affine, xyz = grid((40, 40, 40), (1, 1, 1))
+    centre = np.array([8.0, 0.0, 0.0])
+    strong = (np.linalg.norm(xyz - centre, axis=-1) < 6).astype(float)
+    weak = 0.12 * (np.linalg.norm(xyz + np.array([10.0, 0.0, 0.0]), axis=-1) < 5)
+    edges, _ = canny_edges(strong + weak, affine, sigma=1.0, low=0.05, high=0.5)
+    near_weak = np.linalg.norm(xyz + np.array([10.0, 0.0, 0.0]), axis=-1) < 8
+    assert edges[~near_weak].any()
+    assert not edges[near_weak].any()
+
+
+def test_forces_point_to_the_nearest_edge_voxel():
+    affine, xyz = grid((24, 20, 16), (1.0, 1.5, 2.0))
+    mask = np.linalg.norm(xyz, axis=-1) < 8
+    boundary = mask_boundary(mask)
+    emap = edge_map(boundary, affine)
+    rng = np.random.default_rng(0)
+    ijk = np.column_stack([rng.integers(0, n, 40) for n in mask.shape])
+    points = xyz[ijk[:, 0], ijk[:, 1], ijk[:, 2]]
+    targets = points + emap.force(points)
+    edge_xyz = xyz[boundary]
+    # brute force: the nearest edge voxel centre, in mm
+    d = np.linalg.norm(points[:, None, :] - edge_xyz[None, :, :], axis=-1)
+    assert_allclose(np.linalg.norm(targets - points, axis=1), d.min(axis=1), atol=1e-9)
+    assert_allclose(
+        emap.distance[ijk[:, 0], ijk[:, 1], ijk[:, 2]], d.min(axis=1), atol=1e-9
+    )
+
+
+def test_polarity_keeps_the_boundary_of_the_right_side():
+    # a bright shell: the inner boundary's gradient points outward, the outer's inward
+    affine, xyz = grid((40, 40, 40), (1, 1, 1))
+    r = np.linalg.norm(xyz, axis=-1)
+    image = ndi.gaussian_filter(((r > 7) & (r < 13)).astype(float), 0.7)
+    edges, grad = canny_edges(image, affine, sigma=1.0)
+    emap = edge_map(edges, affine, gradient=grad)
+    u = np.array([[1.0, 0, 0]])
+    inside_wall = 10.5 * u  # nearer the outer boundary at 13 than the inner one at 7
+    keep_inner = emap.force(inside_wall, normals=u, polarity="along")
+    keep_outer = emap.force(inside_wall, normals=u, polarity="against")
+    assert np.allclose(keep_inner, 0.0)  # its nearest edge is the outer one: excluded
+    assert keep_outer[0, 0] > 1.0
+
+
+def test_phantom_endocardium_is_found():
+    images, affine, _, truth = heart_phantom(frames=2, size=48, noise=0.03, rng=2)
+    edges, _ = canny_edges(images[..., 0], affine, sigma=1.5, low=0.15, high=0.3)
+    emap = edge_map(edges, affine)
+    endo = truth.endocardium[0, 2:-2].reshape(-1, 3)  # away from apex and base rim
+    dist = np.linalg.norm(emap.force(endo), axis=1)
+    assert np.median(dist) < 0.5 * float(np.diag(affine)[0])
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda: canny_edges(np.zeros((4, 4)), np.eye(4)), r"must be 3D"),
+        (lambda: canny_edges(np.full((4, 4, 4), np.nan), np.eye(4)), r"NaN"),
+        (
+            lambda: canny_edges(np.zeros((4, 4, 4)), np.eye(4), low=0.5, high=0.2),
+            r"low=0\.5",
+        ),
+        (lambda: mask_boundary(np.zeros((4, 4, 4))), r"empty or all foreground"),
+        (lambda: mask_boundary(np.ones((4, 4, 4))), r"empty or all foreground"),
+        (lambda: edge_map(np.zeros((4, 4, 4), bool), np.eye(4)), r"no edge voxels"),
+    ],
+)
+def test_bad_input(call, message):
+    with pytest.raises(InputError, match=message):
+        call()
