@@ -15,6 +15,15 @@ from collections.abc import Callable
 from typing import Any
 
 
+def format_ratio(base: float | str | None, ours: float, suffix: str = "") -> str:
+    """``base / ours`` as text; ``None`` is a baseline stopped after its time limit."""
+    if base is None:
+        return ">180 s"
+    if isinstance(base, str):
+        return base
+    return f"{base / ours:.1f}{suffix}"
+
+
 def measure(
     fn: Callable[[], Any], *, repeats: int = 7, budget_s: float = 20.0
 ) -> tuple[float, float, int]:

@@ -7,7 +7,7 @@ import functools
 import numpy as np
 import scipy.linalg
 import scipy.sparse.linalg as spla
-from _harness import measure, measure_with_timeout
+from _harness import format_ratio, measure, measure_with_timeout
 
 from modalmotion import Lattice
 
@@ -81,19 +81,11 @@ def rows(*, quick: bool = False):
     return out
 
 
-def _fmt_ratio(base, ours):
-    if base is None:
-        return ">180 s"
-    if isinstance(base, str):
-        return base
-    return f"{base / ours:.1f}x"
-
-
 def _format(row):
     return (
         f"{row['case']:<18} {1e3 * row['ours_s']:>10.2f} {row['ours_mib']:>9.1f}"
-        f"  eigsh {_fmt_ratio(row.get('eigsh_s', 'n/a'), row['ours_s']):>9}"
-        f"  dense {_fmt_ratio(row.get('dense_s', 'n/a'), row['ours_s']):>9}"
-        f"  LaplacianNd {_fmt_ratio(row.get('laplaciannd_s', 'n/a'), row['ours_s']):>8}"
+        f"  eigsh {format_ratio(row.get('eigsh_s', 'n/a'), row['ours_s'], 'x'):>9}"
+        f"  dense {format_ratio(row.get('dense_s', 'n/a'), row['ours_s'], 'x'):>9}"
+        f"  LaplacianNd {format_ratio(row.get('laplaciannd_s', 'n/a'), row['ours_s'], 'x'):>8}"
         f"  ours/bare write {row['ours_s'] / row['bare_write_s']:.2f}"
     )

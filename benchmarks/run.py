@@ -24,6 +24,7 @@ import bench_modes
 import bench_transform
 import numpy as np
 import scipy
+from _harness import format_ratio
 
 
 def _ms(x):
@@ -32,14 +33,6 @@ def _ms(x):
     if isinstance(x, str):
         return x
     return f"{1e3 * x:.2f}"
-
-
-def _ratio(base, ours):
-    if base is None:
-        return ">180 s"
-    if isinstance(base, str):
-        return base
-    return f"{base / ours:.1f}"
 
 
 def modes_table(rows):
@@ -51,9 +44,9 @@ def modes_table(rows):
     for r in rows:
         lines.append(
             f"| {r['case']} | {_ms(r['ours_s'])} | {r['ours_mib']:.1f} "
-            f"| {_ratio(r.get('eigsh_s', 'n/a'), r['ours_s'])} "
-            f"| {_ratio(r.get('dense_s', 'n/a'), r['ours_s'])} "
-            f"| {_ratio(r.get('laplaciannd_s', 'n/a'), r['ours_s'])} "
+            f"| {format_ratio(r.get('eigsh_s', 'n/a'), r['ours_s'])} "
+            f"| {format_ratio(r.get('dense_s', 'n/a'), r['ours_s'])} "
+            f"| {format_ratio(r.get('laplaciannd_s', 'n/a'), r['ours_s'])} "
             f"| {r['ours_s'] / r['bare_write_s']:.2f} |"
         )
     return "\n".join(lines)
