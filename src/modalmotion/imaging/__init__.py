@@ -8,12 +8,20 @@ from __future__ import annotations
 
 from modalmotion.imaging.edges import EdgeMap, canny_edges, edge_map, mask_boundary
 from modalmotion.imaging.phantom import HeartPhantom, HeartTruth, heart_phantom
+from modalmotion.imaging.surface import (
+    LatticeSurface,
+    cylinder_faces,
+    cylinder_from_mask,
+)
 
 __all__ = [
     "EdgeMap",
     "HeartPhantom",
     "HeartTruth",
+    "LatticeSurface",
     "canny_edges",
+    "cylinder_faces",
+    "cylinder_from_mask",
     "edge_map",
     "heart_phantom",
     "mask_boundary",

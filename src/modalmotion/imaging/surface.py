@@ -1,0 +1,185 @@
+r"""Lattice surfaces in 3D: a cylinder-topology mesh around a mask's long axis.
+
+A :class:`LatticeSurface` is the node positions ``(N, 3)`` (world mm) of a
+lattice of shape ``grid = (n_rings, n_around)``, in the C node order of
+``docs/conventions.md``: node ``(i, j)`` is ring ``i`` (axis 0, open, from
+one end to the other) and angle ``j`` (axis 1, closed). Its modes are those
+of ``Lattice.cylinder(n_rings, n_around)``; its triangles split each lattice
+quad in two, and its enclosed volume closes the two end rings with fans to
+their centroids (the base of a ventricle is open in the mesh, closed for the
+volume).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import scipy.ndimage as ndi
+
+from modalmotion._typing import FloatArray, IntArray
+from modalmotion.core import Lattice
+from modalmotion.core._validate import as_count
+from modalmotion.errors import InputError
+
+__all__ = ["LatticeSurface", "cylinder_faces", "cylinder_from_mask"]
+
+
+def cylinder_faces(n_rings: int, n_around: int) -> IntArray:
+    """Triangles ``(2 (n_rings - 1) n_around, 3)`` of a cylinder lattice, C node order.
+
+    Each quad ``(i, j), (i, j+1), (i+1, j+1), (i+1, j)`` gives two triangles
+    with the same orientation (outward for rings ordered along the axis and
+    angles counter-clockwise around it).
+    """
+    n0 = as_count("n_rings", n_rings, low=2)
+    n1 = as_count("n_around", n_around, low=3)
+    i, j = np.meshgrid(np.arange(n0 - 1), np.arange(n1), indexing="ij")
+    a = i * n1 + j
+    b = i * n1 + (j + 1) % n1
+    c = (i + 1) * n1 + (j + 1) % n1
+    d = (i + 1) * n1 + j
+    tri = np.concatenate(
+        [np.stack([a, b, c], -1).reshape(-1, 3), np.stack([a, c, d], -1).reshape(-1, 3)]
+    )
+    return np.asarray(tri, dtype=np.int64)
+
+
+@dataclass(frozen=True, eq=False)
+class LatticeSurface:
+    """A surface whose nodes form a cylinder lattice.
+
+    Attributes
+    ----------
+    nodes : ndarray, shape (N, 3)
+        World positions (mm), C order over ``grid``.
+    grid : (int, int)
+        ``(n_rings, n_around)``.
+    """
+
+    nodes: FloatArray
+    grid: tuple[int, int]
+
+    def __post_init__(self) -> None:
+        """Check the node count and make the nodes read-only."""
+        if self.nodes.shape != (self.grid[0] * self.grid[1], 3):
+            raise InputError(
+                f"nodes of shape {self.nodes.shape} do not match grid {self.grid}"
+            )
+        self.nodes.flags.writeable = False
+
+    @property
+    def lattice(self) -> Lattice:
+        """The lattice whose modes deform this surface."""
+        return Lattice.cylinder(*self.grid)
+
+    def faces(self) -> IntArray:
+        """Triangles of the surface, ``(F, 3)`` node indices."""
+        return cylinder_faces(*self.grid)
+
+    def moved(self, displacement: Any) -> LatticeSurface:
+        """The surface with nodes ``X + U`` for a displacement ``U (N, 3)`` in mm."""
+        u = np.asarray(displacement, dtype=np.float64)
+        if u.shape != self.nodes.shape:
+            raise InputError(
+                f"displacement {u.shape} must match the nodes {self.nodes.shape}"
+            )
+        return LatticeSurface(nodes=self.nodes + u, grid=self.grid)
+
+    def volume(self) -> float:
+        """Enclosed volume (mm^3), the end rings closed by fans to their centroids."""
+        x = self.nodes
+        n0, n1 = self.grid
+        tri = [x[self.faces()]]
+        for ring, flip in ((0, True), (n0 - 1, False)):
+            pts = x[ring * n1 : (ring + 1) * n1]
+            centre = np.broadcast_to(pts.mean(axis=0), pts.shape)
+            nxt = np.roll(pts, -1, axis=0)
+            fan = np.stack([centre, nxt, pts] if flip else [centre, pts, nxt], axis=1)
+            tri.append(fan)
+        t = np.concatenate(tri)
+        signed = np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])).sum() / 6.0
+        return float(abs(signed))
+
+
+def cylinder_from_mask(
+    mask: Any, affine: Any, *, grid: tuple[int, int] = (24, 48)
+) -> LatticeSurface:
+    """Fit an initial cylinder-topology surface to a binary mask.
+
+    The long axis is the mask's principal axis (largest variance of its voxel
+    positions in mm); ring 0 sits at the narrower end (the apex of a
+    ventricle, where the ring closes to a pole), rings are spaced evenly
+    along the axis from the extreme voxel centres, and on each ring a ray
+    from the axis point in each of ``n_around`` directions stops where it
+    first leaves the mask (nearest-voxel sampling, a quarter-voxel step).
+
+    Parameters
+    ----------
+    mask : array_like of bool, shape (X, Y, Z)
+        The region (for instance the cavity in the first frame).
+    affine : array_like, shape (4, 4)
+        Voxel to world (mm).
+    grid : (int, int)
+        ``(n_rings, n_around)``, at least ``(2, 3)``.
+
+    Returns
+    -------
+    LatticeSurface
+    """
+    m = np.asarray(mask)
+    if m.ndim != 3:
+        raise InputError(f"mask of shape {m.shape} must be 3D (X, Y, Z)")
+    m = m.astype(bool)
+    if not m.any() or m.all():
+        raise InputError("mask is empty or all foreground; it must outline a region")
+    a = np.asarray(affine, dtype=np.float64)
+    if a.shape != (4, 4):
+        raise InputError(f"affine of shape {a.shape} must be 4x4")
+    n0 = as_count("grid[0]", grid[0], low=2)
+    n1 = as_count("grid[1]", grid[1], low=3)
+    ijk = np.argwhere(m).astype(np.float64)
+    xyz = ijk @ a[:3, :3].T + a[:3, 3]
+    centre = xyz.mean(axis=0)
+    _, vecs = np.linalg.eigh(np.cov((xyz - centre).T))
+    axis, e1 = vecs[:, 2], vecs[:, 1]
+    s = (xyz - centre) @ axis
+    lo, hi = float(s.min()), float(s.max())
+    tenth = 0.1 * (hi - lo)
+    if np.count_nonzero(s < lo + tenth) > np.count_nonzero(s > hi - tenth):
+        axis, s, lo, hi = -axis, -s, -hi, -lo  # ring 0 at the narrower end
+    e2 = np.cross(axis, e1)
+    spacing = np.linalg.norm(a[:3, :3], axis=0)
+    step = 0.25 * float(spacing.min())
+    radial = (xyz - centre) - np.outer(s, axis)
+    r_max = float(np.linalg.norm(radial, axis=1).max()) + 2.0 * float(spacing.max())
+    radii = np.arange(0.0, r_max + step, step)
+    heights = np.linspace(lo, hi, n0)  # end rings on the extreme voxel centres
+    psi = 2.0 * np.pi * np.arange(n1) / n1
+    directions = np.cos(psi)[:, None] * e1 + np.sin(psi)[:, None] * e2  # (n1, 3)
+    base = centre + heights[:, None] * axis  # (n0, 3)
+    samples = (
+        base[:, None, None, :]
+        + radii[None, None, :, None] * directions[None, :, None, :]
+    )  # (n0, n1, R, 3)
+    inverse = np.linalg.inv(a)  # noqa: TID251 - a 4x4 affine, applied to many points
+    vox = samples @ inverse[:3, :3].T + inverse[:3, 3]
+    inside = (
+        ndi.map_coordinates(
+            m.astype(np.float32),
+            np.moveaxis(vox, -1, 0),
+            order=0,
+            mode="constant",
+            cval=0.0,
+        )
+        > 0.5
+    )
+    # first exit from the mask along each ray (0 when the axis point is outside)
+    outside = ~inside
+    first_out = np.where(outside.any(axis=-1), outside.argmax(axis=-1), radii.size - 1)
+    radius = np.maximum(first_out - 0.5, 0.0) * step
+    nodes = base[:, None, :] + radius[..., None] * directions[None, :, :]
+    return LatticeSurface(
+        nodes=np.ascontiguousarray(nodes.reshape(n0 * n1, 3)), grid=(n0, n1)
+    )

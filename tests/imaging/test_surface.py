@@ -1,0 +1,104 @@
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose, assert_array_equal
+
+from modalmotion import InputError, Lattice
+from modalmotion.imaging import heart_phantom
+from modalmotion.imaging.surface import (
+    LatticeSurface,
+    cylinder_faces,
+    cylinder_from_mask,
+)
+
+
+def prism(n0=6, n1=12, radius=10.0, length=20.0):
+    z = np.linspace(-length / 2, length / 2, n0)
+    psi = 2 * np.pi * np.arange(n1) / n1
+    ring = np.stack([radius * np.cos(psi), radius * np.sin(psi)], -1)
+    nodes = np.concatenate([np.column_stack([ring, np.full(n1, zi)]) for zi in z])
+    return LatticeSurface(nodes=nodes, grid=(n0, n1))
+
+
+def test_faces_are_consistently_oriented_outward():
+    s = prism()
+    # volume of the polygonal prism, closed at both ends
+    area = 0.5 * 12 * 100 * np.sin(2 * np.pi / 12)
+    assert s.volume() == pytest.approx(area * 20.0, rel=1e-12)
+    t = s.nodes[s.faces()]
+    normal = np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])
+    centroid = t.mean(axis=1)
+    radial = centroid.copy()
+    radial[:, 2] = 0
+    assert np.all(np.einsum("ij,ij->i", normal, radial) > 0)
+    assert cylinder_faces(6, 12).shape == (2 * 5 * 12, 3)
+
+
+def ellipsoid_mask(spacing, shape, axes, tilt):
+    spacing, shape = np.asarray(spacing, float), np.asarray(shape)
+    affine = np.diag([*spacing, 1.0])
+    affine[:3, 3] = -(shape - 1) / 2 * spacing
+    idx = np.indices(shape).reshape(3, -1).T
+    xyz = idx @ affine[:3, :3].T + affine[:3, 3]
+    c, s = np.cos(tilt), np.sin(tilt)
+    q = xyz @ np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+    inside = ((q / np.asarray(axes)) ** 2).sum(axis=1) <= 1
+    return inside.reshape(*shape), affine
+
+
+@pytest.mark.parametrize("spacing", [(1.0, 1.0, 1.0), (1.0, 1.2, 1.5)])
+def test_initial_surface_encloses_the_mask(spacing):
+    mask, affine = ellipsoid_mask(spacing, (72, 72, 64), (15.0, 18.0, 32.0), 0.4)
+    surf = cylinder_from_mask(mask, affine, grid=(24, 48))
+    voxel = np.prod(spacing)
+    assert surf.volume() == pytest.approx(mask.sum() * voxel, rel=0.03)
+    assert surf.nodes.shape == (24 * 48, 3)
+    assert isinstance(surf.lattice, Lattice)
+    assert surf.lattice.closed == (False, True)
+    # rings run along the long (32 mm) axis, from one pole to the other
+    rings = surf.nodes.reshape(24, 48, 3)
+    centres = rings.mean(axis=1)
+    length = np.linalg.norm(centres[-1] - centres[0])
+    assert length == pytest.approx(64.0, abs=2 * max(spacing))
+    assert np.linalg.norm(rings[0] - centres[0], axis=1).max() < 3 * max(spacing)
+
+
+def test_phantom_cavity_surface_starts_at_the_apex():
+    _, affine, mask0, truth = heart_phantom(frames=2, size=48, noise=0.0)
+    surf = cylinder_from_mask(mask0, affine)
+    rings = surf.nodes.reshape(24, 48, 3)
+    assert rings[0, :, 2].mean() < rings[-1, :, 2].mean()  # apex (narrow end) first
+    assert surf.volume() / 1e3 == pytest.approx(truth.volumes_ml[0], rel=0.06)
+
+
+def test_moved_surface():
+    s = prism()
+    u = np.zeros_like(s.nodes)
+    u[:, 2] = 1.0
+    moved = s.moved(u)
+    assert_allclose(moved.nodes[:, 2], s.nodes[:, 2] + 1)
+    assert moved.volume() == pytest.approx(s.volume())
+    assert_array_equal(moved.faces(), s.faces())
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (
+            lambda: cylinder_from_mask(np.zeros((5, 5, 5)), np.eye(4)),
+            "empty or all foreground",
+        ),
+        (lambda: cylinder_from_mask(np.ones((5, 5)), np.eye(4)), "must be 3D"),
+        (
+            lambda: cylinder_from_mask(np.ones((5, 5, 5)), np.eye(3)),
+            "empty or all foreground",
+        ),
+        (
+            lambda: LatticeSurface(nodes=np.zeros((5, 3)), grid=(2, 3)),
+            r"do not match grid",
+        ),
+        (lambda: cylinder_faces(1, 5), r"n_rings=1 is out of range"),
+    ],
+)
+def test_bad_input(call, message):
+    with pytest.raises(InputError, match=message):
+        call()
