@@ -7,6 +7,12 @@ returns arrays (never paths): reading and writing files is :mod:`modalmotion.io`
 from __future__ import annotations
 
 from modalmotion.imaging.edges import EdgeMap, canny_edges, edge_map, mask_boundary
+from modalmotion.imaging.fit import (
+    FitResult,
+    fit_surface,
+    surface_normals,
+    track_surface,
+)
 from modalmotion.imaging.phantom import HeartPhantom, HeartTruth, heart_phantom
 from modalmotion.imaging.surface import (
     LatticeSurface,
@@ -16,6 +22,7 @@ from modalmotion.imaging.surface import (
 
 __all__ = [
     "EdgeMap",
+    "FitResult",
     "HeartPhantom",
     "HeartTruth",
     "LatticeSurface",
@@ -23,6 +30,9 @@ __all__ = [
     "cylinder_faces",
     "cylinder_from_mask",
     "edge_map",
+    "fit_surface",
     "heart_phantom",
     "mask_boundary",
+    "surface_normals",
+    "track_surface",
 ]
