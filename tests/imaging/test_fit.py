@@ -63,3 +63,28 @@ def test_fit_recovers_a_sphere_from_a_smaller_start():
     assert fit.mean_distance < 0.5
     normals = surface_normals(fit.surface)
     assert np.all(np.einsum("ij,ij->i", normals, fit.surface.nodes) > 0)  # outward
+
+
+@pytest.mark.slow
+def test_closed_surface_tracks_the_ejection_fraction():
+    from modalmotion.imaging.surface import sphere_from_mask
+
+    frames = 10
+    images, affine, mask0, truth = heart_phantom(frames=frames, size=64, rng=0)
+    voxel = float(np.diag(affine)[0])
+    maps = [
+        edge_map(
+            canny_edges(images[..., t], affine, sigma=voxel, low=0.1, high=0.25)[0],
+            affine,
+        )
+        for t in range(frames)
+    ]
+    fits = track_surface(
+        sphere_from_mask(mask0, affine), maps, n_modes=60, stiffness=0.02
+    )
+    volumes = np.array([f.surface.volume() / 1e3 for f in fits])
+    true_ef = 1 - truth.volumes_ml.min() / truth.volumes_ml.max()
+    ef = 1 - volumes.min() / volumes.max()
+    assert abs(ef - true_ef) < 0.03
+    assert int(np.argmin(volumes)) == int(np.argmin(truth.volumes_ml))
+    assert volumes[0] == pytest.approx(truth.volumes_ml[0], rel=0.08)

@@ -102,3 +102,18 @@ def test_moved_surface():
 def test_bad_input(call, message):
     with pytest.raises(InputError, match=message):
         call()
+
+
+def test_sphere_like_surface_has_poles_and_encloses_the_mask():
+    from modalmotion.imaging.surface import sphere_from_mask
+
+    mask, affine = ellipsoid_mask(
+        (1.0, 1.0, 1.0), (72, 72, 72), (15.0, 18.0, 32.0), 0.4
+    )
+    surf = sphere_from_mask(mask, affine, grid=(24, 48))
+    rings = surf.nodes.reshape(24, 48, 3)
+    assert np.ptp(rings[0], axis=0).max() < 1e-9  # ring 0: the apex pole
+    assert np.ptp(rings[-1], axis=0).max() < 1e-9  # last ring: the base pole
+    assert surf.volume() == pytest.approx(mask.sum(), rel=0.03)
+    # the poles sit at the ends of the 32 mm semi-axis
+    assert np.linalg.norm(rings[0, 0] - rings[-1, 0]) == pytest.approx(64.0, abs=2.0)

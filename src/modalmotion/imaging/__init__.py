@@ -33,6 +33,7 @@ __all__ = [
     "fit_surface",
     "heart_phantom",
     "mask_boundary",
+    "sphere_from_mask",
     "surface_normals",
     "track_surface",
 ]

@@ -23,7 +23,7 @@ from modalmotion.core import Lattice
 from modalmotion.core._validate import as_count
 from modalmotion.errors import InputError
 
-__all__ = ["LatticeSurface", "cylinder_faces", "cylinder_from_mask"]
+__all__ = ["LatticeSurface", "cylinder_faces", "cylinder_from_mask", "sphere_from_mask"]
 
 
 def cylinder_faces(n_rings: int, n_around: int) -> IntArray:
@@ -103,6 +103,64 @@ class LatticeSurface:
         return float(abs(signed))
 
 
+def _principal_frame(
+    mask: Any, affine: Any
+) -> tuple[
+    Any, FloatArray, FloatArray, FloatArray, FloatArray, FloatArray, float, float
+]:
+    """Mask, affine, centroid, axis (narrow end first), e1, e2 and the axial extent."""
+    m = np.asarray(mask)
+    if m.ndim != 3:
+        raise InputError(f"mask of shape {m.shape} must be 3D (X, Y, Z)")
+    m = m.astype(bool)
+    if not m.any() or m.all():
+        raise InputError("mask is empty or all foreground; it must outline a region")
+    a = np.asarray(affine, dtype=np.float64)
+    if a.shape != (4, 4):
+        raise InputError(f"affine of shape {a.shape} must be 4x4")
+    ijk = np.argwhere(m).astype(np.float64)
+    xyz = ijk @ a[:3, :3].T + a[:3, 3]
+    centre = xyz.mean(axis=0)
+    _, vecs = np.linalg.eigh(np.cov((xyz - centre).T))
+    axis, e1 = vecs[:, 2], vecs[:, 1]
+    s = (xyz - centre) @ axis
+    lo, hi = float(s.min()), float(s.max())
+    tenth = 0.1 * (hi - lo)
+    if np.count_nonzero(s < lo + tenth) > np.count_nonzero(s > hi - tenth):
+        axis, lo, hi = -axis, -hi, -lo  # the narrower end first
+    return m, a, centre, axis, e1, np.cross(axis, e1), lo, hi
+
+
+def _cast(
+    m: Any, a: FloatArray, origins: FloatArray, directions: FloatArray
+) -> FloatArray:
+    """Distance (mm) from each origin along each unit direction to the mask's exit.
+
+    ``origins`` and ``directions`` broadcast to ``(..., 3)``; 0 where the origin
+    itself is outside the mask.
+    """
+    spacing = np.linalg.norm(a[:3, :3], axis=0)
+    step = 0.25 * float(spacing.min())
+    extent = np.array(m.shape) * spacing
+    radii = np.arange(0.0, float(np.linalg.norm(extent)) + step, step)
+    samples = origins[..., None, :] + radii[:, None] * directions[..., None, :]
+    inverse = np.linalg.inv(a)  # noqa: TID251 - a 4x4 affine, applied to many points
+    vox = samples @ inverse[:3, :3].T + inverse[:3, 3]
+    inside = (
+        ndi.map_coordinates(
+            m.astype(np.float32),
+            np.moveaxis(vox, -1, 0),
+            order=0,
+            mode="constant",
+            cval=0.0,
+        )
+        > 0.5
+    )
+    outside = ~inside
+    first_out = np.where(outside.any(axis=-1), outside.argmax(axis=-1), radii.size - 1)
+    return np.asarray(np.maximum(first_out - 0.5, 0.0) * step)
+
+
 def cylinder_from_mask(
     mask: Any, affine: Any, *, grid: tuple[int, int] = (24, 48)
 ) -> LatticeSurface:
@@ -114,6 +172,7 @@ def cylinder_from_mask(
     along the axis from the extreme voxel centres, and on each ring a ray
     from the axis point in each of ``n_around`` directions stops where it
     first leaves the mask (nearest-voxel sampling, a quarter-voxel step).
+    The last ring is the rim of an open end (the base of a ventricle).
 
     Parameters
     ----------
@@ -128,58 +187,44 @@ def cylinder_from_mask(
     -------
     LatticeSurface
     """
-    m = np.asarray(mask)
-    if m.ndim != 3:
-        raise InputError(f"mask of shape {m.shape} must be 3D (X, Y, Z)")
-    m = m.astype(bool)
-    if not m.any() or m.all():
-        raise InputError("mask is empty or all foreground; it must outline a region")
-    a = np.asarray(affine, dtype=np.float64)
-    if a.shape != (4, 4):
-        raise InputError(f"affine of shape {a.shape} must be 4x4")
+    m, a, centre, axis, e1, e2, lo, hi = _principal_frame(mask, affine)
     n0 = as_count("grid[0]", grid[0], low=2)
     n1 = as_count("grid[1]", grid[1], low=3)
-    ijk = np.argwhere(m).astype(np.float64)
-    xyz = ijk @ a[:3, :3].T + a[:3, 3]
-    centre = xyz.mean(axis=0)
-    _, vecs = np.linalg.eigh(np.cov((xyz - centre).T))
-    axis, e1 = vecs[:, 2], vecs[:, 1]
-    s = (xyz - centre) @ axis
-    lo, hi = float(s.min()), float(s.max())
-    tenth = 0.1 * (hi - lo)
-    if np.count_nonzero(s < lo + tenth) > np.count_nonzero(s > hi - tenth):
-        axis, s, lo, hi = -axis, -s, -hi, -lo  # ring 0 at the narrower end
-    e2 = np.cross(axis, e1)
-    spacing = np.linalg.norm(a[:3, :3], axis=0)
-    step = 0.25 * float(spacing.min())
-    radial = (xyz - centre) - np.outer(s, axis)
-    r_max = float(np.linalg.norm(radial, axis=1).max()) + 2.0 * float(spacing.max())
-    radii = np.arange(0.0, r_max + step, step)
     heights = np.linspace(lo, hi, n0)  # end rings on the extreme voxel centres
     psi = 2.0 * np.pi * np.arange(n1) / n1
     directions = np.cos(psi)[:, None] * e1 + np.sin(psi)[:, None] * e2  # (n1, 3)
     base = centre + heights[:, None] * axis  # (n0, 3)
-    samples = (
-        base[:, None, None, :]
-        + radii[None, None, :, None] * directions[None, :, None, :]
-    )  # (n0, n1, R, 3)
-    inverse = np.linalg.inv(a)  # noqa: TID251 - a 4x4 affine, applied to many points
-    vox = samples @ inverse[:3, :3].T + inverse[:3, 3]
-    inside = (
-        ndi.map_coordinates(
-            m.astype(np.float32),
-            np.moveaxis(vox, -1, 0),
-            order=0,
-            mode="constant",
-            cval=0.0,
-        )
-        > 0.5
-    )
-    # first exit from the mask along each ray (0 when the axis point is outside)
-    outside = ~inside
-    first_out = np.where(outside.any(axis=-1), outside.argmax(axis=-1), radii.size - 1)
-    radius = np.maximum(first_out - 0.5, 0.0) * step
+    radius = _cast(m, a, base[:, None, :], directions[None, :, :])
     nodes = base[:, None, :] + radius[..., None] * directions[None, :, :]
+    return LatticeSurface(
+        nodes=np.ascontiguousarray(nodes.reshape(n0 * n1, 3)), grid=(n0, n1)
+    )
+
+
+def sphere_from_mask(
+    mask: Any, affine: Any, *, grid: tuple[int, int] = (24, 48)
+) -> LatticeSurface:
+    """A closed sphere-like surface: cylinder topology with both end rings at poles.
+
+    Rays from the mask's centroid in the directions of polar angle
+    ``theta_i = pi i / (n_rings - 1)`` from the narrow end (ring 0, the
+    apex) to the other end (the last ring, the centre of a ventricle's base)
+    and azimuth ``psi_j``, each stopping at the mask's first exit. Suits
+    star-shaped regions such as a ventricular cavity; the base plane is part
+    of the surface, so its motion is tracked and the volume is closed.
+    """
+    m, a, centre, axis, e1, e2, _, _ = _principal_frame(mask, affine)
+    n0 = as_count("grid[0]", grid[0], low=3)
+    n1 = as_count("grid[1]", grid[1], low=3)
+    theta = np.pi * np.arange(n0) / (n0 - 1)
+    psi = 2.0 * np.pi * np.arange(n1) / n1
+    around = np.cos(psi)[:, None] * e1 + np.sin(psi)[:, None] * e2
+    directions = (
+        -np.cos(theta)[:, None, None] * axis
+        + np.sin(theta)[:, None, None] * around[None]
+    )
+    radius = _cast(m, a, centre, directions)
+    nodes = centre + radius[..., None] * directions
     return LatticeSurface(
         nodes=np.ascontiguousarray(nodes.reshape(n0 * n1, 3)), grid=(n0, n1)
     )
