@@ -18,6 +18,7 @@ from modalmotion.imaging.surface import (
     LatticeSurface,
     cylinder_faces,
     cylinder_from_mask,
+    sphere_from_mask,
 )
 
 __all__ = [

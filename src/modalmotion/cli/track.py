@@ -1,0 +1,215 @@
+"""``modalmotion track``: fit and track a lattice surface through a 3D+time sequence."""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import scipy.ndimage as ndi
+from rich.console import Console
+from rich.progress import Progress
+from rich.table import Table
+
+from modalmotion.cli.options import parse_shape
+from modalmotion.core import Lattice
+from modalmotion.errors import InputError
+from modalmotion.imaging import (
+    canny_edges,
+    cylinder_from_mask,
+    edge_map,
+    fit_surface,
+    sphere_from_mask,
+)
+from modalmotion.imaging.analysis import motion_spectrum
+from modalmotion.io import refuse_overwrite, save_json, save_npz
+from modalmotion.io.images import load_volume, open_sequence
+
+__all__ = ["register"]
+
+
+def _seed_mask(
+    frame: np.ndarray, affine: np.ndarray, seed: str, threshold: float | None
+) -> Any:
+    try:
+        point = np.array([float(v) for v in seed.split(",")])
+    except ValueError:
+        raise InputError(f"--seed {seed!r} is not x,y,z in mm") from None
+    if point.shape != (3,):
+        raise InputError(f"--seed {seed!r} must be three numbers x,y,z (mm)")
+    ijk = np.rint(np.linalg.solve(affine, np.append(point, 1.0))[:3]).astype(int)
+    if np.any(ijk < 0) or np.any(ijk >= np.array(frame.shape)):
+        raise InputError(f"--seed {seed!r} (voxel {ijk.tolist()}) is outside the image")
+    smooth = ndi.gaussian_filter(frame, 1.0)
+    level = 0.5 * float(smooth[tuple(ijk)]) if threshold is None else float(threshold)
+    labels, _ = ndi.label(smooth > level)
+    if labels[tuple(ijk)] == 0:
+        raise InputError(f"--seed {seed!r} lies below the threshold {level:.4g}")
+    return ndi.binary_fill_holes(labels == labels[tuple(ijk)])
+
+
+def run_track(args: argparse.Namespace) -> int:
+    """Track a surface through the sequence and write track.npz and summary.json."""
+    out = Path(args.out)
+    outputs = [out / "track.npz", out / "summary.json"]
+    inputs = [args.sequence] + ([args.mask] if args.mask else [])
+    refuse_overwrite(outputs, inputs)  # type: ignore[arg-type]
+    if (args.mask is None) == (args.seed is None):
+        raise InputError("give exactly one of --mask MASK or --seed x,y,z")
+    seq = open_sequence(args.sequence)
+    grid = parse_shape(args.grid)
+    if len(grid) != 2:
+        raise InputError(f"--grid {args.grid!r} must be two sizes, rings x around")
+    first = seq.frame(0)
+    if args.mask is not None:
+        mask, mask_affine = load_volume(args.mask)
+        if mask.shape != seq.shape or not np.allclose(
+            mask_affine, seq.affine, atol=1e-4
+        ):
+            raise InputError(
+                f"--mask {args.mask!r} is on another grid (shape {mask.shape}) than "
+                f"the sequence (shape {seq.shape}); give a mask on the first frame's "
+                "grid"
+            )
+        region = mask > 0.5
+    else:
+        region = _seed_mask(first, seq.affine, args.seed, args.threshold)
+    start = (sphere_from_mask if args.topology == "sphere" else cylinder_from_mask)(
+        region, seq.affine, grid=grid
+    )
+    lattice = Lattice.cylinder(*grid, stiffness=args.stiffness or 1e-300)
+    if not 1 <= args.modes <= lattice.n_nodes:
+        raise InputError(f"--modes {args.modes} is outside 1..{lattice.n_nodes}")
+    modes = lattice.lowest_modes(args.modes)
+    sigma = args.sigma * float(seq.spacing.max())
+    out.mkdir(parents=True, exist_ok=True)
+    nodes, distances, q, elapsed = [], [], None, []
+    console = Console(highlight=False)
+    status = 0
+    with Progress(console=console, transient=True) as progress:
+        task = progress.add_task("tracking frames", total=seq.n_frames)
+        try:
+            for t in range(seq.n_frames):
+                t0 = time.perf_counter()
+                frame = first if t == 0 else seq.frame(t)
+                edges, _ = canny_edges(
+                    frame, seq.affine, sigma=sigma, low=0.1, high=0.25
+                )
+                fit = fit_surface(
+                    start,
+                    edge_map(edges, seq.affine),
+                    modes=modes,
+                    stiffness=args.stiffness,
+                    q0=q,
+                )
+                q = fit.amplitudes
+                nodes.append(fit.surface.nodes.copy())
+                distances.append(fit.mean_distance)
+                elapsed.append(time.perf_counter() - t0)
+                progress.update(task, completed=t + 1)
+        except KeyboardInterrupt:
+            status = 130
+    if not nodes:
+        raise InputError(
+            "interrupted before the first frame was tracked; nothing written"
+        )
+    x = np.array(nodes)
+    times = np.arange(len(nodes)) * seq.frame_duration
+    volumes = np.array([start.moved(xt - start.nodes).volume() / 1e3 for xt in x])
+    summary: dict[str, Any] = {
+        "sequence": str(args.sequence),
+        "frames_tracked": len(nodes),
+        "frames_total": seq.n_frames,
+        "topology": args.topology,
+        "grid": list(grid),
+        "modes": args.modes,
+        "volumes_ml": volumes.tolist(),
+        "edv_ml": float(volumes.max()),
+        "esv_ml": float(volumes.min()),
+        "ejection_fraction_percent": float(100 * (1 - volumes.min() / volumes.max())),
+        "mean_edge_distance_mm": distances,
+        "seconds_per_frame": float(np.median(elapsed)),
+    }
+    if len(nodes) > 1 and np.ptp(x, axis=0).max() > 0:
+        spectrum = motion_spectrum(lattice, x)
+        summary["modes_for_95_percent"] = spectrum.modes_for(0.95)
+        summary["modes_for_99_percent"] = spectrum.modes_for(0.99)
+    save_npz(
+        outputs[0],
+        nodes=x,
+        faces=start.faces(),
+        grid=np.array(grid),
+        topology=np.array(args.topology),
+        times=times,
+        volumes_ml=volumes,
+    )
+    save_json(outputs[1], summary)
+    table = Table(title=f"tracked {len(nodes)} of {seq.n_frames} frames")
+    table.add_column("quantity")
+    table.add_column("value", justify="right")
+    for name in (
+        "edv_ml",
+        "esv_ml",
+        "ejection_fraction_percent",
+        "modes_for_95_percent",
+        "modes_for_99_percent",
+        "seconds_per_frame",
+    ):
+        if name in summary:
+            value = summary[name]
+            table.add_row(
+                name, f"{value:.4g}" if isinstance(value, float) else str(value)
+            )
+    console.print(table)
+    for path in outputs:
+        console.print(f"wrote {path}")
+    if status:
+        console.print(f"interrupted: the {len(nodes)} frames done were saved")
+    return status
+
+
+def register(sub: Any) -> None:
+    """Add the ``track`` subcommand."""
+    p = sub.add_parser(
+        "track",
+        help="fit and track a lattice surface through a 3D+time sequence",
+        description="Fit a lattice surface (modal model, image forces toward 3D edges) "
+        "to the first frame from a mask or a seed, and track it through the sequence; "
+        "writes DIR/track.npz and DIR/summary.json.",
+    )
+    p.add_argument("sequence", metavar="SEQ", help="4D NIfTI sequence (X, Y, Z, T)")
+    p.add_argument(
+        "--mask", help="binary mask of the region in the first frame (same grid)"
+    )
+    p.add_argument("--seed", help="a point inside the region, x,y,z in mm")
+    p.add_argument(
+        "--threshold",
+        type=float,
+        help="intensity threshold with --seed (default half the seed's)",
+    )
+    p.add_argument(
+        "--topology",
+        choices=["cylinder", "sphere"],
+        default="sphere",
+        help="sphere: closed (poles at both ends; default); cylinder: open end",
+    )
+    p.add_argument(
+        "--grid", default="24x48", help="rings x nodes around (default 24x48)"
+    )
+    p.add_argument("--modes", type=int, default=60, help="number of modes (default 60)")
+    p.add_argument(
+        "--stiffness",
+        type=float,
+        default=0.02,
+        help="spring stiffness relative to the image force (default 0.02)",
+    )
+    p.add_argument(
+        "--sigma",
+        type=float,
+        default=1.0,
+        help="edge smoothing in voxels (default 1.0)",
+    )
+    p.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    p.set_defaults(run=run_track)

@@ -1,0 +1,96 @@
+import json
+
+import numpy as np
+import pytest
+
+from modalmotion.cli.main import main
+from modalmotion.io.images import save_volume
+
+
+@pytest.fixture(scope="module")
+def phantom(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("phantom")
+    seq = folder / "seq.nii.gz"
+    assert (
+        main(["phantom", "heart", "--out", str(seq), "--frames", "4", "--size", "40"])
+        == 0
+    )
+    return folder
+
+
+def test_track_writes_nodes_and_summary(capsys, phantom, tmp_path):
+    out = tmp_path / "run"
+    code = main(
+        [
+            "track",
+            str(phantom / "seq.nii.gz"),
+            "--mask",
+            str(phantom / "seq_mask0.nii.gz"),
+            "--grid",
+            "12x24",
+            "--modes",
+            "30",
+            "--out",
+            str(out),
+        ]
+    )
+    text = capsys.readouterr().out
+    assert code == 0
+    assert "tracked 4 of 4 frames" in text
+    with np.load(out / "track.npz") as f:
+        assert f["nodes"].shape == (4, 12 * 24, 3)
+        assert f["faces"].shape == (2 * 11 * 24, 3)
+        assert f["grid"].tolist() == [12, 24]
+        assert f["times"].shape == (4,)
+    summary = json.loads((out / "summary.json").read_text())
+    for key in (
+        "volumes_ml",
+        "edv_ml",
+        "esv_ml",
+        "ejection_fraction_percent",
+        "modes_for_95_percent",
+        "modes_for_99_percent",
+        "seconds_per_frame",
+    ):
+        assert key in summary
+    assert len(summary["volumes_ml"]) == 4
+    assert summary["edv_ml"] == pytest.approx(120.0, rel=0.15)
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--seed", "500,0,0"], "is outside the image"),
+        ([], "give exactly one of --mask MASK or --seed"),
+        (["--seed", "0,0"], "must be three numbers"),
+        (["--mask", "WRONGGRID"], "is on another grid"),
+        (["--mask", "MASK", "--modes", "0"], "--modes 0 is outside"),
+    ],
+)
+def test_track_bad_input(capsys, phantom, tmp_path, extra, message):
+    wrong = tmp_path / "wrong.nii.gz"
+    save_volume(wrong, np.ones((5, 5, 5), dtype=np.uint8), np.eye(4))
+    extra = [str(wrong) if v == "WRONGGRID" else v for v in extra]
+    extra = [str(phantom / "seq_mask0.nii.gz") if v == "MASK" else v for v in extra]
+    code = main(
+        ["track", str(phantom / "seq.nii.gz"), *extra, "--out", str(tmp_path / "o")]
+    )
+    err = capsys.readouterr().err
+    assert code == 2
+    assert message in err
+    assert not (tmp_path / "o" / "summary.json").exists()
+
+
+def test_track_refuses_a_3d_input(capsys, phantom, tmp_path):
+    code = main(
+        [
+            "track",
+            str(phantom / "seq_mask0.nii.gz"),
+            "--seed",
+            "0,0,0",
+            "--out",
+            str(tmp_path / "o"),
+        ]
+    )
+    assert code == 2
+    assert "must be 4D" in capsys.readouterr().err
