@@ -94,3 +94,44 @@ def test_track_refuses_a_3d_input(capsys, phantom, tmp_path):
     )
     assert code == 2
     assert "must be 4D" in capsys.readouterr().err
+
+
+def test_analyze_writes_the_modal_analysis(capsys, phantom, tmp_path):
+    out = tmp_path / "run"
+    assert (
+        main(
+            [
+                "track",
+                str(phantom / "seq.nii.gz"),
+                "--mask",
+                str(phantom / "seq_mask0.nii.gz"),
+                "--grid",
+                "12x24",
+                "--modes",
+                "30",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
+    capsys.readouterr()
+    assert main(["analyze", str(out), "--modes", "30"]) == 0
+    text = capsys.readouterr().out
+    assert "95 % of the energy" in text
+    summary = json.loads((out / "summary.json").read_text())
+    assert 1 <= summary["modes_for_95_percent"] <= summary["modes_for_99_percent"] <= 30
+    assert "edv_ml" in summary  # the track summary is kept
+    with np.load(out / "analysis.npz") as f:
+        assert f["amplitudes"].shape == (4, 30, 3)
+        assert f["cumulative"][-1] == pytest.approx(1.0)
+    assert (out / "dominant_modes.png").exists()
+    assert (out / "error_vs_modes.png").exists()
+
+
+def test_analyze_bad_folder(capsys, tmp_path):
+    assert main(["analyze", str(tmp_path)]) == 2
+    assert "has no track.npz" in capsys.readouterr().err
+    np.savez(tmp_path / "track.npz", nodes=np.zeros((2, 5, 3)))
+    assert main(["analyze", str(tmp_path)]) == 2
+    assert "lacks 'grid'" in capsys.readouterr().err
