@@ -96,6 +96,68 @@ def _dynamics(out: Path, files: list[str]) -> dict[str, Any]:
     }
 
 
+def _heart(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
+    """Track the phantom's endocardium and analyse its motion in modal space."""
+    from modalmotion.imaging import (
+        HeartPhantom,
+        canny_edges,
+        edge_map,
+        heart_phantom,
+        sphere_from_mask,
+        track_surface,
+    )
+    from modalmotion.imaging.analysis import motion_spectrum
+    from modalmotion.io.figures import plot_truncation_error
+
+    frames, size = (6, 40) if quick else (10, 64)
+    images, affine, mask0, truth = heart_phantom(frames=frames, size=size, rng=0)
+    voxel = float(np.diag(affine)[0])
+    maps = (
+        edge_map(
+            canny_edges(images[..., t], affine, sigma=voxel, low=0.1, high=0.25)[0],
+            affine,
+        )
+        for t in range(frames)
+    )
+    start = sphere_from_mask(mask0, affine)
+    fits = track_surface(start, maps, n_modes=60, stiffness=0.02)
+    volumes = np.array([f.surface.volume() / 1e3 for f in fits])
+    lattice = Lattice.cylinder(*start.grid)
+    tracked = motion_spectrum(lattice, np.array([f.surface.nodes for f in fits]))
+    h = np.linspace(0, 1, start.grid[0])[:, None]
+    psi = np.linspace(0, 2 * np.pi, start.grid[1], endpoint=False)[None, :]
+    true_nodes = np.array(
+        [
+            HeartPhantom().material_points(0.0, h, psi, t / 20).reshape(-1, 3)
+            for t in range(20)
+        ]
+    )
+    true = motion_spectrum(lattice, true_nodes)
+    plot_truncation_error(
+        {
+            "true material motion": true.rms_error_mm / true.rms_displacement_mm,
+            "tracked nodes": tracked.rms_error_mm / tracked.rms_displacement_mm,
+        },
+        out / "heart_error_vs_modes.png",
+        title="heart phantom: relative RMS error against the number of modes",
+    )
+    files.append("heart_error_vs_modes.png")
+    true_ef = 1 - truth.volumes_ml.min() / truth.volumes_ml.max()
+    return {
+        "frames": frames,
+        "voxel_mm": voxel,
+        "volumes_ml": volumes.tolist(),
+        "true_volumes_ml": truth.volumes_ml.tolist(),
+        "ejection_fraction_percent": float(100 * (1 - volumes.min() / volumes.max())),
+        "true_ejection_fraction_percent": float(100 * true_ef),
+        "true_motion_modes_for_95_99": [true.modes_for(0.95), true.modes_for(0.99)],
+        "tracked_motion_modes_for_95_99": [
+            tracked.modes_for(0.95),
+            tracked.modes_for(0.99),
+        ],
+    }
+
+
 def _phonons(out: Path, files: list[str]) -> None:
     """Branches of the bundled coupling examples along the usual paths."""
     from modalmotion.core.dynmat import Couplings, bands, kpath
@@ -150,7 +212,7 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
     }
     fast_shape = (128, 128) if quick else (512, 512)
     with Progress(console=console, transient=True) as progress:
-        task = progress.add_task("demo", total=7)
+        task = progress.add_task("demo", total=8)
 
         progress.update(task, description="lowest modes, checked against eigsh/eigh")
         modes_summary = {}
@@ -256,6 +318,10 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
         _phonons(out, summary["files"])
         progress.advance(task)
 
+        progress.update(task, description="heart phantom: track and modal analysis")
+        summary["heart"] = _heart(out, summary["files"], quick=quick)
+        progress.advance(task)
+
         progress.update(task, description="summary")
         save_json(out / "summary.json", summary)
         summary["files"].append("summary.json")
@@ -300,6 +366,14 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
             str(info["p_for_1_percent_error"]),
         )
     console.print(t)
+    heart = summary["heart"]
+    console.print(
+        f"heart phantom ({heart['frames']} frames, {heart['voxel_mm']:.3g} mm voxels): "
+        f"tracked EF {heart['ejection_fraction_percent']:.1f} % (truth "
+        f"{heart['true_ejection_fraction_percent']:.1f} %); modes for 95/99 % of the "
+        f"motion: true {heart['true_motion_modes_for_95_99']}, tracked "
+        f"{heart['tracked_motion_modes_for_95_99']}"
+    )
     console.print(
         f"wrote {len(summary['files'])} files to {out}/ (open {out / 'summary.json'})"
     )
