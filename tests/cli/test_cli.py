@@ -4,16 +4,11 @@ import sys
 
 import numpy as np
 import pytest
+from clitools import run
 from numpy.testing import assert_allclose, assert_array_equal
 
 from modalmotion import Lattice
 from modalmotion.cli.main import main
-
-
-def run(capsys, *argv):
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def test_modes_json(capsys):

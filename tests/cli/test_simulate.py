@@ -1,16 +1,10 @@
 import numpy as np
 import pytest
+from clitools import run
 from numpy.testing import assert_allclose
 
 from modalmotion import Lattice
-from modalmotion.cli.main import main
 from modalmotion.dynamics import damping_coefficients, simulate
-
-
-def run(capsys, *argv):
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def test_simulate_writes_the_run_and_matches_the_library(capsys, tmp_path):

@@ -1,4 +1,7 @@
+import contextlib
+import io
 import json
+import shutil
 
 import numpy as np
 import pytest
@@ -18,23 +21,31 @@ def phantom(tmp_path_factory):
     return folder
 
 
-def test_track_writes_nodes_and_summary(capsys, phantom, tmp_path):
-    out = tmp_path / "run"
-    code = main(
-        [
-            "track",
-            str(phantom / "seq.nii.gz"),
-            "--mask",
-            str(phantom / "seq_mask0.nii.gz"),
-            "--grid",
-            "12x24",
-            "--modes",
-            "30",
-            "--out",
-            str(out),
-        ]
-    )
-    text = capsys.readouterr().out
+@pytest.fixture(scope="module")
+def tracked(phantom, tmp_path_factory):
+    """A 12x24 surface tracked through the phantom: (exit code, stdout, folder)."""
+    out = tmp_path_factory.mktemp("tracked") / "run"
+    stdout = io.StringIO()
+    with contextlib.redirect_stdout(stdout):
+        code = main(
+            [
+                "track",
+                str(phantom / "seq.nii.gz"),
+                "--mask",
+                str(phantom / "seq_mask0.nii.gz"),
+                "--grid",
+                "12x24",
+                "--modes",
+                "30",
+                "--out",
+                str(out),
+            ]
+        )
+    return code, stdout.getvalue(), out
+
+
+def test_track_writes_nodes_and_summary(tracked):
+    code, text, out = tracked
     assert code == 0
     assert "tracked 4 of 4 frames" in text
     with np.load(out / "track.npz") as f:
@@ -96,26 +107,9 @@ def test_track_refuses_a_3d_input(capsys, phantom, tmp_path):
     assert "must be 4D" in capsys.readouterr().err
 
 
-def test_analyze_writes_the_modal_analysis(capsys, phantom, tmp_path):
+def test_analyze_writes_the_modal_analysis(capsys, tracked, tmp_path):
     out = tmp_path / "run"
-    assert (
-        main(
-            [
-                "track",
-                str(phantom / "seq.nii.gz"),
-                "--mask",
-                str(phantom / "seq_mask0.nii.gz"),
-                "--grid",
-                "12x24",
-                "--modes",
-                "30",
-                "--out",
-                str(out),
-            ]
-        )
-        == 0
-    )
-    capsys.readouterr()
+    shutil.copytree(tracked[2], out)  # analyze writes into the folder: work on a copy
     assert main(["analyze", str(out), "--modes", "30"]) == 0
     text = capsys.readouterr().out
     assert "95 % of the energy" in text

@@ -43,7 +43,7 @@ def _load_track(folder: Path) -> dict[str, Any]:
 
 def run_analyze(args: argparse.Namespace) -> int:
     """Energy spectrum, modes for 95/99 %, errors against p, dominant amplitudes."""
-    from modalmotion.io.figures import plot_amplitudes, plot_truncation_error
+    from modalmotion.io.figures import plot_dominant_modes, plot_truncation_error
 
     folder = Path(args.folder)
     data = _load_track(folder)
@@ -62,13 +62,10 @@ def run_analyze(args: argparse.Namespace) -> int:
     modes = lattice.lowest_modes(min(p, lattice.n_nodes))
     u = nodes - nodes[:1]
     amplitudes = np.stack([modes.project(ut) for ut in u])  # (T, p, 3)
-    magnitude = np.linalg.norm(amplitudes, axis=-1).T
-    top = np.argsort(-magnitude.max(axis=1), kind="stable")[:6]
-    labels = [f"mode {i} ({', '.join(map(str, modes.wavenumbers[i]))})" for i in top]
-    plot_amplitudes(
+    plot_dominant_modes(
         times,
-        magnitude[top],
-        labels,
+        amplitudes,
+        modes,
         folder / "dominant_modes.png",
         title="dominant modal amplitudes over the cycle",
     )

@@ -57,7 +57,7 @@ def _smooth_field(shape: tuple[int, ...], rng: np.random.Generator) -> np.ndarra
 def _dynamics(out: Path, files: list[str]) -> dict[str, Any]:
     """Tap the centre of a 32x32 membrane and let 40 damped modes ring down."""
     from modalmotion.dynamics import damping_coefficients, simulate, static_response
-    from modalmotion.io.figures import plot_amplitudes, plot_energy
+    from modalmotion.io.figures import plot_dominant_modes, plot_energy
 
     lat = Lattice.plane(32, 32)
     modes = lat.lowest_modes(40)
@@ -69,13 +69,10 @@ def _dynamics(out: Path, files: list[str]) -> dict[str, Any]:
     force = (times <= 2.0).astype(float)[:, None, None] * tap[None]
     damping = damping_coefficients(modes.omega2, alpha=0.02, beta=0.05)
     traj = simulate(modes, dt=dt, n_steps=steps, force=force, damping=damping)
-    magnitude = np.linalg.norm(traj.amplitudes, axis=-1).T
-    top = np.argsort(-magnitude.max(axis=1), kind="stable")[:6]
-    labels = [f"mode {i} ({', '.join(map(str, modes.wavenumbers[i]))})" for i in top]
-    plot_amplitudes(
+    plot_dominant_modes(
         times,
-        magnitude[top],
-        labels,
+        traj.amplitudes,
+        modes,
         out / "dynamics_amplitudes.png",
         title="membrane 32x32 tapped at its centre: dominant modes",
     )

@@ -9,8 +9,8 @@ from typing import Any
 import numpy as np
 from rich.console import Console
 from rich.progress import Progress
-from rich.table import Table
 
+from modalmotion.cli._output import print_summary
 from modalmotion.errors import InputError
 from modalmotion.imaging import heart_phantom
 from modalmotion.io import save_npz
@@ -56,9 +56,6 @@ def run_phantom(args: argparse.Namespace) -> int:
     save_sequence(out, images, affine, frame_duration=duration)
     save_volume(mask_path, mask0, affine)
     save_npz(truth_path, affine=affine, **truth.as_arrays())
-    table = Table(title=f"heart phantom {images.shape[:3]} x {images.shape[3]} frames")
-    table.add_column("quantity")
-    table.add_column("value", justify="right")
     v = truth.volumes_ml
     thickening = truth.wall_thickness.max() / truth.wall_thickness[0] - 1
     shortening = 1 - truth.long_axis_length.min() / truth.long_axis_length[0]
@@ -70,11 +67,12 @@ def run_phantom(args: argparse.Namespace) -> int:
         ("long-axis shortening", f"{100 * shortening:.0f} %"),
         ("twist (deg)", f"{truth.params['twist']:.1f}"),
     ]
-    for name, value in rows:
-        table.add_row(name, str(value))
-    console.print(table)
-    for path in (out, mask_path, truth_path):
-        console.print(f"wrote {path}")
+    print_summary(
+        console,
+        f"heart phantom {images.shape[:3]} x {images.shape[3]} frames",
+        rows,
+        (out, mask_path, truth_path),
+    )
     return 0
 
 

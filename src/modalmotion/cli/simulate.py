@@ -10,8 +10,8 @@ from typing import Any
 import numpy as np
 from rich.console import Console
 from rich.progress import Progress
-from rich.table import Table
 
+from modalmotion.cli._output import print_summary
 from modalmotion.cli.options import add_lattice_options, check_count, lattice_from_args
 from modalmotion.core import Lattice
 from modalmotion.dynamics import (
@@ -109,23 +109,14 @@ def _save_run(path: str, traj: ModalTrajectory, lattice: Lattice) -> None:
 
 
 def _plots(out: Path, traj: ModalTrajectory) -> list[Path]:
-    from modalmotion.io.figures import plot_amplitudes, plot_energy
+    from modalmotion.io.figures import plot_dominant_modes, plot_energy
 
-    magnitude = np.linalg.norm(traj.amplitudes, axis=-1).T  # (p, T)
-    top = np.argsort(-magnitude.max(axis=1), kind="stable")[
-        : min(6, magnitude.shape[0])
-    ]
-    labels = [
-        f"mode {i} ({', '.join(map(str, traj.modes.wavenumbers[i]))}) "
-        f"w={traj.modes.omega[i]:.3g}"
-        for i in top
-    ]
     stem = out.with_suffix("")
     return [
-        plot_amplitudes(
+        plot_dominant_modes(
             traj.times,
-            magnitude[top],
-            labels,
+            traj.amplitudes,
+            traj.modes,
             stem.with_name(stem.name + "_amplitudes.png"),
             title="dominant modal amplitudes",
         ),
@@ -196,24 +187,20 @@ def run_simulate(args: argparse.Namespace) -> int:
     written = [Path(args.out)]
     if args.plot:
         written += _plots(Path(args.out), traj)
-    table = Table(
-        title=f"{lattice.topology} {'x'.join(map(str, lattice.shape))}, "
-        f"{p} modes, {args.method} step"
-    )
-    table.add_column("quantity")
-    table.add_column("value", justify="right")
     disp = np.linalg.norm(traj.displacement(-1), axis=1)
-    for name, value in (
-        ("steps done", f"{traj.times.size - 1} of {args.steps}"),
-        ("dt", f"{dt:g}"),
-        ("final time", f"{traj.times[-1]:g}"),
-        ("final energy", f"{traj.energy[-1]:.6g}"),
-        ("max |U| at the end", f"{disp.max():.6g}"),
-    ):
-        table.add_row(name, value)
-    console.print(table)
-    for path in written:
-        console.print(f"wrote {path}")
+    print_summary(
+        console,
+        f"{lattice.topology} {'x'.join(map(str, lattice.shape))}, "
+        f"{p} modes, {args.method} step",
+        [
+            ("steps done", f"{traj.times.size - 1} of {args.steps}"),
+            ("dt", f"{dt:g}"),
+            ("final time", f"{traj.times[-1]:g}"),
+            ("final energy", f"{traj.energy[-1]:.6g}"),
+            ("max |U| at the end", f"{disp.max():.6g}"),
+        ],
+        written,
+    )
     if status:
         console.print("interrupted: the steps done were saved")
     return status

@@ -11,8 +11,8 @@ import numpy as np
 import scipy.ndimage as ndi
 from rich.console import Console
 from rich.progress import Progress
-from rich.table import Table
 
+from modalmotion.cli._output import print_summary
 from modalmotion.cli.options import parse_shape
 from modalmotion.core import Lattice
 from modalmotion.errors import InputError
@@ -146,25 +146,20 @@ def run_track(args: argparse.Namespace) -> int:
         volumes_ml=volumes,
     )
     save_json(outputs[1], summary)
-    table = Table(title=f"tracked {len(nodes)} of {seq.n_frames} frames")
-    table.add_column("quantity")
-    table.add_column("value", justify="right")
-    for name in (
+    keys = (
         "edv_ml",
         "esv_ml",
         "ejection_fraction_percent",
         "modes_for_95_percent",
         "modes_for_99_percent",
         "seconds_per_frame",
-    ):
-        if name in summary:
-            value = summary[name]
-            table.add_row(
-                name, f"{value:.4g}" if isinstance(value, float) else str(value)
-            )
-    console.print(table)
-    for path in outputs:
-        console.print(f"wrote {path}")
+    )
+    print_summary(
+        console,
+        f"tracked {len(nodes)} of {seq.n_frames} frames",
+        [(k, summary[k]) for k in keys if k in summary],
+        outputs,
+    )
     if status:
         console.print(f"interrupted: the {len(nodes)} frames done were saved")
     return status

@@ -26,6 +26,7 @@ import scipy.ndimage as ndi
 from modalmotion._typing import BoolArray, FloatArray, IntArray
 from modalmotion.core._validate import as_non_negative, as_positive
 from modalmotion.errors import InputError
+from modalmotion.imaging._masks import as_region
 
 __all__ = ["EdgeMap", "canny_edges", "edge_map", "mask_boundary"]
 
@@ -131,12 +132,7 @@ def canny_edges(
 
 def mask_boundary(mask: Any) -> BoolArray:
     """The voxels of a binary mask that touch its outside (6-neighbourhood)."""
-    m = np.asarray(mask)
-    if m.ndim != 3:
-        raise InputError(f"mask of shape {m.shape} must be 3D (X, Y, Z)")
-    m = m.astype(bool)
-    if not m.any() or m.all():
-        raise InputError("mask is empty or all foreground; it must outline a region")
+    m = as_region(mask)
     return np.asarray(m & ~ndi.binary_erosion(m, border_value=0))
 
 

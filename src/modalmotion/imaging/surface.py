@@ -22,6 +22,7 @@ from modalmotion._typing import FloatArray, IntArray
 from modalmotion.core import Lattice
 from modalmotion.core._validate import as_count
 from modalmotion.errors import InputError
+from modalmotion.imaging._masks import as_region
 
 __all__ = ["LatticeSurface", "cylinder_faces", "cylinder_from_mask", "sphere_from_mask"]
 
@@ -109,12 +110,7 @@ def _principal_frame(
     Any, FloatArray, FloatArray, FloatArray, FloatArray, FloatArray, float, float
 ]:
     """Mask, affine, centroid, axis (narrow end first), e1, e2 and the axial extent."""
-    m = np.asarray(mask)
-    if m.ndim != 3:
-        raise InputError(f"mask of shape {m.shape} must be 3D (X, Y, Z)")
-    m = m.astype(bool)
-    if not m.any() or m.all():
-        raise InputError("mask is empty or all foreground; it must outline a region")
+    m = as_region(mask)
     a = np.asarray(affine, dtype=np.float64)
     if a.shape != (4, 4):
         raise InputError(f"affine of shape {a.shape} must be 4x4")

@@ -18,6 +18,7 @@ __all__ = [
     "plot_amplitudes",
     "plot_branches",
     "plot_dispersion",
+    "plot_dominant_modes",
     "plot_energy",
     "plot_mode_shapes",
     "plot_truncation_error",
@@ -126,6 +127,29 @@ def plot_amplitudes(
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, loc="upper right")
     return _save(fig, path)
+
+
+def plot_dominant_modes(
+    times: np.ndarray,
+    amplitudes: np.ndarray,
+    modes: ModeSet,
+    path: str | os.PathLike[str],
+    *,
+    title: str,
+    count: int = 6,
+) -> Path:
+    """Plot ``|q_i(t)|`` of the ``count`` modes with the largest peak amplitude.
+
+    ``amplitudes`` is ``(T, p, C)``; each line is labelled with the mode's wave
+    numbers and angular frequency.
+    """
+    magnitude = np.linalg.norm(amplitudes, axis=-1).T  # (p, T)
+    top = np.argsort(-magnitude.max(axis=1), kind="stable")[:count]
+    labels = [
+        f"mode {i} ({', '.join(map(str, modes.wavenumbers[i]))}) w={modes.omega[i]:.3g}"
+        for i in top
+    ]
+    return plot_amplitudes(times, magnitude[top], labels, path, title=title)
 
 
 def plot_energy(
