@@ -2,6 +2,7 @@ import contextlib
 import io
 import json
 import shutil
+import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
@@ -42,6 +43,28 @@ def tracked(phantom, tmp_path_factory):
             ]
         )
     return code, stdout.getvalue(), out
+
+
+def test_track_writes_a_paraview_series(tracked):
+    vtk = pytest.importorskip("vtk", reason="VTK (the peers extra) reads the .vtp")
+    from vtk.util.numpy_support import vtk_to_numpy
+
+    _, _, out = tracked
+    root = ET.parse(out / "surface.pvd").getroot()
+    files = [d.get("file") for d in root.iter("DataSet")]
+    assert len(files) == 4
+    with np.load(out / "track.npz") as f:
+        nodes = f["nodes"]
+    for t, name in enumerate(files):
+        reader = vtk.vtkXMLPolyDataReader()
+        reader.SetFileName(str(out / name))
+        reader.Update()
+        poly = reader.GetOutput()
+        np.testing.assert_array_equal(
+            vtk_to_numpy(poly.GetPoints().GetData()), nodes[t]
+        )
+        u = vtk_to_numpy(poly.GetPointData().GetArray("displacement"))
+        np.testing.assert_allclose(u, nodes[t] - nodes[0])
 
 
 def test_track_writes_nodes_and_summary(tracked):

@@ -3,6 +3,8 @@
 import numpy as np
 import pytest
 import scipy.ndimage as ndi
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from modalmotion import InputError
@@ -120,3 +122,53 @@ def test_phantom_endocardium_is_found():
 def test_bad_input(call, message):
     with pytest.raises(InputError, match=message):
         call()
+
+
+@pytest.mark.parametrize("offset", [0.0, 0.23, -0.41, 0.5])
+def test_subvoxel_edge_points_find_a_planted_plane(offset):
+    # a blurred step at x = offset (voxels): edge points at the step, normals along x
+    affine, xyz = grid((24, 12, 12), (1.0, 1.0, 1.0))
+    image = np.zeros(xyz.shape[:3])
+    sub = (np.arange(8) + 0.5) / 8 - 0.5
+    for s in sub:  # partial volume along x
+        image += (xyz[..., 0] + s < offset) / len(sub)
+    edges, grad = canny_edges(image, affine, sigma=1.0)
+    emap = edge_map(edges, affine, gradient=grad)
+    inner = np.all(np.abs(emap.points[:, 1:]) < 3, axis=1)
+    assert_allclose(emap.points[inner, 0], offset, atol=0.05)
+    assert_allclose(emap.normals[inner], [[-1.0, 0.0, 0.0]] * inner.sum(), atol=1e-6)
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    start=st.tuples(*[st.floats(-4.0, 4.0)] * 3),
+    direction=st.tuples(*[st.floats(-1.0, 1.0)] * 3),
+    metric=st.sampled_from(["point", "plane"]),
+)
+def test_force_is_continuous(start, direction, metric):
+    affine, xyz = grid((24, 24, 24), (1.0, 1.2, 0.9))
+    r = np.linalg.norm(xyz, axis=-1)
+    edges, grad = canny_edges(ndi.gaussian_filter((r < 7).astype(float), 0.7), affine)
+    emap = edge_map(edges, affine, gradient=grad)
+    d = np.asarray(direction)
+    if np.linalg.norm(d) < 1e-3:
+        d = np.array([1.0, 0.0, 0.0])
+    t = np.linspace(0.0, 1.0, 401)[:, None]
+    path = np.asarray(start) + t * d / np.linalg.norm(d)
+    f = emap.force(path, metric=metric)
+    # steps of 2.5e-3 mm: a jump would show as a change of a voxel's size
+    assert np.abs(np.diff(f, axis=0)).max() < 0.1
+
+
+def test_linear_force_matches_force():
+    affine, xyz = grid((20, 20, 20), (1.0, 1.0, 1.0))
+    r = np.linalg.norm(xyz, axis=-1)
+    edges, grad = canny_edges((r < 6).astype(float), affine)
+    emap = edge_map(edges, affine, gradient=grad)
+    pts = np.random.default_rng(3).uniform(-5, 5, (30, 3))
+    a, b = emap.linear_force(pts, metric="plane")
+    assert_allclose(
+        np.einsum("nab,nb->na", a, pts), b - emap.force(pts, metric="plane")
+    )
+    assert_allclose(a, a.transpose(0, 2, 1))
+    assert np.all(np.linalg.eigvalsh(a) > -1e-12)  # positive semi-definite

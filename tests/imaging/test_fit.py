@@ -1,60 +1,52 @@
-"""Fitting and tracking the phantom's endocardium (known motion)."""
+"""Fitting a lattice surface: the modal Gauss-Newton step and fits to known shapes."""
 
 import numpy as np
 import pytest
-from scipy.spatial import cKDTree
+from numpy.testing import assert_allclose
 
-from modalmotion.imaging import (
-    HeartPhantom,
-    canny_edges,
-    cylinder_from_mask,
-    edge_map,
-    heart_phantom,
-)
-from modalmotion.imaging.fit import fit_surface, surface_normals, track_surface
+from modalmotion import InputError
+from modalmotion.core import Lattice
+from modalmotion.imaging import canny_edges, cylinder_from_mask, edge_map
+from modalmotion.imaging.fit import _modal_solve, fit_surface, surface_normals
 
 
-def true_endocardium(phase):
-    h = np.linspace(0, 1, 300)[:, None]
-    psi = np.linspace(0, 2 * np.pi, 400, endpoint=False)[None, :]
-    return cKDTree(HeartPhantom().material_points(0.0, h, psi, phase).reshape(-1, 3))
-
-
-@pytest.mark.slow
-def test_tracking_follows_the_true_endocardium():
-    frames = 10
-    images, affine, mask0, truth = heart_phantom(frames=frames, size=64, rng=0)
-    voxel = float(np.diag(affine)[0])
-    reference = cylinder_from_mask(mask0, affine)
-
-    def maps():
-        for t in range(frames):
-            edges, _ = canny_edges(
-                images[..., t], affine, sigma=voxel, low=0.1, high=0.25
-            )
-            yield edge_map(edges, affine)
-
-    fits = track_surface(reference, maps(), n_modes=60, stiffness=0.02)
-    assert len(fits) == frames
-    for t, fit in enumerate(fits):
-        assert fit.converged, t
-        distance, _ = true_endocardium(t / frames).query(fit.surface.nodes)
-        assert distance.mean() < 0.5 * voxel, (t, distance.mean() / voxel)
-    volumes = np.array([f.surface.volume() / 1e3 for f in fits])
-    assert volumes[0] == pytest.approx(truth.volumes_ml[0], rel=0.08)
-    # systole: the tracked volume falls with the true one
-    es = int(np.argmin(truth.volumes_ml))
-    assert volumes[es] == pytest.approx(truth.volumes_ml[es], rel=0.15)
-
-
-def test_fit_recovers_a_sphere_from_a_smaller_start():
-    shape = np.array([40, 40, 40])
+def sphere_image(radius, shape=(40, 40, 40)):
+    shape = np.array(shape)
     affine = np.diag([1.0, 1.0, 1.0, 1.0])
     affine[:3, 3] = -(shape - 1) / 2
     idx = np.indices(shape).reshape(3, -1).T
     xyz = (idx + affine[:3, 3]).reshape(*shape, 3)
-    r = np.linalg.norm(xyz, axis=-1)
-    edges, _ = canny_edges((r < 12).astype(float), affine, sigma=1.0)
+    # partial volume: 4^3 sub-samples per voxel
+    sub = (np.arange(4) + 0.5) / 4 - 0.5
+    img = np.zeros(tuple(shape))
+    for off in np.stack(np.meshgrid(sub, sub, sub, indexing="ij"), -1).reshape(-1, 3):
+        img += np.linalg.norm(xyz + off, axis=-1) < radius
+    return img / 64, affine, np.linalg.norm(xyz, axis=-1)
+
+
+def test_modal_step_solves_the_explicit_linear_system():
+    rng = np.random.default_rng(1)
+    modes = Lattice.cylinder(6, 8).lowest_modes(7)
+    phi = modes.vectors
+    n, p = phi.shape
+    a = rng.standard_normal((n, 3, 3))
+    a = a @ a.transpose(0, 2, 1)
+    b, x0 = rng.standard_normal((n, 3)), rng.standard_normal((n, 3))
+    diagonal, extra = rng.uniform(0.1, 1, 3 * p), rng.standard_normal((p, 3))
+    q = _modal_solve(phi, a, b, x0, diagonal, extra)
+    # reference: the 3N x 3p basis Phi (x) I3 and block-diagonal A, assembled densely
+    big_phi = np.kron(phi, np.eye(3))
+    big_a = np.zeros((3 * n, 3 * n))
+    for k in range(n):
+        big_a[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = a[k]
+    lhs = np.diag(diagonal) + big_phi.T @ big_a @ big_phi
+    rhs = big_phi.T @ (b.reshape(-1) - big_a @ x0.reshape(-1)) + extra.reshape(-1)
+    assert_allclose(q.reshape(-1), np.linalg.solve(lhs, rhs), rtol=1e-10, atol=1e-12)
+
+
+def test_point_fit_recovers_a_sphere_from_a_smaller_start():
+    img, affine, r = sphere_image(12.0)
+    edges, _ = canny_edges(img, affine, sigma=1.0)
     start = cylinder_from_mask(r < 9, affine, grid=(16, 32))
     fit = fit_surface(start, edge_map(edges, affine), n_modes=30, stiffness=0.0)
     radius = np.linalg.norm(fit.surface.nodes, axis=1)
@@ -65,26 +57,30 @@ def test_fit_recovers_a_sphere_from_a_smaller_start():
     assert np.all(np.einsum("ij,ij->i", normals, fit.surface.nodes) > 0)  # outward
 
 
-@pytest.mark.slow
-def test_closed_surface_tracks_the_ejection_fraction():
-    from modalmotion.imaging.surface import sphere_from_mask
+@pytest.mark.parametrize("radius", [10.3, 11.7, 12.5])
+def test_plane_fit_is_sub_voxel(radius):
+    # sub-voxel edge points + point-to-plane force: no voxel staircase
+    img, affine, r = sphere_image(radius)
+    edges, grad = canny_edges(img, affine, sigma=1.0)
+    start = cylinder_from_mask(r < radius - 3, affine, grid=(16, 32))
+    emap = edge_map(edges, affine, gradient=grad)
+    fit = fit_surface(start, emap, n_modes=40)
+    assert fit.converged
+    inner = fit.surface.nodes.reshape(16, 32, 3)[2:-2].reshape(-1, 3)  # off the rims
+    err = np.linalg.norm(inner, axis=1) - radius
+    # smoothing a curved boundary moves its edge inward by about sigma^2 / R
+    assert abs(err.mean() + 1.0 / radius) < 0.1, err.mean()
+    assert np.abs(err).max() < 0.4
 
-    frames = 10
-    images, affine, mask0, truth = heart_phantom(frames=frames, size=64, rng=0)
-    voxel = float(np.diag(affine)[0])
-    maps = [
-        edge_map(
-            canny_edges(images[..., t], affine, sigma=voxel, low=0.1, high=0.25)[0],
-            affine,
-        )
-        for t in range(frames)
-    ]
-    fits = track_surface(
-        sphere_from_mask(mask0, affine), maps, n_modes=60, stiffness=0.02
-    )
-    volumes = np.array([f.surface.volume() / 1e3 for f in fits])
-    true_ef = 1 - truth.volumes_ml.min() / truth.volumes_ml.max()
-    ef = 1 - volumes.min() / volumes.max()
-    assert abs(ef - true_ef) < 0.03
-    assert int(np.argmin(volumes)) == int(np.argmin(truth.volumes_ml))
-    assert volumes[0] == pytest.approx(truth.volumes_ml[0], rel=0.08)
+
+def test_fit_options_are_checked():
+    img, affine, r = sphere_image(8.0, shape=(24, 24, 24))
+    edges, _ = canny_edges(img, affine, sigma=1.0)
+    emap = edge_map(edges, affine)
+    start = cylinder_from_mask(r < 6, affine, grid=(6, 8))
+    with pytest.raises(InputError, match=r"q0 of shape \(2, 3\)"):
+        fit_surface(start, emap, n_modes=5, q0=np.zeros((2, 3)))
+    with pytest.raises(InputError, match=r"metric='plane'"):
+        fit_surface(start, emap, n_modes=5, metric="plane")  # no gradient given
+    with pytest.raises(InputError, match=r"stiffness"):
+        fit_surface(start, emap, n_modes=5, stiffness=-1.0)

@@ -95,38 +95,39 @@ def _dynamics(out: Path, files: list[str]) -> dict[str, Any]:
 
 def _heart(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     """Track the phantom's endocardium and analyse its motion in modal space."""
-    from modalmotion.imaging import (
-        HeartPhantom,
-        canny_edges,
-        edge_map,
-        heart_phantom,
-        sphere_from_mask,
-        track_surface,
-    )
+    from modalmotion.imaging import HeartPhantom, heart_phantom, sphere_from_mask
     from modalmotion.imaging.analysis import motion_spectrum
+    from modalmotion.imaging.pipeline import track
     from modalmotion.io.figures import plot_truncation_error
+    from modalmotion.io.meshes import save_vtp_series
 
     frames, size = (6, 40) if quick else (10, 64)
     images, affine, mask0, truth = heart_phantom(frames=frames, size=size, rng=0)
     voxel = float(np.diag(affine)[0])
-    maps = (
-        edge_map(
-            canny_edges(images[..., t], affine, sigma=voxel, low=0.1, high=0.25)[0],
-            affine,
-        )
-        for t in range(frames)
-    )
     start = sphere_from_mask(mask0, affine)
-    fits = track_surface(start, maps, n_modes=60, stiffness=0.02)
+    fits = [
+        done.fit
+        for done in track((images[..., t] for t in range(frames)), affine, start)
+    ]
+    nodes = np.array([f.surface.nodes for f in fits])
+    save_vtp_series(
+        out,
+        "heart",
+        nodes,
+        start.faces(),
+        truth.times,
+        point_data={"displacement": nodes - nodes[0]},
+    )
+    files.append("heart.pvd")
     volumes = np.array([f.surface.volume() / 1e3 for f in fits])
     lattice = Lattice.cylinder(*start.grid)
-    tracked = motion_spectrum(lattice, np.array([f.surface.nodes for f in fits]))
+    tracked = motion_spectrum(lattice, nodes)
     h = np.linspace(0, 1, start.grid[0])[:, None]
     psi = np.linspace(0, 2 * np.pi, start.grid[1], endpoint=False)[None, :]
     true_nodes = np.array(
         [
-            HeartPhantom().material_points(0.0, h, psi, t / 20).reshape(-1, 3)
-            for t in range(20)
+            HeartPhantom().material_points(0.0, h, psi, t / frames).reshape(-1, 3)
+            for t in range(frames)
         ]
     )
     true = motion_spectrum(lattice, true_nodes)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import time
 from pathlib import Path
 from typing import Any
 
@@ -16,16 +15,12 @@ from modalmotion.cli._output import print_summary
 from modalmotion.cli.options import parse_shape
 from modalmotion.core import Lattice
 from modalmotion.errors import InputError
-from modalmotion.imaging import (
-    canny_edges,
-    cylinder_from_mask,
-    edge_map,
-    fit_surface,
-    sphere_from_mask,
-)
+from modalmotion.imaging import cylinder_from_mask, sphere_from_mask
 from modalmotion.imaging.analysis import motion_spectrum
+from modalmotion.imaging.pipeline import TrackingSettings, track
 from modalmotion.io import refuse_overwrite, save_json, save_npz
 from modalmotion.io.images import load_volume, open_sequence
+from modalmotion.io.meshes import save_vtp_series
 
 __all__ = ["register"]
 
@@ -53,7 +48,7 @@ def _seed_mask(
 def run_track(args: argparse.Namespace) -> int:
     """Track a surface through the sequence and write track.npz and summary.json."""
     out = Path(args.out)
-    outputs = [out / "track.npz", out / "summary.json"]
+    outputs = [out / "track.npz", out / "summary.json", out / "surface.pvd"]
     inputs = [args.sequence] + ([args.mask] if args.mask else [])
     refuse_overwrite(outputs, inputs)  # type: ignore[arg-type]
     if (args.mask is None) == (args.seed is None):
@@ -82,33 +77,27 @@ def run_track(args: argparse.Namespace) -> int:
     lattice = Lattice.cylinder(*grid, stiffness=args.stiffness or 1e-300)
     if not 1 <= args.modes <= lattice.n_nodes:
         raise InputError(f"--modes {args.modes} is outside 1..{lattice.n_nodes}")
-    modes = lattice.lowest_modes(args.modes)
-    sigma = args.sigma * float(seq.spacing.max())
+    settings = TrackingSettings(
+        n_modes=args.modes,
+        stiffness=args.stiffness,
+        sigma=args.sigma,
+        margin=None if args.margin == 0 else args.margin,
+    )
     out.mkdir(parents=True, exist_ok=True)
-    nodes, distances, q, elapsed = [], [], None, []
+    nodes: list[np.ndarray] = []
+    distances: list[float] = []
+    elapsed: list[float] = []
     console = Console(highlight=False)
     status = 0
+    frames = (first if t == 0 else seq.frame(t) for t in range(seq.n_frames))
     with Progress(console=console, transient=True) as progress:
         task = progress.add_task("tracking frames", total=seq.n_frames)
         try:
-            for t in range(seq.n_frames):
-                t0 = time.perf_counter()
-                frame = first if t == 0 else seq.frame(t)
-                edges, _ = canny_edges(
-                    frame, seq.affine, sigma=sigma, low=0.1, high=0.25
-                )
-                fit = fit_surface(
-                    start,
-                    edge_map(edges, seq.affine),
-                    modes=modes,
-                    stiffness=args.stiffness,
-                    q0=q,
-                )
-                q = fit.amplitudes
-                nodes.append(fit.surface.nodes.copy())
-                distances.append(fit.mean_distance)
-                elapsed.append(time.perf_counter() - t0)
-                progress.update(task, completed=t + 1)
+            for done in track(frames, seq.affine, start, settings):
+                nodes.append(done.fit.surface.nodes.copy())
+                distances.append(done.fit.mean_distance)
+                elapsed.append(done.seconds_forces + done.seconds_fit)
+                progress.update(task, completed=done.index + 1)
         except KeyboardInterrupt:
             status = 130
     if not nodes:
@@ -131,6 +120,12 @@ def run_track(args: argparse.Namespace) -> int:
         "ejection_fraction_percent": float(100 * (1 - volumes.min() / volumes.max())),
         "mean_edge_distance_mm": distances,
         "seconds_per_frame": float(np.median(elapsed)),
+        "settings": {
+            "stiffness": settings.stiffness,
+            "sigma_voxels": settings.sigma,
+            "margin_mm": settings.margin,
+            "metric": settings.metric,
+        },
     }
     if len(nodes) > 1 and np.ptp(x, axis=0).max() > 0:
         spectrum = motion_spectrum(lattice, x)
@@ -144,6 +139,18 @@ def run_track(args: argparse.Namespace) -> int:
         topology=np.array(args.topology),
         times=times,
         volumes_ml=volumes,
+    )
+    displacement = x - x[0]
+    save_vtp_series(
+        out,
+        "surface",
+        x,
+        start.faces(),
+        times,
+        point_data={
+            "displacement_magnitude": np.linalg.norm(displacement, axis=-1),
+            "displacement": displacement,
+        },
     )
     save_json(outputs[1], summary)
     keys = (
@@ -172,7 +179,8 @@ def register(sub: Any) -> None:
         help="fit and track a lattice surface through a 3D+time sequence",
         description="Fit a lattice surface (modal model, image forces toward 3D edges) "
         "to the first frame from a mask or a seed, and track it through the sequence; "
-        "writes DIR/track.npz and DIR/summary.json.",
+        "writes DIR/track.npz, DIR/summary.json and DIR/surface.pvd with one "
+        ".vtp per frame (ParaView).",
     )
     p.add_argument("sequence", metavar="SEQ", help="4D NIfTI sequence (X, Y, Z, T)")
     p.add_argument(
@@ -197,14 +205,21 @@ def register(sub: Any) -> None:
     p.add_argument(
         "--stiffness",
         type=float,
-        default=0.02,
-        help="spring stiffness relative to the image force (default 0.02)",
+        default=0.3,
+        help="spring stiffness relative to the image force (default 0.3)",
     )
     p.add_argument(
         "--sigma",
         type=float,
         default=1.0,
-        help="edge smoothing in voxels (default 1.0)",
+        help="edge smoothing in voxels along each axis (default 1.0)",
+    )
+    p.add_argument(
+        "--margin",
+        type=float,
+        default=15.0,
+        help="image forces on the surface's box grown by this, mm (0: whole frame; "
+        "default 15)",
     )
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
     p.set_defaults(run=run_track)

@@ -50,7 +50,7 @@ def _spacing(affine: Any) -> FloatArray:
     return np.asarray(spacing, dtype=np.float64)
 
 
-def _gradient(image: FloatArray, sigma_mm: float, spacing: FloatArray) -> FloatArray:
+def _gradient(image: FloatArray, sigma_mm: Any, spacing: FloatArray) -> FloatArray:
     """Gradient (intensity per mm, voxel axes) of the Gaussian-smoothed image."""
     sigma = sigma_mm / spacing
     return np.stack(
@@ -65,11 +65,31 @@ def _gradient(image: FloatArray, sigma_mm: float, spacing: FloatArray) -> FloatA
     )
 
 
+def _along_gradient(
+    mag: FloatArray,
+    grad: FloatArray,
+    spacing: FloatArray,
+    where: tuple[IntArray, ...],
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Magnitude one step ahead and behind along the gradient at voxels ``where``.
+
+    Returns ``(ahead, behind, step)``: the trilinear magnitudes at
+    ``index +- step`` and the unit step ``(n, 3)`` in voxel-index space.
+    """
+    g = grad[where] / spacing  # the gradient direction in voxel-index space
+    norm = np.linalg.norm(g, axis=1, keepdims=True)
+    step = np.divide(g, norm, out=np.zeros_like(g), where=norm > 0)
+    idx = np.stack(where, axis=0).astype(np.float64)
+    ahead = ndi.map_coordinates(mag, idx + step.T, order=1, mode="nearest")
+    behind = ndi.map_coordinates(mag, idx - step.T, order=1, mode="nearest")
+    return ahead, behind, step
+
+
 def canny_edges(
     image: Any,
     affine: Any,
     *,
-    sigma: float = 1.5,
+    sigma: float | tuple[float, float, float] = 1.5,
     low: float = 0.1,
     high: float = 0.2,
 ) -> tuple[BoolArray, FloatArray]:
@@ -81,8 +101,9 @@ def canny_edges(
         The volume.
     affine : array_like, shape (4, 4)
         Voxel to world (mm); its column norms are the voxel sizes.
-    sigma : float, default 1.5
-        Gaussian smoothing (mm).
+    sigma : float or sequence of 3 floats, default 1.5
+        Gaussian smoothing (mm), one value or one per voxel axis (for
+        anisotropic voxels, for instance one voxel along each axis).
     low, high : float
         Hysteresis thresholds as fractions of the largest gradient magnitude:
         voxels above ``high`` are edges, and so are voxels above ``low``
@@ -98,7 +119,14 @@ def canny_edges(
     """
     img = _volume("image", image)
     spacing = _spacing(affine)
-    s = as_positive("sigma", sigma)
+    sig = (
+        np.broadcast_to(np.asarray(sigma, dtype=np.float64), (3,))
+        if np.ndim(sigma) in (0, 1) and np.size(sigma) in (1, 3)
+        else None
+    )
+    if sig is None:
+        raise InputError(f"sigma={sigma!r} must be one value or one per axis (mm)")
+    s = np.array([as_positive(f"sigma[{i}]", v) for i, v in enumerate(sig)])
     lo, hi = as_non_negative("low", low), as_non_negative("high", high)
     if not lo <= hi <= 1.0:
         raise InputError(
@@ -110,19 +138,14 @@ def canny_edges(
     if top == 0.0:
         return np.zeros(img.shape, dtype=bool), grad
     # non-maximum suppression: compare with the magnitude one voxel step ahead and
-    # behind along the gradient direction (in voxel units), trilinear interpolation
-    with np.errstate(invalid="ignore", divide="ignore"):
-        step = grad / spacing  # the gradient direction in voxel-index space
-        norm = np.linalg.norm(step, axis=-1, keepdims=True)
-        step = np.where(norm > 0, step / np.where(norm > 0, norm, 1.0), 0.0)
-    idx = np.indices(img.shape, dtype=np.float64)
-    ahead = ndi.map_coordinates(
-        mag, [idx[a] + step[..., a] for a in range(3)], order=1, mode="nearest"
-    )
-    behind = ndi.map_coordinates(
-        mag, [idx[a] - step[..., a] for a in range(3)], order=1, mode="nearest"
-    )
-    peak = (mag >= ahead) & (mag > behind) & (mag > lo * top)
+    # behind along the gradient direction (in voxel units, trilinear), evaluated
+    # only where the magnitude clears the low threshold
+    candidates = np.nonzero(mag > lo * top)
+    ahead, behind, _ = _along_gradient(mag, grad, spacing, candidates)
+    here = mag[candidates]
+    is_peak = (here >= ahead) & (here > behind)
+    peak = np.zeros(img.shape, dtype=bool)
+    peak[tuple(c[is_peak] for c in candidates)] = True
     strong = peak & (mag >= hi * top)
     labels, _ = ndi.label(peak, structure=np.ones((3, 3, 3), dtype=bool))
     keep = np.unique(labels[strong])
@@ -143,19 +166,105 @@ class EdgeMap:
     Attributes
     ----------
     affine : ndarray, shape (4, 4)
-    nearest : ndarray of int64, shape (3, X, Y, Z)
-        Voxel index of the nearest edge voxel (in mm, anisotropy honoured).
+        Voxel to world (mm) of the grid the map covers (a crop has its own).
     distance : ndarray of float64, shape (X, Y, Z)
-        Distance (mm) to that edge voxel.
-    edge_gradient : ndarray, shape (X, Y, Z, 3) or None
-        Gradient at each voxel's nearest edge (world axes), for the polarity
-        filter of :meth:`force`.
+        Distance (mm) from each voxel centre to the nearest edge voxel
+        (Euclidean, anisotropic spacing honoured).
+    nearest : ndarray of int32, shape (X, Y, Z)
+        Index into ``points`` of that edge.
+    points : ndarray of float64, shape (E, 3)
+        The edge points (world mm): sub-voxel positions of the gradient
+        maximum when the map was built from a gradient, voxel centres otherwise.
+    normals : ndarray of float64, shape (E, 3) or None
+        Unit gradient direction (world axes, toward brighter) at each edge
+        point, for the polarity filter and the point-to-plane force.
     """
 
     affine: FloatArray
-    nearest: IntArray
     distance: FloatArray
-    edge_gradient: FloatArray | None
+    nearest: IntArray
+    points: FloatArray
+    normals: FloatArray | None
+
+    def linear_force(
+        self,
+        points: Any,
+        *,
+        normals: Any = None,
+        polarity: Literal["any", "along", "against"] = "any",
+        metric: Literal["point", "plane"] = "point",
+    ) -> tuple[FloatArray, FloatArray]:
+        """The force near the given points as a linear function ``F(x) = b - A x``.
+
+        Each of the 8 voxels around a point contributes the force of its
+        nearest edge ``(e_v, n_v)``, ``P_v (e_v - x)``, with trilinear weights
+        (the force is continuous in ``x``, so a fit does not chatter between
+        voxels); ``P_v`` is the identity for ``metric="point"``, and
+        ``n n^T + w (I - n n^T)`` for ``"plane"`` (``w`` as in :meth:`force`);
+        edges that ``polarity`` excludes contribute nothing. A fit that keeps
+        ``A`` and ``b`` of its current shape solves a linear problem
+        (Gauss-Newton / ICP).
+
+        Returns
+        -------
+        A : ndarray, shape (N, 3, 3)
+            Symmetric positive semi-definite per point.
+        b : ndarray, shape (N, 3)
+            mm.
+        """
+        p = np.asarray(points, dtype=np.float64)
+        if p.ndim != 2 or p.shape[1] != 3 or not np.all(np.isfinite(p)):
+            raise InputError(f"points of shape {p.shape} must be finite (N, 3) mm")
+        if polarity not in ("any", "along", "against"):
+            raise InputError(f"polarity={polarity!r} must be any, along or against")
+        if metric not in ("point", "plane"):
+            raise InputError(f"metric={metric!r} must be point or plane")
+        if (polarity != "any" or metric == "plane") and self.normals is None:
+            raise InputError(
+                f"polarity={polarity!r} / metric={metric!r} need an edge map built "
+                "with the image gradient (edge_map(..., gradient=...))"
+            )
+        nrm = None
+        if polarity != "any":
+            nrm = np.asarray(normals, dtype=np.float64)
+            if nrm.shape != p.shape:
+                raise InputError(
+                    f"normals of shape {nrm.shape} must match points {p.shape}"
+                )
+        shape = np.array(self.distance.shape)
+        homo = np.column_stack((p, np.ones(len(p))))
+        vox = np.linalg.solve(self.affine, homo.T).T[:, :3]
+        vox = np.clip(vox, 0.0, shape - 1.0)
+        low = np.minimum(np.floor(vox).astype(np.int64), np.maximum(shape - 2, 0))
+        frac = vox - low
+        h = float(np.linalg.norm(self.affine[:3, :3], axis=0).max())
+        a_sum = np.zeros((len(p), 3, 3))
+        b_sum = np.zeros((len(p), 3))
+        eye = np.eye(3)
+        for corner in np.ndindex(2, 2, 2):
+            c = np.asarray(corner)
+            ijk = np.minimum(low + c, shape - 1)
+            weight = np.prod(np.where(c == 1, frac, 1.0 - frac), axis=1)
+            edge = self.nearest[ijk[:, 0], ijk[:, 1], ijk[:, 2]]
+            e = self.points[edge]
+            proj = np.broadcast_to(eye, (len(p), 3, 3))
+            if metric == "plane":
+                assert self.normals is not None
+                n = self.normals[edge]
+                d = e - p
+                tangential = d - np.einsum("ij,ij->i", d, n)[:, None] * n
+                t = np.linalg.norm(tangential, axis=1)
+                w = np.clip((t - h) / h, 0.0, 1.0) ** 2
+                nn = n[:, :, None] * n[:, None, :]
+                proj = nn + w[:, None, None] * (eye - nn)
+            if nrm is not None:
+                assert self.normals is not None
+                dot = np.einsum("ij,ij->i", self.normals[edge], nrm)
+                weight = weight * ((dot > 0) if polarity == "along" else (dot < 0))
+            wp = weight[:, None, None] * proj
+            a_sum += wp
+            b_sum += np.einsum("nab,nb->na", wp, e)
+        return a_sum, b_sum
 
     def force(
         self,
@@ -163,8 +272,12 @@ class EdgeMap:
         *,
         normals: Any = None,
         polarity: Literal["any", "along", "against"] = "any",
+        metric: Literal["point", "plane"] = "point",
     ) -> FloatArray:
         """Vectors (mm) from world points to their nearest edge points.
+
+        The vectors of the 8 voxels around each point are blended
+        trilinearly (see :meth:`linear_force`), so the force is continuous.
 
         Parameters
         ----------
@@ -177,42 +290,31 @@ class EdgeMap:
             against) the normal; the others exert no force. For a bright
             cavity and outward normals the endocardium's gradient points
             against the normal.
+        metric : {"point", "plane"}
+            ``"point"``: the vector to the nearest edge point. ``"plane"``:
+            its component along the edge normal (the distance to the edge's
+            tangent plane, as in point-to-plane ICP), which is free of the
+            voxel staircase and leaves the sliding along the edge to the
+            model; the tangential part is blended back in beyond one voxel,
+            with weight ``clip(t / h - 1, 0, 1)^2`` for a tangential offset
+            ``t`` and the largest voxel size ``h``, so that far-off points
+            still reach the edge. Needs a map built from a gradient.
 
         Returns
         -------
         ndarray of float64, shape (N, 3)
             The force on each point; zero where the edge is excluded.
         """
-        p = np.asarray(points, dtype=np.float64)
-        if p.ndim != 2 or p.shape[1] != 3 or not np.all(np.isfinite(p)):
-            raise InputError(f"points of shape {p.shape} must be finite (N, 3) mm")
-        shape = np.array(self.distance.shape)
-        homo = np.column_stack((p, np.ones(len(p))))
-        vox = np.linalg.solve(self.affine, homo.T).T[:, :3]
-        ijk = np.clip(np.rint(vox).astype(np.int64), 0, shape - 1)
-        target = self.nearest[:, ijk[:, 0], ijk[:, 1], ijk[:, 2]].T.astype(np.float64)
-        world = (self.affine @ np.column_stack((target, np.ones(len(p)))).T).T[:, :3]
-        out = world - p
-        if polarity != "any":
-            if normals is None or self.edge_gradient is None:
-                raise InputError(
-                    "polarity needs normals and an edge map built from an image"
-                )
-            n = np.asarray(normals, dtype=np.float64)
-            if n.shape != p.shape:
-                raise InputError(
-                    f"normals of shape {n.shape} must match points {p.shape}"
-                )
-            g = self.edge_gradient[ijk[:, 0], ijk[:, 1], ijk[:, 2]]
-            dot = np.einsum("ij,ij->i", g, n)
-            keep = dot > 0 if polarity == "along" else dot < 0
-            out[~keep] = 0.0
-        elif polarity not in ("any", "along", "against"):  # pragma: no cover
-            raise InputError(f"polarity={polarity!r} is unknown")
-        return out
+        a, b = self.linear_force(
+            points, normals=normals, polarity=polarity, metric=metric
+        )
+        x = np.asarray(points, dtype=np.float64)
+        return np.asarray(b - np.einsum("nab,nb->na", a, x))
 
 
-def edge_map(edges: Any, affine: Any, *, gradient: Any = None) -> EdgeMap:
+def edge_map(
+    edges: Any, affine: Any, *, gradient: Any = None, subvoxel: bool = True
+) -> EdgeMap:
     """Build the nearest-edge map of a boolean edge volume.
 
     Parameters
@@ -222,8 +324,14 @@ def edge_map(edges: Any, affine: Any, *, gradient: Any = None) -> EdgeMap:
     affine : array_like, shape (4, 4)
         Voxel to world (mm).
     gradient : array_like, shape (X, Y, Z, 3), optional
-        The image gradient along voxel axes (from :func:`canny_edges`), kept
-        at each voxel's nearest edge for the polarity filter.
+        The image gradient along voxel axes (from :func:`canny_edges`): gives
+        the edge normals (polarity filter, point-to-plane force) and the
+        sub-voxel edge positions.
+    subvoxel : bool, default True
+        With ``gradient``, move each edge point to the maximum of the
+        parabola through the gradient magnitude one step behind, at and one
+        step ahead along the gradient (clipped to half a step), instead of
+        the voxel centre.
     """
     e = np.asarray(edges, dtype=bool)
     if e.ndim != 3:
@@ -235,16 +343,40 @@ def edge_map(edges: Any, affine: Any, *, gradient: Any = None) -> EdgeMap:
     distance, nearest = ndi.distance_transform_edt(
         ~e, sampling=spacing, return_indices=True
     )
-    edge_gradient = None
+    where = np.nonzero(e)
+    ids = np.full(e.shape, -1, dtype=np.int32)
+    ids[where] = np.arange(len(where[0]), dtype=np.int32)
+    nearest_id = ids[nearest[0], nearest[1], nearest[2]]
+    vox = np.stack(where, axis=1).astype(np.float64)
+    normals = None
     if gradient is not None:
         g = np.asarray(gradient, dtype=np.float64)
+        if g.shape != (*e.shape, 3):
+            raise InputError(
+                f"gradient of shape {g.shape} must be {(*e.shape, 3)} (edges + (3,))"
+            )
+        if subvoxel:
+            mag = np.linalg.norm(g, axis=-1)
+            ahead, behind, step = _along_gradient(mag, g, spacing, where)
+            here = mag[where]
+            curvature = behind - 2.0 * here + ahead
+            offset = np.divide(
+                0.5 * (behind - ahead),
+                curvature,
+                out=np.zeros_like(here),
+                where=curvature < 0,
+            )
+            vox = vox + np.clip(offset, -0.5, 0.5)[:, None] * step
         # voxel-axis gradient (per mm) to world axes: rotate by the affine's directions
         directions = a[:3, :3] / spacing[None, :]
-        g_world = g @ directions.T
-        edge_gradient = g_world[nearest[0], nearest[1], nearest[2]]
+        gw = g[where] @ directions.T
+        norm = np.linalg.norm(gw, axis=1, keepdims=True)
+        normals = np.divide(gw, norm, out=np.zeros_like(gw), where=norm > 0)
+    world = vox @ a[:3, :3].T + a[:3, 3]
     return EdgeMap(
         affine=a,
-        nearest=nearest.astype(np.int64),
         distance=distance,
-        edge_gradient=edge_gradient,
+        nearest=nearest_id,
+        points=world,
+        normals=normals,
     )

@@ -3,19 +3,28 @@ r"""Fitting and tracking a lattice surface with image forces in modal space.
 The deformable model ``X = X0 + U`` (report section 1) with ``U`` in the span
 of the lowest ``p`` modes of the surface lattice, ``U = Phi q``, is driven to
 the equilibrium ``K U = F(X0 + U)`` of its springs against the image force
-``F`` (the vector from each node to its nearest edge point, mm). In modal
-space that is ``omega_i^2 q_i = f_i(q)`` with ``f = Phi^T F``; it is solved by
-the relaxed fixed point
+``F``. The force on node ``n`` is ``F_n = P_n (e_n - x_n)``: the vector to its
+nearest edge point ``e_n`` through a projector ``P_n`` (the identity for a
+point-to-point force, the edge normal's ``n n^T`` for point-to-plane),
+blended over the 8 voxels around the node: ``F(x) = b - A x`` near the
+current shape (:meth:`~modalmotion.imaging.edges.EdgeMap.linear_force`).
+With ``A`` and ``b`` of the current shape held fixed the equilibrium is
+linear in the amplitudes, and each iteration solves it exactly
+(Gauss-Newton, the modal form of ICP), damped by ``alpha`` (Levenberg-Marquardt):
 
-.. math:: q^{(n+1)} = \frac{f(q^{(n)}) + \alpha q^{(n)}}{\omega^2 + \alpha},
+.. math:: \left(k\,\Omega^2 + \Phi^T A \Phi + \alpha I\right) q^{(n+1)}
+          = \Phi^T \left(b - A X_0\right) + \alpha\, q^{(n)},
 
-the modal static solution of a model with an extra spring ``alpha`` to its
-current shape (a damped step that rigid modes also take safely: no division
-by zero). It stops when the RMS nodal change of an iteration falls below
-``tol`` mm (the modes are orthonormal, so that is ``|dq| / sqrt(N)``), or
-after ``max_iterations``. ``stiffness`` is the ratio of the spring stiffness to
-the image-force weight: 0 keeps only the low-pass of the ``p`` modes,
-larger values smooth more.
+a ``3p x 3p`` symmetric positive-definite system (``Omega^2`` the modal
+frequencies of the unit-stiffness lattice, ``k`` = ``stiffness``, the ratio of
+the spring stiffness to the image-force weight: 0 keeps only the low-pass of
+the ``p`` modes, larger values smooth more). The damping grows fourfold
+whenever a step is not at least 10 % shorter than the one before (a
+flip-flop between correspondences) and halves back toward ``alpha`` while
+the steps shrink. Rigid modes (``omega = 0``) are
+held by the image term and ``alpha``. The iteration stops when the RMS nodal
+change falls below ``tol`` mm (the modes are orthonormal, so that is
+``|dq| / sqrt(N)``), or after ``max_iterations``.
 
 Tracking (:func:`track_surface`) starts each frame from the previous frame's
 amplitudes; the nodes keep their identity, so ``U_t = X_t - X_0`` is the
@@ -30,10 +39,13 @@ from dataclasses import dataclass
 from typing import Any, Literal
 
 import numpy as np
+import scipy.linalg
+from threadpoolctl import threadpool_limits
 
 from modalmotion._typing import FloatArray
 from modalmotion.core import Lattice, ModeSet
 from modalmotion.core._validate import as_count, as_non_negative, as_positive
+from modalmotion.errors import InputError
 from modalmotion.imaging.edges import EdgeMap
 from modalmotion.imaging.surface import LatticeSurface
 
@@ -83,12 +95,13 @@ def fit_surface(
     *,
     modes: ModeSet | None = None,
     n_modes: int = 60,
-    stiffness: float = 0.02,
-    relaxation: float = 1.0,
+    stiffness: float = 0.3,
+    relaxation: float = 0.01,
     q0: Any = None,
     max_iterations: int = 200,
     tol: float = 1e-3,
     polarity: Literal["any", "along", "against"] = "any",
+    metric: Literal["auto", "point", "plane"] = "auto",
 ) -> FitResult:
     """Fit ``X0 + Phi q`` to the edges of one image.
 
@@ -103,10 +116,10 @@ def fit_surface(
         omitted, from ``n_modes``); pass them when fitting many frames.
     n_modes : int, default 60
         Number of modes ``p`` when ``modes`` is omitted.
-    stiffness : float, default 0.02
+    stiffness : float, default 0.3
         Spring stiffness relative to the image-force weight.
-    relaxation : float, default 1.0
-        The ``alpha`` of the fixed point (larger: smaller, safer steps).
+    relaxation : float, default 0.01
+        The damping ``alpha`` of each step (larger: smaller, safer steps).
     q0 : array_like, shape (p, 3), optional
         Starting amplitudes (default zero: start from ``X0``).
     max_iterations : int, default 200
@@ -114,6 +127,10 @@ def fit_surface(
         Stop when the RMS nodal change is below this (mm).
     polarity : {"any", "along", "against"}
         Edge polarity filter (see :meth:`EdgeMap.force`).
+    metric : {"auto", "point", "plane"}
+        Point-to-point or point-to-plane force (see :meth:`EdgeMap.force`);
+        ``"auto"``: plane when the edge map has normals (built with the
+        gradient), point otherwise.
 
     Returns
     -------
@@ -129,26 +146,34 @@ def fit_surface(
     w2 = np.asarray(modes.omega2) * (
         k / modes.lattice.stiffness[0] if modes.lattice else 1.0
     )
+    kind: Literal["point", "plane"]
+    if metric == "auto":
+        kind = "plane" if edges.normals is not None else "point"
+    else:
+        kind = metric
     x0 = reference.nodes
-    q = np.zeros((modes.n_modes, 3)) if q0 is None else np.array(q0, dtype=np.float64)
-    n = x0.shape[0]
-    converged = False
-    it = 0
-    for it in range(1, iters + 1):  # noqa: B007 - the count is reported
-        x = x0 + modes.reconstruct(q)
-        normals = None
-        if polarity != "any":
-            normals = surface_normals(LatticeSurface(nodes=x, grid=reference.grid))
-        force = edges.force(x, normals=normals, polarity=polarity)
-        f = modes.project_force(force)
-        q_new = (f + alpha * q) / (w2[:, None] + alpha)
-        change = float(np.linalg.norm(q_new - q)) / math.sqrt(n)
-        q = q_new
-        if change < tolerance:
-            converged = True
-            break
+    p = modes.n_modes
+    q = np.zeros((p, 3)) if q0 is None else np.array(q0, dtype=np.float64)
+    if q.shape != (p, 3):
+        raise InputError(f"q0 of shape {q.shape} must be ({p}, 3)")
+    phi = modes.vectors  # (N, p), orthonormal (unit masses)
+    with threadpool_limits(limits=1, user_api="blas"):
+        # small dense products and a 3p x 3p Cholesky: one BLAS thread is faster
+        q, it, converged = _iterate(
+            x0,
+            phi,
+            w2,
+            q,
+            edges,
+            reference.grid,
+            polarity,
+            kind,
+            alpha,
+            iters,
+            tolerance,
+        )
     x = x0 + modes.reconstruct(q)
-    dist = float(np.linalg.norm(edges.force(x), axis=1).mean())
+    dist = float(np.linalg.norm(edges.force(x, metric=kind), axis=1).mean())
     return FitResult(
         surface=LatticeSurface(nodes=x, grid=reference.grid),
         amplitudes=q,
@@ -158,12 +183,88 @@ def fit_surface(
     )
 
 
+def _iterate(
+    x0: FloatArray,
+    phi: FloatArray,
+    w2: FloatArray,
+    q: FloatArray,
+    edges: EdgeMap,
+    grid: tuple[int, int],
+    polarity: Literal["any", "along", "against"],
+    metric: Literal["point", "plane"],
+    alpha: float,
+    iters: int,
+    tolerance: float,
+) -> tuple[FloatArray, int, bool]:
+    """The damped Gauss-Newton iterations of :func:`fit_surface`."""
+    n = x0.shape[0]
+    damping = alpha
+    previous = math.inf
+    converged = False
+    it = 0
+    for it in range(1, iters + 1):  # noqa: B007 - the count is reported
+        x = x0 + phi @ q
+        normals = None
+        if polarity != "any":
+            normals = surface_normals(LatticeSurface(nodes=x, grid=grid))
+        a, b = edges.linear_force(x, normals=normals, polarity=polarity, metric=metric)
+        diagonal = np.repeat(w2, 3) + damping
+        q_new = _modal_solve(phi, a, b, x0, diagonal, damping * q)
+        change = float(np.linalg.norm(q_new - q)) / math.sqrt(n)
+        q = q_new
+        if change < tolerance:
+            converged = True
+            break
+        # Levenberg-Marquardt: damp harder while the steps stop shrinking (a
+        # correspondence flip-flop), relax back toward alpha while they shrink
+        damping = (
+            min(damping * 4.0, 1e6)
+            if change > 0.9 * previous
+            else max(alpha, damping / 2)
+        )
+        previous = change
+    return q, it, converged
+
+
+_UPPER = ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))
+
+
+def _modal_solve(
+    phi: FloatArray,
+    proj: FloatArray,
+    pull: FloatArray,
+    x0: FloatArray,
+    diagonal: FloatArray,
+    extra: FloatArray,
+) -> FloatArray:
+    """Solve ``(diag + Phi^T A Phi) q = Phi^T (b - A x0) + extra`` for ``q (p, 3)``.
+
+    ``phi (N, p)``, ``proj`` = ``A (N, 3, 3)`` symmetric, ``pull`` = ``b (N, 3)``,
+    ``x0 (N, 3)``, ``diagonal (3p,)`` and ``extra (p, 3)``; unknowns ordered
+    ``3 i + a``.
+    """
+    n, p = phi.shape
+    # the 6 distinct blocks Phi^T A_ab Phi in one matrix product
+    weights = np.stack([proj[:, a, b] for a, b in _UPPER], axis=1)  # (N, 6)
+    wide = (weights[:, :, None] * phi[:, None, :]).reshape(n, 6 * p)
+    blocks = (phi.T @ wide).reshape(p, 6, p)
+    lhs = np.empty((p, 3, p, 3))
+    for k, (a, b) in enumerate(_UPPER):
+        lhs[:, a, :, b] = blocks[:, k]
+        lhs[:, b, :, a] = blocks[:, k]
+    matrix = lhs.reshape(3 * p, 3 * p)
+    matrix[np.diag_indices(3 * p)] += diagonal
+    rhs = phi.T @ (pull - np.einsum("nab,nb->na", proj, x0)) + extra
+    sol = scipy.linalg.cho_solve(scipy.linalg.cho_factor(matrix), rhs.reshape(-1))
+    return np.asarray(sol.reshape(p, 3))
+
+
 def track_surface(
     reference: LatticeSurface,
     edge_maps: Iterable[EdgeMap],
     *,
     n_modes: int = 60,
-    stiffness: float = 0.02,
+    stiffness: float = 0.3,
     on_frame: Callable[[int, FitResult], None] | None = None,
     **fit_options: Any,
 ) -> list[FitResult]:

@@ -173,6 +173,28 @@ class HeartPhantom:
             axis=-1,
         )
 
+    def cavity_boundary(
+        self, phase: float, *, n_height: int = 300, n_angle: int = 400
+    ) -> FloatArray:
+        """Points ``(M, 3)`` (mm) densely on the closed cavity boundary at a phase.
+
+        The endocardial wall (a ``n_height x n_angle`` grid of material points)
+        and the base disc that closes it, spaced alike; for measuring the
+        distance from a tracked closed surface to the true one.
+        """
+        nh = as_count("n_height", n_height, low=2)
+        na = as_count("n_angle", n_angle, low=3)
+        h = np.linspace(0.0, 1.0, nh)[:, None]
+        psi = np.linspace(0.0, 2 * np.pi, na, endpoint=False)[None, :]
+        wall = self.material_points(0.0, h, psi, phase).reshape(-1, 3)
+        rim = self.material_points(0.0, 1.0, psi[0], phase)  # (na, 3)
+        centre = np.array([0.0, 0.0, rim[0, 2]])
+        radius = float(np.linalg.norm(rim[0, :2]))
+        step = 2 * np.pi * radius / na
+        s = np.linspace(0.0, 1.0, max(2, round(radius / step) + 1))[:-1, None, None]
+        disc = (centre + s * (rim[None] - centre)).reshape(-1, 3)
+        return np.asarray(np.vstack([wall, disc]))
+
     def labels(self, xyz: FloatArray, phase: float) -> FloatArray:
         """Intensities (blood, myocardium, background) at world points ``(..., 3)``."""
         g = self.shape_at(phase)

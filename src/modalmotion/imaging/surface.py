@@ -132,8 +132,11 @@ def _cast(
 ) -> FloatArray:
     """Distance (mm) from each origin along each unit direction to the mask's exit.
 
-    ``origins`` and ``directions`` broadcast to ``(..., 3)``; 0 where the origin
-    itself is outside the mask.
+    The mask is smoothed by a Gaussian of 0.7 voxel and sampled trilinearly
+    every quarter voxel; the exit is the first crossing of the 0.5 level,
+    placed between the two samples by linear interpolation (sub-voxel, free
+    of the voxel staircase). ``origins`` and ``directions`` broadcast to
+    ``(..., 3)``; 0 where the origin itself is outside.
     """
     spacing = np.linalg.norm(a[:3, :3], axis=0)
     step = 0.25 * float(spacing.min())
@@ -142,19 +145,19 @@ def _cast(
     samples = origins[..., None, :] + radii[:, None] * directions[..., None, :]
     inverse = np.linalg.inv(a)  # noqa: TID251 - a 4x4 affine, applied to many points
     vox = samples @ inverse[:3, :3].T + inverse[:3, 3]
-    inside = (
-        ndi.map_coordinates(
-            m.astype(np.float32),
-            np.moveaxis(vox, -1, 0),
-            order=0,
-            mode="constant",
-            cval=0.0,
-        )
-        > 0.5
+    soft = ndi.gaussian_filter(m.astype(np.float32), 0.7)
+    level = ndi.map_coordinates(
+        soft, np.moveaxis(vox, -1, 0), order=1, mode="constant", cval=0.0
     )
-    outside = ~inside
-    first_out = np.where(outside.any(axis=-1), outside.argmax(axis=-1), radii.size - 1)
-    return np.asarray(np.maximum(first_out - 0.5, 0.0) * step)
+    outside = level < 0.5
+    exits = outside.any(axis=-1)
+    first = np.where(exits, outside.argmax(axis=-1), radii.size - 1)
+    before = np.take_along_axis(level, np.maximum(first - 1, 0)[..., None], -1)[..., 0]
+    after = np.take_along_axis(level, first[..., None], -1)[..., 0]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        frac = np.where(before > after, (before - 0.5) / (before - after), 0.0)
+    r = (first - 1 + np.clip(frac, 0.0, 1.0)) * step
+    return np.asarray(np.where(first > 0, r, 0.0))
 
 
 def cylinder_from_mask(
@@ -167,7 +170,8 @@ def cylinder_from_mask(
     ventricle, where the ring closes to a pole), rings are spaced evenly
     along the axis from the extreme voxel centres, and on each ring a ray
     from the axis point in each of ``n_around`` directions stops where it
-    first leaves the mask (nearest-voxel sampling, a quarter-voxel step).
+    first leaves the mask (the 0.5 level of the mask smoothed by one voxel,
+    to sub-voxel precision).
     The last ring is the rim of an open end (the base of a ventricle).
 
     Parameters

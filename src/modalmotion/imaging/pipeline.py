@@ -1,0 +1,232 @@
+"""The tracking pipeline: image forces around the surface, then the modal fit.
+
+One frame costs a 3D Canny (:func:`~modalmotion.imaging.edges.canny_edges`),
+a nearest-edge map (:func:`~modalmotion.imaging.edges.edge_map`) and the
+modal fit (:func:`~modalmotion.imaging.fit.fit_surface`). The forces are only
+needed near the surface, so by default both are computed on the box around
+the current surface grown by ``margin`` mm (the crop keeps its own affine, so
+everything stays in world mm); ``margin=None`` uses the whole frame.
+Hysteresis thresholds are fractions of the largest gradient in that box.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass, replace
+from typing import Any, Literal
+
+import numpy as np
+
+from modalmotion._typing import FloatArray
+from modalmotion.core import Lattice, ModeSet
+from modalmotion.core._validate import as_count, as_non_negative, as_positive
+from modalmotion.errors import InputError
+from modalmotion.imaging.edges import EdgeMap, _spacing, canny_edges, edge_map
+from modalmotion.imaging.fit import FitResult, fit_surface
+from modalmotion.imaging.surface import LatticeSurface
+
+__all__ = ["TrackedFrame", "TrackingSettings", "crop_box", "image_forces", "track"]
+
+
+@dataclass(frozen=True)
+class TrackingSettings:
+    """Parameters of the tracking pipeline (defaults used by the CLI).
+
+    Attributes
+    ----------
+    n_modes : int
+        Modes ``p`` of the surface lattice.
+    stiffness : float
+        Spring stiffness relative to the image-force weight.
+    sigma : float
+        Edge smoothing in voxels, along each voxel axis (anisotropic voxels
+        get anisotropic smoothing in mm).
+    low, high : float
+        Hysteresis thresholds (fractions of the largest gradient).
+    margin : float or None
+        Crop the image to the surface's box grown by this (mm); None: whole frame.
+    metric : {"point", "plane"}
+        Image force (see :meth:`~modalmotion.imaging.edges.EdgeMap.force`).
+    polarity : {"any", "along", "against"}
+        Edge polarity filter.
+    relaxation, max_iterations, tol
+        See :func:`~modalmotion.imaging.fit.fit_surface`.
+    """
+
+    n_modes: int = 60
+    stiffness: float = 0.3
+    sigma: float = 1.0
+    low: float = 0.1
+    high: float = 0.25
+    margin: float | None = 15.0
+    metric: Literal["point", "plane"] = "plane"
+    polarity: Literal["any", "along", "against"] = "any"
+    relaxation: float = 0.01
+    max_iterations: int = 200
+    tol: float = 1e-3
+
+    def __post_init__(self) -> None:
+        """Validate."""
+        as_count("n_modes", self.n_modes)
+        as_non_negative("stiffness", self.stiffness)
+        as_positive("sigma", self.sigma)
+        if self.margin is not None:
+            as_positive("margin", self.margin)
+
+    def with_(self, **changes: Any) -> TrackingSettings:
+        """A copy with some fields changed."""
+        return replace(self, **changes)
+
+
+def crop_box(
+    shape: tuple[int, ...], affine: Any, points: Any, margin: float
+) -> tuple[tuple[slice, slice, slice], FloatArray]:
+    """The voxel box around world points grown by ``margin`` mm, and its affine.
+
+    Parameters
+    ----------
+    shape : (int, int, int)
+        Image shape.
+    affine : array_like, shape (4, 4)
+        Voxel to world (mm).
+    points : array_like, shape (N, 3)
+        World points (mm).
+    margin : float
+        mm on every side.
+
+    Returns
+    -------
+    box : tuple of 3 slices
+        Index the image with it.
+    affine : ndarray, shape (4, 4)
+        Voxel to world of the crop (the origin moved to the box corner).
+    """
+    a = np.asarray(affine, dtype=np.float64)
+    spacing = _spacing(a)
+    p = np.asarray(points, dtype=np.float64)
+    vox = np.linalg.solve(a, np.column_stack((p, np.ones(len(p)))).T).T[:, :3]
+    grow = margin / spacing
+    lo = np.clip(np.floor(vox.min(axis=0) - grow).astype(int), 0, np.array(shape) - 1)
+    hi = np.clip(np.ceil(vox.max(axis=0) + grow).astype(int) + 1, lo + 1, shape)
+    box = (slice(lo[0], hi[0]), slice(lo[1], hi[1]), slice(lo[2], hi[2]))
+    out = a.copy()
+    out[:3, 3] = a[:3, :3] @ lo + a[:3, 3]
+    return box, out
+
+
+def image_forces(
+    image: Any,
+    affine: Any,
+    settings: TrackingSettings,
+    *,
+    around: Any = None,
+) -> EdgeMap:
+    """Canny edges and the nearest-edge map of one frame (cropped around points).
+
+    Parameters
+    ----------
+    image : array_like, shape (X, Y, Z)
+        One frame.
+    affine : array_like, shape (4, 4)
+        Voxel to world (mm).
+    settings : TrackingSettings
+        ``sigma``, ``low``, ``high`` and ``margin`` are used.
+    around : array_like, shape (N, 3), optional
+        World points (the current surface) to crop around.
+    """
+    img = np.asarray(image)
+    a = np.asarray(affine, dtype=np.float64)
+    if img.ndim != 3:
+        raise InputError(f"frame of shape {img.shape} must be 3D (X, Y, Z)")
+    if around is not None and settings.margin is not None:
+        box, a = crop_box(img.shape, a, around, settings.margin)
+        img = img[box]
+    sigma = settings.sigma * _spacing(a)
+    edges, gradient = canny_edges(
+        img, a, sigma=tuple(sigma), low=settings.low, high=settings.high
+    )
+    return edge_map(edges, a, gradient=gradient)
+
+
+@dataclass(frozen=True, eq=False)
+class TrackedFrame:
+    """One tracked frame.
+
+    Attributes
+    ----------
+    index : int
+    fit : FitResult
+    seconds_forces, seconds_fit : float
+        Wall time of the image forces and of the fit.
+    """
+
+    index: int
+    fit: FitResult
+    seconds_forces: float
+    seconds_fit: float
+
+
+def track(
+    frames: Iterable[Any],
+    affine: Any,
+    reference: LatticeSurface,
+    settings: TrackingSettings | None = None,
+    *,
+    modes: ModeSet | None = None,
+) -> Iterator[TrackedFrame]:
+    """Track a lattice surface through frames, one frame at a time.
+
+    Each frame starts from the previous one's amplitudes and its forces are
+    computed around the previous frame's surface. A generator: frames are
+    read lazily and a caller can stop (or be interrupted) at any frame,
+    keeping the frames done.
+
+    Parameters
+    ----------
+    frames : iterable of arrays (X, Y, Z)
+        The sequence, in time order.
+    affine : array_like, shape (4, 4)
+        Voxel to world (mm), the same for every frame.
+    reference : LatticeSurface
+        ``X0`` (for instance :func:`~modalmotion.imaging.sphere_from_mask` of
+        the first frame's mask).
+    settings : TrackingSettings, optional
+    modes : ModeSet, optional
+        Modes of ``Lattice.cylinder(*reference.grid, stiffness=settings.stiffness)``
+        (built when omitted).
+
+    Yields
+    ------
+    TrackedFrame
+    """
+    s = settings if settings is not None else TrackingSettings()
+    if modes is None:
+        lattice = Lattice.cylinder(*reference.grid, stiffness=max(s.stiffness, 1e-300))
+        modes = lattice.lowest_modes(
+            as_count("n_modes", s.n_modes, high=lattice.n_nodes)
+        )
+    q = None
+    current = reference.nodes
+    for t, frame in enumerate(frames):
+        t0 = time.perf_counter()
+        forces = image_forces(frame, affine, s, around=current)
+        t1 = time.perf_counter()
+        fit = fit_surface(
+            reference,
+            forces,
+            modes=modes,
+            stiffness=s.stiffness,
+            relaxation=s.relaxation,
+            q0=q,
+            max_iterations=s.max_iterations,
+            tol=s.tol,
+            polarity=s.polarity,
+            metric=s.metric,
+        )
+        t2 = time.perf_counter()
+        q = fit.amplitudes
+        current = fit.surface.nodes
+        yield TrackedFrame(
+            index=t, fit=fit, seconds_forces=t1 - t0, seconds_fit=t2 - t1
+        )

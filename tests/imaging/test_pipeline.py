@@ -1,0 +1,92 @@
+"""Tracking the phantom's cavity through a cycle (known motion): the acceptance runs.
+
+The figures of "What it must show" (mean distance to the true endocardium at
+most 0.5 voxel at every frame, ejection fraction within 3 points) on small
+phantoms: defaults, twice the noise, and anisotropic voxels. The full-size
+runs are in benchmarks/bench_tracking.py.
+"""
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+from scipy.spatial import cKDTree
+
+from modalmotion.imaging import HeartPhantom, heart_phantom, sphere_from_mask
+from modalmotion.imaging.pipeline import (
+    TrackingSettings,
+    crop_box,
+    image_forces,
+    track,
+)
+
+
+def run(frames=10, **phantom):
+    images, affine, mask0, truth = heart_phantom(frames=frames, rng=0, **phantom)
+    reference = sphere_from_mask(mask0, affine)
+    out = list(track((images[..., t] for t in range(frames)), affine, reference))
+    return out, affine, truth
+
+
+def check(out, affine, truth, voxel):
+    p = HeartPhantom()
+    frames = len(out)
+    for t, frame in enumerate(out):
+        true = cKDTree(p.cavity_boundary(t / frames))
+        distance, _ = true.query(frame.fit.surface.nodes)
+        assert distance.mean() <= 0.5 * voxel, (t, distance.mean() / voxel)
+    volumes = np.array([f.fit.surface.volume() / 1e3 for f in out])
+    ef = 100 * (1 - volumes.min() / volumes.max())
+    true_ef = 100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max())
+    assert abs(ef - true_ef) <= 3.0, (ef, true_ef)
+    assert int(np.argmin(volumes)) == int(np.argmin(truth.volumes_ml))
+    assert_allclose(volumes, truth.volumes_ml, rtol=0.06)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("phantom", "voxel"),
+    [
+        ({"size": 64}, 2.25),
+        ({"size": 64, "noise": 0.10}, 2.25),  # twice the default noise
+        ({"spacing": (2.25, 2.25, 4.5)}, 2.25),  # anisotropic: the in-plane voxel
+    ],
+    ids=["defaults", "2x-noise", "anisotropic"],
+)
+def test_tracking_meets_the_targets(phantom, voxel):
+    out, affine, truth = run(**phantom)
+    assert all(f.fit.converged for f in out)
+    check(out, affine, truth, voxel)
+
+
+def test_crop_box_keeps_world_coordinates():
+    affine = np.diag([1.5, 2.0, 3.0, 1.0])
+    affine[:3, 3] = [-10.0, 4.0, 7.0]
+    points = np.array([[5.0, 20.0, 40.0], [14.0, 30.0, 55.0]])
+    box, crop = crop_box((40, 40, 40), affine, points, 6.0)
+    lo = np.array([b.start for b in box])
+    # voxel (i, j, k) of the crop is voxel lo + (i, j, k) of the image
+    assert_allclose(
+        crop[:3, :3] @ [1, 2, 3] + crop[:3, 3],
+        affine[:3, :3] @ (lo + np.array([1, 2, 3])) + affine[:3, 3],
+    )
+    vox = np.linalg.solve(affine, np.column_stack([points, np.ones(2)]).T).T[:, :3]
+    hi = np.array([b.stop for b in box])
+    assert np.all(lo <= vox.min(axis=0) - 6.0 / np.diag(affine)[:3] + 1)
+    assert np.all(hi >= vox.max(axis=0) + 6.0 / np.diag(affine)[:3])
+    # a box past the image edge is clipped to it
+    box, _ = crop_box((40, 40, 40), affine, points, 500.0)
+    assert box == (slice(0, 40), slice(0, 40), slice(0, 40))
+
+
+def test_cropped_forces_equal_whole_frame_forces_near_the_surface():
+    images, affine, mask0, _ = heart_phantom(frames=2, size=48, rng=1)
+    surface = sphere_from_mask(mask0, affine)
+    settings = TrackingSettings()
+    whole = image_forces(images[..., 0], affine, settings.with_(margin=None))
+    cropped = image_forces(images[..., 0], affine, settings, around=surface.nodes)
+    assert cropped.distance.size < 0.5 * whole.distance.size
+    f_whole = whole.force(surface.nodes, metric="plane")
+    f_crop = cropped.force(surface.nodes, metric="plane")
+    # the hysteresis thresholds follow the box's largest gradient: nearly all agree
+    close = np.linalg.norm(f_whole - f_crop, axis=1) < 1e-9
+    assert close.mean() > 0.95
