@@ -152,3 +152,39 @@ def test_analyze_bad_folder(capsys, tmp_path):
     np.savez(tmp_path / "track.npz", nodes=np.zeros((2, 5, 3)))
     assert main(["analyze", str(tmp_path)]) == 2
     assert "lacks 'grid'" in capsys.readouterr().err
+
+
+def test_track_2d_time_with_a_contour(tmp_path):
+    from modalmotion.imaging import heart_phantom
+    from modalmotion.io.images import save_sequence
+
+    images, affine, mask0, truth = heart_phantom(frames=4, size=40, rng=0)
+    k = 16  # a short-axis slice, stored as (X, Y, 1, T)
+    plane = affine.copy()
+    plane[:3, 3] = (affine @ [0, 0, k, 1])[:3]
+    save_sequence(
+        tmp_path / "sax.nii.gz", images[:, :, k : k + 1], plane, frame_duration=0.2
+    )
+    save_volume(tmp_path / "sax_mask.nii.gz", mask0[:, :, k : k + 1], plane)
+    out = tmp_path / "run"
+    code = main(
+        [
+            "track",
+            str(tmp_path / "sax.nii.gz"),
+            "--mask",
+            str(tmp_path / "sax_mask.nii.gz"),
+            "--modes",
+            "12",
+            "--out",
+            str(out),
+        ]
+    )
+    assert code == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["topology"] == "contour"
+    assert len(summary["areas_mm2"]) == 4
+    assert 10 < summary["fractional_area_change_percent"] < 90
+    with np.load(out / "track.npz") as f:
+        assert f["nodes"].shape == (4, 64, 3)
+        assert f["faces"].shape == (64, 2)
+    assert main(["analyze", str(out)]) == 0

@@ -99,3 +99,18 @@ def test_bad_meshes(tmp_path, points, faces, message):
     with pytest.raises(InputError, match=message):
         save_vtp(tmp_path / "m.vtp", points, faces)
     assert not list(tmp_path.iterdir())
+
+
+def test_contour_lines_read_back_in_vtk(tmp_path):
+    psi = np.linspace(0, 2 * np.pi, 12, endpoint=False)
+    x = np.column_stack([np.cos(psi), np.sin(psi), np.zeros(12)])
+    segments = np.column_stack([np.arange(12), (np.arange(12) + 1) % 12])
+    save_vtp(tmp_path / "c.vtp", x, segments)
+    reader = vtk.vtkXMLPolyDataReader()
+    reader.SetFileName(str(tmp_path / "c.vtp"))
+    reader.Update()
+    poly = reader.GetOutput()
+    assert poly.GetNumberOfLines() == 12
+    assert poly.GetNumberOfPolys() == 0
+    conn = vtk_to_numpy(poly.GetLines().GetConnectivityArray()).reshape(-1, 2)
+    assert_array_equal(conn, segments)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 from pathlib import Path
 from typing import Any
 
@@ -36,7 +37,15 @@ def _load_track(folder: Path) -> dict[str, Any]:
         if key not in data:
             raise InputError(f"{str(path)!r} lacks {key!r}; it is not a track file")
     nodes, grid = data["nodes"], tuple(int(v) for v in data["grid"])
-    if nodes.ndim != 3 or nodes.shape[1:] != (grid[0] * grid[1], 3):
+    if (
+        len(grid) not in (1, 2)
+        or nodes.ndim != 3
+        or nodes.shape[1:]
+        != (
+            math.prod(grid),
+            3,
+        )
+    ):
         raise InputError(f"{str(path)!r}: nodes {nodes.shape} do not match grid {grid}")
     return data
 
@@ -54,7 +63,12 @@ def run_analyze(args: argparse.Namespace) -> int:
     )
     if nodes.shape[0] < 2:
         raise InputError("the track has a single frame; there is no motion to analyse")
-    lattice = Lattice.cylinder(*grid)
+    # a contour (one size) is a closed chain, a surface a cylinder lattice
+    lattice = (
+        Lattice.chain(grid[0], closed=True)
+        if len(grid) == 1
+        else Lattice.cylinder(*grid)
+    )
     spectrum = motion_spectrum(lattice, nodes)
     p = lattice.n_nodes if args.modes is None else args.modes
     if not 1 <= p <= lattice.n_nodes:

@@ -13,10 +13,10 @@ from rich.progress import Progress
 
 from modalmotion.cli._output import print_summary
 from modalmotion.cli.options import parse_shape
-from modalmotion.core import Lattice
 from modalmotion.errors import InputError
-from modalmotion.imaging import cylinder_from_mask, sphere_from_mask
+from modalmotion.imaging import LatticeSurface, cylinder_from_mask, sphere_from_mask
 from modalmotion.imaging.analysis import motion_spectrum
+from modalmotion.imaging.contour import LatticeContour, contour_from_mask
 from modalmotion.imaging.pipeline import TrackingSettings, track
 from modalmotion.io import refuse_overwrite, save_json, save_npz
 from modalmotion.io.images import load_volume, open_sequence
@@ -53,10 +53,18 @@ def run_track(args: argparse.Namespace) -> int:
     refuse_overwrite(outputs, inputs)  # type: ignore[arg-type]
     if (args.mask is None) == (args.seed is None):
         raise InputError("give exactly one of --mask MASK or --seed x,y,z")
-    seq = open_sequence(args.sequence)
-    grid = parse_shape(args.grid)
-    if len(grid) != 2:
-        raise InputError(f"--grid {args.grid!r} must be two sizes, rings x around")
+    seq = open_sequence(args.sequence, frame_duration=args.frame_duration)
+    planar = seq.shape[2] == 1  # a 2D+time sequence: track a closed contour
+    grid = parse_shape(args.grid or ("64" if planar else "24x48"))
+    if len(grid) != (1 if planar else 2):
+        raise InputError(
+            f"--grid {args.grid!r} must be "
+            + (
+                "one size, the contour's nodes (2D images)"
+                if planar
+                else "two sizes, rings x around"
+            )
+        )
     first = seq.frame(0)
     if args.mask is not None:
         mask, mask_affine = load_volume(args.mask)
@@ -71,10 +79,15 @@ def run_track(args: argparse.Namespace) -> int:
         region = mask > 0.5
     else:
         region = _seed_mask(first, seq.affine, args.seed, args.threshold)
-    start = (sphere_from_mask if args.topology == "sphere" else cylinder_from_mask)(
-        region, seq.affine, grid=grid
-    )
-    lattice = Lattice.cylinder(*grid, stiffness=args.stiffness or 1e-300)
+    start: LatticeSurface | LatticeContour
+    if planar:
+        topology = "contour"
+        start = contour_from_mask(region, seq.affine, n_nodes=grid[0])
+    else:
+        topology = args.topology
+        build = sphere_from_mask if topology == "sphere" else cylinder_from_mask
+        start = build(region, seq.affine, grid=(grid[0], grid[1]))
+    lattice = start.lattice
     if not 1 <= args.modes <= lattice.n_nodes:
         raise InputError(f"--modes {args.modes} is outside 1..{lattice.n_nodes}")
     settings = TrackingSettings(
@@ -106,18 +119,29 @@ def run_track(args: argparse.Namespace) -> int:
         )
     x = np.array(nodes)
     times = np.arange(len(nodes)) * seq.frame_duration
-    volumes = np.array([start.moved(xt - start.nodes).volume() / 1e3 for xt in x])
     summary: dict[str, Any] = {
         "sequence": str(args.sequence),
         "frames_tracked": len(nodes),
         "frames_total": seq.n_frames,
-        "topology": args.topology,
+        "topology": topology,
         "grid": list(grid),
         "modes": args.modes,
-        "volumes_ml": volumes.tolist(),
-        "edv_ml": float(volumes.max()),
-        "esv_ml": float(volumes.min()),
-        "ejection_fraction_percent": float(100 * (1 - volumes.min() / volumes.max())),
+    }
+    if isinstance(start, LatticeContour):
+        sizes = np.array([start.with_nodes(xt).area() for xt in x])
+        change = float(100 * (1 - sizes.min() / sizes.max()))
+        summary["areas_mm2"] = sizes.tolist()
+        summary["fractional_area_change_percent"] = change
+        cells = start.segments()
+    else:
+        sizes = np.array([start.with_nodes(xt).volume() / 1e3 for xt in x])
+        summary["volumes_ml"] = sizes.tolist()
+        summary["edv_ml"] = float(sizes.max())
+        summary["esv_ml"] = float(sizes.min())
+        ef = float(100 * (1 - sizes.min() / sizes.max()))
+        summary["ejection_fraction_percent"] = ef
+        cells = start.faces()
+    summary |= {
         "mean_edge_distance_mm": distances,
         "seconds_per_frame": float(np.median(elapsed)),
         "settings": {
@@ -134,18 +158,18 @@ def run_track(args: argparse.Namespace) -> int:
     save_npz(
         outputs[0],
         nodes=x,
-        faces=start.faces(),
+        faces=cells,
         grid=np.array(grid),
-        topology=np.array(args.topology),
+        topology=np.array(topology),
         times=times,
-        volumes_ml=volumes,
+        **({"areas_mm2": sizes} if planar else {"volumes_ml": sizes}),
     )
     displacement = x - x[0]
     save_vtp_series(
         out,
         "surface",
         x,
-        start.faces(),
+        cells,
         times,
         point_data={
             "displacement_magnitude": np.linalg.norm(displacement, axis=-1),
@@ -157,6 +181,7 @@ def run_track(args: argparse.Namespace) -> int:
         "edv_ml",
         "esv_ml",
         "ejection_fraction_percent",
+        "fractional_area_change_percent",
         "modes_for_95_percent",
         "modes_for_99_percent",
         "seconds_per_frame",
@@ -182,7 +207,12 @@ def register(sub: Any) -> None:
         "writes DIR/track.npz, DIR/summary.json and DIR/surface.pvd with one "
         ".vtp per frame (ParaView).",
     )
-    p.add_argument("sequence", metavar="SEQ", help="4D NIfTI sequence (X, Y, Z, T)")
+    p.add_argument(
+        "sequence",
+        metavar="SEQ",
+        help="4D NIfTI (X, Y, Z, T), or one 3D file per frame (a folder or a quoted "
+        "glob; NIfTI, MetaImage, NRRD or DICOM); 2D+time as (X, Y, 1, T)",
+    )
     p.add_argument(
         "--mask", help="binary mask of the region in the first frame (same grid)"
     )
@@ -199,7 +229,14 @@ def register(sub: Any) -> None:
         help="sphere: closed (poles at both ends; default); cylinder: open end",
     )
     p.add_argument(
-        "--grid", default="24x48", help="rings x nodes around (default 24x48)"
+        "--grid",
+        help="rings x nodes around (default 24x48); for 2D images (X, Y, 1, T) the "
+        "contour's nodes (default 64)",
+    )
+    p.add_argument(
+        "--frame-duration",
+        type=float,
+        help="seconds between frames (default: the file's, or 1)",
     )
     p.add_argument("--modes", type=int, default=60, help="number of modes (default 60)")
     p.add_argument(

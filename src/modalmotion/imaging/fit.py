@@ -36,7 +36,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import Any, Literal, Protocol
 
 import numpy as np
 import scipy.linalg
@@ -49,20 +49,52 @@ from modalmotion.errors import InputError
 from modalmotion.imaging.edges import EdgeMap
 from modalmotion.imaging.surface import LatticeSurface
 
-__all__ = ["FitResult", "fit_surface", "surface_normals", "track_surface"]
+__all__ = [
+    "DeformableShape",
+    "FitResult",
+    "fit_surface",
+    "stiff_lattice",
+    "surface_normals",
+    "track_surface",
+]
+
+
+class DeformableShape(Protocol):
+    """What a fit needs of a shape: nodes, lattice, normals, a copy with new nodes.
+
+    :class:`~modalmotion.imaging.surface.LatticeSurface` (surfaces in 3D) and
+    :class:`~modalmotion.imaging.contour.LatticeContour` (closed contours in
+    2D images) implement it.
+    """
+
+    @property
+    def nodes(self) -> FloatArray:
+        """Node positions ``(N, 3)`` (mm)."""
+        ...
+
+    @property
+    def lattice(self) -> Lattice:
+        """The lattice whose modes deform the shape."""
+        ...
+
+    def normals(self) -> FloatArray:
+        """Outward unit normals ``(N, 3)``."""
+        ...
+
+    def with_nodes(self, nodes: Any) -> Any:
+        """The same shape with other node positions."""
+        ...
+
+
+def stiff_lattice(shape: DeformableShape, stiffness: float) -> Lattice:
+    """The shape's lattice with spring stiffness ``stiffness`` on every axis."""
+    lat = shape.lattice
+    return Lattice(lat.shape, closed=lat.closed, stiffness=max(stiffness, 1e-300))
 
 
 def surface_normals(surface: LatticeSurface) -> FloatArray:
     """Outward unit normals ``(N, 3)`` at the nodes (area-weighted face normals)."""
-    x = surface.nodes
-    faces = surface.faces()
-    t = x[faces]
-    n = np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])
-    out = np.zeros_like(x)
-    for k in range(3):
-        np.add.at(out, faces[:, k], n)
-    norm = np.linalg.norm(out, axis=1, keepdims=True)
-    return np.asarray(np.where(norm > 0, out / np.where(norm > 0, norm, 1.0), 0.0))
+    return surface.normals()
 
 
 @dataclass(frozen=True, eq=False)
@@ -71,8 +103,8 @@ class FitResult:
 
     Attributes
     ----------
-    surface : LatticeSurface
-        ``X0 + Phi q``.
+    surface : LatticeSurface or LatticeContour
+        ``X0 + Phi q`` (the shape type of the reference).
     amplitudes : ndarray, shape (p, 3)
         The modal amplitudes ``q`` (mm, unit mass).
     iterations : int
@@ -82,7 +114,7 @@ class FitResult:
         Mean distance (mm) from the fitted nodes to their nearest edge points.
     """
 
-    surface: LatticeSurface
+    surface: Any
     amplitudes: FloatArray
     iterations: int
     converged: bool
@@ -90,7 +122,7 @@ class FitResult:
 
 
 def fit_surface(
-    reference: LatticeSurface,
+    reference: DeformableShape,
     edges: EdgeMap,
     *,
     modes: ModeSet | None = None,
@@ -107,8 +139,8 @@ def fit_surface(
 
     Parameters
     ----------
-    reference : LatticeSurface
-        The reference shape ``X0``.
+    reference : LatticeSurface or LatticeContour
+        The reference shape ``X0`` (any :class:`DeformableShape`).
     edges : EdgeMap
         Nearest-edge map of the image.
     modes : ModeSet, optional
@@ -141,7 +173,7 @@ def fit_surface(
     iters = as_count("max_iterations", max_iterations)
     tolerance = as_positive("tol", tol)
     if modes is None:
-        lattice = Lattice.cylinder(*reference.grid, stiffness=max(k, 1e-300))
+        lattice = stiff_lattice(reference, k)
         modes = lattice.lowest_modes(as_count("n_modes", n_modes, high=lattice.n_nodes))
     w2 = np.asarray(modes.omega2) * (
         k / modes.lattice.stiffness[0] if modes.lattice else 1.0
@@ -165,7 +197,7 @@ def fit_surface(
             w2,
             q,
             edges,
-            reference.grid,
+            reference,
             polarity,
             kind,
             alpha,
@@ -175,7 +207,7 @@ def fit_surface(
     x = x0 + modes.reconstruct(q)
     dist = float(np.linalg.norm(edges.force(x, metric=kind), axis=1).mean())
     return FitResult(
-        surface=LatticeSurface(nodes=x, grid=reference.grid),
+        surface=reference.with_nodes(x),
         amplitudes=q,
         iterations=it,
         converged=converged,
@@ -189,7 +221,7 @@ def _iterate(
     w2: FloatArray,
     q: FloatArray,
     edges: EdgeMap,
-    grid: tuple[int, int],
+    reference: DeformableShape,
     polarity: Literal["any", "along", "against"],
     metric: Literal["point", "plane"],
     alpha: float,
@@ -206,7 +238,7 @@ def _iterate(
         x = x0 + phi @ q
         normals = None
         if polarity != "any":
-            normals = surface_normals(LatticeSurface(nodes=x, grid=grid))
+            normals = reference.with_nodes(x).normals()
         a, b = edges.linear_force(x, normals=normals, polarity=polarity, metric=metric)
         diagonal = np.repeat(w2, 3) + damping
         q_new = _modal_solve(phi, a, b, x0, diagonal, damping * q)
@@ -260,7 +292,7 @@ def _modal_solve(
 
 
 def track_surface(
-    reference: LatticeSurface,
+    reference: DeformableShape,
     edge_maps: Iterable[EdgeMap],
     *,
     n_modes: int = 60,
@@ -274,7 +306,7 @@ def track_surface(
     fits in frame order; ``on_frame(t, fit)`` is called after each.
     """
     k = as_non_negative("stiffness", stiffness)
-    lattice = Lattice.cylinder(*reference.grid, stiffness=max(k, 1e-300))
+    lattice = stiff_lattice(reference, k)
     modes = lattice.lowest_modes(as_count("n_modes", n_modes, high=lattice.n_nodes))
     fits: list[FitResult] = []
     q = None

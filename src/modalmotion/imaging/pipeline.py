@@ -19,12 +19,16 @@ from typing import Any, Literal
 import numpy as np
 
 from modalmotion._typing import FloatArray
-from modalmotion.core import Lattice, ModeSet
+from modalmotion.core import ModeSet
 from modalmotion.core._validate import as_count, as_non_negative, as_positive
 from modalmotion.errors import InputError
 from modalmotion.imaging.edges import EdgeMap, _spacing, canny_edges, edge_map
-from modalmotion.imaging.fit import FitResult, fit_surface
-from modalmotion.imaging.surface import LatticeSurface
+from modalmotion.imaging.fit import (
+    DeformableShape,
+    FitResult,
+    fit_surface,
+    stiff_lattice,
+)
 
 __all__ = ["TrackedFrame", "TrackingSettings", "crop_box", "image_forces", "track"]
 
@@ -170,7 +174,7 @@ class TrackedFrame:
 def track(
     frames: Iterable[Any],
     affine: Any,
-    reference: LatticeSurface,
+    reference: DeformableShape,
     settings: TrackingSettings | None = None,
     *,
     modes: ModeSet | None = None,
@@ -188,13 +192,13 @@ def track(
         The sequence, in time order.
     affine : array_like, shape (4, 4)
         Voxel to world (mm), the same for every frame.
-    reference : LatticeSurface
+    reference : LatticeSurface or LatticeContour
         ``X0`` (for instance :func:`~modalmotion.imaging.sphere_from_mask` of
         the first frame's mask).
     settings : TrackingSettings, optional
     modes : ModeSet, optional
-        Modes of ``Lattice.cylinder(*reference.grid, stiffness=settings.stiffness)``
-        (built when omitted).
+        Modes of ``stiff_lattice(reference, settings.stiffness)`` (built when
+        omitted).
 
     Yields
     ------
@@ -202,7 +206,7 @@ def track(
     """
     s = settings if settings is not None else TrackingSettings()
     if modes is None:
-        lattice = Lattice.cylinder(*reference.grid, stiffness=max(s.stiffness, 1e-300))
+        lattice = stiff_lattice(reference, s.stiffness)
         modes = lattice.lowest_modes(
             as_count("n_modes", s.n_modes, high=lattice.n_nodes)
         )

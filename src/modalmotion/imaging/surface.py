@@ -75,6 +75,14 @@ class LatticeSurface:
         """The lattice whose modes deform this surface."""
         return Lattice.cylinder(*self.grid)
 
+    def with_nodes(self, nodes: Any) -> LatticeSurface:
+        """The same lattice surface with other node positions ``(N, 3)`` mm."""
+        return LatticeSurface(nodes=np.asarray(nodes, dtype=np.float64), grid=self.grid)
+
+    def normals(self) -> FloatArray:
+        """Outward unit normals ``(N, 3)`` at the nodes (area-weighted face normals)."""
+        return _vertex_normals(self.nodes, self.faces())
+
     def faces(self) -> IntArray:
         """Triangles of the surface, ``(F, 3)`` node indices."""
         return cylinder_faces(*self.grid)
@@ -102,6 +110,16 @@ class LatticeSurface:
         t = np.concatenate(tri)
         signed = np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])).sum() / 6.0
         return float(abs(signed))
+
+
+def _vertex_normals(x: FloatArray, faces: IntArray) -> FloatArray:
+    t = x[faces]
+    n = np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])
+    out = np.zeros_like(x)
+    for k in range(3):
+        np.add.at(out, faces[:, k], n)
+    norm = np.linalg.norm(out, axis=1, keepdims=True)
+    return np.asarray(np.divide(out, norm, out=np.zeros_like(out), where=norm > 0))
 
 
 def _principal_frame(

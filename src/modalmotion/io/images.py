@@ -1,14 +1,25 @@
-"""NIfTI images in and out (nibabel): volumes, 3D+time sequences read frame by frame.
+"""Images in and out: volumes, and 3D+time sequences read frame by frame.
+
+Formats: NIfTI (``.nii``, ``.nii.gz``) through nibabel; MetaImage
+(``.mha``, ``.mhd``), NRRD (``.nrrd``, ``.nhdr``) and DICOM (a folder holding
+one series, or a single file) through SimpleITK. A sequence is a 4D NIfTI
+file, or one 3D file per frame (a list of paths, a folder of them, or a glob
+pattern such as ``frames/t*.mha``), in time order.
 
 An image is data plus a 4x4 voxel-to-world (mm) affine, in nibabel's axis
-order ``(X, Y, Z[, T])`` (see ``docs/conventions.md``). Sequences are opened
-lazily: :meth:`ImageSequence.frame` reads one frame, so a long sequence is
-never loaded whole. Writes are atomic.
+order ``(X, Y, Z[, T])`` and RAS+ world axes (see ``docs/conventions.md``).
+SimpleITK images (LPS+ world, arrays in ``(Z, Y, X)`` order) are converted:
+the affine is ``diag(-1, -1, 1) [D diag(spacing) | origin]`` and the array is
+transposed, so a voxel lands at the same physical point whatever the format.
+Sequences are opened lazily: :meth:`ImageSequence.frame` reads one frame, so
+a long sequence is never loaded whole. Writes are atomic.
 """
 
 from __future__ import annotations
 
+import glob
 import os
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -28,10 +39,25 @@ __all__ = [
 ]
 
 
+_NIFTI = (".nii", ".nii.gz")
+_ITK = (".mha", ".mhd", ".nrrd", ".nhdr", ".dcm")
+_LPS_TO_RAS = np.diag([-1.0, -1.0, 1.0])
+
+
 def _nib() -> Any:
     import nibabel
 
     return nibabel
+
+
+def _sitk() -> Any:
+    import SimpleITK
+
+    return SimpleITK
+
+
+def _is_nifti(p: Path) -> bool:
+    return p.name.lower().endswith(_NIFTI)
 
 
 def _load(path: str | os.PathLike[str]) -> Any:
@@ -46,6 +72,74 @@ def _load(path: str | os.PathLike[str]) -> Any:
             f"image {str(p)!r} is not a readable NIfTI image "
             f"({type(exc).__name__}: {exc})"
         ) from None
+
+
+def _read_itk(path: Path) -> tuple[Any, FloatArray]:
+    """Read with SimpleITK (a file, or a folder of one DICOM series)."""
+    sitk = _sitk()
+
+    try:
+        if path.is_dir():
+            reader = sitk.ImageSeriesReader()
+            ids = reader.GetGDCMSeriesIDs(str(path))
+            if not ids:
+                raise InputError(f"folder {str(path)!r} holds no DICOM series")
+            if len(ids) > 1:
+                raise InputError(
+                    f"folder {str(path)!r} holds {len(ids)} DICOM series; give a "
+                    "folder with one"
+                )
+            reader.SetFileNames(reader.GetGDCMSeriesFileNames(str(path), ids[0]))
+            img = reader.Execute()
+        else:
+            img = sitk.ReadImage(str(path))
+    except RuntimeError as exc:
+        first = str(exc).strip().splitlines()[-1] if str(exc).strip() else ""
+        raise InputError(
+            f"image {str(path)!r} is not a readable image ({first})"
+        ) from None
+    if img.GetNumberOfComponentsPerPixel() != 1:
+        raise InputError(
+            f"image {str(path)!r} has {img.GetNumberOfComponentsPerPixel()} "
+            "components per voxel; give a scalar image"
+        )
+    dim = img.GetDimension()
+    data = sitk.GetArrayFromImage(img).T  # a copy, (X, Y, Z) order
+    direction = np.eye(3)
+    spacing = np.ones(3)
+    origin = np.zeros(3)
+    direction[:dim, :dim] = np.reshape(img.GetDirection(), (dim, dim))
+    spacing[:dim] = img.GetSpacing()
+    origin[:dim] = img.GetOrigin()
+    affine = np.eye(4)
+    affine[:3, :3] = _LPS_TO_RAS @ direction @ np.diag(spacing)
+    affine[:3, 3] = _LPS_TO_RAS @ origin
+    return data, affine
+
+
+def _read_volume(path: Path) -> tuple[FloatArray, FloatArray]:
+    """Any supported 3D volume: data (X, Y, Z) float64 and affine."""
+    if path.is_dir() or not _is_nifti(path):
+        if not path.exists():
+            raise InputError(f"image {str(path)!r} does not exist")
+        if path.is_file() and not path.name.lower().endswith(_ITK):
+            raise InputError(
+                f"image {str(path)!r} has an unknown extension; give NIfTI (.nii, "
+                ".nii.gz), MetaImage (.mha, .mhd), NRRD (.nrrd) or DICOM"
+            )
+        data, affine = _read_itk(path)
+    else:
+        img = _load(path)
+        data = np.asarray(img.dataobj)
+        affine = np.asarray(img.affine, dtype=np.float64)
+    if data.ndim != 3:
+        raise InputError(
+            f"image {str(path)!r} has shape {data.shape}; a volume must be 3D (X, Y, Z)"
+        )
+    out = np.asarray(data, dtype=np.float64)
+    if not np.all(np.isfinite(out)):
+        raise InputError(f"image {str(path)!r} has NaN or infinite voxels")
+    return out, affine
 
 
 @dataclass(frozen=True, eq=False)
@@ -69,14 +163,14 @@ class ImageSequence:
     n_frames: int
     affine: FloatArray
     frame_duration: float
-    _proxy: Any
+    _read: Callable[[int], Any]
 
     def frame(self, t: int) -> FloatArray:
         """Frame ``t`` as float64 ``(X, Y, Z)``; NaN or infinite voxels are refused."""
         if not 0 <= t < self.n_frames:
             raise InputError(f"frame {t} is outside 0..{self.n_frames - 1}")
         try:
-            data = np.asarray(self._proxy[..., t], dtype=np.float64)
+            data = np.asarray(self._read(t), dtype=np.float64)
         except (OSError, EOFError, ValueError) as exc:
             raise InputError(
                 f"image {str(self.path)!r}: frame {t} cannot be read ({exc}); "
@@ -94,8 +188,49 @@ class ImageSequence:
         return np.asarray(np.linalg.norm(self.affine[:3, :3], axis=0))
 
 
-def open_sequence(path: str | os.PathLike[str]) -> ImageSequence:
-    """Open a 4D NIfTI file as a sequence without reading its voxels."""
+def _frame_files(source: Any) -> list[Path] | None:
+    """The per-frame files of a list, a folder of frame files or a glob; else None."""
+    if isinstance(source, (list, tuple)):
+        return [Path(p) for p in source]
+    text = str(source)
+    if any(c in text for c in "*?["):
+        return [Path(p) for p in sorted(glob.glob(text))]
+    p = Path(text)
+    if p.is_dir():
+        files = sorted(
+            f
+            for f in p.iterdir()
+            if f.is_file() and f.name.lower().endswith(_NIFTI + _ITK[:4])
+        )
+        return files or None  # a folder without frame files: a DICOM series
+    return None
+
+
+def open_sequence(
+    source: str | os.PathLike[str] | Sequence[str | os.PathLike[str]],
+    *,
+    frame_duration: float | None = None,
+) -> ImageSequence:
+    """Open a 3D+time sequence without reading its voxels.
+
+    Parameters
+    ----------
+    source : path, glob pattern or list of paths
+        A 4D NIfTI file; or one 3D volume per frame in any supported format
+        (a list, a folder of them, or a glob pattern), in time order.
+    frame_duration : float, optional
+        Seconds between frames; default the NIfTI ``pixdim[4]`` of a 4D file
+        (1.0 when unset), 1.0 for per-frame files.
+    """
+    files = _frame_files(source)
+    if files is not None:
+        return _open_frames(str(source), files, frame_duration)
+    path = Path(str(source))
+    if not _is_nifti(path):
+        raise InputError(
+            f"sequence {str(path)!r} must be a 4D NIfTI file, or one 3D file per frame "
+            "(a list, a folder or a glob pattern)"
+        )
     img = _load(path)
     if len(img.shape) != 4:
         raise InputError(
@@ -104,27 +239,54 @@ def open_sequence(path: str | os.PathLike[str]) -> ImageSequence:
         )
     zooms = img.header.get_zooms()
     duration = float(zooms[3]) if len(zooms) > 3 and zooms[3] > 0 else 1.0
+    proxy = img.dataobj
     return ImageSequence(
-        path=Path(path),
+        path=path,
         shape=tuple(int(v) for v in img.shape[:3]),  # type: ignore[arg-type]
         n_frames=int(img.shape[3]),
         affine=np.asarray(img.affine, dtype=np.float64),
-        frame_duration=duration,
-        _proxy=img.dataobj,
+        frame_duration=duration if frame_duration is None else float(frame_duration),
+        _read=lambda t: proxy[..., t],
+    )
+
+
+def _open_frames(
+    name: str, files: list[Path], frame_duration: float | None
+) -> ImageSequence:
+    if not files:
+        raise InputError(f"sequence {name!r} matches no image files")
+    if len(files) < 2:
+        raise InputError(
+            f"sequence {name!r} has one frame ({str(files[0])!r}); give two or more"
+        )
+    first, affine = _read_volume(files[0])
+
+    def read(t: int) -> FloatArray:
+        data, a = (first, affine) if t == 0 else _read_volume(files[t])
+        if data.shape != first.shape or not np.allclose(a, affine, atol=1e-4):
+            raise InputError(
+                f"frame {t} ({str(files[t])!r}) has shape {data.shape} and another "
+                f"grid than frame 0 (shape {first.shape}); frames must share one grid"
+            )
+        return data
+
+    return ImageSequence(
+        path=Path(name),
+        shape=tuple(int(v) for v in first.shape),  # type: ignore[arg-type]
+        n_frames=len(files),
+        affine=affine,
+        frame_duration=1.0 if frame_duration is None else float(frame_duration),
+        _read=read,
     )
 
 
 def load_volume(path: str | os.PathLike[str]) -> tuple[FloatArray, FloatArray]:
-    """Read a 3D NIfTI volume: ``(data (X, Y, Z) float64, affine (4, 4))``."""
-    img = _load(path)
-    if len(img.shape) != 3:
-        raise InputError(
-            f"image {str(path)!r} has shape {img.shape}; a volume must be 3D (X, Y, Z)"
-        )
-    data = np.asarray(img.dataobj, dtype=np.float64)
-    if not np.all(np.isfinite(data)):
-        raise InputError(f"image {str(path)!r} has NaN or infinite voxels")
-    return data, np.asarray(img.affine, dtype=np.float64)
+    """Read a 3D volume: ``(data (X, Y, Z) float64, affine (4, 4))``.
+
+    NIfTI, MetaImage, NRRD, or DICOM (a series folder or one file); see the
+    module notes for the world axes.
+    """
+    return _read_volume(Path(path))
 
 
 def _save(
@@ -132,8 +294,13 @@ def _save(
 ) -> Path:
     nib = _nib()
     target = Path(path)
+    if target.name.lower().endswith((".mha", ".nrrd")) and np.ndim(data) == 3:
+        return _save_itk(target, data, affine)
     if not (target.name.endswith(".nii") or target.name.endswith(".nii.gz")):
-        raise InputError(f"output {str(target)!r} must end in .nii or .nii.gz")
+        raise InputError(
+            f"output {str(target)!r} must end in .nii or .nii.gz (volumes also .mha, "
+            ".nrrd)"
+        )
     img = nib.Nifti1Image(np.asarray(data), np.asarray(affine, dtype=np.float64))
     img.header.set_xyzt_units("mm", "sec")
     if zooms is not None:
@@ -142,6 +309,23 @@ def _save(
         suffix = ".nii.gz" if target.name.endswith(".nii.gz") else ".nii"
         named = tmp.with_name(tmp.name + suffix)
         nib.save(img, str(named))
+        os.replace(named, tmp)
+    return target
+
+
+def _save_itk(target: Path, data: Any, affine: Any) -> Path:
+    """A 3D volume through SimpleITK (MetaImage or NRRD), LPS+ world."""
+    sitk = _sitk()
+
+    a = np.asarray(affine, dtype=np.float64)
+    spacing = np.linalg.norm(a[:3, :3], axis=0)
+    img = sitk.GetImageFromArray(np.ascontiguousarray(np.asarray(data).T))
+    img.SetSpacing(spacing.tolist())
+    img.SetOrigin((_LPS_TO_RAS @ a[:3, 3]).tolist())
+    img.SetDirection((_LPS_TO_RAS @ a[:3, :3] / spacing).reshape(-1).tolist())
+    with atomic_path(target) as tmp:
+        named = tmp.with_name(tmp.name + target.suffix)
+        sitk.WriteImage(img, str(named), useCompression=False)
         os.replace(named, tmp)
     return target
 
@@ -158,7 +342,10 @@ def save_sequence(
 
 
 def save_volume(path: str | os.PathLike[str], volume: Any, affine: Any) -> Path:
-    """Write a 3D volume with its affine (dtype kept: uint8 masks stay uint8)."""
+    """Write a 3D volume with its affine (dtype kept: uint8 masks stay uint8).
+
+    ``.nii`` / ``.nii.gz`` through nibabel, ``.mha`` / ``.nrrd`` through SimpleITK.
+    """
     arr = np.asarray(volume)
     if arr.ndim != 3:
         raise InputError(f"volume of shape {arr.shape} must be 3D (X, Y, Z)")

@@ -37,13 +37,16 @@ _VTK_TYPES = {
 }
 
 
-def _mesh(points: Any, faces: Any) -> tuple[np.ndarray, np.ndarray]:
+def _mesh(
+    points: Any, faces: Any, sizes: tuple[int, ...] = (3,)
+) -> tuple[np.ndarray, np.ndarray]:
     x = np.asarray(points, dtype="<f8")
     if x.ndim != 2 or x.shape[1] != 3 or not np.all(np.isfinite(x)):
         raise InputError(f"points of shape {x.shape} must be finite (N, 3)")
     f = np.asarray(faces)
-    if f.ndim != 2 or f.shape[1] != 3 or f.dtype.kind not in "iu":
-        raise InputError(f"faces of shape {f.shape} must be integer (F, 3)")
+    if f.ndim != 2 or f.shape[1] not in sizes or f.dtype.kind not in "iu":
+        what = " or ".join(f"(F, {k})" for k in sizes)
+        raise InputError(f"faces of shape {f.shape} must be integer {what}")
     if f.size and (f.min() < 0 or f.max() >= len(x)):
         raise InputError(
             f"faces index nodes {int(f.min())}..{int(f.max())}, outside 0..{len(x) - 1}"
@@ -79,14 +82,16 @@ def save_vtp(
         Output file.
     points : array_like, shape (N, 3)
         Node positions (mm).
-    faces : array_like of int, shape (F, 3)
-        Triangles.
+    faces : array_like of int, shape (F, 3) or (F, 2)
+        Triangles, or line segments (a contour).
     point_data : mapping of str to array_like (N,) or (N, k), optional
         Named arrays on the nodes (for instance ``displacement (N, 3)`` and
         ``displacement_magnitude (N,)``); the first scalar and the first
         3-vector become the active ones.
     """
-    x, f = _mesh(points, faces)
+    x, f = _mesh(points, faces, (3, 2))
+    per_cell = f.shape[1]
+    cell = "Polys" if per_cell == 3 else "Lines"
     data = _point_data(point_data, len(x))
     blocks: list[bytes] = []
     offset = 0
@@ -118,16 +123,21 @@ def save_vtp(
         '<VTKFile type="PolyData" version="1.0" byte_order="LittleEndian" '
         'header_type="UInt64">\n',
         "  <PolyData>\n",
-        f'    <Piece NumberOfPoints="{len(x)}" NumberOfVerts="0" NumberOfLines="0" '
-        f'NumberOfStrips="0" NumberOfPolys="{len(f)}">\n',
+        f'    <Piece NumberOfPoints="{len(x)}" NumberOfVerts="0" '
+        f'NumberOfLines="{len(f) if per_cell == 2 else 0}" NumberOfStrips="0" '
+        f'NumberOfPolys="{len(f) if per_cell == 3 else 0}">\n',
         f"      <PointData{active}>\n",
         *(array(v, k, 1 if v.ndim == 1 else v.shape[1]) for k, v in data.items()),
         "      </PointData>\n      <Points>\n",
         array(x, "Points", 3),
-        "      </Points>\n      <Polys>\n",
+        f"      </Points>\n      <{cell}>\n",
         array(f.reshape(-1), "connectivity", 1),
-        array(np.arange(3, 3 * len(f) + 1, 3, dtype="<i8"), "offsets", 1),
-        "      </Polys>\n    </Piece>\n  </PolyData>\n",
+        array(
+            np.arange(per_cell, per_cell * len(f) + 1, per_cell, dtype="<i8"),
+            "offsets",
+            1,
+        ),
+        f"      </{cell}>\n    </Piece>\n  </PolyData>\n",
         '  <AppendedData encoding="raw">\n   _',
     ]
     target = Path(path)

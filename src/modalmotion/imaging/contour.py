@@ -1,0 +1,141 @@
+"""Closed lattice contours: the 2D counterpart of the lattice surfaces.
+
+A 2D image (or one frame of a 2D+time sequence) is a volume of shape
+``(X, Y, 1)`` with its 4x4 affine, so edges, forces and the modal fit are
+those of the 3D pipeline. The deformable model is a closed chain of ``n``
+nodes (``Lattice.chain(n, closed=True)``, report section 2: the closed chain
+and its Born-von Karman modes) lying in the image plane, ordered
+counter-clockwise seen from the plane's normal (the affine's third column),
+so that the outward normal of segment ``(j, j + 1)`` is its direction
+rotated by -90 degrees about that normal.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from modalmotion._typing import FloatArray, IntArray
+from modalmotion.core import Lattice
+from modalmotion.core._validate import as_count
+from modalmotion.errors import InputError
+from modalmotion.imaging._masks import as_region
+from modalmotion.imaging.surface import _cast
+
+__all__ = ["LatticeContour", "contour_from_mask", "slice_mask"]
+
+
+@dataclass(frozen=True, eq=False)
+class LatticeContour:
+    """A closed contour whose nodes form a closed chain lattice.
+
+    Attributes
+    ----------
+    nodes : ndarray, shape (N, 3)
+        World positions (mm), counter-clockwise about ``plane_normal``.
+    plane_normal : ndarray, shape (3,)
+        Unit normal of the image plane (world axes).
+    """
+
+    nodes: FloatArray
+    plane_normal: FloatArray
+
+    def __post_init__(self) -> None:
+        """Check the shapes and make the nodes read-only."""
+        if self.nodes.ndim != 2 or self.nodes.shape[1] != 3 or len(self.nodes) < 3:
+            raise InputError(
+                f"contour nodes of shape {self.nodes.shape} must be (N >= 3, 3)"
+            )
+        self.nodes.flags.writeable = False
+
+    @property
+    def lattice(self) -> Lattice:
+        """``Lattice.chain(N, closed=True)``."""
+        return Lattice.chain(len(self.nodes), closed=True)
+
+    def with_nodes(self, nodes: Any) -> LatticeContour:
+        """The same contour with other node positions ``(N, 3)`` mm."""
+        return LatticeContour(
+            nodes=np.asarray(nodes, dtype=np.float64), plane_normal=self.plane_normal
+        )
+
+    def segments(self) -> IntArray:
+        """Node pairs ``(N, 2)`` of the closed polygon."""
+        n = len(self.nodes)
+        return np.column_stack((np.arange(n), (np.arange(n) + 1) % n))
+
+    def normals(self) -> FloatArray:
+        """Outward unit normals ``(N, 3)`` in the plane (from the two segments)."""
+        x = self.nodes
+        tangent = np.roll(x, -1, axis=0) - np.roll(x, 1, axis=0)
+        out = np.cross(tangent, self.plane_normal)
+        norm = np.linalg.norm(out, axis=1, keepdims=True)
+        return np.asarray(np.divide(out, norm, out=np.zeros_like(out), where=norm > 0))
+
+    def area(self) -> float:
+        """Enclosed area (mm^2), by the shoelace formula in the plane."""
+        x = self.nodes
+        cross = np.cross(x, np.roll(x, -1, axis=0)) @ self.plane_normal
+        return float(abs(cross.sum()) / 2.0)
+
+    def length(self) -> float:
+        """Perimeter (mm)."""
+        return float(
+            np.linalg.norm(np.roll(self.nodes, -1, axis=0) - self.nodes, axis=1).sum()
+        )
+
+
+def slice_mask(mask: Any) -> Any:
+    """A 2D mask ``(X, Y)`` or ``(X, Y, 1)`` as ``(X, Y, 1)`` booleans."""
+    m = np.asarray(mask)
+    if m.ndim == 2:
+        m = m[:, :, None]
+    if m.ndim != 3 or m.shape[2] != 1:
+        raise InputError(f"a 2D mask of shape {m.shape} must be (X, Y) or (X, Y, 1)")
+    return m
+
+
+def contour_from_mask(mask: Any, affine: Any, *, n_nodes: int = 64) -> LatticeContour:
+    """A closed contour around a 2D region, by rays from its centroid.
+
+    Parameters
+    ----------
+    mask : array_like of bool, shape (X, Y) or (X, Y, 1)
+        The region in a 2D image (star-shaped about its centroid).
+    affine : array_like, shape (4, 4)
+        Voxel to world (mm) of the image.
+    n_nodes : int, default 64
+        Contour nodes, at equal angles about the centroid.
+
+    Returns
+    -------
+    LatticeContour
+    """
+    m = as_region(slice_mask(mask))
+    a = np.asarray(affine, dtype=np.float64)
+    if a.shape != (4, 4):
+        raise InputError(f"affine of shape {a.shape} must be 4x4")
+    n = as_count("n_nodes", n_nodes, low=3)
+    e1 = a[:3, 0] / np.linalg.norm(a[:3, 0])
+    normal = np.cross(a[:3, 0], a[:3, 1])
+    normal /= np.linalg.norm(normal)
+    e2 = np.cross(normal, e1)
+    ijk = np.argwhere(m).astype(np.float64)
+    centre = (ijk @ a[:3, :3].T + a[:3, 3]).mean(axis=0)
+    psi = 2.0 * np.pi * np.arange(n) / n
+    directions = np.cos(psi)[:, None] * e1 + np.sin(psi)[:, None] * e2
+    # a one-voxel-thick mask: cast in a copy stacked three deep, so that the
+    # sampling is not cut by the slab's faces
+    thick = np.repeat(m, 3, axis=2)
+    shifted = a.copy()
+    shifted[:3, 3] = a[:3, 3] - a[:3, 2]
+    radius = _cast(thick, shifted, centre, directions)
+    if np.any(radius <= 0):
+        raise InputError(
+            "the mask's centroid lies outside it; give a star-shaped region"
+        )
+    return LatticeContour(
+        nodes=centre + radius[:, None] * directions, plane_normal=normal
+    )
