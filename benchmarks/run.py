@@ -1,6 +1,6 @@
 """Run the benchmarks and print tables of ratios to baselines measured in the same run.
 
-Usage: ``python benchmarks/run.py [--quick] [--only modes|transform]``. Results
+Usage: ``python benchmarks/run.py [--quick] [--only modes|transform|dynamics|tracking]``. Results
 also go to ``bench-out/results.json`` and ``bench-out/tables.md``. Times are
 medians of up to 7 repeats (fewer for baselines slower than 20 s); a baseline
 still running after 180 s is stopped and printed as ``>180 s``. Peak memory is
@@ -21,6 +21,7 @@ sys.path.insert(0, str(Path(__file__).parent))
 
 import bench_dynamics
 import bench_modes
+import bench_tracking
 import bench_transform
 import numpy as np
 import scipy
@@ -112,10 +113,46 @@ def dynamics_table(frame_rows, dynmat_rows):
     return "\n".join(lines)
 
 
+def tracking_tables(timing, accuracy, spec):
+    lines = [
+        "| tracking, per frame | edges + distance map ms | fit ms | total ms "
+        "| / default | GN iterations | mean dist. to truth (voxels) | worst frame | MiB |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    for r in timing:
+        lines.append(
+            f"| {r['case']} | {1e3 * r['forces_s']:.0f} | {1e3 * r['fit_s']:.0f} "
+            f"| {1e3 * r['total_s']:.0f} | {r['ratio_to_default']:.2f} | {r['iterations']:.0f} "
+            f"| {r['mean_distance_voxels']:.3f} | {r['max_distance_voxels']:.3f} | {r['peak_mib']:.0f} |"
+        )
+    lines += [
+        "",
+        "| phantom | worst frame: mean distance to true endocardium (voxels) | mm "
+        "| EF % tracked | EF % true | EDV mL tracked / true | s per frame |",
+        "|---|---:|---:|---:|---:|---:|---:|",
+    ]
+    for r in accuracy:
+        lines.append(
+            f"| {r['case']} | {r['max_distance_voxels']:.3f} | {r['max_distance_mm']:.2f} "
+            f"| {r['ef_percent']:.1f} | {r['true_ef_percent']:.1f} "
+            f"| {r['edv_ml']:.1f} / {r['true_edv_ml']:.1f} | {r['seconds_per_frame']:.2f} |"
+        )
+    lines += [
+        "",
+        "| modal analysis of the motion | modes for 95 % | modes for 99 % | of |",
+        "|---|---:|---:|---:|",
+        f"| true material motion of the endocardium | {spec['true_95']} | {spec['true_99']} | {spec['n_modes']} |",
+        f"| tracked surface nodes | {spec['tracked_95']} | {spec['tracked_99']} | {spec['n_modes']} |",
+    ]
+    return "\n".join(lines)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="small sizes only")
-    parser.add_argument("--only", choices=["modes", "transform", "dynamics"])
+    parser.add_argument(
+        "--only", choices=["modes", "transform", "dynamics", "tracking"]
+    )
     args = parser.parse_args()
     out = Path("bench-out")
     out.mkdir(exist_ok=True)
@@ -135,6 +172,18 @@ def main():
         results["frames"] = bench_dynamics.frame_rows(quick=args.quick)
         results["dynmat"] = bench_dynamics.dynmat_rows(quick=args.quick)
         tables.append(dynamics_table(results["frames"], results["dynmat"]))
+    if args.only in (None, "tracking"):
+        results["tracking_timing"] = bench_tracking.timing_rows(quick=args.quick)
+        accuracy, kept = bench_tracking.accuracy_rows(quick=args.quick)
+        results["tracking_accuracy"] = accuracy
+        results["tracking_spectrum"] = bench_tracking.spectrum(
+            kept, out / "heart_error_vs_modes.png"
+        )
+        tables.append(
+            tracking_tables(
+                results["tracking_timing"], accuracy, results["tracking_spectrum"]
+            )
+        )
     if args.only in (None, "modes"):
         results["modes"] = bench_modes.rows(quick=args.quick)
         tables.append(modes_table(results["modes"]))

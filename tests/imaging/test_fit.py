@@ -84,3 +84,19 @@ def test_fit_options_are_checked():
         fit_surface(start, emap, n_modes=5, metric="plane")  # no gradient given
     with pytest.raises(InputError, match=r"stiffness"):
         fit_surface(start, emap, n_modes=5, stiffness=-1.0)
+
+
+@pytest.mark.parametrize("metric", ["point", "plane"])
+def test_all_modes_equal_the_nodal_model(metric):
+    # with p = N the modal basis spans every displacement: the modal fit and the
+    # sparse nodal solve (k K assembled directly) are the same problem
+    img, affine, r = sphere_image(9.0, shape=(28, 28, 28))
+    edges, grad = canny_edges(img, affine, sigma=1.0)
+    emap = edge_map(edges, affine, gradient=grad)
+    start = cylinder_from_mask(r < 7, affine, grid=(8, 12))
+    options = {"stiffness": 0.5, "metric": metric, "max_iterations": 15, "tol": 1e-12}
+    modal = fit_surface(start, emap, n_modes=96, **options)
+    nodal = fit_surface(start, emap, model="nodal", **options)
+    assert modal.iterations == nodal.iterations == 15
+    assert_allclose(modal.surface.nodes, nodal.surface.nodes, atol=1e-8)
+    assert nodal.amplitudes.shape == (96, 3)

@@ -40,6 +40,8 @@ from typing import Any, Literal, Protocol
 
 import numpy as np
 import scipy.linalg
+import scipy.sparse
+import scipy.sparse.linalg
 from threadpoolctl import threadpool_limits
 
 from modalmotion._typing import FloatArray
@@ -134,6 +136,7 @@ def fit_surface(
     tol: float = 1e-3,
     polarity: Literal["any", "along", "against"] = "any",
     metric: Literal["auto", "point", "plane"] = "auto",
+    model: Literal["modal", "nodal"] = "modal",
 ) -> FitResult:
     """Fit ``X0 + Phi q`` to the edges of one image.
 
@@ -163,6 +166,11 @@ def fit_surface(
         Point-to-point or point-to-plane force (see :meth:`EdgeMap.force`);
         ``"auto"``: plane when the edge map has normals (built with the
         gradient), point otherwise.
+    model : {"modal", "nodal"}
+        ``"modal"``: ``U = Phi q`` in the lowest ``p`` modes. ``"nodal"``: the
+        nodal model for comparison, every node free (all ``N`` modes), each
+        step a sparse solve with ``k K`` (``modes`` and ``n_modes`` unused;
+        ``amplitudes`` and ``q0`` are then the nodal displacements ``(N, 3)``).
 
     Returns
     -------
@@ -172,30 +180,55 @@ def fit_surface(
     alpha = as_positive("relaxation", relaxation)
     iters = as_count("max_iterations", max_iterations)
     tolerance = as_positive("tol", tol)
-    if modes is None:
-        lattice = stiff_lattice(reference, k)
-        modes = lattice.lowest_modes(as_count("n_modes", n_modes, high=lattice.n_nodes))
-    w2 = np.asarray(modes.omega2) * (
-        k / modes.lattice.stiffness[0] if modes.lattice else 1.0
-    )
+    if model not in ("modal", "nodal"):
+        raise InputError(f"model={model!r} must be modal or nodal")
     kind: Literal["point", "plane"]
     if metric == "auto":
         kind = "plane" if edges.normals is not None else "point"
     else:
         kind = metric
     x0 = reference.nodes
-    p = modes.n_modes
-    q = np.zeros((p, 3)) if q0 is None else np.array(q0, dtype=np.float64)
-    if q.shape != (p, 3):
-        raise InputError(f"q0 of shape {q.shape} must be ({p}, 3)")
-    phi = modes.vectors  # (N, p), orthonormal (unit masses)
+    n = x0.shape[0]
+    step: Callable[[FloatArray, FloatArray, float, FloatArray], FloatArray]
+    if model == "nodal":
+        stiff = stiff_lattice(reference, k).stiffness_matrix()  # k K, sparse (N, N)
+        kk = scipy.sparse.kron(stiff, scipy.sparse.identity(3), format="csr")
+        shape: tuple[int, ...] = (n, 3)
+
+        def step(a: FloatArray, b: FloatArray, damping: float, c: FloatArray) -> Any:
+            return _nodal_solve(kk, a, b, x0, damping, c)
+
+        def positions(c: FloatArray) -> FloatArray:
+            return np.asarray(x0 + c)
+
+    else:
+        if modes is None:
+            lattice = stiff_lattice(reference, k)
+            modes = lattice.lowest_modes(
+                as_count("n_modes", n_modes, high=lattice.n_nodes)
+            )
+        w2 = np.asarray(modes.omega2) * (
+            k / modes.lattice.stiffness[0] if modes.lattice else 1.0
+        )
+        phi = modes.vectors  # (N, p), orthonormal (unit masses)
+        shape = (modes.n_modes, 3)
+
+        def step(a: FloatArray, b: FloatArray, damping: float, c: FloatArray) -> Any:
+            diagonal = np.repeat(w2, 3) + damping
+            return _modal_solve(phi, a, b, x0, diagonal, damping * c)
+
+        def positions(c: FloatArray) -> FloatArray:
+            return np.asarray(x0 + phi @ c)
+
+    c = np.zeros(shape) if q0 is None else np.array(q0, dtype=np.float64)
+    if c.shape != shape:
+        raise InputError(f"q0 of shape {c.shape} must be {shape}")
     with threadpool_limits(limits=1, user_api="blas"):
         # small dense products and a 3p x 3p Cholesky: one BLAS thread is faster
-        q, it, converged = _iterate(
-            x0,
-            phi,
-            w2,
-            q,
+        c, it, converged = _iterate(
+            positions,
+            step,
+            c,
             edges,
             reference,
             polarity,
@@ -204,11 +237,11 @@ def fit_surface(
             iters,
             tolerance,
         )
-    x = x0 + modes.reconstruct(q)
+    x = positions(c)
     dist = float(np.linalg.norm(edges.force(x, metric=kind), axis=1).mean())
     return FitResult(
         surface=reference.with_nodes(x),
-        amplitudes=q,
+        amplitudes=c,
         iterations=it,
         converged=converged,
         mean_distance=dist,
@@ -216,10 +249,9 @@ def fit_surface(
 
 
 def _iterate(
-    x0: FloatArray,
-    phi: FloatArray,
-    w2: FloatArray,
-    q: FloatArray,
+    positions: Callable[[FloatArray], FloatArray],
+    step: Callable[[FloatArray, FloatArray, float, FloatArray], FloatArray],
+    c: FloatArray,
     edges: EdgeMap,
     reference: DeformableShape,
     polarity: Literal["any", "along", "against"],
@@ -228,22 +260,26 @@ def _iterate(
     iters: int,
     tolerance: float,
 ) -> tuple[FloatArray, int, bool]:
-    """The damped Gauss-Newton iterations of :func:`fit_surface`."""
-    n = x0.shape[0]
+    """The damped Gauss-Newton iterations of :func:`fit_surface`.
+
+    ``c`` are the unknowns (modal amplitudes or nodal displacements, both
+    orthonormal coordinates of the displacement), ``positions(c)`` the nodes
+    and ``step(A, b, damping, c)`` the solution of the damped linear problem.
+    """
+    n = reference.nodes.shape[0]
     damping = alpha
     previous = math.inf
     converged = False
     it = 0
     for it in range(1, iters + 1):  # noqa: B007 - the count is reported
-        x = x0 + phi @ q
+        x = positions(c)
         normals = None
         if polarity != "any":
             normals = reference.with_nodes(x).normals()
         a, b = edges.linear_force(x, normals=normals, polarity=polarity, metric=metric)
-        diagonal = np.repeat(w2, 3) + damping
-        q_new = _modal_solve(phi, a, b, x0, diagonal, damping * q)
-        change = float(np.linalg.norm(q_new - q)) / math.sqrt(n)
-        q = q_new
+        c_new = step(a, b, damping, c)
+        change = float(np.linalg.norm(c_new - c)) / math.sqrt(n)
+        c = c_new
         if change < tolerance:
             converged = True
             break
@@ -255,7 +291,25 @@ def _iterate(
             else max(alpha, damping / 2)
         )
         previous = change
-    return q, it, converged
+    return c, it, converged
+
+
+def _nodal_solve(
+    kk: Any,
+    proj: FloatArray,
+    pull: FloatArray,
+    x0: FloatArray,
+    damping: float,
+    u: FloatArray,
+) -> FloatArray:
+    """Solve ``(k K (x) I3 + A + damping I) U = b - A x0 + damping U`` (sparse)."""
+    n = x0.shape[0]
+    blocks = scipy.sparse.block_diag(list(proj), format="csr")
+    matrix = (kk + blocks + damping * scipy.sparse.identity(3 * n)).tocsc()
+    rhs = pull - np.einsum("nab,nb->na", proj, x0) + damping * u
+    return np.asarray(
+        scipy.sparse.linalg.spsolve(matrix, rhs.reshape(-1)).reshape(n, 3)
+    )
 
 
 _UPPER = ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))

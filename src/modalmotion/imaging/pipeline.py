@@ -54,8 +54,9 @@ class TrackingSettings:
         Image force (see :meth:`~modalmotion.imaging.edges.EdgeMap.force`).
     polarity : {"any", "along", "against"}
         Edge polarity filter.
-    relaxation, max_iterations, tol
-        See :func:`~modalmotion.imaging.fit.fit_surface`.
+    relaxation, model, max_iterations, tol
+        See :func:`~modalmotion.imaging.fit.fit_surface` (``model="nodal"``:
+        the nodal model, every node free, for comparison).
     """
 
     n_modes: int = 60
@@ -67,6 +68,7 @@ class TrackingSettings:
     metric: Literal["point", "plane"] = "plane"
     polarity: Literal["any", "along", "against"] = "any"
     relaxation: float = 0.01
+    model: Literal["modal", "nodal"] = "modal"
     max_iterations: int = 200
     tol: float = 1e-3
 
@@ -205,7 +207,7 @@ def track(
     TrackedFrame
     """
     s = settings if settings is not None else TrackingSettings()
-    if modes is None:
+    if modes is None and s.model == "modal":
         lattice = stiff_lattice(reference, s.stiffness)
         modes = lattice.lowest_modes(
             as_count("n_modes", s.n_modes, high=lattice.n_nodes)
@@ -227,6 +229,7 @@ def track(
             tol=s.tol,
             polarity=s.polarity,
             metric=s.metric,
+            model=s.model,
         )
         t2 = time.perf_counter()
         q = fit.amplitudes

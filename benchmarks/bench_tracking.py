@@ -1,0 +1,169 @@
+"""Tracking the heart phantom: time per frame (modal vs nodal) and accuracy against truth.
+
+- ``timing_rows``: a 128^3 phantom (20 frames a cycle, the first 8 tracked),
+  24x48 mesh, 60 modes. Per frame: edges
+  (3D Canny) + distance map + fit, median over the frames, for the modal
+  model on the cropped box (the default), the modal model on the whole frame,
+  and the nodal model (every node free, sparse solves) on the same box; mean
+  distance to the true cavity boundary beside each (in voxels). Peak memory
+  of one frame by tracemalloc.
+- ``accuracy_rows``: the phantom at its defaults (96^3, 20 frames), with 2x
+  noise, and with 1.5 x 1.5 x 3 mm voxels: the worst frame's mean distance to
+  the true endocardium (voxels, the in-plane voxel for anisotropic ones) and
+  the ejection fraction against the truth.
+- ``spectrum``: the modal analysis of the true material motion of the
+  endocardium and of the tracked motion (modes for 95 / 99 %), with its plot.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+import tracemalloc
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from modalmotion.core import Lattice
+from modalmotion.imaging import HeartPhantom, heart_phantom, sphere_from_mask
+from modalmotion.imaging.analysis import motion_spectrum
+from modalmotion.imaging.pipeline import TrackingSettings, track
+
+
+def _distances(out, frames):
+    """Mean distance (mm) of each frame's nodes to the true cavity boundary."""
+    p = HeartPhantom()
+    return [
+        float(
+            cKDTree(p.cavity_boundary(t / frames)).query(d.fit.surface.nodes)[0].mean()
+        )
+        for t, d in enumerate(out)
+    ]
+
+
+def _run(images, affine, reference, settings):
+    frames = images.shape[-1]
+    return list(
+        track((images[..., t] for t in range(frames)), affine, reference, settings)
+    )
+
+
+def timing_rows(*, quick: bool = False):
+    # a 20-frame cycle (the default frame rate), the first frames tracked
+    size, frames = (64, 4) if quick else (128, 8)
+    images, affine, mask0, _ = heart_phantom(frames=20, size=size, rng=0)
+    images = images[..., :frames]
+    voxel = float(affine[0, 0])
+    reference = sphere_from_mask(mask0, affine)
+    base = TrackingSettings()
+    cases = [
+        ("modal, cropped box (default)", base),
+        ("modal, whole frame", base.with_(margin=None)),
+        ("nodal model, cropped box", base.with_(model="nodal")),
+    ]
+    rows = []
+    for name, settings in cases:
+        _run(images[..., :1], affine, reference, settings)  # warm-up
+        out = _run(images, affine, reference, settings)
+        tracemalloc.start()
+        _run(images[..., :1], affine, reference, settings)
+        _, peak = tracemalloc.get_traced_memory()
+        tracemalloc.stop()
+        d = np.array(_distances(out, 20)) / voxel
+        rows.append(
+            {
+                "case": f"{size}^3, 24x48, {name}",
+                "forces_s": statistics.median(f.seconds_forces for f in out),
+                "fit_s": statistics.median(f.seconds_fit for f in out),
+                "total_s": statistics.median(
+                    f.seconds_forces + f.seconds_fit for f in out
+                ),
+                "iterations": statistics.median(f.fit.iterations for f in out),
+                "max_distance_voxels": float(d.max()),
+                "mean_distance_voxels": float(d.mean()),
+                "peak_mib": peak / 2**20,
+            }
+        )
+    base_total = rows[0]["total_s"]
+    for r in rows:
+        r["ratio_to_default"] = r["total_s"] / base_total
+    return rows
+
+
+def accuracy_rows(*, quick: bool = False):
+    size, frames = (64, 10) if quick else (96, 20)
+    cases = [
+        ("defaults", {"size": size}, None),
+        ("2x noise (0.10)", {"size": size, "noise": 0.10}, None),
+        (
+            "anisotropic 1.5 x 1.5 x 3 mm"
+            if not quick
+            else "anisotropic 2.25 x 2.25 x 4.5 mm",
+            {"spacing": (1.5, 1.5, 3.0) if not quick else (2.25, 2.25, 4.5)},
+            None,
+        ),
+    ]
+    rows, kept = [], None
+    for name, phantom, _ in cases:
+        t0 = time.perf_counter()
+        images, affine, mask0, truth = heart_phantom(frames=frames, rng=0, **phantom)
+        reference = sphere_from_mask(mask0, affine)
+        out = _run(images, affine, reference, TrackingSettings())
+        voxel = float(np.diag(affine)[:3].min())
+        d = np.array(_distances(out, frames))
+        volumes = np.array([f.fit.surface.volume() / 1e3 for f in out])
+        ef = 100 * (1 - volumes.min() / volumes.max())
+        true_ef = 100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max())
+        rows.append(
+            {
+                "case": f"{name}: {images.shape[0]}x{images.shape[1]}x{images.shape[2]}, {frames} frames",
+                "max_distance_voxels": float(d.max() / voxel),
+                "max_distance_mm": float(d.max()),
+                "ef_percent": float(ef),
+                "true_ef_percent": float(true_ef),
+                "edv_ml": float(volumes.max()),
+                "true_edv_ml": float(truth.volumes_ml.max()),
+                "seconds_per_frame": statistics.median(
+                    f.seconds_forces + f.seconds_fit for f in out
+                ),
+                "wall_s": time.perf_counter() - t0,
+            }
+        )
+        if kept is None:
+            kept = (out, reference, frames)
+    return rows, kept
+
+
+def spectrum(kept, figure=None):
+    out, reference, frames = kept
+    lattice = Lattice.cylinder(*reference.grid)
+    tracked_nodes = np.array([d.fit.surface.nodes for d in out])
+    h = np.linspace(0, 1, reference.grid[0])[:, None]
+    psi = np.linspace(0, 2 * np.pi, reference.grid[1], endpoint=False)[None, :]
+    true_nodes = np.array(
+        [
+            HeartPhantom().material_points(0.0, h, psi, t / frames).reshape(-1, 3)
+            for t in range(frames)
+        ]
+    )
+    true = motion_spectrum(lattice, true_nodes)
+    tracked = motion_spectrum(lattice, tracked_nodes)
+    if figure is not None:
+        from modalmotion.io.figures import plot_truncation_error
+
+        plot_truncation_error(
+            {
+                "true material motion (ground truth)": true.rms_error_mm
+                / true.rms_displacement_mm,
+                "tracked nodes": tracked.rms_error_mm / tracked.rms_displacement_mm,
+            },
+            figure,
+            title="heart phantom: relative RMS error against the number of modes",
+        )
+    return {
+        "true_95": true.modes_for(0.95),
+        "true_99": true.modes_for(0.99),
+        "tracked_95": tracked.modes_for(0.95),
+        "tracked_99": tracked.modes_for(0.99),
+        "n_modes": lattice.n_nodes,
+    }
