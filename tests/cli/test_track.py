@@ -158,7 +158,7 @@ def test_track_2d_time_with_a_contour(tmp_path):
     from modalmotion.imaging import heart_phantom
     from modalmotion.io.images import save_sequence
 
-    images, affine, mask0, truth = heart_phantom(frames=4, size=40, rng=0)
+    images, affine, mask0, _ = heart_phantom(frames=4, size=40, rng=0)
     k = 16  # a short-axis slice, stored as (X, Y, 1, T)
     plane = affine.copy()
     plane[:3, 3] = (affine @ [0, 0, k, 1])[:3]

@@ -1,4 +1,4 @@
-"""2D+time: a closed lattice contour tracked through a short-axis slice of the phantom."""
+"""2D+time: a closed lattice contour tracked through a short-axis phantom slice."""
 
 import numpy as np
 import pytest
