@@ -100,3 +100,18 @@ def test_all_modes_equal_the_nodal_model(metric):
     assert modal.iterations == nodal.iterations == 15
     assert_allclose(modal.surface.nodes, nodal.surface.nodes, atol=1e-8)
     assert nodal.amplitudes.shape == (96, 3)
+
+
+def test_patch_fit_through_the_shape_protocol():
+    from modalmotion.imaging.surface import plane_from_mask
+
+    img, affine, r = sphere_image(12.0)
+    edges, grad = canny_edges(img, affine, sigma=1.0)
+    start = plane_from_mask(
+        r < 10, affine, direction=(0, 0, 1), grid=(10, 10), extent=(-6, 6, -6, 6)
+    )
+    fit = fit_surface(start, edge_map(edges, affine, gradient=grad), n_modes=20)
+    assert fit.converged
+    assert type(fit.surface) is type(start)
+    err = np.linalg.norm(fit.surface.nodes, axis=1) - 12.0
+    assert np.abs(err).mean() < 0.3

@@ -117,3 +117,30 @@ def test_sphere_like_surface_has_poles_and_encloses_the_mask():
     assert surf.volume() == pytest.approx(mask.sum(), rel=0.03)
     # the poles sit at the ends of the 32 mm semi-axis
     assert np.linalg.norm(rings[0, 0] - rings[-1, 0]) == pytest.approx(64.0, abs=2.0)
+
+
+def test_plane_patch_over_a_sphere_seen_from_the_front():
+    from modalmotion.imaging.surface import LatticePatch, plane_from_mask
+
+    shape = np.array([40, 40, 40])
+    affine = np.diag([1.0, 1.2, 0.9, 1.0])
+    affine[:3, 3] = -(shape - 1) / 2 * np.diag(affine)[:3]
+    idx = np.indices(shape).reshape(3, -1).T
+    xyz = (idx * np.diag(affine)[:3] + affine[:3, 3]).reshape(*shape, 3)
+    mask = np.linalg.norm(xyz, axis=-1) < 12
+    patch = plane_from_mask(
+        mask, affine, direction=(0, 1, 0), grid=(9, 9), extent=(-8, 8, -8, 8)
+    )
+    assert isinstance(patch, LatticePatch)
+    assert patch.lattice.closed == (False, False)
+    r = np.linalg.norm(patch.nodes, axis=1)
+    assert np.abs(r - 12).max() < 0.5  # every ray inside the disc hits the sphere
+    assert np.all(patch.nodes[:, 1] < 0)  # the side facing the viewer (at -y)
+    n = patch.normals()
+    assert np.all(np.einsum("ij,ij->i", n, patch.nodes / r[:, None]) > 0.95)  # outward
+    assert patch.faces().shape == (2 * 8 * 8, 3)
+    # the sphere over the 16 x 16 mm square: integral of R / sqrt(R^2 - u^2 - v^2)
+    u = np.linspace(-8, 8, 801)
+    uu, vv = np.meshgrid(u, u)
+    exact = np.trapezoid(np.trapezoid(12 / np.sqrt(144 - uu**2 - vv**2), u), u)
+    assert patch.area() == pytest.approx(exact, rel=0.02)

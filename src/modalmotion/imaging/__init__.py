@@ -6,6 +6,7 @@ returns arrays (never paths): reading and writing files is :mod:`modalmotion.io`
 
 from __future__ import annotations
 
+from modalmotion.imaging.contour import LatticeContour, contour_from_mask
 from modalmotion.imaging.edges import EdgeMap, canny_edges, edge_map, mask_boundary
 from modalmotion.imaging.fit import (
     FitResult,
@@ -14,10 +15,14 @@ from modalmotion.imaging.fit import (
     track_surface,
 )
 from modalmotion.imaging.phantom import HeartPhantom, HeartTruth, heart_phantom
+from modalmotion.imaging.pipeline import TrackingSettings, track
 from modalmotion.imaging.surface import (
+    LatticePatch,
     LatticeSurface,
     cylinder_faces,
     cylinder_from_mask,
+    plane_faces,
+    plane_from_mask,
     sphere_from_mask,
 )
 
@@ -26,15 +31,22 @@ __all__ = [
     "FitResult",
     "HeartPhantom",
     "HeartTruth",
+    "LatticeContour",
+    "LatticePatch",
     "LatticeSurface",
+    "TrackingSettings",
     "canny_edges",
+    "contour_from_mask",
     "cylinder_faces",
     "cylinder_from_mask",
     "edge_map",
     "fit_surface",
     "heart_phantom",
     "mask_boundary",
+    "plane_faces",
+    "plane_from_mask",
     "sphere_from_mask",
     "surface_normals",
+    "track",
     "track_surface",
 ]

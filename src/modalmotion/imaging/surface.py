@@ -24,7 +24,15 @@ from modalmotion.core._validate import as_count
 from modalmotion.errors import InputError
 from modalmotion.imaging._masks import as_region
 
-__all__ = ["LatticeSurface", "cylinder_faces", "cylinder_from_mask", "sphere_from_mask"]
+__all__ = [
+    "LatticePatch",
+    "LatticeSurface",
+    "cylinder_faces",
+    "cylinder_from_mask",
+    "plane_faces",
+    "plane_from_mask",
+    "sphere_from_mask",
+]
 
 
 def cylinder_faces(n_rings: int, n_around: int) -> IntArray:
@@ -146,7 +154,12 @@ def _principal_frame(
 
 
 def _cast(
-    m: Any, a: FloatArray, origins: FloatArray, directions: FloatArray
+    m: Any,
+    a: FloatArray,
+    origins: FloatArray,
+    directions: FloatArray,
+    *,
+    outside: float = 0.0,
 ) -> FloatArray:
     """Distance (mm) from each origin along each unit direction to the mask's exit.
 
@@ -154,7 +167,8 @@ def _cast(
     every quarter voxel; the exit is the first crossing of the 0.5 level,
     placed between the two samples by linear interpolation (sub-voxel, free
     of the voxel staircase). ``origins`` and ``directions`` broadcast to
-    ``(..., 3)``; 0 where the origin itself is outside.
+    ``(..., 3)``; 0 where the origin itself is outside. Points beyond the
+    image count as ``outside`` (0: not in the mask).
     """
     spacing = np.linalg.norm(a[:3, :3], axis=0)
     step = 0.25 * float(spacing.min())
@@ -165,11 +179,11 @@ def _cast(
     vox = samples @ inverse[:3, :3].T + inverse[:3, 3]
     soft = ndi.gaussian_filter(m.astype(np.float32), 0.7)
     level = ndi.map_coordinates(
-        soft, np.moveaxis(vox, -1, 0), order=1, mode="constant", cval=0.0
+        soft, np.moveaxis(vox, -1, 0), order=1, mode="constant", cval=outside
     )
-    outside = level < 0.5
-    exits = outside.any(axis=-1)
-    first = np.where(exits, outside.argmax(axis=-1), radii.size - 1)
+    out = level < 0.5
+    exits = out.any(axis=-1)
+    first = np.where(exits, out.argmax(axis=-1), radii.size - 1)
     before = np.take_along_axis(level, np.maximum(first - 1, 0)[..., None], -1)[..., 0]
     after = np.take_along_axis(level, first[..., None], -1)[..., 0]
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -246,3 +260,143 @@ def sphere_from_mask(
     return LatticeSurface(
         nodes=np.ascontiguousarray(nodes.reshape(n0 * n1, 3)), grid=(n0, n1)
     )
+
+
+def plane_faces(n0: int, n1: int) -> IntArray:
+    """Triangles ``(2 (n0 - 1) (n1 - 1), 3)`` of a plane lattice, C node order.
+
+    Oriented so that the normal points along ``e0 x e1`` for node ``(i, j)``
+    at ``i e0 + j e1``.
+    """
+    a0 = as_count("n0", n0, low=2)
+    a1 = as_count("n1", n1, low=2)
+    i, j = np.meshgrid(np.arange(a0 - 1), np.arange(a1 - 1), indexing="ij")
+    a = i * a1 + j
+    b = (i + 1) * a1 + j
+    c = (i + 1) * a1 + j + 1
+    d = i * a1 + j + 1
+    tri = np.concatenate(
+        [np.stack([a, b, c], -1).reshape(-1, 3), np.stack([a, c, d], -1).reshape(-1, 3)]
+    )
+    return np.asarray(tri, dtype=np.int64)
+
+
+@dataclass(frozen=True, eq=False)
+class LatticePatch:
+    """A surface patch whose nodes form a plane lattice (both axes open).
+
+    Attributes
+    ----------
+    nodes : ndarray, shape (N, 3)
+        World positions (mm), C order over ``grid``.
+    grid : (int, int)
+        ``(n0, n1)``.
+    """
+
+    nodes: FloatArray
+    grid: tuple[int, int]
+
+    def __post_init__(self) -> None:
+        """Check the node count and make the nodes read-only."""
+        if self.nodes.shape != (self.grid[0] * self.grid[1], 3):
+            raise InputError(
+                f"nodes of shape {self.nodes.shape} do not match grid {self.grid}"
+            )
+        self.nodes.flags.writeable = False
+
+    @property
+    def lattice(self) -> Lattice:
+        """``Lattice.plane(n0, n1)``."""
+        return Lattice.plane(*self.grid)
+
+    def faces(self) -> IntArray:
+        """Triangles of the patch, ``(F, 3)`` node indices."""
+        return plane_faces(*self.grid)
+
+    def with_nodes(self, nodes: Any) -> LatticePatch:
+        """The same patch with other node positions ``(N, 3)`` mm."""
+        return LatticePatch(nodes=np.asarray(nodes, dtype=np.float64), grid=self.grid)
+
+    def normals(self) -> FloatArray:
+        """Unit normals ``(N, 3)`` toward the side the patch was seen from."""
+        return _vertex_normals(self.nodes, self.faces())
+
+    def area(self) -> float:
+        """Surface area (mm^2)."""
+        t = self.nodes[self.faces()]
+        return float(
+            np.linalg.norm(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0]), axis=1).sum()
+            / 2
+        )
+
+
+def plane_from_mask(
+    mask: Any,
+    affine: Any,
+    *,
+    direction: Any,
+    grid: tuple[int, int] = (64, 64),
+    extent: Any = None,
+) -> LatticePatch:
+    """A plane lattice patch laid over a region, seen from one direction.
+
+    A rectangle of ``grid`` nodes perpendicular to ``direction`` is placed in
+    front of the region (outside its bounding box), and from each node a ray
+    along ``direction`` stops where it first enters the region (the 0.5 level
+    of the mask smoothed by 0.7 voxel, to sub-voxel precision): a height
+    field over the region, for instance the face of a head seen from the
+    front. Rays that miss the region stop on the far side of the box.
+
+    Parameters
+    ----------
+    mask : array_like of bool, shape (X, Y, Z)
+        The region.
+    affine : array_like, shape (4, 4)
+        Voxel to world (mm).
+    direction : array_like, shape (3,)
+        Viewing direction (world), toward the region.
+    grid : (int, int)
+        Nodes along the two in-plane axes (``e0``, ``e1``, with
+        ``e0 x e1 = -direction``, so the normals face the viewer).
+    extent : array_like of 4 floats, optional
+        ``(u0, u1, v0, v1)`` mm along ``e0`` and ``e1`` about the region's
+        centroid; default the region's projected bounding rectangle.
+
+    Returns
+    -------
+    LatticePatch
+    """
+    m = as_region(mask)
+    a = np.asarray(affine, dtype=np.float64)
+    if a.shape != (4, 4):
+        raise InputError(f"affine of shape {a.shape} must be 4x4")
+    d = np.asarray(direction, dtype=np.float64)
+    if d.shape != (3,) or not np.all(np.isfinite(d)) or np.linalg.norm(d) == 0:
+        raise InputError(f"direction={direction!r} must be a non-zero 3-vector")
+    d = d / np.linalg.norm(d)
+    n0 = as_count("grid[0]", grid[0], low=2)
+    n1 = as_count("grid[1]", grid[1], low=2)
+    helper = np.eye(3)[int(np.argmin(np.abs(d)))]
+    e1 = np.cross(d, helper)
+    e1 /= np.linalg.norm(e1)
+    e0 = np.cross(d, e1)  # e0 x e1 = -d: the normals face the viewer
+    ijk = np.argwhere(m).astype(np.float64)
+    xyz = ijk @ a[:3, :3].T + a[:3, 3]
+    centre = xyz.mean(axis=0)
+    rel = xyz - centre
+    u, v, w = rel @ e0, rel @ e1, rel @ d
+    box: tuple[float, ...]
+    if extent is None:
+        box = (float(u.min()), float(u.max()), float(v.min()), float(v.max()))
+    else:
+        box = tuple(float(x) for x in np.asarray(extent, dtype=np.float64).reshape(4))
+    spacing = float(np.linalg.norm(a[:3, :3], axis=0).max())
+    start = float(w.min()) - 3 * spacing  # in front of the region
+    uu = np.linspace(box[0], box[1], n0)[:, None, None]
+    vv = np.linspace(box[2], box[3], n1)[None, :, None]
+    origins = centre + uu * e0 + vv * e1 + start * d  # (n0, n1, 3)
+    # distance to the first entry into the region: the exit from its complement
+    depth = _cast(~m, a, origins, d, outside=1.0)
+    depth = np.minimum(depth, float(w.max()) - start + spacing)
+    nodes = origins + depth[..., None] * d
+    return LatticePatch(nodes=np.ascontiguousarray(nodes.reshape(-1, 3)), grid=(n0, n1))
