@@ -10,7 +10,13 @@ HEAVY = ["nibabel", "SimpleITK", "meshio", "rich", "matplotlib"]
 
 @pytest.mark.parametrize(
     "module",
-    ["modalmotion", "modalmotion.core", "modalmotion.dynamics", "modalmotion.imaging"],
+    [
+        "modalmotion",
+        "modalmotion.core",
+        "modalmotion.dynamics",
+        "modalmotion.imaging",
+        "modalmotion.animate",
+    ],
 )
 def test_core_does_not_import_heavy_dependencies(module):
     code = f"import {module}, sys; print([m for m in {HEAVY!r} if m in sys.modules])"
