@@ -159,7 +159,7 @@ class ModalAnimation:
     def frame_coefficients(
         self, times: Any, *, easing: Easing = "linear", p: int | None = None
     ) -> FloatArray:
-        """All-mode coefficients ``(T, N, 3)`` at ``times``, the modes past ``p`` zero."""
+        """All-mode coefficients ``(T, N, 3)`` at ``times``, zero past mode ``p``."""
         t = np.atleast_1d(np.asarray(times, dtype=np.float64))
         if t.ndim != 1 or not np.all(np.isfinite(t)):
             raise InputError(f"times of shape {t.shape} must be finite (T,)")

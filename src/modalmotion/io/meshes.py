@@ -26,7 +26,14 @@ import numpy as np
 from modalmotion.errors import InputError
 from modalmotion.io.atomic import atomic_path
 
-__all__ = ["save_obj", "save_ply", "save_pvd", "save_vtp", "save_vtp_series"]
+__all__ = [
+    "save_mesh_series",
+    "save_obj",
+    "save_ply",
+    "save_pvd",
+    "save_vtp",
+    "save_vtp_series",
+]
 
 _VTK_TYPES = {
     np.dtype("<f8"): "Float64",
@@ -258,3 +265,17 @@ def save_ply(path: str | os.PathLike[str], points: Any, faces: Any) -> Path:
         out.write(x.astype("<f8").tobytes())
         out.write(rows.tobytes())
     return target
+
+
+def save_mesh_series(
+    folder: str | os.PathLike[str], stem: str, points: Any, faces: Any, *, fmt: str
+) -> list[Path]:
+    """Write ``stem_0000.obj`` (or ``.ply``), one per frame of ``points (T, N, 3)``."""
+    writer = {"obj": save_obj, "ply": save_ply}.get(fmt)
+    if writer is None:
+        raise InputError(f"format {fmt!r} must be obj or ply")
+    x = np.asarray(points, dtype=np.float64)
+    if x.ndim != 3:
+        raise InputError(f"points of shape {x.shape} must be (T, N, 3)")
+    root = Path(folder)
+    return [writer(root / f"{stem}_{t:04d}.{fmt}", x[t], faces) for t in range(len(x))]

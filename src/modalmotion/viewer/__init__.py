@@ -1,1 +1,1 @@
-"""The browser viewer: scene files (JSON header + binary buffers), HTML and a local server."""
+"""The browser viewer: scene files (JSON header + binary buffers), HTML, server."""
