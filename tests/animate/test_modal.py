@@ -177,3 +177,29 @@ def test_drive_one_mode_matches_the_damped_oscillator():
 def test_bad_input(call, message):
     with pytest.raises(InputError, match=message):
         call(Lattice.chain(12, closed=True))
+
+
+def test_impulse_response_against_solve_ivp():
+    from scipy.integrate import solve_ivp
+
+    from modalmotion.animate import impulse_response, mode_values_at
+
+    lattice = Lattice.plane(5, 6)
+    modes = lattice.lowest_modes(8)
+    assert_allclose(mode_values_at(modes, 13), modes.vectors[13], atol=1e-14)
+    times = np.linspace(0, 6, 13)
+    q = impulse_response(modes, 13, [0.0, 0.0, 2.0], times, damping_ratio=0.1)
+    # reference: the full nodal system M U'' + C U' + K U = 0 (C from the same modes)
+    w2 = np.where(modes.omega2 > 0, modes.omega2, modes.omega2[modes.omega2 > 0].min())
+    for m in range(8):
+        w = np.sqrt(w2[m])
+        sol = solve_ivp(
+            lambda t, y, w=w: [y[1], -(w**2) * y[0] - 2 * 0.1 * w * y[1]],
+            (0, 6),
+            [0.0, modes.vectors[13, m] * 2.0],
+            t_eval=times,
+            rtol=1e-11,
+            atol=1e-13,
+        )
+        assert_allclose(q[:, m, 2], sol.y[0], atol=1e-8)
+    assert_allclose(q[:, :, :2], 0.0)

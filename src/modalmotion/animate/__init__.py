@@ -6,6 +6,11 @@ arrays out; exporting the frames is :mod:`modalmotion.io`).
 
 from __future__ import annotations
 
-from modalmotion.animate.modal import ModalAnimation, drive
+from modalmotion.animate.modal import (
+    ModalAnimation,
+    drive,
+    impulse_response,
+    mode_values_at,
+)
 
-__all__ = ["ModalAnimation", "drive"]
+__all__ = ["ModalAnimation", "drive", "impulse_response", "mode_values_at"]

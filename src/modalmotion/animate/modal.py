@@ -35,13 +35,14 @@ import numpy as np
 from scipy.interpolate import CubicSpline
 
 from modalmotion._typing import FloatArray
-from modalmotion.core import Lattice, mode_order
+from modalmotion.core import Lattice, ModeSet, mode_order
 from modalmotion.core._validate import as_count, as_non_negative, as_positive
+from modalmotion.core.modes import axis_vectors
 from modalmotion.dynamics import damping_coefficients
 from modalmotion.dynamics.oscillator import exact_step_map
 from modalmotion.errors import InputError
 
-__all__ = ["ModalAnimation", "drive"]
+__all__ = ["ModalAnimation", "drive", "impulse_response", "mode_values_at"]
 
 Easing = Literal["linear", "eased", "periodic"]
 
@@ -257,4 +258,59 @@ def drive(
             now = float(ti)
         full[idx] = q + q_to
         out[i] = animation.reference + lat.inverse_transform(full)
+    return out
+
+
+def mode_values_at(modes: ModeSet, node: int) -> FloatArray:
+    """``phi_m(node)`` of every mode ``(p,)`` of a lattice, without the N x p basis."""
+    lat = modes.lattice
+    if lat is None or modes.wavenumbers is None:
+        raise InputError("mode_values_at needs analytic lattice modes")
+    if not 0 <= node < lat.n_nodes:
+        raise InputError(f"node {node} is outside 0..{lat.n_nodes - 1}")
+    index = np.unravel_index(node, lat.shape)
+    out = np.ones(modes.n_modes)
+    for a, n in enumerate(lat.shape):
+        k = np.asarray(modes.wavenumbers)[:, a]
+        out *= axis_vectors(n, k, closed=lat.closed[a])[int(index[a])]
+    return np.asarray(out / np.sqrt(lat.mass))
+
+
+def impulse_response(
+    modes: ModeSet,
+    node: int,
+    impulse: Any,
+    times: Any,
+    *,
+    damping_ratio: float = 0.05,
+    frequency_scale: float = 1.0,
+) -> FloatArray:
+    """Amplitudes ``(T, p, 3)`` of the free vibration after a push at one node.
+
+    The push is an impulse ``J`` (3,) at ``node`` at time 0: the modes start
+    at rest with velocities ``v_m = phi_m(node) J`` and ring down with damping
+    ratio ``zeta`` at ``omega_m = frequency_scale sqrt(omega2_m)`` (rigid
+    modes get the lowest nonzero frequency), integrated in closed form.
+    """
+    j = np.asarray(impulse, dtype=np.float64)
+    if j.shape != (3,) or not np.all(np.isfinite(j)):
+        raise InputError(f"impulse {impulse!r} must be a finite 3-vector")
+    t = np.asarray(times, dtype=np.float64)
+    if t.ndim != 1 or len(t) < 1 or t[0] < 0 or np.any(np.diff(t) <= 0):
+        raise InputError("times must be increasing seconds from 0 (T,)")
+    scale = as_positive("frequency_scale", frequency_scale)
+    w2 = np.asarray(modes.omega2) * scale**2
+    floor = w2[w2 > 0].min() if np.any(w2 > 0) else scale**2
+    w2 = np.where(w2 > 0, w2, floor)
+    c = damping_coefficients(w2, ratio=as_non_negative("damping_ratio", damping_ratio))
+    q = np.zeros((modes.n_modes, 3))
+    v = mode_values_at(modes, node)[:, None] * j[None, :]
+    zero = np.zeros_like(q)
+    out = np.empty((len(t), modes.n_modes, 3))
+    now = 0.0
+    for i, ti in enumerate(t):
+        if ti > now:
+            q, v = exact_step_map(w2, c, float(ti - now)).apply(q, v, zero, zero)
+            now = float(ti)
+        out[i] = q
     return out

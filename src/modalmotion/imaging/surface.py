@@ -160,36 +160,59 @@ def _cast(
     directions: FloatArray,
     *,
     outside: float = 0.0,
+    max_distance: float | None = None,
 ) -> FloatArray:
     """Distance (mm) from each origin along each unit direction to the mask's exit.
 
-    The mask is smoothed by a Gaussian of 0.7 voxel and sampled trilinearly
-    every quarter voxel; the exit is the first crossing of the 0.5 level,
-    placed between the two samples by linear interpolation (sub-voxel, free
-    of the voxel staircase). ``origins`` and ``directions`` broadcast to
-    ``(..., 3)``; 0 where the origin itself is outside. Points beyond the
-    image count as ``outside`` (0: not in the mask).
+    The mask is smoothed by a Gaussian of 0.7 voxel and sampled trilinearly;
+    the exit is the first crossing of the 0.5 level, found at one-voxel steps
+    and refined at 1/8 voxel inside the bracketing step, then placed between
+    the two samples by linear interpolation (sub-voxel, free of the voxel
+    staircase). ``origins`` and ``directions`` broadcast to ``(..., 3)``; 0
+    where the origin itself is outside. Points beyond the image count as
+    ``outside`` (0: not in the mask); rays stop after ``max_distance`` mm
+    (default the image diagonal).
     """
     spacing = np.linalg.norm(a[:3, :3], axis=0)
-    step = 0.25 * float(spacing.min())
+    step = float(spacing.min())
     extent = np.array(m.shape) * spacing
-    radii = np.arange(0.0, float(np.linalg.norm(extent)) + step, step)
-    samples = origins[..., None, :] + radii[:, None] * directions[..., None, :]
+    reach = float(np.linalg.norm(extent)) if max_distance is None else max_distance
     inverse = np.linalg.inv(a)  # noqa: TID251 - a 4x4 affine, applied to many points
-    vox = samples @ inverse[:3, :3].T + inverse[:3, 3]
     soft = ndi.gaussian_filter(m.astype(np.float32), 0.7)
-    level = ndi.map_coordinates(
-        soft, np.moveaxis(vox, -1, 0), order=1, mode="constant", cval=outside
-    )
-    out = level < 0.5
-    exits = out.any(axis=-1)
-    first = np.where(exits, out.argmax(axis=-1), radii.size - 1)
-    before = np.take_along_axis(level, np.maximum(first - 1, 0)[..., None], -1)[..., 0]
-    after = np.take_along_axis(level, first[..., None], -1)[..., 0]
+    o = np.broadcast_to(origins, np.broadcast_shapes(origins.shape, directions.shape))
+    d = np.broadcast_to(directions, o.shape)
+    o_vox = o @ inverse[:3, :3].T + inverse[:3, 3]
+    d_vox = d @ inverse[:3, :3].T
+
+    def level(r: FloatArray) -> FloatArray:
+        vox = o_vox[..., None, :] + r[..., None] * d_vox[..., None, :]
+        return np.asarray(
+            ndi.map_coordinates(
+                soft, np.moveaxis(vox, -1, 0), order=1, mode="constant", cval=outside
+            )
+        )
+
+    def first_exit(values: FloatArray) -> tuple[Any, Any]:
+        out = values < 0.5
+        return out.any(axis=-1), out.argmax(axis=-1)
+
+    coarse = np.arange(0.0, reach + step, step)
+    values = level(np.broadcast_to(coarse, (*o.shape[:-1], coarse.size)))
+    exits, first = first_exit(values)
+    first = np.where(exits, first, coarse.size - 1)
+    inside_start = first > 0
+    # refine inside [r_(first-1), r_first] at 1/8 of the step
+    lo = coarse[np.maximum(first - 1, 0)]
+    fine_r = lo[..., None] + np.linspace(0.0, step, 9)
+    fine = level(fine_r)
+    hit, k = first_exit(fine)
+    k = np.where(hit, k, 8)
+    before = np.take_along_axis(fine, np.maximum(k - 1, 0)[..., None], -1)[..., 0]
+    after = np.take_along_axis(fine, k[..., None], -1)[..., 0]
     with np.errstate(invalid="ignore", divide="ignore"):
         frac = np.where(before > after, (before - 0.5) / (before - after), 0.0)
-    r = (first - 1 + np.clip(frac, 0.0, 1.0)) * step
-    return np.asarray(np.where(first > 0, r, 0.0))
+    r = lo + (np.maximum(k - 1, 0) + np.clip(frac, 0.0, 1.0)) * step / 8
+    return np.asarray(np.where(inside_start, r, 0.0))
 
 
 def cylinder_from_mask(
@@ -396,7 +419,8 @@ def plane_from_mask(
     vv = np.linspace(box[2], box[3], n1)[None, :, None]
     origins = centre + uu * e0 + vv * e1 + start * d  # (n0, n1, 3)
     # distance to the first entry into the region: the exit from its complement
-    depth = _cast(~m, a, origins, d, outside=1.0)
-    depth = np.minimum(depth, float(w.max()) - start + spacing)
+    far = float(w.max()) - start + spacing
+    depth = _cast(~m, a, origins, d, outside=1.0, max_distance=far)
+    depth = np.minimum(depth, far)
     nodes = origins + depth[..., None] * d
     return LatticePatch(nodes=np.ascontiguousarray(nodes.reshape(-1, 3)), grid=(n0, n1))

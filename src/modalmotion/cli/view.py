@@ -1,0 +1,92 @@
+"""``modalmotion view``: the real-time browser viewer of a result."""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from rich.console import Console
+
+from modalmotion.core import Lattice
+from modalmotion.errors import InputError
+from modalmotion.viewer.page import serve, write_html
+from modalmotion.viewer.scene import encode_scene, read_scene, scene_from_nodes
+
+__all__ = ["register", "scene_bytes"]
+
+
+def scene_bytes(result: str, n_modes: int) -> tuple[bytes, str]:
+    """The scene file's bytes for RESULT (a .mmscene file or a track folder)."""
+    path = Path(result)
+    if path.is_dir():
+        track = path / "track.npz"
+        if not track.is_file():
+            raise InputError(
+                f"{result!r} has no track.npz; give a track folder or a .mmscene file"
+            )
+        with np.load(track, allow_pickle=False) as f:
+            data = {k: f[k] for k in f.files}
+        grid = tuple(int(v) for v in data["grid"])
+        if len(grid) != 2:
+            raise InputError(
+                f"{result!r} holds a {len(grid)}D track (a contour); the viewer shows "
+                "surfaces"
+            )
+        topology = str(data.get("topology", "sphere"))
+        lattice = (
+            Lattice.plane(*grid) if topology == "plane" else Lattice.cylinder(*grid)
+        )
+        scene = scene_from_nodes(
+            lattice,
+            data["nodes"],
+            data["times"],
+            data["faces"],
+            n_modes=min(n_modes, lattice.n_nodes),
+            title=f"{path.name}: tracked surface",
+        )
+        return encode_scene(scene), scene.title
+    scene = read_scene(path)  # validates
+    return path.read_bytes(), scene.title or path.stem
+
+
+def run_view(args: argparse.Namespace) -> int:
+    """Write the self-contained page, or serve the viewer until Ctrl-C."""
+    data, title = scene_bytes(args.result, args.modes)
+    console = Console(highlight=False)
+    if args.html:
+        out = write_html(args.html, data, title)
+        console.print(f"wrote {out} (opens without a server)")
+        return 0
+    with serve(data, title, port=args.port) as url:
+        console.print(f"serving the viewer at {url}  (Ctrl-C to stop)")
+        if args.seconds is not None:
+            time.sleep(args.seconds)
+            return 0
+        try:
+            while True:
+                time.sleep(3600)
+        except KeyboardInterrupt:
+            return 0
+
+
+def register(sub: Any) -> None:
+    """Add the ``view`` subcommand."""
+    p = sub.add_parser(
+        "view",
+        help="real-time browser viewer of a scene or a track folder",
+        description="Serve the viewer on 127.0.0.1 (a free port, URL printed), or "
+        "write one self-contained HTML file with --html.",
+    )
+    p.add_argument("result", metavar="RESULT", help="a .mmscene file or a track folder")
+    p.add_argument("--html", metavar="OUT", help="write a self-contained page instead")
+    p.add_argument("--port", type=int, default=0, help="port (default: a free one)")
+    p.add_argument(
+        "--modes", type=int, default=60, help="modes of a track (default 60)"
+    )
+    p.add_argument(
+        "--seconds", type=float, help=argparse.SUPPRESS
+    )  # tests: serve, stop
+    p.set_defaults(run=run_view)

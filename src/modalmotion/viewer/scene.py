@@ -1,0 +1,327 @@
+r"""The viewer's scene file (``.mmscene``): a JSON header plus little-endian buffers.
+
+Layout (version 1)::
+
+    bytes 0..7    magic b"MMSCENE\0"
+    bytes 8..11   uint32 LE: length H of the JSON header (padded with spaces to 4)
+    bytes 12..    the header (UTF-8 JSON), then the body: buffers, each 4-byte aligned
+
+The header::
+
+    {"format": "modalmotion-scene", "version": 1, "units": "mm", "title": str,
+     "lattice": {"shape": [n0, n1], "closed": [bool, bool], "stiffness": [k0, k1],
+                 "mass": m},
+     "nodes": N, "modes": p, "frames": T, "damping_ratio": zeta,
+     "dominant": [mode numbers for the sliders],
+     "buffers": {name: {"offset": bytes from the body start, "length": bytes,
+                        "dtype": "float32" | "uint32" | "int32", "shape": [...]}}}
+
+Buffers: ``reference (N, 3)`` float32 mm (``X_0``, C node order of the
+lattice), ``faces (F, 3)`` uint32, ``mode_index (p, d)`` int32 (the per-axis
+mode indices ``k`` of :mod:`modalmotion.core.modes`), ``omega2 (p,)`` float32
+(unit lattice), ``times (T,)`` float32 s, ``amplitudes (T, p, 3)`` float32
+(``U_t = Phi q_t``, mass-orthonormal modes), and ``check (N, 3)`` float32: the
+displacement ``Phi q`` of the last frame computed in Python, against which a
+reader verifies its own evaluation of the mode shapes.
+
+The viewer never stores the ``N x p`` basis: mode ``m`` at node
+``(i_0, i_1)`` is ``prod_a s_a cos(pi / (2 n_a) * ((A_a i_a + B_a) mod 4 n_a))``
+with, for an open axis, ``A = 2k``, ``B = k``, ``s = sqrt((1 if k == 0 else 2) / n)``,
+and for a closed axis ``j = (k + 1) // 2``, ``A = 4j``, ``B = -n`` for the
+sine members (even ``k > 0`` except the Nyquist mode) and 0 otherwise,
+``s = sqrt((1 if j == 0 or 2 j == n else 2) / n)``: the integer-phase form of
+:func:`modalmotion.core.modes.axis_vectors`.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import struct
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from modalmotion._typing import FloatArray
+from modalmotion.core import Lattice, ModeSet
+from modalmotion.errors import InputError
+from modalmotion.io.atomic import atomic_path
+
+__all__ = [
+    "MAGIC",
+    "Scene",
+    "encode_scene",
+    "read_scene",
+    "scene_from_nodes",
+    "write_scene",
+]
+
+MAGIC = b"MMSCENE\x00"
+VERSION = 1
+_DTYPES = {"float32": "<f4", "uint32": "<u4", "int32": "<i4"}
+
+
+@dataclass(frozen=True, eq=False)
+class Scene:
+    """A lattice mesh, its lowest modes and recorded modal amplitudes.
+
+    Attributes
+    ----------
+    lattice : Lattice
+    reference : ndarray, shape (N, 3)
+        ``X_0`` (mm).
+    faces : ndarray of int, shape (F, 3)
+    mode_index : ndarray of int, shape (p, d)
+        Per-axis mode indices of the ``p`` modes.
+    omega2 : ndarray, shape (p,)
+    times : ndarray, shape (T,)
+    amplitudes : ndarray, shape (T, p, 3)
+    title : str
+    damping_ratio : float
+        Damping of the in-page oscillators (pushes, free vibration).
+    dominant : list of int
+        Modes offered as sliders (largest amplitude range first).
+    """
+
+    lattice: Lattice
+    reference: FloatArray
+    faces: Any
+    mode_index: Any
+    omega2: FloatArray
+    times: FloatArray
+    amplitudes: FloatArray
+    title: str = ""
+    damping_ratio: float = 0.05
+    dominant: tuple[int, ...] = ()
+
+    @classmethod
+    def from_modes(
+        cls,
+        modes: ModeSet,
+        reference: Any,
+        faces: Any,
+        times: Any,
+        amplitudes: Any,
+        *,
+        title: str = "",
+        damping_ratio: float = 0.05,
+        n_sliders: int = 8,
+    ) -> Scene:
+        """A scene from analytic modes and amplitudes ``(T, p, 3)``."""
+        if modes.lattice is None or modes.wavenumbers is None:
+            raise InputError("a scene needs analytic lattice modes (ModeSet.lattice)")
+        lat = modes.lattice
+        if lat.ndim != 2:
+            raise InputError(
+                f"the viewer shows 2D lattices (surfaces); this is {lat.ndim}D"
+            )
+        q = np.asarray(amplitudes, dtype=np.float64)
+        t = np.asarray(times, dtype=np.float64)
+        p = modes.n_modes
+        if q.ndim != 3 or q.shape[1:] != (p, 3) or q.shape[0] != t.shape[0]:
+            raise InputError(
+                f"amplitudes of shape {q.shape} must be ({t.shape[0]}, {p}, 3)"
+            )
+        spread = np.ptp(q, axis=0).sum(axis=1) if len(q) > 1 else np.abs(q[0]).sum(1)
+        dominant = tuple(int(i) for i in np.argsort(-spread, kind="stable")[:n_sliders])
+        return cls(
+            lattice=lat,
+            reference=np.asarray(reference, dtype=np.float64),
+            faces=np.asarray(faces),
+            mode_index=np.asarray(modes.wavenumbers),
+            omega2=np.asarray(modes.omega2, dtype=np.float64),
+            times=t,
+            amplitudes=q,
+            title=title,
+            damping_ratio=float(damping_ratio),
+            dominant=dominant,
+        )
+
+    def mode_shapes(self) -> FloatArray:
+        """The ``(N, p)`` mode matrix from the closed form of the module notes."""
+        n0, n1 = self.lattice.shape
+        i0 = np.repeat(np.arange(n0), n1)
+        i1 = np.tile(np.arange(n1), n0)
+        out = np.ones((n0 * n1, len(self.omega2)))
+        for axis, idx in ((0, i0), (1, i1)):
+            a, b, s = axis_terms(
+                self.lattice.shape[axis],
+                self.mode_index[:, axis],
+                self.lattice.closed[axis],
+            )
+            n = self.lattice.shape[axis]
+            phase = np.mod(a[None, :] * idx[:, None] + b[None, :], 4 * n)
+            out *= s[None, :] * np.cos(np.pi / (2 * n) * phase)
+        return np.asarray(out / np.sqrt(self.lattice.mass))
+
+
+def axis_terms(n: int, k: Any, closed: bool) -> tuple[Any, Any, Any]:
+    """``(A, B, s)`` per mode of one axis: the shader's integer-phase form."""
+    kk = np.asarray(k, dtype=np.int64)
+    if closed:
+        j = (kk + 1) // 2
+        sine = (kk % 2 == 0) & (kk > 0) & ~((n % 2 == 0) & (kk == n - 1))
+        a, b = 4 * j, np.where(sine, -n, 0)
+        single = (j == 0) | (2 * j == n)
+    else:
+        a, b = 2 * kk, kk
+        single = kk == 0
+    s = np.where(single, np.sqrt(1.0 / n), np.sqrt(2.0 / n))
+    return a, b, s
+
+
+def write_scene(path: str | os.PathLike[str], scene: Scene) -> Path:
+    """Write a scene file atomically (see the module notes for the layout)."""
+    target = Path(path)
+    with atomic_path(target) as tmp:
+        tmp.write_bytes(encode_scene(scene))
+    return target
+
+
+def encode_scene(scene: Scene) -> bytes:
+    """The bytes of a scene file (see the module notes for the layout)."""
+    q = np.asarray(scene.amplitudes[-1])
+    check = scene.mode_shapes() @ q
+    arrays = {
+        "reference": scene.reference.astype("<f4"),
+        "faces": np.asarray(scene.faces).astype("<u4"),
+        "mode_index": np.asarray(scene.mode_index).astype("<i4"),
+        "omega2": scene.omega2.astype("<f4"),
+        "times": scene.times.astype("<f4"),
+        "amplitudes": scene.amplitudes.astype("<f4"),
+        "check": check.astype("<f4"),
+    }
+    body = bytearray()
+    table: dict[str, Any] = {}
+    for name, arr in arrays.items():
+        raw = np.ascontiguousarray(arr).tobytes()
+        table[name] = {
+            "offset": len(body),
+            "length": len(raw),
+            "dtype": {"f": "float32", "u": "uint32", "i": "int32"}[arr.dtype.kind],
+            "shape": list(arr.shape),
+        }
+        body.extend(raw)
+        body.extend(b"\x00" * (-len(body) % 4))
+    lat = scene.lattice
+    header = {
+        "format": "modalmotion-scene",
+        "version": VERSION,
+        "units": "mm",
+        "title": scene.title,
+        "lattice": {
+            "shape": list(lat.shape),
+            "closed": list(lat.closed),
+            "stiffness": list(lat.stiffness),
+            "mass": lat.mass,
+        },
+        "nodes": lat.n_nodes,
+        "modes": len(scene.omega2),
+        "frames": len(scene.times),
+        "damping_ratio": scene.damping_ratio,
+        "dominant": list(scene.dominant),
+        "buffers": table,
+    }
+    text = json.dumps(header).encode("utf-8")
+    text += b" " * (-len(text) % 4)
+    return MAGIC + struct.pack("<I", len(text)) + text + bytes(body)
+
+
+def read_scene(path: str | os.PathLike[str]) -> Scene:
+    """Read and check a scene file; errors name what is wrong."""
+    p = Path(path)
+    if not p.is_file():
+        raise InputError(f"scene {str(p)!r} does not exist")
+    data = p.read_bytes()
+    if data[:8] != MAGIC or len(data) < 12:
+        raise InputError(f"{str(p)!r} is not a modalmotion scene (bad magic)")
+    (length,) = struct.unpack("<I", data[8:12])
+    try:
+        header = json.loads(data[12 : 12 + length].decode("utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError):
+        raise InputError(f"scene {str(p)!r} has a damaged header") from None
+    if header.get("version") != VERSION:
+        raise InputError(
+            f"scene {str(p)!r} has version {header.get('version')!r}; this modalmotion "
+            f"reads version {VERSION}: write it again with this version"
+        )
+    body = data[12 + length :]
+    arrays: dict[str, Any] = {}
+    for name, spec in header["buffers"].items():
+        end = spec["offset"] + spec["length"]
+        if end > len(body):
+            raise InputError(
+                f"scene {str(p)!r} is truncated: buffer {name!r} ends at byte {end}, "
+                f"the body has {len(body)}"
+            )
+        raw = body[spec["offset"] : end]
+        arrays[name] = np.frombuffer(raw, dtype=_DTYPES[spec["dtype"]]).reshape(
+            spec["shape"]
+        )
+    lat = header["lattice"]
+    lattice = Lattice(
+        tuple(lat["shape"]),
+        closed=tuple(lat["closed"]),
+        stiffness=lat["stiffness"],
+        mass=lat["mass"],
+    )
+    n, pm, t = header["nodes"], header["modes"], header["frames"]
+    expected = {
+        "reference": (n, 3),
+        "mode_index": (pm, 2),
+        "omega2": (pm,),
+        "times": (t,),
+        "amplitudes": (t, pm, 3),
+    }
+    for name, shape in expected.items():
+        if name not in arrays or arrays[name].shape != shape:
+            got = arrays[name].shape if name in arrays else None
+            raise InputError(
+                f"scene {str(p)!r}: buffer {name!r} has shape {got}, the header's "
+                f"sizes give {shape}"
+            )
+    if n != lattice.n_nodes:
+        raise InputError(
+            f"scene {str(p)!r}: {n} nodes for a lattice of {lattice.n_nodes}"
+        )
+    return Scene(
+        lattice=lattice,
+        reference=arrays["reference"].astype(np.float64),
+        faces=arrays["faces"].astype(np.int64),
+        mode_index=arrays["mode_index"].astype(np.int64),
+        omega2=arrays["omega2"].astype(np.float64),
+        times=arrays["times"].astype(np.float64),
+        amplitudes=arrays["amplitudes"].astype(np.float64),
+        title=str(header.get("title", "")),
+        damping_ratio=float(header.get("damping_ratio", 0.05)),
+        dominant=tuple(int(i) for i in header.get("dominant", [])),
+    )
+
+
+def scene_from_nodes(
+    lattice: Lattice,
+    nodes: Any,
+    times: Any,
+    faces: Any,
+    *,
+    n_modes: int = 60,
+    title: str = "",
+    damping_ratio: float = 0.05,
+) -> Scene:
+    """A scene from node trajectories ``(T, N, 3)`` of a 2D lattice (mm, s).
+
+    The amplitudes are the projections of ``U_t = X_t - X_0`` on the lowest
+    ``n_modes`` modes (the fast transform).
+    """
+    x = np.asarray(nodes, dtype=np.float64)
+    if x.ndim != 3 or x.shape[1:] != (lattice.n_nodes, 3):
+        raise InputError(f"nodes of shape {x.shape} must be (T, {lattice.n_nodes}, 3)")
+    if not 1 <= n_modes <= lattice.n_nodes:
+        raise InputError(f"n_modes={n_modes} is outside 1..{lattice.n_nodes}")
+    modes = lattice.lowest_modes(n_modes)
+    q = np.stack([modes.project(xt - x[0]) for xt in x])
+    return Scene.from_modes(
+        modes, x[0], faces, times, q, title=title, damping_ratio=damping_ratio
+    )

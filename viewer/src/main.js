@@ -1,0 +1,264 @@
+// modalmotion viewer: a lattice mesh deformed every frame by modal superposition
+// in a vertex shader. The axis-0 mode factors are evaluated in the shader from
+// their wave numbers; the axis-1 sums G_g(i1) = sum_m q_m Y_m(i1) (p x n1 work)
+// are uploaded as a small float texture each frame. No N x p basis is stored.
+import * as THREE from "three";
+import { Oscillators, Superposition, axisTerms, parseScene, recordedAt } from "./modal.js";
+
+const VERTEX = `
+precision highp float;
+precision highp sampler2D;
+in vec2 lattice;
+uniform sampler2D uFactor;   // (n1 x groups) RGBA32F: xyz = G_g(i1)
+uniform sampler2D uTerms;    // (groups x 1) RGBA32F: A, B, s of axis 0
+uniform int uGroups;
+uniform float uN0;
+uniform float uColorScale;
+out vec3 vWorld;
+out float vMagnitude;
+void main() {
+  vec3 u = vec3(0.0);
+  float quarter = 3.14159265358979 / (2.0 * uN0);
+  for (int g = 0; g < uGroups; g++) {
+    vec4 t = texelFetch(uTerms, ivec2(g, 0), 0);
+    float phase = mod(t.x * lattice.x + t.y, 4.0 * uN0);
+    u += t.z * cos(quarter * phase) * texelFetch(uFactor, ivec2(int(lattice.y), g), 0).xyz;
+  }
+  vMagnitude = length(u) * uColorScale;
+  vec4 world = modelMatrix * vec4(position + u, 1.0);
+  vWorld = world.xyz;
+  gl_Position = projectionMatrix * viewMatrix * world;
+}`;
+
+const FRAGMENT = `
+precision highp float;
+in vec3 vWorld;
+in float vMagnitude;
+uniform int uColor;
+uniform vec3 uLight;
+out vec4 outColor;
+vec3 ramp(float x) {  // a viridis-like ramp
+  x = clamp(x, 0.0, 1.0);
+  return mix(mix(vec3(0.27, 0.0, 0.33), vec3(0.13, 0.57, 0.55), smoothstep(0.0, 0.5, x)),
+             vec3(0.99, 0.91, 0.14), smoothstep(0.5, 1.0, x));
+}
+void main() {
+  vec3 n = normalize(cross(dFdx(vWorld), dFdy(vWorld)));
+  float shade = 0.3 + 0.7 * abs(dot(n, normalize(uLight)));
+  vec3 base = uColor == 1 ? ramp(vMagnitude) : vec3(0.85, 0.62, 0.55);
+  outColor = vec4(base * shade, 1.0);
+}`;
+
+function el(tag, attrs = {}, parent = document.body) {
+  const e = document.createElement(tag);
+  Object.assign(e, attrs);
+  parent.appendChild(e);
+  return e;
+}
+
+export async function start(source, options = {}) {
+  const buffer = source instanceof ArrayBuffer ? source : await (await fetch(source)).arrayBuffer();
+  const scene = parseScene(buffer);
+  const { header } = scene;
+  const [n0, n1] = header.lattice.shape;
+  const N = header.nodes, P = header.modes;
+  const sup = new Superposition(scene);
+  const osc = new Oscillators(scene.omega2, header.damping_ratio, options.frequencyScale ?? 3);
+
+  // --- three.js scene ------------------------------------------------------
+  const canvas = document.getElementById("view") ?? el("canvas", { id: "view" });
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(1);
+  const width = options.width ?? 640, height = options.height ?? 480;
+  renderer.setSize(width, height, false);
+  const world = new THREE.Scene();
+  world.background = new THREE.Color(0x1d2230);
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute("position", new THREE.BufferAttribute(scene.reference, 3));
+  const lattice = new Float32Array(2 * N);
+  for (let k = 0; k < N; k++) { lattice[2 * k] = Math.floor(k / n1); lattice[2 * k + 1] = k % n1; }
+  geometry.setAttribute("lattice", new THREE.BufferAttribute(lattice, 2));
+  geometry.setIndex(new THREE.BufferAttribute(scene.faces, 1));
+  geometry.computeBoundingSphere();
+  const sphere = geometry.boundingSphere;
+
+  const makeTexture = (data, w, h) => {
+    const tex = new THREE.DataTexture(data, w, h, THREE.RGBAFormat, THREE.FloatType);
+    tex.minFilter = tex.magFilter = THREE.NearestFilter;
+    tex.needsUpdate = true;
+    return tex;
+  };
+  const uniforms = {
+    uFactor: { value: null }, uTerms: { value: null }, uGroups: { value: 0 },
+    uN0: { value: n0 }, uColor: { value: 1 }, uColorScale: { value: 1 },
+    uLight: { value: new THREE.Vector3(0.3, -0.6, 0.8) },
+  };
+  const material = new THREE.ShaderMaterial({
+    vertexShader: VERTEX, fragmentShader: FRAGMENT, uniforms,
+    glslVersion: THREE.GLSL3, side: THREE.DoubleSide,
+  });
+  const mesh = new THREE.Mesh(geometry, material);
+  world.add(mesh);
+  const camera = new THREE.PerspectiveCamera(35, width / height, sphere.radius / 50, sphere.radius * 20);
+  const eye = new THREE.Vector3(...(options.eye ?? [0.4, -1.0, 0.5])).normalize();
+  camera.position.copy(sphere.center).addScaledVector(eye, sphere.radius * 3.2);
+  camera.up.set(0, 0, 1);
+  camera.lookAt(sphere.center);
+
+  // --- state -----------------------------------------------------------------
+  const state = {
+    time: 0, playing: true, speed: 1, modes: P, animate: true,
+    sliders: new Float64Array(P), recorded: new Float64Array(3 * P),
+    q: new Float64Array(3 * P), updateMs: [], frameMs: [], fps: 0, frames: 0,
+  };
+  // amplitude scale for colouring and sliders: the largest recorded displacement
+  let peak = 0;
+  for (let t = 0; t < header.frames; t++) {
+    let s = 0;
+    for (let i = 0; i < 3 * P; i++) s += scene.amplitudes[t * 3 * P + i] ** 2;
+    peak = Math.max(peak, Math.sqrt(s / N));
+  }
+  state.scale = peak > 0 ? peak : sphere.radius * 0.02;
+  uniforms.uColorScale.value = 1 / (3 * state.scale);
+
+  function setModes(count) {
+    sup.setModes(count);
+    state.modes = sup.count;
+    const terms = new Float32Array(4 * sup.groups.length);
+    sup.groups.forEach(([a, b, s], g) => terms.set([a, b, s, 0], 4 * g));
+    uniforms.uTerms.value?.dispose();
+    uniforms.uTerms.value = makeTexture(terms, Math.max(1, sup.groups.length), 1);
+    uniforms.uFactor.value?.dispose();
+    uniforms.uFactor.value = makeTexture(sup.factor, n1, Math.max(1, sup.groups.length));
+    uniforms.uGroups.value = state.animate ? sup.groups.length : 0;
+  }
+  setModes(options.modes ?? P);
+
+  function amplitudes() {
+    recordedAt(scene, state.time, state.recorded);
+    const q = state.q;
+    for (let m = 0; m < P; m++) {
+      for (let c = 0; c < 3; c++) {
+        const k = 3 * m + c;
+        q[k] = state.recorded[k] + osc.q[k] + (c === 2 ? state.sliders[m] : 0);
+      }
+    }
+    return q;
+  }
+
+  function update() {
+    const t0 = performance.now();
+    const q = amplitudes();
+    sup.update(q);
+    uniforms.uFactor.value.needsUpdate = true;
+    state.updateMs.push(performance.now() - t0);
+    if (state.updateMs.length > 240) state.updateMs.shift();
+  }
+
+  // --- controls --------------------------------------------------------------
+  const panel = document.getElementById("controls") ?? el("div", { id: "controls" });
+  const row = (label) => { const d = el("div", { className: "row" }, panel); el("label", { textContent: label }, d); return d; };
+  const play = el("button", { id: "play", textContent: "pause" }, row("play"));
+  play.onclick = () => { state.playing = !state.playing; play.textContent = state.playing ? "pause" : "play"; };
+  const speed = el("input", { id: "speed", type: "range", min: 0, max: 4, step: 0.05, value: 1 }, row("speed"));
+  speed.oninput = () => { state.speed = Number(speed.value); };
+  const span = header.frames > 1 ? (scene.times[header.frames - 1] - scene.times[0]) * header.frames / (header.frames - 1) : 1;
+  const scrub = el("input", { id: "time", type: "range", min: 0, max: span, step: span / 500, value: 0 }, row("time"));
+  scrub.oninput = () => { state.time = Number(scrub.value); };
+  const lod = el("input", { id: "modes", type: "range", min: 1, max: P, step: 1, value: state.modes }, row("modes"));
+  const lodText = el("span", { id: "modes-count", textContent: String(state.modes) }, lod.parentElement);
+  lod.oninput = () => { setModes(Number(lod.value)); lodText.textContent = String(state.modes); };
+  const color = el("input", { id: "color", type: "checkbox", checked: true }, row("colour by |U|"));
+  color.onchange = () => { uniforms.uColor.value = color.checked ? 1 : 0; };
+  const sliders = el("div", { id: "sliders" }, panel);
+  (header.dominant ?? []).forEach((m) => {
+    const d = el("div", { className: "row" }, sliders);
+    el("label", { textContent: `mode ${m} (${Array.from(scene.mode_index.subarray(2 * m, 2 * m + 2)).join(",")})` }, d);
+    const s = el("input", { className: "mode-slider", type: "range", min: -1, max: 1, step: 0.01, value: 0 }, d);
+    s.dataset.mode = String(m);
+    s.oninput = () => { state.sliders[m] = Number(s.value) * state.scale * Math.sqrt(N) * 0.5; };
+  });
+  const fps = el("div", { id: "fps", textContent: "fps: -" }, panel);
+
+  // click-and-drag: a push at the nearest node, along the drag (screen plane)
+  const raycaster = new THREE.Raycaster();
+  let drag = null;
+  const ndc = (ev) => {
+    const r = canvas.getBoundingClientRect();
+    return new THREE.Vector2(((ev.clientX - r.left) / r.width) * 2 - 1, -((ev.clientY - r.top) / r.height) * 2 + 1);
+  };
+  function push(node, force) {
+    osc.kick(sup.shapesAt(node), force);
+  }
+  canvas.addEventListener("pointerdown", (ev) => {
+    raycaster.setFromCamera(ndc(ev), camera);
+    const hit = raycaster.intersectObject(mesh)[0];
+    if (!hit) return;
+    const face = [hit.face.a, hit.face.b, hit.face.c];
+    const pos = geometry.attributes.position;
+    let best = face[0], bestD = Infinity;
+    for (const v of face) {
+      const d = hit.point.distanceToSquared(new THREE.Vector3().fromBufferAttribute(pos, v));
+      if (d < bestD) { bestD = d; best = v; }
+    }
+    drag = { node: best, start: ndc(ev) };
+  });
+  window.addEventListener("pointerup", (ev) => {
+    if (!drag) return;
+    const end = ndc(ev);
+    const dx = end.x - drag.start.x, dy = end.y - drag.start.y;
+    const right = new THREE.Vector3().setFromMatrixColumn(camera.matrixWorld, 0);
+    const up = new THREE.Vector3().setFromMatrixColumn(camera.matrixWorld, 1);
+    const f = right.multiplyScalar(dx).addScaledVector(up, dy).multiplyScalar(sphere.radius * 2);
+    if (f.lengthSq() === 0) f.copy(new THREE.Vector3().subVectors(camera.position, sphere.center).normalize().multiplyScalar(-sphere.radius * 0.2));
+    push(drag.node, [f.x, f.y, f.z]);
+    drag = null;
+  });
+
+  // --- loop ------------------------------------------------------------------
+  let last = performance.now(), fpsStart = last, fpsFrames = 0;
+  function frame(now) {
+    const dt = Math.min(0.1, (now - last) / 1000);
+    last = now;
+    if (state.playing) {
+      state.time += dt * state.speed;
+      scrub.value = String(state.time % span);
+    }
+    osc.step(dt);
+    update();
+    renderer.render(world, camera);
+    state.frames++;
+    fpsFrames++;
+    state.frameMs.push(dt * 1000);
+    if (state.frameMs.length > 240) state.frameMs.shift();
+    if (now - fpsStart > 500) {
+      state.fps = (1000 * fpsFrames) / (now - fpsStart);
+      fps.textContent = `fps: ${state.fps.toFixed(1)}  modal update: ${median(state.updateMs).toFixed(2)} ms  modes: ${state.modes}`;
+      fpsStart = now; fpsFrames = 0;
+    }
+    requestAnimationFrame(frame);
+  }
+  requestAnimationFrame(frame);
+
+  const api = {
+    header, state, setModes,
+    setTime(t) { state.time = t; state.playing = false; play.textContent = "play"; },
+    setAnimated(on) { state.animate = on; uniforms.uGroups.value = on ? sup.groups.length : 0; },
+    push,
+    // CPU evaluation of the current displacement at nodes (the shader's sum)
+    displacementAt(nodes) { return Array.from(sup.displacementAt(amplitudes(), nodes)); },
+    energy: () => osc.energy(),
+    axisTerms,
+    medianUpdateMs: () => median(state.updateMs),
+  };
+  window.modalViewer = api;
+  return api;
+}
+
+function median(values) {
+  if (!values.length) return 0;
+  const s = [...values].sort((a, b) => a - b);
+  return s[Math.floor(s.length / 2)];
+}
+
+window.modalmotionStart = start;

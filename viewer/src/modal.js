@@ -1,0 +1,195 @@
+// Pure modal math of the viewer (no three.js, no DOM): scene parsing, mode
+// shapes from their wave numbers, separable superposition, damped oscillators.
+// The scene format is documented in src/modalmotion/viewer/scene.py.
+
+const MAGIC = "MMSCENE\u0000";
+const TYPES = { float32: Float32Array, uint32: Uint32Array, int32: Int32Array };
+
+export function parseScene(buffer) {
+  const bytes = new Uint8Array(buffer);
+  const magic = String.fromCharCode(...bytes.subarray(0, 8));
+  if (magic !== MAGIC) throw new Error("not a modalmotion scene (bad magic)");
+  const view = new DataView(buffer);
+  const length = view.getUint32(8, true);
+  const header = JSON.parse(new TextDecoder().decode(bytes.subarray(12, 12 + length)));
+  if (header.version !== 1) {
+    throw new Error(`scene version ${header.version}; this viewer reads version 1`);
+  }
+  const body = 12 + length;
+  const arrays = {};
+  for (const [name, spec] of Object.entries(header.buffers)) {
+    if (body + spec.offset + spec.length > buffer.byteLength) {
+      throw new Error(`scene truncated: buffer ${name} ends past the file`);
+    }
+    const Type = TYPES[spec.dtype];
+    const copy = buffer.slice(body + spec.offset, body + spec.offset + spec.length);
+    arrays[name] = new Type(copy);
+  }
+  const [n0, n1] = header.lattice.shape;
+  if (n0 * n1 !== header.nodes || arrays.reference.length !== 3 * header.nodes) {
+    throw new Error("scene sizes disagree: nodes, lattice shape and reference");
+  }
+  if (arrays.amplitudes.length !== header.frames * header.modes * 3) {
+    throw new Error("scene sizes disagree: amplitudes, frames and modes");
+  }
+  return { header, ...arrays };
+}
+
+// (A, B, s) of one axis for mode index k: phase = (A i + B) mod 4n,
+// value = s cos(pi / (2n) * phase) (the integer-phase closed form).
+export function axisTerms(n, k, closed) {
+  if (closed) {
+    const j = Math.floor((k + 1) / 2);
+    const sine = k % 2 === 0 && k > 0 && !(n % 2 === 0 && k === n - 1);
+    const single = j === 0 || 2 * j === n;
+    return [4 * j, sine ? -n : 0, Math.sqrt((single ? 1 : 2) / n)];
+  }
+  return [2 * k, k, Math.sqrt((k === 0 ? 1 : 2) / n)];
+}
+
+export function axisValue(n, terms, i) {
+  const [a, b, s] = terms;
+  const m = (((a * i + b) % (4 * n)) + 4 * n) % (4 * n);
+  return s * Math.cos((Math.PI / (2 * n)) * m);
+}
+
+// Precomputed factors for the separable superposition
+//   U(i0, i1) = sum_g X_g(i0) G_g(i1),  G_g(i1) = sum_{m in g} q_m Y_m(i1)
+// where the groups g are the distinct axis-0 indices among the first p modes.
+export class Superposition {
+  constructor(scene) {
+    const { header } = scene;
+    this.scene = scene;
+    [this.n0, this.n1] = header.lattice.shape;
+    [this.closed0, this.closed1] = header.lattice.closed;
+    this.p = header.modes;
+    this.massScale = 1 / Math.sqrt(header.lattice.mass);
+    const { n1, p } = this;
+    this.y = new Float32Array(p * n1); // Y_m(i1), row per mode
+    this.k0 = new Int32Array(p);
+    for (let m = 0; m < p; m++) {
+      this.k0[m] = scene.mode_index[2 * m];
+      const t1 = axisTerms(n1, scene.mode_index[2 * m + 1], this.closed1);
+      for (let j = 0; j < n1; j++) this.y[m * n1 + j] = axisValue(n1, t1, j);
+    }
+    this.setModes(p);
+  }
+
+  setModes(count) {
+    this.count = Math.max(1, Math.min(this.p, count | 0));
+    const seen = new Map();
+    this.groupOf = new Int32Array(this.count);
+    for (let m = 0; m < this.count; m++) {
+      const k = this.k0[m];
+      if (!seen.has(k)) seen.set(k, seen.size);
+      this.groupOf[m] = seen.get(k);
+    }
+    this.groups = [...seen.keys()].map((k) => axisTerms(this.n0, k, this.closed0));
+    this.factor = new Float32Array(this.groups.length * this.n1 * 4);
+  }
+
+  // G factors (groups x n1 x RGBA, xyz used) for amplitudes q (p x 3)
+  update(q) {
+    const { n1, factor, y, groupOf } = this;
+    factor.fill(0);
+    const w = this.massScale;
+    for (let m = 0; m < this.count; m++) {
+      const qx = q[3 * m] * w, qy = q[3 * m + 1] * w, qz = q[3 * m + 2] * w;
+      if (qx === 0 && qy === 0 && qz === 0) continue;
+      const base = groupOf[m] * n1 * 4, row = m * n1;
+      for (let j = 0; j < n1; j++) {
+        const v = y[row + j], o = base + 4 * j;
+        factor[o] += qx * v; factor[o + 1] += qy * v; factor[o + 2] += qz * v;
+      }
+    }
+    return factor;
+  }
+
+  // Displacement at nodes (CPU evaluation of the same sum, for picking and tests)
+  displacementAt(q, nodes) {
+    this.update(q);
+    const out = new Float64Array(3 * nodes.length);
+    nodes.forEach((node, r) => {
+      const i0 = Math.floor(node / this.n1), i1 = node % this.n1;
+      this.groups.forEach((terms, g) => {
+        const x = axisValue(this.n0, terms, i0), o = (g * this.n1 + i1) * 4;
+        for (let c = 0; c < 3; c++) out[3 * r + c] += x * this.factor[o + c];
+      });
+    });
+    return out;
+  }
+
+  // Mode shape values of the first `count` modes at one node (for a push)
+  shapesAt(node) {
+    const i0 = Math.floor(node / this.n1), i1 = node % this.n1;
+    const out = new Float64Array(this.count);
+    for (let m = 0; m < this.count; m++) {
+      const x = axisValue(this.n0, axisTerms(this.n0, this.k0[m], this.closed0), i0);
+      out[m] = x * this.y[m * this.n1 + i1] * this.massScale;
+    }
+    return out;
+  }
+}
+
+// Recorded amplitudes at time t (s): linear between frames, looped over the cycle
+export function recordedAt(scene, t, out) {
+  const { times, amplitudes } = scene;
+  const T = times.length, width = scene.header.modes * 3;
+  if (T === 1) { out.set(amplitudes.subarray(0, width)); return out; }
+  const step = (times[T - 1] - times[0]) / (T - 1);
+  const period = times[T - 1] - times[0] + step;
+  let u = (((t - times[0]) % period) + period) % period + times[0];
+  let k = 0;
+  while (k < T - 1 && times[k + 1] <= u) k++;
+  const next = (k + 1) % T;
+  const span = k + 1 < T ? times[k + 1] - times[k] : step;
+  const s = Math.min(1, Math.max(0, (u - times[k]) / span));
+  const a = amplitudes.subarray(k * width, (k + 1) * width);
+  const b = amplitudes.subarray(next * width, (next + 1) * width);
+  for (let i = 0; i < width; i++) out[i] = (1 - s) * a[i] + s * b[i];
+  return out;
+}
+
+// Damped modal oscillators integrated in closed form (free response after kicks):
+// q'' + 2 zeta w q' + w^2 q = 0 per mode and component, state advanced exactly.
+export class Oscillators {
+  constructor(omega2, zeta, frequencyScale = 1) {
+    this.w = Float64Array.from(omega2, (v) => Math.sqrt(Math.max(v, 0)) * frequencyScale);
+    const positive = this.w.filter((v) => v > 0);
+    const floor = positive.length ? Math.min(...positive) : 1;
+    this.w = this.w.map((v) => (v > 0 ? v : floor)); // rigid modes: the slowest spring
+    this.zeta = zeta;
+    this.q = new Float64Array(3 * omega2.length);
+    this.v = new Float64Array(3 * omega2.length);
+  }
+
+  kick(shapes, force) {
+    // an impulse F at one node: v_m += phi_m(node) F
+    for (let m = 0; m < shapes.length; m++) {
+      for (let c = 0; c < 3; c++) this.v[3 * m + c] += shapes[m] * force[c];
+    }
+  }
+
+  step(dt) {
+    const z = Math.min(this.zeta, 0.999);
+    for (let m = 0; m < this.w.length; m++) {
+      const w = this.w[m], wd = w * Math.sqrt(1 - z * z), e = Math.exp(-z * w * dt);
+      const c = Math.cos(wd * dt), s = Math.sin(wd * dt);
+      for (let k = 3 * m; k < 3 * m + 3; k++) {
+        const q0 = this.q[k], v0 = this.v[k];
+        this.q[k] = e * (q0 * c + ((v0 + z * w * q0) / wd) * s);
+        this.v[k] = e * (v0 * c - ((w * q0 + z * v0) / Math.sqrt(1 - z * z)) * s);
+      }
+    }
+  }
+
+  energy() {
+    let e = 0;
+    for (let m = 0; m < this.w.length; m++) {
+      for (let k = 3 * m; k < 3 * m + 3; k++) {
+        e += 0.5 * (this.v[k] ** 2 + this.w[m] ** 2 * this.q[k] ** 2);
+      }
+    }
+    return e;
+  }
+}
