@@ -39,7 +39,7 @@ uniform vec3 uLight;
 out vec4 outColor;
 vec3 ramp(float x) {  // a viridis-like ramp
   x = clamp(x, 0.0, 1.0);
-  return mix(mix(vec3(0.27, 0.0, 0.33), vec3(0.13, 0.57, 0.55), smoothstep(0.0, 0.5, x)),
+  return mix(mix(vec3(0.55, 0.45, 0.7), vec3(0.13, 0.62, 0.6), smoothstep(0.0, 0.5, x)),
              vec3(0.99, 0.91, 0.14), smoothstep(0.5, 1.0, x));
 }
 void main() {
@@ -100,10 +100,11 @@ export async function start(source, options = {}) {
   const mesh = new THREE.Mesh(geometry, material);
   world.add(mesh);
   const camera = new THREE.PerspectiveCamera(35, width / height, sphere.radius / 50, sphere.radius * 20);
-  const eye = new THREE.Vector3(...(options.eye ?? [0.4, -1.0, 0.5])).normalize();
+  const eye = new THREE.Vector3(...(options.eye ?? header.eye ?? [0.4, -1.0, 0.5])).normalize();
   camera.position.copy(sphere.center).addScaledVector(eye, sphere.radius * 3.2);
   camera.up.set(0, 0, 1);
   camera.lookAt(sphere.center);
+  uniforms.uLight.value.copy(eye).add(new THREE.Vector3(0, 0, 0.5)).normalize(); // a headlight
 
   // --- state -----------------------------------------------------------------
   const state = {
@@ -119,7 +120,7 @@ export async function start(source, options = {}) {
     peak = Math.max(peak, Math.sqrt(s / N));
   }
   state.scale = peak > 0 ? peak : sphere.radius * 0.02;
-  uniforms.uColorScale.value = 1 / (3 * state.scale);
+  uniforms.uColorScale.value = 1 / (header.color_scale > 0 ? header.color_scale : 3 * state.scale);
 
   function setModes(count) {
     sup.setModes(count);

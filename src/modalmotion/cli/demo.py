@@ -119,6 +119,16 @@ def _heart(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
         point_data={"displacement": nodes - nodes[0]},
     )
     files.append("heart.pvd")
+    from modalmotion.cli.demo_media import heart_media
+
+    media = heart_media(
+        out,
+        files,
+        nodes,
+        start.faces(),
+        truth.times,
+        np.array([f.surface.volume() / 1e3 for f in fits]),
+    )
     volumes = np.array([f.surface.volume() / 1e3 for f in fits])
     lattice = Lattice.cylinder(*start.grid)
     tracked = motion_spectrum(lattice, nodes)
@@ -142,6 +152,7 @@ def _heart(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     files.append("heart_error_vs_modes.png")
     true_ef = 1 - truth.volumes_ml.min() / truth.volumes_ml.max()
     return {
+        **media,
         "frames": frames,
         "voxel_mm": voxel,
         "volumes_ml": volumes.tolist(),
@@ -210,7 +221,7 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
     }
     fast_shape = (128, 128) if quick else (512, 512)
     with Progress(console=console, transient=True) as progress:
-        task = progress.add_task("demo", total=8)
+        task = progress.add_task("demo", total=9)
 
         progress.update(task, description="lowest modes, checked against eigsh/eigh")
         modes_summary = {}
@@ -320,9 +331,16 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
         summary["heart"] = _heart(out, summary["files"], quick=quick)
         progress.advance(task)
 
-        progress.update(task, description="summary")
+        progress.update(task, description="MR head: face lattice, a push, viewer")
+        from modalmotion.cli.demo_media import head_media, write_report
+
+        summary["head"] = head_media(out, summary["files"], quick=quick)
+        progress.advance(task)
+
+        progress.update(task, description="summary and report page")
+        summary["files"] += ["summary.json", "index.html"]
         save_json(out / "summary.json", summary)
-        summary["files"].append("summary.json")
+        write_report(out, summary)
         progress.advance(task)
 
     table = Table(title="lowest modes (omega^2) of the report's topologies")
@@ -373,6 +391,6 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
         f"{heart['tracked_motion_modes_for_95_99']}"
     )
     console.print(
-        f"wrote {len(summary['files'])} files to {out}/ (open {out / 'summary.json'})"
+        f"wrote {len(summary['files'])} files to {out}/ (open {out / 'index.html'})"
     )
     return 0

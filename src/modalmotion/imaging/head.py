@@ -63,8 +63,17 @@ def face_patch(
     *,
     grid: tuple[int, int] = (256, 256),
     direction: Any = (0.0, -1.0, 0.0),
+    coverage: float = 0.75,
 ) -> LatticePatch:
-    """A ``grid`` lattice patch on the skin, seen from the front (``direction``)."""
+    """A ``grid`` lattice patch on the skin, seen from the front (``direction``).
+
+    ``coverage``: the centred fraction of the head's projected bounding
+    rectangle that the patch spans (on the face, off the silhouette).
+    """
     return plane_from_mask(
-        skin_mask(volume, affine), affine, direction=direction, grid=grid
+        skin_mask(volume, affine),
+        affine,
+        direction=direction,
+        grid=grid,
+        coverage=coverage,
     )

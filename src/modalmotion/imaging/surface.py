@@ -360,6 +360,7 @@ def plane_from_mask(
     direction: Any,
     grid: tuple[int, int] = (64, 64),
     extent: Any = None,
+    coverage: float = 1.0,
 ) -> LatticePatch:
     """A plane lattice patch laid over a region, seen from one direction.
 
@@ -383,7 +384,11 @@ def plane_from_mask(
         ``e0 x e1 = -direction``, so the normals face the viewer).
     extent : array_like of 4 floats, optional
         ``(u0, u1, v0, v1)`` mm along ``e0`` and ``e1`` about the region's
-        centroid; default the region's projected bounding rectangle.
+        centroid; default the region's projected bounding rectangle, scaled
+        about its centre by ``coverage``.
+    coverage : float, default 1.0
+        With the default extent, the fraction of the bounding rectangle the
+        patch spans (below 1: off the silhouette, where a height field drops).
 
     Returns
     -------
@@ -410,7 +415,12 @@ def plane_from_mask(
     u, v, w = rel @ e0, rel @ e1, rel @ d
     box: tuple[float, ...]
     if extent is None:
-        box = (float(u.min()), float(u.max()), float(v.min()), float(v.max()))
+        c = float(coverage)
+        if not 0.0 < c <= 1.0:
+            raise InputError(f"coverage={coverage!r} must lie in (0, 1]")
+        um, uh = 0.5 * (u.max() + u.min()), 0.5 * c * (u.max() - u.min())
+        vm, vh = 0.5 * (v.max() + v.min()), 0.5 * c * (v.max() - v.min())
+        box = (float(um - uh), float(um + uh), float(vm - vh), float(vm + vh))
     else:
         box = tuple(float(x) for x in np.asarray(extent, dtype=np.float64).reshape(4))
     spacing = float(np.linalg.norm(a[:3, :3], axis=0).max())

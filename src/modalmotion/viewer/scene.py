@@ -12,7 +12,8 @@ The header::
      "lattice": {"shape": [n0, n1], "closed": [bool, bool], "stiffness": [k0, k1],
                  "mass": m},
      "nodes": N, "modes": p, "frames": T, "damping_ratio": zeta,
-     "dominant": [mode numbers for the sliders],
+     "dominant": [mode numbers for the sliders], "eye": [x, y, z] (camera
+     direction from the centre), "color_scale": mm at the top of the colour ramp,
      "buffers": {name: {"offset": bytes from the body start, "length": bytes,
                         "dtype": "float32" | "uint32" | "int32", "shape": [...]}}}
 
@@ -83,6 +84,10 @@ class Scene:
         Damping of the in-page oscillators (pushes, free vibration).
     dominant : list of int
         Modes offered as sliders (largest amplitude range first).
+    eye : (float, float, float)
+        Direction from the mesh's centre to the camera.
+    color_scale : float
+        Displacement (mm) at the top of the colour ramp (0: the viewer picks).
     """
 
     lattice: Lattice
@@ -95,6 +100,8 @@ class Scene:
     title: str = ""
     damping_ratio: float = 0.05
     dominant: tuple[int, ...] = ()
+    eye: tuple[float, float, float] = (0.4, -1.0, 0.5)
+    color_scale: float = 0.0
 
     @classmethod
     def from_modes(
@@ -108,6 +115,7 @@ class Scene:
         title: str = "",
         damping_ratio: float = 0.05,
         n_sliders: int = 8,
+        eye: tuple[float, float, float] = (0.4, -1.0, 0.5),
     ) -> Scene:
         """A scene from analytic modes and amplitudes ``(T, p, 3)``."""
         if modes.lattice is None or modes.wavenumbers is None:
@@ -126,6 +134,9 @@ class Scene:
             )
         spread = np.ptp(q, axis=0).sum(axis=1) if len(q) > 1 else np.abs(q[0]).sum(1)
         dominant = tuple(int(i) for i in np.argsort(-spread, kind="stable")[:n_sliders])
+        peak = max(
+            float(np.linalg.norm(modes.reconstruct(qt), axis=1).max()) for qt in q
+        )
         return cls(
             lattice=lat,
             reference=np.asarray(reference, dtype=np.float64),
@@ -137,6 +148,8 @@ class Scene:
             title=title,
             damping_ratio=float(damping_ratio),
             dominant=dominant,
+            eye=(float(eye[0]), float(eye[1]), float(eye[2])),
+            color_scale=peak,
         )
 
     def mode_shapes(self) -> FloatArray:
@@ -222,6 +235,8 @@ def encode_scene(scene: Scene) -> bytes:
         "frames": len(scene.times),
         "damping_ratio": scene.damping_ratio,
         "dominant": list(scene.dominant),
+        "eye": list(scene.eye),
+        "color_scale": scene.color_scale,
         "buffers": table,
     }
     text = json.dumps(header).encode("utf-8")
@@ -297,6 +312,8 @@ def read_scene(path: str | os.PathLike[str]) -> Scene:
         title=str(header.get("title", "")),
         damping_ratio=float(header.get("damping_ratio", 0.05)),
         dominant=tuple(int(i) for i in header.get("dominant", [])),
+        eye=tuple(float(v) for v in header.get("eye", (0.4, -1.0, 0.5))),  # type: ignore[arg-type]
+        color_scale=float(header.get("color_scale", 0.0)),
     )
 
 

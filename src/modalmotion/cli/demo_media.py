@@ -1,0 +1,171 @@
+"""The animation half of ``make demo``: heart, MR head, and the report page.
+
+The heart between diastole and systole, the MR head in real time, and
+``demo-out/index.html``.
+"""
+
+from __future__ import annotations
+
+import html
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from modalmotion.animate import ModalAnimation, impulse_response
+from modalmotion.core import Lattice
+from modalmotion.imaging.surface import plane_faces
+from modalmotion.io.atomic import atomic_path
+from modalmotion.io.gltf import save_glb
+from modalmotion.io.meshes import save_mesh_series
+from modalmotion.io.render import render_gif
+from modalmotion.viewer.page import write_html
+from modalmotion.viewer.scene import Scene, encode_scene, scene_from_nodes, write_scene
+
+__all__ = ["head_media", "heart_media", "write_report"]
+
+
+def heart_media(
+    out: Path, files: list[str], nodes: Any, faces: Any, times: Any, volumes: Any
+) -> dict[str, Any]:
+    """Animate the tracked heart (ED <-> ES eased, the cycle looped), export, view."""
+    x = np.asarray(nodes)
+    grid = (24, 48)
+    lattice = Lattice.cylinder(*grid)
+    anim = ModalAnimation.from_states(lattice, x, times)
+    es = int(np.argmin(volumes))
+    pair = ModalAnimation.from_states(lattice, x[[0, es]], [0.0, 1.0])
+    # diastole -> systole -> diastole, eased, 24 frames, with 12 modes and all
+    t = np.concatenate([np.linspace(0, 1, 12), np.linspace(1, 0, 12)])
+    smooth = pair.frames(t, easing="eased", p=12)
+    exact = pair.frames([0.0, 1.0], easing="eased")
+    period = float(times[-1] + (times[1] - times[0]))
+    cycle_t = np.linspace(0.0, period, 32, endpoint=False)
+    cycle = anim.frames(cycle_t, easing="periodic")
+    save_glb(out / "heart_cycle.glb", cycle, faces, cycle_t)
+    save_mesh_series(out, "heart_ed_es", smooth[:12:3], faces, fmt="obj")
+    render_gif(
+        out / "heart_ed_es.gif",
+        smooth,
+        faces,
+        fps=12,
+        title="diastole <-> systole, 12 modes",
+        view=(15, -60),
+    )
+    scene = scene_from_nodes(
+        lattice, x, times, faces, n_modes=60, title="heart phantom: tracked cavity"
+    )
+    write_scene(out / "heart.mmscene", scene)
+    write_html(out / "heart.html", encode_scene(scene), scene.title)
+    files += [
+        "heart_cycle.glb",
+        *[f"heart_ed_es_{k:04d}.obj" for k in range(4)],
+        "heart_ed_es.gif",
+        "heart.mmscene",
+        "heart.html",
+    ]
+    return {
+        "end_systole_frame": es,
+        "ed_es_error_with_all_modes_mm": float(
+            max(np.abs(exact[0] - x[0]).max(), np.abs(exact[1] - x[es]).max())
+        ),
+    }
+
+
+def head_media(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
+    """The MR head: a lattice patch on the face, pushed at the nose, ringing down."""
+    from modalmotion.imaging.head import face_patch
+    from modalmotion.io.data import load_mr_head
+
+    volume, affine = load_mr_head()
+    grid = (96, 96) if quick else (256, 256)
+    patch = face_patch(volume, affine, grid=grid)
+    lattice = Lattice.plane(*grid)
+    p = 100
+    modes = lattice.lowest_modes(p)
+    nose = int(np.argmax(patch.nodes[:, 1]))  # the most anterior skin point
+    times = np.linspace(0.0, 4.0, 48)
+    q = impulse_response(
+        modes, nose, [0.0, -1.0, 0.0], times, damping_ratio=0.08, frequency_scale=40.0
+    )
+    # scale the push so that the nose moves by 8 mm at most (a unit impulse first)
+    nose_path = np.stack([modes.reconstruct(qt)[nose] for qt in q])
+    q *= 8.0 / max(float(np.abs(nose_path).max()), 1e-12)
+    scene = Scene.from_modes(
+        modes,
+        patch.nodes,
+        patch.faces(),
+        times,
+        q,
+        title=f"MR head: {grid[0]}x{grid[1]} face lattice, {p} modes",
+        damping_ratio=0.08,
+        eye=(0.35, 1.0, 0.15),  # from the front (RAS+: the face looks along +y)
+    )
+    data = encode_scene(scene)
+    write_scene(out / "head.mmscene", scene)
+    write_html(out / "head.html", data, scene.title)
+    # exports of a few frames of the ring-down (the full-resolution mesh)
+    keys = q[:: len(times) // 8]
+    frames = np.stack([patch.nodes + modes.reconstruct(k) for k in keys])
+    save_glb(out / "head_push.glb", frames, patch.faces(), times[:: len(times) // 8])
+    coarse = np.arange(0, grid[0], 4)  # every 4th node for the software rendering
+    sub = (coarse[:, None] * grid[1] + coarse[None, :]).ravel()
+
+    render_gif(
+        out / "head_push.gif",
+        frames[:, sub],
+        plane_faces(len(coarse), len(coarse)),
+        fps=6,
+        title="MR head: a push at the nose",
+        view=(10, -90),
+    )
+    files += ["head.mmscene", "head.html", "head_push.glb", "head_push.gif"]
+    return {
+        "grid": list(grid),
+        "nodes": lattice.n_nodes,
+        "modes": p,
+        "push_node": nose,
+        "push_peak_mm": 8.0,
+    }
+
+
+def write_report(out: Path, summary: dict[str, Any]) -> Path:
+    """``index.html``: the numbers, the plots and the two viewers."""
+    heart = summary.get("heart", {})
+    images = [f for f in summary.get("files", []) if f.endswith((".png", ".gif"))]
+    rows = "".join(
+        f"<tr><td>{html.escape(k)}</td><td>{html.escape(json.dumps(v))}</td></tr>"
+        for k, v in heart.items()
+        if not isinstance(v, list) or len(v) <= 4
+    )
+    figures = "".join(
+        f'<figure><img src="{html.escape(f)}" alt="{html.escape(f)}">'
+        f"<figcaption>{html.escape(f)}</figcaption></figure>"
+        for f in images
+    )
+    viewers = "".join(
+        f'<h2>{title}</h2><iframe src="{name}" width="960" height="520"></iframe>'
+        for name, title in (("heart.html", "Heart"), ("head.html", "MR head"))
+        if name in summary.get("files", [])
+    )
+    text = f"""<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>modalmotion demo</title>
+<style>body{{font:14px system-ui,sans-serif;margin:20px;max-width:1000px}}
+figure{{display:inline-block;margin:6px}} img{{max-width:460px}}
+td{{padding:2px 8px;border-bottom:1px solid #ddd}}
+iframe{{border:1px solid #ccc}}</style>
+</head><body><h1>modalmotion demo</h1>
+<p>Modal analysis of non-rigid motion: the heart phantom tracked with a lattice
+surface and described by its lowest modes, animated between diastole and
+systole; the MR head animated in real time by modal superposition on the GPU.
+Files: <a href="summary.json">summary.json</a>.</p>
+<h2>Heart phantom</h2><table>{rows}</table>
+{viewers}
+<h2>Figures</h2>{figures}
+</body></html>
+"""
+    path = out / "index.html"
+    with atomic_path(path) as tmp:
+        tmp.write_text(text, encoding="utf-8")
+    return path
