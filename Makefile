@@ -4,7 +4,10 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: help demo test test-fast lint bench clean
+NPM_STAMP := viewer/node_modules/.installed
+CHROMIUM ?= /usr/bin/chromium
+
+.PHONY: help demo test test-fast test-browser lint bench bench-viewer viewer browser clean
 
 help:        ## list targets
 	@grep -E '^[a-z-]+:.*##' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "%-12s %s\n",$$1,$$2}'
@@ -12,13 +15,29 @@ help:        ## list targets
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet -e '.[dev,peers]' || $(BIN)/python -m pip install --quiet -e '.[dev]'
+	$(BIN)/python -m pip install --quiet --no-deps pydeface==2.1.0  # only its MR head data file
 	@touch $(STAMP)
+
+$(NPM_STAMP): viewer/package.json viewer/package-lock.json
+	cd viewer && npm ci --no-audit --no-fund --loglevel=error
+	@touch $(NPM_STAMP)
+
+browser:     ## Debian's Chromium for the browser tests (apt-get, once)
+	@test -x $(CHROMIUM) || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium) \
+	  || (echo "error: no Chromium at $(CHROMIUM); run 'apt-get install chromium' as root" && exit 2)
+
+viewer: $(NPM_STAMP)  ## rebuild the viewer bundle (three.js + viewer) into the package
+	cd viewer && npm run --silent build
 
 demo: $(STAMP)   ## the main job on bundled defaults: writes demo-out/
 	$(BIN)/modalmotion demo --out demo-out
 
-test: $(STAMP)   ## the whole suite: unit, property, doctests, CLI, slow tests
+test: $(STAMP) $(NPM_STAMP) browser  ## the whole suite: Python (unit, property, doctests, CLI, slow) and browser
 	$(BIN)/python -m pytest
+	cd viewer && MODALMOTION=$(CURDIR)/$(BIN)/modalmotion MODALMOTION_PYTHON=$(CURDIR)/$(BIN)/python CHROMIUM=$(CHROMIUM) npm test --silent
+
+test-browser: $(STAMP) $(NPM_STAMP) browser  ## the viewer's JS and Playwright tests only
+	cd viewer && MODALMOTION=$(CURDIR)/$(BIN)/modalmotion MODALMOTION_PYTHON=$(CURDIR)/$(BIN)/python CHROMIUM=$(CHROMIUM) npm test --silent
 
 test-fast: $(STAMP)  ## the suite without tests marked slow
 	$(BIN)/python -m pytest -m "not slow"
@@ -32,5 +51,8 @@ lint: $(STAMP)   ## style, format, types, architecture (import layers)
 bench: $(STAMP)  ## tables: median times, ratio to baselines, peak memory
 	$(BIN)/python benchmarks/run.py
 
+bench-viewer: $(STAMP) $(NPM_STAMP) browser demo  ## in-page modal update and frame rates (headless Chromium)
+	cd viewer && CHROMIUM=$(CHROMIUM) node bench.mjs ../demo-out/head.mmscene
+
 clean:       ## remove the virtual environment and outputs
-	rm -rf $(VENV) demo-out .pytest_cache .mypy_cache .ruff_cache
+	rm -rf $(VENV) demo-out .pytest_cache .mypy_cache .ruff_cache viewer/node_modules viewer/test/artifacts

@@ -1,6 +1,6 @@
 """Run the benchmarks and print tables of ratios to baselines measured in the same run.
 
-Usage: ``python benchmarks/run.py [--quick] [--only modes|transform|dynamics|tracking]``. Results
+Usage: ``python benchmarks/run.py [--quick] [--only modes|transform|dynamics|tracking|viewer]``. Results
 also go to ``bench-out/results.json`` and ``bench-out/tables.md``. Times are
 medians of up to 7 repeats (fewer for baselines slower than 20 s); a baseline
 still running after 180 s is stopped and printed as ``>180 s``. Peak memory is
@@ -23,6 +23,7 @@ import bench_dynamics
 import bench_modes
 import bench_tracking
 import bench_transform
+import bench_viewer
 import numpy as np
 import scipy
 from _harness import format_ratio
@@ -147,11 +148,26 @@ def tracking_tables(timing, accuracy, spec):
     return "\n".join(lines)
 
 
+def viewer_table(rows):
+    lines = [
+        "| superposition per frame (CPU, Python) | reconstruct ms | dense Phi @ q ms "
+        "| dense / reconstruct | full inverse transform ms | basis MiB (dense only) |",
+        "|---|---:|---:|---:|---:|---:|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['case']} | {1e3 * r['reconstruct_s']:.2f} | {1e3 * r['dense_s']:.2f} "
+            f"| {r['dense_s'] / r['reconstruct_s']:.1f} | {1e3 * r['inverse_transform_s']:.2f} "
+            f"| {r['basis_mib']:.0f} |"
+        )
+    return "\n".join(lines)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="small sizes only")
     parser.add_argument(
-        "--only", choices=["modes", "transform", "dynamics", "tracking"]
+        "--only", choices=["modes", "transform", "dynamics", "tracking", "viewer"]
     )
     args = parser.parse_args()
     out = Path("bench-out")
@@ -184,6 +200,9 @@ def main():
                 results["tracking_timing"], accuracy, results["tracking_spectrum"]
             )
         )
+    if args.only in (None, "viewer"):
+        results["viewer"] = bench_viewer.rows(quick=args.quick)
+        tables.append(viewer_table(results["viewer"]))
     if args.only in (None, "modes"):
         results["modes"] = bench_modes.rows(quick=args.quick)
         tables.append(modes_table(results["modes"]))

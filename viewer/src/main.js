@@ -12,17 +12,34 @@ in vec2 lattice;
 uniform sampler2D uFactor;   // (n1 x groups) RGBA32F: xyz = G_g(i1)
 uniform sampler2D uTerms;    // (groups x 1) RGBA32F: A, B, s of axis 0
 uniform int uGroups;
+uniform int uChebyshev;      // 1: groups are k = 0..K-1 of an open axis 0
 uniform float uN0;
 uniform float uColorScale;
 out vec3 vWorld;
 out float vMagnitude;
 void main() {
   vec3 u = vec3(0.0);
-  float quarter = 3.14159265358979 / (2.0 * uN0);
-  for (int g = 0; g < uGroups; g++) {
-    vec4 t = texelFetch(uTerms, ivec2(g, 0), 0);
-    float phase = mod(t.x * lattice.x + t.y, 4.0 * uN0);
-    u += t.z * cos(quarter * phase) * texelFetch(uFactor, ivec2(int(lattice.y), g), 0).xyz;
+  int column = int(lattice.y);
+  if (uChebyshev == 1) {
+    // open axis: X_k(i) = s_k cos(k theta), theta = pi (2i + 1) / (2 n0); the
+    // cosines by the Chebyshev recurrence, s_k folded into the factors
+    float c1 = cos(3.14159265358979 * (2.0 * lattice.x + 1.0) / (2.0 * uN0));
+    float previous = 1.0, current = c1;
+    if (uGroups > 0) u += texelFetch(uFactor, ivec2(column, 0), 0).xyz;
+    if (uGroups > 1) u += c1 * texelFetch(uFactor, ivec2(column, 1), 0).xyz;
+    for (int g = 2; g < uGroups; g++) {
+      float next = 2.0 * c1 * current - previous;
+      previous = current;
+      current = next;
+      u += next * texelFetch(uFactor, ivec2(column, g), 0).xyz;
+    }
+  } else {
+    float quarter = 3.14159265358979 / (2.0 * uN0);
+    for (int g = 0; g < uGroups; g++) {
+      vec4 t = texelFetch(uTerms, ivec2(g, 0), 0);
+      float phase = mod(t.x * lattice.x + t.y, 4.0 * uN0);
+      u += t.z * cos(quarter * phase) * texelFetch(uFactor, ivec2(column, g), 0).xyz;
+    }
   }
   vMagnitude = length(u) * uColorScale;
   vec4 world = modelMatrix * vec4(position + u, 1.0);
@@ -89,7 +106,7 @@ export async function start(source, options = {}) {
     return tex;
   };
   const uniforms = {
-    uFactor: { value: null }, uTerms: { value: null }, uGroups: { value: 0 },
+    uFactor: { value: null }, uTerms: { value: null }, uGroups: { value: 0 }, uChebyshev: { value: 0 },
     uN0: { value: n0 }, uColor: { value: 1 }, uColorScale: { value: 1 },
     uLight: { value: new THREE.Vector3(0.3, -0.6, 0.8) },
   };
@@ -132,6 +149,7 @@ export async function start(source, options = {}) {
     uniforms.uFactor.value?.dispose();
     uniforms.uFactor.value = makeTexture(sup.factor, n1, Math.max(1, sup.groups.length));
     uniforms.uGroups.value = state.animate ? sup.groups.length : 0;
+    uniforms.uChebyshev.value = sup.chebyshev ? 1 : 0;
   }
   setModes(options.modes ?? P);
 

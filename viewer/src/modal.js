@@ -77,14 +77,16 @@ export class Superposition {
 
   setModes(count) {
     this.count = Math.max(1, Math.min(this.p, count | 0));
-    const seen = new Map();
-    this.groupOf = new Int32Array(this.count);
-    for (let m = 0; m < this.count; m++) {
-      const k = this.k0[m];
-      if (!seen.has(k)) seen.set(k, seen.size);
-      this.groupOf[m] = seen.get(k);
-    }
-    this.groups = [...seen.keys()].map((k) => axisTerms(this.n0, k, this.closed0));
+    // groups: the distinct axis-0 indices, in increasing order
+    const keys = [...new Set(Array.from(this.k0.subarray(0, this.count)))].sort((a, b) => a - b);
+    const index = new Map(keys.map((k, g) => [k, g]));
+    this.groupOf = Int32Array.from(this.k0.subarray(0, this.count), (k) => index.get(k));
+    this.keys = keys;
+    this.groups = keys.map((k) => axisTerms(this.n0, k, this.closed0));
+    // an open axis 0 with k = 0..K-1: the shader runs the Chebyshev recurrence
+    // cos(k theta), and the normalisations s_k are folded into the factors
+    this.chebyshev = !this.closed0 && keys.every((k, g) => k === g);
+    this.groupScale = this.groups.map(([, , s]) => (this.chebyshev ? s : 1));
     this.factor = new Float32Array(this.groups.length * this.n1 * 4);
   }
 
@@ -94,7 +96,8 @@ export class Superposition {
     factor.fill(0);
     const w = this.massScale;
     for (let m = 0; m < this.count; m++) {
-      const qx = q[3 * m] * w, qy = q[3 * m + 1] * w, qz = q[3 * m + 2] * w;
+      const ws = w * this.groupScale[groupOf[m]];
+      const qx = q[3 * m] * ws, qy = q[3 * m + 1] * ws, qz = q[3 * m + 2] * ws;
       if (qx === 0 && qy === 0 && qz === 0) continue;
       const base = groupOf[m] * n1 * 4, row = m * n1;
       for (let j = 0; j < n1; j++) {
@@ -112,7 +115,8 @@ export class Superposition {
     nodes.forEach((node, r) => {
       const i0 = Math.floor(node / this.n1), i1 = node % this.n1;
       this.groups.forEach((terms, g) => {
-        const x = axisValue(this.n0, terms, i0), o = (g * this.n1 + i1) * 4;
+        const x = axisValue(this.n0, terms, i0) / this.groupScale[g];
+        const o = (g * this.n1 + i1) * 4;
         for (let c = 0; c < 3; c++) out[3 * r + c] += x * this.factor[o + c];
       });
     });

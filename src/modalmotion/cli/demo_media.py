@@ -82,7 +82,7 @@ def head_media(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     grid = (96, 96) if quick else (256, 256)
     patch = face_patch(volume, affine, grid=grid)
     lattice = Lattice.plane(*grid)
-    p = 100
+    p = 400  # the viewer's level of detail goes from 1 to 400 modes
     modes = lattice.lowest_modes(p)
     nose = int(np.argmax(patch.nodes[:, 1]))  # the most anterior skin point
     times = np.linspace(0.0, 4.0, 48)

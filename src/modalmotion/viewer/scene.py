@@ -152,22 +152,29 @@ class Scene:
             color_scale=peak,
         )
 
-    def mode_shapes(self) -> FloatArray:
-        """The ``(N, p)`` mode matrix from the closed form of the module notes."""
-        n0, n1 = self.lattice.shape
-        i0 = np.repeat(np.arange(n0), n1)
-        i1 = np.tile(np.arange(n1), n0)
-        out = np.ones((n0 * n1, len(self.omega2)))
-        for axis, idx in ((0, i0), (1, i1)):
-            a, b, s = axis_terms(
-                self.lattice.shape[axis],
-                self.mode_index[:, axis],
-                self.lattice.closed[axis],
-            )
+    def axis_factors(self) -> tuple[FloatArray, FloatArray]:
+        """Per-axis factors X ``(n0, p)``, Y ``(n1, p)``: ``phi_m = X[i, m] Y[j, m]``.
+
+        From the closed form of the module notes (the mass scaling is in ``X``).
+        """
+        out = []
+        for axis in (0, 1):
             n = self.lattice.shape[axis]
-            phase = np.mod(a[None, :] * idx[:, None] + b[None, :], 4 * n)
-            out *= s[None, :] * np.cos(np.pi / (2 * n) * phase)
-        return np.asarray(out / np.sqrt(self.lattice.mass))
+            a, b, s = axis_terms(n, self.mode_index[:, axis], self.lattice.closed[axis])
+            i = np.arange(n)[:, None]
+            out.append(s[None, :] * np.cos(np.pi / (2 * n) * np.mod(a * i + b, 4 * n)))
+        return out[0] / np.sqrt(self.lattice.mass), out[1]
+
+    def mode_shapes(self) -> FloatArray:
+        """The ``(N, p)`` mode matrix (small lattices: it is ``N p`` numbers)."""
+        x, y = self.axis_factors()
+        return np.asarray(np.einsum("im,jm->ijm", x, y).reshape(-1, x.shape[1]))
+
+    def displacement(self, q: Any) -> FloatArray:
+        """``Phi q`` ``(N, 3)`` for amplitudes ``q (p, 3)``, axis by axis (no basis)."""
+        x, y = self.axis_factors()
+        u = np.einsum("im,jm,mc->ijc", x, y, np.asarray(q, dtype=np.float64))
+        return np.asarray(u.reshape(-1, 3))
 
 
 def axis_terms(n: int, k: Any, closed: bool) -> tuple[Any, Any, Any]:
@@ -195,8 +202,7 @@ def write_scene(path: str | os.PathLike[str], scene: Scene) -> Path:
 
 def encode_scene(scene: Scene) -> bytes:
     """The bytes of a scene file (see the module notes for the layout)."""
-    q = np.asarray(scene.amplitudes[-1])
-    check = scene.mode_shapes() @ q
+    check = scene.displacement(scene.amplitudes[-1])
     arrays = {
         "reference": scene.reference.astype("<f4"),
         "faces": np.asarray(scene.faces).astype("<u4"),

@@ -1,0 +1,122 @@
+"""``modalmotion animate``: animate a tracked motion in modal space and export it."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from rich.console import Console
+
+from modalmotion.animate import ModalAnimation
+from modalmotion.cli._output import print_summary
+from modalmotion.core import Lattice
+from modalmotion.errors import InputError
+
+__all__ = ["register"]
+
+_FORMATS = ("glb", "vtp", "obj", "ply", "gif")
+
+
+def run_animate(args: argparse.Namespace) -> int:
+    """Interpolate the tracked frames' modal amplitudes and write the exports."""
+    from modalmotion.io.gltf import save_glb
+    from modalmotion.io.meshes import save_mesh_series, save_vtp_series
+    from modalmotion.io.render import render_gif
+
+    folder = Path(args.result)
+    track = folder / "track.npz"
+    if not track.is_file():
+        raise InputError(
+            f"{args.result!r} has no track.npz; run 'modalmotion track' first"
+        )
+    formats = [f.strip() for f in args.format.split(",") if f.strip()]
+    unknown = [f for f in formats if f not in _FORMATS]
+    if unknown or not formats:
+        raise InputError(
+            f"--format {args.format!r}: give some of {', '.join(_FORMATS)}, "
+            "comma-separated"
+        )
+    with np.load(track, allow_pickle=False) as f:
+        nodes, times, faces, grid = f["nodes"], f["times"], f["faces"], f["grid"]
+    if len(grid) != 2 or faces.shape[1] != 3:
+        raise InputError(f"{args.result!r} is a contour track; animate needs a surface")
+    if len(nodes) < 2:
+        raise InputError("the track has a single frame; there is nothing to animate")
+    lattice = Lattice.cylinder(int(grid[0]), int(grid[1]))
+    p = lattice.n_nodes if args.modes is None else args.modes
+    if not 1 <= p <= lattice.n_nodes:
+        raise InputError(f"--modes {args.modes} is outside 1..{lattice.n_nodes}")
+    if args.frames < 2:
+        raise InputError(f"--frames {args.frames} must be at least 2")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    anim = ModalAnimation.from_states(lattice, nodes, times)
+    step = float(times[1] - times[0])
+    if args.easing == "periodic":
+        t = np.linspace(times[0], times[-1] + step, args.frames, endpoint=False)
+    else:
+        t = np.linspace(times[0], times[-1], args.frames)
+    frames = anim.frames(t, easing=args.easing, p=p)
+    t = t - t[0]
+    written: list[Path] = []
+    for fmt in formats:
+        if fmt == "glb":
+            written.append(save_glb(out / "animation.glb", frames, faces, t))
+        elif fmt == "vtp":
+            u = frames - frames[0]
+            written.append(
+                save_vtp_series(
+                    out, "animation", frames, faces, t, point_data={"displacement": u}
+                )
+            )
+        elif fmt in ("obj", "ply"):
+            written += save_mesh_series(out, "animation", frames, faces, fmt=fmt)[:1]
+        else:
+            written.append(
+                render_gif(
+                    out / "animation.gif",
+                    frames,
+                    faces,
+                    fps=args.frames / max(t[-1], 1e-9) if t[-1] > 0 else 10,
+                )
+            )
+    console = Console(highlight=False)
+    rms = float(np.sqrt(np.mean((anim.frames(times, p=p) - nodes) ** 2)))
+    print_summary(
+        console,
+        f"animated {len(nodes)} tracked frames into {args.frames} "
+        f"({args.easing}, {p} modes)",
+        [("RMS error at the tracked frames (mm)", rms)],
+        written,
+    )
+    return 0
+
+
+def register(sub: Any) -> None:
+    """Add the ``animate`` subcommand."""
+    p = sub.add_parser(
+        "animate",
+        help="animate a tracked motion in modal space and export it",
+        description="Interpolate the modal amplitudes of a track folder's frames "
+        "(level of detail by --modes) and write glTF, VTP+PVD, OBJ, PLY or GIF.",
+    )
+    p.add_argument("result", metavar="DIR", help="a track folder (track.npz)")
+    p.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    p.add_argument(
+        "--frames", type=int, default=30, help="frames to write (default 30)"
+    )
+    p.add_argument("--modes", type=int, help="modes kept (default all)")
+    p.add_argument(
+        "--easing",
+        choices=["linear", "eased", "periodic"],
+        default="periodic",
+        help="interpolation between tracked frames (default periodic: a loop)",
+    )
+    p.add_argument(
+        "--format",
+        default="glb,vtp",
+        help=f"comma-separated, of {', '.join(_FORMATS)} (default glb,vtp)",
+    )
+    p.set_defaults(run=run_animate)

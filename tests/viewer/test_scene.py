@@ -1,0 +1,114 @@
+"""The viewer's scene file: layout, closed-form mode shapes, checks, shared fixture."""
+
+import struct
+from pathlib import Path
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose, assert_array_equal
+
+from modalmotion import InputError, Lattice
+from modalmotion.imaging import cylinder_faces
+from modalmotion.viewer.scene import (
+    MAGIC,
+    Scene,
+    encode_scene,
+    read_scene,
+    scene_from_nodes,
+    write_scene,
+)
+
+FIXTURE = Path(__file__).parents[2] / "viewer" / "test" / "fixtures" / "tiny.mmscene"
+
+
+def tiny_scene():
+    """The shared fixture: a 6x10 cylinder, 12 modes, 5 frames (deterministic)."""
+    lattice = Lattice.cylinder(6, 10)
+    psi = 2 * np.pi * np.arange(10) / 10
+    z = np.linspace(-20, 20, 6)
+    x0 = np.stack(
+        np.broadcast_arrays(15 * np.cos(psi)[None], 15 * np.sin(psi)[None], z[:, None]),
+        -1,
+    ).reshape(-1, 3)
+    t = np.arange(5) * 0.1
+    breathe = 1 + 0.15 * np.sin(2 * np.pi * t / 0.5)
+    nodes = x0[None] * np.array([1, 1, 0])[None, None] * breathe[:, None, None]
+    nodes[..., 2] = x0[:, 2][None] * (1 - 0.05 * np.sin(2 * np.pi * t / 0.5))[:, None]
+    return scene_from_nodes(
+        lattice, nodes, t, cylinder_faces(6, 10), n_modes=12, title="tiny"
+    )
+
+
+@pytest.mark.parametrize(
+    "lattice",
+    [Lattice.cylinder(5, 8, mass=2.0), Lattice.plane(4, 7), Lattice.torus(6, 5)],
+)
+def test_closed_form_mode_shapes_equal_the_library_modes(lattice):
+    modes = lattice.lowest_modes(lattice.n_nodes)
+    q = np.zeros((1, lattice.n_nodes, 3))
+    scene = Scene.from_modes(
+        modes, np.zeros((lattice.n_nodes, 3)), np.zeros((0, 3), int), [0.0], q
+    )
+    assert_allclose(scene.mode_shapes(), modes.vectors, atol=1e-14)
+
+
+def test_round_trip_and_check_buffer(tmp_path):
+    scene = tiny_scene()
+    write_scene(tmp_path / "a.mmscene", scene)
+    back = read_scene(tmp_path / "a.mmscene")
+    assert back.lattice == scene.lattice
+    assert_allclose(back.reference, scene.reference, rtol=1e-6)
+    assert_allclose(back.amplitudes, scene.amplitudes, rtol=1e-6, atol=1e-6)
+    assert_array_equal(back.mode_index, scene.mode_index)
+    assert back.title == "tiny"
+    assert back.dominant == scene.dominant
+    data = (tmp_path / "a.mmscene").read_bytes()
+    assert data[:8] == MAGIC
+    (length,) = struct.unpack("<I", data[8:12])
+    assert length % 4 == 0
+    # the stored check is Phi q of the last frame, against the library's modes
+    modes = scene.lattice.lowest_modes(12)
+    expected = modes.reconstruct(scene.amplitudes[-1])
+    import json
+
+    header = json.loads(data[12 : 12 + length])
+    spec = header["buffers"]["check"]
+    body = data[12 + length :]
+    check = np.frombuffer(body[spec["offset"] : spec["offset"] + spec["length"]], "<f4")
+    assert_allclose(check.reshape(-1, 3), expected, atol=1e-4)
+
+
+def test_the_shared_fixture_is_current():
+    # the JS tests (viewer/test/) read the same file
+    assert FIXTURE.read_bytes() == encode_scene(tiny_scene()), (
+        "viewer/test/fixtures/tiny.mmscene is stale: run "
+        "'python tests/viewer/make_fixture.py'"
+    )
+
+
+def test_bad_scene_files(tmp_path):
+    data = encode_scene(tiny_scene())
+    (tmp_path / "magic.mmscene").write_bytes(b"NOTSCENE" + data[8:])
+    with pytest.raises(InputError, match=r"not a modalmotion scene"):
+        read_scene(tmp_path / "magic.mmscene")
+    (tmp_path / "short.mmscene").write_bytes(data[:-100])
+    with pytest.raises(InputError, match=r"truncated: buffer 'check'"):
+        read_scene(tmp_path / "short.mmscene")
+    bumped = data.replace(b'"version": 1', b'"version": 9')
+    (tmp_path / "v9.mmscene").write_bytes(bumped)
+    with pytest.raises(InputError, match=r"version 9"):
+        read_scene(tmp_path / "v9.mmscene")
+    wrong = data.replace(b'"frames": 5', b'"frames": 4')
+    (tmp_path / "sizes.mmscene").write_bytes(wrong)
+    with pytest.raises(InputError, match=r"buffer 'times' has shape \(5,\)"):
+        read_scene(tmp_path / "sizes.mmscene")
+    with pytest.raises(InputError, match=r"does not exist"):
+        read_scene(tmp_path / "none.mmscene")
+
+
+def test_scene_needs_a_2d_lattice():
+    modes = Lattice.chain(8, closed=True).lowest_modes(3)
+    with pytest.raises(InputError, match=r"2D lattices"):
+        Scene.from_modes(
+            modes, np.zeros((8, 3)), np.zeros((0, 3), int), [0.0], np.zeros((1, 3, 3))
+        )

@@ -1,0 +1,60 @@
+// In-page benchmark of the viewer (headless Chromium, software WebGL here):
+// for p modes, the median per-frame modal update (amplitudes + the p x n1
+// factor sums + texture upload, timed in the page) and the frame rate of the
+// animated mesh beside the same mesh held static (the same shader with no
+// modal terms), alternated in the same page and run.
+// Usage: node bench.mjs SCENE.mmscene [p ...]   (a markdown table, then JSON)
+import { execFileSync } from "node:child_process";
+import { mkdirSync } from "node:fs";
+import { chromium } from "playwright-core";
+
+const FLAGS = [
+  "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+  "--disable-background-networking", "--disable-component-update", "--disable-sync",
+];
+const [scene, ...ps] = process.argv.slice(2);
+const counts = ps.length ? ps.map(Number) : [20, 100, 400];
+const cli = process.env.MODALMOTION ?? "../.venv/bin/modalmotion";
+mkdirSync("test/artifacts", { recursive: true });
+execFileSync(cli, ["view", scene, "--html", "test/artifacts/bench.html"]);
+const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium", args: FLAGS });
+const page = await browser.newPage({ viewport: { width: 1000, height: 520 } });
+await page.goto(`file://${process.cwd()}/test/artifacts/bench.html`);
+await page.waitForFunction(() => window.modalViewer?.state.frames > 3, null, { timeout: 60000 });
+
+async function run(seconds) {
+  return page.evaluate(async (s) => {
+    const v = window.modalViewer;
+    v.state.updateMs.length = 0;
+    const f0 = v.state.frames, t0 = performance.now();
+    await new Promise((r) => setTimeout(r, s * 1000));
+    return { fps: (v.state.frames - f0) / ((performance.now() - t0) / 1000), update: v.medianUpdateMs() };
+  }, seconds);
+}
+
+const rows = [];
+for (const p of counts) {
+  await page.evaluate((n) => { window.modalViewer.setModes(n); window.modalViewer.state.playing = true; }, p);
+  const stat = [], anim = [], upd = [];
+  for (let k = 0; k < 2; k++) {
+    await page.evaluate(() => window.modalViewer.setAnimated(false));
+    stat.push((await run(4)).fps);
+    await page.evaluate(() => window.modalViewer.setAnimated(true));
+    const a = await run(4);
+    anim.push(a.fps);
+    upd.push(a.update);
+  }
+  const mean = (x) => x.reduce((s, v) => s + v, 0) / x.length;
+  const r = { p, static_fps: mean(stat), animated_fps: mean(anim), update_ms: mean(upd) };
+  r.ratio = r.animated_fps / r.static_fps;
+  r.groups = await page.evaluate(() => window.modalViewer.state.modes);
+  rows.push(r);
+}
+const header = await page.evaluate(() => window.modalViewer.header);
+await browser.close();
+console.log(`| head ${header.lattice.shape.join("x")} (${header.nodes} nodes) | modal update ms (in page) | animated fps | static fps | animated / static |`);
+console.log("|---|---:|---:|---:|---:|");
+for (const r of rows) {
+  console.log(`| p = ${r.p} | ${r.update_ms.toFixed(2)} | ${r.animated_fps.toFixed(1)} | ${r.static_fps.toFixed(1)} | ${r.ratio.toFixed(2)} |`);
+}
+console.log(JSON.stringify(rows));

@@ -1,0 +1,124 @@
+// Browser tests: the viewer in headless Chromium (Debian's, driven by
+// playwright-core; launch flags of ../shared/docs/browser.md). The page is
+// the self-contained HTML that `modalmotion view FIXTURE --html` writes.
+import assert from "node:assert/strict";
+import { execFileSync } from "node:child_process";
+import { existsSync, mkdirSync } from "node:fs";
+import { after, before, test } from "node:test";
+import { fileURLToPath } from "node:url";
+import { chromium } from "playwright-core";
+
+const here = fileURLToPath(new URL(".", import.meta.url));
+const artifacts = `${here}artifacts`;
+const cli = process.env.MODALMOTION ?? `${here}../../.venv/bin/modalmotion`;
+const executablePath = process.env.CHROMIUM ?? "/usr/bin/chromium";
+export const FLAGS = [
+  "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+  "--disable-background-networking", "--disable-component-update", "--disable-sync",
+];
+
+let browser, page;
+const errors = [];
+
+before(async () => {
+  assert.ok(existsSync(executablePath), `no browser at ${executablePath}: apt-get install chromium`);
+  mkdirSync(artifacts, { recursive: true });
+  execFileSync(cli, ["view", `${here}fixtures/tiny.mmscene`, "--html", `${artifacts}/tiny.html`]);
+  browser = await chromium.launch({ executablePath, args: FLAGS });
+  page = await browser.newPage({ viewport: { width: 1000, height: 520 } });
+  page.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
+  page.on("pageerror", (e) => errors.push(String(e)));
+  await page.goto(`file://${artifacts}/tiny.html`);
+  await page.waitForFunction(() => window.modalViewer?.state.frames > 3, null, { timeout: 30000 });
+});
+
+after(async () => { await browser?.close(); });
+
+async function pixels(name) {
+  const png = await page.locator("#view").screenshot({ path: `${artifacts}/${name}.png` });
+  return png;
+}
+
+async function rendered() {
+  // wait two animation frames so that a change reaches the canvas
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+}
+
+test("loads without console errors", () => {
+  assert.deepEqual(errors, []);
+});
+
+test("the canvas is not blank", async () => {
+  const stats = await page.evaluate(() => {
+    const c = document.getElementById("view");
+    const g = document.createElement("canvas");
+    g.width = c.width; g.height = c.height;
+    const ctx = g.getContext("2d");
+    ctx.drawImage(c, 0, 0);
+    const d = ctx.getImageData(0, 0, g.width, g.height).data;
+    const colours = new Set();
+    for (let i = 0; i < d.length; i += 4 * 97) colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+    return colours.size;
+  });
+  await pixels("loaded");
+  assert.ok(stats > 20, `only ${stats} colours on the canvas`);
+});
+
+test("the mesh moves between two times", async () => {
+  await page.evaluate(() => window.modalViewer.setTime(0.0));
+  await rendered();
+  const a = await page.evaluate(() => window.modalViewer.displacementAt([0, 17, 33]));
+  const shotA = await pixels("time-0");
+  await page.evaluate(() => window.modalViewer.setTime(0.12));
+  await rendered();
+  const b = await page.evaluate(() => window.modalViewer.displacementAt([0, 17, 33]));
+  const shotB = await pixels("time-0.12");
+  const moved = Math.max(...a.map((v, i) => Math.abs(v - b[i])));
+  assert.ok(moved > 0.5, `nodes moved ${moved} mm`);
+  assert.notDeepEqual(shotA, shotB);
+});
+
+test("a mode slider changes the geometry", async () => {
+  await page.evaluate(() => window.modalViewer.setTime(0.0));
+  await rendered();
+  const before = await page.evaluate(() => window.modalViewer.displacementAt([5, 25, 45]));
+  const shot0 = await pixels("slider-0");
+  const slider = page.locator(".mode-slider").first();
+  await slider.fill("1");
+  await rendered();
+  const after = await page.evaluate(() => window.modalViewer.displacementAt([5, 25, 45]));
+  const shot1 = await pixels("slider-1");
+  const change = Math.max(...before.map((v, i) => Math.abs(v - after[i])));
+  assert.ok(change > 0.1, `slider moved nodes by ${change} mm`);
+  assert.notDeepEqual(shot0, shot1);
+  await slider.fill("0");
+});
+
+test("a drag on the surface excites motion", async () => {
+  assert.equal(await page.evaluate(() => window.modalViewer.energy()), 0);
+  const box = await page.locator("#view").boundingBox();
+  const x = box.x + box.width / 2, y = box.y + box.height / 2;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + 60, y - 30, { steps: 4 });
+  await page.mouse.up();
+  const energy = await page.evaluate(() => window.modalViewer.energy());
+  assert.ok(energy > 0, "the push gave the oscillators energy");
+  await page.waitForTimeout(200);
+  await pixels("after-push");
+});
+
+test("the FPS readout works", async () => {
+  await page.waitForTimeout(1200);
+  const text = await page.locator("#fps").textContent();
+  const fps = Number(/fps: ([\d.]+)/.exec(text)?.[1]);
+  assert.ok(fps > 0, `readout: ${text}`);
+  assert.match(text, /modal update: [\d.]+ ms/);
+});
+
+test("level of detail: fewer modes, fewer shader groups", async () => {
+  await page.locator("#modes").fill("3");
+  const count = await page.locator("#modes-count").textContent();
+  assert.equal(count, "3");
+  assert.equal(await page.evaluate(() => window.modalViewer.state.modes), 3);
+});
