@@ -1,4 +1,4 @@
-"""Modal animation: key states exact with all modes, truncation equal to the analysis'."""
+"""Modal animation: keys exact with all modes, truncation as in the analysis."""
 
 import numpy as np
 import pytest

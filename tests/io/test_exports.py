@@ -62,7 +62,8 @@ def test_glb_header_and_alignment(tmp_path):
     assert int.from_bytes(data[4:8], "little") == 2
     assert int.from_bytes(data[8:12], "little") == len(data)
     json_len = int.from_bytes(data[12:16], "little")
-    assert json_len % 4 == 0 and data[16:20] == b"JSON"
+    assert json_len % 4 == 0
+    assert data[16:20] == b"JSON"
     assert data[20 + json_len + 4 : 20 + json_len + 8] == b"BIN\x00"
 
 

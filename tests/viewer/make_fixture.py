@@ -5,10 +5,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
 
-from test_scene import FIXTURE, tiny_scene  # noqa: E402
+from test_scene import FIXTURE, tiny_scene
 
-from modalmotion.viewer.scene import write_scene  # noqa: E402
+from modalmotion.viewer.scene import write_scene
 
 if __name__ == "__main__":
     write_scene(FIXTURE, tiny_scene())
-    print(f"wrote {FIXTURE}")
+    sys.stdout.write(f"wrote {FIXTURE}\n")

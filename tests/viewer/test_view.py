@@ -4,11 +4,11 @@ import socket
 import urllib.request
 
 import pytest
-
 from clitools import run
+from test_scene import FIXTURE
+
 from modalmotion import InputError
 from modalmotion.viewer.page import serve
-from test_scene import FIXTURE
 
 
 def test_html_is_self_contained(tmp_path, capsys):
@@ -51,9 +51,11 @@ def test_port_in_use_is_a_clear_error(capsys):
 
 def test_view_of_a_track_folder_and_bad_results(tmp_path, capsys):
     code, _, err = run(capsys, "view", str(tmp_path))
-    assert code == 2 and "no track.npz" in err
+    assert code == 2
+    assert "no track.npz" in err
     (tmp_path / "bad.mmscene").write_bytes(b"MMSCENE\x00\x04\x00\x00\x00{}  ")
     out = str(tmp_path / "o.html")
     code, _, err = run(capsys, "view", str(tmp_path / "bad.mmscene"), "--html", out)
-    assert code == 2 and "version" in err
+    assert code == 2
+    assert "version" in err
     assert not (tmp_path / "o.html").exists()
