@@ -1,8 +1,10 @@
 """The view command: a self-contained page, and the local server on 127.0.0.1."""
 
+import shutil
 import socket
 import urllib.request
 
+import numpy as np
 import pytest
 from clitools import run
 from test_scene import FIXTURE
@@ -59,3 +61,30 @@ def test_view_of_a_track_folder_and_bad_results(tmp_path, capsys):
     assert code == 2
     assert "version" in err
     assert not (tmp_path / "o.html").exists()
+
+
+def test_screenshot_needs_a_browser(tmp_path, capsys):
+    out = str(tmp_path / "s.png")
+    code, _, err = run(
+        capsys, "view", str(FIXTURE), "--screenshot", out, "--browser", "/no/chromium"
+    )
+    assert code == 2
+    assert "no browser '/no/chromium' for --screenshot" in err
+    assert not (tmp_path / "s.png").exists()
+
+
+@pytest.mark.skipif(
+    shutil.which("chromium") is None, reason="Chromium is not installed"
+)
+def test_screenshot_is_a_rendered_png(tmp_path, capsys):
+    from PIL import Image
+
+    code, _, _ = run(
+        capsys, "view", str(FIXTURE), "--screenshot", str(tmp_path / "s.png")
+    )
+    assert code == 0
+    with Image.open(tmp_path / "s.png") as im:
+        rgb = np.asarray(im.convert("RGB"))[20:480, 20:640].reshape(-1, 3)
+    background = np.array([0x1D, 0x22, 0x30])
+    covered = np.abs(rgb.astype(int) - background).sum(axis=1) > 30
+    assert covered.mean() > 0.1  # the mesh covers the canvas, not a blank one

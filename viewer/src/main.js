@@ -257,6 +257,8 @@ export async function start(source, options = {}) {
     }
     requestAnimationFrame(frame);
   }
+  update();
+  renderer.render(world, camera); // a first frame at once (screenshots, no-rAF pages)
   requestAnimationFrame(frame);
 
   const api = {

@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import argparse
+import shutil
+import subprocess
+import tempfile
 import time
 from pathlib import Path
 from typing import Any
@@ -12,6 +15,7 @@ from rich.console import Console
 
 from modalmotion.core import Lattice
 from modalmotion.errors import InputError
+from modalmotion.io.atomic import atomic_path
 from modalmotion.viewer.page import serve, write_html
 from modalmotion.viewer.scene import encode_scene, read_scene, scene_from_nodes
 
@@ -52,10 +56,52 @@ def scene_bytes(result: str, n_modes: int) -> tuple[bytes, str]:
     return path.read_bytes(), scene.title or path.stem
 
 
+def screenshot(data: bytes, title: str, target: Path, *, browser: str) -> Path:
+    """A PNG of the viewer page by headless Chromium (its --screenshot mode)."""
+    exe = shutil.which(browser) or (browser if Path(browser).is_file() else None)
+    if exe is None:
+        raise InputError(
+            f"no browser {browser!r} for --screenshot: install Chromium "
+            "(apt-get install chromium) or give --browser PATH"
+        )
+    with tempfile.TemporaryDirectory() as tmp:
+        page = write_html(Path(tmp) / "view.html", data, title)
+        shot = Path(tmp) / "shot.png"
+        cmd = [
+            exe,
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-quic",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            f"--user-data-dir={tmp}/profile",
+            "--window-size=1000,520",
+            "--virtual-time-budget=4000",
+            f"--screenshot={shot}",
+            page.as_uri(),
+        ]
+        try:
+            subprocess.run(cmd, capture_output=True, timeout=120, check=False)
+        except (OSError, subprocess.TimeoutExpired) as exc:
+            raise InputError(f"the browser {exe!r} failed ({exc})") from None
+        if not shot.is_file():
+            raise InputError(f"the browser {exe!r} wrote no screenshot")
+        with atomic_path(target) as out:
+            shutil.copyfile(shot, out)
+    return target
+
+
 def run_view(args: argparse.Namespace) -> int:
     """Write the self-contained page, or serve the viewer until Ctrl-C."""
     data, title = scene_bytes(args.result, args.modes)
     console = Console(highlight=False)
+    if args.screenshot:
+        out = screenshot(data, title, Path(args.screenshot), browser=args.browser)
+        console.print(f"wrote {out}")
+        return 0
     if args.html:
         out = write_html(args.html, data, title)
         console.print(f"wrote {out} (opens without a server)")
@@ -83,6 +129,14 @@ def register(sub: Any) -> None:
     p.add_argument("result", metavar="RESULT", help="a .mmscene file or a track folder")
     p.add_argument("--html", metavar="OUT", help="write a self-contained page instead")
     p.add_argument("--port", type=int, default=0, help="port (default: a free one)")
+    p.add_argument(
+        "--screenshot", metavar="PNG", help="write a PNG of the page instead"
+    )
+    p.add_argument(
+        "--browser",
+        default="chromium",
+        help="browser for --screenshot (default chromium)",
+    )
     p.add_argument(
         "--modes", type=int, default=60, help="modes of a track (default 60)"
     )
