@@ -2,7 +2,8 @@
 // for p modes, the median per-frame modal update (amplitudes + the p x n1
 // factor sums + texture upload, timed in the page) and the frame rate of the
 // animated mesh beside the same mesh held static (the same shader with no
-// modal terms), alternated in the same page and run.
+// modal terms), alternated in the same page and run; for the default grid pass
+// (the sum once per node into a float texture) and the sum in the vertex shader.
 // Usage: node bench.mjs SCENE.mmscene [p ...]   (a markdown table, then JSON)
 import { execFileSync } from "node:child_process";
 import { mkdirSync } from "node:fs";
@@ -19,8 +20,6 @@ mkdirSync("test/artifacts", { recursive: true });
 execFileSync(cli, ["view", scene, "--html", "test/artifacts/bench.html"]);
 const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium", args: FLAGS });
 const page = await browser.newPage({ viewport: { width: 1000, height: 520 } });
-await page.goto(`file://${process.cwd()}/test/artifacts/bench.html`);
-await page.waitForFunction(() => window.modalViewer?.state.frames > 3, null, { timeout: 60000 });
 
 async function run(seconds) {
   return page.evaluate(async (s) => {
@@ -33,6 +32,9 @@ async function run(seconds) {
 }
 
 const rows = [];
+for (const mode of ["grid", "vertex"]) {
+await page.goto(`file://${process.cwd()}/test/artifacts/bench.html?superposition=${mode}`);
+await page.waitForFunction(() => window.modalViewer?.state.frames > 3, null, { timeout: 60000 });
 for (const p of counts) {
   await page.evaluate((n) => { window.modalViewer.setModes(n); window.modalViewer.state.playing = true; }, p);
   const stat = [], anim = [], upd = [];
@@ -47,14 +49,16 @@ for (const p of counts) {
   const mean = (x) => x.reduce((s, v) => s + v, 0) / x.length;
   const r = { p, static_fps: mean(stat), animated_fps: mean(anim), update_ms: mean(upd) };
   r.ratio = r.animated_fps / r.static_fps;
-  r.groups = await page.evaluate(() => window.modalViewer.state.modes);
+  r.mode = mode;
   rows.push(r);
+}
 }
 const header = await page.evaluate(() => window.modalViewer.header);
 await browser.close();
-console.log(`| head ${header.lattice.shape.join("x")} (${header.nodes} nodes) | modal update ms (in page) | animated fps | static fps | animated / static |`);
-console.log("|---|---:|---:|---:|---:|");
+console.log(`| head ${header.lattice.shape.join("x")} (${header.nodes} nodes) | superposition | modal update ms (in page) | animated fps | static fps | animated / static |`);
+console.log("|---|---|---:|---:|---:|---:|");
 for (const r of rows) {
-  console.log(`| p = ${r.p} | ${r.update_ms.toFixed(2)} | ${r.animated_fps.toFixed(1)} | ${r.static_fps.toFixed(1)} | ${r.ratio.toFixed(2)} |`);
+  const how = r.mode === "grid" ? "grid pass (default)" : "in the vertex shader";
+  console.log(`| p = ${r.p} | ${how} | ${r.update_ms.toFixed(2)} | ${r.animated_fps.toFixed(1)} | ${r.static_fps.toFixed(1)} | ${r.ratio.toFixed(2)} |`);
 }
 console.log(JSON.stringify(rows));

@@ -5,19 +5,15 @@
 import * as THREE from "three";
 import { Oscillators, Superposition, axisTerms, parseScene, recordedAt } from "./modal.js";
 
-const VERTEX = `
-precision highp float;
-precision highp sampler2D;
-in vec2 lattice;
+// The superposition u(i0, i1) = sum_g X_g(i0) G_g(i1): the axis-0 factors from
+// their wave numbers, the axis-1 sums G from a (n1 x groups) float texture.
+const SUPERPOSE = `
 uniform sampler2D uFactor;   // (n1 x groups) RGBA32F: xyz = G_g(i1)
 uniform sampler2D uTerms;    // (groups x 1) RGBA32F: A, B, s of axis 0
 uniform int uGroups;
 uniform int uChebyshev;      // 1: groups are k = 0..K-1 of an open axis 0
 uniform float uN0;
-uniform float uColorScale;
-out vec3 vWorld;
-out float vMagnitude;
-void main() {
+vec3 superpose(vec2 lattice) {
   vec3 u = vec3(0.0);
   int column = int(lattice.y);
   if (uChebyshev == 1) {
@@ -41,10 +37,43 @@ void main() {
       u += t.z * cos(quarter * phase) * texelFetch(uFactor, ivec2(column, g), 0).xyz;
     }
   }
+  return u;
+}`;
+
+// "vertex": every vertex evaluates the sum. "grid": one GPU pass evaluates it
+// once per lattice node into a float texture (a fragment per node), and each
+// vertex fetches its node's displacement: the same sum, no repeated work when
+// the renderer shades a vertex more than once.
+const VERTEX_HEAD = `
+precision highp float;
+precision highp sampler2D;
+in vec2 lattice;
+uniform sampler2D uDisplacement;  // (n1 x n0) RGBA32F, grid mode
+uniform int uMode;                // 0: static, 1: vertex sum, 2: grid fetch
+uniform float uColorScale;
+out vec3 vWorld;
+out float vMagnitude;
+`;
+const VERTEX = VERTEX_HEAD + SUPERPOSE + `
+void main() {
+  vec3 u = vec3(0.0);
+  if (uMode == 1) u = superpose(lattice);
+  else if (uMode == 2) u = texelFetch(uDisplacement, ivec2(int(lattice.y), int(lattice.x)), 0).xyz;
   vMagnitude = length(u) * uColorScale;
   vec4 world = modelMatrix * vec4(position + u, 1.0);
   vWorld = world.xyz;
   gl_Position = projectionMatrix * viewMatrix * world;
+}`;
+const GRID_VERTEX = `
+void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }`;
+const GRID_FRAGMENT = `
+precision highp float;
+precision highp sampler2D;
+` + SUPERPOSE + `
+out vec4 outValue;
+void main() {
+  // texel (x, y) = node (i1, i0)
+  outValue = vec4(superpose(vec2(floor(gl_FragCoord.y), floor(gl_FragCoord.x))), 0.0);
 }`;
 
 const FRAGMENT = `
@@ -107,6 +136,7 @@ export async function start(source, options = {}) {
   };
   const uniforms = {
     uFactor: { value: null }, uTerms: { value: null }, uGroups: { value: 0 }, uChebyshev: { value: 0 },
+    uDisplacement: { value: null }, uMode: { value: 0 },
     uN0: { value: n0 }, uColor: { value: 1 }, uColorScale: { value: 1 },
     uLight: { value: new THREE.Vector3(0.3, -0.6, 0.8) },
   };
@@ -116,6 +146,19 @@ export async function start(source, options = {}) {
   });
   const mesh = new THREE.Mesh(geometry, material);
   world.add(mesh);
+  // the grid pass: a full-screen triangle pair into an n1 x n0 float target
+  const grid = new THREE.WebGLRenderTarget(n1, n0, {
+    type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: false,
+    minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter,
+  });
+  uniforms.uDisplacement.value = grid.texture;
+  const gridScene = new THREE.Scene();
+  gridScene.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), new THREE.ShaderMaterial({
+    vertexShader: GRID_VERTEX, fragmentShader: GRID_FRAGMENT, uniforms, glslVersion: THREE.GLSL3,
+  })));
+  const gridCamera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0, 1);
+  const superposition = options.superposition
+    ?? new URLSearchParams(globalThis.location?.search ?? "").get("superposition") ?? "grid";
   const camera = new THREE.PerspectiveCamera(35, width / height, sphere.radius / 50, sphere.radius * 20);
   const eye = new THREE.Vector3(...(options.eye ?? header.eye ?? [0.4, -1.0, 0.5])).normalize();
   camera.position.copy(sphere.center).addScaledVector(eye, sphere.radius * 3.2);
@@ -148,8 +191,9 @@ export async function start(source, options = {}) {
     uniforms.uTerms.value = makeTexture(terms, Math.max(1, sup.groups.length), 1);
     uniforms.uFactor.value?.dispose();
     uniforms.uFactor.value = makeTexture(sup.factor, n1, Math.max(1, sup.groups.length));
-    uniforms.uGroups.value = state.animate ? sup.groups.length : 0;
+    uniforms.uGroups.value = sup.groups.length;
     uniforms.uChebyshev.value = sup.chebyshev ? 1 : 0;
+    uniforms.uMode.value = state.animate ? (superposition === "vertex" ? 1 : 2) : 0;
   }
   setModes(options.modes ?? P);
 
@@ -234,6 +278,15 @@ export async function start(source, options = {}) {
     drag = null;
   });
 
+  function draw() {
+    if (uniforms.uMode.value === 2) {
+      renderer.setRenderTarget(grid);
+      renderer.render(gridScene, gridCamera);
+      renderer.setRenderTarget(null);
+    }
+    renderer.render(world, camera);
+  }
+
   // --- loop ------------------------------------------------------------------
   let last = performance.now(), fpsStart = last, fpsFrames = 0;
   function frame(now) {
@@ -245,7 +298,7 @@ export async function start(source, options = {}) {
     }
     osc.step(dt);
     update();
-    renderer.render(world, camera);
+    draw();
     state.frames++;
     fpsFrames++;
     state.frameMs.push(dt * 1000);
@@ -258,13 +311,29 @@ export async function start(source, options = {}) {
     requestAnimationFrame(frame);
   }
   update();
-  renderer.render(world, camera); // a first frame at once (screenshots, no-rAF pages)
+  draw(); // a first frame at once (screenshots, no-rAF pages)
   requestAnimationFrame(frame);
 
   const api = {
     header, state, setModes,
     setTime(t) { state.time = t; state.playing = false; play.textContent = "play"; },
-    setAnimated(on) { state.animate = on; uniforms.uGroups.value = on ? sup.groups.length : 0; },
+    setAnimated(on) {
+      state.animate = on;
+      uniforms.uMode.value = on ? (superposition === "vertex" ? 1 : 2) : 0;
+    },
+    superposition,
+    // the GPU's superposition (grid pass) read back: (N x 3), node order
+    gpuDisplacement() {
+      update();
+      renderer.setRenderTarget(grid);
+      renderer.render(gridScene, gridCamera);
+      const px = new Float32Array(4 * N);
+      renderer.readRenderTargetPixels(grid, 0, 0, n1, n0, px);
+      renderer.setRenderTarget(null);
+      const out = new Array(3 * N);
+      for (let k = 0; k < N; k++) for (let c = 0; c < 3; c++) out[3 * k + c] = px[4 * k + c];
+      return out;
+    },
     push,
     // CPU evaluation of the current displacement at nodes (the shader's sum)
     displacementAt(nodes) { return Array.from(sup.displacementAt(amplitudes(), nodes)); },

@@ -64,6 +64,22 @@ test("the canvas is not blank", async () => {
   assert.ok(stats > 20, `only ${stats} colours on the canvas`);
 });
 
+test("the GPU superposition equals the CPU sum of the same modes", async () => {
+  await page.evaluate(() => window.modalViewer.setTime(0.07));
+  const [gpu, cpu] = await page.evaluate(() => {
+    const v = window.modalViewer;
+    const nodes = [...Array(v.header.nodes).keys()];
+    return [v.gpuDisplacement(), v.displacementAt(nodes)];
+  });
+  let worst = 0, scale = 0;
+  for (let i = 0; i < cpu.length; i++) {
+    worst = Math.max(worst, Math.abs(gpu[i] - cpu[i]));
+    scale = Math.max(scale, Math.abs(cpu[i]));
+  }
+  assert.ok(scale > 0.5, "the fixture moves at t = 0.07 s");
+  assert.ok(worst < 1e-4 * scale, `GPU vs CPU: ${worst} of ${scale}`);
+});
+
 test("the mesh moves between two times", async () => {
   await page.evaluate(() => window.modalViewer.setTime(0.0));
   await rendered();
