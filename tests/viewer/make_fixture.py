@@ -5,10 +5,11 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
 
-from test_scene import FIXTURE, tiny_scene
+from test_scene import FIXTURE, MESH_FIXTURE, mesh_scene, tiny_scene
 
 from modalmotion.viewer.scene import write_scene
 
 if __name__ == "__main__":
-    write_scene(FIXTURE, tiny_scene())
-    sys.stdout.write(f"wrote {FIXTURE}\n")
+    for path, scene in ((FIXTURE, tiny_scene()), (MESH_FIXTURE, mesh_scene())):
+        write_scene(path, scene)
+        sys.stdout.write(f"wrote {path}\n")

@@ -18,7 +18,9 @@ from modalmotion.viewer.scene import (
     write_scene,
 )
 
-FIXTURE = Path(__file__).parents[2] / "viewer" / "test" / "fixtures" / "tiny.mmscene"
+FIXTURES = Path(__file__).parents[2] / "viewer" / "test" / "fixtures"
+FIXTURE = FIXTURES / "tiny.mmscene"
+MESH_FIXTURE = FIXTURES / "mesh.mmscene"
 
 
 def tiny_scene():
@@ -36,6 +38,19 @@ def tiny_scene():
     nodes[..., 2] = x0[:, 2][None] * (1 - 0.05 * np.sin(2 * np.pi * t / 0.5))[:, None]
     return scene_from_nodes(
         lattice, nodes, t, cylinder_faces(6, 10), n_modes=12, title="tiny"
+    )
+
+
+def mesh_scene():
+    """A mesh scene with uploaded shapes (the tiny cylinder's triangles, 10 shapes)."""
+    lattice = tiny_scene()
+    modes = lattice.lattice.lowest_modes(10)
+    x0 = lattice.reference
+    t = np.arange(4) * 0.1
+    u = np.stack([np.sin(2 * np.pi * tk / 0.4) * 0.1 * x0 for tk in t])
+    q = np.stack([modes.project(ut) for ut in u])
+    return Scene.from_shapes(
+        modes.vectors, modes.omega2, x0, lattice.faces, t, q, title="mesh"
     )
 
 
@@ -78,12 +93,45 @@ def test_round_trip_and_check_buffer(tmp_path):
     assert_allclose(check.reshape(-1, 3), expected, atol=1e-4)
 
 
-def test_the_shared_fixture_is_current():
-    # the JS tests (viewer/test/) read the same file
-    assert FIXTURE.read_bytes() == encode_scene(tiny_scene()), (
-        "viewer/test/fixtures/tiny.mmscene is stale: run "
-        "'python tests/viewer/make_fixture.py'"
+def test_the_shared_fixtures_are_current():
+    # the JS tests (viewer/test/) read the same files; float32 content compared
+    # with a tolerance (the last bit of a cosine may differ between machines)
+    for path, scene in ((FIXTURE, tiny_scene()), (MESH_FIXTURE, mesh_scene())):
+        stored = read_scene(path)
+        hint = f"{path.name} is stale: run 'python tests/viewer/make_fixture.py'"
+        assert stored.title == scene.title, hint
+        assert stored.dominant == scene.dominant, hint
+        for name in ("reference", "amplitudes", "omega2", "times"):
+            assert_allclose(
+                getattr(stored, name),
+                getattr(scene, name),
+                rtol=1e-6,
+                atol=1e-6,
+                err_msg=hint,
+            )
+        assert_array_equal(stored.faces, scene.faces, err_msg=hint)
+
+
+def test_mesh_scene_with_uploaded_shapes(tmp_path):
+    scene = mesh_scene()
+    write_scene(tmp_path / "m.mmscene", scene)
+    back = read_scene(tmp_path / "m.mmscene")
+    assert back.lattice is None
+    assert back.shapes.shape == (60, 10)
+    assert_allclose(
+        back.displacement(back.amplitudes[2]),
+        scene.displacement(scene.amplitudes[2]),
+        atol=1e-4,
     )
+    with pytest.raises(InputError, match=r"must be \(N, p\)"):
+        Scene.from_shapes(
+            np.zeros((5, 2)),
+            [1.0],
+            np.zeros((5, 3)),
+            np.zeros((0, 3), int),
+            [0.0],
+            np.zeros((1, 2, 3)),
+        )
 
 
 def test_bad_scene_files(tmp_path):

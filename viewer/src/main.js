@@ -3,7 +3,7 @@
 // their wave numbers; the axis-1 sums G_g(i1) = sum_m q_m Y_m(i1) (p x n1 work)
 // are uploaded as a small float texture each frame. No N x p basis is stored.
 import * as THREE from "three";
-import { Oscillators, Superposition, axisTerms, parseScene, recordedAt } from "./modal.js";
+import { Oscillators, ShapeSuperposition, Superposition, axisTerms, parseScene, recordedAt } from "./modal.js";
 
 // The superposition u(i0, i1) = sum_g X_g(i0) G_g(i1): the axis-0 factors from
 // their wave numbers, the axis-1 sums G from a (n1 x groups) float texture.
@@ -66,6 +66,29 @@ void main() {
 }`;
 const GRID_VERTEX = `
 void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }`;
+// a mesh with uploaded shapes: node k = row * width + col, shapes texture
+// (width x rows*p, R32F), amplitudes (p x 1 RGBA32F)
+const SHAPES_FRAGMENT = `
+precision highp float;
+precision highp sampler2D;
+uniform sampler2D uShapes;
+uniform sampler2D uQ;
+uniform int uCount;
+uniform int uRows;
+uniform int uNodes;
+uniform int uWidth;
+out vec4 outValue;
+void main() {
+  ivec2 at = ivec2(gl_FragCoord.xy);
+  vec3 u = vec3(0.0);
+  if (at.y * uWidth + at.x < uNodes) {
+    for (int m = 0; m < uCount; m++) {
+      u += texelFetch(uShapes, ivec2(at.x, m * uRows + at.y), 0).r * texelFetch(uQ, ivec2(m, 0), 0).xyz;
+    }
+  }
+  outValue = vec4(u, 0.0);
+}`;
+
 const GRID_FRAGMENT = `
 precision highp float;
 precision highp sampler2D;
@@ -106,17 +129,21 @@ export async function start(source, options = {}) {
   const buffer = source instanceof ArrayBuffer ? source : await (await fetch(source)).arrayBuffer();
   const scene = parseScene(buffer);
   const { header } = scene;
-  const [n0, n1] = header.lattice.shape;
   const N = header.nodes, P = header.modes;
-  const sup = new Superposition(scene);
+  const meshMode = !header.lattice;
+  // a lattice: the (n0 x n1) grid; a mesh: nodes laid out in rows of `width`
+  const width = meshMode ? Math.min(N, 2048) : header.lattice.shape[1];
+  const rows = meshMode ? Math.ceil(N / width) : header.lattice.shape[0];
+  const [n0, n1] = [rows, width];
+  const sup = meshMode ? new ShapeSuperposition(scene) : new Superposition(scene);
   const osc = new Oscillators(scene.omega2, header.damping_ratio, options.frequencyScale ?? 3);
 
   // --- three.js scene ------------------------------------------------------
   const canvas = document.getElementById("view") ?? el("canvas", { id: "view" });
   const renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
   renderer.setPixelRatio(1);
-  const width = options.width ?? 640, height = options.height ?? 480;
-  renderer.setSize(width, height, false);
+  const viewWidth = options.width ?? 640, viewHeight = options.height ?? 480;
+  renderer.setSize(viewWidth, viewHeight, false);
   const world = new THREE.Scene();
   world.background = new THREE.Color(0x1d2230);
   const geometry = new THREE.BufferGeometry();
@@ -154,12 +181,29 @@ export async function start(source, options = {}) {
   uniforms.uDisplacement.value = grid.texture;
   const gridScene = new THREE.Scene();
   gridScene.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), new THREE.ShaderMaterial({
-    vertexShader: GRID_VERTEX, fragmentShader: GRID_FRAGMENT, uniforms, glslVersion: THREE.GLSL3,
+    vertexShader: GRID_VERTEX, fragmentShader: meshMode ? SHAPES_FRAGMENT : GRID_FRAGMENT,
+    uniforms, glslVersion: THREE.GLSL3,
   })));
+  const qData = new Float32Array(4 * P);
+  if (meshMode) {
+    // shapes (N x p, node-major) into a (width x rows*p) single-channel texture
+    const tex = new Float32Array(width * rows * P);
+    for (let k = 0; k < N; k++) {
+      const r = Math.floor(k / width), c = k % width;
+      for (let m = 0; m < P; m++) tex[(m * rows + r) * width + c] = scene.shapes[k * P + m];
+    }
+    const shapes = new THREE.DataTexture(tex, width, rows * P, THREE.RedFormat, THREE.FloatType);
+    shapes.minFilter = shapes.magFilter = THREE.NearestFilter;
+    shapes.needsUpdate = true;
+    Object.assign(uniforms, {
+      uShapes: { value: shapes }, uQ: { value: makeTexture(qData, P, 1) },
+      uCount: { value: P }, uRows: { value: rows }, uNodes: { value: N }, uWidth: { value: width },
+    });
+  }
   const gridCamera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0, 1);
-  const superposition = options.superposition
+  const superposition = meshMode ? "grid" : options.superposition
     ?? new URLSearchParams(globalThis.location?.search ?? "").get("superposition") ?? "grid";
-  const camera = new THREE.PerspectiveCamera(35, width / height, sphere.radius / 50, sphere.radius * 20);
+  const camera = new THREE.PerspectiveCamera(35, viewWidth / viewHeight, sphere.radius / 50, sphere.radius * 20);
   const eye = new THREE.Vector3(...(options.eye ?? header.eye ?? [0.4, -1.0, 0.5])).normalize();
   camera.position.copy(sphere.center).addScaledVector(eye, sphere.radius * 3.2);
   camera.up.set(0, 0, 1);
@@ -185,6 +229,11 @@ export async function start(source, options = {}) {
   function setModes(count) {
     sup.setModes(count);
     state.modes = sup.count;
+    if (meshMode) {
+      uniforms.uCount.value = sup.count;
+      uniforms.uMode.value = state.animate ? 2 : 0;
+      return;
+    }
     const terms = new Float32Array(4 * sup.groups.length);
     sup.groups.forEach(([a, b, s], g) => terms.set([a, b, s, 0], 4 * g));
     uniforms.uTerms.value?.dispose();
@@ -212,8 +261,13 @@ export async function start(source, options = {}) {
   function update() {
     const t0 = performance.now();
     const q = amplitudes();
-    sup.update(q);
-    uniforms.uFactor.value.needsUpdate = true;
+    if (meshMode) {
+      for (let m = 0; m < P; m++) qData.set([q[3 * m], q[3 * m + 1], q[3 * m + 2], 0], 4 * m);
+      uniforms.uQ.value.needsUpdate = true;
+    } else {
+      sup.update(q);
+      uniforms.uFactor.value.needsUpdate = true;
+    }
     state.updateMs.push(performance.now() - t0);
     if (state.updateMs.length > 240) state.updateMs.shift();
   }
@@ -236,7 +290,8 @@ export async function start(source, options = {}) {
   const sliders = el("div", { id: "sliders" }, panel);
   (header.dominant ?? []).forEach((m) => {
     const d = el("div", { className: "row" }, sliders);
-    el("label", { textContent: `mode ${m} (${Array.from(scene.mode_index.subarray(2 * m, 2 * m + 2)).join(",")})` }, d);
+    const index = scene.mode_index ? ` (${Array.from(scene.mode_index.subarray(2 * m, 2 * m + 2)).join(",")})` : "";
+    el("label", { textContent: `mode ${m}${index}` }, d);
     const s = el("input", { className: "mode-slider", type: "range", min: -1, max: 1, step: 0.01, value: 0 }, d);
     s.dataset.mode = String(m);
     s.oninput = () => { state.sliders[m] = Number(s.value) * state.scale * Math.sqrt(N) * 0.5; };

@@ -25,9 +25,14 @@ export function parseScene(buffer) {
     const copy = buffer.slice(body + spec.offset, body + spec.offset + spec.length);
     arrays[name] = new Type(copy);
   }
-  const [n0, n1] = header.lattice.shape;
-  if (n0 * n1 !== header.nodes || arrays.reference.length !== 3 * header.nodes) {
-    throw new Error("scene sizes disagree: nodes, lattice shape and reference");
+  if (arrays.reference.length !== 3 * header.nodes) {
+    throw new Error("scene sizes disagree: nodes and reference");
+  }
+  if (header.lattice) {
+    const [n0, n1] = header.lattice.shape;
+    if (n0 * n1 !== header.nodes) throw new Error("scene sizes disagree: nodes and lattice shape");
+  } else if (arrays.shapes?.length !== header.nodes * header.modes) {
+    throw new Error("scene sizes disagree: shapes, nodes and modes");
   }
   if (arrays.amplitudes.length !== header.frames * header.modes * 3) {
     throw new Error("scene sizes disagree: amplitudes, frames and modes");
@@ -132,6 +137,38 @@ export class Superposition {
       out[m] = x * this.y[m * this.n1 + i1] * this.massScale;
     }
     return out;
+  }
+}
+
+// Uploaded mode shapes (a mesh that is not a lattice): U = sum_m phi_m q_m,
+// with phi (N x p) from the scene. Same interface as Superposition.
+export class ShapeSuperposition {
+  constructor(scene) {
+    this.scene = scene;
+    this.n = scene.header.nodes;
+    this.p = scene.header.modes;
+    this.setModes(this.p);
+  }
+
+  setModes(count) {
+    this.count = Math.max(1, Math.min(this.p, count | 0));
+    this.groups = [];
+  }
+
+  displacementAt(q, nodes) {
+    const { shapes } = this.scene, p = this.p;
+    const out = new Float64Array(3 * nodes.length);
+    nodes.forEach((node, r) => {
+      for (let m = 0; m < this.count; m++) {
+        const v = shapes[node * p + m];
+        for (let c = 0; c < 3; c++) out[3 * r + c] += v * q[3 * m + c];
+      }
+    });
+    return out;
+  }
+
+  shapesAt(node) {
+    return Float64Array.from(this.scene.shapes.subarray(node * this.p, node * this.p + this.count));
   }
 }
 

@@ -138,3 +138,28 @@ test("level of detail: fewer modes, fewer shader groups", async () => {
   assert.equal(count, "3");
   assert.equal(await page.evaluate(() => window.modalViewer.state.modes), 3);
 });
+
+test("a mesh with uploaded shapes: the GPU pass equals the CPU sum", async () => {
+  execFileSync(cli, ["view", `${here}fixtures/mesh.mmscene`, "--html", `${artifacts}/mesh.html`]);
+  const other = await browser.newPage({ viewport: { width: 1000, height: 520 } });
+  const problems = [];
+  other.on("pageerror", (e) => problems.push(String(e)));
+  other.on("console", (m) => { if (m.type() === "error") problems.push(m.text()); });
+  await other.goto(`file://${artifacts}/mesh.html`);
+  await other.waitForFunction(() => window.modalViewer?.state.frames > 3, null, { timeout: 30000 });
+  await other.evaluate(() => window.modalViewer.setTime(0.1));
+  const [gpu, cpu] = await other.evaluate(() => {
+    const v = window.modalViewer;
+    return [v.gpuDisplacement(), v.displacementAt([...Array(v.header.nodes).keys()])];
+  });
+  let worst = 0, scale = 0;
+  for (let i = 0; i < cpu.length; i++) {
+    worst = Math.max(worst, Math.abs(gpu[i] - cpu[i]));
+    scale = Math.max(scale, Math.abs(cpu[i]));
+  }
+  await other.locator("#view").screenshot({ path: `${artifacts}/mesh.png` });
+  await other.close();
+  assert.deepEqual(problems, []);
+  assert.ok(scale > 0.1, "the mesh fixture moves at t = 0.1 s");
+  assert.ok(worst < 1e-4 * scale, `GPU vs CPU: ${worst} of ${scale}`);
+});

@@ -3,7 +3,7 @@
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { test } from "node:test";
-import { Oscillators, Superposition, axisTerms, axisValue, parseScene, recordedAt } from "../src/modal.js";
+import { Oscillators, ShapeSuperposition, Superposition, axisTerms, axisValue, parseScene, recordedAt } from "../src/modal.js";
 
 const buffer = readFileSync(new URL("./fixtures/tiny.mmscene", import.meta.url));
 const raw = buffer.buffer.slice(buffer.byteOffset, buffer.byteOffset + buffer.byteLength);
@@ -94,4 +94,20 @@ test("the bundle in the Python package is built from these sources", async () =>
   const fresh = new TextDecoder().decode(result.outputFiles[0].contents);
   const shipped = readFileSync(new URL("../../src/modalmotion/viewer/static/viewer.js", import.meta.url), "utf-8");
   assert.ok(fresh === shipped, "src/modalmotion/viewer/static/viewer.js is stale: run 'make viewer'");
+});
+
+test("uploaded mode shapes (a mesh scene) reproduce Python's Phi q", () => {
+  const file = readFileSync(new URL("./fixtures/mesh.mmscene", import.meta.url));
+  const s = parseScene(file.buffer.slice(file.byteOffset, file.byteOffset + file.byteLength));
+  assert.equal(s.header.kind, "mesh");
+  assert.equal(s.shapes.length, 60 * 10);
+  const sup = new ShapeSuperposition(s);
+  const last = s.amplitudes.subarray(3 * 30, 4 * 30);
+  const u = sup.displacementAt(last, [...Array(60).keys()]);
+  let worst = 0, scale = 0;
+  for (let i = 0; i < u.length; i++) {
+    worst = Math.max(worst, Math.abs(u[i] - s.check[i]));
+    scale = Math.max(scale, Math.abs(s.check[i]));
+  }
+  assert.ok(scale > 0.1 && worst < 1e-4 * scale, `max error ${worst} of ${scale}`);
 });

@@ -90,7 +90,7 @@ class Scene:
         Displacement (mm) at the top of the colour ramp (0: the viewer picks).
     """
 
-    lattice: Lattice
+    lattice: Lattice | None
     reference: FloatArray
     faces: Any
     mode_index: Any
@@ -102,6 +102,67 @@ class Scene:
     dominant: tuple[int, ...] = ()
     eye: tuple[float, float, float] = (0.4, -1.0, 0.5)
     color_scale: float = 0.0
+    shapes: FloatArray | None = None
+
+    @classmethod
+    def from_shapes(
+        cls,
+        shapes: Any,
+        omega2: Any,
+        reference: Any,
+        faces: Any,
+        times: Any,
+        amplitudes: Any,
+        *,
+        title: str = "",
+        damping_ratio: float = 0.05,
+        n_sliders: int = 8,
+        eye: tuple[float, float, float] = (0.4, -1.0, 0.5),
+    ) -> Scene:
+        """A scene of any triangle mesh with uploaded mode shapes ``(N, p)``.
+
+        For meshes that are not lattices (for instance the modes of a mesh's
+        spring graph from :func:`modalmotion.core.numeric_modes`): the viewer
+        then reads the ``N x p`` shapes instead of evaluating them.
+        """
+        phi = np.asarray(shapes, dtype=np.float64)
+        x0 = np.asarray(reference, dtype=np.float64)
+        q = np.asarray(amplitudes, dtype=np.float64)
+        t = np.asarray(times, dtype=np.float64)
+        w2 = np.asarray(omega2, dtype=np.float64)
+        n, p = phi.shape if phi.ndim == 2 else (0, 0)
+        if phi.ndim != 2 or x0.shape != (n, 3) or w2.shape != (p,):
+            raise InputError(
+                f"shapes {phi.shape}, reference {x0.shape} and omega2 {w2.shape} "
+                "must be (N, p), (N, 3) and (p,)"
+            )
+        if q.ndim != 3 or q.shape[1:] != (p, 3) or q.shape[0] != t.shape[0]:
+            raise InputError(
+                f"amplitudes of shape {q.shape} must be ({t.shape[0]}, {p}, 3)"
+            )
+        spread = np.ptp(q, axis=0).sum(axis=1) if len(q) > 1 else np.abs(q[0]).sum(1)
+        dominant = tuple(int(i) for i in np.argsort(-spread, kind="stable")[:n_sliders])
+        peak = max(float(np.linalg.norm(phi @ qt, axis=1).max()) for qt in q)
+        return cls(
+            lattice=None,
+            reference=x0,
+            faces=np.asarray(faces),
+            mode_index=None,
+            omega2=w2,
+            times=t,
+            amplitudes=q,
+            title=title,
+            damping_ratio=float(damping_ratio),
+            dominant=dominant,
+            eye=(float(eye[0]), float(eye[1]), float(eye[2])),
+            color_scale=peak,
+            shapes=phi,
+        )
+
+    @property
+    def n_nodes(self) -> int:
+        """``N``."""
+        return int(self.reference.shape[0])
 
     @classmethod
     def from_modes(
@@ -157,6 +218,8 @@ class Scene:
 
         From the closed form of the module notes (the mass scaling is in ``X``).
         """
+        if self.lattice is None:
+            raise InputError("a mesh scene has uploaded shapes, not lattice factors")
         out = []
         for axis in (0, 1):
             n = self.lattice.shape[axis]
@@ -167,11 +230,15 @@ class Scene:
 
     def mode_shapes(self) -> FloatArray:
         """The ``(N, p)`` mode matrix (small lattices: it is ``N p`` numbers)."""
+        if self.shapes is not None:
+            return self.shapes
         x, y = self.axis_factors()
         return np.asarray(np.einsum("im,jm->ijm", x, y).reshape(-1, x.shape[1]))
 
     def displacement(self, q: Any) -> FloatArray:
         """``Phi q`` ``(N, 3)`` for amplitudes ``q (p, 3)``, axis by axis (no basis)."""
+        if self.shapes is not None:
+            return np.asarray(self.shapes @ np.asarray(q, dtype=np.float64))
         x, y = self.axis_factors()
         u = np.einsum("im,jm,mc->ijc", x, y, np.asarray(q, dtype=np.float64))
         return np.asarray(u.reshape(-1, 3))
@@ -206,12 +273,15 @@ def encode_scene(scene: Scene) -> bytes:
     arrays = {
         "reference": scene.reference.astype("<f4"),
         "faces": np.asarray(scene.faces).astype("<u4"),
-        "mode_index": np.asarray(scene.mode_index).astype("<i4"),
         "omega2": scene.omega2.astype("<f4"),
         "times": scene.times.astype("<f4"),
         "amplitudes": scene.amplitudes.astype("<f4"),
         "check": check.astype("<f4"),
     }
+    if scene.shapes is None:
+        arrays["mode_index"] = np.asarray(scene.mode_index).astype("<i4")
+    else:
+        arrays["shapes"] = scene.shapes.astype("<f4")
     body = bytearray()
     table: dict[str, Any] = {}
     for name, arr in arrays.items():
@@ -230,13 +300,16 @@ def encode_scene(scene: Scene) -> bytes:
         "version": VERSION,
         "units": "mm",
         "title": scene.title,
-        "lattice": {
+        "kind": "lattice" if lat is not None else "mesh",
+        "lattice": None
+        if lat is None
+        else {
             "shape": list(lat.shape),
             "closed": list(lat.closed),
             "stiffness": list(lat.stiffness),
             "mass": lat.mass,
         },
-        "nodes": lat.n_nodes,
+        "nodes": scene.n_nodes,
         "modes": len(scene.omega2),
         "frames": len(scene.times),
         "damping_ratio": scene.damping_ratio,
@@ -281,17 +354,21 @@ def read_scene(path: str | os.PathLike[str]) -> Scene:
         arrays[name] = np.frombuffer(raw, dtype=_DTYPES[spec["dtype"]]).reshape(
             spec["shape"]
         )
-    lat = header["lattice"]
-    lattice = Lattice(
-        tuple(lat["shape"]),
-        closed=tuple(lat["closed"]),
-        stiffness=lat["stiffness"],
-        mass=lat["mass"],
+    lat = header.get("lattice")
+    lattice = (
+        None
+        if lat is None
+        else Lattice(
+            tuple(lat["shape"]),
+            closed=tuple(lat["closed"]),
+            stiffness=lat["stiffness"],
+            mass=lat["mass"],
+        )
     )
     n, pm, t = header["nodes"], header["modes"], header["frames"]
     expected = {
         "reference": (n, 3),
-        "mode_index": (pm, 2),
+        **({"mode_index": (pm, 2)} if lattice is not None else {"shapes": (n, pm)}),
         "omega2": (pm,),
         "times": (t,),
         "amplitudes": (t, pm, 3),
@@ -303,7 +380,7 @@ def read_scene(path: str | os.PathLike[str]) -> Scene:
                 f"scene {str(p)!r}: buffer {name!r} has shape {got}, the header's "
                 f"sizes give {shape}"
             )
-    if n != lattice.n_nodes:
+    if lattice is not None and n != lattice.n_nodes:
         raise InputError(
             f"scene {str(p)!r}: {n} nodes for a lattice of {lattice.n_nodes}"
         )
@@ -311,7 +388,7 @@ def read_scene(path: str | os.PathLike[str]) -> Scene:
         lattice=lattice,
         reference=arrays["reference"].astype(np.float64),
         faces=arrays["faces"].astype(np.int64),
-        mode_index=arrays["mode_index"].astype(np.int64),
+        mode_index=None if lattice is None else arrays["mode_index"].astype(np.int64),
         omega2=arrays["omega2"].astype(np.float64),
         times=arrays["times"].astype(np.float64),
         amplitudes=arrays["amplitudes"].astype(np.float64),
@@ -320,6 +397,7 @@ def read_scene(path: str | os.PathLike[str]) -> Scene:
         dominant=tuple(int(i) for i in header.get("dominant", [])),
         eye=tuple(float(v) for v in header.get("eye", (0.4, -1.0, 0.5))),  # type: ignore[arg-type]
         color_scale=float(header.get("color_scale", 0.0)),
+        shapes=arrays["shapes"].astype(np.float64) if lattice is None else None,
     )
 
 
