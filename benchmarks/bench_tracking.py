@@ -130,23 +130,16 @@ def accuracy_rows(*, quick: bool = False):
             }
         )
         if kept is None:
-            kept = (out, reference, frames)
+            kept = (out, reference, truth)
     return rows, kept
 
 
 def spectrum(kept, figure=None):
-    out, reference, frames = kept
+    out, reference, truth = kept
     lattice = Lattice.cylinder(*reference.grid)
     tracked_nodes = np.array([d.fit.surface.nodes for d in out])
-    h = np.linspace(0, 1, reference.grid[0])[:, None]
-    psi = np.linspace(0, 2 * np.pi, reference.grid[1], endpoint=False)[None, :]
-    true_nodes = np.array(
-        [
-            HeartPhantom().material_points(0.0, h, psi, t / frames).reshape(-1, 3)
-            for t in range(frames)
-        ]
-    )
-    true = motion_spectrum(lattice, true_nodes)
+    # the truth's endocardial material points on the same 24x48 lattice
+    true = motion_spectrum(lattice, truth.endocardium.reshape(len(out), -1, 3))
     tracked = motion_spectrum(lattice, tracked_nodes)
     if figure is not None:
         from modalmotion.io.figures import plot_truncation_error

@@ -95,7 +95,7 @@ def _dynamics(out: Path, files: list[str]) -> dict[str, Any]:
 
 def _heart(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     """Track the phantom's endocardium and analyse its motion in modal space."""
-    from modalmotion.imaging import HeartPhantom, heart_phantom, sphere_from_mask
+    from modalmotion.imaging import heart_phantom, sphere_from_mask
     from modalmotion.imaging.analysis import motion_spectrum
     from modalmotion.imaging.pipeline import track
     from modalmotion.io.figures import plot_truncation_error
@@ -132,15 +132,8 @@ def _heart(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     volumes = np.array([f.surface.volume() / 1e3 for f in fits])
     lattice = Lattice.cylinder(*start.grid)
     tracked = motion_spectrum(lattice, nodes)
-    h = np.linspace(0, 1, start.grid[0])[:, None]
-    psi = np.linspace(0, 2 * np.pi, start.grid[1], endpoint=False)[None, :]
-    true_nodes = np.array(
-        [
-            HeartPhantom().material_points(0.0, h, psi, t / frames).reshape(-1, 3)
-            for t in range(frames)
-        ]
-    )
-    true = motion_spectrum(lattice, true_nodes)
+    # the truth's endocardial material points on the same 24x48 lattice
+    true = motion_spectrum(lattice, truth.endocardium.reshape(frames, -1, 3))
     plot_truncation_error(
         {
             "true material motion": true.rms_error_mm / true.rms_displacement_mm,

@@ -13,7 +13,7 @@ volume).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Self
 
 import numpy as np
 import scipy.ndimage as ndi
@@ -56,16 +56,8 @@ def cylinder_faces(n_rings: int, n_around: int) -> IntArray:
 
 
 @dataclass(frozen=True, eq=False)
-class LatticeSurface:
-    """A surface whose nodes form a cylinder lattice.
-
-    Attributes
-    ----------
-    nodes : ndarray, shape (N, 3)
-        World positions (mm), C order over ``grid``.
-    grid : (int, int)
-        ``(n_rings, n_around)``.
-    """
+class _GridSurface:
+    """Nodes ``(N, 3)`` of a 2D lattice ``grid``: what surfaces and patches share."""
 
     nodes: FloatArray
     grid: tuple[int, int]
@@ -78,31 +70,48 @@ class LatticeSurface:
             )
         self.nodes.flags.writeable = False
 
-    @property
-    def lattice(self) -> Lattice:
-        """The lattice whose modes deform this surface."""
-        return Lattice.cylinder(*self.grid)
+    def faces(self) -> IntArray:  # pragma: no cover - every subclass defines it
+        """Triangles ``(F, 3)`` node indices."""
+        raise NotImplementedError
 
-    def with_nodes(self, nodes: Any) -> LatticeSurface:
-        """The same lattice surface with other node positions ``(N, 3)`` mm."""
-        return LatticeSurface(nodes=np.asarray(nodes, dtype=np.float64), grid=self.grid)
+    def with_nodes(self, nodes: Any) -> Self:
+        """The same lattice shape with other node positions ``(N, 3)`` mm."""
+        return type(self)(nodes=np.asarray(nodes, dtype=np.float64), grid=self.grid)
 
-    def normals(self) -> FloatArray:
-        """Outward unit normals ``(N, 3)`` at the nodes (area-weighted face normals)."""
-        return _vertex_normals(self.nodes, self.faces())
-
-    def faces(self) -> IntArray:
-        """Triangles of the surface, ``(F, 3)`` node indices."""
-        return cylinder_faces(*self.grid)
-
-    def moved(self, displacement: Any) -> LatticeSurface:
-        """The surface with nodes ``X + U`` for a displacement ``U (N, 3)`` in mm."""
+    def moved(self, displacement: Any) -> Self:
+        """The shape with nodes ``X + U`` for a displacement ``U (N, 3)`` in mm."""
         u = np.asarray(displacement, dtype=np.float64)
         if u.shape != self.nodes.shape:
             raise InputError(
                 f"displacement {u.shape} must match the nodes {self.nodes.shape}"
             )
-        return LatticeSurface(nodes=self.nodes + u, grid=self.grid)
+        return self.with_nodes(self.nodes + u)
+
+    def normals(self) -> FloatArray:
+        """Unit normals ``(N, 3)`` at the nodes (area-weighted face normals)."""
+        return _vertex_normals(self.nodes, self.faces())
+
+
+@dataclass(frozen=True, eq=False)
+class LatticeSurface(_GridSurface):
+    """A surface whose nodes form a cylinder lattice (normals outward).
+
+    Attributes
+    ----------
+    nodes : ndarray, shape (N, 3)
+        World positions (mm), C order over ``grid``.
+    grid : (int, int)
+        ``(n_rings, n_around)``.
+    """
+
+    @property
+    def lattice(self) -> Lattice:
+        """The lattice whose modes deform this surface."""
+        return Lattice.cylinder(*self.grid)
+
+    def faces(self) -> IntArray:
+        """Triangles of the surface, ``(F, 3)`` node indices."""
+        return cylinder_faces(*self.grid)
 
     def volume(self) -> float:
         """Enclosed volume (mm^3), the end rings closed by fans to their centroids."""
@@ -305,8 +314,10 @@ def plane_faces(n0: int, n1: int) -> IntArray:
 
 
 @dataclass(frozen=True, eq=False)
-class LatticePatch:
+class LatticePatch(_GridSurface):
     """A surface patch whose nodes form a plane lattice (both axes open).
+
+    Normals face the side the patch was seen from.
 
     Attributes
     ----------
@@ -316,17 +327,6 @@ class LatticePatch:
         ``(n0, n1)``.
     """
 
-    nodes: FloatArray
-    grid: tuple[int, int]
-
-    def __post_init__(self) -> None:
-        """Check the node count and make the nodes read-only."""
-        if self.nodes.shape != (self.grid[0] * self.grid[1], 3):
-            raise InputError(
-                f"nodes of shape {self.nodes.shape} do not match grid {self.grid}"
-            )
-        self.nodes.flags.writeable = False
-
     @property
     def lattice(self) -> Lattice:
         """``Lattice.plane(n0, n1)``."""
@@ -335,14 +335,6 @@ class LatticePatch:
     def faces(self) -> IntArray:
         """Triangles of the patch, ``(F, 3)`` node indices."""
         return plane_faces(*self.grid)
-
-    def with_nodes(self, nodes: Any) -> LatticePatch:
-        """The same patch with other node positions ``(N, 3)`` mm."""
-        return LatticePatch(nodes=np.asarray(nodes, dtype=np.float64), grid=self.grid)
-
-    def normals(self) -> FloatArray:
-        """Unit normals ``(N, 3)`` toward the side the patch was seen from."""
-        return _vertex_normals(self.nodes, self.faces())
 
     def area(self) -> float:
         """Surface area (mm^2)."""

@@ -140,8 +140,7 @@ class Scene:
             raise InputError(
                 f"amplitudes of shape {q.shape} must be ({t.shape[0]}, {p}, 3)"
             )
-        spread = np.ptp(q, axis=0).sum(axis=1) if len(q) > 1 else np.abs(q[0]).sum(1)
-        dominant = tuple(int(i) for i in np.argsort(-spread, kind="stable")[:n_sliders])
+        dominant = _dominant(q, n_sliders)
         peak = max(float(np.linalg.norm(phi @ qt, axis=1).max()) for qt in q)
         return cls(
             lattice=None,
@@ -193,8 +192,7 @@ class Scene:
             raise InputError(
                 f"amplitudes of shape {q.shape} must be ({t.shape[0]}, {p}, 3)"
             )
-        spread = np.ptp(q, axis=0).sum(axis=1) if len(q) > 1 else np.abs(q[0]).sum(1)
-        dominant = tuple(int(i) for i in np.argsort(-spread, kind="stable")[:n_sliders])
+        dominant = _dominant(q, n_sliders)
         peak = max(
             float(np.linalg.norm(modes.reconstruct(qt), axis=1).max()) for qt in q
         )
@@ -242,6 +240,12 @@ class Scene:
         x, y = self.axis_factors()
         u = np.einsum("im,jm,mc->ijc", x, y, np.asarray(q, dtype=np.float64))
         return np.asarray(u.reshape(-1, 3))
+
+
+def _dominant(q: FloatArray, count: int) -> tuple[int, ...]:
+    """The ``count`` modes whose amplitudes vary most over the frames (sliders)."""
+    spread = np.ptp(q, axis=0).sum(axis=1) if len(q) > 1 else np.abs(q[0]).sum(1)
+    return tuple(int(i) for i in np.argsort(-spread, kind="stable")[:count])
 
 
 def axis_terms(n: int, k: Any, closed: bool) -> tuple[Any, Any, Any]:
