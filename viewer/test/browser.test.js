@@ -49,19 +49,26 @@ test("loads without console errors", () => {
 });
 
 test("the canvas is not blank", async () => {
-  const stats = await page.evaluate(() => {
+  const { covered, colours } = await page.evaluate(() => {
     const c = document.getElementById("view");
     const g = document.createElement("canvas");
     g.width = c.width; g.height = c.height;
     const ctx = g.getContext("2d");
     ctx.drawImage(c, 0, 0);
     const d = ctx.getImageData(0, 0, g.width, g.height).data;
-    const colours = new Set();
-    for (let i = 0; i < d.length; i += 4 * 97) colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
-    return colours.size;
+    const set = new Set();
+    let hit = 0, n = 0;
+    for (let i = 0; i < d.length; i += 4 * 7) {
+      n++;
+      set.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+      // the background is #1d2230: count pixels of the mesh
+      if (Math.abs(d[i] - 0x1d) + Math.abs(d[i + 1] - 0x22) + Math.abs(d[i + 2] - 0x30) > 30) hit++;
+    }
+    return { covered: hit / n, colours: set.size };
   });
   await pixels("loaded");
-  assert.ok(stats > 20, `only ${stats} colours on the canvas`);
+  assert.ok(covered > 0.1, `the mesh covers ${(100 * covered).toFixed(1)} % of the canvas`);
+  assert.ok(colours > 5, `only ${colours} colours: no shading`);
 });
 
 test("the GPU superposition equals the CPU sum of the same modes", async () => {
