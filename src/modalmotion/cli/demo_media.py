@@ -118,7 +118,7 @@ def head_media(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
         plane_faces(len(coarse), len(coarse)),
         fps=6,
         title="MR head: a push at the nose",
-        view=(10, -90),
+        view=(10, 90),  # from the front (RAS+: the face looks along +y)
     )
     files += ["head.mmscene", "head.html", "head_push.glb", "head_push.gif"]
     return {
