@@ -160,3 +160,56 @@ def spectrum(kept, figure=None):
         "tracked_99": tracked.modes_for(0.99),
         "n_modes": lattice.n_nodes,
     }
+
+
+def variant_rows(*, quick: bool = False):
+    """Phantoms away from the defaults (no parameter was tuned on them)."""
+    from modalmotion.imaging import HeartPhantom as P
+
+    size = 64 if quick else 96
+    cases = [
+        ("EF 35 %, EDV 180 mL", {"params": P(edv_ml=180, ef=0.35), "size": size}),
+        (
+            "EF 70 %, EDV 90 mL, wall 12 mm",
+            {"params": P(edv_ml=90, ef=0.7, thickness=12), "size": size},
+        ),
+        ("noise 0.15 (3x)", {"noise": 0.15, "size": size}),
+        ("12 frames a cycle, 80^3", {"frames": 12, "size": 80}),
+        ("1.2 x 1.2 x 2.5 mm voxels", {"spacing": (1.2, 1.2, 2.5)}),
+        (
+            "twist 20 deg, shortening 20 %, long axis 50 mm",
+            {"params": P(twist=20, shortening=0.2, long_axis=50), "size": size},
+        ),
+        (
+            "blur 1.2 voxel, supersample 3, seed 7",
+            {"blur": 1.2, "supersample": 3, "rng": 7, "size": size},
+        ),
+    ]
+    rows = []
+    for name, kw in cases:
+        kw = dict(kw)
+        frames = kw.pop("frames", 10 if quick else 20)
+        params = kw.get("params", HeartPhantom())
+        kw.setdefault("rng", 0)
+        images, affine, mask0, truth = heart_phantom(frames=frames, **kw)
+        out = _run(images, affine, sphere_from_mask(mask0, affine), TrackingSettings())
+        d = [
+            float(
+                cKDTree(params.cavity_boundary(t / frames))
+                .query(f.fit.surface.nodes)[0]
+                .mean()
+            )
+            for t, f in enumerate(out)
+        ]
+        v = np.array([f.fit.surface.volume() / 1e3 for f in out])
+        rows.append(
+            {
+                "case": name,
+                "max_distance_voxels": max(d) / float(np.diag(affine)[:3].min()),
+                "ef_percent": float(100 * (1 - v.min() / v.max())),
+                "true_ef_percent": float(
+                    100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max())
+                ),
+            }
+        )
+    return rows

@@ -114,6 +114,19 @@ def dynamics_table(frame_rows, dynmat_rows):
     return "\n".join(lines)
 
 
+def variant_table(rows):
+    lines = [
+        "| phantom variant (defaults otherwise) | worst frame (voxels) | EF % tracked | EF % true |",
+        "|---|---:|---:|---:|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['case']} | {r['max_distance_voxels']:.3f} | {r['ef_percent']:.1f} "
+            f"| {r['true_ef_percent']:.1f} |"
+        )
+    return "\n".join(lines)
+
+
 def tracking_tables(timing, accuracy, spec):
     lines = [
         "| tracking, per frame | edges + distance map ms | fit ms | total ms "
@@ -200,6 +213,8 @@ def main():
                 results["tracking_timing"], accuracy, results["tracking_spectrum"]
             )
         )
+        results["tracking_variants"] = bench_tracking.variant_rows(quick=args.quick)
+        tables.append(variant_table(results["tracking_variants"]))
     if args.only in (None, "viewer"):
         results["viewer"] = bench_viewer.rows(quick=args.quick)
         tables.append(viewer_table(results["viewer"]))

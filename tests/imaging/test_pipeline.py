@@ -90,3 +90,37 @@ def test_cropped_forces_equal_whole_frame_forces_near_the_surface():
     # the hysteresis thresholds follow the box's largest gradient: nearly all agree
     close = np.linalg.norm(f_whole - f_crop, axis=1) < 1e-9
     assert close.mean() > 0.95
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case", ["dark-blood", "oblique-affine"])
+def test_tracking_is_independent_of_contrast_and_orientation(case):
+    from scipy.spatial.transform import Rotation
+
+    frames = 10
+    images, affine, mask0, truth = heart_phantom(frames=frames, size=64, rng=3)
+    rot = np.eye(4)
+    if case == "dark-blood":
+        images = images.max() - images  # the cavity darker than the wall
+    else:
+        rot[:3, :3] = Rotation.from_euler(
+            "xyz", [35, -20, 50], degrees=True
+        ).as_matrix()
+        rot[:3, 3] = [10.0, -5.0, 3.0]
+        affine = rot @ affine
+    out = list(
+        track(
+            (images[..., t] for t in range(frames)),
+            affine,
+            sphere_from_mask(mask0, affine),
+        )
+    )
+    p = HeartPhantom()
+    for t, frame in enumerate(out):
+        true = p.cavity_boundary(t / frames) @ rot[:3, :3].T + rot[:3, 3]
+        distance, _ = cKDTree(true).query(frame.fit.surface.nodes)
+        assert distance.mean() <= 0.5 * 2.25, (t, distance.mean())
+    volumes = np.array([f.fit.surface.volume() / 1e3 for f in out])
+    ef = 100 * (1 - volumes.min() / volumes.max())
+    true_ef = 100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max())
+    assert abs(ef - true_ef) <= 3.0
