@@ -135,3 +135,19 @@ def test_folder_without_a_series(tmp_path):
         load_volume(tmp_path / "empty")
     with pytest.raises(InputError, match=r"matches no image files"):
         open_sequence(str(tmp_path / "none*.mha"))
+
+
+def test_2d_images_are_one_slice(tmp_path):
+    img = sitk.GetImageFromArray(np.arange(20, dtype=np.float32).reshape(4, 5))
+    img.SetSpacing((0.7, 0.9))
+    img.SetOrigin((3.0, -2.0))
+    sitk.WriteImage(img, str(tmp_path / "a.mha"))
+    data, affine = load_volume(tmp_path / "a.mha")
+    assert data.shape == (5, 4, 1)
+    assert data[2, 1, 0] == 7.0  # ITK (y=1, x=2) is our (x=2, y=1)
+    assert_allclose(np.diag(affine)[:3], [-0.7, -0.9, 1.0])  # LPS -> RAS flips x, y
+    for t in range(3):
+        sitk.WriteImage(img * (t + 1), str(tmp_path / f"f{t}.mha"))
+    seq = open_sequence(str(tmp_path / "f*.mha"))
+    assert seq.shape == (5, 4, 1)
+    assert seq.frame(2)[2, 1, 0] == 21.0

@@ -132,9 +132,12 @@ def _read_volume(path: Path) -> tuple[FloatArray, FloatArray]:
         img = _load(path)
         data = np.asarray(img.dataobj)
         affine = np.asarray(img.affine, dtype=np.float64)
+    if data.ndim == 2:
+        data = data[:, :, None]  # a 2D image: one slice, (X, Y, 1)
     if data.ndim != 3:
         raise InputError(
             f"image {str(path)!r} has shape {data.shape}; a volume must be 3D (X, Y, Z)"
+            " or 2D (X, Y)"
         )
     out = np.asarray(data, dtype=np.float64)
     if not np.all(np.isfinite(out)):
@@ -284,7 +287,9 @@ def load_volume(path: str | os.PathLike[str]) -> tuple[FloatArray, FloatArray]:
     """Read a 3D volume: ``(data (X, Y, Z) float64, affine (4, 4))``.
 
     NIfTI, MetaImage, NRRD, or DICOM (a series folder or one file); see the
-    module notes for the world axes.
+    module notes for the world axes. A 2D image comes back as ``(X, Y, 1)``
+    (one slice; 2D+time sequences are ``(X, Y, 1, T)`` or one 2D file per
+    frame).
     """
     return _read_volume(Path(path))
 
