@@ -170,3 +170,30 @@ test("a mesh with uploaded shapes: the GPU pass equals the CPU sum", async () =>
   assert.ok(scale > 0.1, "the mesh fixture moves at t = 0.1 s");
   assert.ok(worst < 1e-4 * scale, `GPU vs CPU: ${worst} of ${scale}`);
 });
+
+test("the served viewer (modalmotion view, 127.0.0.1) loads its scene", async () => {
+  const { spawn } = await import("node:child_process");
+  const server = spawn(cli, ["view", `${here}fixtures/tiny.mmscene`, "--seconds", "30"]);
+  try {
+    const url = await new Promise((resolve, reject) => {
+      let text = "";
+      server.stdout.on("data", (chunk) => {
+        text += chunk;
+        const m = /http:\/\/127\.0\.0\.1:\d+\//.exec(text);
+        if (m) resolve(m[0]);
+      });
+      server.on("exit", () => reject(new Error(`the server stopped: ${text}`)));
+      setTimeout(() => reject(new Error("no URL printed")), 20000);
+    });
+    const served = await browser.newPage();
+    const problems = [];
+    served.on("pageerror", (e) => problems.push(String(e)));
+    await served.goto(url);
+    await served.waitForFunction(() => window.modalViewer?.state.frames > 3, null, { timeout: 30000 });
+    assert.equal(await served.evaluate(() => window.modalViewer.header.title), "tiny");
+    assert.deepEqual(problems, []);
+    await served.close();
+  } finally {
+    server.kill();
+  }
+});
