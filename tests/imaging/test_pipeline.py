@@ -124,3 +124,20 @@ def test_tracking_is_independent_of_contrast_and_orientation(case):
     ef = 100 * (1 - volumes.min() / volumes.max())
     true_ef = 100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max())
     assert abs(ef - true_ef) <= 3.0
+
+
+def test_track_surface_on_precomputed_maps_equals_the_pipeline():
+    from modalmotion.imaging.fit import track_surface
+
+    frames = 3
+    images, affine, mask0, _ = heart_phantom(frames=20, size=40, rng=4)
+    images = images[..., :frames]
+    reference = sphere_from_mask(mask0, affine, grid=(12, 24))
+    settings = TrackingSettings(n_modes=20, margin=None)
+    maps = [image_forces(images[..., t], affine, settings) for t in range(frames)]
+    fits = track_surface(reference, maps, n_modes=20, stiffness=settings.stiffness)
+    out = list(
+        track((images[..., t] for t in range(frames)), affine, reference, settings)
+    )
+    for fit, done in zip(fits, out, strict=True):
+        assert_allclose(fit.surface.nodes, done.fit.surface.nodes, atol=1e-12)
