@@ -141,3 +141,42 @@ def test_track_surface_on_precomputed_maps_equals_the_pipeline():
     )
     for fit, done in zip(fits, out, strict=True):
         assert_allclose(fit.surface.nodes, done.fit.surface.nodes, atol=1e-12)
+
+
+@pytest.mark.slow
+def test_two_levels_follow_large_motion_between_frames():
+    # 5 frames a cycle: the first step takes the cavity from 120 to about 60 mL
+    frames = 5
+    images, affine, mask0, _ = heart_phantom(frames=frames, size=64, rng=0)
+    reference = sphere_from_mask(mask0, affine)
+    p = HeartPhantom()
+
+    def worst(levels):
+        out = list(
+            track(
+                (images[..., t] for t in range(frames)),
+                affine,
+                reference,
+                TrackingSettings(levels=levels),
+            )
+        )
+        d = [
+            cKDTree(p.cavity_boundary(t / frames)).query(f.fit.surface.nodes)[0].mean()
+            for t, f in enumerate(out)
+        ]
+        return max(d) / 2.25
+
+    assert worst(1) > 0.5  # one level is captured by the wrong edges
+    assert worst(2) < 0.5
+
+
+def test_halve_keeps_world_coordinates():
+    from modalmotion.imaging.pipeline import halve
+
+    affine = np.diag([1.0, 1.5, 2.0, 1.0])
+    affine[:3, 3] = [5.0, -3.0, 2.0]
+    image = np.random.default_rng(0).random((20, 18, 4))
+    coarse, a = halve(image, affine)
+    assert coarse.shape == (10, 9, 4)  # the 4-voxel axis is kept
+    # coarse voxel (i, j, k) sits where fine voxel (2i, 2j, k) does
+    assert_allclose(a @ [3, 4, 1, 1], affine @ [6, 8, 1, 1])

@@ -95,6 +95,7 @@ def run_track(args: argparse.Namespace) -> int:
         stiffness=args.stiffness,
         sigma=args.sigma,
         margin=None if args.margin == 0 else args.margin,
+        levels=args.levels,
     )
     out.mkdir(parents=True, exist_ok=True)
     nodes: list[np.ndarray] = []
@@ -149,6 +150,7 @@ def run_track(args: argparse.Namespace) -> int:
             "sigma_voxels": settings.sigma,
             "margin_mm": settings.margin,
             "metric": settings.metric,
+            "levels": settings.levels,
         },
     }
     if len(nodes) > 1 and np.ptp(x, axis=0).max() > 0:
@@ -257,6 +259,14 @@ def register(sub: Any) -> None:
         default=15.0,
         help="image forces on the surface's box grown by this, mm (0: whole frame; "
         "default 15)",
+    )
+    p.add_argument(
+        "--levels",
+        type=int,
+        default=1,
+        choices=[1, 2],
+        help="2: fit a half-resolution image first, for few frames a cycle "
+        "(large motion between frames; default 1)",
     )
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
     p.set_defaults(run=run_track)

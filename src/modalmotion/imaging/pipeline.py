@@ -17,6 +17,7 @@ from dataclasses import dataclass, replace
 from typing import Any, Literal
 
 import numpy as np
+import scipy.ndimage
 
 from modalmotion._typing import FloatArray
 from modalmotion.core import ModeSet
@@ -30,7 +31,14 @@ from modalmotion.imaging.fit import (
     stiff_lattice,
 )
 
-__all__ = ["TrackedFrame", "TrackingSettings", "crop_box", "image_forces", "track"]
+__all__ = [
+    "TrackedFrame",
+    "TrackingSettings",
+    "crop_box",
+    "halve",
+    "image_forces",
+    "track",
+]
 
 
 @dataclass(frozen=True)
@@ -54,6 +62,16 @@ class TrackingSettings:
         Image force (see :meth:`~modalmotion.imaging.edges.EdgeMap.force`).
     polarity : {"any", "along", "against"}
         Edge polarity filter.
+    levels : int
+        Resolution levels. 1 (the default) fits the full image only. With 2
+        each frame is first fitted on the image halved along every axis of 16
+        voxels or more (forces with the same ``sigma`` in coarse voxels, so
+        twice the smoothing), then on the full image from that result: for
+        sequences with few frames per cycle, whose large motion between
+        frames takes the surface past the nearest wrong edge (the heart
+        phantom at 5 frames a cycle: worst frame 0.18 voxel with 2 levels,
+        1.3 with 1), at about twice the time per frame; the coarse level needs
+        voxels of about 2 mm or less (at 3 mm it fails: 6 mm coarse voxels).
     relaxation, model, max_iterations, tol
         See :func:`~modalmotion.imaging.fit.fit_surface` (``model="nodal"``:
         the nodal model, every node free, for comparison).
@@ -69,6 +87,7 @@ class TrackingSettings:
     polarity: Literal["any", "along", "against"] = "any"
     relaxation: float = 0.01
     model: Literal["modal", "nodal"] = "modal"
+    levels: int = 1
     max_iterations: int = 200
     tol: float = 1e-3
 
@@ -77,6 +96,7 @@ class TrackingSettings:
         as_count("n_modes", self.n_modes)
         as_non_negative("stiffness", self.stiffness)
         as_positive("sigma", self.sigma)
+        as_count("levels", self.levels, high=4)
         if self.margin is not None:
             as_positive("margin", self.margin)
 
@@ -155,6 +175,21 @@ def image_forces(
     return edge_map(edges, a, gradient=gradient)
 
 
+def halve(image: Any, affine: Any) -> tuple[FloatArray, FloatArray]:
+    """The image at half resolution (axes of 16 voxels or more) and its affine.
+
+    A Gaussian of half a coarse voxel against aliasing, then every second
+    voxel from the first: coarse voxel ``i`` is fine voxel ``2 i``.
+    """
+    img = np.asarray(image, dtype=np.float64)
+    step = np.where(np.array(img.shape) >= 16, 2, 1)
+    smooth = scipy.ndimage.gaussian_filter(img, np.where(step > 1, 0.5 * step, 0.0))
+    coarse = smooth[tuple(slice(None, None, int(k)) for k in step)]
+    a = np.asarray(affine, dtype=np.float64).copy()
+    a[:3, :3] = a[:3, :3] * step[None, :]
+    return coarse, a
+
+
 @dataclass(frozen=True, eq=False)
 class TrackedFrame:
     """One tracked frame.
@@ -216,24 +251,35 @@ def track(
     current = reference.nodes
     for t, frame in enumerate(frames):
         t0 = time.perf_counter()
-        forces = image_forces(frame, affine, s, around=current)
-        t1 = time.perf_counter()
-        fit = fit_surface(
-            reference,
-            forces,
-            modes=modes,
-            stiffness=s.stiffness,
-            relaxation=s.relaxation,
-            q0=q,
-            max_iterations=s.max_iterations,
-            tol=s.tol,
-            polarity=s.polarity,
-            metric=s.metric,
-            model=s.model,
-        )
-        t2 = time.perf_counter()
-        q = fit.amplitudes
-        current = fit.surface.nodes
-        yield TrackedFrame(
-            index=t, fit=fit, seconds_forces=t1 - t0, seconds_fit=t2 - t1
-        )
+        image = np.asarray(frame)
+        level_affine = np.asarray(affine, dtype=np.float64)
+        if image.ndim != 3:
+            raise InputError(f"frame of shape {image.shape} must be 3D (X, Y, Z)")
+        if s.margin is not None:  # the box around the current surface, once
+            box, level_affine = crop_box(image.shape, level_affine, current, s.margin)
+            image = image[box]
+        options = {
+            "modes": modes,
+            "stiffness": s.stiffness,
+            "relaxation": s.relaxation,
+            "max_iterations": s.max_iterations,
+            "tol": s.tol,
+            "polarity": s.polarity,
+            "metric": s.metric,
+            "model": s.model,
+        }
+        pyramid = [(image, level_affine)]
+        for _ in range(s.levels - 1):
+            pyramid.append(halve(*pyramid[-1]))
+        t_forces, t_fit = time.perf_counter() - t0, 0.0
+        for level_image, level_affine in reversed(pyramid):
+            t0 = time.perf_counter()
+            forces = image_forces(level_image, level_affine, s)
+            t1 = time.perf_counter()
+            fit = fit_surface(reference, forces, q0=q, **options)  # type: ignore[arg-type]
+            t2 = time.perf_counter()
+            t_forces += t1 - t0
+            t_fit += t2 - t1
+            q = fit.amplitudes
+            current = fit.surface.nodes
+        yield TrackedFrame(index=t, fit=fit, seconds_forces=t_forces, seconds_fit=t_fit)
