@@ -188,3 +188,53 @@ def test_track_2d_time_with_a_contour(tmp_path):
         assert f["nodes"].shape == (4, 64, 3)
         assert f["faces"].shape == (64, 2)
     assert main(["analyze", str(out)]) == 0
+
+
+def test_animate_a_track(tracked, tmp_path):
+    pygltflib = pytest.importorskip("pygltflib")
+    _, _, run_dir = tracked
+    out = tmp_path / "anim"
+    stdout = io.StringIO()
+    with contextlib.redirect_stdout(stdout):
+        code = main(
+            [
+                "animate",
+                str(run_dir),
+                "--out",
+                str(out),
+                "--frames",
+                "8",
+                "--format",
+                "glb,vtp,obj,gif",
+            ]
+        )
+    assert code == 0
+    text = stdout.getvalue()
+    assert "animated 4 tracked frames into 8" in text
+    g = pygltflib.GLTF2().load(str(out / "animation.glb"))
+    assert len(g.meshes[0].primitives[0].targets) == 7
+    root = ET.parse(out / "animation.pvd").getroot()
+    assert len(list(root.iter("DataSet"))) == 8
+    assert (out / "animation_0000.obj").is_file()
+    assert (out / "animation.gif").is_file()
+    # all modes: the tracked frames come back (RMS error at rounding level)
+    line = text.split("RMS error at the tracked frames (mm)")[1].split("\n")[0]
+    assert float(line.strip(" │|")) < 1e-9
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--format", "stl"], "--format 'stl'"),
+        (["--modes", "0"], "--modes 0 is outside"),
+        (["--frames", "1"], "--frames 1 must be at least 2"),
+    ],
+)
+def test_animate_bad_input(tracked, tmp_path, capsys, extra, message):
+    _, _, run_dir = tracked
+    code = main(["animate", str(run_dir), "--out", str(tmp_path / "a"), *extra])
+    assert code == 2
+    assert message in capsys.readouterr().err
+    code = main(["animate", str(tmp_path), "--out", str(tmp_path / "b")])
+    assert code == 2
+    assert "no track.npz" in capsys.readouterr().err
