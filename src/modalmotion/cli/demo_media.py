@@ -16,12 +16,12 @@ import numpy as np
 from modalmotion.animate import ModalAnimation, impulse_response
 from modalmotion.core import Lattice
 from modalmotion.imaging.surface import plane_faces
-from modalmotion.io.atomic import atomic_path
+from modalmotion.io.atomic import atomic_path, save_bytes
 from modalmotion.io.gltf import save_glb
 from modalmotion.io.meshes import save_mesh_series
 from modalmotion.io.render import render_gif
 from modalmotion.viewer.page import write_html
-from modalmotion.viewer.scene import Scene, encode_scene, scene_from_nodes, write_scene
+from modalmotion.viewer.scene import Scene, encode_scene, scene_from_nodes
 
 __all__ = ["head_media", "heart_media", "write_report"]
 
@@ -56,8 +56,9 @@ def heart_media(
     scene = scene_from_nodes(
         lattice, x, times, faces, n_modes=60, title="heart phantom: tracked cavity"
     )
-    write_scene(out / "heart.mmscene", scene)
-    write_html(out / "heart.html", encode_scene(scene), scene.title)
+    data = encode_scene(scene)
+    save_bytes(out / "heart.mmscene", data)
+    write_html(out / "heart.html", data, scene.title)
     files += [
         "heart_cycle.glb",
         *[f"heart_ed_es_{k:04d}.obj" for k in range(4)],
@@ -103,7 +104,7 @@ def head_media(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
         eye=(0.35, 1.0, 0.15),  # from the front (RAS+: the face looks along +y)
     )
     data = encode_scene(scene)
-    write_scene(out / "head.mmscene", scene)
+    save_bytes(out / "head.mmscene", data)
     write_html(out / "head.html", data, scene.title)
     # exports of a few frames of the ring-down (the full-resolution mesh)
     keys = q[:: len(times) // 8]

@@ -247,6 +247,16 @@ def track(
         modes = lattice.lowest_modes(
             as_count("n_modes", s.n_modes, high=lattice.n_nodes)
         )
+    options = {
+        "modes": modes,
+        "stiffness": s.stiffness,
+        "relaxation": s.relaxation,
+        "max_iterations": s.max_iterations,
+        "tol": s.tol,
+        "polarity": s.polarity,
+        "metric": s.metric,
+        "model": s.model,
+    }
     q = None
     current = reference.nodes
     for t, frame in enumerate(frames):
@@ -258,16 +268,6 @@ def track(
         if s.margin is not None:  # the box around the current surface, once
             box, level_affine = crop_box(image.shape, level_affine, current, s.margin)
             image = image[box]
-        options = {
-            "modes": modes,
-            "stiffness": s.stiffness,
-            "relaxation": s.relaxation,
-            "max_iterations": s.max_iterations,
-            "tol": s.tol,
-            "polarity": s.polarity,
-            "metric": s.metric,
-            "model": s.model,
-        }
         pyramid = [(image, level_affine)]
         for _ in range(s.levels - 1):
             pyramid.append(halve(*pyramid[-1]))

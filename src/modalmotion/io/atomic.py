@@ -17,7 +17,14 @@ import numpy as np
 
 from modalmotion.errors import InputError
 
-__all__ = ["atomic_path", "refuse_overwrite", "save_json", "save_npy", "save_npz"]
+__all__ = [
+    "atomic_path",
+    "refuse_overwrite",
+    "save_bytes",
+    "save_json",
+    "save_npy",
+    "save_npz",
+]
 
 
 @contextlib.contextmanager
@@ -69,6 +76,14 @@ def save_npy(path: str | os.PathLike[str], array: Any) -> Path:
     target = Path(path)
     with atomic_path(target) as tmp, open(tmp, "wb") as f:
         np.save(f, np.asarray(array), allow_pickle=False)
+    return target
+
+
+def save_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
+    """Write bytes atomically."""
+    target = Path(path)
+    with atomic_path(target) as tmp:
+        tmp.write_bytes(data)
     return target
 
 

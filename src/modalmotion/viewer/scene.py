@@ -39,6 +39,7 @@ from __future__ import annotations
 import json
 import os
 import struct
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -48,7 +49,7 @@ import numpy as np
 from modalmotion._typing import FloatArray
 from modalmotion.core import Lattice, ModeSet
 from modalmotion.errors import InputError
-from modalmotion.io.atomic import atomic_path
+from modalmotion.io.atomic import save_bytes
 
 __all__ = [
     "MAGIC",
@@ -136,12 +137,9 @@ class Scene:
                 f"shapes {phi.shape}, reference {x0.shape} and omega2 {w2.shape} "
                 "must be (N, p), (N, 3) and (p,)"
             )
-        if q.ndim != 3 or q.shape[1:] != (p, 3) or q.shape[0] != t.shape[0]:
-            raise InputError(
-                f"amplitudes of shape {q.shape} must be ({t.shape[0]}, {p}, 3)"
-            )
+        _check_amplitudes(q, t, p)
         dominant = _dominant(q, n_sliders)
-        peak = max(float(np.linalg.norm(phi @ qt, axis=1).max()) for qt in q)
+        peak = _peak(lambda qt: phi @ qt, q)
         return cls(
             lattice=None,
             reference=x0,
@@ -188,14 +186,9 @@ class Scene:
         q = np.asarray(amplitudes, dtype=np.float64)
         t = np.asarray(times, dtype=np.float64)
         p = modes.n_modes
-        if q.ndim != 3 or q.shape[1:] != (p, 3) or q.shape[0] != t.shape[0]:
-            raise InputError(
-                f"amplitudes of shape {q.shape} must be ({t.shape[0]}, {p}, 3)"
-            )
+        _check_amplitudes(q, t, p)
         dominant = _dominant(q, n_sliders)
-        peak = max(
-            float(np.linalg.norm(modes.reconstruct(qt), axis=1).max()) for qt in q
-        )
+        peak = _peak(modes.reconstruct, q)
         return cls(
             lattice=lat,
             reference=np.asarray(reference, dtype=np.float64),
@@ -242,6 +235,19 @@ class Scene:
         return np.asarray(u.reshape(-1, 3))
 
 
+def _check_amplitudes(q: FloatArray, t: FloatArray, p: int) -> None:
+    """Amplitudes ``(T, p, 3)`` for the ``T`` times."""
+    if q.ndim != 3 or q.shape[1:] != (p, 3) or q.shape[0] != t.shape[0]:
+        raise InputError(
+            f"amplitudes of shape {q.shape} must be ({t.shape[0]}, {p}, 3)"
+        )
+
+
+def _peak(synthesis: Callable[[FloatArray], FloatArray], q: FloatArray) -> float:
+    """The largest nodal displacement (mm) over the frames: the colour ramp's top."""
+    return max(float(np.linalg.norm(synthesis(qt), axis=1).max()) for qt in q)
+
+
 def _dominant(q: FloatArray, count: int) -> tuple[int, ...]:
     """The ``count`` modes whose amplitudes vary most over the frames (sliders)."""
     spread = np.ptp(q, axis=0).sum(axis=1) if len(q) > 1 else np.abs(q[0]).sum(1)
@@ -265,10 +271,7 @@ def axis_terms(n: int, k: Any, closed: bool) -> tuple[Any, Any, Any]:
 
 def write_scene(path: str | os.PathLike[str], scene: Scene) -> Path:
     """Write a scene file atomically (see the module notes for the layout)."""
-    target = Path(path)
-    with atomic_path(target) as tmp:
-        tmp.write_bytes(encode_scene(scene))
-    return target
+    return save_bytes(path, encode_scene(scene))
 
 
 def encode_scene(scene: Scene) -> bytes:
