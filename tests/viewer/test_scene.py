@@ -5,6 +5,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from numpy.testing import assert_allclose, assert_array_equal
 
 from modalmotion import InputError, Lattice
@@ -12,6 +14,7 @@ from modalmotion.imaging import cylinder_faces
 from modalmotion.viewer.scene import (
     MAGIC,
     Scene,
+    _dominant,
     encode_scene,
     read_scene,
     scene_from_nodes,
@@ -160,3 +163,17 @@ def test_scene_needs_a_2d_lattice():
         Scene.from_modes(
             modes, np.zeros((8, 3)), np.zeros((0, 3), int), [0.0], np.zeros((1, 3, 3))
         )
+
+
+@given(st.integers(0, 2**32 - 1))
+@settings(max_examples=25, deadline=None)
+def test_dominant_modes_do_not_depend_on_rounding_noise(seed):
+    # modes 1 and 4 move alike (a tie), mode 6 moves most, the others only
+    # by rounding noise: the choice is the same for any noise
+    rng = np.random.default_rng(seed)
+    q = 1e-15 * rng.standard_normal((5, 8, 3))
+    wave = np.sin(np.arange(5))[:, None]
+    q[:, 6] += 3.0 * wave
+    q[:, 1] += wave
+    q[:, 4] += wave * (1 + 1e-14 * rng.standard_normal())
+    assert _dominant(q, 4) == (6, 1, 4, 0)

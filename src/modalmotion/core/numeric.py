@@ -156,7 +156,8 @@ def numeric_modes(
     >>> from modalmotion import Lattice
     >>> lat = Lattice.torus(6, 6)
     >>> modes = numeric_modes(lat.stiffness_matrix(), lat.mass_matrix(), 5)
-    >>> modes.omega2.round(10).tolist(), modes.multiplicity.tolist()
+    >>> omega2 = modes.omega2.round(10) + 0.0  # + 0.0 turns a rounded -0.0 into 0.0
+    >>> omega2.tolist(), modes.multiplicity.tolist()
     ([0.0, 1.0, 1.0, 1.0, 1.0], [1, 4, 4, 4, 4])
     """
     k = _as_sparse("stiffness", stiffness)

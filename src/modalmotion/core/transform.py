@@ -116,7 +116,7 @@ def forward(lattice: Lattice, field: Any) -> FloatArray:
     --------
     >>> from modalmotion import Lattice
     >>> lat = Lattice.chain(4, closed=False)
-    >>> forward(lat, np.ones((4, 1))).round(12).ravel().tolist()
+    >>> (forward(lat, np.ones((4, 1))).round(12) + 0.0).ravel().tolist()  # no -0.0
     [2.0, 0.0, 0.0, 0.0]
     """
     x, gridded = _grid(lattice, "field", field)

@@ -66,7 +66,7 @@ def static_response(modes: ModeSet, force: Any) -> StaticResponse:
     >>> from modalmotion import Lattice
     >>> modes = Lattice.chain(3, closed=False).lowest_modes(3)
     >>> r = static_response(modes, [[-1.0], [0.0], [1.0]])  # each spring stretches 1
-    >>> r.displacements.round(6).ravel().tolist(), r.balanced
+    >>> (r.displacements.round(6) + 0.0).ravel().tolist(), r.balanced  # + 0.0: no -0.0
     ([-1.0, 0.0, 1.0], True)
     """
     f = modes.project_force(force)

@@ -249,8 +249,17 @@ def _peak(synthesis: Callable[[FloatArray], FloatArray], q: FloatArray) -> float
 
 
 def _dominant(q: FloatArray, count: int) -> tuple[int, ...]:
-    """The ``count`` modes whose amplitudes vary most over the frames (sliders)."""
+    """The ``count`` modes whose amplitudes vary most over the frames (sliders).
+
+    Spreads are compared relative to the largest, rounded to 9 digits: modes
+    that do not move (spreads of rounding noise) and equal pairs (a cos/sin
+    pair moving alike) tie, and ties go to the lower mode index, on any CPU
+    whatever the last bits of the amplitudes.
+    """
     spread = np.ptp(q, axis=0).sum(axis=1) if len(q) > 1 else np.abs(q[0]).sum(1)
+    top = float(spread.max(initial=0.0))
+    if top > 0:
+        spread = np.round(spread / top, 9)
     return tuple(int(i) for i in np.argsort(-spread, kind="stable")[:count])
 
 
