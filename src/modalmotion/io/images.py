@@ -1,10 +1,12 @@
 """Images in and out: volumes, and 3D+time sequences read frame by frame.
 
 Formats: NIfTI (``.nii``, ``.nii.gz``) through nibabel; MetaImage
-(``.mha``, ``.mhd``), NRRD (``.nrrd``, ``.nhdr``) and DICOM (a folder holding
-one series, or a single file) through SimpleITK. A sequence is a 4D NIfTI
-file, or one 3D file per frame (a list of paths, a folder of them, or a glob
-pattern such as ``frames/t*.mha``), in time order.
+(``.mha``, ``.mhd``), NRRD (``.nrrd``, ``.nhdr``) and DICOM volumes (a folder
+holding one series, or a single file) through SimpleITK. A sequence is a 4D
+NIfTI file, one 3D file per frame (a list of paths, a folder of them, or a
+glob pattern such as ``frames/t*.mha``), in time order, or DICOM as scanners
+write it: a multi-frame file (ultrasound clip, enhanced MR / CT) or a folder
+of cine frames, read through pydicom (:mod:`modalmotion.io.dicom`).
 
 An image is data plus a 4x4 voxel-to-world (mm) affine, in nibabel's axis
 order ``(X, Y, Z[, T])`` and RAS+ world axes (see ``docs/conventions.md``).
@@ -18,9 +20,10 @@ a long sequence is never loaded whole. Writes are atomic.
 from __future__ import annotations
 
 import glob
+import math
 import os
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -158,7 +161,15 @@ class ImageSequence:
     affine : ndarray, shape (4, 4)
         Voxel to world (mm).
     frame_duration : float
-        Seconds between frames (NIfTI ``pixdim[4]``; 1.0 when unset).
+        Seconds between frames (NIfTI ``pixdim[4]``; 1.0 when unset; the
+        median step when the frames are unevenly spaced).
+    times : ndarray, shape (n_frames,)
+        Seconds at each frame from the first (default ``t * frame_duration``).
+    valid : ndarray of bool, shape (X, Y, Z), or None
+        Where the frames hold image data (the ultrasound sector); None: all.
+    info : dict
+        What the reader found (format, calibration, dropped frames), for
+        summaries.
     """
 
     path: Path
@@ -167,6 +178,29 @@ class ImageSequence:
     affine: FloatArray
     frame_duration: float
     _read: Callable[[int], Any]
+    times: FloatArray | None = None
+    valid: Any = None
+    info: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        """Fill the frame times, check the valid mask."""
+        if self.times is None:
+            object.__setattr__(
+                self, "times", np.arange(self.n_frames) * self.frame_duration
+            )
+        times = np.asarray(self.times, dtype=np.float64)
+        if times.shape != (self.n_frames,) or not np.all(np.isfinite(times)):
+            raise InputError(
+                f"frame times of shape {times.shape} must be {self.n_frames} finite "
+                "values"
+            )
+        if self.n_frames > 1 and not np.all(np.diff(times) > 0):
+            raise InputError("frame times must increase from frame to frame")
+        object.__setattr__(self, "times", times)
+        if self.valid is not None and np.shape(self.valid) != self.shape:
+            raise InputError(
+                f"valid mask of shape {np.shape(self.valid)} must be {self.shape}"
+            )
 
     def frame(self, t: int) -> FloatArray:
         """Frame ``t`` as float64 ``(X, Y, Z)``; NaN or infinite voxels are refused."""
@@ -209,30 +243,63 @@ def _frame_files(source: Any) -> list[Path] | None:
     return None
 
 
+def _is_dicom_source(path: Path) -> bool:
+    """A multi-frame DICOM file, or a folder of DICOM files (and nothing else)."""
+    from modalmotion.io.dicom import is_dicom_file
+
+    if path.is_file():
+        return path.name.lower().endswith(".dcm") or is_dicom_file(path)
+    if path.is_dir():
+        files = [f for f in path.iterdir() if f.is_file()]
+        return bool(files) and all(
+            f.name.lower().endswith(".dcm") or is_dicom_file(f) for f in files[:64]
+        )
+    return False
+
+
 def open_sequence(
     source: str | os.PathLike[str] | Sequence[str | os.PathLike[str]],
     *,
     frame_duration: float | None = None,
+    pixel_size: float | None = None,
 ) -> ImageSequence:
-    """Open a 3D+time sequence without reading its voxels.
+    """Open a 3D+time (or 2D+time) sequence without reading its voxels.
 
     Parameters
     ----------
     source : path, glob pattern or list of paths
-        A 4D NIfTI file; or one 3D volume per frame in any supported format
-        (a list, a folder of them, or a glob pattern), in time order.
+        A 4D NIfTI file; one 3D volume per frame in any supported format
+        (a list, a folder of them, or a glob pattern), in time order; a
+        multi-frame DICOM file; or a folder of DICOM cine frames.
     frame_duration : float, optional
-        Seconds between frames; default the NIfTI ``pixdim[4]`` of a 4D file
-        (1.0 when unset), 1.0 for per-frame files.
+        Seconds between frames; default the file's (NIfTI ``pixdim[4]``,
+        DICOM frame times), else 1.0.
+    pixel_size : float, optional
+        mm per pixel for a DICOM file without calibration (used only then).
     """
+    if frame_duration is not None and not (
+        math.isfinite(frame_duration) and frame_duration > 0
+    ):
+        raise InputError(
+            f"frame duration {frame_duration!r} must be a positive number of seconds"
+        )
+    if pixel_size is not None and not (math.isfinite(pixel_size) and pixel_size > 0):
+        raise InputError(f"pixel size {pixel_size!r} must be a positive number of mm")
+    if not isinstance(source, (list, tuple)) and _is_dicom_source(Path(str(source))):
+        from modalmotion.io.dicom import open_dicom_sequence
+
+        return open_dicom_sequence(  # type: ignore[no-any-return]
+            str(source), pixel_size=pixel_size, frame_duration=frame_duration
+        )
     files = _frame_files(source)
     if files is not None:
         return _open_frames(str(source), files, frame_duration)
     path = Path(str(source))
     if not _is_nifti(path):
         raise InputError(
-            f"sequence {str(path)!r} must be a 4D NIfTI file, or one 3D file per frame "
-            "(a list, a folder or a glob pattern)"
+            f"sequence {str(path)!r} must be a 4D NIfTI file (.nii, .nii.gz), a "
+            "multi-frame DICOM file, a folder of DICOM cine frames, or one 3D file "
+            "per frame (a list, a folder or a glob pattern)"
         )
     img = _load(path)
     if len(img.shape) != 4:

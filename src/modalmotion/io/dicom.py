@@ -1,0 +1,535 @@
+"""DICOM as users have it: multi-frame clips and cine series, through pydicom.
+
+Read here (SimpleITK keeps reading single-phase series folders as volumes):
+
+- **multi-frame files**: ultrasound clips (2D+time) and enhanced MR / CT
+  (per-frame functional groups: slices and phases);
+- **cine series**: a folder of single-frame files, one per phase (2D+time)
+  or per slice and phase (3D+time), grouped by position and trigger time.
+
+Geometry. Images with a patient frame (``ImagePositionPatient``,
+``ImageOrientationPatient``, ``PixelSpacing``) get the usual affine, LPS+
+converted to RAS+ as everywhere in modalmotion. An ultrasound image has no
+patient frame: its pixel size comes from ``SequenceOfUltrasoundRegions``
+(``PhysicalDeltaX`` / ``Y`` in cm) and the world is the image plane scaled to
+mm, ``x = column * dx``, ``y = row * dy`` (down the image), ``z = 0``, so
+pixel ``(row, column)`` is voxel ``(column, row, 0)``. A file with neither
+calibration is refused unless ``pixel_size`` is given.
+
+Pixels. Colour (RGB, YBR) is converted to luminance (ITU-R BT.601 weights);
+frames that are exact copies of the one before (scanners repeat frames when
+the acquisition is slower than the display rate) are dropped, keeping the
+others' own times, so a repeated frame never reads as a heart standing
+still. In ultrasound the sector (the region's fan of real data) becomes the
+sequence's ``valid`` mask: image statistics and forces ignore everything
+outside it (black background, burned-in text and icons).
+
+Frames are decoded one at a time (:meth:`ImageSequence.frame`), so a long
+clip is never held whole.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from modalmotion._typing import FloatArray
+from modalmotion.errors import InputError
+
+__all__ = [
+    "is_dicom_file",
+    "luminance",
+    "open_dicom_sequence",
+]
+
+_LPS_TO_RAS = np.diag([-1.0, -1.0, 1.0, 1.0])
+_LUMA = np.array([0.299, 0.587, 0.114])
+_CM = 3  # PhysicalUnits: 3 = cm
+_ULTRASOUND = "1.2.840.10008.5.1.4.1.1.3.1"
+_MAX_FRAME_VOXELS = 2**30  # 8 GiB of float64 a frame: beyond, a damaged header
+
+
+def _pydicom() -> Any:
+    try:
+        import pydicom
+    except ImportError:  # pragma: no cover - a dependency
+        raise InputError("reading DICOM needs pydicom: pip install pydicom") from None
+    return pydicom
+
+
+def is_dicom_file(path: str | os.PathLike[str]) -> bool:
+    """Whether ``path`` is a DICOM Part 10 file (the ``DICM`` marker at byte 128)."""
+    p = Path(path)
+    try:
+        with p.open("rb") as f:
+            f.seek(128)
+            return f.read(4) == b"DICM"
+    except OSError:
+        return False
+
+
+def luminance(pixels: Any) -> FloatArray:
+    """Luminance of ``(..., 3)`` RGB pixels (BT.601: 0.299 R + 0.587 G + 0.114 B)."""
+    return np.asarray(np.asarray(pixels, dtype=np.float64) @ _LUMA)
+
+
+def _read(path: Path, *, stop_before_pixels: bool = False) -> Any:
+    pydicom = _pydicom()
+    try:
+        return pydicom.dcmread(str(path), stop_before_pixels=stop_before_pixels)
+    except Exception as exc:  # pydicom raises many unrelated types here
+        raise InputError(
+            f"DICOM file {str(path)!r} cannot be read ({type(exc).__name__}: {exc}); "
+            "it may be truncated or not DICOM"
+        ) from None
+
+
+def _ultrasound_calibration(ds: Any) -> tuple[tuple[float, float], Any] | None:
+    """``((dx, dy) mm, region)`` of the largest 2D tissue region, or None."""
+    best = None
+    for region in ds.get("SequenceOfUltrasoundRegions", []):
+        if int(region.get("RegionSpatialFormat", 0)) != 1:  # 1: 2D
+            continue
+        units = (
+            int(region.get("PhysicalUnitsXDirection", 0)),
+            int(region.get("PhysicalUnitsYDirection", 0)),
+        )
+        dx = float(region.get("PhysicalDeltaX", 0.0))
+        dy = float(region.get("PhysicalDeltaY", 0.0))
+        if units != (_CM, _CM) or not (dx > 0 and dy > 0):
+            continue
+        box = [
+            int(region.get(k, 0))
+            for k in (
+                "RegionLocationMinX0",
+                "RegionLocationMinY0",
+                "RegionLocationMaxX1",
+                "RegionLocationMaxY1",
+            )
+        ]
+        area = (box[2] - box[0]) * (box[3] - box[1])
+        if best is None or area > best[0]:
+            best = (area, (10.0 * abs(dx), 10.0 * abs(dy)), box)
+    return None if best is None else (best[1], best[2])
+
+
+def _frame_times(ds: Any, n: int, frame_duration: float | None) -> FloatArray:
+    """Seconds at each frame: ``FrameTimeVector``, ``FrameTime``, or the given step."""
+    if frame_duration is not None:
+        return np.arange(n, dtype=np.float64) * float(frame_duration)
+    vector = ds.get("FrameTimeVector")
+    if vector is not None and len(vector) == n:
+        steps = np.asarray([float(v) for v in vector]) / 1e3
+        steps[0] = 0.0  # the first entry is the time since the start, 0
+        if np.all(np.isfinite(steps)) and np.all(steps[1:] > 0):
+            return np.asarray(np.cumsum(steps), dtype=np.float64)
+    frame_time = ds.get("FrameTime")
+    if frame_time is not None and float(frame_time) > 0:
+        return np.arange(n, dtype=np.float64) * (float(frame_time) / 1e3)
+    rate = ds.get("CineRate") or ds.get("RecommendedDisplayFrameRate")
+    if rate is not None and float(rate) > 0:
+        return np.arange(n, dtype=np.float64) / float(rate)
+    raise InputError(
+        "the DICOM file has no frame times (no FrameTime, FrameTimeVector or "
+        "CineRate); give --frame-duration SECONDS"
+    )
+
+
+def _frame_digests(ds: Any, n: int) -> list[bytes]:
+    """A digest of each frame's stored bytes (compressed or native)."""
+    if ds.file_meta.TransferSyntaxUID.is_encapsulated:
+        from pydicom.encaps import generate_frames
+
+        frames = generate_frames(ds.PixelData, number_of_frames=n)
+        return [hashlib.sha1(f).digest() for f in frames]
+    raw = memoryview(ds.PixelData)
+    size = len(raw) // n
+    return [hashlib.sha1(raw[i * size : (i + 1) * size]).digest() for i in range(n)]
+
+
+def _decoder(ds: Any, path: Path) -> Callable[[int], FloatArray]:
+    """Frame ``i`` of a multi-frame dataset as float64 luminance ``(rows, cols)``."""
+    from pydicom.pixels import pixel_array  # type: ignore[attr-defined]
+
+    samples = int(ds.get("SamplesPerPixel", 1))
+    slope = float(ds.get("RescaleSlope", 1.0))
+    intercept = float(ds.get("RescaleIntercept", 0.0))
+    invert = str(ds.get("PhotometricInterpretation", "")) == "MONOCHROME1"
+
+    def decode(i: int) -> FloatArray:
+        try:
+            arr = pixel_array(ds, index=i)
+        except Exception as exc:  # decoders raise many unrelated types
+            raise InputError(
+                f"DICOM file {str(path)!r}: frame {i} cannot be decoded "
+                f"({type(exc).__name__}: {exc}); compressed DICOM needs pylibjpeg "
+                "and pylibjpeg-libjpeg (installed with modalmotion)"
+            ) from None
+        out = luminance(arr) if samples == 3 else np.asarray(arr, dtype=np.float64)
+        if invert:
+            out = out.max() - out
+        return np.asarray(out * slope + intercept)
+
+    return decode
+
+
+def _sector_mask(
+    frames: Sequence[FloatArray], box: Sequence[int] | None
+) -> np.ndarray[Any, np.dtype[np.bool_]]:
+    """The ultrasound fan: where some frame has signal, inside the region box.
+
+    The largest connected component of the frames' maximum above 5 % of its
+    99th percentile, holes filled, then its convex hull (a sector is convex),
+    so burned-in text outside the fan is left out.
+    """
+    import scipy.ndimage as ndi
+    from skimage.morphology import convex_hull_image
+
+    peak = np.max(np.stack(frames), axis=0)
+    inside = np.zeros(peak.shape, bool)
+    if box is None:
+        inside[:] = True
+    else:
+        x0, y0, x1, y1 = box
+        inside[max(y0, 0) : y1 + 1, max(x0, 0) : x1 + 1] = True
+    level = 0.05 * float(np.percentile(peak[inside], 99)) if inside.any() else 0.0
+    signal = ndi.binary_opening(peak > level, iterations=1)  # specks of noise out
+    labels, count = ndi.label(signal & inside)
+    if count == 0:
+        return inside
+    sizes = np.bincount(labels.ravel())[1:]
+    fan = ndi.binary_fill_holes(labels == 1 + int(np.argmax(sizes)))
+    return np.asarray(convex_hull_image(fan) & inside)  # type: ignore[no-untyped-call]
+
+
+def _open_multiframe(
+    path: Path, pixel_size: float | None, frame_duration: float | None
+) -> Any:
+    from modalmotion.io.images import ImageSequence
+
+    ds = _read(path)
+    if "PixelData" not in ds:
+        raise InputError(f"DICOM file {str(path)!r} holds no image (no PixelData)")
+    n = int(ds.get("NumberOfFrames", 1) or 1)
+    if "PerFrameFunctionalGroupsSequence" in ds:
+        return _open_enhanced(ds, path, n, frame_duration)
+    if n < 2:
+        raise InputError(
+            f"DICOM file {str(path)!r} has one frame; a sequence needs two or more "
+            "(a multi-frame clip, or a folder of cine frames)"
+        )
+    calibration = _ultrasound_calibration(ds)
+    box = None
+    if "PixelSpacing" in ds:
+        row, col = (float(v) for v in ds.PixelSpacing)
+        spacing, source = (col, row), "PixelSpacing"
+    elif calibration is not None:
+        spacing, box = calibration
+        source = "SequenceOfUltrasoundRegions"
+    elif pixel_size is not None:
+        spacing, source = (float(pixel_size), float(pixel_size)), "--pixel-size"
+    else:
+        raise InputError(
+            f"DICOM file {str(path)!r} has no pixel calibration (no PixelSpacing, "
+            "no ultrasound region in cm); give --pixel-size MM if you know it"
+        )
+    if not all(np.isfinite(s) and s > 0 for s in spacing):
+        raise InputError(
+            f"DICOM file {str(path)!r} has pixel size {spacing}; it must be positive"
+        )
+    times = _frame_times(ds, n, frame_duration)
+    digests = _frame_digests(ds, n)
+    keep = [0] + [i for i in range(1, n) if digests[i] != digests[i - 1]]
+    decode = _decoder(ds, path)
+    cols, rows = int(ds.Columns), int(ds.Rows)
+    affine = np.diag([spacing[0], spacing[1], 1.0, 1.0])
+    valid = None
+    if str(ds.get("Modality", "")) == "US" or str(ds.SOPClassUID) == _ULTRASOUND:
+        sample = [
+            decode(keep[i]) for i in np.linspace(0, len(keep) - 1, 12).astype(int)
+        ]
+        valid = _sector_mask(sample, box).T[:, :, None]
+    frame_times = times[keep]
+    step = float(np.median(np.diff(frame_times))) if len(keep) > 1 else 1.0
+    return ImageSequence(
+        path=path,
+        shape=(cols, rows, 1),
+        n_frames=len(keep),
+        affine=affine,
+        frame_duration=step,
+        _read=lambda t: decode(keep[t]).T[:, :, None],
+        times=frame_times,
+        valid=valid,
+        info={
+            "format": "DICOM multi-frame",
+            "modality": str(ds.get("Modality", "")),
+            "pixel_size_mm": [float(s) for s in spacing],
+            "calibration": source,
+            "frames_in_file": n,
+            "duplicate_frames_dropped": [i for i in range(n) if i not in set(keep)],
+        },
+    )
+
+
+def _geometry(
+    orientation: Any, spacing: Any, positions: FloatArray
+) -> tuple[FloatArray, Any]:
+    """RAS affine of slices at ``positions (Z, 3)`` (LPS, sorted), and the order."""
+    o = np.asarray([float(v) for v in orientation]).reshape(2, 3)
+    normal = np.cross(o[0], o[1])
+    depth = positions @ normal
+    order = np.argsort(depth, kind="stable")
+    row, col = (float(v) for v in spacing)
+    lps = np.eye(4)
+    lps[:3, 0] = o[0] * col  # along a row: increasing column index
+    lps[:3, 1] = o[1] * row  # down a column: increasing row index
+    sorted_pos = positions[order]
+    if len(order) > 1:
+        steps = np.diff(depth[order])
+        if np.any(steps <= 1e-6 * max(1.0, float(np.abs(steps).max()))):
+            raise InputError(
+                "the DICOM slices have repeated positions within one phase; give one "
+                "series (one stack per phase)"
+            )
+        if np.ptp(steps) > 1e-3 * float(np.mean(steps)) + 1e-4:
+            raise InputError(
+                "the DICOM slices are unevenly spaced (steps "
+                f"{np.round(steps, 3).tolist()} mm); resample them to a regular grid"
+            )
+        lps[:3, 2] = (sorted_pos[-1] - sorted_pos[0]) / (len(order) - 1)
+    else:
+        lps[:3, 2] = normal
+    lps[:3, 3] = sorted_pos[0]
+    return _LPS_TO_RAS @ lps, order
+
+
+def _phases(
+    keys: list[tuple[float, tuple[float, float, float]]],
+) -> tuple[list[float], list[tuple[float, float, float]]]:
+    """Distinct times and positions of (time, position) keys, each complete."""
+    times = sorted({k[0] for k in keys})
+    positions = sorted({k[1] for k in keys})
+    if len(keys) != len(times) * len(positions) or len(set(keys)) != len(keys):
+        raise InputError(
+            f"the DICOM frames are not a full grid of {len(positions)} positions x "
+            f"{len(times)} times ({len(keys)} frames, some missing or repeated)"
+        )
+    return times, positions
+
+
+def _build(
+    path: Path,
+    keys: list[tuple[float, tuple[float, float, float]]],
+    orientation: Any,
+    spacing: Any,
+    shape: tuple[int, int],
+    decode: Callable[[int], FloatArray],
+    info: dict[str, Any],
+    frame_duration: float | None,
+    exact: dict[tuple[float, float, float], Any],
+) -> Any:
+    """The sequence of a grid of frames keyed by (time s, rounded position).
+
+    ``exact`` maps a rounded position to the position as stored (mm, LPS).
+    """
+    from modalmotion.io.images import ImageSequence
+
+    times, positions = _phases(keys)
+    if len(times) < 2:
+        raise InputError(
+            f"DICOM {str(path)!r} has one phase; a sequence needs two or more "
+            "(read a single volume with load_volume)"
+        )
+    stored = np.asarray([[float(v) for v in exact[p]] for p in positions])
+    affine, order = _geometry(orientation, spacing, stored)
+    index = {k: i for i, k in enumerate(keys)}
+    slices = [positions[i] for i in order]
+    rows, cols = shape
+
+    def read(t: int) -> FloatArray:
+        out = np.empty((cols, rows, len(slices)))
+        for z, pos in enumerate(slices):
+            out[:, :, z] = decode(index[(times[t], pos)]).T
+        return out
+
+    stamps: FloatArray = np.asarray(times, dtype=np.float64) - times[0]
+    if frame_duration is not None:
+        stamps = np.arange(len(times), dtype=np.float64) * float(frame_duration)
+    return ImageSequence(
+        path=path,
+        shape=(cols, rows, len(slices)),
+        n_frames=len(times),
+        affine=affine,
+        frame_duration=float(np.median(np.diff(stamps))),
+        _read=read,
+        times=stamps,
+        info=info | {"slices": len(slices), "phases": len(times)},
+    )
+
+
+def _position_key(position: Any) -> tuple[float, float, float]:
+    """A slice position rounded to 1 um, for grouping frames of one slice."""
+    x, y, z = (round(float(v), 3) for v in position)
+    return (x, y, z)
+
+
+def _frame_time(group: Any, fallback: float) -> float:
+    """Seconds of a frame: trigger delay, else its temporal position."""
+    for seq, key in (
+        ("CardiacSynchronizationSequence", "NominalCardiacTriggerDelayTime"),
+        ("FrameContentSequence", "TemporalPositionIndex"),
+    ):
+        items = group.get(seq)
+        if items and key in items[0]:
+            value = float(items[0].get(key))
+            return value / 1e3 if key.endswith("Time") else value
+    return fallback
+
+
+def _open_enhanced(ds: Any, path: Path, n: int, frame_duration: float | None) -> Any:
+    """Enhanced MR / CT: frames keyed by plane position and trigger time."""
+    shared = ds.get("SharedFunctionalGroupsSequence", [None])[0]
+
+    def attr(group: Any, seq: str, key: str) -> Any:
+        for g in (group, shared):
+            items = g.get(seq) if g is not None else None
+            if items and key in items[0]:
+                return items[0].get(key)
+        raise InputError(
+            f"DICOM file {str(path)!r} lacks {seq} > {key}; it cannot be placed "
+            "in space"
+        )
+
+    groups = ds.PerFrameFunctionalGroupsSequence
+    if len(groups) != n:
+        raise InputError(
+            f"DICOM file {str(path)!r} has {len(groups)} frame descriptions for "
+            f"{n} frames"
+        )
+    orientation = attr(groups[0], "PlaneOrientationSequence", "ImageOrientationPatient")
+    spacing = attr(groups[0], "PixelMeasuresSequence", "PixelSpacing")
+    keys = []
+    exact = {}
+    for i, g in enumerate(groups):
+        pos = attr(g, "PlanePositionSequence", "ImagePositionPatient")
+        where = _position_key(pos)
+        exact[where] = pos
+        keys.append((round(_frame_time(g, float(i)), 6), where))
+    return _build(
+        path,
+        keys,
+        orientation,
+        spacing,
+        (int(ds.Rows), int(ds.Columns)),
+        _decoder(ds, path),
+        {"format": "DICOM enhanced multi-frame", "modality": str(ds.get("Modality"))},
+        frame_duration,
+        exact,
+    )
+
+
+def _open_cine_folder(folder: Path, frame_duration: float | None) -> Any:
+    """A folder of single-frame files: one per phase, or per slice and phase."""
+    files = sorted(f for f in folder.iterdir() if f.is_file() and is_dicom_file(f))
+    if not files:
+        raise InputError(f"folder {str(folder)!r} holds no DICOM Part 10 files")
+    headers = [_read(f, stop_before_pixels=True) for f in files]
+    keys = []
+    exact = {}
+    for f, h in zip(files, headers, strict=True):
+        missing = [
+            k
+            for k in ("ImagePositionPatient", "ImageOrientationPatient", "PixelSpacing")
+            if k not in h
+        ]
+        if missing:
+            raise InputError(
+                f"DICOM file {str(f)!r} lacks {', '.join(missing)}; it cannot be "
+                "placed in space"
+            )
+        when = h.get("TriggerTime")
+        stamp = float(when) / 1e3 if when is not None else float(h.InstanceNumber)
+        where = _position_key(h.ImagePositionPatient)
+        exact[where] = h.ImagePositionPatient
+        keys.append((round(stamp, 6), where))
+    first = headers[0]
+    for f, h in zip(files, headers, strict=True):
+        if (int(h.Rows), int(h.Columns)) != (int(first.Rows), int(first.Columns)):
+            raise InputError(
+                f"DICOM file {str(f)!r} is {h.Rows}x{h.Columns}, not "
+                f"{first.Rows}x{first.Columns} as {str(files[0])!r}"
+            )
+
+    def decode(i: int) -> FloatArray:
+        ds = _read(files[i])
+        return _decoder(ds, files[i])(0)
+
+    return _build(
+        folder,
+        keys,
+        first.ImageOrientationPatient,
+        first.PixelSpacing,
+        (int(first.Rows), int(first.Columns)),
+        decode,
+        {
+            "format": "DICOM cine series",
+            "modality": str(first.get("Modality", "")),
+            "files": len(files),
+        },
+        frame_duration,
+        exact,
+    )
+
+
+def open_dicom_sequence(
+    source: str | os.PathLike[str],
+    *,
+    pixel_size: float | None = None,
+    frame_duration: float | None = None,
+) -> Any:
+    """Open a DICOM clip or cine series as an image sequence.
+
+    Parameters
+    ----------
+    source : path
+        A multi-frame DICOM file (ultrasound, enhanced MR / CT), or a folder
+        of single-frame DICOM files holding two or more trigger times.
+    pixel_size : float, optional
+        mm per pixel, used only when the file has no calibration.
+    frame_duration : float, optional
+        Seconds between frames, overriding the file's frame times.
+
+    Returns
+    -------
+    ImageSequence
+        Frames ``(X, Y, Z)`` float64 (``Z = 1`` for 2D clips), with
+        ``times`` (s), ``valid`` (the ultrasound sector) and ``info`` (what
+        was read: calibration source, dropped duplicates).
+    """
+    path = Path(source)
+    if not path.exists():
+        raise InputError(f"DICOM {str(path)!r} does not exist")
+    try:
+        if path.is_dir():
+            seq = _open_cine_folder(path, frame_duration)
+        else:
+            seq = _open_multiframe(path, pixel_size, frame_duration)
+    except InputError:
+        raise
+    except Exception as exc:  # a damaged header: pydicom parses lazily, any type
+        raise InputError(
+            f"DICOM {str(path)!r} has a damaged or unsupported header "
+            f"({type(exc).__name__}: {exc})"
+        ) from None
+    voxels = int(np.prod(seq.shape))
+    if voxels > _MAX_FRAME_VOXELS:
+        raise InputError(
+            f"DICOM {str(path)!r} claims frames of {seq.shape} voxels "
+            f"({voxels:.3g}, over {_MAX_FRAME_VOXELS:.3g}); the header is damaged"
+        )
+    return seq

@@ -1,0 +1,307 @@
+"""DICOM as users have it: multi-frame clips, enhanced MR, cine folders, real echo."""
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from numpy.testing import assert_allclose, assert_array_equal
+
+from modalmotion import InputError
+from modalmotion.io.dicom import is_dicom_file, luminance
+from modalmotion.io.images import open_sequence
+
+pydicom = pytest.importorskip("pydicom")
+from pydicom.dataset import Dataset, FileMetaDataset  # noqa: E402
+from pydicom.uid import ExplicitVRLittleEndian, generate_uid  # noqa: E402
+
+US_MULTIFRAME = "1.2.840.10008.5.1.4.1.1.3.1"
+ENHANCED_MR = "1.2.840.10008.5.1.4.1.1.4.1"
+MR = "1.2.840.10008.5.1.4.1.1.4"
+
+
+def _dataset(sop_class, rows, cols):
+    meta = FileMetaDataset()
+    meta.MediaStorageSOPClassUID = sop_class
+    meta.MediaStorageSOPInstanceUID = generate_uid()
+    meta.TransferSyntaxUID = ExplicitVRLittleEndian
+    ds = Dataset()
+    ds.file_meta = meta
+    ds.SOPClassUID = sop_class
+    ds.SOPInstanceUID = meta.MediaStorageSOPInstanceUID
+    ds.Rows, ds.Columns = rows, cols
+    ds.BitsAllocated, ds.BitsStored, ds.HighBit = 8, 8, 7
+    ds.PixelRepresentation = 0
+    return ds
+
+
+def us_clip(frames, *, calibrated=True, frame_time=40.0, vector=None):
+    """An RGB ultrasound clip ``(T, rows, cols, 3)`` uint8 as a DICOM dataset."""
+    t, rows, cols, _ = frames.shape
+    ds = _dataset(US_MULTIFRAME, rows, cols)
+    ds.Modality = "US"
+    ds.SamplesPerPixel = 3
+    ds.PhotometricInterpretation = "RGB"
+    ds.PlanarConfiguration = 0
+    ds.NumberOfFrames = t
+    if frame_time is not None:
+        ds.FrameTime = frame_time
+    if vector is not None:
+        ds.FrameTimeVector = [float(v) for v in vector]
+    if calibrated:
+        region = Dataset()
+        region.RegionSpatialFormat = 1
+        region.RegionDataType = 1
+        region.RegionLocationMinX0, region.RegionLocationMinY0 = 2, 1
+        region.RegionLocationMaxX1, region.RegionLocationMaxY1 = cols - 3, rows - 2
+        region.PhysicalUnitsXDirection = region.PhysicalUnitsYDirection = 3
+        region.PhysicalDeltaX, region.PhysicalDeltaY = 0.04, 0.05  # cm
+        ds.SequenceOfUltrasoundRegions = [region]
+    ds.PixelData = np.ascontiguousarray(frames, dtype=np.uint8).tobytes()
+    return ds
+
+
+def fan_frames(t=5, rows=40, cols=50, seed=0):
+    """Speckle inside a fan (apex at the top), black outside, a text blob aside."""
+    rng = np.random.default_rng(seed)
+    r, c = np.mgrid[:rows, :cols]
+    angle = np.arctan2(c - cols / 2, r + 2.0)
+    fan = (np.abs(angle) < 0.6) & (np.hypot(r + 2.0, c - cols / 2) < rows - 4)
+    frames = np.zeros((t, rows, cols, 3), np.uint8)
+    for k in range(t):
+        grey = (60 + 120 * rng.random((rows, cols))) * fan
+        frames[k] = np.stack([grey, 0.9 * grey, 0.8 * grey], -1).astype(np.uint8)
+    frames[:, 2:5, 2:6] = 200  # burned-in text, outside the fan
+    return frames, fan
+
+
+def test_ultrasound_clip_calibrated_luminance_sector(tmp_path):
+    frames, fan = fan_frames()
+    path = tmp_path / "clip.dcm"
+    us_clip(frames).save_as(path, enforce_file_format=True)
+    assert is_dicom_file(path)
+    seq = open_sequence(path)
+    assert seq.shape == (50, 40, 1)
+    assert seq.n_frames == 5
+    assert_allclose(seq.spacing, [0.4, 0.5, 1.0])  # PhysicalDelta in cm -> mm
+    assert_allclose(seq.times, np.arange(5) * 0.04)
+    assert seq.info["calibration"] == "SequenceOfUltrasoundRegions"
+    # luminance, in (X, Y, 1) = (column, row) order
+    assert_allclose(seq.frame(2)[:, :, 0], luminance(frames[2]).T)
+    # the sector: the fan, not the text blob, within a pixel of its border
+    valid = seq.valid[:, :, 0].T
+    assert not valid[2:5, 2:6].any()
+    assert np.mean(valid[fan]) > 0.95
+    assert np.mean(valid[~fan]) < 0.05
+
+
+def test_repeated_frames_are_dropped_and_the_others_keep_their_times(tmp_path):
+    frames, _ = fan_frames(t=6)
+    frames[3] = frames[2]
+    path = tmp_path / "clip.dcm"
+    us_clip(frames, frame_time=None, vector=[0, 30, 30, 30, 40, 40]).save_as(
+        path, enforce_file_format=True
+    )
+    seq = open_sequence(path)
+    assert seq.n_frames == 5
+    assert seq.info["duplicate_frames_dropped"] == [3]
+    assert_allclose(seq.times, [0.0, 0.03, 0.06, 0.13, 0.17])
+    assert_allclose(seq.frame(3)[:, :, 0], luminance(frames[4]).T)
+
+
+def test_uncalibrated_clip_needs_an_explicit_pixel_size(tmp_path):
+    frames, _ = fan_frames()
+    path = tmp_path / "clip.dcm"
+    us_clip(frames, calibrated=False).save_as(path, enforce_file_format=True)
+    with pytest.raises(InputError, match=r"no pixel calibration.*--pixel-size"):
+        open_sequence(path)
+    seq = open_sequence(path, pixel_size=0.3)
+    assert_allclose(seq.spacing, [0.3, 0.3, 1.0])
+    assert seq.info["calibration"] == "--pixel-size"
+
+
+def test_missing_frame_times_need_an_explicit_duration(tmp_path):
+    frames, _ = fan_frames()
+    path = tmp_path / "clip.dcm"
+    us_clip(frames, frame_time=None).save_as(path, enforce_file_format=True)
+    with pytest.raises(InputError, match=r"no frame times.*--frame-duration"):
+        open_sequence(path)
+    assert_allclose(open_sequence(path, frame_duration=0.02).times[-1], 0.08)
+
+
+@pytest.mark.parametrize("bad", [0.0, -1.0, float("nan"), float("inf")])
+def test_bad_frame_duration_and_pixel_size(tmp_path, bad):
+    frames, _ = fan_frames()
+    path = tmp_path / "clip.dcm"
+    us_clip(frames, calibrated=False).save_as(path, enforce_file_format=True)
+    with pytest.raises(InputError, match="frame duration"):
+        open_sequence(path, frame_duration=bad, pixel_size=1.0)
+    with pytest.raises(InputError, match="pixel size"):
+        open_sequence(path, pixel_size=bad)
+
+
+def _geometry(n_slices=3, rows=6, cols=5):
+    """An oblique stack: orientation, slice positions (LPS) and pixel spacing."""
+    a = np.deg2rad(20)
+    row_dir = np.array([np.cos(a), np.sin(a), 0.0])
+    col_dir = np.array([0.0, 0.0, -1.0])
+    normal = np.cross(row_dir, col_dir)
+    origin = np.array([-30.0, 12.0, 40.0])
+    positions = [origin + 2.5 * k * normal for k in range(n_slices)]
+    return np.concatenate([row_dir, col_dir]), positions, (1.2, 0.8)
+
+
+def _expected_world(orientation, positions, spacing, i, j, k):
+    """LPS point of voxel (column i, row j, slice k), converted to RAS."""
+    o = np.reshape(orientation, (2, 3))
+    p = positions[k] + i * spacing[1] * o[0] + j * spacing[0] * o[1]
+    return p * np.array([-1, -1, 1])
+
+
+def test_enhanced_mr_frames_grouped_by_position_and_time(tmp_path):
+    orientation, positions, spacing = _geometry()
+    rows, cols, n_t = 6, 5, 4
+    rng = np.random.default_rng(1)
+    volumes = rng.integers(0, 255, (n_t, 3, rows, cols), dtype=np.uint8)
+    ds = _dataset(ENHANCED_MR, rows, cols)
+    ds.Modality = "MR"
+    ds.SamplesPerPixel = 1
+    ds.PhotometricInterpretation = "MONOCHROME2"
+    order = [(t, z) for z in (2, 0, 1) for t in (3, 1, 0, 2)]  # stored shuffled
+    ds.NumberOfFrames = len(order)
+    shared = Dataset()
+    measures, plane = Dataset(), Dataset()
+    measures.PixelSpacing = list(spacing)
+    plane.ImageOrientationPatient = [float(v) for v in orientation]
+    shared.PixelMeasuresSequence = [measures]
+    shared.PlaneOrientationSequence = [plane]
+    ds.SharedFunctionalGroupsSequence = [shared]
+    groups = []
+    for t, z in order:
+        g, pos, sync = Dataset(), Dataset(), Dataset()
+        pos.ImagePositionPatient = [float(v) for v in positions[z]]
+        sync.NominalCardiacTriggerDelayTime = 100.0 * t
+        g.PlanePositionSequence = [pos]
+        g.CardiacSynchronizationSequence = [sync]
+        groups.append(g)
+    ds.PerFrameFunctionalGroupsSequence = groups
+    ds.PixelData = np.stack([volumes[t, z] for t, z in order]).tobytes()
+    path = tmp_path / "cine.dcm"
+    ds.save_as(path, enforce_file_format=True)
+    seq = open_sequence(path)
+    assert seq.shape == (cols, rows, 3)
+    assert seq.n_frames == n_t
+    assert_allclose(seq.times, [0.0, 0.1, 0.2, 0.3])
+    for t in range(n_t):
+        assert_array_equal(seq.frame(t), volumes[t].transpose(2, 1, 0))
+    for i, j, k in [(0, 0, 0), (4, 5, 2), (2, 3, 1)]:
+        world = seq.affine @ [i, j, k, 1]
+        assert_allclose(
+            world[:3], _expected_world(orientation, positions, spacing, i, j, k)
+        )
+
+
+def test_cine_folder_one_file_per_slice_and_phase(tmp_path):
+    orientation, positions, spacing = _geometry(n_slices=2)
+    rows, cols = 6, 5
+    rng = np.random.default_rng(2)
+    volumes = rng.integers(0, 4000, (3, 2, rows, cols), dtype=np.uint16)
+    for n, (t, z) in enumerate([(t, z) for t in (2, 0, 1) for z in (1, 0)]):
+        ds = _dataset(MR, rows, cols)
+        ds.BitsAllocated, ds.BitsStored, ds.HighBit = 16, 16, 15
+        ds.Modality = "MR"
+        ds.SamplesPerPixel = 1
+        ds.PhotometricInterpretation = "MONOCHROME2"
+        ds.ImageOrientationPatient = [float(v) for v in orientation]
+        ds.ImagePositionPatient = [float(v) for v in positions[z]]
+        ds.PixelSpacing = list(spacing)
+        ds.TriggerTime = 35.0 * t
+        ds.InstanceNumber = n + 1
+        ds.RescaleSlope, ds.RescaleIntercept = 2.0, -10.0
+        ds.PixelData = volumes[t, z].tobytes()
+        ds.save_as(tmp_path / f"im{n:02d}.dcm", enforce_file_format=True)
+    seq = open_sequence(tmp_path)
+    assert seq.shape == (cols, rows, 2)
+    assert seq.n_frames == 3
+    assert_allclose(seq.times, [0.0, 0.035, 0.07])
+    for t in range(3):
+        assert_allclose(seq.frame(t), 2.0 * volumes[t].transpose(2, 1, 0) - 10.0)
+    world = seq.affine @ [4, 5, 1, 1]
+    assert_allclose(
+        world[:3], _expected_world(orientation, positions, spacing, 4, 5, 1)
+    )
+
+
+def test_cine_folder_with_a_missing_frame_is_refused(tmp_path):
+    test_cine_folder_one_file_per_slice_and_phase(tmp_path)
+    (tmp_path / "im03.dcm").unlink()
+    with pytest.raises(InputError, match="not a full grid"):
+        open_sequence(tmp_path)
+
+
+def _read_all(path):
+    seq = open_sequence(path)
+    return [seq.frame(t) for t in range(seq.n_frames)]
+
+
+def test_truncated_and_not_dicom_files(tmp_path):
+    frames, _ = fan_frames()
+    path = tmp_path / "clip.dcm"
+    us_clip(frames).save_as(path, enforce_file_format=True)
+    data = path.read_bytes()
+    (tmp_path / "cut.dcm").write_bytes(data[: len(data) // 2])
+    with pytest.raises(InputError, match=r"cut\.dcm"):
+        _read_all(tmp_path / "cut.dcm")
+    (tmp_path / "text.dcm").write_text("not dicom")
+    with pytest.raises(InputError, match=r"text\.dcm"):
+        open_sequence(tmp_path / "text.dcm")
+
+
+_CLIP = None
+
+
+def _clip_bytes():
+    global _CLIP
+    if _CLIP is None:
+        import io
+
+        buf = io.BytesIO()
+        frames, _ = fan_frames(t=3, rows=12, cols=14)
+        us_clip(frames).save_as(buf, enforce_file_format=True)
+        _CLIP = buf.getvalue()
+    return _CLIP
+
+
+@given(data=st.data())
+@settings(max_examples=60, suppress_health_check=[HealthCheck.function_scoped_fixture])
+def test_damaged_dicom_bytes_never_raise_anything_but_input_error(tmp_path, data):
+    raw = bytearray(_clip_bytes())
+    cut = data.draw(st.integers(0, len(raw)))
+    flips = data.draw(st.lists(st.integers(0, len(raw) - 1), max_size=8))
+    for i in flips:
+        raw[i] ^= 0xFF
+    path = tmp_path / "fuzz.dcm"
+    path.write_bytes(bytes(raw[:cut]))
+    try:
+        seq = open_sequence(path)
+        for t in range(seq.n_frames):
+            assert np.all(np.isfinite(seq.frame(t)))
+    except InputError:
+        pass
+
+
+def test_the_real_echo_clip_read_straight_from_its_dicom():
+    from modalmotion.io.data import echo_clip_path
+
+    pytest.importorskip("data_store")
+    seq = open_sequence(echo_clip_path())
+    assert seq.shape == (640, 480, 1)
+    assert_allclose(seq.spacing[:2], 0.5104970559, rtol=1e-9)
+    assert seq.info["frames_in_file"] == 120
+    assert seq.info["duplicate_frames_dropped"] == [11, 28, 44, 61, 77, 94, 110]
+    assert seq.n_frames == 113
+    assert_allclose(np.diff(seq.times).min(), 0.033333, rtol=1e-6)
+    frame = seq.frame(0)[:, :, 0]
+    valid = seq.valid[:, :, 0]
+    # the fan holds the tissue; outside it only black, text and icons
+    assert 0.25 < valid.mean() < 0.4
+    assert frame[valid].mean() > 4 * frame[~valid].mean()
