@@ -95,7 +95,7 @@ def test_track_writes_nodes_and_summary(tracked):
     ("extra", "message"),
     [
         (["--seed", "500,0,0"], "is outside the image"),
-        ([], "give exactly one of --mask MASK or --seed"),
+        ([], "give exactly one of --mask MASK, --contour"),
         (["--seed", "0,0"], "must be three numbers"),
         (["--mask", "WRONGGRID"], "is on another grid"),
         (["--mask", "MASK", "--modes", "0"], "--modes 0 is outside"),

@@ -16,11 +16,16 @@ from modalmotion.cli.options import parse_shape
 from modalmotion.errors import InputError
 from modalmotion.imaging import LatticeSurface, cylinder_from_mask, sphere_from_mask
 from modalmotion.imaging.analysis import motion_spectrum
-from modalmotion.imaging.contour import LatticeContour, contour_from_mask
+from modalmotion.imaging.contour import (
+    LatticeContour,
+    contour_from_mask,
+    polygon_mask,
+)
 from modalmotion.imaging.pipeline import TrackingSettings, track
 from modalmotion.io import refuse_overwrite, save_json, save_npz
 from modalmotion.io.images import load_volume, open_sequence
 from modalmotion.io.meshes import save_vtp_series
+from modalmotion.io.polygons import load_polygon
 
 __all__ = ["register"]
 
@@ -49,11 +54,15 @@ def run_track(args: argparse.Namespace) -> int:
     """Track a surface through the sequence and write track.npz and summary.json."""
     out = Path(args.out)
     outputs = [out / "track.npz", out / "summary.json", out / "surface.pvd"]
-    inputs = [args.sequence] + ([args.mask] if args.mask else [])
+    inputs = [args.sequence] + [v for v in (args.mask, args.contour) if v]
     refuse_overwrite(outputs, inputs)  # type: ignore[arg-type]
-    if (args.mask is None) == (args.seed is None):
-        raise InputError("give exactly one of --mask MASK or --seed x,y,z")
-    seq = open_sequence(args.sequence, frame_duration=args.frame_duration)
+    if sum(v is not None for v in (args.mask, args.seed, args.contour)) != 1:
+        raise InputError(
+            "give exactly one of --mask MASK, --contour POINTS.json or --seed x,y,z"
+        )
+    seq = open_sequence(
+        args.sequence, frame_duration=args.frame_duration, pixel_size=args.pixel_size
+    )
     planar = seq.shape[2] == 1  # a 2D+time sequence: track a closed contour
     grid = parse_shape(args.grid or ("64" if planar else "24x48"))
     if len(grid) != (1 if planar else 2):
@@ -77,6 +86,8 @@ def run_track(args: argparse.Namespace) -> int:
                 "grid"
             )
         region = mask > 0.5
+    elif args.contour is not None:
+        region = polygon_mask(load_polygon(args.contour), seq.shape, seq.affine)
     else:
         region = _seed_mask(first, seq.affine, args.seed, args.threshold)
     start: LatticeSurface | LatticeContour
@@ -96,19 +107,23 @@ def run_track(args: argparse.Namespace) -> int:
         sigma=args.sigma,
         margin=None if args.margin == 0 else args.margin,
         levels=args.levels,
+        appearance=args.appearance,
+        patch_radius=args.patch_radius,
     )
     out.mkdir(parents=True, exist_ok=True)
     nodes: list[np.ndarray] = []
     distances: list[float] = []
     elapsed: list[float] = []
+    qualities: list[dict[str, Any]] = []
     console = Console(highlight=False)
     status = 0
     frames = (first if t == 0 else seq.frame(t) for t in range(seq.n_frames))
     with Progress(console=console, transient=True) as progress:
         task = progress.add_task("tracking frames", total=seq.n_frames)
         try:
-            for done in track(frames, seq.affine, start, settings):
+            for done in track(frames, seq.affine, start, settings, valid=seq.valid):
                 nodes.append(done.fit.surface.nodes.copy())
+                qualities.append(done.quality.as_dict())
                 distances.append(done.fit.mean_distance)
                 elapsed.append(done.seconds_forces + done.seconds_fit)
                 progress.update(task, completed=done.index + 1)
@@ -119,7 +134,8 @@ def run_track(args: argparse.Namespace) -> int:
             "interrupted before the first frame was tracked; nothing written"
         )
     x = np.array(nodes)
-    times = np.arange(len(nodes)) * seq.frame_duration
+    assert seq.times is not None
+    times = seq.times[: len(nodes)]
     summary: dict[str, Any] = {
         "sequence": str(args.sequence),
         "frames_tracked": len(nodes),
@@ -142,7 +158,22 @@ def run_track(args: argparse.Namespace) -> int:
         ef = float(100 * (1 - sizes.min() / sizes.max()))
         summary["ejection_fraction_percent"] = ef
         cells = start.faces()
+    flagged = [t for t, q in enumerate(qualities) if q["flagged"]]
+    metric = "fractional area change" if planar else "ejection fraction"
     summary |= {
+        "frame_times_s": times.tolist(),
+        "confidence": [q["confidence"] for q in qualities],
+        "frame_quality": qualities,
+        "flagged_frames": flagged,
+        "reliable": not flagged,
+        "reliability": (
+            f"the {metric} is unreliable: {len(flagged)} frame(s) flagged "
+            f"({', '.join(str(t) for t in flagged[:10])}"
+            f"{', ...' if len(flagged) > 10 else ''})"
+            if flagged
+            else "every frame passed the confidence checks"
+        ),
+        "source": seq.info,
         "mean_edge_distance_mm": distances,
         "seconds_per_frame": float(np.median(elapsed)),
         "settings": {
@@ -151,6 +182,8 @@ def run_track(args: argparse.Namespace) -> int:
             "margin_mm": settings.margin,
             "metric": settings.metric,
             "levels": settings.levels,
+            "appearance": settings.appearance,
+            "patch_radius_mm": settings.patch_radius,
         },
     }
     if len(nodes) > 1 and np.ptp(x, axis=0).max() > 0:
@@ -194,6 +227,8 @@ def run_track(args: argparse.Namespace) -> int:
         [(k, summary[k]) for k in keys if k in summary],
         outputs,
     )
+    style = "bold red" if flagged else "green"
+    console.print(f"[{style}]{summary['reliability']}[/]")
     if status:
         console.print(f"interrupted: the {len(nodes)} frames done were saved")
     return status
@@ -219,6 +254,18 @@ def register(sub: Any) -> None:
         "--mask", help="binary mask of the region in the first frame (same grid)"
     )
     p.add_argument("--seed", help="a point inside the region, x,y,z in mm")
+    p.add_argument(
+        "--contour",
+        metavar="POINTS.json",
+        help="the region as a polygon in world mm, for 2D+time images: a JSON list "
+        '[[x, y], ...] or {"points": [...]}',
+    )
+    p.add_argument(
+        "--pixel-size",
+        type=float,
+        metavar="MM",
+        help="mm per pixel, only for a DICOM file without calibration",
+    )
     p.add_argument(
         "--threshold",
         type=float,
@@ -267,6 +314,19 @@ def register(sub: Any) -> None:
         choices=[1, 2],
         help="2: fit a half-resolution image first, for few frames a cycle "
         "(large motion between frames; default 1)",
+    )
+    p.add_argument(
+        "--appearance",
+        type=float,
+        default=TrackingSettings().appearance,
+        help="weight of the patch-matching term against the previous frame "
+        "(speckle tracking) relative to the edges (default %(default)s)",
+    )
+    p.add_argument(
+        "--patch-radius",
+        type=float,
+        default=TrackingSettings().patch_radius,
+        help="radius of the matched patches, mm (default %(default)s)",
     )
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
     p.set_defaults(run=run_track)

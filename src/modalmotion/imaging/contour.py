@@ -17,14 +17,14 @@ from typing import Any
 
 import numpy as np
 
-from modalmotion._typing import FloatArray, IntArray
+from modalmotion._typing import BoolArray, FloatArray, IntArray
 from modalmotion.core import Lattice
 from modalmotion.core._validate import as_count
 from modalmotion.errors import InputError
 from modalmotion.imaging._masks import as_region
 from modalmotion.imaging.surface import _cast
 
-__all__ = ["LatticeContour", "contour_from_mask", "slice_mask"]
+__all__ = ["LatticeContour", "contour_from_mask", "polygon_mask", "slice_mask"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -85,6 +85,59 @@ class LatticeContour:
         return float(
             np.linalg.norm(np.roll(self.nodes, -1, axis=0) - self.nodes, axis=1).sum()
         )
+
+
+def polygon_mask(points: Any, shape: Any, affine: Any) -> BoolArray:
+    """Rasterise a closed polygon drawn in world mm into a 2D image's grid.
+
+    Parameters
+    ----------
+    points : array_like, shape (K, 2) or (K, 3)
+        Vertices (mm) in order, ``K >= 3``; ``(x, y)`` are world coordinates
+        in the image plane (a third coordinate, if given, must lie in the
+        plane within half a voxel).
+    shape : (int, int, 1)
+        The image grid ``(X, Y, 1)``.
+    affine : array_like, shape (4, 4)
+        Voxel to world (mm).
+
+    Returns
+    -------
+    ndarray of bool, shape (X, Y, 1)
+        Voxels whose centres lie inside the polygon.
+    """
+    from skimage.draw import polygon2mask
+
+    grid = tuple(int(v) for v in shape)
+    if len(grid) != 3 or grid[2] != 1:
+        raise InputError(
+            f"a polygon outlines a region in a 2D image; this image is {grid} "
+            "(give --mask for volumes)"
+        )
+    a = np.asarray(affine, dtype=np.float64)
+    pts = np.asarray(points, dtype=np.float64)
+    if pts.ndim != 2 or pts.shape[1] not in (2, 3) or len(pts) < 3:
+        raise InputError(
+            f"polygon of shape {pts.shape} must be (K, 2) or (K, 3) points, K >= 3"
+        )
+    if not np.all(np.isfinite(pts)):
+        raise InputError("polygon has NaN or infinite coordinates")
+    if pts.shape[1] == 2:
+        pts = np.column_stack((pts, np.full(len(pts), a[2, 3])))
+    vox = np.linalg.solve(a, np.column_stack((pts, np.ones(len(pts)))).T).T[:, :3]
+    if np.abs(vox[:, 2]).max() > 0.5:
+        raise InputError(
+            "polygon points lie off the image plane (z in voxels up to "
+            f"{np.abs(vox[:, 2]).max():.3g}); give points in the plane"
+        )
+    mask = polygon2mask(grid[:2], vox[:, :2])  # type: ignore[no-untyped-call]
+    if not mask.any():
+        raise InputError(
+            "polygon encloses no voxel centre of the image (points in mm, world "
+            f"coordinates; voxel range {np.round(vox[:, :2].min(0), 1).tolist()} to "
+            f"{np.round(vox[:, :2].max(0), 1).tolist()} for a {grid[:2]} grid)"
+        )
+    return np.asarray(mask[:, :, None], dtype=bool)
 
 
 def slice_mask(mask: Any) -> Any:

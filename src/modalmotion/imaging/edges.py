@@ -92,6 +92,7 @@ def canny_edges(
     sigma: float | tuple[float, float, float] = 1.5,
     low: float = 0.1,
     high: float = 0.2,
+    valid: Any = None,
 ) -> tuple[BoolArray, FloatArray]:
     """3D Canny edges.
 
@@ -108,6 +109,10 @@ def canny_edges(
         Hysteresis thresholds as fractions of the largest gradient magnitude:
         voxels above ``high`` are edges, and so are voxels above ``low``
         connected (26-neighbourhood) to them.
+    valid : array_like of bool, shape (X, Y, Z), optional
+        Where the image holds data (an ultrasound sector): the gradient is
+        ignored outside it and within ``3 sigma`` of its border (the border
+        itself is no edge of the anatomy).
 
     Returns
     -------
@@ -134,6 +139,17 @@ def canny_edges(
         )
     grad = _gradient(img, s, spacing)
     mag = np.linalg.norm(grad, axis=-1)
+    if valid is not None:
+        v = np.asarray(valid, dtype=bool)
+        if v.shape != img.shape:
+            raise InputError(f"valid mask of shape {v.shape} must be {img.shape}")
+        reach = np.ceil(3.0 * s / spacing).astype(int)
+        size = tuple(
+            int(2 * r + 1) if n > 1 else 1
+            for r, n in zip(reach, img.shape, strict=True)
+        )
+        inner = ndi.binary_erosion(v, structure=np.ones(size, dtype=bool))
+        mag = np.where(inner, mag, 0.0)
     top = float(mag.max())
     if top == 0.0:
         return np.zeros(img.shape, dtype=bool), grad

@@ -48,6 +48,7 @@ from modalmotion._typing import FloatArray
 from modalmotion.core import Lattice, ModeSet
 from modalmotion.core._validate import as_count, as_non_negative, as_positive
 from modalmotion.errors import InputError
+from modalmotion.imaging.appearance import AppearanceMap
 from modalmotion.imaging.edges import EdgeMap
 from modalmotion.imaging.surface import LatticeSurface
 
@@ -137,6 +138,8 @@ def fit_surface(
     polarity: Literal["any", "along", "against"] = "any",
     metric: Literal["auto", "point", "plane"] = "auto",
     model: Literal["modal", "nodal"] = "modal",
+    appearance: AppearanceMap | None = None,
+    appearance_weight: float = 1.0,
 ) -> FitResult:
     """Fit ``X0 + Phi q`` to the edges of one image.
 
@@ -171,6 +174,12 @@ def fit_surface(
         nodal model for comparison, every node free (all ``N`` modes), each
         step a sparse solve with ``k K`` (``modes`` and ``n_modes`` unused;
         ``amplitudes`` and ``q0`` are then the nodal displacements ``(N, 3)``).
+    appearance : AppearanceMap, optional
+        The patch-matching term against the previous frame
+        (:func:`~modalmotion.imaging.appearance.appearance_map`), added to the
+        edge force with weight ``appearance_weight``.
+    appearance_weight : float, default 1.0
+        Its weight relative to the edge force (0: edges only).
 
     Returns
     -------
@@ -180,6 +189,7 @@ def fit_surface(
     alpha = as_positive("relaxation", relaxation)
     iters = as_count("max_iterations", max_iterations)
     tolerance = as_positive("tol", tol)
+    w_app = as_non_negative("appearance_weight", appearance_weight)
     if model not in ("modal", "nodal"):
         raise InputError(f"model={model!r} must be modal or nodal")
     kind: Literal["point", "plane"]
@@ -236,6 +246,8 @@ def fit_surface(
             alpha,
             iters,
             tolerance,
+            appearance if w_app > 0 else None,
+            w_app,
         )
     x = positions(c)
     dist = float(np.linalg.norm(edges.force(x, metric=kind), axis=1).mean())
@@ -259,6 +271,8 @@ def _iterate(
     alpha: float,
     iters: int,
     tolerance: float,
+    appearance: AppearanceMap | None = None,
+    appearance_weight: float = 0.0,
 ) -> tuple[FloatArray, int, bool]:
     """The damped Gauss-Newton iterations of :func:`fit_surface`.
 
@@ -277,6 +291,10 @@ def _iterate(
         if polarity != "any":
             normals = reference.with_nodes(x).normals()
         a, b = edges.linear_force(x, normals=normals, polarity=polarity, metric=metric)
+        if appearance is not None:
+            a_app, b_app = appearance.linear_force(x)
+            a = a + appearance_weight * a_app
+            b = b + appearance_weight * b_app
         c_new = step(a, b, damping, c)
         change = float(np.linalg.norm(c_new - c)) / math.sqrt(n)
         c = c_new

@@ -23,12 +23,19 @@ from modalmotion._typing import FloatArray
 from modalmotion.core import ModeSet
 from modalmotion.core._validate import as_count, as_non_negative, as_positive
 from modalmotion.errors import InputError
+from modalmotion.imaging.appearance import appearance_map
 from modalmotion.imaging.edges import EdgeMap, _spacing, canny_edges, edge_map
 from modalmotion.imaging.fit import (
     DeformableShape,
     FitResult,
     fit_surface,
     stiff_lattice,
+)
+from modalmotion.imaging.quality import (
+    FrameQuality,
+    band_contrast,
+    frame_quality,
+    self_intersects,
 )
 
 __all__ = [
@@ -72,6 +79,18 @@ class TrackingSettings:
         phantom at 5 frames a cycle: worst frame 0.18 voxel with 2 levels,
         1.3 with 1), at about twice the time per frame; the coarse level needs
         voxels of about 2 mm or less (at 3 mm it fails: 6 mm coarse voxels).
+    appearance : float
+        Weight of the appearance term (each node's patch matched against the
+        previous frame, :mod:`~modalmotion.imaging.appearance`) relative to
+        the edge force; 0 (the default, for now) tracks by edges alone. On
+        the real echo clip edges alone lose the ventricle in two beats (56 of
+        113 frames flagged) where ``appearance=1`` keeps it (8 flagged); on
+        the isotropic phantom both are within 0.18 voxel (at 1.5-3x the
+        time), but on 2.25 x 2.25 x 4.5 mm voxels the term costs volume
+        accuracy (one frame 6.05 % low against < 6 % with edges alone), so
+        it is not yet the default.
+    patch_radius : float
+        Radius (mm) of the appearance patches.
     relaxation, model, max_iterations, tol
         See :func:`~modalmotion.imaging.fit.fit_surface` (``model="nodal"``:
         the nodal model, every node free, for comparison).
@@ -88,6 +107,8 @@ class TrackingSettings:
     relaxation: float = 0.01
     model: Literal["modal", "nodal"] = "modal"
     levels: int = 1
+    appearance: float = 0.0
+    patch_radius: float = 4.0
     max_iterations: int = 200
     tol: float = 1e-3
 
@@ -97,6 +118,8 @@ class TrackingSettings:
         as_non_negative("stiffness", self.stiffness)
         as_positive("sigma", self.sigma)
         as_count("levels", self.levels, high=4)
+        as_non_negative("appearance", self.appearance)
+        as_positive("patch_radius", self.patch_radius)
         if self.margin is not None:
             as_positive("margin", self.margin)
 
@@ -147,6 +170,7 @@ def image_forces(
     settings: TrackingSettings,
     *,
     around: Any = None,
+    valid: Any = None,
 ) -> EdgeMap:
     """Canny edges and the nearest-edge map of one frame (cropped around points).
 
@@ -160,6 +184,8 @@ def image_forces(
         ``sigma``, ``low``, ``high`` and ``margin`` are used.
     around : array_like, shape (N, 3), optional
         World points (the current surface) to crop around.
+    valid : array_like of bool, shape (X, Y, Z), optional
+        Where the image holds data (see :func:`canny_edges`).
     """
     img = np.asarray(image)
     a = np.asarray(affine, dtype=np.float64)
@@ -168,9 +194,10 @@ def image_forces(
     if around is not None and settings.margin is not None:
         box, a = crop_box(img.shape, a, around, settings.margin)
         img = img[box]
+        valid = None if valid is None else np.asarray(valid)[box]
     sigma = settings.sigma * _spacing(a)
     edges, gradient = canny_edges(
-        img, a, sigma=tuple(sigma), low=settings.low, high=settings.high
+        img, a, sigma=tuple(sigma), low=settings.low, high=settings.high, valid=valid
     )
     return edge_map(edges, a, gradient=gradient)
 
@@ -200,12 +227,15 @@ class TrackedFrame:
     fit : FitResult
     seconds_forces, seconds_fit : float
         Wall time of the image forces and of the fit.
+    quality : FrameQuality
+        The frame's confidence (:mod:`~modalmotion.imaging.quality`).
     """
 
     index: int
     fit: FitResult
     seconds_forces: float
     seconds_fit: float
+    quality: FrameQuality
 
 
 def track(
@@ -215,6 +245,7 @@ def track(
     settings: TrackingSettings | None = None,
     *,
     modes: ModeSet | None = None,
+    valid: Any = None,
 ) -> Iterator[TrackedFrame]:
     """Track a lattice surface through frames, one frame at a time.
 
@@ -236,6 +267,9 @@ def track(
     modes : ModeSet, optional
         Modes of ``stiff_lattice(reference, settings.stiffness)`` (built when
         omitted).
+    valid : array_like of bool, shape (X, Y, Z), optional
+        Where the frames hold data (an ultrasound sector): edges, patches and
+        the quality's statistics ignore the rest.
 
     Yields
     ------
@@ -259,27 +293,93 @@ def track(
     }
     q = None
     current = reference.nodes
+    mask = None if valid is None else np.asarray(valid, dtype=bool)
+    previous: tuple[FloatArray, FloatArray, Any, FloatArray] | None = None
+    history: list[float] = []
+    contrast_first = 0.0
+    size_before = None
     for t, frame in enumerate(frames):
         t0 = time.perf_counter()
-        image = np.asarray(frame)
+        image = np.asarray(frame, dtype=np.float64)
         level_affine = np.asarray(affine, dtype=np.float64)
         if image.ndim != 3:
             raise InputError(f"frame of shape {image.shape} must be 3D (X, Y, Z)")
+        crop_valid = mask
+        if mask is not None and mask.shape != image.shape:
+            raise InputError(
+                f"valid mask of shape {mask.shape} must be the frame's {image.shape}"
+            )
         if s.margin is not None:  # the box around the current surface, once
             box, level_affine = crop_box(image.shape, level_affine, current, s.margin)
             image = image[box]
-        pyramid = [(image, level_affine)]
+            crop_valid = None if mask is None else mask[box]
+        full = (image, level_affine)
+        pyramid = [(image, level_affine, crop_valid)]
         for _ in range(s.levels - 1):
-            pyramid.append(halve(*pyramid[-1]))
+            coarse, coarse_affine = halve(*pyramid[-1][:2])
+            coarse_valid = pyramid[-1][2]
+            if coarse_valid is not None:
+                coarse_valid = halve(coarse_valid.astype(float), pyramid[-1][1])[0]
+                coarse_valid = coarse_valid > 0.99
+            pyramid.append((coarse, coarse_affine, coarse_valid))
         t_forces, t_fit = time.perf_counter() - t0, 0.0
-        for level_image, level_affine in reversed(pyramid):
+        matcher = None
+        if previous is not None:
+            matcher = appearance_map(
+                previous[0],
+                previous[1],
+                previous[3],
+                image,
+                level_affine,
+                radius=s.patch_radius,
+                valid=crop_valid,
+                previous_valid=previous[2],
+            )
+        for k, (level_image, lev_affine, lev_valid) in enumerate(reversed(pyramid)):
             t0 = time.perf_counter()
-            forces = image_forces(level_image, level_affine, s)
+            forces = image_forces(level_image, lev_affine, s, valid=lev_valid)
             t1 = time.perf_counter()
-            fit = fit_surface(reference, forces, q0=q, **options)  # type: ignore[arg-type]
+            finest = k == len(pyramid) - 1
+            fit = fit_surface(
+                reference,
+                forces,
+                q0=q,
+                appearance=matcher if finest and s.appearance > 0 else None,
+                appearance_weight=s.appearance,
+                **options,  # type: ignore[arg-type]
+            )
             t2 = time.perf_counter()
             t_forces += t1 - t0
             t_fit += t2 - t1
             q = fit.amplitudes
             current = fit.surface.nodes
-        yield TrackedFrame(index=t, fit=fit, seconds_forces=t_forces, seconds_fit=t_fit)
+        shape = fit.surface
+        size = float(shape.area() if hasattr(shape, "area") else shape.volume())
+        contrast = band_contrast(
+            full[0], full[1], current, shape.normals(), valid=crop_valid
+        )
+        if t == 0:
+            contrast_first = contrast
+        ncc = None
+        if matcher is not None:
+            ncc = float(np.median(matcher.ncc(current)))
+        quality = frame_quality(
+            contrast=contrast,
+            contrast_first=contrast_first,
+            ncc=ncc,
+            ncc_history=history,
+            intersecting=self_intersects(shape, reference),
+            size=size,
+            size_before=size_before,
+        )
+        if ncc is not None and not quality.flagged:
+            history.append(ncc)
+        size_before = size
+        previous = (full[0], full[1], crop_valid, current)
+        yield TrackedFrame(
+            index=t,
+            fit=fit,
+            seconds_forces=t_forces,
+            seconds_fit=t_fit,
+            quality=quality,
+        )

@@ -1,0 +1,243 @@
+r"""The appearance term: each node matched between frames by its image patch.
+
+Edges alone lose a real ventricle: speckle, dropout and open valves give
+edges everywhere and nowhere. The appearance term follows the tissue
+itself, as speckle tracking does in clinical echo: node ``n`` carries a
+patch of the previous frame around its previous position ``y_n``, and its
+new position ``x_n`` should show the same patch,
+
+.. math:: E_n(x_n) = \sum_k w_k \left(I_t(x_n + o_k) - I_{t-1}(y_n + o_k)\right)^2,
+
+over patch offsets ``o_k`` (world mm, a grid in the image plane for 2D
+images, a ball in 3D) with Gaussian weights ``w_k`` (Lucas-Kanade in the
+forward-additive form: the gradient ``g_k`` of ``I_t`` is re-sampled at the
+current nodes; the inverse-compositional shortcut, the template's gradient
+taken once, was 2x faster on the phantom but folded the contour of the real
+echo clip in two beats of four). Linearised about the current nodes it is a
+quadratic ``(x - x^*)^T A_n (x - x^*)`` with ``A_n = sum_k w_k g_k g_k^T``, the same
+``F(x) = b - A x`` form as the edge force
+(:meth:`~modalmotion.imaging.edges.EdgeMap.linear_force`), so the modal
+Gauss-Newton fit of :func:`~modalmotion.imaging.fit.fit_surface` takes their
+sum and each iteration re-samples the patches at the new nodes. ``A_n`` is
+large where the patch has texture and small in a uniform blood pool, so
+matching counts where it can be trusted; it is scaled so that its median
+trace over the nodes is 1 (the edge term's scale). Samples outside the
+image's valid region (an ultrasound sector) carry no weight.
+
+Images are normalised by the robust spread of the valid voxels of the
+previous frame (so the term does not depend on the scanner's grey scale).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import scipy.ndimage as ndi
+
+from modalmotion._typing import FloatArray
+from modalmotion.core._validate import as_positive
+from modalmotion.errors import InputError
+
+__all__ = ["AppearanceMap", "appearance_map", "patch_ncc"]
+
+
+def _offsets(affine: FloatArray, planar: bool, radius: float) -> FloatArray:
+    """Patch offsets (K, 3) in world mm, one voxel apart, within ``radius``.
+
+    The radius is at least 1.5 of the largest voxel (of the plane's, in 2D),
+    so that a patch spans every axis of anisotropic voxels.
+    """
+    spacing = np.linalg.norm(affine[:3, :3], axis=0)
+    radius = max(radius, 1.5 * float(spacing[: 2 if planar else 3].max()))
+    steps = np.maximum(np.ceil(radius / spacing).astype(int), 1)
+    if planar:
+        steps[2] = 0
+    grid = np.stack(
+        np.meshgrid(*[np.arange(-s, s + 1) for s in steps], indexing="ij"), -1
+    ).reshape(-1, 3)
+    world = grid.astype(np.float64) @ affine[:3, :3].T
+    keep = np.linalg.norm(world, axis=1) <= radius + 1e-9
+    return np.asarray(world[keep])
+
+
+def _sample(volume: FloatArray, affine: FloatArray, points: FloatArray) -> FloatArray:
+    """Trilinear samples of ``volume`` at world points ``(..., 3)`` (edge-clamped)."""
+    flat = points.reshape(-1, 3)
+    vox = np.linalg.solve(affine, np.column_stack((flat, np.ones(len(flat)))).T)[:3]
+    if volume.shape[2] == 1:  # a 2D image: sample its plane
+        out = ndi.map_coordinates(volume[:, :, 0], vox[:2], order=1, mode="nearest")
+    else:
+        out = ndi.map_coordinates(volume, vox, order=1, mode="nearest")
+    return np.asarray(out.reshape(points.shape[:-1]))
+
+
+@dataclass(frozen=True, eq=False)
+class AppearanceMap:
+    """Patches of the previous frame, matched in the current frame.
+
+    Attributes
+    ----------
+    image : ndarray, shape (X, Y, Z)
+        The current frame, normalised.
+    gradient : ndarray, shape (X, Y, Z, 3)
+        The current frame's gradient in world axes (per mm).
+    affine : ndarray, shape (4, 4)
+        Voxel to world (mm) of ``image``.
+    offsets : ndarray, shape (K, 3)
+        Patch offsets (world mm).
+    weights : ndarray, shape (N, K)
+        Gaussian weight of each sample (0 outside the valid region).
+    template : ndarray, shape (N, K)
+        The previous frame's patch of each node.
+    scale : float
+        Normaliser of ``A`` (median trace over the nodes at the start).
+    """
+
+    image: FloatArray
+    gradient: FloatArray
+    affine: FloatArray
+    offsets: FloatArray
+    weights: FloatArray
+    template: FloatArray
+    scale: float
+
+    def linear_force(self, points: Any) -> tuple[FloatArray, FloatArray]:
+        """The linearised matching force at the nodes, ``F(x) = b - A x``.
+
+        Returns
+        -------
+        A : ndarray, shape (N, 3, 3)
+            Symmetric positive semi-definite per node (scaled, 1 / mm^2 units
+            of the edge term).
+        b : ndarray, shape (N, 3)
+        """
+        x = np.asarray(points, dtype=np.float64)
+        where = x[:, None, :] + self.offsets[None]
+        residual = _sample(self.image, self.affine, where) - self.template
+        g = np.stack(
+            [_sample(self.gradient[..., i], self.affine, where) for i in range(3)], -1
+        )
+        wg = self.weights[..., None] * g
+        a = np.einsum("nki,nkj->nij", wg, g) / self.scale
+        pull = -np.einsum("nki,nk->ni", wg, residual) / self.scale
+        b = np.einsum("nij,nj->ni", a, x) + pull
+        return a, b
+
+    def ncc(self, points: Any) -> FloatArray:
+        """Weighted normalised cross-correlation ``(N,)`` of each node's patch."""
+        x = np.asarray(points, dtype=np.float64)
+        where = x[:, None, :] + self.offsets[None]
+        return patch_ncc(
+            _sample(self.image, self.affine, where), self.template, self.weights
+        )
+
+
+def patch_ncc(a: Any, b: Any, weights: Any) -> FloatArray:
+    """Weighted NCC of patch rows ``a, b (N, K)``; 0 where either is flat."""
+    w = np.asarray(weights, dtype=np.float64)
+    total = np.maximum(w.sum(axis=1, keepdims=True), 1e-300)
+    da = a - (w * a).sum(axis=1, keepdims=True) / total
+    db = b - (w * b).sum(axis=1, keepdims=True) / total
+    num = (w * da * db).sum(axis=1)
+    den = np.sqrt((w * da * da).sum(axis=1) * (w * db * db).sum(axis=1))
+    return np.asarray(np.divide(num, den, out=np.zeros_like(num), where=den > 0))
+
+
+def _normalised(image: FloatArray, valid: Any) -> tuple[FloatArray, float]:
+    values = image[valid] if valid is not None else image.ravel()
+    if values.size == 0:
+        return image, 1.0
+    lo, hi = np.percentile(values, [5, 95])
+    spread = float(hi - lo) if hi > lo else 1.0
+    return image / spread, spread
+
+
+def appearance_map(
+    previous: Any,
+    previous_affine: Any,
+    previous_nodes: Any,
+    current: Any,
+    current_affine: Any,
+    *,
+    radius: float = 4.0,
+    sigma: float = 1.0,
+    valid: Any = None,
+    previous_valid: Any = None,
+) -> AppearanceMap:
+    """The appearance term of one frame against the previous one.
+
+    Parameters
+    ----------
+    previous, current : array_like, shape (X, Y, Z)
+        Consecutive frames (or crops of them), ``Z = 1`` for 2D images.
+    previous_affine, current_affine : array_like, shape (4, 4)
+        Their voxel-to-world affines (mm).
+    previous_nodes : array_like, shape (N, 3)
+        The tracked nodes in the previous frame (mm).
+    radius : float, default 4.0
+        Patch radius (mm).
+    sigma : float, default 1.0
+        Smoothing of both frames before matching (voxels), against speckle
+        noise and for a smooth gradient.
+    valid, previous_valid : array_like of bool, optional
+        The frames' valid regions (an ultrasound sector); samples outside
+        carry no weight.
+    """
+    r = as_positive("radius", radius)
+    s = as_positive("sigma", sigma)
+    cur = np.asarray(current, dtype=np.float64)
+    prev = np.asarray(previous, dtype=np.float64)
+    if cur.ndim != 3 or prev.ndim != 3:
+        raise InputError("frames must be 3D (X, Y, Z); 2D images are (X, Y, 1)")
+    a_cur = np.asarray(current_affine, dtype=np.float64)
+    a_prev = np.asarray(previous_affine, dtype=np.float64)
+    planar = cur.shape[2] == 1
+    smoothing = (s, s, 0.0) if planar else (s, s, s)
+    prev_s, spread = _normalised(ndi.gaussian_filter(prev, smoothing), previous_valid)
+    cur_s = ndi.gaussian_filter(cur, smoothing) / spread
+    spacing = np.linalg.norm(a_cur[:3, :3], axis=0)
+    grad_vox = np.stack(
+        [
+            np.gradient(cur_s, axis=i) / spacing[i]
+            if cur_s.shape[i] > 1
+            else np.zeros_like(cur_s)
+            for i in range(3)
+        ],
+        -1,
+    )
+    gradient = grad_vox @ (a_cur[:3, :3] / spacing[None, :]).T
+    offsets = _offsets(a_cur, planar, r)
+    nodes = np.asarray(previous_nodes, dtype=np.float64)
+    where = nodes[:, None, :] + offsets[None]
+    template = _sample(prev_s, a_prev, where)
+    weights = np.broadcast_to(
+        np.exp(-0.5 * (np.linalg.norm(offsets, axis=1) / (0.5 * r)) ** 2),
+        template.shape,
+    ).copy()
+    for mask, aff in ((previous_valid, a_prev), (valid, a_cur)):
+        if mask is not None:
+            inside = _sample(np.asarray(mask, dtype=np.float64), aff, where)
+            weights *= inside > 0.99
+    result = AppearanceMap(
+        image=cur_s,
+        gradient=gradient,
+        affine=a_cur,
+        offsets=offsets,
+        weights=weights,
+        template=template,
+        scale=1.0,
+    )
+    a, _ = result.linear_force(nodes)
+    traces = np.trace(a, axis1=1, axis2=2)
+    scale = float(np.median(traces[traces > 0])) if np.any(traces > 0) else 1.0
+    return AppearanceMap(
+        image=cur_s,
+        gradient=gradient,
+        affine=a_cur,
+        offsets=offsets,
+        weights=weights,
+        template=template,
+        scale=scale,
+    )

@@ -1,0 +1,220 @@
+"""Tracking quality: a per-frame confidence that says when tracking is lost.
+
+The distance to the nearest edge says "fine" on every frame of a lost
+contour (speckle has edges everywhere), so the confidence looks at what a
+lost contour breaks:
+
+- **contrast**: the intensity just inside the shape against just outside
+  (medians over bands 1-3 mm along the normals, over the robust spread of
+  the frame), as a fraction of the first frame's; a contour that leaks into
+  tissue or collapses into clutter loses it;
+- **match**: the median normalised cross-correlation of the nodes' patches
+  with the previous frame (:class:`~modalmotion.imaging.appearance.AppearanceMap`),
+  as a fraction of the median over the frames before; a frame of noise, a
+  cut or a jump loses it;
+- **self-intersection**: a contour whose segments cross, or a surface with
+  faces turned inside out against the reference over more than 0.5 % of
+  its area; never reported as fine;
+- **size jump**: the area or volume changing by more than ``jump`` (50 %)
+  from one frame to the next (a heart imaged at 10 frames a cycle changes
+  by about 30 % between frames, at 30 frames a second by under 10 %).
+
+``confidence = clip(min(contrast, match), 0, 1)``; a frame is flagged when
+it is below ``threshold`` (0.5), self-intersects or jumps.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from modalmotion._typing import FloatArray
+
+__all__ = ["FrameQuality", "band_contrast", "frame_quality", "self_intersects"]
+
+
+@dataclass(frozen=True)
+class FrameQuality:
+    """The quality of one tracked frame.
+
+    Attributes
+    ----------
+    confidence : float
+        In [0, 1]; see the module notes.
+    contrast : float
+        Inside/outside contrast as a fraction of the first frame's.
+    match : float
+        Patch correlation with the previous frame as a fraction of the
+        typical one (1 for the first frame).
+    ncc : float
+        The raw median patch correlation with the previous frame.
+    self_intersecting : bool
+    size_jump : float
+        Relative change of area / volume since the previous frame.
+    flagged : bool
+    reasons : tuple of str
+    """
+
+    confidence: float
+    contrast: float
+    match: float
+    ncc: float
+    self_intersecting: bool
+    size_jump: float
+    flagged: bool
+    reasons: tuple[str, ...]
+
+    def as_dict(self) -> dict[str, Any]:
+        """JSON-ready fields."""
+        return {
+            "confidence": round(self.confidence, 4),
+            "contrast": round(self.contrast, 4),
+            "match": round(self.match, 4),
+            "ncc": round(self.ncc, 4),
+            "self_intersecting": self.self_intersecting,
+            "size_jump": round(self.size_jump, 4),
+            "flagged": self.flagged,
+            "reasons": list(self.reasons),
+        }
+
+
+def _sample(image: FloatArray, affine: FloatArray, points: FloatArray) -> FloatArray:
+    from modalmotion.imaging.appearance import _sample as sample
+
+    return sample(image, affine, points)
+
+
+def band_contrast(
+    image: Any, affine: Any, nodes: Any, normals: Any, *, valid: Any = None
+) -> float:
+    """``(outside - inside) / spread``: medians over bands 1-3 mm along the normals.
+
+    ``spread`` is the 5-95 percentile range of the image (of its valid part).
+    """
+    img = np.asarray(image, dtype=np.float64)
+    a = np.asarray(affine, dtype=np.float64)
+    x = np.asarray(nodes, dtype=np.float64)
+    n = np.asarray(normals, dtype=np.float64)
+    depths = np.array([1.0, 2.0, 3.0])
+    out_pts = x[:, None, :] + depths[None, :, None] * n[:, None, :]
+    in_pts = x[:, None, :] - depths[None, :, None] * n[:, None, :]
+    outside = _sample(img, a, out_pts).ravel()
+    inside = _sample(img, a, in_pts).ravel()
+    if valid is not None:
+        v = np.asarray(valid, dtype=np.float64)
+        outside = outside[_sample(v, a, out_pts).ravel() > 0.99]
+        inside = inside[_sample(v, a, in_pts).ravel() > 0.99]
+        values = img[np.asarray(valid, dtype=bool)]
+    else:
+        values = img.ravel()
+    if outside.size == 0 or inside.size == 0 or values.size == 0:
+        return 0.0
+    lo, hi = np.percentile(values, [5, 95])
+    spread = float(hi - lo) if hi > lo else 1.0
+    return float((np.median(outside) - np.median(inside)) / spread)
+
+
+def _segments_cross(p: FloatArray) -> bool:
+    """Whether a closed 2D polygon ``(N, 2)`` has two non-adjacent crossing edges."""
+    n = len(p)
+    a, b = p, np.roll(p, -1, axis=0)
+    d = b - a
+    # orientation tests for every pair of edges (N^2, fine for contours)
+    rel_a = a[None, :, :] - a[:, None, :]  # a_j - a_i
+    rel_b = b[None, :, :] - a[:, None, :]
+    cross_i_a = d[:, None, 0] * rel_a[..., 1] - d[:, None, 1] * rel_a[..., 0]
+    cross_i_b = d[:, None, 0] * rel_b[..., 1] - d[:, None, 1] * rel_b[..., 0]
+    straddle = (cross_i_a * cross_i_b) < 0
+    both = straddle & straddle.T
+    idx = np.arange(n)
+    gap = np.abs(idx[:, None] - idx[None, :])
+    adjacent = (gap <= 1) | (gap == n - 1)
+    return bool(np.any(both & ~adjacent))
+
+
+def self_intersects(
+    shape: Any, reference: Any, *, fold_fraction: float = 0.005
+) -> bool:
+    """A contour whose segments cross, or a surface folded over itself.
+
+    ``shape`` and ``reference`` are the same kind of
+    :class:`~modalmotion.imaging.fit.DeformableShape`. A contour is tested
+    exactly (any two non-adjacent segments crossing). For a surface the
+    test is that faces whose normal turned against the reference's (folds)
+    cover more than ``fold_fraction`` of its area; the sliver faces at the
+    poles of a closed lattice surface, of zero area in the reference, are
+    left out, and so is a fold below that fraction (the surface is then
+    valid for volumes; the summary's ``self_intersecting`` stays the test
+    of record).
+    """
+    if hasattr(shape, "segments"):  # a contour: project on its plane
+        normal = np.asarray(shape.plane_normal, dtype=np.float64)
+        e1 = np.cross(normal, [1.0, 0.0, 0.0])
+        if np.linalg.norm(e1) < 1e-6:
+            e1 = np.cross(normal, [0.0, 1.0, 0.0])
+        e1 /= np.linalg.norm(e1)
+        e2 = np.cross(normal, e1)
+        x = np.asarray(shape.nodes)
+        return _segments_cross(np.column_stack((x @ e1, x @ e2)))
+    faces = np.asarray(shape.faces())
+
+    def face_normals(nodes: FloatArray) -> FloatArray:
+        v = nodes[faces]
+        return np.asarray(np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0]))
+
+    now = face_normals(np.asarray(shape.nodes))
+    ref = face_normals(np.asarray(reference.nodes))
+    # faces of (nearly) zero area at the poles have no orientation to lose
+    size_now = np.linalg.norm(now, axis=1)
+    size_ref = np.linalg.norm(ref, axis=1)
+    solid = (size_ref > 1e-3 * np.median(size_ref)) & (
+        size_now > 1e-3 * np.median(size_now)
+    )
+    folded = solid & (np.einsum("ij,ij->i", now, ref) < 0)
+    return bool(size_now[folded].sum() > fold_fraction * size_now.sum())
+
+
+def frame_quality(
+    *,
+    contrast: float,
+    contrast_first: float,
+    ncc: float | None,
+    ncc_history: Any,
+    intersecting: bool,
+    size: float,
+    size_before: float | None,
+    threshold: float = 0.5,
+    jump: float = 0.5,
+) -> FrameQuality:
+    """Combine the measures of one frame (see the module notes)."""
+    ratio_c = contrast / contrast_first if abs(contrast_first) > 1e-3 else 1.0
+    history = np.asarray(ncc_history, dtype=np.float64)
+    if ncc is None:
+        ratio_m, raw = 1.0, 1.0
+    else:
+        raw = float(ncc)
+        typical = float(np.median(history)) if history.size else raw
+        ratio_m = raw / typical if typical > 1e-3 else 1.0
+    confidence = float(np.clip(min(ratio_c, ratio_m), 0.0, 1.0))
+    change = abs(size / size_before - 1.0) if size_before else 0.0
+    reasons = []
+    if confidence < threshold:
+        reasons.append(
+            "low contrast inside/outside" if ratio_c <= ratio_m else "image mismatch"
+        )
+    if intersecting:
+        reasons.append("self-intersecting")
+    if change > jump:
+        reasons.append(f"size jump {100 * change:.0f} %")
+    return FrameQuality(
+        confidence=confidence,
+        contrast=float(ratio_c),
+        match=float(ratio_m),
+        ncc=raw,
+        self_intersecting=intersecting,
+        size_jump=float(change),
+        flagged=bool(reasons),
+        reasons=tuple(reasons),
+    )

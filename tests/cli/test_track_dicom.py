@@ -1,0 +1,85 @@
+"""``track`` on a multi-frame ultrasound DICOM with a polygon drawn in mm."""
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from clitools import run
+
+pytest.importorskip("pydicom")
+sys.path.insert(0, str(Path(__file__).parents[1] / "io"))
+from test_dicom import us_clip
+
+
+def beating_disc(frames=12, rows=80, cols=90, seed=0):
+    """A dark cavity of known radius in speckled tissue, inside a sector."""
+    rng = np.random.default_rng(seed)
+    r, c = np.mgrid[:rows, :cols]
+    radius = 14 + 4 * np.cos(2 * np.pi * np.arange(frames) / frames)
+    out = np.zeros((frames, rows, cols, 3), np.uint8)
+    tissue = 90 + 60 * rng.random((rows, cols))
+    for t in range(frames):
+        inside = np.hypot(r - 40, c - 45) < radius[t]
+        grey = np.where(inside, 15.0, tissue)
+        out[t] = np.stack([grey] * 3, -1).astype(np.uint8)
+    return out, radius
+
+
+def test_track_a_dicom_clip_from_a_polygon(tmp_path, capsys):
+    frames, radius = beating_disc()
+    clip = tmp_path / "clip.dcm"
+    us_clip(frames).save_as(clip, enforce_file_format=True)
+    # the clip's pixels are 0.4 x 0.5 mm (region calibration): draw in mm
+    psi = np.linspace(0, 2 * np.pi, 24, endpoint=False)
+    pts = [[0.4 * (45 + 17 * np.cos(a)), 0.5 * (40 + 17 * np.sin(a))] for a in psi]
+    (tmp_path / "lv0.json").write_text(json.dumps({"points": pts, "units": "mm"}))
+    code, out, err = run(
+        capsys,
+        "track",
+        str(clip),
+        "--contour",
+        str(tmp_path / "lv0.json"),
+        "--grid",
+        "32",
+        "--modes",
+        "12",
+        "--out",
+        str(tmp_path / "run"),
+    )
+    assert code == 0, err
+    summary = json.loads((tmp_path / "run" / "summary.json").read_text())
+    assert summary["source"]["calibration"] == "SequenceOfUltrasoundRegions"
+    assert summary["frame_times_s"][1] == pytest.approx(0.04)
+    assert len(summary["confidence"]) == 12
+    assert "reliability" in summary
+    assert "every frame passed" in out or "unreliable" in out
+    # against the known motion: each frame's area within 8 % of the disc's
+    true_area = np.pi * radius**2 * 0.4 * 0.5
+    areas = np.array(summary["areas_mm2"])
+    assert np.max(np.abs(areas / true_area - 1)) < 0.08, areas / true_area
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--contour", "missing.json"], "does not exist"),
+        (["--contour", "bad.json"], "not valid JSON"),
+        (["--contour", "few.json"], "3 to"),
+        (["--contour", "far.json"], "encloses no voxel centre"),
+    ],
+)
+def test_bad_polygons_are_refused_in_one_line(tmp_path, capsys, args, message):
+    frames, _ = beating_disc(frames=3)
+    clip = tmp_path / "clip.dcm"
+    us_clip(frames).save_as(clip, enforce_file_format=True)
+    (tmp_path / "bad.json").write_text("{[")
+    (tmp_path / "few.json").write_text("[[1, 2], [3, 4]]")
+    (tmp_path / "far.json").write_text("[[1e4, 1e4], [10005, 1e4], [1e4, 10005]]")
+    argv = [str(tmp_path / a) if a.endswith(".json") else a for a in args]
+    code, _, err = run(capsys, "track", str(clip), *argv, "--out", str(tmp_path / "o"))
+    assert code == 2
+    assert message in err
+    assert len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "o").exists()

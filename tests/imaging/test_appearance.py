@@ -1,0 +1,155 @@
+"""The appearance term (patch matching) and the tracking confidence."""
+
+import numpy as np
+import pytest
+import scipy.ndimage as ndi
+from numpy.testing import assert_allclose
+
+from modalmotion.imaging import heart_phantom, sphere_from_mask
+from modalmotion.imaging.appearance import appearance_map, patch_ncc
+from modalmotion.imaging.contour import LatticeContour, polygon_mask
+from modalmotion.imaging.pipeline import TrackingSettings, track
+from modalmotion.imaging.quality import frame_quality, self_intersects
+
+
+def texture(shape, seed):
+    rng = np.random.default_rng(seed)
+    return ndi.gaussian_filter(rng.standard_normal(shape), 1.5)
+
+
+def solve_translation(amap, nodes, iterations=8):
+    """Gauss-Newton on the appearance term alone, node by node."""
+    x = nodes.copy()
+    for _ in range(iterations):
+        a, b = amap.linear_force(x)  # rank 2 in a plane: hold z by a tiny spring
+        x = np.linalg.solve(a + 1e-6 * np.eye(3), (b + 1e-6 * x)[..., None])[..., 0]
+    return x
+
+
+@pytest.mark.parametrize("planar", [True, False], ids=["2D", "3D"])
+def test_patch_matching_recovers_a_known_shift(planar):
+    shape = (60, 60, 1) if planar else (40, 40, 40)
+    affine = np.diag([0.8, 0.8, 1.0 if planar else 1.2, 1.0])
+    affine[:3, 3] = [5.0, -3.0, 2.0]
+    base = texture(shape, 3)
+    shift_mm = np.array([1.1, -0.7, 0.0 if planar else 0.9])
+    shift_vox = shift_mm / np.diag(affine)[:3]
+    moved = ndi.shift(base, shift_vox, order=3, mode="nearest")
+    centre = affine[:3, :3] @ (np.array(shape) / 2) + affine[:3, 3]
+    rng = np.random.default_rng(0)
+    spread = np.array([8.0, 8.0, 0.0 if planar else 6.0])
+    nodes = centre + rng.uniform(-1, 1, (12, 3)) * spread
+    if planar:
+        nodes[:, 2] = affine[2, 3]
+    amap = appearance_map(base, affine, nodes, moved, affine, radius=3.0, sigma=0.5)
+    found = solve_translation(amap, nodes)
+    assert_allclose(found - nodes, np.broadcast_to(shift_mm, nodes.shape), atol=0.08)
+    assert np.all(amap.ncc(found) > 0.97)
+    assert np.median(amap.ncc(nodes)) < np.median(amap.ncc(found))
+
+
+def test_patch_ncc_is_one_for_affine_copies_and_zero_for_flat():
+    rng = np.random.default_rng(1)
+    a = rng.random((3, 20))
+    w = np.ones((3, 20))
+    assert_allclose(patch_ncc(a, 2 * a + 5, w), 1.0)
+    assert_allclose(patch_ncc(a, np.ones((3, 20)), w), 0.0)
+
+
+def test_samples_outside_the_valid_region_carry_no_weight():
+    shape = (40, 40, 1)
+    img = texture(shape, 4)
+    valid = np.zeros(shape, bool)
+    valid[:20] = True
+    nodes = np.array([[10.0, 20.0, 0.0], [30.0, 20.0, 0.0]])
+    amap = appearance_map(img, np.eye(4), nodes, img, np.eye(4), valid=valid)
+    assert amap.weights[0].sum() > 0
+    assert amap.weights[1].sum() == 0
+
+
+def test_contour_crossing_is_detected():
+    psi = 2 * np.pi * np.arange(16) / 16
+    circle = np.column_stack((10 * np.cos(psi), 10 * np.sin(psi), np.zeros(16)))
+    contour = LatticeContour(nodes=circle, plane_normal=np.array([0.0, 0.0, 1.0]))
+    assert not self_intersects(contour, contour)
+    bow = circle.copy()
+    bow[[3, 11]] = bow[[11, 3]]  # two nodes swapped across: the outline crosses
+    assert self_intersects(contour.with_nodes(bow), contour)
+
+
+def test_surface_fold_is_detected():
+    _, affine, mask0, _ = heart_phantom(size=32, frames=2, rng=0)
+    surface = sphere_from_mask(mask0, affine)
+    assert not self_intersects(surface, surface)
+    rings = surface.nodes.reshape(24, 48, 3).copy()
+    rings[8:16] = rings[8:16, ::-1]  # a band turned inside out (winding reversed)
+    x = rings.reshape(-1, 3)
+    assert self_intersects(surface.with_nodes(x), surface)
+
+
+def test_frame_quality_combines_the_measures():
+    ok = frame_quality(
+        contrast=0.5,
+        contrast_first=0.5,
+        ncc=0.8,
+        ncc_history=[0.8, 0.82],
+        intersecting=False,
+        size=100.0,
+        size_before=98.0,
+    )
+    assert not ok.flagged
+    assert ok.confidence == pytest.approx(0.5 / 0.5 * min(1.0, 0.8 / 0.81))
+    noise = frame_quality(
+        contrast=0.45,
+        contrast_first=0.5,
+        ncc=0.05,
+        ncc_history=[0.8, 0.82],
+        intersecting=False,
+        size=100.0,
+        size_before=98.0,
+    )
+    assert noise.flagged
+    assert noise.reasons == ("image mismatch",)
+    jump = frame_quality(
+        contrast=0.5,
+        contrast_first=0.5,
+        ncc=None,
+        ncc_history=[],
+        intersecting=True,
+        size=200.0,
+        size_before=100.0,
+    )
+    assert jump.reasons == ("self-intersecting", "size jump 100 %")
+
+
+@pytest.mark.slow
+def test_a_frame_of_noise_is_flagged_and_the_others_are_not():
+    frames = 8
+    images, affine, mask0, _ = heart_phantom(size=48, frames=frames, rng=0)
+    rng = np.random.default_rng(5)
+    images = images.copy()
+    images[..., 4] = rng.normal(images.mean(), images.std(), images.shape[:3])
+    reference = sphere_from_mask(mask0, affine)
+    out = list(
+        track(
+            (images[..., t] for t in range(frames)),
+            affine,
+            reference,
+            TrackingSettings(appearance=1.0),
+        )
+    )
+    flagged = [f.index for f in out if f.quality.flagged]
+    assert 4 in flagged
+    assert out[4].quality.confidence < 0.5
+    assert all(out[t].quality.confidence > 0.8 for t in (1, 2, 3))
+
+
+def test_polygon_mask_in_world_mm():
+    affine = np.diag([0.5, 0.5, 1.0, 1.0])
+    affine[:3, 3] = [10.0, 20.0, 0.0]
+    square = [[12.0, 22.0], [17.0, 22.0], [17.0, 27.0], [12.0, 27.0]]
+    mask = polygon_mask(square, (40, 40, 1), affine)
+    assert mask.shape == (40, 40, 1)
+    ij = np.argwhere(mask[:, :, 0])
+    assert ij.min(0).tolist() == [4, 4]
+    assert ij.max(0).tolist() == [14, 14] or ij.max(0).tolist() == [13, 13]
