@@ -82,7 +82,7 @@ def test_surface_fold_is_detected():
     surface = sphere_from_mask(mask0, affine)
     assert not self_intersects(surface, surface)
     rings = surface.nodes.reshape(24, 48, 3).copy()
-    rings[8:16] = rings[8:16, ::-1]  # a band turned inside out (winding reversed)
+    rings[4:20, [10, 11]] = rings[4:20, [11, 10]]  # a strip folded over itself
     x = rings.reshape(-1, 3)
     assert self_intersects(surface.with_nodes(x), surface)
 
@@ -116,10 +116,11 @@ def test_frame_quality_combines_the_measures():
         ncc=None,
         ncc_history=[],
         intersecting=True,
-        size=200.0,
+        size=300.0,
         size_before=100.0,
+        largest=300.0,
     )
-    assert jump.reasons == ("self-intersecting", "size jump 100 %")
+    assert jump.reasons == ("self-intersecting", "size jump 67 %")
 
 
 @pytest.mark.slow

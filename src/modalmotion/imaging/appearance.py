@@ -40,7 +40,13 @@ from modalmotion._typing import FloatArray
 from modalmotion.core._validate import as_positive
 from modalmotion.errors import InputError
 
-__all__ = ["AppearanceMap", "appearance_map", "patch_ncc"]
+__all__ = [
+    "AppearanceMap",
+    "MatchedTargets",
+    "appearance_map",
+    "block_match",
+    "patch_ncc",
+]
 
 
 def _offsets(affine: FloatArray, planar: bool, radius: float) -> FloatArray:
@@ -93,6 +99,9 @@ class AppearanceMap:
         The previous frame's patch of each node.
     scale : float
         Normaliser of ``A`` (median trace over the nodes at the start).
+    shift : ndarray, shape (N, 3), or None
+        Where each node's patch is centred relative to the node (mm): the
+        patches can sit in the wall beside a contour rather than on it.
     """
 
     image: FloatArray
@@ -102,9 +111,19 @@ class AppearanceMap:
     weights: FloatArray
     template: FloatArray
     scale: float
+    shift: FloatArray | None = None
 
-    def linear_force(self, points: Any) -> tuple[FloatArray, FloatArray]:
+    def _centre_offsets(self) -> FloatArray:
+        if self.shift is None:
+            return self.offsets[None]
+        return np.asarray(self.shift[:, None, :] + self.offsets[None])
+
+    def linear_force(
+        self, points: Any, normals: Any = None
+    ) -> tuple[FloatArray, FloatArray]:
         """The linearised matching force at the nodes, ``F(x) = b - A x``.
+
+        ``normals`` is unused (the term matches in every direction).
 
         Returns
         -------
@@ -114,7 +133,7 @@ class AppearanceMap:
         b : ndarray, shape (N, 3)
         """
         x = np.asarray(points, dtype=np.float64)
-        where = x[:, None, :] + self.offsets[None]
+        where = x[:, None, :] + self._centre_offsets()
         residual = _sample(self.image, self.affine, where) - self.template
         g = np.stack(
             [_sample(self.gradient[..., i], self.affine, where) for i in range(3)], -1
@@ -128,7 +147,7 @@ class AppearanceMap:
     def ncc(self, points: Any) -> FloatArray:
         """Weighted normalised cross-correlation ``(N,)`` of each node's patch."""
         x = np.asarray(points, dtype=np.float64)
-        where = x[:, None, :] + self.offsets[None]
+        where = x[:, None, :] + self._centre_offsets()
         return patch_ncc(
             _sample(self.image, self.affine, where), self.template, self.weights
         )
@@ -165,6 +184,7 @@ def appearance_map(
     sigma: float = 1.0,
     valid: Any = None,
     previous_valid: Any = None,
+    shift: Any = None,
 ) -> AppearanceMap:
     """The appearance term of one frame against the previous one.
 
@@ -184,6 +204,10 @@ def appearance_map(
     valid, previous_valid : array_like of bool, optional
         The frames' valid regions (an ultrasound sector); samples outside
         carry no weight.
+    shift : array_like, shape (N, 3), optional
+        Patch centres relative to the nodes (mm), for instance a few mm
+        along the outward normals, into the wall, whose speckle moves with
+        the tissue where the blood pool's does not.
     """
     r = as_positive("radius", radius)
     s = as_positive("sigma", sigma)
@@ -210,7 +234,12 @@ def appearance_map(
     gradient = grad_vox @ (a_cur[:3, :3] / spacing[None, :]).T
     offsets = _offsets(a_cur, planar, r)
     nodes = np.asarray(previous_nodes, dtype=np.float64)
-    where = nodes[:, None, :] + offsets[None]
+    centre = None if shift is None else np.asarray(shift, dtype=np.float64)
+    if centre is not None and centre.shape != nodes.shape:
+        raise InputError(f"shift of shape {centre.shape} must be {nodes.shape}")
+    where = nodes[:, None, :] + (
+        offsets[None] if centre is None else centre[:, None] + offsets[None]
+    )
     template = _sample(prev_s, a_prev, where)
     weights = np.broadcast_to(
         np.exp(-0.5 * (np.linalg.norm(offsets, axis=1) / (0.5 * r)) ** 2),
@@ -228,6 +257,7 @@ def appearance_map(
         weights=weights,
         template=template,
         scale=1.0,
+        shift=centre,
     )
     a, _ = result.linear_force(nodes)
     traces = np.trace(a, axis1=1, axis2=2)
@@ -240,4 +270,133 @@ def appearance_map(
         weights=weights,
         template=template,
         scale=scale,
+        shift=centre,
     )
+
+
+@dataclass(frozen=True, eq=False)
+class MatchedTargets:
+    """Block-matching result: where each node's patch went, and how surely.
+
+    Attributes
+    ----------
+    targets : ndarray, shape (N, 3)
+        Matched positions of the nodes (mm).
+    scores : ndarray, shape (N,)
+        Peak normalised cross-correlation of each match.
+    weights : ndarray, shape (N,)
+        ``max(score - floor, 0) / (1 - floor)``: matches below the floor
+        (0.3) do not pull.
+    """
+
+    targets: FloatArray
+    scores: FloatArray
+    weights: FloatArray
+
+    def linear_force(
+        self, points: Any, normals: Any = None
+    ) -> tuple[FloatArray, FloatArray]:
+        """Point-to-point pull toward the matched positions, ``F(x) = b - A x``."""
+        del points, normals  # the targets are fixed for the frame
+        a = self.weights[:, None, None] * np.eye(3)[None]
+        b = self.weights[:, None] * self.targets
+        return np.asarray(a), np.asarray(b)
+
+
+def block_match(
+    previous: Any,
+    previous_affine: Any,
+    previous_nodes: Any,
+    current: Any,
+    current_affine: Any,
+    *,
+    radius: float = 4.0,
+    search: float = 6.0,
+    sigma: float = 1.0,
+    shift: Any = None,
+    valid: Any = None,
+    floor: float = 0.3,
+) -> MatchedTargets:
+    """Match each node's patch of the previous frame in a search window of the current.
+
+    Normalised cross-correlation (``skimage.feature.match_template``) of a
+    patch of ``radius`` mm around each node (or around ``node + shift``)
+    over displacements up to ``search`` mm, on the current frame's voxel
+    grid, with a parabolic sub-voxel peak. Block matching captures motion
+    larger than a patch between frames (the mitral annulus moves 3-5 mm a
+    frame in early diastole at 30 frames a second), where a gradient
+    method (:func:`appearance_map`) only refines.
+
+    Returns
+    -------
+    MatchedTargets
+    """
+    from skimage.feature import match_template
+
+    r = as_positive("radius", radius)
+    reach = as_positive("search", search)
+    s = as_positive("sigma", sigma)
+    cur = np.asarray(current, dtype=np.float64)
+    prev = np.asarray(previous, dtype=np.float64)
+    a_cur = np.asarray(current_affine, dtype=np.float64)
+    a_prev = np.asarray(previous_affine, dtype=np.float64)
+    planar = cur.shape[2] == 1
+    smoothing = (s, s, 0.0) if planar else (s, s, s)
+    prev_s = ndi.gaussian_filter(prev, smoothing)
+    cur_s = ndi.gaussian_filter(cur, smoothing)
+    spacing = np.linalg.norm(a_cur[:3, :3], axis=0)
+    half = np.maximum(np.ceil(r / spacing).astype(int), 1)
+    room = np.maximum(np.ceil(reach / spacing).astype(int), 1)
+    if planar:
+        half[2] = room[2] = 0
+    axes_t = [np.arange(-h, h + 1) for h in half]
+    axes_s = [np.arange(-h - m, h + m + 1) for h, m in zip(half, room, strict=True)]
+    grid_t = np.stack(np.meshgrid(*axes_t, indexing="ij"), -1).reshape(-1, 3)
+    grid_s = np.stack(np.meshgrid(*axes_s, indexing="ij"), -1).reshape(-1, 3)
+    steps = a_cur[:3, :3]
+    nodes = np.asarray(previous_nodes, dtype=np.float64)
+    centres = nodes if shift is None else nodes + np.asarray(shift, dtype=np.float64)
+    shape_t = tuple(len(v) for v in axes_t)
+    shape_s = tuple(len(v) for v in axes_s)
+    templates = _sample(prev_s, a_prev, centres[:, None, :] + grid_t @ steps.T)
+    windows = _sample(cur_s, a_cur, centres[:, None, :] + grid_s @ steps.T)
+    mask = None
+    if valid is not None:
+        v = np.asarray(valid, dtype=np.float64)
+        mask = _sample(v, a_cur, centres[:, None, :] + grid_s @ steps.T) > 0.99
+    targets = nodes.copy()
+    scores = np.zeros(len(nodes))
+    keep = [i for i in range(3) if shape_t[i] > 1]
+    for i in range(len(nodes)):
+        window = windows[i].reshape(shape_s)
+        if mask is not None and not mask[i].reshape(shape_s).all():
+            window = np.where(mask[i].reshape(shape_s), window, window.mean())
+        tmpl = templates[i].reshape(shape_t)
+        if np.ptp(tmpl) <= 0:
+            continue
+        score = match_template(  # type: ignore[no-untyped-call]
+            window.reshape([shape_s[k] for k in keep]),
+            tmpl.reshape([shape_t[k] for k in keep]),
+        )
+        peak = np.unravel_index(int(np.argmax(score)), score.shape)
+        offset = np.zeros(3)
+        for axis, k in enumerate(keep):
+            j = peak[axis]
+            sub = 0.0
+            if 0 < j < score.shape[axis] - 1:
+                lo = list(peak)
+                hi = list(peak)
+                lo[axis] -= 1
+                hi[axis] += 1
+                f0, f1, f2 = score[tuple(lo)], score[peak], score[tuple(hi)]
+                curve = f0 - 2 * f1 + f2
+                sub = (
+                    float(np.clip(0.5 * (f0 - f2) / curve, -0.5, 0.5))
+                    if curve < 0
+                    else 0.0
+                )
+            offset[k] = j - room[k] + sub
+        targets[i] = nodes[i] + steps @ offset
+        scores[i] = float(score[peak])
+    weights = np.clip((scores - floor) / (1.0 - floor), 0.0, 1.0)
+    return MatchedTargets(targets=targets, scores=scores, weights=weights)

@@ -24,7 +24,13 @@ from modalmotion.errors import InputError
 from modalmotion.imaging._masks import as_region
 from modalmotion.imaging.surface import _cast
 
-__all__ = ["LatticeContour", "contour_from_mask", "polygon_mask", "slice_mask"]
+__all__ = [
+    "LatticeContour",
+    "contour_from_mask",
+    "contour_from_polygon",
+    "polygon_mask",
+    "slice_mask",
+]
 
 
 @dataclass(frozen=True, eq=False)
@@ -37,10 +43,19 @@ class LatticeContour:
         World positions (mm), counter-clockwise about ``plane_normal``.
     plane_normal : ndarray, shape (3,)
         Unit normal of the image plane (world axes).
+    support : ndarray, shape (N,), or None
+        Weight of the image forces at each node, in [0, 1] (None: 1
+        everywhere). Nodes of weight 0 are carried by the model alone: the
+        valve plane of a ventricle, closed by a straight line between the
+        mitral hinge points (ASE), whose nodes follow the hinges (the
+        springs' zero-rest-length displacements interpolate linearly between
+        supported nodes) instead of leaking into the atrium when the valve
+        opens.
     """
 
     nodes: FloatArray
     plane_normal: FloatArray
+    support: FloatArray | None = None
 
     def __post_init__(self) -> None:
         """Check the shapes and make the nodes read-only."""
@@ -49,6 +64,14 @@ class LatticeContour:
                 f"contour nodes of shape {self.nodes.shape} must be (N >= 3, 3)"
             )
         self.nodes.flags.writeable = False
+        if self.support is not None:
+            w = np.asarray(self.support, dtype=np.float64)
+            if w.shape != (len(self.nodes),) or not np.all((w >= 0) & (w <= 1)):
+                raise InputError(
+                    f"support of shape {w.shape} must be {len(self.nodes)} weights "
+                    "in [0, 1]"
+                )
+            object.__setattr__(self, "support", w)
 
     @property
     def lattice(self) -> Lattice:
@@ -58,7 +81,9 @@ class LatticeContour:
     def with_nodes(self, nodes: Any) -> LatticeContour:
         """The same contour with other node positions ``(N, 3)`` mm."""
         return LatticeContour(
-            nodes=np.asarray(nodes, dtype=np.float64), plane_normal=self.plane_normal
+            nodes=np.asarray(nodes, dtype=np.float64),
+            plane_normal=self.plane_normal,
+            support=self.support,
         )
 
     def segments(self) -> IntArray:
@@ -85,6 +110,104 @@ class LatticeContour:
         return float(
             np.linalg.norm(np.roll(self.nodes, -1, axis=0) - self.nodes, axis=1).sum()
         )
+
+
+def _plane_frame(affine: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """In-plane unit axes ``e1, e2`` and the unit normal of a 2D image's affine."""
+    e1 = affine[:3, 0] / np.linalg.norm(affine[:3, 0])
+    normal = np.cross(affine[:3, 0], affine[:3, 1])
+    normal /= np.linalg.norm(normal)
+    return e1, np.cross(normal, e1), normal
+
+
+def _resample(path: FloatArray, count: int, *, closed: bool) -> FloatArray:
+    """``count`` points at equal arc length along a polyline (closed: a loop)."""
+    pts = np.vstack((path, path[:1])) if closed else path
+    seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+    arc = np.concatenate(([0.0], np.cumsum(seg)))
+    where = (
+        np.linspace(0.0, arc[-1], count, endpoint=False)
+        if closed
+        else np.linspace(0.0, arc[-1], count)
+    )
+    return np.column_stack([np.interp(where, arc, pts[:, i]) for i in range(3)])
+
+
+def contour_from_polygon(
+    points: Any,
+    affine: Any,
+    *,
+    n_nodes: int = 64,
+    valve_plane: bool = False,
+) -> LatticeContour:
+    """A closed contour along a polygon drawn in world mm, at equal arc length.
+
+    Parameters
+    ----------
+    points : array_like, shape (K, 2) or (K, 3)
+        The polygon's vertices (mm) in order (either direction), ``K >= 3``;
+        ``(x, y)`` lie in the image plane of ``affine`` (a third coordinate,
+        if given, is replaced by the plane's).
+    affine : array_like, shape (4, 4)
+        Voxel to world (mm) of the 2D image.
+    n_nodes : int, default 64
+        Contour nodes.
+    valve_plane : bool, default False
+        The segment from the last vertex back to the first is a ventricle's
+        valve plane (ASE: a straight line between the mitral hinge points):
+        the hinges become nodes, and the nodes between them get support 0
+        (see :class:`LatticeContour`).
+
+    Returns
+    -------
+    LatticeContour
+        Counter-clockwise about the image plane's normal.
+    """
+    a = np.asarray(affine, dtype=np.float64)
+    if a.shape != (4, 4):
+        raise InputError(f"affine of shape {a.shape} must be 4x4")
+    pts = np.asarray(points, dtype=np.float64)
+    if pts.ndim != 2 or pts.shape[1] not in (2, 3) or len(pts) < 3:
+        raise InputError(
+            f"polygon of shape {pts.shape} must be (K, 2) or (K, 3) points, K >= 3"
+        )
+    if not np.all(np.isfinite(pts)):
+        raise InputError("polygon has NaN or infinite coordinates")
+    n = as_count("n_nodes", n_nodes, low=6)
+    e1, e2, normal = _plane_frame(a)
+    origin = a[:3, 3]
+    flat = pts[:, :2]
+    # world (x, y) of the plane -> 3D points in the plane through the origin
+    world = np.column_stack((flat, np.zeros(len(flat))))
+    world = world - ((world - origin) @ normal)[:, None] * normal
+    uv = np.column_stack(((world - origin) @ e1, (world - origin) @ e2))
+    signed = 0.5 * float(
+        np.sum(uv[:, 0] * np.roll(uv[:, 1], -1) - uv[:, 1] * np.roll(uv[:, 0], -1))
+    )
+    if abs(signed) < 1e-9:
+        raise InputError("polygon encloses no area")
+    if not valve_plane:
+        nodes = _resample(world, n, closed=True)
+        if signed < 0:
+            nodes = nodes[::-1]
+        return LatticeContour(nodes=nodes, plane_normal=normal)
+    wall = world if signed > 0 else world[::-1]
+    # counter-clockwise: the wall from one hinge to the other, then the base
+    seg = np.linalg.norm(np.diff(wall, axis=0), axis=1).sum()
+    base = float(np.linalg.norm(wall[0] - wall[-1]))
+    n_base = max(1, round(float(n * base / (seg + base))) - 1)  # interior base nodes
+    n_wall = n - n_base
+    if n_wall < 4:
+        raise InputError(
+            f"n_nodes={n} leaves {n_wall} nodes on the wall; give more nodes"
+        )
+    wall_nodes = _resample(wall, n_wall, closed=False)
+    steps = np.linspace(0.0, 1.0, n_base + 2)[1:-1, None]
+    base_nodes = wall[-1] + steps * (wall[0] - wall[-1])
+    support = np.concatenate((np.ones(n_wall), np.zeros(n_base)))
+    return LatticeContour(
+        nodes=np.vstack((wall_nodes, base_nodes)), plane_normal=normal, support=support
+    )
 
 
 def polygon_mask(points: Any, shape: Any, affine: Any) -> BoolArray:

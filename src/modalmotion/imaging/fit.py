@@ -34,7 +34,7 @@ motion of the same material node from the reference frame.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any, Literal, Protocol
 
@@ -48,18 +48,28 @@ from modalmotion._typing import FloatArray
 from modalmotion.core import Lattice, ModeSet
 from modalmotion.core._validate import as_count, as_non_negative, as_positive
 from modalmotion.errors import InputError
-from modalmotion.imaging.appearance import AppearanceMap
 from modalmotion.imaging.edges import EdgeMap
 from modalmotion.imaging.surface import LatticeSurface
 
 __all__ = [
     "DeformableShape",
     "FitResult",
+    "ForceTerm",
     "fit_surface",
     "stiff_lattice",
     "surface_normals",
     "track_surface",
 ]
+
+
+class ForceTerm(Protocol):
+    """An image force linear near the current nodes, ``F(x) = b - A x``."""
+
+    def linear_force(
+        self, points: Any, normals: Any = None
+    ) -> tuple[FloatArray, FloatArray]:
+        """``A (N, 3, 3)`` and ``b (N, 3)`` at the points (mm) with their normals."""
+        ...
 
 
 class DeformableShape(Protocol):
@@ -138,8 +148,7 @@ def fit_surface(
     polarity: Literal["any", "along", "against"] = "any",
     metric: Literal["auto", "point", "plane"] = "auto",
     model: Literal["modal", "nodal"] = "modal",
-    appearance: AppearanceMap | None = None,
-    appearance_weight: float = 1.0,
+    terms: Sequence[tuple[float, ForceTerm]] = (),
 ) -> FitResult:
     """Fit ``X0 + Phi q`` to the edges of one image.
 
@@ -174,12 +183,11 @@ def fit_surface(
         nodal model for comparison, every node free (all ``N`` modes), each
         step a sparse solve with ``k K`` (``modes`` and ``n_modes`` unused;
         ``amplitudes`` and ``q0`` are then the nodal displacements ``(N, 3)``).
-    appearance : AppearanceMap, optional
-        The patch-matching term against the previous frame
-        (:func:`~modalmotion.imaging.appearance.appearance_map`), added to the
-        edge force with weight ``appearance_weight``.
-    appearance_weight : float, default 1.0
-        Its weight relative to the edge force (0: edges only).
+    terms : sequence of (weight, ForceTerm)
+        Further image forces added to the edge force with these weights:
+        the patch matching against the previous frame
+        (:func:`~modalmotion.imaging.appearance.appearance_map`), the
+        inside/outside region term (:mod:`~modalmotion.imaging.region`).
 
     Returns
     -------
@@ -189,7 +197,8 @@ def fit_surface(
     alpha = as_positive("relaxation", relaxation)
     iters = as_count("max_iterations", max_iterations)
     tolerance = as_positive("tol", tol)
-    w_app = as_non_negative("appearance_weight", appearance_weight)
+    extra = [(as_non_negative("term weight", w), term) for w, term in terms]
+    extra = [(w, term) for w, term in extra if w > 0]
     if model not in ("modal", "nodal"):
         raise InputError(f"model={model!r} must be modal or nodal")
     kind: Literal["point", "plane"]
@@ -246,8 +255,7 @@ def fit_surface(
             alpha,
             iters,
             tolerance,
-            appearance if w_app > 0 else None,
-            w_app,
+            extra,
         )
     x = positions(c)
     dist = float(np.linalg.norm(edges.force(x, metric=kind), axis=1).mean())
@@ -271,8 +279,7 @@ def _iterate(
     alpha: float,
     iters: int,
     tolerance: float,
-    appearance: AppearanceMap | None = None,
-    appearance_weight: float = 0.0,
+    extra: Sequence[tuple[float, ForceTerm]] = (),
 ) -> tuple[FloatArray, int, bool]:
     """The damped Gauss-Newton iterations of :func:`fit_surface`.
 
@@ -281,6 +288,7 @@ def _iterate(
     and ``step(A, b, damping, c)`` the solution of the damped linear problem.
     """
     n = reference.nodes.shape[0]
+    support = getattr(reference, "support", None)
     damping = alpha
     previous = math.inf
     converged = False
@@ -288,13 +296,16 @@ def _iterate(
     for it in range(1, iters + 1):  # noqa: B007 - the count is reported
         x = positions(c)
         normals = None
-        if polarity != "any":
+        if polarity != "any" or extra:
             normals = reference.with_nodes(x).normals()
         a, b = edges.linear_force(x, normals=normals, polarity=polarity, metric=metric)
-        if appearance is not None:
-            a_app, b_app = appearance.linear_force(x)
-            a = a + appearance_weight * a_app
-            b = b + appearance_weight * b_app
+        for weight, term in extra:
+            a_t, b_t = term.linear_force(x, normals)
+            a = a + weight * a_t
+            b = b + weight * b_t
+        if support is not None:  # nodes carried by the model alone
+            a = a * support[:, None, None]
+            b = b * support[:, None]
         c_new = step(a, b, damping, c)
         change = float(np.linalg.norm(c_new - c)) / math.sqrt(n)
         c = c_new

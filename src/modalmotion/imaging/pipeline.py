@@ -23,11 +23,12 @@ from modalmotion._typing import FloatArray
 from modalmotion.core import ModeSet
 from modalmotion.core._validate import as_count, as_non_negative, as_positive
 from modalmotion.errors import InputError
-from modalmotion.imaging.appearance import appearance_map
+from modalmotion.imaging.appearance import appearance_map, block_match
 from modalmotion.imaging.edges import EdgeMap, _spacing, canny_edges, edge_map
 from modalmotion.imaging.fit import (
     DeformableShape,
     FitResult,
+    ForceTerm,
     fit_surface,
     stiff_lattice,
 )
@@ -37,6 +38,7 @@ from modalmotion.imaging.quality import (
     frame_quality,
     self_intersects,
 )
+from modalmotion.imaging.region import RegionModel, learn_region
 
 __all__ = [
     "TrackedFrame",
@@ -91,6 +93,27 @@ class TrackingSettings:
         it is not yet the default.
     patch_radius : float
         Radius (mm) of the appearance patches.
+    patch_offset : float
+        Patch centres this far (mm) along the outward normals from the nodes
+        (into the wall: its speckle moves with the tissue, the blood's does
+        not); 0 centres them on the nodes.
+    fit_first : bool
+        Fit the first frame too (the default: the mask's outline moves to the
+        image's edges), or take the outline of the given mask or contour as
+        the first frame's result (a segmentation drawn by hand is the
+        reference; edges of a real image pull it astray).
+    region : float
+        Weight of the region term (where the inside's intensity, learned on
+        the first frame, turns into the wall's along each normal,
+        :mod:`~modalmotion.imaging.region`); 0 (the default) leaves it out.
+    region_reach : float
+        Half-length (mm) of the profiles it searches.
+    matching : float
+        Weight of the block-matching term (each node's patch found in a
+        window of ``search`` mm of the current frame,
+        :func:`~modalmotion.imaging.appearance.block_match`); 0 leaves it out.
+    search : float
+        Half-width (mm) of the block-matching window.
     relaxation, model, max_iterations, tol
         See :func:`~modalmotion.imaging.fit.fit_surface` (``model="nodal"``:
         the nodal model, every node free, for comparison).
@@ -109,6 +132,12 @@ class TrackingSettings:
     levels: int = 1
     appearance: float = 0.0
     patch_radius: float = 4.0
+    patch_offset: float = 0.0
+    fit_first: bool = True
+    region: float = 0.0
+    region_reach: float = 5.0
+    matching: float = 0.0
+    search: float = 6.0
     max_iterations: int = 200
     tol: float = 1e-3
 
@@ -120,6 +149,10 @@ class TrackingSettings:
         as_count("levels", self.levels, high=4)
         as_non_negative("appearance", self.appearance)
         as_positive("patch_radius", self.patch_radius)
+        as_non_negative("region", self.region)
+        as_positive("region_reach", self.region_reach)
+        as_non_negative("matching", self.matching)
+        as_positive("search", self.search)
         if self.margin is not None:
             as_positive("margin", self.margin)
 
@@ -238,6 +271,22 @@ class TrackedFrame:
     quality: FrameQuality
 
 
+def _as_given(
+    reference: DeformableShape, forces: EdgeMap, q: Any, s: TrackingSettings
+) -> FitResult:
+    """The reference itself as the first frame's result (``fit_first=False``)."""
+    shape = (reference.nodes.shape[0] if s.model == "nodal" else s.n_modes, 3)
+    nodes = reference.nodes
+    distance = float(np.linalg.norm(forces.force(nodes), axis=1).mean())
+    return FitResult(
+        surface=reference.with_nodes(nodes),
+        amplitudes=np.zeros(shape) if q is None else np.asarray(q),
+        iterations=0,
+        converged=True,
+        mean_distance=distance,
+    )
+
+
 def track(
     frames: Iterable[Any],
     affine: Any,
@@ -294,10 +343,12 @@ def track(
     q = None
     current = reference.nodes
     mask = None if valid is None else np.asarray(valid, dtype=bool)
-    previous: tuple[FloatArray, FloatArray, Any, FloatArray] | None = None
+    previous: tuple[FloatArray, FloatArray, Any, tuple[Any, Any]] | None = None
     history: list[float] = []
     contrast_first = 0.0
     size_before = None
+    largest = 0.0
+    region: RegionModel | None = None
     for t, frame in enumerate(frames):
         t0 = time.perf_counter()
         image = np.asarray(frame, dtype=np.float64)
@@ -324,30 +375,55 @@ def track(
             pyramid.append((coarse, coarse_affine, coarse_valid))
         t_forces, t_fit = time.perf_counter() - t0, 0.0
         matcher = None
-        if previous is not None:
+        if previous is not None:  # the match is also the quality's evidence
             matcher = appearance_map(
                 previous[0],
                 previous[1],
-                previous[3],
+                previous[3][0],
                 image,
                 level_affine,
                 radius=s.patch_radius,
                 valid=crop_valid,
                 previous_valid=previous[2],
+                shift=None if s.patch_offset == 0 else s.patch_offset * previous[3][1],
+            )
+        matched = None
+        if previous is not None and s.matching > 0:
+            matched = block_match(
+                previous[0],
+                previous[1],
+                previous[3][0],
+                image,
+                level_affine,
+                radius=s.patch_radius,
+                search=s.search,
+                valid=crop_valid,
+                shift=None if s.patch_offset == 0 else s.patch_offset * previous[3][1],
             )
         for k, (level_image, lev_affine, lev_valid) in enumerate(reversed(pyramid)):
             t0 = time.perf_counter()
             forces = image_forces(level_image, lev_affine, s, valid=lev_valid)
             t1 = time.perf_counter()
             finest = k == len(pyramid) - 1
-            fit = fit_surface(
-                reference,
-                forces,
-                q0=q,
-                appearance=matcher if finest and s.appearance > 0 else None,
-                appearance_weight=s.appearance,
-                **options,  # type: ignore[arg-type]
-            )
+            terms: list[tuple[float, ForceTerm]] = []
+            if finest and matcher is not None and s.appearance > 0:
+                terms.append((s.appearance, matcher))
+            if finest and matched is not None:
+                terms.append((s.matching, matched))
+            if finest and region is not None:
+                terms.append(
+                    (s.region, region.bind(image, level_affine, valid=crop_valid))
+                )
+            if t == 0 and not s.fit_first:
+                fit = _as_given(reference, forces, q, s)
+            else:
+                fit = fit_surface(
+                    reference,
+                    forces,
+                    q0=q,
+                    terms=terms,
+                    **options,  # type: ignore[arg-type]
+                )
             t2 = time.perf_counter()
             t_forces += t1 - t0
             t_fit += t2 - t1
@@ -360,6 +436,15 @@ def track(
         )
         if t == 0:
             contrast_first = contrast
+            if s.region > 0:
+                region = learn_region(
+                    full[0],
+                    full[1],
+                    current,
+                    shape.normals(),
+                    reach=s.region_reach,
+                    valid=crop_valid,
+                )
         ncc = None
         if matcher is not None:
             ncc = float(np.median(matcher.ncc(current)))
@@ -371,11 +456,13 @@ def track(
             intersecting=self_intersects(shape, reference),
             size=size,
             size_before=size_before,
+            largest=max(largest, size),
         )
+        largest = max(largest, size)
         if ncc is not None and not quality.flagged:
             history.append(ncc)
         size_before = size
-        previous = (full[0], full[1], crop_valid, current)
+        previous = (full[0], full[1], crop_valid, (current, shape.normals()))
         yield TrackedFrame(
             index=t,
             fit=fit,

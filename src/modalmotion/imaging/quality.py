@@ -15,9 +15,10 @@ lost contour breaks:
 - **self-intersection**: a contour whose segments cross, or a surface with
   faces turned inside out against the reference over more than 0.5 % of
   its area; never reported as fine;
-- **size jump**: the area or volume changing by more than ``jump`` (50 %)
-  from one frame to the next (a heart imaged at 10 frames a cycle changes
-  by about 30 % between frames, at 30 frames a second by under 10 %).
+- **size jump**: the area or volume changing from one frame to the next by
+  more than ``jump`` (50 %) of the largest size seen so far (a heart imaged
+  at 10 frames a cycle changes by up to about 25 % of its ED size between
+  frames, at 30 frames a second by under 10 %).
 
 ``confidence = clip(min(contrast, match), 0, 1)``; a frame is flagged when
 it is below ``threshold`` (0.5), self-intersects or jumps.
@@ -52,7 +53,8 @@ class FrameQuality:
         The raw median patch correlation with the previous frame.
     self_intersecting : bool
     size_jump : float
-        Relative change of area / volume since the previous frame.
+        Change of area / volume since the previous frame, relative to the
+        largest so far.
     flagged : bool
     reasons : tuple of str
     """
@@ -142,12 +144,11 @@ def self_intersects(
     ``shape`` and ``reference`` are the same kind of
     :class:`~modalmotion.imaging.fit.DeformableShape`. A contour is tested
     exactly (any two non-adjacent segments crossing). For a surface the
-    test is that faces whose normal turned against the reference's (folds)
-    cover more than ``fold_fraction`` of its area; the sliver faces at the
-    poles of a closed lattice surface, of zero area in the reference, are
-    left out, and so is a fold below that fraction (the surface is then
-    valid for volumes; the summary's ``self_intersecting`` stays the test
-    of record).
+    test is local: faces whose normal points against the mean normal of
+    their three vertices (a fold) cover more than ``fold_fraction`` of its
+    area (sliver faces at the poles of a closed lattice surface, of zero
+    area, are left out). ``reference`` is kept for the protocol (the test
+    needs no reference frame, so large rotations are no folds).
     """
     if hasattr(shape, "segments"):  # a contour: project on its plane
         normal = np.asarray(shape.plane_normal, dtype=np.float64)
@@ -159,21 +160,15 @@ def self_intersects(
         x = np.asarray(shape.nodes)
         return _segments_cross(np.column_stack((x @ e1, x @ e2)))
     faces = np.asarray(shape.faces())
-
-    def face_normals(nodes: FloatArray) -> FloatArray:
-        v = nodes[faces]
-        return np.asarray(np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0]))
-
-    now = face_normals(np.asarray(shape.nodes))
-    ref = face_normals(np.asarray(reference.nodes))
+    x = np.asarray(shape.nodes)
+    v = x[faces]
+    face_normals = np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0])
+    vertex_normals = np.asarray(shape.normals())[faces].sum(axis=1)
+    size = np.linalg.norm(face_normals, axis=1)
     # faces of (nearly) zero area at the poles have no orientation to lose
-    size_now = np.linalg.norm(now, axis=1)
-    size_ref = np.linalg.norm(ref, axis=1)
-    solid = (size_ref > 1e-3 * np.median(size_ref)) & (
-        size_now > 1e-3 * np.median(size_now)
-    )
-    folded = solid & (np.einsum("ij,ij->i", now, ref) < 0)
-    return bool(size_now[folded].sum() > fold_fraction * size_now.sum())
+    solid = size > 1e-3 * np.median(size)
+    folded = solid & (np.einsum("ij,ij->i", face_normals, vertex_normals) < 0)
+    return bool(size[folded].sum() > fold_fraction * size.sum())
 
 
 def frame_quality(
@@ -185,6 +180,7 @@ def frame_quality(
     intersecting: bool,
     size: float,
     size_before: float | None,
+    largest: float | None = None,
     threshold: float = 0.5,
     jump: float = 0.5,
 ) -> FrameQuality:
@@ -198,7 +194,7 @@ def frame_quality(
         typical = float(np.median(history)) if history.size else raw
         ratio_m = raw / typical if typical > 1e-3 else 1.0
     confidence = float(np.clip(min(ratio_c, ratio_m), 0.0, 1.0))
-    change = abs(size / size_before - 1.0) if size_before else 0.0
+    change = abs(size - size_before) / largest if size_before and largest else 0.0
     reasons = []
     if confidence < threshold:
         reasons.append(

@@ -1,0 +1,137 @@
+"""Cardiac cycles, Dice, the region term, block matching, valve-plane contours."""
+
+import numpy as np
+import pytest
+import scipy.ndimage as ndi
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from numpy.testing import assert_allclose
+
+from modalmotion import InputError
+from modalmotion.imaging.appearance import block_match
+from modalmotion.imaging.contour import contour_from_polygon, polygon_mask
+from modalmotion.imaging.cycles import cardiac_cycle, dice
+from modalmotion.imaging.region import learn_region
+
+
+@given(
+    period=st.floats(0.5, 1.2),
+    phase=st.floats(0.0, 1.0),
+    rate=st.floats(20.0, 50.0),
+    seed=st.integers(0, 1000),
+)
+@settings(max_examples=30, deadline=None)
+def test_cycle_finds_the_period_and_the_ed_es_frames(period, phase, rate, seed):
+    # a skewed beat (fast systole, slow filling) with noise and uneven frame times
+    rng = np.random.default_rng(seed)
+    t = np.cumsum(rng.uniform(0.8, 1.2, int(4.5 * period * rate)) / rate)
+    u = ((t / period) + phase) % 1.0
+    clean = np.where(
+        u < 0.35, 1 - 0.5 * np.sin(np.pi * u / 0.7), 0.5 + 0.5 * (u - 0.35) / 0.65
+    )
+    size = 100 * clean * (1 + 0.005 * rng.standard_normal(len(t)))
+    cycle = cardiac_cycle(size, t)
+    assert cycle.period == pytest.approx(period, rel=0.1)
+    assert len(cycle.beats) >= 3
+    # the longest frame step in cycles, and what 0.5 % noise moves a peak by
+    frame = 1.25 / (period * rate) + 0.02
+    for beat in cycle.beats:
+        # ED where the beat starts (u = 0), ES at u = 0.35, to a frame
+        assert min(u[beat.ed], 1 - u[beat.ed]) < frame
+        assert abs(u[beat.es] - 0.35) < frame
+        truth = 100 * (1 - clean[beat.es] / clean[beat.ed])
+        assert beat.change_percent == pytest.approx(truth, abs=1.5)
+        assert truth > 40
+
+
+def test_cycle_bad_input():
+    with pytest.raises(InputError, match="increase"):
+        cardiac_cycle([1, 2, 3, 4], [0, 1, 1, 2])
+    with pytest.raises(InputError, match="finite"):
+        cardiac_cycle([1, 2, np.nan, 4], [0, 1, 2, 3])
+
+
+def test_dice():
+    a = np.zeros((10, 10), bool)
+    b = np.zeros((10, 10), bool)
+    a[:5] = True
+    b[2:7] = True
+    assert dice(a, b) == pytest.approx(2 * 30 / 100)
+    assert dice(a, a) == 1.0
+    assert dice(np.zeros(3, bool), np.zeros(3, bool)) == 1.0
+
+
+def _disc_image(radius_mm, dark_inside=True, seed=0, spacing=0.5):
+    rng = np.random.default_rng(seed)
+    n = 100
+    xy = (np.mgrid[:n, :n] - n / 2) * spacing
+    inside = np.hypot(*xy) < radius_mm
+    tissue = 100 + 20 * rng.standard_normal((n, n))
+    blood = 20 + 10 * rng.standard_normal((n, n))
+    img = np.where(inside == dark_inside, blood, tissue)
+    affine = np.diag([spacing, spacing, 1.0, 1.0])
+    affine[:2, 3] = -n / 2 * spacing
+    return img[:, :, None], affine
+
+
+@pytest.mark.parametrize(
+    "dark_inside", [True, False], ids=["dark-blood", "bright-blood"]
+)
+def test_region_term_finds_the_boundary_along_the_normals(dark_inside):
+    img, affine = _disc_image(12.0, dark_inside)
+    psi = np.linspace(0, 2 * np.pi, 32, endpoint=False)
+    normals = np.column_stack((np.cos(psi), np.sin(psi), np.zeros(32)))
+    model = learn_region(img, affine, 12.0 * normals, normals)
+    assert model.separation > 3
+    force = model.bind(img, affine)
+    for start in (9.5, 14.0):  # inside and outside the true boundary
+        split, weight = force.targets(start * normals, normals)
+        assert_allclose(start + split, 12.0, atol=0.6)
+        assert np.all(weight > 0.3)
+    # a flat image gives no evidence and no pull
+    flat = force.model.bind(np.full_like(img, 60.0), affine)
+    _, weight = flat.targets(12.0 * normals, normals)
+    assert np.all(weight < 0.05)
+
+
+def test_block_match_captures_a_shift_larger_than_the_patch():
+    rng = np.random.default_rng(2)
+    base = ndi.gaussian_filter(rng.standard_normal((80, 80, 1)), (1.5, 1.5, 0))
+    affine = np.diag([0.5, 0.5, 1.0, 1.0])
+    shift_mm = np.array([2.6, -1.9, 0.0])  # over 5 pixels, beyond a 2 mm patch
+    moved = ndi.shift(base, shift_mm / 0.5, order=3, mode="nearest")
+    nodes = np.column_stack((rng.uniform(12, 28, (10, 2)), np.zeros(10)))
+    found = block_match(base, affine, nodes, moved, affine, radius=2.0, search=4.0)
+    assert_allclose(
+        found.targets - nodes, np.broadcast_to(shift_mm, nodes.shape), atol=0.15
+    )
+    assert np.all(found.scores > 0.9)
+    assert np.all(found.weights > 0.8)
+
+
+def test_valve_plane_contour_has_hinges_and_an_unsupported_base():
+    affine = np.eye(4)
+    wall = [[10, 0], [5, 10], [0, 20], [-5, 10], [-10, 0]]  # hinge, ..., hinge
+    contour = contour_from_polygon(wall, affine, n_nodes=40, valve_plane=True)
+    x = contour.nodes
+    support = contour.support
+    assert support is not None
+    base = x[support == 0]
+    assert len(base) > 3
+    assert_allclose(base[:, 1], 0.0, atol=1e-12)  # on the straight hinge line
+    assert np.all(np.abs(base[:, 0]) < 10)
+    hinges = x[support == 1][[0, -1]]
+    assert_allclose(np.sort(hinges[:, 0]), [-10, 10])
+    # counter-clockwise about +z, area of the polygon
+    assert contour.area() == pytest.approx(200.0, rel=0.01)  # corners cut by nodes
+    mask = polygon_mask(wall, (40, 40, 1), np.diag([1, 1, 1, 1.0]) @ _shifted())
+    assert mask.any()
+    plain = contour_from_polygon(wall[::-1], affine, n_nodes=40)
+    assert plain.support is None
+    assert plain.area() == pytest.approx(200.0, rel=0.01)
+
+
+def _shifted():
+    a = np.eye(4)
+    a[:2, 3] = [-20, -5]
+    return a
