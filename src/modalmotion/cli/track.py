@@ -7,21 +7,20 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import scipy.ndimage as ndi
 from rich.console import Console
 from rich.progress import Progress
 
 from modalmotion.cli._output import print_summary
 from modalmotion.cli.options import parse_shape
 from modalmotion.errors import InputError
-from modalmotion.imaging import LatticeSurface, cylinder_from_mask, sphere_from_mask
-from modalmotion.imaging.analysis import motion_spectrum
+from modalmotion.imaging import cylinder_from_mask, sphere_from_mask
 from modalmotion.imaging.contour import (
-    LatticeContour,
     contour_from_mask,
+    contour_from_polygon,
     polygon_mask,
 )
-from modalmotion.imaging.pipeline import TrackingSettings, track
+from modalmotion.imaging.pipeline import PRESETS, TrackingSettings, track
+from modalmotion.imaging.record import TrackRecord, region_from_seed
 from modalmotion.io import refuse_overwrite, save_json, save_npz
 from modalmotion.io.images import load_volume, open_sequence
 from modalmotion.io.meshes import save_vtp_series
@@ -30,24 +29,138 @@ from modalmotion.io.polygons import load_polygon
 __all__ = ["register"]
 
 
-def _seed_mask(
-    frame: np.ndarray, affine: np.ndarray, seed: str, threshold: float | None
-) -> Any:
+def _region(args: argparse.Namespace, seq: Any, first: np.ndarray) -> Any:
+    """The first frame's region from --mask or --seed (mask voxels)."""
+    if args.mask is not None:
+        mask, mask_affine = load_volume(args.mask)
+        if mask.shape != seq.shape or not np.allclose(
+            mask_affine, seq.affine, atol=1e-4
+        ):
+            raise InputError(
+                f"--mask {args.mask!r} is on another grid (shape {mask.shape}) than "
+                f"the sequence (shape {seq.shape}); give a mask on the first frame's "
+                "grid"
+            )
+        return mask > 0.5
     try:
-        point = np.array([float(v) for v in seed.split(",")])
+        point = [float(v) for v in args.seed.split(",")]
     except ValueError:
-        raise InputError(f"--seed {seed!r} is not x,y,z in mm") from None
-    if point.shape != (3,):
-        raise InputError(f"--seed {seed!r} must be three numbers x,y,z (mm)")
-    ijk = np.rint(np.linalg.solve(affine, np.append(point, 1.0))[:3]).astype(int)
-    if np.any(ijk < 0) or np.any(ijk >= np.array(frame.shape)):
-        raise InputError(f"--seed {seed!r} (voxel {ijk.tolist()}) is outside the image")
-    smooth = ndi.gaussian_filter(frame, 1.0)
-    level = 0.5 * float(smooth[tuple(ijk)]) if threshold is None else float(threshold)
-    labels, _ = ndi.label(smooth > level)
-    if labels[tuple(ijk)] == 0:
-        raise InputError(f"--seed {seed!r} lies below the threshold {level:.4g}")
-    return ndi.binary_fill_holes(labels == labels[tuple(ijk)])
+        raise InputError(f"--seed {args.seed!r} is not x,y,z in mm") from None
+    if len(point) != 3:
+        raise InputError(f"--seed {args.seed!r} must be three numbers x,y,z (mm)")
+    return region_from_seed(first, seq.affine, point, threshold=args.threshold)
+
+
+def _start(args: argparse.Namespace, seq: Any, first: np.ndarray) -> tuple[Any, Any]:
+    """The reference shape on the first frame, and its grid."""
+    planar = seq.shape[2] == 1  # a 2D+time sequence: track a closed contour
+    grid = parse_shape(args.grid or ("64" if planar else "24x48"))
+    if len(grid) != (1 if planar else 2):
+        what = "one size, the contour's nodes (2D images)"
+        raise InputError(
+            f"--grid {args.grid!r} must be "
+            + (what if planar else "two sizes, rings x around")
+        )
+    if args.contour is not None:
+        points = load_polygon(args.contour)
+        if not planar:
+            raise InputError(
+                f"--contour outlines a region in a 2D image; {args.sequence!r} is "
+                f"{seq.shape} (give --mask for volumes)"
+            )
+        polygon_mask(points, seq.shape, seq.affine)  # refuses polygons off the image
+        start = contour_from_polygon(
+            points, seq.affine, n_nodes=grid[0], valve_plane=args.valve_plane
+        )
+        return start, grid
+    if args.valve_plane:
+        raise InputError("--valve-plane needs --contour (the polygon's closing side)")
+    region = _region(args, seq, first)
+    if planar:
+        return contour_from_mask(region, seq.affine, n_nodes=grid[0]), grid
+    build = sphere_from_mask if args.topology == "sphere" else cylinder_from_mask
+    return build(region, seq.affine, grid=(grid[0], grid[1])), grid
+
+
+_OPTIONS = {
+    "modes": "n_modes",
+    "stiffness": "stiffness",
+    "sigma": "sigma",
+    "levels": "levels",
+    "appearance": "appearance",
+    "matching": "matching",
+    "anchor": "anchor",
+    "region": "region",
+    "search": "search",
+    "patch_radius": "patch_radius",
+}
+
+
+def _settings(args: argparse.Namespace, n_nodes: int) -> TrackingSettings:
+    """The preset with every option given on the command line."""
+    changes = {
+        f: getattr(args, a) for a, f in _OPTIONS.items() if getattr(args, a) is not None
+    }
+    if args.margin is not None:
+        changes["margin"] = None if args.margin == 0 else args.margin
+    if args.as_drawn:
+        changes["fit_first"] = False
+    modes = changes.get("n_modes", PRESETS[args.preset].get("n_modes", 60))
+    if not 1 <= modes <= n_nodes:
+        raise InputError(f"--modes {modes} is outside 1..{n_nodes}")
+    return TrackingSettings.preset(args.preset, **changes)
+
+
+def _write(
+    out: Path,
+    outputs: list[Path],
+    record: TrackRecord,
+    summary: dict[str, Any],
+    grid: Any,
+) -> None:
+    """track.npz, the ParaView series and summary.json (last: the run is complete)."""
+    x = record.positions()
+    times = record.times[: len(x)]
+    cells = record.cells()
+    topology = summary["topology"]
+    sizes = record.sizes()
+    save_npz(
+        outputs[0],
+        nodes=x,
+        faces=cells,
+        grid=np.array(grid),
+        topology=np.array(topology),
+        times=times,
+        **({"areas_mm2": sizes} if record.planar else {"volumes_ml": sizes}),
+    )
+    displacement = x - x[0]
+    save_vtp_series(
+        out,
+        "surface",
+        x,
+        cells,
+        times,
+        point_data={
+            "displacement_magnitude": np.linalg.norm(displacement, axis=-1),
+            "displacement": displacement,
+            "confidence": np.repeat(
+                np.array(summary["confidence"])[:, None], x.shape[1], axis=1
+            ),
+        },
+    )
+    save_json(outputs[1], summary)
+
+
+_SHOWN = (
+    "edv_ml",
+    "esv_ml",
+    "ejection_fraction_percent",
+    "fractional_area_change_percent",
+    "per_beat_change_percent",
+    "modes_for_95_percent",
+    "modes_for_99_percent",
+    "seconds_per_frame",
+)
 
 
 def run_track(args: argparse.Namespace) -> int:
@@ -63,58 +176,12 @@ def run_track(args: argparse.Namespace) -> int:
     seq = open_sequence(
         args.sequence, frame_duration=args.frame_duration, pixel_size=args.pixel_size
     )
-    planar = seq.shape[2] == 1  # a 2D+time sequence: track a closed contour
-    grid = parse_shape(args.grid or ("64" if planar else "24x48"))
-    if len(grid) != (1 if planar else 2):
-        raise InputError(
-            f"--grid {args.grid!r} must be "
-            + (
-                "one size, the contour's nodes (2D images)"
-                if planar
-                else "two sizes, rings x around"
-            )
-        )
     first = seq.frame(0)
-    if args.mask is not None:
-        mask, mask_affine = load_volume(args.mask)
-        if mask.shape != seq.shape or not np.allclose(
-            mask_affine, seq.affine, atol=1e-4
-        ):
-            raise InputError(
-                f"--mask {args.mask!r} is on another grid (shape {mask.shape}) than "
-                f"the sequence (shape {seq.shape}); give a mask on the first frame's "
-                "grid"
-            )
-        region = mask > 0.5
-    elif args.contour is not None:
-        region = polygon_mask(load_polygon(args.contour), seq.shape, seq.affine)
-    else:
-        region = _seed_mask(first, seq.affine, args.seed, args.threshold)
-    start: LatticeSurface | LatticeContour
-    if planar:
-        topology = "contour"
-        start = contour_from_mask(region, seq.affine, n_nodes=grid[0])
-    else:
-        topology = args.topology
-        build = sphere_from_mask if topology == "sphere" else cylinder_from_mask
-        start = build(region, seq.affine, grid=(grid[0], grid[1]))
-    lattice = start.lattice
-    if not 1 <= args.modes <= lattice.n_nodes:
-        raise InputError(f"--modes {args.modes} is outside 1..{lattice.n_nodes}")
-    settings = TrackingSettings(
-        n_modes=args.modes,
-        stiffness=args.stiffness,
-        sigma=args.sigma,
-        margin=None if args.margin == 0 else args.margin,
-        levels=args.levels,
-        appearance=args.appearance,
-        patch_radius=args.patch_radius,
-    )
+    start, grid = _start(args, seq, first)
+    settings = _settings(args, start.lattice.n_nodes)
+    assert seq.times is not None
+    record = TrackRecord(start=start, times=seq.times, settings=settings)
     out.mkdir(parents=True, exist_ok=True)
-    nodes: list[np.ndarray] = []
-    distances: list[float] = []
-    elapsed: list[float] = []
-    qualities: list[dict[str, Any]] = []
     console = Console(highlight=False)
     status = 0
     frames = (first if t == 0 else seq.frame(t) for t in range(seq.n_frames))
@@ -122,115 +189,35 @@ def run_track(args: argparse.Namespace) -> int:
         task = progress.add_task("tracking frames", total=seq.n_frames)
         try:
             for done in track(frames, seq.affine, start, settings, valid=seq.valid):
-                nodes.append(done.fit.surface.nodes.copy())
-                qualities.append(done.quality.as_dict())
-                distances.append(done.fit.mean_distance)
-                elapsed.append(done.seconds_forces + done.seconds_fit)
+                record.add(done)
                 progress.update(task, completed=done.index + 1)
         except KeyboardInterrupt:
             status = 130
-    if not nodes:
+    if not record.nodes:
         raise InputError(
             "interrupted before the first frame was tracked; nothing written"
         )
-    x = np.array(nodes)
-    assert seq.times is not None
-    times = seq.times[: len(nodes)]
     summary: dict[str, Any] = {
         "sequence": str(args.sequence),
-        "frames_tracked": len(nodes),
+        "frames_tracked": len(record.nodes),
         "frames_total": seq.n_frames,
-        "topology": topology,
+        "topology": "contour" if record.planar else args.topology,
         "grid": list(grid),
-        "modes": args.modes,
-    }
-    if isinstance(start, LatticeContour):
-        sizes = np.array([start.with_nodes(xt).area() for xt in x])
-        change = float(100 * (1 - sizes.min() / sizes.max()))
-        summary["areas_mm2"] = sizes.tolist()
-        summary["fractional_area_change_percent"] = change
-        cells = start.segments()
-    else:
-        sizes = np.array([start.with_nodes(xt).volume() / 1e3 for xt in x])
-        summary["volumes_ml"] = sizes.tolist()
-        summary["edv_ml"] = float(sizes.max())
-        summary["esv_ml"] = float(sizes.min())
-        ef = float(100 * (1 - sizes.min() / sizes.max()))
-        summary["ejection_fraction_percent"] = ef
-        cells = start.faces()
-    flagged = [t for t, q in enumerate(qualities) if q["flagged"]]
-    metric = "fractional area change" if planar else "ejection fraction"
-    summary |= {
-        "frame_times_s": times.tolist(),
-        "confidence": [q["confidence"] for q in qualities],
-        "frame_quality": qualities,
-        "flagged_frames": flagged,
-        "reliable": not flagged,
-        "reliability": (
-            f"the {metric} is unreliable: {len(flagged)} frame(s) flagged "
-            f"({', '.join(str(t) for t in flagged[:10])}"
-            f"{', ...' if len(flagged) > 10 else ''})"
-            if flagged
-            else "every frame passed the confidence checks"
-        ),
+        "modes": settings.n_modes,
+        "preset": args.preset,
         "source": seq.info,
-        "mean_edge_distance_mm": distances,
-        "seconds_per_frame": float(np.median(elapsed)),
-        "settings": {
-            "stiffness": settings.stiffness,
-            "sigma_voxels": settings.sigma,
-            "margin_mm": settings.margin,
-            "metric": settings.metric,
-            "levels": settings.levels,
-            "appearance": settings.appearance,
-            "patch_radius_mm": settings.patch_radius,
-        },
-    }
-    if len(nodes) > 1 and np.ptp(x, axis=0).max() > 0:
-        spectrum = motion_spectrum(lattice, x)
-        summary["modes_for_95_percent"] = spectrum.modes_for(0.95)
-        summary["modes_for_99_percent"] = spectrum.modes_for(0.99)
-    save_npz(
-        outputs[0],
-        nodes=x,
-        faces=cells,
-        grid=np.array(grid),
-        topology=np.array(topology),
-        times=times,
-        **({"areas_mm2": sizes} if planar else {"volumes_ml": sizes}),
-    )
-    displacement = x - x[0]
-    save_vtp_series(
-        out,
-        "surface",
-        x,
-        cells,
-        times,
-        point_data={
-            "displacement_magnitude": np.linalg.norm(displacement, axis=-1),
-            "displacement": displacement,
-        },
-    )
-    save_json(outputs[1], summary)
-    keys = (
-        "edv_ml",
-        "esv_ml",
-        "ejection_fraction_percent",
-        "fractional_area_change_percent",
-        "modes_for_95_percent",
-        "modes_for_99_percent",
-        "seconds_per_frame",
-    )
+    } | record.summary()
+    _write(out, outputs, record, summary, grid)
     print_summary(
         console,
-        f"tracked {len(nodes)} of {seq.n_frames} frames",
-        [(k, summary[k]) for k in keys if k in summary],
+        f"tracked {len(record.nodes)} of {seq.n_frames} frames",
+        [(k, summary[k]) for k in _SHOWN if k in summary],
         outputs,
     )
-    style = "bold red" if flagged else "green"
+    style = "bold red" if summary["flagged_frames"] else "green"
     console.print(f"[{style}]{summary['reliability']}[/]")
     if status:
-        console.print(f"interrupted: the {len(nodes)} frames done were saved")
+        console.print(f"interrupted: the {len(record.nodes)} frames done were saved")
     return status
 
 
@@ -287,30 +274,36 @@ def register(sub: Any) -> None:
         type=float,
         help="seconds between frames (default: the file's, or 1)",
     )
-    p.add_argument("--modes", type=int, default=60, help="number of modes (default 60)")
+    p.add_argument(
+        "--preset",
+        choices=sorted(PRESETS),
+        default="phantom",
+        help="settings for a kind of image (default phantom: edges of 3D volumes; "
+        "echo: block matching, region term and a smoother model for 2D echo); the "
+        "options below change single fields",
+    )
+    p.add_argument(
+        "--modes", type=int, help="number of modes (default 60; echo preset 12)"
+    )
     p.add_argument(
         "--stiffness",
         type=float,
-        default=0.3,
-        help="spring stiffness relative to the image force (default 0.3)",
+        help="spring stiffness relative to the image force (default 0.3; echo 3)",
     )
     p.add_argument(
         "--sigma",
         type=float,
-        default=1.0,
         help="edge smoothing in voxels along each axis (default 1.0)",
     )
     p.add_argument(
         "--margin",
         type=float,
-        default=15.0,
         help="image forces on the surface's box grown by this, mm (0: whole frame; "
         "default 15)",
     )
     p.add_argument(
         "--levels",
         type=int,
-        default=1,
         choices=[1, 2],
         help="2: fit a half-resolution image first, for few frames a cycle "
         "(large motion between frames; default 1)",
@@ -318,15 +311,46 @@ def register(sub: Any) -> None:
     p.add_argument(
         "--appearance",
         type=float,
-        default=TrackingSettings().appearance,
-        help="weight of the patch-matching term against the previous frame "
-        "(speckle tracking) relative to the edges (default %(default)s)",
+        help="weight of the patch term (Lucas-Kanade against the previous frame) "
+        "relative to the edges (default 0)",
+    )
+    p.add_argument(
+        "--matching",
+        type=float,
+        help="weight of block matching against the previous frame (speckle "
+        "tracking; default 0, echo 1)",
+    )
+    p.add_argument(
+        "--anchor",
+        type=float,
+        help="weight of block matching against the first frame, against drift "
+        "(default 0, echo 1)",
+    )
+    p.add_argument(
+        "--region",
+        type=float,
+        help="weight of the inside/outside intensity term learned on the first "
+        "frame (default 0, echo 1)",
+    )
+    p.add_argument(
+        "--search", type=float, help="block-matching window half-width, mm (default 6)"
     )
     p.add_argument(
         "--patch-radius",
         type=float,
-        default=TrackingSettings().patch_radius,
-        help="radius of the matched patches, mm (default %(default)s)",
+        help="radius of the matched patches, mm (default 4)",
+    )
+    p.add_argument(
+        "--as-drawn",
+        action="store_true",
+        help="take the first frame's outline as drawn instead of fitting it to "
+        "the edges (the echo preset does)",
+    )
+    p.add_argument(
+        "--valve-plane",
+        action="store_true",
+        help="with --contour: the polygon's closing side (last point to first) is "
+        "the valve plane between the mitral hinges, carried by the model",
     )
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
     p.set_defaults(run=run_track)

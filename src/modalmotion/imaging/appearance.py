@@ -316,6 +316,7 @@ def block_match(
     shift: Any = None,
     valid: Any = None,
     floor: float = 0.3,
+    around: Any = None,
 ) -> MatchedTargets:
     """Match each node's patch of the previous frame in a search window of the current.
 
@@ -325,7 +326,9 @@ def block_match(
     grid, with a parabolic sub-voxel peak. Block matching captures motion
     larger than a patch between frames (the mitral annulus moves 3-5 mm a
     frame in early diastole at 30 frames a second), where a gradient
-    method (:func:`appearance_map`) only refines.
+    method (:func:`appearance_map`) only refines. ``around`` (N, 3) centres
+    the search elsewhere than the template's nodes (a first-frame template
+    searched around the latest nodes: the anchor against drift).
 
     Returns
     -------
@@ -359,12 +362,14 @@ def block_match(
     shape_t = tuple(len(v) for v in axes_t)
     shape_s = tuple(len(v) for v in axes_s)
     templates = _sample(prev_s, a_prev, centres[:, None, :] + grid_t @ steps.T)
-    windows = _sample(cur_s, a_cur, centres[:, None, :] + grid_s @ steps.T)
+    seek = nodes if around is None else np.asarray(around, dtype=np.float64)
+    seek_centres = centres + (seek - nodes)
+    windows = _sample(cur_s, a_cur, seek_centres[:, None, :] + grid_s @ steps.T)
     mask = None
     if valid is not None:
         v = np.asarray(valid, dtype=np.float64)
-        mask = _sample(v, a_cur, centres[:, None, :] + grid_s @ steps.T) > 0.99
-    targets = nodes.copy()
+        mask = _sample(v, a_cur, seek_centres[:, None, :] + grid_s @ steps.T) > 0.99
+    targets = seek.copy()
     scores = np.zeros(len(nodes))
     keep = [i for i in range(3) if shape_t[i] > 1]
     for i in range(len(nodes)):
@@ -396,7 +401,7 @@ def block_match(
                     else 0.0
                 )
             offset[k] = j - room[k] + sub
-        targets[i] = nodes[i] + steps @ offset
+        targets[i] = seek[i] + steps @ offset
         scores[i] = float(score[peak])
     weights = np.clip((scores - floor) / (1.0 - floor), 0.0, 1.0)
     return MatchedTargets(targets=targets, scores=scores, weights=weights)

@@ -41,6 +41,7 @@ from modalmotion.imaging.quality import (
 from modalmotion.imaging.region import RegionModel, learn_region
 
 __all__ = [
+    "PRESETS",
     "TrackedFrame",
     "TrackingSettings",
     "crop_box",
@@ -114,6 +115,12 @@ class TrackingSettings:
         :func:`~modalmotion.imaging.appearance.block_match`); 0 leaves it out.
     search : float
         Half-width (mm) of the block-matching window.
+    anchor : float
+        Weight of the first frame's patches matched around the latest nodes
+        (only matches with a correlation over 0.6 pull): at the same phase of
+        a later beat the tissue looks as it did, and the anchor pulls the
+        nodes back where they were, against the drift of frame-to-frame
+        tracking; 0 leaves it out.
     relaxation, model, max_iterations, tol
         See :func:`~modalmotion.imaging.fit.fit_surface` (``model="nodal"``:
         the nodal model, every node free, for comparison).
@@ -138,6 +145,7 @@ class TrackingSettings:
     region_reach: float = 5.0
     matching: float = 0.0
     search: float = 6.0
+    anchor: float = 0.0
     max_iterations: int = 200
     tol: float = 1e-3
 
@@ -153,12 +161,44 @@ class TrackingSettings:
         as_positive("region_reach", self.region_reach)
         as_non_negative("matching", self.matching)
         as_positive("search", self.search)
+        as_non_negative("anchor", self.anchor)
         if self.margin is not None:
             as_positive("margin", self.margin)
+
+    @classmethod
+    def preset(cls, name: str, **changes: Any) -> TrackingSettings:
+        """Named settings for a kind of image, with any field changed.
+
+        ``"phantom"``: the defaults (edges of 3D volumes with clean
+        boundaries). ``"echo"``: 2D echocardiography, where speckle gives edges
+        everywhere and the valve opens: block matching against the previous
+        frame and the first frame (the anchor against drift), the region term
+        learned on the first frame, a smoother model (12 modes, stiffness 3),
+        and the first frame taken as drawn. Measured on the real clip in
+        ``benchmarks/bench_echo.py`` (the README's table).
+        """
+        if name not in PRESETS:
+            raise InputError(
+                f"preset {name!r} is unknown; choose from {', '.join(sorted(PRESETS))}"
+            )
+        return replace(cls(**PRESETS[name]), **changes)
 
     def with_(self, **changes: Any) -> TrackingSettings:
         """A copy with some fields changed."""
         return replace(self, **changes)
+
+
+PRESETS: dict[str, dict[str, Any]] = {
+    "phantom": {},
+    "echo": {
+        "n_modes": 12,
+        "stiffness": 3.0,
+        "matching": 1.0,
+        "anchor": 1.0,
+        "region": 1.0,
+        "fit_first": False,
+    },
+}
 
 
 def crop_box(
@@ -259,7 +299,8 @@ class TrackedFrame:
     index : int
     fit : FitResult
     seconds_forces, seconds_fit : float
-        Wall time of the image forces and of the fit.
+        Wall time of the fit, and of everything else of the frame (edges,
+        patches, block matching, quality).
     quality : FrameQuality
         The frame's confidence (:mod:`~modalmotion.imaging.quality`).
     """
@@ -348,9 +389,10 @@ def track(
     contrast_first = 0.0
     size_before = None
     largest = 0.0
+    first: tuple[FloatArray, FloatArray, Any, tuple[Any, Any]] | None = None
     region: RegionModel | None = None
     for t, frame in enumerate(frames):
-        t0 = time.perf_counter()
+        frame_start = time.perf_counter()
         image = np.asarray(frame, dtype=np.float64)
         level_affine = np.asarray(affine, dtype=np.float64)
         if image.ndim != 3:
@@ -373,7 +415,7 @@ def track(
                 coarse_valid = halve(coarse_valid.astype(float), pyramid[-1][1])[0]
                 coarse_valid = coarse_valid > 0.99
             pyramid.append((coarse, coarse_affine, coarse_valid))
-        t_forces, t_fit = time.perf_counter() - t0, 0.0
+        t_fit = 0.0
         matcher = None
         if previous is not None:  # the match is also the quality's evidence
             matcher = appearance_map(
@@ -400,8 +442,22 @@ def track(
                 valid=crop_valid,
                 shift=None if s.patch_offset == 0 else s.patch_offset * previous[3][1],
             )
+        anchored = None
+        if first is not None and s.anchor > 0:
+            anchored = block_match(
+                first[0],
+                first[1],
+                first[3][0],
+                image,
+                level_affine,
+                radius=s.patch_radius,
+                search=s.search,
+                valid=crop_valid,
+                shift=None if s.patch_offset == 0 else s.patch_offset * first[3][1],
+                around=previous[3][0] if previous is not None else None,
+                floor=0.6,
+            )
         for k, (level_image, lev_affine, lev_valid) in enumerate(reversed(pyramid)):
-            t0 = time.perf_counter()
             forces = image_forces(level_image, lev_affine, s, valid=lev_valid)
             t1 = time.perf_counter()
             finest = k == len(pyramid) - 1
@@ -410,6 +466,8 @@ def track(
                 terms.append((s.appearance, matcher))
             if finest and matched is not None:
                 terms.append((s.matching, matched))
+            if finest and anchored is not None:
+                terms.append((s.anchor, anchored))
             if finest and region is not None:
                 terms.append(
                     (s.region, region.bind(image, level_affine, valid=crop_valid))
@@ -425,7 +483,6 @@ def track(
                     **options,  # type: ignore[arg-type]
                 )
             t2 = time.perf_counter()
-            t_forces += t1 - t0
             t_fit += t2 - t1
             q = fit.amplitudes
             current = fit.surface.nodes
@@ -463,10 +520,12 @@ def track(
             history.append(ncc)
         size_before = size
         previous = (full[0], full[1], crop_valid, (current, shape.normals()))
+        if t == 0:
+            first = previous
         yield TrackedFrame(
             index=t,
             fit=fit,
-            seconds_forces=t_forces,
+            seconds_forces=time.perf_counter() - frame_start - t_fit,
             seconds_fit=t_fit,
             quality=quality,
         )

@@ -1,0 +1,178 @@
+"""The real echo clip: tracking against manual contours, side by side with SimpleITK demons.
+
+pydicom-data's ``color3d_jpeg_baseline.dcm`` (apical 4-chamber, about four
+beats) is read straight from its DICOM. Every method starts from the same
+manual frame-0 contour (``tests/data/echo_manual_contours.json``) and is
+compared, at the ED and ES frames of the first three beats, with the manual
+contours traced there: Dice, area error, fractional area change (FAC) per
+beat, and the spread of the ED areas over the beats (drift). Seconds per
+frame are medians over the frames, all methods in the same run.
+
+Methods: modalmotion with its defaults (edges), with the patch term
+(``appearance=1``), with the ``echo`` preset
+(:meth:`~modalmotion.imaging.pipeline.TrackingSettings.preset`), and
+SimpleITK's fast symmetric-forces demons registering each frame to the one
+before and carrying the contour's points along (the usual baseline).
+"""
+
+from __future__ import annotations
+
+import json
+import statistics
+import time
+from pathlib import Path
+
+import numpy as np
+
+from modalmotion.imaging.contour import contour_from_polygon, polygon_mask
+from modalmotion.imaging.cycles import dice
+from modalmotion.imaging.pipeline import TrackingSettings, track
+from modalmotion.io.data import echo_clip_path
+from modalmotion.io.images import open_sequence
+
+MANUAL = Path(__file__).parents[1] / "tests" / "data" / "echo_manual_contours.json"
+BEATS = ((22, 30), (46, 56), (74, 82))
+
+
+def manual_contours():
+    return json.loads(MANUAL.read_text())["contours"]
+
+
+def _area(points):
+    p = np.asarray(points)[:, :2]
+    return 0.5 * abs(
+        np.dot(p[:, 0], np.roll(p[:, 1], -1)) - np.dot(p[:, 1], np.roll(p[:, 0], -1))
+    )
+
+
+def _ours(seq, frames, settings, valve_plane):
+    start = contour_from_polygon(
+        manual_contours()[0]["points_mm"], seq.affine, valve_plane=valve_plane
+    )
+    nodes, seconds = [], []
+    images = (seq.frame(t) for t in range(frames))
+    t0 = time.perf_counter()
+    for done in track(images, seq.affine, start, settings, valid=seq.valid):
+        nodes.append(done.fit.surface.nodes[:, :2].copy())
+        t1 = time.perf_counter()
+        seconds.append(t1 - t0)
+        t0 = t1
+    return np.array(nodes), statistics.median(seconds[1:])
+
+
+def _demons(seq, frames):
+    import SimpleITK as sitk
+
+    start = contour_from_polygon(manual_contours()[0]["points_mm"], seq.affine)
+    px = float(seq.spacing[0])
+
+    def image(t):
+        a = np.ascontiguousarray(seq.frame(t)[:, :, 0].T, dtype=np.float32)
+        im = sitk.GetImageFromArray(a)  # (rows, cols): ITK x = column, as our x
+        im.SetSpacing((px, px))
+        return sitk.SmoothingRecursiveGaussian(im, 1.0)
+
+    points = start.nodes[:, :2].copy()
+    nodes, seconds = [points.copy()], []
+    previous = image(0)
+    for t in range(1, frames):
+        t0 = time.perf_counter()
+        current = image(t)
+        demons = sitk.FastSymmetricForcesDemonsRegistrationFilter()
+        demons.SetNumberOfIterations(50)
+        demons.SetStandardDeviations(2.0)
+        field = demons.Execute(previous, current)  # maps frame t-1 into frame t
+        moved = sitk.DisplacementFieldTransform(
+            sitk.Cast(field, sitk.sitkVectorFloat64)
+        )
+        points = np.array([moved.TransformPoint(tuple(map(float, p))) for p in points])
+        seconds.append(time.perf_counter() - t0)
+        nodes.append(points.copy())
+        previous = current
+    return np.array(nodes), statistics.median(seconds)
+
+
+def _score(seq, name, nodes, seconds):
+    contours = {c["frame"]: c for c in manual_contours()}
+    masks = {}
+
+    def mask(points):
+        return polygon_mask(points, seq.shape, seq.affine)[:, :, 0]
+
+    frames = [t for t in contours if 0 < t < len(nodes)]
+    per_frame = []
+    for t in frames:
+        truth = masks.setdefault(t, mask(contours[t]["points_mm"]))
+        ours = mask(nodes[t].tolist())
+        per_frame.append(
+            {
+                "frame": t,
+                "phase": contours[t]["phase"],
+                "dice": dice(truth, ours),
+                "area_error_percent": 100 * (_area(nodes[t]) / _area(
+                    contours[t]["points_mm"]
+                ) - 1),
+            }
+        )
+    fac = []
+    for ed, es in BEATS:
+        if es < len(nodes):
+            manual = 100 * (
+                1 - _area(contours[es]["points_mm"]) / _area(contours[ed]["points_mm"])
+            )
+            fac.append((manual, 100 * (1 - _area(nodes[es]) / _area(nodes[ed]))))
+    eds = [_area(nodes[ed]) for ed, _ in BEATS if ed < len(nodes)]
+    return {
+        "method": name,
+        "frames": per_frame,
+        "min_dice": min(r["dice"] for r in per_frame),
+        "max_abs_area_error_percent": max(
+            abs(r["area_error_percent"]) for r in per_frame
+        ),
+        "fac_manual_tracked": fac,
+        "ed_area_spread_percent": 100 * (max(eds) - min(eds)) / np.mean(eds)
+        if len(eds) > 1
+        else 0.0,
+        "seconds_per_frame": seconds,
+    }
+
+
+def rows(*, quick: bool = False):
+    seq = open_sequence(echo_clip_path())
+    frames = 32 if quick else BEATS[-1][1] + 1
+    out = []
+    cases = [
+        ("modalmotion, defaults (edges)", TrackingSettings(), False),
+        ("modalmotion, edges + patch term", TrackingSettings(appearance=1.0), False),
+        ("modalmotion, echo preset", TrackingSettings.preset("echo"), True),
+    ]
+    for name, settings, valve in cases:
+        nodes, seconds = _ours(seq, frames, settings, valve)
+        out.append(_score(seq, name, nodes, seconds))
+    nodes, seconds = _demons(seq, frames)
+    out.append(_score(seq, "SimpleITK demons, frame to frame", nodes, seconds))
+    return out
+
+
+def table(results):
+    lines = [
+        "| method | Dice at ED / ES (beats 1-3) | min Dice | max area error % "
+        "| FAC % manual / tracked per beat | ED area spread % | s / frame "
+        "| demons time / ours |",
+        "|---|---|---:|---:|---|---:|---:|---:|",
+    ]
+    demons = results[-1]["seconds_per_frame"]
+    for r in results:
+        dices = " ".join(f"{f['dice']:.2f}" for f in r["frames"])
+        fac = " / ".join(f"{m:.0f}:{t:.0f}" for m, t in r["fac_manual_tracked"])
+        lines.append(
+            f"| {r['method']} | {dices} | {r['min_dice']:.3f} "
+            f"| {r['max_abs_area_error_percent']:.0f} | {fac} "
+            f"| {r['ed_area_spread_percent']:.0f} | {r['seconds_per_frame']:.3f} "
+            f"| {demons / r['seconds_per_frame']:.1f} |"
+        )
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    print(table(rows()))

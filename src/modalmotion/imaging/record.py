@@ -1,0 +1,157 @@
+"""A tracked sequence as a record: nodes, sizes, quality, cycle, and its summary.
+
+:class:`TrackRecord` gathers the frames that :func:`~modalmotion.imaging.pipeline.track`
+yields (frame by frame, so an interrupted run keeps what is done) and
+derives what a user reads: areas or volumes, the ejection fraction or
+fractional area change overall and per beat (ED and ES found by
+:func:`~modalmotion.imaging.cycles.cardiac_cycle`, flagged frames left
+out), the per-frame confidence and the flagged frames, and the modal
+spectrum of the motion. :func:`region_from_seed` grows the first frame's
+region from a point, for users without a mask.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+import numpy as np
+import scipy.ndimage as ndi
+
+from modalmotion._typing import BoolArray, FloatArray
+from modalmotion.errors import InputError
+from modalmotion.imaging.analysis import motion_spectrum
+from modalmotion.imaging.cycles import cardiac_cycle
+from modalmotion.imaging.pipeline import TrackedFrame, TrackingSettings
+
+__all__ = ["TrackRecord", "region_from_seed"]
+
+
+def region_from_seed(
+    frame: Any, affine: Any, point: Any, *, threshold: float | None = None
+) -> BoolArray:
+    """The connected region around a world point (mm), holes filled.
+
+    The frame is smoothed (1 voxel); the region is the connected component
+    containing the point above ``threshold`` (default half the smoothed
+    intensity at the point).
+    """
+    img = np.asarray(frame, dtype=np.float64)
+    p = np.asarray(point, dtype=np.float64)
+    if p.shape != (3,) or not np.all(np.isfinite(p)):
+        raise InputError(f"seed {p.tolist()} must be three finite numbers x,y,z (mm)")
+    a = np.asarray(affine, dtype=np.float64)
+    ijk = np.rint(np.linalg.solve(a, np.append(p, 1.0))[:3]).astype(int)
+    if np.any(ijk < 0) or np.any(ijk >= np.array(img.shape)):
+        raise InputError(
+            f"seed {p.tolist()} (voxel {ijk.tolist()}) is outside the image "
+            f"{list(img.shape)}"
+        )
+    smooth = ndi.gaussian_filter(img, np.where(np.array(img.shape) > 1, 1.0, 0.0))
+    level = 0.5 * float(smooth[tuple(ijk)]) if threshold is None else float(threshold)
+    labels, _ = ndi.label(smooth > level)
+    if labels[tuple(ijk)] == 0:
+        raise InputError(f"seed {p.tolist()} lies below the threshold {level:.4g}")
+    return np.asarray(ndi.binary_fill_holes(labels == labels[tuple(ijk)]), dtype=bool)
+
+
+@dataclass
+class TrackRecord:
+    """The frames of one tracking run, as they come.
+
+    Attributes
+    ----------
+    start : LatticeSurface or LatticeContour
+        The reference shape.
+    times : ndarray, shape (T_total,)
+        Seconds at every frame of the sequence.
+    settings : TrackingSettings
+    """
+
+    start: Any
+    times: FloatArray
+    settings: TrackingSettings
+    nodes: list[FloatArray] = field(default_factory=list)
+    quality: list[dict[str, Any]] = field(default_factory=list)
+    distances: list[float] = field(default_factory=list)
+    seconds: list[float] = field(default_factory=list)
+
+    def add(self, frame: TrackedFrame) -> None:
+        """Keep one tracked frame."""
+        self.nodes.append(np.array(frame.fit.surface.nodes, copy=True))
+        self.quality.append(frame.quality.as_dict())
+        self.distances.append(float(frame.fit.mean_distance))
+        self.seconds.append(frame.seconds_forces + frame.seconds_fit)
+
+    @property
+    def planar(self) -> bool:
+        """A contour in a 2D image (areas, FAC) rather than a surface (volumes, EF)."""
+        return hasattr(self.start, "area")
+
+    def positions(self) -> FloatArray:
+        """Node positions ``(T, N, 3)`` (mm) of the frames done."""
+        if not self.nodes:
+            raise InputError("no frame was tracked")
+        return np.asarray(np.stack(self.nodes))
+
+    def sizes(self) -> FloatArray:
+        """Area (mm^2) or volume (mL) per frame done."""
+        shapes = (self.start.with_nodes(x) for x in self.nodes)
+        if self.planar:
+            return np.array([s.area() for s in shapes])
+        return np.array([s.volume() / 1e3 for s in shapes])
+
+    def cells(self) -> Any:
+        """Segments (contours) or triangles (surfaces) of the shape."""
+        return self.start.segments() if self.planar else self.start.faces()
+
+    def flagged(self) -> list[int]:
+        """Frames whose confidence checks failed."""
+        return [t for t, q in enumerate(self.quality) if q["flagged"]]
+
+    def summary(self) -> dict[str, Any]:
+        """The run's figures under the keys ``summary.json`` documents."""
+        x = self.positions()
+        sizes = self.sizes()
+        times = self.times[: len(x)]
+        flagged = self.flagged()
+        change = float(100 * (1 - sizes.min() / sizes.max()))
+        out: dict[str, Any] = {}
+        if self.planar:
+            out["areas_mm2"] = sizes.tolist()
+            out["fractional_area_change_percent"] = change
+        else:
+            out["volumes_ml"] = sizes.tolist()
+            out["edv_ml"] = float(sizes.max())
+            out["esv_ml"] = float(sizes.min())
+            out["ejection_fraction_percent"] = change
+        metric = "fractional area change" if self.planar else "ejection fraction"
+        out |= {
+            "frame_times_s": times.tolist(),
+            "confidence": [q["confidence"] for q in self.quality],
+            "frame_quality": self.quality,
+            "flagged_frames": flagged,
+            "reliable": not flagged,
+            "reliability": (
+                f"the {metric} is unreliable: {len(flagged)} frame(s) flagged "
+                f"({', '.join(str(t) for t in flagged[:10])}"
+                f"{', ...' if len(flagged) > 10 else ''})"
+                if flagged
+                else "every frame passed the confidence checks"
+            ),
+            "mean_edge_distance_mm": self.distances,
+            "seconds_per_frame": float(np.median(self.seconds)),
+            "settings": asdict(self.settings),
+        }
+        if len(x) >= 4:
+            cycle = cardiac_cycle(sizes, times, exclude=flagged)
+            if cycle.beats:
+                out["cycle"] = cycle.as_dict()
+                out["per_beat_change_percent"] = [
+                    round(b.change_percent, 2) for b in cycle.beats
+                ]
+        if len(x) > 1 and np.ptp(x, axis=0).max() > 0:
+            spectrum = motion_spectrum(self.start.lattice, x)
+            out["modes_for_95_percent"] = spectrum.modes_for(0.95)
+            out["modes_for_99_percent"] = spectrum.modes_for(0.99)
+        return out
