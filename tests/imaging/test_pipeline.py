@@ -180,3 +180,26 @@ def test_halve_keeps_world_coordinates():
     assert coarse.shape == (10, 9, 4)  # the 4-voxel axis is kept
     # coarse voxel (i, j, k) sits where fine voxel (2i, 2j, k) does
     assert_allclose(a @ [3, 4, 1, 1], affine @ [6, 8, 1, 1])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("layout", ["flipped", "transposed"])
+def test_tracked_nodes_do_not_depend_on_the_voxel_layout(layout):
+    # the same world image stored in another voxel order gives the same nodes
+    frames = 10
+    images, affine, mask0, _ = heart_phantom(frames=frames, size=40, rng=0)
+    if layout == "flipped":
+        change = np.diag([-1.0, 1.0, 1.0, 1.0])
+        change[0, 3] = images.shape[0] - 1
+        other, other_mask = images[::-1], mask0[::-1]
+    else:
+        change = np.eye(4)[[1, 0, 2, 3]]
+        other, other_mask = images.transpose(1, 0, 2, 3), mask0.transpose(1, 0, 2)
+    other_affine = affine @ change
+    runs = []
+    for imgs, aff, m in ((images, affine, mask0), (other, other_affine, other_mask)):
+        reference = sphere_from_mask(m, aff)
+        out = track((imgs[..., t] for t in range(frames)), aff, reference)
+        runs.append(np.array([f.fit.surface.nodes for f in out]))
+    voxel = float(np.linalg.norm(affine[:3, 0]))
+    assert np.abs(runs[0] - runs[1]).max() < 0.05 * voxel

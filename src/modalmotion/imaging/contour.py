@@ -113,10 +113,22 @@ class LatticeContour:
 
 
 def _plane_frame(affine: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """In-plane unit axes ``e1, e2`` and the unit normal of a 2D image's affine."""
-    e1 = affine[:3, 0] / np.linalg.norm(affine[:3, 0])
+    """In-plane unit axes ``e1, e2`` and the unit normal of a 2D image's plane.
+
+    Fixed by the world frame alone (the normal points to the side of +z,
+    else +y, else +x; ``e1`` is the world axis least aligned with the
+    normal, made orthogonal to it), so that a flipped or transposed copy of
+    the same image gives the same contour nodes.
+    """
+    from modalmotion.imaging.surface import _world_reference
+
     normal = np.cross(affine[:3, 0], affine[:3, 1])
     normal /= np.linalg.norm(normal)
+    for k in (2, 1, 0):
+        if abs(normal[k]) > 1e-9:
+            normal = normal * np.sign(normal[k])
+            break
+    e1 = _world_reference(normal)
     return e1, np.cross(normal, e1), normal
 
 
@@ -294,10 +306,8 @@ def contour_from_mask(mask: Any, affine: Any, *, n_nodes: int = 64) -> LatticeCo
     if a.shape != (4, 4):
         raise InputError(f"affine of shape {a.shape} must be 4x4")
     n = as_count("n_nodes", n_nodes, low=3)
-    e1 = a[:3, 0] / np.linalg.norm(a[:3, 0])
-    normal = np.cross(a[:3, 0], a[:3, 1])
-    normal /= np.linalg.norm(normal)
-    e2 = np.cross(normal, e1)
+    _, e2, normal = _plane_frame(a)
+    e1 = np.cross(e2, normal)
     ijk = np.argwhere(m).astype(np.float64)
     centre = (ijk @ a[:3, :3].T + a[:3, 3]).mean(axis=0)
     psi = 2.0 * np.pi * np.arange(n) / n

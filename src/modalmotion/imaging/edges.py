@@ -17,7 +17,7 @@ convention); points and forces are ``(N, 3)`` world mm.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Literal
 
 import numpy as np
@@ -194,6 +194,12 @@ class EdgeMap:
     normals : ndarray of float64, shape (E, 3) or None
         Unit gradient direction (world axes, toward brighter) at each edge
         point, for the polarity filter and the point-to-plane force.
+
+    The forces take each voxel's nearest edge point by world distance to
+    the sub-voxel points (a KD-tree, cached per voxel), not the distance
+    transform's ``nearest`` (whose ties between equidistant edge voxels
+    follow the scan order, so that a flipped copy of the image would pull a
+    node midway between two edges the other way).
     """
 
     affine: FloatArray
@@ -201,6 +207,33 @@ class EdgeMap:
     nearest: IntArray
     points: FloatArray
     normals: FloatArray | None
+    _cache: dict[str, Any] = field(default_factory=dict, repr=False, compare=False)
+
+    def _nearest_at(self, ijk: IntArray) -> IntArray:
+        """The nearest sub-voxel edge point of voxels ``ijk (M, 3)``, in world mm.
+
+        Found with a KD-tree of the edge points (built on first use) and
+        cached per voxel, so the choice between equidistant edges depends on
+        the world geometry alone, not on the scan order of the distance
+        transform (which a flipped copy of the image reverses).
+        """
+        cache = self._cache.get("nearest")
+        if cache is None:
+            from scipy.spatial import cKDTree
+
+            self._cache["tree"] = cKDTree(self.points)
+            cache = np.full(self.nearest.shape, -1, dtype=np.int64)
+            self._cache["nearest"] = cache
+        found = cache[ijk[:, 0], ijk[:, 1], ijk[:, 2]]
+        missing = found < 0
+        if missing.any():
+            todo = np.unique(ijk[missing], axis=0)
+            a = self.affine
+            centres = todo @ a[:3, :3].T + a[:3, 3]
+            _, idx = self._cache["tree"].query(centres)
+            cache[todo[:, 0], todo[:, 1], todo[:, 2]] = idx
+            found = cache[ijk[:, 0], ijk[:, 1], ijk[:, 2]]
+        return np.asarray(found)
 
     def linear_force(
         self,
@@ -261,7 +294,7 @@ class EdgeMap:
             c = np.asarray(corner)
             ijk = np.minimum(low + c, shape - 1)
             weight = np.prod(np.where(c == 1, frac, 1.0 - frac), axis=1)
-            edge = self.nearest[ijk[:, 0], ijk[:, 1], ijk[:, 2]]
+            edge = self._nearest_at(ijk)
             e = self.points[edge]
             proj = np.broadcast_to(eye, (len(p), 3, 3))
             if metric == "plane":

@@ -139,6 +139,20 @@ def _vertex_normals(x: FloatArray, faces: IntArray) -> FloatArray:
     return np.asarray(np.divide(out, norm, out=np.zeros_like(out), where=norm > 0))
 
 
+def _world_reference(axis: FloatArray) -> FloatArray:
+    """A unit vector orthogonal to ``axis`` fixed by the world frame alone.
+
+    The world axis least aligned with ``axis`` (ties to the lower index),
+    made orthogonal to it: the nodes' angular origin then depends on the
+    anatomy's position in the world, not on the voxel layout (a flipped or
+    transposed copy of the same image) nor on the eigensolver's signs or
+    its choice between the two short principal axes of a round shape.
+    """
+    w = np.eye(3)[int(np.argmin(np.round(np.abs(axis), 9)))]
+    e1 = w - (w @ axis) * axis
+    return np.asarray(e1 / np.linalg.norm(e1))
+
+
 def _principal_frame(
     mask: Any, affine: Any
 ) -> tuple[
@@ -153,7 +167,8 @@ def _principal_frame(
     xyz = ijk @ a[:3, :3].T + a[:3, 3]
     centre = xyz.mean(axis=0)
     _, vecs = np.linalg.eigh(np.cov((xyz - centre).T))
-    axis, e1 = vecs[:, 2], vecs[:, 1]
+    axis = vecs[:, 2]
+    e1 = _world_reference(axis)
     s = (xyz - centre) @ axis
     lo, hi = float(s.min()), float(s.max())
     tenth = 0.1 * (hi - lo)
