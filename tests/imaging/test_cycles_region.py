@@ -135,3 +135,20 @@ def _shifted():
     a = np.eye(4)
     a[:2, 3] = [-20, -5]
     return a
+
+
+@pytest.mark.parametrize("dims", [2, 3])
+def test_batched_ncc_equals_skimage_match_template(dims):
+    from skimage.feature import match_template
+
+    from modalmotion.imaging.appearance import _batch_ncc
+
+    rng = np.random.default_rng(dims)
+    w_shape, t_shape = (13,) * dims, (5,) * dims
+    windows = rng.random((4, *w_shape))
+    templates = rng.random((4, *t_shape))
+    templates[1] = windows[1][(slice(3, 8),) * dims]  # an exact match
+    ours = _batch_ncc(windows, templates)
+    for i in range(4):
+        assert_allclose(ours[i], match_template(windows[i], templates[i]), atol=1e-9)
+    assert ours[1].max() == pytest.approx(1.0)

@@ -303,6 +303,32 @@ class MatchedTargets:
         return np.asarray(a), np.asarray(b)
 
 
+def _batch_ncc(windows: FloatArray, templates: FloatArray) -> FloatArray:
+    """NCC of each template over its window (valid positions), all nodes at once.
+
+    ``windows (N, *W)``, ``templates (N, *T)`` with ``W >= T`` per axis;
+    returns ``(N, *(W - T + 1))`` (0 where the window or template is flat),
+    by FFT correlation along the image axes and box sums of the window.
+    """
+    from scipy.signal import fftconvolve
+
+    axes = tuple(range(1, windows.ndim))
+    k = int(np.prod(templates.shape[1:]))
+    t = templates - templates.reshape(len(templates), -1).mean(1).reshape(
+        -1, *[1] * len(axes)
+    )
+    t_norm = np.sqrt((t * t).reshape(len(t), -1).sum(1))
+    flipped = t[(slice(None), *[slice(None, None, -1)] * len(axes))]
+    num = fftconvolve(windows, flipped, mode="valid", axes=axes)
+    box = np.ones((1, *templates.shape[1:]))
+    s1 = fftconvolve(windows, box, mode="valid", axes=axes)
+    s2 = fftconvolve(windows * windows, box, mode="valid", axes=axes)
+    var = np.maximum(s2 - s1 * s1 / k, 0.0)
+    den = np.sqrt(var) * t_norm.reshape(-1, *[1] * len(axes))
+    floor = 1e-9 * max(float(den.max(initial=0.0)), 1e-300)
+    return np.asarray(np.divide(num, den, out=np.zeros_like(num), where=den > floor))
+
+
 def block_match(
     previous: Any,
     previous_affine: Any,
@@ -320,7 +346,8 @@ def block_match(
 ) -> MatchedTargets:
     """Match each node's patch of the previous frame in a search window of the current.
 
-    Normalised cross-correlation (``skimage.feature.match_template``) of a
+    Normalised cross-correlation (by FFT, every node at once, as
+    ``skimage.feature.match_template`` computes it node by node) of a
     patch of ``radius`` mm around each node (or around ``node + shift``)
     over displacements up to ``search`` mm, on the current frame's voxel
     grid, with a parabolic sub-voxel peak. Block matching captures motion
@@ -334,8 +361,6 @@ def block_match(
     -------
     MatchedTargets
     """
-    from skimage.feature import match_template
-
     r = as_positive("radius", radius)
     reach = as_positive("search", search)
     s = as_positive("sigma", sigma)
@@ -369,39 +394,36 @@ def block_match(
     if valid is not None:
         v = np.asarray(valid, dtype=np.float64)
         mask = _sample(v, a_cur, seek_centres[:, None, :] + grid_s @ steps.T) > 0.99
-    targets = seek.copy()
-    scores = np.zeros(len(nodes))
     keep = [i for i in range(3) if shape_t[i] > 1]
-    for i in range(len(nodes)):
-        window = windows[i].reshape(shape_s)
-        if mask is not None and not mask[i].reshape(shape_s).all():
-            window = np.where(mask[i].reshape(shape_s), window, window.mean())
-        tmpl = templates[i].reshape(shape_t)
-        if np.ptp(tmpl) <= 0:
-            continue
-        score = match_template(  # type: ignore[no-untyped-call]
-            window.reshape([shape_s[k] for k in keep]),
-            tmpl.reshape([shape_t[k] for k in keep]),
+    w_shape = [shape_s[k] for k in keep]
+    t_shape = [shape_t[k] for k in keep]
+    win = windows.reshape(len(nodes), *w_shape)
+    if mask is not None:  # outside the data: the window's mean (no texture)
+        inside = mask.reshape(win.shape)
+        fill = np.nanmean(np.where(inside, win, np.nan).reshape(len(nodes), -1), 1)
+        fill = np.where(np.isfinite(fill), fill, 0.0)
+        win = np.where(inside, win, fill.reshape(-1, *[1] * len(keep)))
+    score = _batch_ncc(win, templates.reshape(len(nodes), *t_shape))
+    flat = score.reshape(len(nodes), -1)
+    best = np.argmax(flat, axis=1)
+    peak = np.stack(np.unravel_index(best, score.shape[1:]), axis=1)  # (N, d)
+    scores = flat[np.arange(len(nodes)), best]
+    offset = np.zeros((len(nodes), 3))
+    rows = np.arange(len(nodes))
+    for axis, k in enumerate(keep):
+        j = peak[:, axis]
+        inner = (j > 0) & (j < score.shape[1 + axis] - 1)
+        lo, hi = peak.copy(), peak.copy()
+        lo[:, axis] = np.clip(j - 1, 0, None)
+        hi[:, axis] = np.clip(j + 1, None, score.shape[1 + axis] - 1)
+        f0 = score[(rows, *lo.T)]
+        f2 = score[(rows, *hi.T)]
+        curve = f0 - 2 * scores + f2
+        sub = np.divide(
+            0.5 * (f0 - f2), curve, out=np.zeros(len(nodes)), where=curve < 0
         )
-        peak = np.unravel_index(int(np.argmax(score)), score.shape)
-        offset = np.zeros(3)
-        for axis, k in enumerate(keep):
-            j = peak[axis]
-            sub = 0.0
-            if 0 < j < score.shape[axis] - 1:
-                lo = list(peak)
-                hi = list(peak)
-                lo[axis] -= 1
-                hi[axis] += 1
-                f0, f1, f2 = score[tuple(lo)], score[peak], score[tuple(hi)]
-                curve = f0 - 2 * f1 + f2
-                sub = (
-                    float(np.clip(0.5 * (f0 - f2) / curve, -0.5, 0.5))
-                    if curve < 0
-                    else 0.0
-                )
-            offset[k] = j - room[k] + sub
-        targets[i] = seek[i] + steps @ offset
-        scores[i] = float(score[peak])
+        sub = np.where(inner, np.clip(sub, -0.5, 0.5), 0.0)
+        offset[:, k] = j - room[k] + sub
+    targets = seek + offset @ steps.T
     weights = np.clip((scores - floor) / (1.0 - floor), 0.0, 1.0)
     return MatchedTargets(targets=targets, scores=scores, weights=weights)
