@@ -2,7 +2,7 @@
 
 pydicom-data's ``color3d_jpeg_baseline.dcm`` (apical 4-chamber, about four
 beats) is read straight from its DICOM. Every method starts from the same
-manual frame-0 contour (``tests/data/echo_manual_contours.json``) and is
+manual frame-0 contour (``modalmotion/data/echo_manual_contours.json``) and is
 compared, at the ED and ES frames of the first three beats, with the manual
 contours traced there: Dice, area error, fractional area change (FAC) per
 beat, and the spread of the ED areas over the beats (drift). Seconds per
@@ -17,25 +17,22 @@ before and carrying the contour's points along (the usual baseline).
 
 from __future__ import annotations
 
-import json
 import statistics
 import time
-from pathlib import Path
 
 import numpy as np
 
 from modalmotion.imaging.contour import contour_from_polygon, polygon_mask
 from modalmotion.imaging.cycles import dice
 from modalmotion.imaging.pipeline import TrackingSettings, track
-from modalmotion.io.data import echo_clip_path
+from modalmotion.io.data import echo_clip_path, echo_manual_contours
 from modalmotion.io.images import open_sequence
 
-MANUAL = Path(__file__).parents[1] / "tests" / "data" / "echo_manual_contours.json"
 BEATS = ((22, 30), (46, 56), (74, 82))
 
 
 def manual_contours():
-    return json.loads(MANUAL.read_text())["contours"]
+    return echo_manual_contours()["contours"]
 
 
 def _area(points):
@@ -109,9 +106,8 @@ def _score(seq, name, nodes, seconds):
                 "frame": t,
                 "phase": contours[t]["phase"],
                 "dice": dice(truth, ours),
-                "area_error_percent": 100 * (_area(nodes[t]) / _area(
-                    contours[t]["points_mm"]
-                ) - 1),
+                "area_error_percent": 100
+                * (_area(nodes[t]) / _area(contours[t]["points_mm"]) - 1),
             }
         )
     fac = []

@@ -160,6 +160,84 @@ def _heart(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     }
 
 
+def _area(points: Any) -> float:
+    """Area (mm^2) of a polygon ``(K, 2)`` by the shoelace formula."""
+    p = np.asarray(points, dtype=np.float64)
+    x, y = p[:, 0], p[:, 1]
+    return float(0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))))
+
+
+def _echo(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
+    """Track the real echo clip from its DICOM, against the shipped manual contours."""
+    from modalmotion.imaging.contour import contour_from_polygon, polygon_mask
+    from modalmotion.imaging.cycles import dice
+    from modalmotion.imaging.pipeline import TrackingSettings, track
+    from modalmotion.imaging.record import TrackRecord
+    from modalmotion.io.data import echo_clip_path, echo_manual_contours
+    from modalmotion.io.figures import plot_contours_over_frames, plot_size_curve
+    from modalmotion.io.images import open_sequence
+
+    seq = open_sequence(echo_clip_path())
+    manual = {c["frame"]: c for c in echo_manual_contours()["contours"]}
+    frames = 40 if quick else seq.n_frames
+    start = contour_from_polygon(manual[0]["points_mm"], seq.affine, valve_plane=True)
+    settings = TrackingSettings.preset("echo")
+    assert seq.times is not None
+    record = TrackRecord(start=start, times=seq.times, settings=settings)
+    images = [seq.frame(t) for t in range(frames)]
+    for done in track(iter(images), seq.affine, start, settings, valid=seq.valid):
+        record.add(done)
+    summary = record.summary()
+    x = record.positions()
+    annotated = [t for t in sorted(manual) if 0 < t < frames]
+    agreement = {}
+    for t in annotated:
+        truth = polygon_mask(manual[t]["points_mm"], seq.shape, seq.affine)
+        ours = polygon_mask(x[t, :, :2], seq.shape, seq.affine)
+        agreement[str(t)] = round(dice(truth, ours), 3)
+    px = float(seq.spacing[0])
+    extent = (
+        -0.5 * px,
+        (seq.shape[0] - 0.5) * px,
+        (seq.shape[1] - 0.5) * px,
+        -0.5 * px,
+    )
+    shown = [0, *annotated]
+    plot_contours_over_frames(
+        [images[t][:, :, 0] for t in shown],
+        extent,
+        [x[t] for t in shown],
+        [f"frame {t}: {manual[t]['phase']}" for t in shown],
+        out / "echo_contours.png",
+        manual=[manual[t]["points_mm"] for t in shown],
+        window=(140.0, 225.0, 40.0, 150.0),
+    )
+    beats = summary.get("cycle", {}).get("beats", [])
+    sizes = np.asarray(summary["areas_mm2"])
+    plot_size_curve(
+        summary["frame_times_s"],
+        sizes,
+        out / "echo_area.png",
+        ed=[b["ed_frame"] for b in beats],
+        es=[b["es_frame"] for b in beats],
+        flagged=summary["flagged_frames"],
+        reference=[(float(seq.times[t]), _area(manual[t]["points_mm"])) for t in shown],
+        title="real echo clip (pydicom-data): LV cavity area, tracked with the "
+        "echo preset",
+    )
+    files += ["echo_contours.png", "echo_area.png"]
+    return {
+        "frames_tracked": frames,
+        "pixel_size_mm": px,
+        "dropped_repeated_frames": seq.info["duplicate_frames_dropped"],
+        "dice_against_manual": agreement,
+        "per_beat_fac_percent": summary.get("per_beat_change_percent", []),
+        "heart_rate_bpm": summary.get("cycle", {}).get("heart_rate_bpm"),
+        "flagged_frames": summary["flagged_frames"],
+        "seconds_per_frame": summary["seconds_per_frame"],
+    }
+
+
 def _phonons(out: Path, files: list[str]) -> None:
     """Branches of the bundled coupling examples along the usual paths."""
     from modalmotion.core.dynmat import Couplings, bands, kpath
@@ -214,7 +292,7 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
     }
     fast_shape = (128, 128) if quick else (512, 512)
     with Progress(console=console, transient=True) as progress:
-        task = progress.add_task("demo", total=9)
+        task = progress.add_task("demo", total=10)
 
         progress.update(task, description="lowest modes, checked against eigsh/eigh")
         modes_summary = {}
@@ -322,6 +400,10 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
 
         progress.update(task, description="heart phantom: track and modal analysis")
         summary["heart"] = _heart(out, summary["files"], quick=quick)
+        progress.advance(task)
+
+        progress.update(task, description="real echo clip: LV tracked from its DICOM")
+        summary["echo"] = _echo(out, summary["files"], quick=quick)
         progress.advance(task)
 
         progress.update(task, description="MR head: face lattice, a push, viewer")

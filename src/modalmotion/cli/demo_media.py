@@ -140,6 +140,38 @@ def write_report(out: Path, summary: dict[str, Any]) -> Path:
         for k, v in heart.items()
         if not isinstance(v, list) or len(v) <= 4
     )
+    echo = summary.get("echo")
+    echo_html = ""
+    if echo:
+        dices = ", ".join(
+            f"frame {t}: {d:.2f}" for t, d in echo["dice_against_manual"].items()
+        )
+        fac = ", ".join(f"{v:.0f} %" for v in echo["per_beat_fac_percent"])
+        flagged = ", ".join(str(t) for t in echo["flagged_frames"]) or "none"
+        echo_html = f"""<h2>Real echo clip</h2>
+<p>The apical 4-chamber clip of pydicom-data, read straight from its DICOM
+({echo["frames_tracked"]} frames after dropping the repeated frames
+{", ".join(str(t) for t in echo["dropped_repeated_frames"])};
+{echo["pixel_size_mm"]:.3f} mm pixels from the ultrasound region), its left
+ventricle tracked from the shipped frame-0 contour with the echo preset, and
+compared with manual contours at the ED and ES frames of three beats.</p>
+<table><tr><td>Dice against the manual contours</td><td>{dices}</td></tr>
+<tr><td>fractional area change per detected beat</td><td>{fac}</td></tr>
+<tr><td>heart rate (from the area curve)</td><td>{echo["heart_rate_bpm"]} bpm</td></tr>
+<tr><td>frames flagged by the confidence checks</td><td>{flagged}</td></tr>
+<tr><td>time per frame</td><td>{1e3 * echo["seconds_per_frame"]:.0f} ms</td></tr>
+</table>
+<figure><img src="echo_contours.png" alt="tracked and manual contours"
+ style="max-width:960px">
+<figcaption>Tracked (red) and manual (blue) LV contours at the start and at the
+ED / ES frames of the first three beats. Look at the apex: the tracked contour
+stays below the manual one at ED.</figcaption></figure>
+<figure><img src="echo_area.png" alt="LV area against time" style="max-width:760px">
+<figcaption>Tracked LV area against time with the detected ED (red) and ES
+(blue) frames, frames flagged by the confidence checks (orange) and the
+manual areas (circles).</figcaption></figure>
+"""
+    images = [i for i in images if not i.startswith("echo_")]
     figures = "".join(
         f'<figure><img src="{html.escape(f)}" alt="{html.escape(f)}">'
         f"<figcaption>{html.escape(f)}</figcaption></figure>"
@@ -162,6 +194,7 @@ surface and described by its lowest modes, animated between diastole and
 systole; the MR head animated in real time by modal superposition on the GPU.
 Files: <a href="summary.json">summary.json</a>.</p>
 <h2>Heart phantom</h2><table>{rows}</table>
+{echo_html}
 {viewers}
 <h2>Figures</h2>{figures}
 </body></html>

@@ -15,14 +15,16 @@ the image's right under the apex at the top of the sector.
 
 from __future__ import annotations
 
+import json
 from importlib import resources
 from pathlib import Path
+from typing import Any
 
 from modalmotion._typing import FloatArray
 from modalmotion.errors import InputError
 from modalmotion.io.images import load_volume
 
-__all__ = ["echo_clip_path", "load_mr_head", "mr_head_path"]
+__all__ = ["echo_clip_path", "echo_manual_contours", "load_mr_head", "mr_head_path"]
 
 
 def mr_head_path() -> Path:
@@ -56,3 +58,19 @@ def echo_clip_path() -> Path:
     if not path.is_file():
         raise InputError(f"pydicom-data is installed but {str(path)!r} is missing")
     return path
+
+
+def echo_manual_contours() -> dict[str, Any]:
+    """Manual LV contours of the echo clip (ships with modalmotion).
+
+    Traced by the modalmotion developers at frame 0 (the start) and at the
+    ED and ES frames of the first three beats (ASE convention, the base
+    closed between the mitral hinge points); each contour's
+    ``points_mm`` runs from one hinge round the apex to the other, its
+    ``frame`` is an index of :func:`~modalmotion.io.images.open_sequence`'s
+    frames (repeated frames dropped) and ``file_frame`` the DICOM's.
+    """
+    path = Path(
+        str(resources.files("modalmotion") / "data" / "echo_manual_contours.json")
+    )
+    return dict(json.loads(path.read_text(encoding="utf-8")))

@@ -17,10 +17,12 @@ if TYPE_CHECKING:
 __all__ = [
     "plot_amplitudes",
     "plot_branches",
+    "plot_contours_over_frames",
     "plot_dispersion",
     "plot_dominant_modes",
     "plot_energy",
     "plot_mode_shapes",
+    "plot_size_curve",
     "plot_truncation_error",
 ]
 
@@ -187,4 +189,101 @@ def plot_branches(
     ax.set_title(title, fontsize=9)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3, axis="y")
+    return _save(fig, path)
+
+
+def plot_contours_over_frames(
+    frames: Sequence[Any],
+    extent: Sequence[float],
+    tracked: Sequence[Any],
+    titles: Sequence[str],
+    path: str | os.PathLike[str],
+    *,
+    manual: Sequence[Any | None] | None = None,
+    window: Sequence[float] | None = None,
+) -> Path:
+    """Tracked (and manual) contours drawn over 2D frames, one panel a frame.
+
+    Parameters
+    ----------
+    frames : sequence of arrays (X, Y)
+        The frames' intensities (shown with y down, as the scanner shows them).
+    extent : (x0, x1, y0, y1)
+        World mm of the frames' pixel edges (``imshow`` extent).
+    tracked : sequence of arrays (N, 2 or 3)
+        Contour nodes (mm) per panel.
+    titles : sequence of str
+    manual : sequence of arrays or None, optional
+        Manual contours (mm) to compare with, per panel.
+    window : (x0, x1, y0, y1), optional
+        The part of the frames shown (mm).
+    """
+    plt = _pyplot()
+    n = len(frames)
+    fig, axes = plt.subplots(1, n, figsize=(2.6 * n, 3.3), squeeze=False)
+    for k, ax in enumerate(axes[0]):
+        img = np.asarray(frames[k], dtype=np.float64)
+        top = float(np.percentile(img, 99.5)) or 1.0
+        ax.imshow(img.T, cmap="gray", extent=extent, vmin=0, vmax=top, origin="upper")
+        if manual is not None and manual[k] is not None:
+            m = np.asarray(manual[k])
+            ax.plot(*np.vstack((m, m[:1]))[:, :2].T, color="#00c8ff", lw=1.2)
+        x = np.asarray(tracked[k])
+        ax.plot(*np.vstack((x, x[:1]))[:, :2].T, color="#ff3030", lw=1.2)
+        if window is not None:
+            ax.set_xlim(window[0], window[1])
+            ax.set_ylim(window[3], window[2])
+        ax.set_title(titles[k], fontsize=9)
+        ax.set_xticks([])
+        ax.set_yticks([])
+    fig.suptitle(
+        "red: tracked contour"
+        + ("; blue: manual contour" if manual is not None else ""),
+        fontsize=9,
+    )
+    return _save(fig, path)
+
+
+def plot_size_curve(
+    times: Any,
+    sizes: Any,
+    path: str | os.PathLike[str],
+    *,
+    ed: Sequence[int] = (),
+    es: Sequence[int] = (),
+    flagged: Sequence[int] = (),
+    reference: Sequence[tuple[float, float]] = (),
+    ylabel: str = "area (mm$^2$)",
+    title: str = "",
+) -> Path:
+    """Area or volume against time, with ED / ES and flagged frames marked.
+
+    ``reference`` holds ``(time s, size)`` points to compare with (manual
+    measurements).
+    """
+    plt = _pyplot()
+    t = np.asarray(times, dtype=np.float64)
+    v = np.asarray(sizes, dtype=np.float64)
+    fig, ax = plt.subplots(figsize=(7.5, 3.0))
+    ax.plot(t, v, color="#444", lw=1.2, label="tracked")
+    if len(ed):
+        ax.plot(t[list(ed)], v[list(ed)], "^", color="#d62728", label="ED (detected)")
+    if len(es):
+        ax.plot(t[list(es)], v[list(es)], "v", color="#1f77b4", label="ES (detected)")
+    if len(flagged):
+        ax.plot(
+            t[list(flagged)],
+            v[list(flagged)],
+            "x",
+            color="#ff7f0e",
+            label="flagged (low confidence)",
+        )
+    if len(reference):
+        r = np.asarray(reference, dtype=np.float64)
+        ax.plot(r[:, 0], r[:, 1], "o", mfc="none", color="k", label="manual")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, ncol=5, loc="upper center", bbox_to_anchor=(0.5, -0.2))
     return _save(fig, path)

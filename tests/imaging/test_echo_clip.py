@@ -1,0 +1,48 @@
+"""The real echo clip, read from its DICOM and tracked against the manual contours."""
+
+import numpy as np
+import pytest
+
+from modalmotion.imaging.contour import contour_from_polygon, polygon_mask
+from modalmotion.imaging.cycles import dice
+from modalmotion.imaging.pipeline import TrackingSettings, track
+from modalmotion.imaging.record import TrackRecord
+
+pytest.importorskip("data_store")
+
+
+def _first_beat(noise_at=None):
+    from modalmotion.io.data import echo_clip_path, echo_manual_contours
+    from modalmotion.io.images import open_sequence
+
+    seq = open_sequence(echo_clip_path())
+    manual = {c["frame"]: c for c in echo_manual_contours()["contours"]}
+    start = contour_from_polygon(manual[0]["points_mm"], seq.affine, valve_plane=True)
+    settings = TrackingSettings.preset("echo")
+    frames = [seq.frame(t) for t in range(31)]
+    if noise_at is not None:
+        rng = np.random.default_rng(0)
+        frames[noise_at] = rng.uniform(0, 255, frames[0].shape)
+    record = TrackRecord(start=start, times=seq.times, settings=settings)
+    for done in track(iter(frames), seq.affine, start, settings, valid=seq.valid):
+        record.add(done)
+    return seq, manual, record
+
+
+@pytest.mark.slow
+def test_the_first_beat_against_the_manual_contours():
+    seq, manual, record = _first_beat()
+    x = record.positions()
+    for t in (22, 30):  # ED and ES of the first beat
+        truth = polygon_mask(manual[t]["points_mm"], seq.shape, seq.affine)
+        ours = polygon_mask(x[t, :, :2], seq.shape, seq.affine)
+        assert dice(truth, ours) > 0.82, (t, dice(truth, ours))
+    assert len(record.flagged()) <= 3
+
+
+@pytest.mark.slow
+def test_a_frame_of_noise_in_the_real_clip_is_flagged():
+    _, _, record = _first_beat(noise_at=12)
+    assert 12 in record.flagged()
+    assert record.quality[12]["confidence"] < 0.5
+    assert "unreliable" in record.summary()["reliability"]
