@@ -1,6 +1,6 @@
 """Run the benchmarks and print tables of ratios to baselines measured in the same run.
 
-Usage: ``python benchmarks/run.py [--quick] [--only modes|transform|dynamics|tracking|viewer]``. Results
+Usage: ``python benchmarks/run.py [--quick] [--only modes|transform|dynamics|tracking|echo|viewer]``. Results
 also go to ``bench-out/results.json`` and ``bench-out/tables.md``. Times are
 medians of up to 7 repeats (fewer for baselines slower than 20 s); a baseline
 still running after 180 s is stopped and printed as ``>180 s``. Peak memory is
@@ -20,6 +20,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).parent))
 
 import bench_dynamics
+import bench_echo
 import bench_modes
 import bench_tracking
 import bench_transform
@@ -180,7 +181,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="small sizes only")
     parser.add_argument(
-        "--only", choices=["modes", "transform", "dynamics", "tracking", "viewer"]
+        "--only",
+        choices=["modes", "transform", "dynamics", "tracking", "echo", "viewer"],
     )
     args = parser.parse_args()
     out = Path("bench-out")
@@ -215,6 +217,9 @@ def main():
         )
         results["tracking_variants"] = bench_tracking.variant_rows(quick=args.quick)
         tables.append(variant_table(results["tracking_variants"]))
+    if args.only in (None, "echo"):
+        results["echo"] = bench_echo.rows(quick=args.quick)
+        tables.append(bench_echo.table(results["echo"]))
     if args.only in (None, "viewer"):
         results["viewer"] = bench_viewer.rows(quick=args.quick)
         tables.append(viewer_table(results["viewer"]))

@@ -303,6 +303,20 @@ class MatchedTargets:
         return np.asarray(a), np.asarray(b)
 
 
+def _box_sums(values: FloatArray, size: tuple[int, ...]) -> FloatArray:
+    """Sums over every ``size`` box of ``values (N, *W)`` (valid positions)."""
+    out = values
+    for axis, k in enumerate(size, start=1):
+        c = np.cumsum(out, axis=axis)
+        zero = np.zeros_like(np.take(c, [0], axis=axis))
+        c = np.concatenate((zero, c), axis=axis)
+        n = c.shape[axis]
+        out = np.take(c, np.arange(k, n), axis=axis) - np.take(
+            c, np.arange(0, n - k), axis=axis
+        )
+    return np.asarray(out)
+
+
 def _batch_ncc(windows: FloatArray, templates: FloatArray) -> FloatArray:
     """NCC of each template over its window (valid positions), all nodes at once.
 
@@ -320,9 +334,8 @@ def _batch_ncc(windows: FloatArray, templates: FloatArray) -> FloatArray:
     t_norm = np.sqrt((t * t).reshape(len(t), -1).sum(1))
     flipped = t[(slice(None), *[slice(None, None, -1)] * len(axes))]
     num = fftconvolve(windows, flipped, mode="valid", axes=axes)
-    box = np.ones((1, *templates.shape[1:]))
-    s1 = fftconvolve(windows, box, mode="valid", axes=axes)
-    s2 = fftconvolve(windows * windows, box, mode="valid", axes=axes)
+    s1 = _box_sums(windows, templates.shape[1:])
+    s2 = _box_sums(windows * windows, templates.shape[1:])
     var = np.maximum(s2 - s1 * s1 / k, 0.0)
     den = np.sqrt(var) * t_norm.reshape(-1, *[1] * len(axes))
     floor = 1e-9 * max(float(den.max(initial=0.0)), 1e-300)
