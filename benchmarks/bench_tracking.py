@@ -213,3 +213,115 @@ def variant_rows(*, quick: bool = False):
             }
         )
     return rows
+
+
+def _ring_rotation(a, b):
+    """Mean rotation (degrees) about z of each ring from nodes ``a`` to ``b`` (R, A, 3)."""
+    cross = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    dot = a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1]
+    return np.degrees(np.arctan2(cross, dot)).mean(axis=-1)
+
+
+def anatomy_rows(*, quick: bool = False):
+    """Realistic-anatomy phantoms (defaults of the tracker, none tuned per case).
+
+    Worst frame's mean and 95th-percentile node distance to the true cavity
+    boundary (voxels), EF, the modal analysis of the tracked motion, and, on a
+    speckled phantom, the apex-to-base twist recovered between rings 3 and 15
+    (on the wall, below the base cap) against the truth at the same heights.
+    """
+    from modalmotion.imaging import HeartPhantom
+
+    size = 48 if quick else 64
+    frames = 10
+    cases = [
+        (
+            "atrium + aortic outflow + papillary muscles",
+            {"atrium": True, "papillary": True},
+            {},
+        ),
+        (
+            "... + apex recedes 8 mm",
+            {"atrium": True, "papillary": True, "apex_recession": 8.0},
+            {},
+        ),
+        (
+            "... + breathing 4 mm",
+            {
+                "atrium": True,
+                "papillary": True,
+                "apex_recession": 8.0,
+                "breathing": 4.0,
+            },
+            {},
+        ),
+        ("speckle 0.8, edges only", {"speckle": 0.8}, {}),
+        (
+            "speckle 0.8, block matching",
+            {"speckle": 0.8},
+            {"matching": 1.0, "search": 4.0},
+        ),
+    ]
+    rows = []
+    for name, params, settings in cases:
+        p = HeartPhantom(**params)
+        images, affine, mask0, truth = heart_phantom(
+            frames=frames, size=size, rng=0, params=p
+        )
+        reference = sphere_from_mask(mask0, affine)
+        out = _run(images, affine, reference, TrackingSettings(**settings))
+        voxel = float(np.diag(affine)[:3].min())
+        dist = [
+            cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)[0] / voxel
+            for t, f in enumerate(out)
+        ]
+        volumes = np.array([f.fit.surface.volume() / 1e3 for f in out])
+        nodes = np.array([f.fit.surface.nodes for f in out])
+        spec = motion_spectrum(Lattice.cylinder(*reference.grid), nodes)
+        es = int(np.argmin(truth.volumes_ml))
+        x = nodes.reshape(frames, *reference.grid, 3)
+        rot = _ring_rotation(x[0], x[es])
+        true_rot = _ring_rotation(truth.endocardium[0], truth.endocardium[es])
+        z_rings = x[0, :, :, 2].mean(axis=1)
+        z_true = truth.endocardium[0, :, :, 2].mean(axis=1)
+        near = [int(np.argmin(np.abs(z_true - z_rings[r]))) for r in (3, 15)]
+        rows.append(
+            {
+                "case": name,
+                "worst_mean_voxels": float(max(d.mean() for d in dist)),
+                "worst_p95_voxels": float(max(np.percentile(d, 95) for d in dist)),
+                "ef_percent": float(100 * (1 - volumes.min() / volumes.max())),
+                "true_ef_percent": float(
+                    100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max())
+                ),
+                "modes_95_99": [spec.modes_for(0.95), spec.modes_for(0.99)],
+                "twist_deg": float(rot[3] - rot[15]),
+                "true_twist_deg": float(true_rot[near[0]] - true_rot[near[1]]),
+                "flagged": sum(f.quality.flagged for f in out),
+                "seconds_per_frame": statistics.median(
+                    f.seconds_forces + f.seconds_fit for f in out
+                ),
+            }
+        )
+    return rows
+
+
+def anatomy_table(rows):
+    lines = [
+        "| realistic phantom (64^3, 10 frames) | worst frame: mean / p95 distance (voxels) "
+        "| EF % tracked / true | modes 95 / 99 % | twist deg tracked / true | flagged | s / frame |",
+        "|---|---:|---:|---:|---:|---:|---:|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['case']} | {r['worst_mean_voxels']:.3f} / {r['worst_p95_voxels']:.2f} "
+            f"| {r['ef_percent']:.1f} / {r['true_ef_percent']:.1f} "
+            f"| {r['modes_95_99'][0]} / {r['modes_95_99'][1]} "
+            f"| {r['twist_deg']:.1f} / {r['true_twist_deg']:.1f} | {r['flagged']} "
+            f"| {r['seconds_per_frame']:.2f} |"
+        )
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    print(anatomy_table(anatomy_rows()))

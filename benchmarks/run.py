@@ -217,6 +217,8 @@ def main():
         )
         results["tracking_variants"] = bench_tracking.variant_rows(quick=args.quick)
         tables.append(variant_table(results["tracking_variants"]))
+        results["tracking_anatomy"] = bench_tracking.anatomy_rows(quick=args.quick)
+        tables.append(bench_tracking.anatomy_table(results["tracking_anatomy"]))
     if args.only in (None, "echo"):
         results["echo"] = bench_echo.rows(quick=args.quick)
         tables.append(bench_echo.table(results["echo"]))

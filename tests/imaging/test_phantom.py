@@ -121,3 +121,85 @@ def test_bad_input(kwargs, message):
 def test_bad_parameters():
     with pytest.raises(InputError, match=r"ef=1\.2 must lie strictly between 0 and 1"):
         HeartPhantom(ef=1.2)
+
+
+def test_material_coordinates_invert_material_points():
+    p = HeartPhantom(twist=20.0)
+    rng = np.random.default_rng(0)
+    lam, h, psi = (
+        rng.uniform(0.05, 0.95, 200),
+        rng.uniform(0.1, 0.95, 200),
+        rng.uniform(0, 6.28, 200),
+    )
+    for phase in (0.0, 0.2, 0.35):
+        xyz = p.material_points(lam, h, psi, phase)
+        back = p.material_coordinates(xyz, phase)
+        assert_allclose(back[0], lam, atol=1e-6)
+        assert_allclose(back[1], h, atol=1e-6)
+        assert_allclose(np.mod(back[2] - psi + np.pi, 2 * np.pi) - np.pi, 0, atol=1e-6)
+
+
+def test_atrium_removes_the_base_edge_and_keeps_the_truth():
+    plain = HeartPhantom()
+    real = HeartPhantom(atrium=True)
+    g = real.shape_at(0.0)
+    # just above the base plane, on the long axis: background without, blood with
+    above = np.array([[0.0, 0.0, g["z_base"] + g["shift"] + 2.0]])
+    assert plain.labels(above, 0.0)[0] < 0.2
+    assert real.labels(above, 0.0)[0] == pytest.approx(1.0)
+    # the cavity itself (the truth) is unchanged
+    assert_allclose(real.cavity_boundary(0.3), plain.cavity_boundary(0.3))
+
+
+def test_apex_recession_and_breathing_move_the_truth():
+    p = HeartPhantom(apex_recession=8.0)
+    ed, es = p.shape_at(0.0), p.shape_at(0.35)
+    apex = lambda g: g["shift"] - g["c_epi"]  # noqa: E731
+    assert apex(es) - apex(ed) == pytest.approx(8.0)
+    q = HeartPhantom(breathing=5.0, breathing_period_s=4.0)
+    images, _, _, truth = heart_phantom(frames=4, size=32, params=q, noise=0.0)
+    assert truth.offsets is not None
+    assert_allclose(
+        np.linalg.norm(truth.offsets, axis=1),
+        5 * np.abs(np.sin(2 * np.pi * truth.times / 4)),
+    )
+    # every true point carries the frame's offset; the image moves with it
+    still, *_ = heart_phantom(frames=4, size=32, params=HeartPhantom(), noise=0.0)
+    _, _, _, still_truth = heart_phantom(frames=4, size=32, noise=0.0)
+    for t in range(4):
+        assert_allclose(
+            truth.endocardium[t] - still_truth.endocardium[t],
+            np.broadcast_to(truth.offsets[t], truth.endocardium[t].shape),
+            atol=1e-9,
+        )
+    assert not np.allclose(images[..., 1], still[..., 1])
+
+
+def test_speckle_moves_with_the_wall():
+    # the myocardium's texture is attached to the material: a point's texture
+    # value is the same in every frame, the blood's is drawn anew
+    p = HeartPhantom(speckle=1.0)
+    from modalmotion.imaging.phantom import _material_texture
+
+    texture = _material_texture(1.0, np.random.default_rng(3))
+    rng = np.random.default_rng(1)
+    lam, h, psi = (
+        rng.uniform(0.2, 0.8, 50),
+        rng.uniform(0.2, 0.8, 50),
+        rng.uniform(0, 6.28, 50),
+    )
+    values = []
+    for phase in (0.0, 0.2, 0.35):
+        xyz = p.material_points(lam, h, psi, phase)
+        values.append(p.labels(xyz, phase, texture=texture))
+    assert_allclose(values[0], values[1], rtol=1e-6)
+    assert_allclose(values[0], values[2], rtol=1e-6)
+    assert np.std(values[0]) > 0.1 * np.mean(values[0])  # textured
+
+
+def test_papillary_muscles_lie_inside_the_cavity():
+    p = HeartPhantom(papillary=True)
+    axes = [np.arange(-40, 40, 1.0)] * 2 + [np.arange(-50, 30, 1.0)]
+    xyz = np.stack(np.meshgrid(*axes, indexing="ij"), -1)
+    muscle = np.isclose(p.labels(xyz, 0.2), 0.35) & p.cavity_mask(xyz, 0.2)
+    assert 200 < muscle.sum() < 5000  # two muscles of a few cm^3, within the cavity

@@ -203,3 +203,28 @@ def test_tracked_nodes_do_not_depend_on_the_voxel_layout(layout):
         runs.append(np.array([f.fit.surface.nodes for f in out]))
     voxel = float(np.linalg.norm(affine[:3, 0]))
     assert np.abs(runs[0] - runs[1]).max() < 0.05 * voxel
+
+
+@pytest.mark.slow
+def test_realistic_anatomy_meets_the_targets():
+    # LV blood continuous with the atrium and the outflow (no base edge),
+    # papillary muscles, an apex that recedes and breathing: defaults, untuned
+    from modalmotion.imaging import HeartPhantom
+
+    p = HeartPhantom(atrium=True, papillary=True, apex_recession=8.0, breathing=4.0)
+    frames = 10
+    images, affine, mask0, truth = heart_phantom(
+        frames=frames, size=64, rng=0, params=p
+    )
+    reference = sphere_from_mask(mask0, affine)
+    out = list(track((images[..., t] for t in range(frames)), affine, reference))
+    voxel = float(affine[0, 0])
+    for t, f in enumerate(out):
+        d, _ = cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)
+        assert d.mean() <= 0.4 * voxel, (t, d.mean() / voxel)
+        assert np.percentile(d, 95) <= 1.2 * voxel, (t, np.percentile(d, 95) / voxel)
+    volumes = np.array([f.fit.surface.volume() for f in out])
+    ef = 100 * (1 - volumes.min() / volumes.max())
+    true_ef = 100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max())
+    assert abs(ef - true_ef) <= 2.0
+    assert not any(f.quality.flagged for f in out)

@@ -12,7 +12,7 @@ from rich.progress import Progress
 
 from modalmotion.cli._output import print_summary
 from modalmotion.errors import InputError
-from modalmotion.imaging import heart_phantom
+from modalmotion.imaging import HeartPhantom, heart_phantom
 from modalmotion.io import save_npz
 from modalmotion.io.images import save_sequence, save_volume
 
@@ -50,6 +50,13 @@ def run_phantom(args: argparse.Namespace) -> int:
             spacing=spacing,
             noise=args.noise,
             rng=args.seed,
+            params=HeartPhantom(
+                atrium=args.atrium or args.realistic,
+                papillary=args.papillary or args.realistic,
+                apex_recession=args.apex_recession,
+                breathing=args.breathing,
+                speckle=args.speckle,
+            ),
             on_frame=lambda t, _img: progress.update(task, completed=t + 1),
         )
     duration = float(truth.times[1] - truth.times[0])
@@ -104,4 +111,37 @@ def register(sub: Any) -> None:
         "--noise", type=float, default=0.05, help="Rician noise (default 0.05)"
     )
     h.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    h.add_argument(
+        "--atrium",
+        action="store_true",
+        help="a left atrium and aortic outflow continuous with the cavity (no edge "
+        "at the valve plane)",
+    )
+    h.add_argument(
+        "--papillary", action="store_true", help="two papillary muscles in the cavity"
+    )
+    h.add_argument(
+        "--realistic", action="store_true", help="--atrium and --papillary together"
+    )
+    h.add_argument(
+        "--apex-recession",
+        type=float,
+        default=0.0,
+        metavar="MM",
+        help="apex motion toward the base at end-systole (default 0)",
+    )
+    h.add_argument(
+        "--breathing",
+        type=float,
+        default=0.0,
+        metavar="MM",
+        help="amplitude of a rigid breathing shift (period 4 s; default 0)",
+    )
+    h.add_argument(
+        "--speckle",
+        type=float,
+        default=0.0,
+        help="speckle in [0, 1]: a texture attached to the myocardium, fresh in the "
+        "blood every frame (default 0)",
+    )
     h.set_defaults(run=run_phantom)

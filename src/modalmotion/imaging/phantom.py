@@ -76,6 +76,28 @@ class HeartPhantom:
         End-diastolic cavity long semi-axis ``c0``.
     period_s : float
         Cardiac cycle length (s).
+    atrium : bool
+        Realistic anatomy at the base: a left atrium above the base plane
+        whose blood is continuous with the ventricle's through the mitral
+        orifice, and an aortic outflow tract, so that no edge marks the valve
+        plane (the truth still closes the cavity there).
+    papillary : bool
+        Two papillary muscles (myocardium-bright, inside the cavity, moving
+        with the lateral wall): structures a tracker must not follow. The
+        truth cavity includes them (ASE).
+    apex_recession : float
+        mm the epicardial apex moves toward the base at end-systole (0: the
+        apex stays fixed).
+    breathing : float
+        Amplitude (mm) of a rigid breathing shift, a sine of period
+        ``breathing_period_s`` along a fixed oblique direction.
+    breathing_period_s : float
+    speckle : float
+        Speckle in [0, 1]: the myocardium's intensity multiplied by a
+        Rayleigh texture attached to the material (it moves and twists with
+        the wall, so block matching can follow it, twist included), the
+        blood's by one drawn anew every frame (blood decorrelates), mixed as
+        ``(1 - speckle) + speckle * R``.
     """
 
     edv_ml: float = 120.0
@@ -86,13 +108,33 @@ class HeartPhantom:
     twist: float = 12.0
     long_axis: float = 45.0
     period_s: float = 0.8
+    atrium: bool = False
+    papillary: bool = False
+    apex_recession: float = 0.0
+    breathing: float = 0.0
+    breathing_period_s: float = 4.0
+    speckle: float = 0.0
 
     def __post_init__(self) -> None:
         """Validate the parameters."""
         for name in ("edv_ml", "thickness", "long_axis", "period_s"):
             as_positive(name, getattr(self, name))
-        for name in ("thickening", "shortening", "twist"):
+        for name in (
+            "thickening",
+            "shortening",
+            "twist",
+            "apex_recession",
+            "breathing",
+        ):
             as_non_negative(name, getattr(self, name))
+        as_positive("breathing_period_s", self.breathing_period_s)
+        if not 0.0 <= self.speckle <= 1.0:
+            raise InputError(f"speckle={self.speckle!r} must lie in [0, 1]")
+        if self.apex_recession >= 0.5 * self.long_axis:
+            raise InputError(
+                f"apex_recession={self.apex_recession!r} mm must be below half the "
+                "long axis"
+            )
         if not 0.0 < self.ef < 1.0:
             raise InputError(f"ef={self.ef!r} must lie strictly between 0 and 1")
         if self.shortening >= 0.5:
@@ -133,7 +175,8 @@ class HeartPhantom:
         a_epi = a + wall
         c_epi = c + self.thickness * (1.0 + self.thickening * e)
         c_epi0 = c0 + self.thickness
-        shift = c_epi - c_epi0  # moves the epicardial apex back to -c_epi0
+        # the epicardial apex back to -c_epi0, then up by the apex recession
+        shift = c_epi - c_epi0 + self.apex_recession * e
         return {
             "a": a,
             "c": c,
@@ -145,6 +188,42 @@ class HeartPhantom:
             "e": e,
             "v": v,
         }
+
+    def breathing_offset(self, time: float) -> FloatArray:
+        """The rigid breathing shift (mm) at a time (s)."""
+        direction = np.array([0.3, 0.2, 0.93]) / np.linalg.norm([0.3, 0.2, 0.93])
+        angle = 2.0 * np.pi * time / self.breathing_period_s
+        return np.asarray(self.breathing * np.sin(angle) * direction)
+
+    def material_coordinates(
+        self, xyz: FloatArray, phase: float
+    ) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """``(lam, height, psi)`` of world points in the wall.
+
+        The inverse of :meth:`material_points`; points off the wall get
+        clipped values.
+        """
+        g = self.shape_at(phase)
+        x, y, z = xyz[..., 0], xyz[..., 1], xyz[..., 2] - g["shift"]
+        rho = np.hypot(x, y)
+        lo = np.zeros(x.shape)
+        hi = np.ones(x.shape)
+        for _ in range(30):  # the ellipsoid through the point: bisection in lam
+            mid = 0.5 * (lo + hi)
+            a_l = g["a"] + mid * (g["a_epi"] - g["a"])
+            c_l = g["c"] + mid * (g["c_epi"] - g["c"])
+            outside = (rho / a_l) ** 2 + (z / c_l) ** 2 > 1.0
+            lo = np.where(outside, mid, lo)
+            hi = np.where(outside, hi, mid)
+        lam = 0.5 * (lo + hi)
+        a_l = g["a"] + lam * (g["a_epi"] - g["a"])
+        c_l = g["c"] + lam * (g["c_epi"] - g["c"])
+        u = np.arctan2(rho / a_l, -z / c_l)
+        u_base = np.arccos(np.clip(-g["z_base"] / c_l, -1.0, 1.0))
+        height = np.clip(u / u_base, 0.0, 1.0)
+        theta = np.deg2rad(self.twist) * g["e"] * (0.5 - height)
+        psi = np.mod(np.arctan2(y, x) - theta, 2.0 * np.pi)
+        return lam, height, psi
 
     def material_points(
         self, lam: Any, height: Any, psi: Any, phase: float
@@ -195,8 +274,21 @@ class HeartPhantom:
         disc = (centre + s * (rim[None] - centre)).reshape(-1, 3)
         return np.asarray(np.vstack([wall, disc]))
 
-    def labels(self, xyz: FloatArray, phase: float) -> FloatArray:
-        """Intensities (blood, myocardium, background) at world points ``(..., 3)``."""
+    def labels(
+        self,
+        xyz: FloatArray,
+        phase: float,
+        *,
+        texture: Callable[[FloatArray, FloatArray, FloatArray], FloatArray]
+        | None = None,
+        blood_texture: FloatArray | None = None,
+    ) -> FloatArray:
+        """Intensities (blood, myocardium, background) at world points ``(..., 3)``.
+
+        ``texture(lam, height, psi)`` multiplies the myocardium's intensity
+        (material speckle) and ``blood_texture`` (shaped like the points) the
+        blood's.
+        """
         g = self.shape_at(phase)
         x, y, z = xyz[..., 0], xyz[..., 1], xyz[..., 2] - g["shift"]
         rho2 = x * x + y * y
@@ -205,6 +297,41 @@ class HeartPhantom:
         wall = (
             below & (rho2 / g["a_epi"] ** 2 + z * z / g["c_epi"] ** 2 <= 1.0) & ~cavity
         )
+        atrium = np.zeros(x.shape, dtype=bool)
+        atrial_wall = np.zeros(x.shape, dtype=bool)
+        if self.atrium:
+            # the left atrium above the base plane, its blood continuous with the
+            # cavity's through the mitral orifice, and the aortic outflow tract
+            r_base = g["a"] * math.sqrt(max(1.0 - _BETA**2, 0.0))
+            la_c, la_a = 24.0, 0.95 * r_base
+            zc = g["z_base"] + la_c - 2.0
+            la = (rho2 / la_a**2 + ((z - zc) / la_c) ** 2 <= 1.0) & ~below
+            la_outer = (
+                rho2 / (la_a + 2.5) ** 2 + ((z - zc) / (la_c + 2.5)) ** 2 <= 1.0
+            ) & ~below
+            ax, ay = 0.45 * r_base, 0.0
+            outflow = (
+                ((x - ax) ** 2 + (y - ay) ** 2 <= 10.0**2)
+                & (z > g["z_base"] - 6.0)
+                & (z < g["z_base"] + 40.0)
+                & (rho2 <= g["a"] ** 2)
+            )
+            atrium = la | (outflow & ~wall)
+            atrial_wall = la_outer & ~atrium
+            wall = wall & ~(outflow & (z > g["z_base"] - 6.0))
+        papillary = np.zeros(x.shape, dtype=bool)
+        if self.papillary:
+            for angle in (0.55, -0.55):
+                root = self.material_points(0.0, 0.4, angle, phase)
+                tip = self.material_points(0.0, 0.62, angle, phase)
+                inward = -np.array([math.cos(angle), math.sin(angle), 0.0])
+                root = root + 2.0 * inward - np.array([0.0, 0.0, g["shift"]])
+                tip = tip + 6.0 * inward - np.array([0.0, 0.0, g["shift"]])
+                d = tip - root
+                rel = np.stack([x, y, z], -1) - root
+                s_ = np.clip(rel @ d / float(d @ d), 0.0, 1.0)
+                near = np.linalg.norm(rel - s_[..., None] * d, axis=-1) <= 3.5
+                papillary |= near & cavity
         # right ventricle: an ellipsoid beside the septum, shrinking with contraction
         k = 1.0 - 0.3 * g["e"]
         rv_c = np.array([-(g["a_epi"] + 14.0 * k), 0.0, -8.0])
@@ -213,8 +340,16 @@ class HeartPhantom:
         ) ** 2 <= 1.0
         out = np.full(x.shape, _BACKGROUND)
         out[rv & ~wall] = _BLOOD
+        out[atrial_wall] = _MYO
         out[wall] = _MYO
-        out[cavity] = _BLOOD
+        out[cavity | atrium] = _BLOOD
+        out[papillary] = _MYO
+        if texture is not None and wall.any():
+            lam, height, psi = self.material_coordinates(xyz[wall], phase)
+            out[wall] = out[wall] * texture(lam, height, psi)
+        if blood_texture is not None:
+            blood = out == _BLOOD
+            out[blood] = out[blood] * blood_texture[blood]
         return out
 
     def cavity_mask(self, xyz: FloatArray, phase: float) -> Any:
@@ -243,6 +378,8 @@ class HeartTruth:
         Wall thickness at mid-height.
     long_axis_length : ndarray, shape (T,)
         Cavity length from apex to base plane.
+    offsets : ndarray, shape (T, 3), or None
+        The rigid breathing shift of each frame (mm), in every point above.
     """
 
     times: FloatArray
@@ -252,7 +389,14 @@ class HeartTruth:
     trajectories: FloatArray
     wall_thickness: FloatArray
     long_axis_length: FloatArray
+    offsets: FloatArray | None = None
     params: dict[str, float] = field(default_factory=dict)
+
+    def cavity_boundary(self, phantom: HeartPhantom, t: int) -> FloatArray:
+        """Points on the true cavity boundary of frame ``t`` (mm, breathing in)."""
+        frames = len(self.times)
+        points = phantom.cavity_boundary(t / frames)
+        return points if self.offsets is None else points + self.offsets[t]
 
     def as_arrays(self) -> dict[str, Any]:
         """The truth as a flat dict of arrays (for ``.npz`` files)."""
@@ -270,6 +414,38 @@ class HeartTruth:
         }
         out.update({f"param_{k}": np.asarray(v) for k, v in self.params.items()})
         return out
+
+
+def _rayleigh(shape: tuple[int, ...], amount: float, gen: np.random.Generator) -> Any:
+    """``(1 - amount) + amount * R``, ``R`` Rayleigh with mean 1 (speckle)."""
+    r = gen.rayleigh(1.0 / math.sqrt(math.pi / 2.0), shape)
+    return (1.0 - amount) + amount * r
+
+
+def _material_texture(
+    amount: float, gen: np.random.Generator
+) -> Callable[[FloatArray, FloatArray, FloatArray], FloatArray]:
+    """A speckle texture attached to the wall's material coordinates.
+
+    Rayleigh samples on a grid of (depth, height, angle) about a millimetre
+    apart on the default ventricle, interpolated (so the grain moves, thickens
+    and twists with the wall).
+    """
+    grid = _rayleigh((4, 32, 96), amount, gen)
+
+    def texture(lam: FloatArray, height: FloatArray, psi: FloatArray) -> FloatArray:
+        coords = np.stack(
+            [
+                np.clip(lam, 0.0, 1.0) * (grid.shape[0] - 1),
+                np.clip(height, 0.0, 1.0) * (grid.shape[1] - 1),
+                psi / (2.0 * np.pi) * grid.shape[2],
+            ]
+        )
+        return np.asarray(
+            scipy.ndimage.map_coordinates(grid, coords, order=1, mode="grid-wrap")
+        )
+
+    return texture
 
 
 def heart_phantom(
@@ -354,10 +530,18 @@ def heart_phantom(
     images = np.empty((*dims, t_count), dtype=np.float32)
     times = np.arange(t_count) * p.period_s / t_count
     phases = np.arange(t_count) / t_count
+    texture = _material_texture(p.speckle, gen) if p.speckle > 0 else None
+    shifts = np.array([p.breathing_offset(float(tt)) for tt in times])
     for t, phase in enumerate(phases):
         acc = np.zeros(tuple(dims))
+        blood = _rayleigh(tuple(dims), p.speckle, gen) if p.speckle > 0 else None
         for off in offsets:
-            acc += p.labels(centres + off * h, phase)
+            acc += p.labels(
+                centres + off * h - shifts[t],
+                phase,
+                texture=texture,
+                blood_texture=blood,
+            )
         img = acc / len(offsets)
         if blur_sd > 0:
             img = scipy.ndimage.gaussian_filter(img, blur_sd)
@@ -368,7 +552,7 @@ def heart_phantom(
         images[..., t] = img.astype(np.float32)
         if on_frame is not None:
             on_frame(t, images[..., t])
-    mask0 = p.cavity_mask(centres, 0.0).astype(np.uint8)
+    mask0 = p.cavity_mask(centres - shifts[0], 0.0).astype(np.uint8)
     nh, na = grid
     hh = np.linspace(0.0, 1.0, nh)[:, None]
     psi = np.linspace(0.0, 2 * np.pi, na, endpoint=False)[None, :]
@@ -376,10 +560,10 @@ def heart_phantom(
     h_r = gen.uniform(0.05, 1.0, n_points)
     psi_r = gen.uniform(0.0, 2 * np.pi, n_points)
     endo, epi, traj, thick, length, vols = [], [], [], [], [], []
-    for phase in phases:
-        endo.append(p.material_points(0.0, hh, psi, phase))
-        epi.append(p.material_points(1.0, hh, psi, phase))
-        traj.append(p.material_points(lam_r, h_r, psi_r, phase))
+    for t, phase in enumerate(phases):
+        endo.append(p.material_points(0.0, hh, psi, phase) + shifts[t])
+        epi.append(p.material_points(1.0, hh, psi, phase) + shifts[t])
+        traj.append(p.material_points(lam_r, h_r, psi_r, phase) + shifts[t])
         g = p.shape_at(phase)
         thick.append(g["a_epi"] - g["a"])
         length.append(g["c"] + g["z_base"])
@@ -392,6 +576,7 @@ def heart_phantom(
         trajectories=np.array(traj),
         wall_thickness=np.array(thick),
         long_axis_length=np.array(length),
+        offsets=shifts,
         params={
             "edv_ml": p.edv_ml,
             "ef": p.ef,
