@@ -216,7 +216,13 @@ def variant_rows(*, quick: bool = False):
 
 
 def _ring_rotation(a, b):
-    """Mean rotation (degrees) about z of each ring from nodes ``a`` to ``b`` (R, A, 3)."""
+    """Mean rotation (degrees) about z of each ring from nodes ``a`` to ``b`` (R, A, 3).
+
+    About each ring's own centroid, so that a translation (breathing) is no
+    rotation.
+    """
+    a = a - a.mean(axis=-2, keepdims=True)
+    b = b - b.mean(axis=-2, keepdims=True)
     cross = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
     dot = a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1]
     return np.degrees(np.arctan2(cross, dot)).mean(axis=-1)

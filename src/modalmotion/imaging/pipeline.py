@@ -174,7 +174,8 @@ class TrackingSettings:
         everywhere and the valve opens: block matching against the previous
         frame and the first frame (the anchor against drift), the region term
         learned on the first frame, a smoother model (12 modes, stiffness 3),
-        and the first frame taken as drawn. Measured on the real clip in
+        the first frame taken as drawn, and a tolerance of 0.01 mm (0.02 of
+        an echo pixel). Measured on the real clip in
         ``benchmarks/bench_echo.py`` (the README's table).
         """
         if name not in PRESETS:
@@ -197,6 +198,7 @@ PRESETS: dict[str, dict[str, Any]] = {
         "anchor": 1.0,
         "region": 1.0,
         "fit_first": False,
+        "tol": 0.01,
     },
 }
 

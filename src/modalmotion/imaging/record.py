@@ -141,7 +141,14 @@ class TrackRecord:
             ),
             "mean_edge_distance_mm": self.distances,
             "seconds_per_frame": float(np.median(self.seconds)),
-            "settings": asdict(self.settings),
+            "settings": {  # the keys of earlier releases, then every field
+                "stiffness": self.settings.stiffness,
+                "sigma_voxels": self.settings.sigma,
+                "margin_mm": self.settings.margin,
+                "metric": self.settings.metric,
+                "levels": self.settings.levels,
+            }
+            | asdict(self.settings),
         }
         if len(x) >= 4:
             cycle = cardiac_cycle(sizes, times, exclude=flagged)
