@@ -83,3 +83,26 @@ def test_bad_polygons_are_refused_in_one_line(tmp_path, capsys, args, message):
     assert message in err
     assert len(err.strip().splitlines()) == 1
     assert not (tmp_path / "o").exists()
+
+
+def test_a_flipped_copy_of_a_2d_clip_tracks_to_the_same_contour(tmp_path):
+    # the same world image stored with its columns reversed (another affine)
+    from modalmotion.imaging.contour import contour_from_polygon
+    from modalmotion.imaging.pipeline import TrackingSettings, track
+
+    frames, _ = beating_disc(frames=6)
+    grey = frames[..., 0].astype(float).transpose(0, 2, 1)[..., None]  # (T, X, Y, 1)
+    affine = np.diag([0.4, 0.5, 1.0, 1.0])
+    flipped = grey[:, ::-1]
+    flip = np.diag([-1.0, 1.0, 1.0, 1.0])
+    flip[0, 3] = grey.shape[1] - 1
+    psi = np.linspace(0, 2 * np.pi, 24, endpoint=False)
+    pts = np.column_stack(
+        (0.4 * (45 + 17 * np.cos(psi)), 0.5 * (40 + 17 * np.sin(psi)))
+    )
+    runs = []
+    for images, aff in ((grey, affine), (flipped, affine @ flip)):
+        start = contour_from_polygon(pts, aff, n_nodes=32)
+        out = track(iter(images), aff, start, TrackingSettings.preset("echo"))
+        runs.append(np.array([f.fit.surface.nodes for f in out]))
+    assert np.abs(runs[0] - runs[1]).max() < 0.05 * 0.4
