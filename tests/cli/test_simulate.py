@@ -42,15 +42,16 @@ def test_simulate_writes_the_run_and_matches_the_library(capsys, tmp_path):
         assert f["omega2"].shape == (12,)
         lat = Lattice.cylinder(6, 8)
         modes = lat.lowest_modes(12)
-        times = 0.1 * np.arange(41)
-        F = np.zeros((41, 48, 3))
-        F[times <= 0.3 + 1e-12, 2 * 8 + 3, 2] = 1.0
-        F[:, 5 * 8 + 0, 0] = 1.0
+        # the windows as rectangular pulses (a force held from T0 to T1)
+        tap = np.zeros((48, 3))
+        tap[2 * 8 + 3, 2] = 1.0
+        held = np.zeros((48, 3))
+        held[5 * 8 + 0, 0] = 1.0
         ref = simulate(
             modes,
             dt=0.1,
             n_steps=40,
-            force=F,
+            pulses=[(tap, 0.0, 0.3), (held, 0.0, np.inf)],
             damping=damping_coefficients(modes.omega2, alpha=0.1, beta=0.02),
         )
         assert_allclose(f["amplitudes"], ref.amplitudes, atol=1e-12)
@@ -98,3 +99,40 @@ def test_simulate_bad_input(capsys, tmp_path, extra, message):
     assert err.count("\n") == 1
     assert message in err
     assert not (tmp_path / "r.npz").exists()
+
+
+def test_a_force_window_does_not_depend_on_the_step(capsys, tmp_path):
+    runs = {}
+    for dt, steps in (("0.1", "30"), ("0.3", "10"), ("0.075", "40")):
+        out = tmp_path / f"run{dt}.npz"
+        code, _, err = run(
+            capsys,
+            "simulate",
+            "--topology",
+            "plane",
+            "--shape",
+            "4x5",
+            "--modes",
+            "20",
+            "--force",
+            "2,3:0,0.5,1@0.05-1.02",
+            "--damping",
+            "0.05,0.02",
+            "--dt",
+            dt,
+            "--steps",
+            steps,
+            "--out",
+            str(out),
+        )
+        assert code == 0, err
+        with np.load(out) as f:
+            runs[dt] = (f["times"], f["displacements"])
+    common = [0.3, 0.9, 1.5, 2.1, 3.0]
+    picks = {
+        dt: d[[int(np.argmin(np.abs(t - c))) for c in common]]
+        for dt, (t, d) in runs.items()
+    }
+    scale = np.abs(picks["0.1"]).max()
+    for dt in ("0.3", "0.075"):
+        assert np.abs(picks[dt] - picks["0.1"]).max() <= 1e-9 * scale

@@ -341,3 +341,70 @@ def test_bad_damping_values():
         damping_coefficients([1.0], ratio=-0.5)
     with pytest.raises(InputError, match="not both"):
         damping_coefficients([1.0], alpha=1.0, ratio=0.5)
+
+
+def _pulse_reference(lat, *, alpha, beta, pulse, t0, t1, times):
+    """solve_ivp on the nodal system, restarted at the pulse's edges."""
+    K = lat.stiffness_matrix().toarray()
+    M = lat.mass_matrix().toarray()
+    C = alpha * M + beta * K
+    n = lat.n_nodes
+    y = np.zeros(6 * n)
+    out = np.empty((len(times), n, 3))
+    pieces = [(0.0, t0, 0.0), (t0, t1, 1.0), (t1, times[-1], 0.0)]
+    for a, b, on in pieces:
+        inside = (times >= a) & (times <= b)
+
+        def rhs(t, state, on=on):
+            u = state[: 3 * n].reshape(n, 3)
+            v = state[3 * n :].reshape(n, 3)
+            acc = np.linalg.solve(M, on * pulse - C @ v - K @ u)
+            return np.concatenate([v.ravel(), acc.ravel()])
+
+        sol = solve_ivp(
+            rhs,
+            (a, b),
+            y,
+            t_eval=times[inside],
+            method="DOP853",
+            rtol=1e-12,
+            atol=1e-14,
+            dense_output=True,
+        )
+        assert sol.success
+        out[inside] = sol.y[: 3 * n].T.reshape(-1, n, 3)
+        y = sol.sol(b)
+    return out
+
+
+@pytest.mark.parametrize("dt", [0.07, 0.3, 0.0625])
+def test_rectangular_pulses_equal_solve_ivp_at_any_step(dt):
+    # the window's edges fall inside steps: the step is split there, so the
+    # result is the rectangular pulse's whatever dt (no ramp over a step)
+    lat = Lattice.plane(3, 4, stiffness=(1.0, 2.0))
+    n = lat.n_nodes
+    pulse = np.zeros((n, 3))
+    pulse[5] = [0.0, 0.5, 1.0]
+    modes = lat.lowest_modes(n)
+    alpha, beta = 0.05, 0.02
+    steps = round(3.0 / dt)
+    traj = simulate(
+        modes,
+        dt=dt,
+        n_steps=steps,
+        damping=damping_coefficients(modes.omega2, alpha=alpha, beta=beta),
+        pulses=[(pulse, 0.13, 1.01)],
+    )
+    times = np.asarray(traj.times)
+    ref = _pulse_reference(
+        lat, alpha=alpha, beta=beta, pulse=pulse, t0=0.13, t1=1.01, times=times
+    )
+    assert np.abs(traj.displacements() - ref).max() <= 1e-8 * np.abs(ref).max()
+
+
+def test_pulses_are_validated():
+    modes = Lattice.chain(4, closed=False).lowest_modes(4)
+    with pytest.raises(InputError, match="pulses"):
+        simulate(modes, dt=0.1, n_steps=3, pulses=[(np.zeros((4, 3)), 1.0, 0.5)])
+    with pytest.raises(InputError, match="pulses"):
+        simulate(modes, dt=0.1, n_steps=3, pulses=[(np.zeros((3, 3)), 0.0, 0.5)])

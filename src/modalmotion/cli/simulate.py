@@ -76,19 +76,16 @@ def parse_force(
     return node, force, t0, t1
 
 
-def _modal_force_samples(
-    lattice: Lattice, modes: Any, forces: list[Any], times: np.ndarray
-) -> np.ndarray | None:
-    if not forces:
-        return None
-    samples = np.zeros((times.size, modes.n_modes, 3))
+def _pulses(
+    lattice: Lattice, forces: list[Any]
+) -> list[tuple[np.ndarray, float, float]]:
+    """Each --force as a rectangular pulse: a nodal force held from T0 to T1."""
+    out = []
     for node, vector, t0, t1 in forces:
         nodal = np.zeros((lattice.n_nodes, 3))
         nodal[np.ravel_multi_index(node, lattice.shape)] = vector
-        pattern = modes.project_force(nodal)
-        window = ((times >= t0 - 1e-12) & (times <= t1 + 1e-12)).astype(float)
-        samples += window[:, None, None] * pattern[None]
-    return samples
+        out.append((nodal, t0, t1))
+    return out
 
 
 def _save_run(path: str, traj: ModalTrajectory, lattice: Lattice) -> None:
@@ -164,8 +161,6 @@ def run_simulate(args: argparse.Namespace) -> int:
     )
     modes = lattice.lowest_modes(p)
     damping = damping_coefficients(modes.omega2, alpha=alpha, beta=beta)
-    times = dt * np.arange(args.steps + 1)
-    samples = _modal_force_samples(lattice, modes, forces, times)
     console = Console(highlight=False)
     status = 0
     with Progress(console=console, transient=True) as progress:
@@ -175,7 +170,7 @@ def run_simulate(args: argparse.Namespace) -> int:
                 modes,
                 dt=dt,
                 n_steps=args.steps,
-                modal_force=samples,
+                pulses=_pulses(lattice, forces),
                 damping=damping,
                 method=args.method,
                 callback=lambda k: progress.update(task, completed=k),
@@ -212,8 +207,8 @@ def register(sub: Any) -> None:
         "simulate",
         help="response of a lattice to nodal forces (modal dynamics)",
         description="Integrate the modal equations q'' + c q' + omega^2 q = Phi^T F of "
-        "the lowest modes, with forces held at grid nodes over time windows (linear "
-        "between time steps).",
+        "the lowest modes, with forces held at grid nodes over time windows "
+        "(rectangular pulses, integrated exactly at any --dt).",
     )
     add_lattice_options(p)
     p.add_argument("--modes", type=int, required=True, help="number of modes p, 1..N")

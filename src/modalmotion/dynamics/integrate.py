@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import itertools
+import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any, Literal
 
@@ -154,6 +156,75 @@ def _force_source(
     )
 
 
+def _pulses(
+    modes: ModeSet, pulses: Sequence[tuple[Any, float, float]], c: int
+) -> list[tuple[FloatArray, float, float]]:
+    """Validated rectangular pulses as ``(modal pattern (p, C), t0, t1)``."""
+    out = []
+    for i, item in enumerate(pulses):
+        try:
+            nodal, t_start, t_end = item
+        except (TypeError, ValueError):
+            raise InputError(
+                f"pulses[{i}] must be (force (N, C), t_start, t_end)"
+            ) from None
+        arr = np.asarray(nodal, dtype=np.float64)
+        if arr.shape != (modes.n_nodes, c) or not np.all(np.isfinite(arr)):
+            raise InputError(
+                f"pulses[{i}] force of shape {arr.shape} must be finite "
+                f"({modes.n_nodes}, {c})"
+            )
+        a, b = float(t_start), float(t_end)
+        if not (math.isfinite(a) and b >= a) or math.isnan(b):
+            raise InputError(
+                f"pulses[{i}] window {a!r}..{b!r} needs a finite start before the end"
+            )
+        out.append((np.asarray(modes.project_force(arr)), a, b))
+    return out
+
+
+def _split_step(
+    step_map: StepMap,
+    w2: FloatArray,
+    damp: FloatArray,
+    method: str,
+    t_start: float,
+    h: float,
+    q: FloatArray,
+    v: FloatArray,
+    f0: FloatArray,
+    f1: FloatArray,
+    boxes: list[tuple[FloatArray, float, float]],
+) -> tuple[FloatArray, FloatArray]:
+    """One step with the linear force ``f0 -> f1`` plus the pulses, split at edges."""
+    t_end = t_start + h
+    tol = 1e-12 * max(1.0, abs(t_end))
+    cuts = sorted(
+        {e for _, a, b in boxes for e in (a, b) if t_start + tol < e < t_end - tol}
+    )
+    bounds = [t_start, *cuts, t_end]
+
+    def held(s_a: float, s_b: float) -> FloatArray:
+        mid = 0.5 * (s_a + s_b)
+        total = np.zeros_like(q)
+        for pattern, a, b in boxes:
+            if a <= mid < b:
+                total = total + pattern
+        return total
+
+    if len(bounds) == 2:
+        pulse = held(t_start, t_end)
+        return step_map.apply(q, v, f0 + pulse, f1 + pulse)
+    build = exact_step_map if method == "exact" else newmark_step_map
+    for s_a, s_b in itertools.pairwise(bounds):
+        sub = build(w2, damp, s_b - s_a)
+        fa = f0 + (f1 - f0) * ((s_a - t_start) / h)
+        fb = f0 + (f1 - f0) * ((s_b - t_start) / h)
+        pulse = held(s_a, s_b)
+        q, v = sub.apply(q, v, fa + pulse, fb + pulse)
+    return q, v
+
+
 def simulate(
     modes: ModeSet,
     *,
@@ -168,6 +239,7 @@ def simulate(
     method: Literal["exact", "newmark"] = "exact",
     n_components: int = 3,
     callback: Callable[[int], None] | None = None,
+    pulses: Sequence[tuple[Any, float, float]] = (),
 ) -> ModalTrajectory:
     r"""Integrate ``q_i'' + c_i q_i' + omega_i^2 q_i = f_i(t)`` for the given modes.
 
@@ -200,6 +272,13 @@ def simulate(
         Components ``C`` per node (x, y, z).
     callback : callable, optional
         Called with the step number after every step (progress bars).
+    pulses : sequence of (force, t_start, t_end)
+        Rectangular pulses, added to any other force: the nodal force
+        ``(N, C)`` held constant from ``t_start`` to ``t_end`` (s, ``t_end``
+        may be ``inf``) and zero outside. A step that a pulse's edge cuts is
+        split at the edge (closed-form sub-steps), so the force integrated is
+        the one written, at any ``dt`` (a sampled force is linear between
+        samples: a window would ramp over a step).
 
     Returns
     -------
@@ -234,6 +313,7 @@ def simulate(
     q = _state("q0", q0, p, c)
     v = _state("v0", v0, p, c)
     source = _force_source(modes, force, modal_force, steps, c)
+    boxes = _pulses(modes, pulses, c)
     start = float(t0)
     times = np.asarray(start + h * np.arange(steps + 1), dtype=np.float64)
     amps = np.empty((steps + 1, p, c))
@@ -245,7 +325,13 @@ def simulate(
     try:
         for k in range(steps):
             t1 = times[k + 1]
-            if source is None:
+            if boxes:
+                f_end = f_now if source is None else source(k + 1, t1, q)
+                q, v = _split_step(
+                    step_map, w2, damp, method, times[k], h, q, v, f_now, f_end, boxes
+                )
+                f_now = f_end
+            elif source is None:
                 q, v = step_map.apply(q, v, zero, zero)
             elif callable(force) or callable(modal_force):
                 q_pred, _ = step_map.apply(q, v, f_now, f_now)
