@@ -1,6 +1,8 @@
 import json
+import os
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -346,3 +348,41 @@ def test_coupling_file_errors(capsys, tmp_path):
     bad.write_text(json.dumps({"couplings": []}))
     code, _, err = run(capsys, "dispersion", "--couplings", str(bad), "--path", "G-X")
     assert "lacks primitive_vectors" in err
+
+
+def test_outputs_never_replace_their_inputs_or_special_files(capsys, tmp_path):
+    import shutil
+
+    couplings = tmp_path / "c.json"
+    shutil.copy(Path(__file__).parents[2] / "examples" / "simple_cubic.json", couplings)
+    before = couplings.read_bytes()
+    link = tmp_path / "link.png"
+    link.symlink_to(couplings)
+    for out in (couplings, link):
+        code, _, err = run(
+            capsys,
+            "dispersion",
+            "--couplings",
+            str(couplings),
+            "--path",
+            "G-X-M-G",
+            "--out",
+            str(out),
+        )
+        assert code == 2
+        assert "is also an input" in err
+    assert couplings.read_bytes() == before
+    fifo = tmp_path / "pipe.png"
+    os.mkfifo(fifo)
+    code, _, err = run(
+        capsys,
+        "dispersion",
+        "--topology",
+        "closed-chain",
+        "--shape",
+        "6",
+        "--out",
+        str(fifo),
+    )
+    assert code == 2
+    assert "not a regular file (a FIFO)" in err

@@ -1,7 +1,7 @@
 import pytest
 
 from modalmotion import InputError
-from modalmotion.io import atomic_path, save_json
+from modalmotion.io import atomic_path, refuse_overwrite, save_json
 
 
 def test_failed_write_leaves_old_file_and_no_temp(tmp_path):
@@ -22,3 +22,43 @@ def test_failed_write_leaves_old_file_and_no_temp(tmp_path):
 def test_missing_folder(tmp_path):
     with pytest.raises(InputError, match="does not exist; create it first"):
         save_json(tmp_path / "no" / "out.json", {})
+
+
+def test_a_symlinked_output_is_written_through_and_the_link_stays(tmp_path):
+    real = tmp_path / "real.json"
+    save_json(real, {"a": 1})
+    link = tmp_path / "link.json"
+    link.symlink_to(real)
+    save_json(link, {"a": 2})
+    assert link.is_symlink()
+    assert '"a": 2' in real.read_text()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["link.json", "real.json"]
+
+
+def test_special_files_are_never_replaced(tmp_path):
+    import os
+
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    with pytest.raises(InputError, match=r"not a regular file \(a FIFO\)"):
+        save_json(fifo, {})
+    assert fifo.exists()
+    assert not fifo.is_file()
+    with pytest.raises(InputError, match="not a regular file"):
+        refuse_overwrite([fifo], [])
+    # refuse_overwrite writes nothing: safe to ask about the system's /dev/null
+    with pytest.raises(InputError, match="character device"):
+        refuse_overwrite(["/dev/null"], [])
+
+
+def test_outputs_that_are_inputs_through_links_are_refused(tmp_path):
+    source = tmp_path / "in.json"
+    save_json(source, {})
+    hard = tmp_path / "hard.json"
+    hard.hardlink_to(source)
+    soft = tmp_path / "soft.json"
+    soft.symlink_to(source)
+    for out in (source, hard, soft):
+        with pytest.raises(InputError, match="is also an input"):
+            refuse_overwrite([out], [source])
+    refuse_overwrite([tmp_path / "new.json"], [source])  # a new name is fine

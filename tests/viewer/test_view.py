@@ -88,3 +88,16 @@ def test_screenshot_is_a_rendered_png(tmp_path, capsys):
     background = np.array([0x1D, 0x22, 0x30])
     covered = np.abs(rgb.astype(int) - background).sum(axis=1) > 30
     assert covered.mean() > 0.1  # the mesh covers the canvas, not a blank one
+
+
+def test_view_never_writes_over_its_scene(tmp_path, capsys):
+    scene = tmp_path / "s.mmscene"
+    shutil.copy(FIXTURE, scene)
+    before = scene.read_bytes()
+    link = tmp_path / "page.html"
+    link.symlink_to(scene)
+    for flag, out in (("--html", scene), ("--html", link), ("--screenshot", scene)):
+        code, _, err = run(capsys, "view", str(scene), flag, str(out))
+        assert code == 2
+        assert "is also an input" in err
+    assert scene.read_bytes() == before

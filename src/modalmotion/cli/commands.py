@@ -114,6 +114,7 @@ def run_dispersion(args: argparse.Namespace) -> int:
     """Plot (and optionally print) the dispersion curves along each axis."""
     from modalmotion.io.figures import plot_dispersion
 
+    refuse_overwrite([args.out], [args.couplings] if args.couplings else [])
     if args.couplings is not None:
         from modalmotion.cli.phonons import run_phonon_dispersion
 

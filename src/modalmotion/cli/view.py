@@ -16,6 +16,7 @@ from rich.console import Console
 from modalmotion.core import Lattice
 from modalmotion.errors import InputError
 from modalmotion.io.atomic import atomic_path
+from modalmotion.io import refuse_overwrite
 from modalmotion.viewer.page import serve, write_html
 from modalmotion.viewer.scene import encode_scene, read_scene, scene_from_nodes
 
@@ -96,6 +97,9 @@ def screenshot(data: bytes, title: str, target: Path, *, browser: str) -> Path:
 
 def run_view(args: argparse.Namespace) -> int:
     """Write the self-contained page, or serve the viewer until Ctrl-C."""
+    source = Path(args.result)
+    inputs = [source / "track.npz", source] if source.is_dir() else [source]
+    refuse_overwrite([args.html, args.screenshot], inputs)  # type: ignore[arg-type]
     data, title = scene_bytes(args.result, args.modes)
     console = Console(highlight=False)
     if args.screenshot:

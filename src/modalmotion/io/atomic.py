@@ -1,7 +1,10 @@
 """Atomic output files: write to a temporary sibling, then rename.
 
 A reader never sees a half-written file, and an interrupted write leaves the
-previous file (if any) untouched.
+previous file (if any) untouched. An output that is a symbolic link is written
+through it (the file it points to is replaced, the link stays); an output
+that exists and is not a regular file (a FIFO, a device such as
+``/dev/null``, a socket) is refused, never replaced.
 """
 
 from __future__ import annotations
@@ -9,6 +12,7 @@ from __future__ import annotations
 import contextlib
 import json
 import os
+import stat
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -34,9 +38,15 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
     The temporary file is ``.{name}.tmp-{pid}{suffix}`` in the same folder
     (so the rename is atomic); it is removed if the body raises.
     """
-    target = Path(path)
+    given = Path(path)
+    target = Path(os.path.realpath(given)) if given.is_symlink() else given
     if target.is_dir():
-        raise InputError(f"output {str(target)!r} is a folder; give a file name")
+        raise InputError(f"output {str(given)!r} is a folder; give a file name")
+    if target.exists() and not target.is_file():
+        raise InputError(
+            f"output {str(given)!r} is not a regular file ({_kind(target)}); it is "
+            "never replaced: give a file name"
+        )
     parent = target.parent
     if not parent.exists():
         raise InputError(
@@ -51,15 +61,53 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
             tmp.unlink()
 
 
+def _kind(path: Path) -> str:
+    """What a non-regular file is, in words."""
+    mode = path.stat().st_mode
+    for test, word in (
+        (stat.S_ISFIFO, "a FIFO"),
+        (stat.S_ISCHR, "a character device"),
+        (stat.S_ISBLK, "a block device"),
+        (stat.S_ISSOCK, "a socket"),
+    ):
+        if test(mode):
+            return word
+    return "not a regular file"
+
+
+def _identity(path: Path) -> tuple[int, int] | None:
+    """``(device, inode)`` of an existing file (through links), else None."""
+    try:
+        st = path.stat()
+    except OSError:
+        return None
+    return (st.st_dev, st.st_ino)
+
+
 def refuse_overwrite(
     outputs: list[str | os.PathLike[str] | None], inputs: list[str | os.PathLike[str]]
 ) -> None:
-    """Refuse, before anything is read, an output path that is also an input."""
+    """Refuse, before anything is read, an output that is also an input.
+
+    Compared through symbolic links (resolved paths) and hard links (the same
+    device and inode); an output that exists and is not a regular file is
+    refused too (see :func:`atomic_path`).
+    """
     resolved = {Path(p).resolve() for p in inputs}
+    identities = {i for i in (_identity(Path(p)) for p in inputs) if i is not None}
     for out in outputs:
-        if out is not None and Path(out).resolve() in resolved:
+        if out is None:
+            continue
+        o = Path(out)
+        same = o.resolve() in resolved or (_identity(o) in identities)
+        if same:
             raise InputError(
                 f"output {str(out)!r} is also an input; choose another output name"
+            )
+        if o.exists() and not o.is_file() and not o.is_dir():
+            raise InputError(
+                f"output {str(out)!r} is not a regular file ({_kind(o)}); it is never "
+                "replaced: give a file name"
             )
 
 
