@@ -319,11 +319,17 @@ def anatomy_table(rows):
         "|---|---:|---:|---:|---:|---:|---:|",
     ]
     for r in rows:
+        # edges cannot see twist: shown only where the wall has a texture
+        twist = (
+            f"{r['twist_deg']:.1f} / {r['true_twist_deg']:.1f}"
+            if "speckle" in r["case"]
+            else "–"
+        )
         lines.append(
             f"| {r['case']} | {r['worst_mean_voxels']:.3f} / {r['worst_p95_voxels']:.2f} "
             f"| {r['ef_percent']:.1f} / {r['true_ef_percent']:.1f} "
             f"| {r['modes_95_99'][0]} / {r['modes_95_99'][1]} "
-            f"| {r['twist_deg']:.1f} / {r['true_twist_deg']:.1f} | {r['flagged']} "
+            f"| {twist} | {r['flagged']} "
             f"| {r['seconds_per_frame']:.2f} |"
         )
     return "\n".join(lines)
