@@ -323,7 +323,7 @@ def anatomy_table(rows):
         twist = (
             f"{r['twist_deg']:.1f} / {r['true_twist_deg']:.1f}"
             if "speckle" in r["case"]
-            else "–"
+            else "n/a"
         )
         lines.append(
             f"| {r['case']} | {r['worst_mean_voxels']:.3f} / {r['worst_p95_voxels']:.2f} "
