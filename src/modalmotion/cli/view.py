@@ -15,8 +15,8 @@ from rich.console import Console
 
 from modalmotion.core import Lattice
 from modalmotion.errors import InputError
-from modalmotion.io.atomic import atomic_path
 from modalmotion.io import refuse_overwrite
+from modalmotion.io.atomic import atomic_path
 from modalmotion.viewer.page import serve, write_html
 from modalmotion.viewer.scene import encode_scene, read_scene, scene_from_nodes
 
