@@ -2,6 +2,7 @@
 
 import shutil
 import socket
+import urllib.error
 import urllib.request
 
 import numpy as np
@@ -101,3 +102,61 @@ def test_view_never_writes_over_its_scene(tmp_path, capsys):
         assert code == 2
         assert "is also an input" in err
     assert scene.read_bytes() == before
+
+
+def _get(url, host=None, method="GET"):
+    request = urllib.request.Request(url, method=method)
+    if host is not None:
+        request.add_header("Host", host)
+    try:
+        with urllib.request.urlopen(request, timeout=10) as r:
+            return r.status, r.headers, r.read()
+    except urllib.error.HTTPError as exc:
+        return exc.code, exc.headers, b""
+
+
+def test_server_answers_head_and_checks_the_host():
+    data = FIXTURE.read_bytes()
+    with serve(data, "t") as url:
+        status, headers, body = _get(url + "scene.mmscene", method="HEAD")
+        assert status == 200
+        assert int(headers["Content-Length"]) == len(data)
+        assert body == b""
+        port = url.rsplit(":", 1)[1].strip("/")
+        assert _get(url, host=f"localhost:{port}")[0] == 200
+        assert _get(url, host=f"evil.example:{port}")[0] == 403  # DNS rebinding
+
+
+def test_server_survives_idle_connections_and_aborted_downloads(capfd):
+    import threading
+
+    data = FIXTURE.read_bytes() * 200  # a large body, to abort mid-download
+    with serve(data, "t") as url:
+        port = int(url.rsplit(":", 1)[1].strip("/"))
+        before = threading.active_count()
+        idle = []
+        for _ in range(1000):  # connections that never send a request
+            s = socket.create_connection(("127.0.0.1", port), timeout=5)
+            idle.append(s)
+        peak = threading.active_count()
+        for _ in range(20):  # downloads cut off after the first bytes
+            s = socket.create_connection(("127.0.0.1", port), timeout=5)
+            request = f"GET /scene.mmscene HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\n\r\n"
+            s.sendall(request.encode())
+            s.recv(100)
+            s.close()
+        for s in idle:
+            s.close()
+        status, _, body = _get(url + "scene.mmscene")  # still serving
+        assert status == 200
+        assert len(body) == len(data)
+    assert peak - before <= 10  # a bounded pool, not a thread per connection
+    captured = capfd.readouterr()
+    assert "Traceback" not in captured.err
+    assert "BrokenPipe" not in captured.err
+
+
+@pytest.mark.parametrize("port", [-1, 70000, 1.5])
+def test_bad_ports_are_refused(port):
+    with pytest.raises(InputError, match=r"0\.\.65535"), serve(b"", "t", port=port):
+        pass
