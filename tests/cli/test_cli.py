@@ -386,3 +386,20 @@ def test_outputs_never_replace_their_inputs_or_special_files(capsys, tmp_path):
     )
     assert code == 2
     assert "not a regular file (a FIFO)" in err
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--seed", "-1"], "--seed -1 must be 0 or more"),
+        (["--size", "100000"], "more than the"),
+    ],
+)
+def test_phantom_bad_input_is_one_line(capsys, tmp_path, extra, message):
+    code, _, err = run(
+        capsys, "phantom", "heart", "--out", str(tmp_path / "s.nii.gz"), *extra
+    )
+    assert code == 2
+    assert message in err
+    assert len(err.strip().splitlines()) == 1
+    assert not list(tmp_path.iterdir())

@@ -238,3 +238,21 @@ def test_animate_bad_input(tracked, tmp_path, capsys, extra, message):
     code = main(["animate", str(tmp_path), "--out", str(tmp_path / "b")])
     assert code == 2
     assert "no track.npz" in capsys.readouterr().err
+
+
+def test_huge_sigma_is_refused_before_anything_is_written(capsys, phantom, tmp_path):
+    code = main(
+        [
+            "track",
+            str(phantom / "seq.nii.gz"),
+            "--mask",
+            str(phantom / "seq_mask0.nii.gz"),
+            "--sigma",
+            "1e6",
+            "--out",
+            str(tmp_path / "o"),
+        ]
+    )
+    assert code == 2
+    assert "--sigma" in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()

@@ -33,6 +33,8 @@ def run_phantom(args: argparse.Namespace) -> int:
     stem = _stem(out)
     mask_path = out.with_name(f"{stem}_mask0.nii.gz")
     truth_path = out.with_name(f"{stem}_truth.npz")
+    if args.seed < 0:
+        raise InputError(f"--seed {args.seed} must be 0 or more")
     spacing = None
     if args.spacing is not None:
         try:
@@ -110,7 +112,9 @@ def register(sub: Any) -> None:
     h.add_argument(
         "--noise", type=float, default=0.05, help="Rician noise (default 0.05)"
     )
-    h.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    h.add_argument(
+        "--seed", type=int, default=0, help="random seed, 0 or more (default 0)"
+    )
     h.add_argument(
         "--atrium",
         action="store_true",

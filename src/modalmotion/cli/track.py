@@ -179,6 +179,11 @@ def run_track(args: argparse.Namespace) -> int:
     first = seq.frame(0)
     start, grid = _start(args, seq, first)
     settings = _settings(args, start.lattice.n_nodes)
+    if settings.sigma > max(seq.shape):
+        raise InputError(
+            f"--sigma {settings.sigma:g} voxels exceeds the image ({seq.shape}); give "
+            "a few voxels"
+        )
     assert seq.times is not None
     record = TrackRecord(start=start, times=seq.times, settings=settings)
     out.mkdir(parents=True, exist_ok=True)

@@ -132,6 +132,12 @@ def canny_edges(
     if sig is None:
         raise InputError(f"sigma={sigma!r} must be one value or one per axis (mm)")
     s = np.array([as_positive(f"sigma[{i}]", v) for i, v in enumerate(sig)])
+    extent = np.array(img.shape) * spacing
+    if np.any((s > extent) & (np.array(img.shape) > 1)):
+        raise InputError(
+            f"edge smoothing sigma {s.round(3).tolist()} mm exceeds the image's extent "
+            f"{extent.round(1).tolist()} mm; give a sigma of a few voxels"
+        )
     lo, hi = as_non_negative("low", low), as_non_negative("high", high)
     if not lo <= hi <= 1.0:
         raise InputError(

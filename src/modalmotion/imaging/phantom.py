@@ -42,7 +42,12 @@ import scipy.ndimage
 from scipy.interpolate import PchipInterpolator
 
 from modalmotion._typing import FloatArray
-from modalmotion.core._validate import as_count, as_non_negative, as_positive
+from modalmotion.core._validate import (
+    as_count,
+    as_non_negative,
+    as_positive,
+    check_fits_in_memory,
+)
 from modalmotion.errors import InputError
 
 __all__ = ["HeartPhantom", "HeartTruth", "heart_phantom"]
@@ -514,6 +519,13 @@ def heart_phantom(
         if h.shape != (3,):
             raise InputError(f"spacing={spacing!r} must have 3 values (mm)")
     dims = np.maximum(8, np.rint(fov / h).astype(int))
+    voxels = int(np.prod(dims.astype(np.int64)))
+    # the sequence (float32 per frame), the voxel centres and two float64 buffers
+    check_fits_in_memory(
+        voxels * (4 * t_count + 24 + 16 + 16),
+        f"a {'x'.join(str(int(d)) for d in dims)} phantom of {t_count} frames",
+        "use a smaller --size, larger --spacing or fewer --frames",
+    )
     noise_sd = as_non_negative("noise", noise)
     blur_sd = as_non_negative("blur", blur)
     ss = as_count("supersample", supersample)
