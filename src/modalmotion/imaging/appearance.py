@@ -399,14 +399,40 @@ def block_match(
     centres = nodes if shift is None else nodes + np.asarray(shift, dtype=np.float64)
     shape_t = tuple(len(v) for v in axes_t)
     shape_s = tuple(len(v) for v in axes_s)
-    templates = _sample(prev_s, a_prev, centres[:, None, :] + grid_t @ steps.T)
+    same_grid = np.allclose(a_prev[:3, :3], a_cur[:3, :3])
+    if same_grid:
+        # the template on the previous frame's own voxels, around the voxel
+        # nearest each patch centre (no interpolation, as the windows below)
+        homo = np.column_stack((centres, np.ones(len(centres))))
+        t_origin = np.rint(np.linalg.solve(a_prev, homo.T).T[:, :3]).astype(np.int64)
+        t_pad = half + 1
+        t_index = t_origin[:, None, :] + grid_t[None] + t_pad
+        t_padded = np.pad(prev_s, [(int(k), int(k)) for k in t_pad], mode="edge")
+        t_index = np.clip(t_index, 0, np.array(t_padded.shape) - 1)
+        templates = t_padded[t_index[..., 0], t_index[..., 1], t_index[..., 2]]
+        anchor = t_origin @ a_prev[:3, :3].T + a_prev[:3, 3]  # the template's centre
+    else:
+        templates = _sample(prev_s, a_prev, centres[:, None, :] + grid_t @ steps.T)
+        anchor = centres
     seek = nodes if around is None else np.asarray(around, dtype=np.float64)
     seek_centres = centres + (seek - nodes)
-    windows = _sample(cur_s, a_cur, seek_centres[:, None, :] + grid_s @ steps.T)
+    # windows on the current frame's own voxels around the nearest voxel of
+    # each search centre: plain indexing, no interpolation
+    homogeneous = np.column_stack((seek_centres, np.ones(len(seek_centres))))
+    origin = np.rint(np.linalg.solve(a_cur, homogeneous.T).T[:, :3]).astype(np.int64)
+    pad = half + room + 1
+    index = origin[:, None, :] + grid_s[None] + pad
+    padded = np.pad(cur_s, [(int(k), int(k)) for k in pad], mode="edge")
+    index = np.clip(index, 0, np.array(padded.shape) - 1)
+    windows = padded[index[..., 0], index[..., 1], index[..., 2]]
     mask = None
     if valid is not None:
-        v = np.asarray(valid, dtype=np.float64)
-        mask = _sample(v, a_cur, seek_centres[:, None, :] + grid_s @ steps.T) > 0.99
+        v = np.pad(
+            np.asarray(valid, dtype=bool),
+            [(int(k), int(k)) for k in pad],
+            mode="constant",
+        )
+        mask = v[index[..., 0], index[..., 1], index[..., 2]]
     keep = [i for i in range(3) if shape_t[i] > 1]
     w_shape = [shape_s[k] for k in keep]
     t_shape = [shape_t[k] for k in keep]
@@ -437,6 +463,9 @@ def block_match(
         )
         sub = np.where(inner, np.clip(sub, -0.5, 0.5), 0.0)
         offset[:, k] = j - room[k] + sub
-    targets = seek + offset @ steps.T
+    # the template's centre found at voxel origin + offset; the node keeps its
+    # offset from that centre (a local translation)
+    found = (origin + offset) @ steps.T + a_cur[:3, 3]
+    targets = found + (nodes - anchor)
     weights = np.clip((scores - floor) / (1.0 - floor), 0.0, 1.0)
     return MatchedTargets(targets=targets, scores=scores, weights=weights)
