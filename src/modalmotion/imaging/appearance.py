@@ -342,6 +342,29 @@ def _batch_ncc(windows: FloatArray, templates: FloatArray) -> FloatArray:
     return np.asarray(np.divide(num, den, out=np.zeros_like(num), where=den > floor))
 
 
+def _voxel_patches(
+    volume: Any, affine: FloatArray, centres: FloatArray, grid: Any
+) -> tuple[Any, Any]:
+    """A volume's own voxels ``(N, K)`` around the voxel nearest each centre.
+
+    ``grid (K, 3)`` holds integer voxel offsets; also returns those nearest
+    voxels ``(N, 3)``. Beyond the volume: the nearest edge value (a boolean
+    volume: False).
+    """
+    homo = np.column_stack((centres, np.ones(len(centres))))
+    origin = np.rint(np.linalg.solve(affine, homo.T).T[:, :3]).astype(np.int64)
+    pad = np.abs(np.asarray(grid)).max(axis=0) + 1
+    widths = [(int(k), int(k)) for k in pad]
+    if volume.dtype == bool:
+        padded = np.pad(volume, widths, mode="constant")
+    else:
+        padded = np.pad(volume, widths, mode="edge")
+    index = np.clip(
+        origin[:, None, :] + grid[None] + pad, 0, np.array(padded.shape) - 1
+    )
+    return padded[index[..., 0], index[..., 1], index[..., 2]], origin
+
+
 def block_match(
     previous: Any,
     previous_affine: Any,
@@ -403,13 +426,7 @@ def block_match(
     if same_grid:
         # the template on the previous frame's own voxels, around the voxel
         # nearest each patch centre (no interpolation, as the windows below)
-        homo = np.column_stack((centres, np.ones(len(centres))))
-        t_origin = np.rint(np.linalg.solve(a_prev, homo.T).T[:, :3]).astype(np.int64)
-        t_pad = half + 1
-        t_index = t_origin[:, None, :] + grid_t[None] + t_pad
-        t_padded = np.pad(prev_s, [(int(k), int(k)) for k in t_pad], mode="edge")
-        t_index = np.clip(t_index, 0, np.array(t_padded.shape) - 1)
-        templates = t_padded[t_index[..., 0], t_index[..., 1], t_index[..., 2]]
+        templates, t_origin = _voxel_patches(prev_s, a_prev, centres, grid_t)
         anchor = t_origin @ a_prev[:3, :3].T + a_prev[:3, 3]  # the template's centre
     else:
         templates = _sample(prev_s, a_prev, centres[:, None, :] + grid_t @ steps.T)

@@ -314,6 +314,32 @@ class TrackedFrame:
     quality: FrameQuality
 
 
+def _patch_args(
+    ref: Any,
+    image: FloatArray,
+    affine: FloatArray,
+    valid: Any,
+    s: TrackingSettings,
+    **extra: Any,
+) -> dict[str, Any]:
+    """Arguments matching the patches of a past frame ``ref`` in this frame.
+
+    ``ref`` is ``(image, affine, valid, (nodes, normals))`` of that frame.
+    """
+    img, aff, _, (nodes, normals) = ref
+    return {
+        "previous": img,
+        "previous_affine": aff,
+        "previous_nodes": nodes,
+        "current": image,
+        "current_affine": affine,
+        "radius": s.patch_radius,
+        "valid": valid,
+        "shift": None if s.patch_offset == 0 else s.patch_offset * normals,
+        **extra,
+    }
+
+
 def _as_given(
     reference: DeformableShape, forces: EdgeMap, q: Any, s: TrackingSettings
 ) -> FitResult:
@@ -418,46 +444,19 @@ def track(
                 coarse_valid = coarse_valid > 0.99
             pyramid.append((coarse, coarse_affine, coarse_valid))
         t_fit = 0.0
-        matcher = None
+
+        here = (full[0], full[1], crop_valid, s)
+        matcher = matched = anchored = None
         if previous is not None:  # the match is also the quality's evidence
             matcher = appearance_map(
-                previous[0],
-                previous[1],
-                previous[3][0],
-                image,
-                level_affine,
-                radius=s.patch_radius,
-                valid=crop_valid,
-                previous_valid=previous[2],
-                shift=None if s.patch_offset == 0 else s.patch_offset * previous[3][1],
+                **_patch_args(previous, *here, previous_valid=previous[2])
             )
-        matched = None
-        if previous is not None and s.matching > 0:
-            matched = block_match(
-                previous[0],
-                previous[1],
-                previous[3][0],
-                image,
-                level_affine,
-                radius=s.patch_radius,
-                search=s.search,
-                valid=crop_valid,
-                shift=None if s.patch_offset == 0 else s.patch_offset * previous[3][1],
-            )
-        anchored = None
+            if s.matching > 0:
+                matched = block_match(**_patch_args(previous, *here, search=s.search))
         if first is not None and s.anchor > 0:
+            around = previous[3][0] if previous is not None else None
             anchored = block_match(
-                first[0],
-                first[1],
-                first[3][0],
-                image,
-                level_affine,
-                radius=s.patch_radius,
-                search=s.search,
-                valid=crop_valid,
-                shift=None if s.patch_offset == 0 else s.patch_offset * first[3][1],
-                around=previous[3][0] if previous is not None else None,
-                floor=0.6,
+                **_patch_args(first, *here, search=s.search, around=around, floor=0.6)
             )
         for k, (level_image, lev_affine, lev_valid) in enumerate(reversed(pyramid)):
             forces = image_forces(level_image, lev_affine, s, valid=lev_valid)
