@@ -27,18 +27,26 @@ from modalmotion.io.images import load_volume
 __all__ = ["echo_clip_path", "echo_manual_contours", "load_mr_head", "mr_head_path"]
 
 
+def _package_file(package: str, name: str, what: str, install: str) -> Path:
+    """``package/data/name`` of an installed package, or a line saying how to get it."""
+    try:
+        root = resources.files(package)
+    except ModuleNotFoundError:
+        raise InputError(f"{what} comes with {install}") from None
+    path = Path(str(root / "data" / name))
+    if not path.is_file():
+        raise InputError(f"{package} is installed but {str(path)!r} is missing")
+    return path
+
+
 def mr_head_path() -> Path:
     """Path of pydeface's ``mean_reg2mean.nii.gz``."""
-    try:
-        root = resources.files("pydeface")
-    except ModuleNotFoundError:
-        raise InputError(
-            "the MR head comes with pydeface: pip install --no-deps pydeface==2.1.0"
-        ) from None
-    path = Path(str(root / "data" / "mean_reg2mean.nii.gz"))
-    if not path.is_file():
-        raise InputError(f"pydeface is installed but {str(path)!r} is missing")
-    return path
+    return _package_file(
+        "pydeface",
+        "mean_reg2mean.nii.gz",
+        "the MR head",
+        "pydeface: pip install --no-deps pydeface==2.1.0",
+    )
 
 
 def load_mr_head() -> tuple[FloatArray, FloatArray]:
@@ -48,16 +56,12 @@ def load_mr_head() -> tuple[FloatArray, FloatArray]:
 
 def echo_clip_path() -> Path:
     """Path of pydicom-data's real echo clip ``color3d_jpeg_baseline.dcm``."""
-    try:
-        root = resources.files("data_store")
-    except ModuleNotFoundError:
-        raise InputError(
-            "the echo clip comes with pydicom-data: pip install pydicom-data==1.0.0"
-        ) from None
-    path = Path(str(root / "data" / "color3d_jpeg_baseline.dcm"))
-    if not path.is_file():
-        raise InputError(f"pydicom-data is installed but {str(path)!r} is missing")
-    return path
+    return _package_file(
+        "data_store",
+        "color3d_jpeg_baseline.dcm",
+        "the echo clip",
+        "pydicom-data: pip install pydicom-data==1.0.0",
+    )
 
 
 def echo_manual_contours() -> dict[str, Any]:
