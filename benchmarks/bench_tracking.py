@@ -242,6 +242,21 @@ def anatomy_rows(*, quick: bool = False):
     frames = 10
     cases = [
         (
+            "atrium + outflow + papillary, valve plane carried",
+            {"atrium": True, "papillary": True},
+            {},
+        ),
+        (
+            "... + apex recedes 8 mm + breathing 4 mm, valve plane carried",
+            {
+                "atrium": True,
+                "papillary": True,
+                "apex_recession": 8.0,
+                "breathing": 4.0,
+            },
+            {},
+        ),
+        (
             "atrium + aortic outflow + papillary muscles",
             {"atrium": True, "papillary": True},
             {},
@@ -274,7 +289,7 @@ def anatomy_rows(*, quick: bool = False):
         images, affine, mask0, truth = heart_phantom(
             frames=frames, size=size, rng=0, params=p
         )
-        reference = sphere_from_mask(mask0, affine)
+        reference = sphere_from_mask(mask0, affine, valve_plane="carried" in name)
         out = _run(images, affine, reference, TrackingSettings(**settings))
         voxel = float(np.diag(affine)[:3].min())
         dist = [

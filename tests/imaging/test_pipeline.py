@@ -228,3 +228,35 @@ def test_realistic_anatomy_meets_the_targets():
     true_ef = 100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max())
     assert abs(ef - true_ef) <= 2.0
     assert not any(f.quality.flagged for f in out)
+
+
+def test_valve_plane_surface_has_an_unsupported_flat_base():
+    _, affine, mask0, _ = heart_phantom(frames=2, size=48, rng=0)
+    plain = sphere_from_mask(mask0, affine)
+    carried = sphere_from_mask(mask0, affine, valve_plane=True)
+    assert plain.support is None
+    assert_allclose(carried.nodes, plain.nodes)
+    cap = carried.support == 0
+    assert 50 < cap.sum() < 0.4 * len(cap)
+    # the cap is the flat base: its nodes lie within a voxel of one plane
+    z = carried.nodes[cap, 2]
+    assert np.ptp(z) <= affine[2, 2] + 1e-9
+    assert carried.with_nodes(carried.nodes + 1.0).support is carried.support
+
+
+@pytest.mark.slow
+def test_a_carried_valve_plane_tracks_an_atrium_without_a_base_edge():
+    from modalmotion.imaging import HeartPhantom
+
+    p = HeartPhantom(atrium=True, papillary=True, apex_recession=8.0)
+    frames = 10
+    images, affine, mask0, truth = heart_phantom(
+        frames=frames, size=64, rng=0, params=p
+    )
+    reference = sphere_from_mask(mask0, affine, valve_plane=True)
+    out = list(track((images[..., t] for t in range(frames)), affine, reference))
+    voxel = float(affine[0, 0])
+    for t, f in enumerate(out):
+        d, _ = cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)
+        assert d.mean() <= 0.4 * voxel
+        assert np.percentile(d, 95) <= 1.0 * voxel  # the base no longer lags

@@ -73,13 +73,20 @@ def _start(args: argparse.Namespace, seq: Any, first: np.ndarray) -> tuple[Any, 
             points, seq.affine, n_nodes=grid[0], valve_plane=args.valve_plane
         )
         return start, grid
-    if args.valve_plane:
-        raise InputError("--valve-plane needs --contour (the polygon's closing side)")
     region = _region(args, seq, first)
-    if planar:
-        return contour_from_mask(region, seq.affine, n_nodes=grid[0]), grid
-    build = sphere_from_mask if args.topology == "sphere" else cylinder_from_mask
-    return build(region, seq.affine, grid=(grid[0], grid[1])), grid
+    if planar or args.topology != "sphere":
+        if args.valve_plane:
+            raise InputError(
+                "--valve-plane needs --contour (2D: the polygon's closing side) or a "
+                "3D mask with --topology sphere (its flat end)"
+            )
+        if planar:
+            return contour_from_mask(region, seq.affine, n_nodes=grid[0]), grid
+        return cylinder_from_mask(region, seq.affine, grid=(grid[0], grid[1])), grid
+    surface = sphere_from_mask(
+        region, seq.affine, grid=(grid[0], grid[1]), valve_plane=args.valve_plane
+    )
+    return surface, grid
 
 
 _OPTIONS = {
@@ -354,8 +361,10 @@ def register(sub: Any) -> None:
     p.add_argument(
         "--valve-plane",
         action="store_true",
-        help="with --contour: the polygon's closing side (last point to first) is "
-        "the valve plane between the mitral hinges, carried by the model",
+        help="the valve plane carried by the model, without image force: with "
+        "--contour the polygon's closing side (last point to first, between the "
+        "mitral hinges); with a 3D mask and --topology sphere the mask's flat end "
+        "(for an atrium continuous with the cavity)",
     )
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
     p.set_defaults(run=run_track)

@@ -61,6 +61,7 @@ class _GridSurface:
 
     nodes: FloatArray
     grid: tuple[int, int]
+    support: FloatArray | None = None
 
     def __post_init__(self) -> None:
         """Check the node count and make the nodes read-only."""
@@ -69,6 +70,14 @@ class _GridSurface:
                 f"nodes of shape {self.nodes.shape} do not match grid {self.grid}"
             )
         self.nodes.flags.writeable = False
+        if self.support is not None:
+            w = np.asarray(self.support, dtype=np.float64)
+            if w.shape != (len(self.nodes),) or not np.all((w >= 0) & (w <= 1)):
+                raise InputError(
+                    f"support of shape {w.shape} must be {len(self.nodes)} weights "
+                    "in [0, 1]"
+                )
+            object.__setattr__(self, "support", w)
 
     def faces(self) -> IntArray:  # pragma: no cover - every subclass defines it
         """Triangles ``(F, 3)`` node indices."""
@@ -76,7 +85,11 @@ class _GridSurface:
 
     def with_nodes(self, nodes: Any) -> Self:
         """The same lattice shape with other node positions ``(N, 3)`` mm."""
-        return type(self)(nodes=np.asarray(nodes, dtype=np.float64), grid=self.grid)
+        return type(self)(
+            nodes=np.asarray(nodes, dtype=np.float64),
+            grid=self.grid,
+            support=self.support,
+        )
 
     def moved(self, displacement: Any) -> Self:
         """The shape with nodes ``X + U`` for a displacement ``U (N, 3)`` in mm."""
@@ -102,6 +115,11 @@ class LatticeSurface(_GridSurface):
         World positions (mm), C order over ``grid``.
     grid : (int, int)
         ``(n_rings, n_around)``.
+    support : ndarray, shape (N,), or None
+        Weight of the image forces at each node in [0, 1] (None: 1). Nodes
+        of weight 0 are carried by the model: a ventricle's valve plane, where
+        the blood of the atrium continues the cavity's and no edge marks the
+        boundary, follows the annulus instead of drifting.
     """
 
     @property
@@ -281,7 +299,11 @@ def cylinder_from_mask(
 
 
 def sphere_from_mask(
-    mask: Any, affine: Any, *, grid: tuple[int, int] = (24, 48)
+    mask: Any,
+    affine: Any,
+    *,
+    grid: tuple[int, int] = (24, 48),
+    valve_plane: bool = False,
 ) -> LatticeSurface:
     """A closed sphere-like surface: cylinder topology with both end rings at poles.
 
@@ -291,6 +313,11 @@ def sphere_from_mask(
     and azimuth ``psi_j``, each stopping at the mask's first exit. Suits
     star-shaped regions such as a ventricular cavity; the base plane is part
     of the surface, so its motion is tracked and the volume is closed.
+
+    With ``valve_plane`` the flat cap at the wide end (nodes within a voxel
+    of the mask's end plane whose normals lie within 30 degrees of the long
+    axis: a ventricle's valve plane, the mask cut there) gets support 0: no
+    image force, carried by the model between the annulus nodes around it.
     """
     m, a, centre, axis, e1, e2, _, _ = _principal_frame(mask, affine)
     n0 = as_count("grid[0]", grid[0], low=3)
@@ -304,8 +331,17 @@ def sphere_from_mask(
     )
     radius = _cast(m, a, centre, directions)
     nodes = centre + radius[..., None] * directions
-    return LatticeSurface(
+    surface = LatticeSurface(
         nodes=np.ascontiguousarray(nodes.reshape(n0 * n1, 3)), grid=(n0, n1)
+    )
+    if not valve_plane:
+        return surface
+    height = (surface.nodes - centre) @ axis
+    voxel = float(np.linalg.norm(a[:3, :3], axis=0).max())
+    facing = surface.normals() @ axis > np.cos(np.deg2rad(30.0))
+    cap = facing & (height > height.max() - voxel)
+    return LatticeSurface(
+        nodes=surface.nodes, grid=(n0, n1), support=np.where(cap, 0.0, 1.0)
     )
 
 
