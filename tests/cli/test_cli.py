@@ -1,5 +1,6 @@
 import json
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -259,6 +260,12 @@ def test_demo_quick(capsys, tmp_path):
         assert info["max_abs_error_vs_numeric"] < 1e-10, name
     for name in summary["files"]:
         assert (tmp_path / "d" / name).exists()
+    # the report page reads like a report: words and units, no raw floats
+    page = (tmp_path / "d" / "index.html").read_text()
+    assert "ejection fraction, tracked" in page
+    assert "ejection_fraction_percent" not in page
+    assert not re.search(r"\d\.\d{8,}", page.split("<script")[0])
+    assert "echo_contours.png" in page
 
 
 EXAMPLES = __import__("pathlib").Path(__file__).resolve().parents[2] / "examples"

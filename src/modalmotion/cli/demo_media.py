@@ -7,7 +7,6 @@ The heart between diastole and systole, the MR head in real time, and
 from __future__ import annotations
 
 import html
-import json
 from pathlib import Path
 from typing import Any
 
@@ -131,14 +130,48 @@ def head_media(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     }
 
 
+_HEART_ROWS = (
+    ("frames", "frames over one cycle", "{:d}"),
+    ("voxel_mm", "voxel size", "{:.2f} mm"),
+    ("ejection_fraction_percent", "ejection fraction, tracked", "{:.1f} %"),
+    ("true_ejection_fraction_percent", "ejection fraction, truth", "{:.1f} %"),
+    ("end_systole_frame", "end-systolic frame", "{:d}"),
+    (
+        "tracked_motion_modes_for_95_99",
+        "modes for 95 / 99 % of the tracked motion",
+        None,
+    ),
+    ("true_motion_modes_for_95_99", "modes for 95 / 99 % of the true motion", None),
+    (
+        "ed_es_error_with_all_modes_mm",
+        "ED-ES animation error with every mode",
+        "{:.1e} mm",
+    ),
+)
+
+
+def _heart_rows(heart: dict[str, Any]) -> list[tuple[str, str]]:
+    """The heart's figures in words, with units and sensible digits."""
+    rows = []
+    for key, label, fmt in _HEART_ROWS:
+        if key not in heart:
+            continue
+        value = heart[key]
+        if fmt is None:
+            text = " / ".join(str(v) for v in value)
+        else:
+            text = fmt.format(value)
+        rows.append((label, text))
+    return rows
+
+
 def write_report(out: Path, summary: dict[str, Any]) -> Path:
     """``index.html``: the numbers, the plots and the two viewers."""
     heart = summary.get("heart", {})
     images = [f for f in summary.get("files", []) if f.endswith((".png", ".gif"))]
     rows = "".join(
-        f"<tr><td>{html.escape(k)}</td><td>{html.escape(json.dumps(v))}</td></tr>"
-        for k, v in heart.items()
-        if not isinstance(v, list) or len(v) <= 4
+        f"<tr><td>{html.escape(label)}</td><td>{html.escape(value)}</td></tr>"
+        for label, value in _heart_rows(heart)
     )
     echo = summary.get("echo")
     echo_html = ""
