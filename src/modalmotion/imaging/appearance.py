@@ -34,11 +34,11 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-import scipy.ndimage as ndi
 
 from modalmotion._typing import FloatArray
 from modalmotion.core._validate import as_positive
 from modalmotion.errors import InputError
+from modalmotion.imaging._sampling import frame_pair, sample
 
 __all__ = [
     "AppearanceMap",
@@ -66,17 +66,6 @@ def _offsets(affine: FloatArray, planar: bool, radius: float) -> FloatArray:
     world = grid.astype(np.float64) @ affine[:3, :3].T
     keep = np.linalg.norm(world, axis=1) <= radius + 1e-9
     return np.asarray(world[keep])
-
-
-def _sample(volume: FloatArray, affine: FloatArray, points: FloatArray) -> FloatArray:
-    """Trilinear samples of ``volume`` at world points ``(..., 3)`` (edge-clamped)."""
-    flat = points.reshape(-1, 3)
-    vox = np.linalg.solve(affine, np.column_stack((flat, np.ones(len(flat)))).T)[:3]
-    if volume.shape[2] == 1:  # a 2D image: sample its plane
-        out = ndi.map_coordinates(volume[:, :, 0], vox[:2], order=1, mode="nearest")
-    else:
-        out = ndi.map_coordinates(volume, vox, order=1, mode="nearest")
-    return np.asarray(out.reshape(points.shape[:-1]))
 
 
 @dataclass(frozen=True, eq=False)
@@ -134,9 +123,9 @@ class AppearanceMap:
         """
         x = np.asarray(points, dtype=np.float64)
         where = x[:, None, :] + self._centre_offsets()
-        residual = _sample(self.image, self.affine, where) - self.template
+        residual = sample(self.image, self.affine, where) - self.template
         g = np.stack(
-            [_sample(self.gradient[..., i], self.affine, where) for i in range(3)], -1
+            [sample(self.gradient[..., i], self.affine, where) for i in range(3)], -1
         )
         wg = self.weights[..., None] * g
         a = np.einsum("nki,nkj->nij", wg, g) / self.scale
@@ -149,7 +138,7 @@ class AppearanceMap:
         x = np.asarray(points, dtype=np.float64)
         where = x[:, None, :] + self._centre_offsets()
         return patch_ncc(
-            _sample(self.image, self.affine, where), self.template, self.weights
+            sample(self.image, self.affine, where), self.template, self.weights
         )
 
 
@@ -211,16 +200,11 @@ def appearance_map(
     """
     r = as_positive("radius", radius)
     s = as_positive("sigma", sigma)
-    cur = np.asarray(current, dtype=np.float64)
-    prev = np.asarray(previous, dtype=np.float64)
-    if cur.ndim != 3 or prev.ndim != 3:
-        raise InputError("frames must be 3D (X, Y, Z); 2D images are (X, Y, 1)")
+    prev_s, cur_s, planar = frame_pair(previous, current, s)
     a_cur = np.asarray(current_affine, dtype=np.float64)
     a_prev = np.asarray(previous_affine, dtype=np.float64)
-    planar = cur.shape[2] == 1
-    smoothing = (s, s, 0.0) if planar else (s, s, s)
-    prev_s, spread = _normalised(ndi.gaussian_filter(prev, smoothing), previous_valid)
-    cur_s = ndi.gaussian_filter(cur, smoothing) / spread
+    prev_s, spread = _normalised(prev_s, previous_valid)
+    cur_s = cur_s / spread
     spacing = np.linalg.norm(a_cur[:3, :3], axis=0)
     grad_vox = np.stack(
         [
@@ -240,14 +224,14 @@ def appearance_map(
     where = nodes[:, None, :] + (
         offsets[None] if centre is None else centre[:, None] + offsets[None]
     )
-    template = _sample(prev_s, a_prev, where)
+    template = sample(prev_s, a_prev, where)
     weights = np.broadcast_to(
         np.exp(-0.5 * (np.linalg.norm(offsets, axis=1) / (0.5 * r)) ** 2),
         template.shape,
     ).copy()
     for mask, aff in ((previous_valid, a_prev), (valid, a_cur)):
         if mask is not None:
-            inside = _sample(np.asarray(mask, dtype=np.float64), aff, where)
+            inside = sample(np.asarray(mask, dtype=np.float64), aff, where)
             weights *= inside > 0.99
     result = AppearanceMap(
         image=cur_s,
@@ -400,14 +384,9 @@ def block_match(
     r = as_positive("radius", radius)
     reach = as_positive("search", search)
     s = as_positive("sigma", sigma)
-    cur = np.asarray(current, dtype=np.float64)
-    prev = np.asarray(previous, dtype=np.float64)
+    prev_s, cur_s, planar = frame_pair(previous, current, s)
     a_cur = np.asarray(current_affine, dtype=np.float64)
     a_prev = np.asarray(previous_affine, dtype=np.float64)
-    planar = cur.shape[2] == 1
-    smoothing = (s, s, 0.0) if planar else (s, s, s)
-    prev_s = ndi.gaussian_filter(prev, smoothing)
-    cur_s = ndi.gaussian_filter(cur, smoothing)
     spacing = np.linalg.norm(a_cur[:3, :3], axis=0)
     half = np.maximum(np.ceil(r / spacing).astype(int), 1)
     room = np.maximum(np.ceil(reach / spacing).astype(int), 1)
@@ -429,7 +408,7 @@ def block_match(
         templates, t_origin = _voxel_patches(prev_s, a_prev, centres, grid_t)
         anchor = t_origin @ a_prev[:3, :3].T + a_prev[:3, 3]  # the template's centre
     else:
-        templates = _sample(prev_s, a_prev, centres[:, None, :] + grid_t @ steps.T)
+        templates = sample(prev_s, a_prev, centres[:, None, :] + grid_t @ steps.T)
         anchor = centres
     seek = nodes if around is None else np.asarray(around, dtype=np.float64)
     seek_centres = centres + (seek - nodes)

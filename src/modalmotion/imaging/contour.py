@@ -21,7 +21,7 @@ from modalmotion._typing import BoolArray, FloatArray, IntArray
 from modalmotion.core import Lattice
 from modalmotion.core._validate import as_count
 from modalmotion.errors import InputError
-from modalmotion.imaging._masks import as_region
+from modalmotion.imaging._masks import as_region, as_support
 from modalmotion.imaging.surface import _cast
 
 __all__ = [
@@ -64,14 +64,7 @@ class LatticeContour:
                 f"contour nodes of shape {self.nodes.shape} must be (N >= 3, 3)"
             )
         self.nodes.flags.writeable = False
-        if self.support is not None:
-            w = np.asarray(self.support, dtype=np.float64)
-            if w.shape != (len(self.nodes),) or not np.all((w >= 0) & (w <= 1)):
-                raise InputError(
-                    f"support of shape {w.shape} must be {len(self.nodes)} weights "
-                    "in [0, 1]"
-                )
-            object.__setattr__(self, "support", w)
+        object.__setattr__(self, "support", as_support(self.support, len(self.nodes)))
 
     @property
     def lattice(self) -> Lattice:

@@ -32,6 +32,7 @@ from typing import Any
 import numpy as np
 
 from modalmotion._typing import FloatArray
+from modalmotion.imaging._sampling import sample
 
 __all__ = ["FrameQuality", "band_contrast", "frame_quality", "self_intersects"]
 
@@ -82,12 +83,6 @@ class FrameQuality:
         }
 
 
-def _sample(image: FloatArray, affine: FloatArray, points: FloatArray) -> FloatArray:
-    from modalmotion.imaging.appearance import _sample as sample
-
-    return sample(image, affine, points)
-
-
 def band_contrast(
     image: Any, affine: Any, nodes: Any, normals: Any, *, valid: Any = None
 ) -> float:
@@ -102,12 +97,12 @@ def band_contrast(
     depths = np.array([1.0, 2.0, 3.0])
     out_pts = x[:, None, :] + depths[None, :, None] * n[:, None, :]
     in_pts = x[:, None, :] - depths[None, :, None] * n[:, None, :]
-    outside = _sample(img, a, out_pts).ravel()
-    inside = _sample(img, a, in_pts).ravel()
+    outside = sample(img, a, out_pts).ravel()
+    inside = sample(img, a, in_pts).ravel()
     if valid is not None:
         v = np.asarray(valid, dtype=np.float64)
-        outside = outside[_sample(v, a, out_pts).ravel() > 0.99]
-        inside = inside[_sample(v, a, in_pts).ravel() > 0.99]
+        outside = outside[sample(v, a, out_pts).ravel() > 0.99]
+        inside = inside[sample(v, a, in_pts).ravel() > 0.99]
         values = img[np.asarray(valid, dtype=bool)]
     else:
         values = img.ravel()

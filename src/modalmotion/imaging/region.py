@@ -32,6 +32,7 @@ import scipy.ndimage as ndi
 from modalmotion._typing import FloatArray
 from modalmotion.core._validate import as_positive
 from modalmotion.errors import InputError
+from modalmotion.imaging._sampling import sample
 
 __all__ = ["RegionModel", "learn_region"]
 
@@ -40,12 +41,6 @@ def _smooth(image: FloatArray, affine: FloatArray, sigma_mm: float) -> FloatArra
     spacing = np.linalg.norm(affine[:3, :3], axis=0)
     sig = np.where(np.array(image.shape) > 1, sigma_mm / spacing, 0.0)
     return np.asarray(ndi.gaussian_filter(image, sig))
-
-
-def _sample(image: FloatArray, affine: FloatArray, points: FloatArray) -> FloatArray:
-    from modalmotion.imaging.appearance import _sample as sample
-
-    return sample(image, affine, points)
 
 
 @dataclass(frozen=True)
@@ -110,9 +105,9 @@ class RegionForce:
         step = 0.5 * spacing
         offsets = np.arange(-self.model.reach, self.model.reach + 1e-9, step)
         where = x[:, None, :] + offsets[None, :, None] * n[:, None, :]
-        ell = self.model.log_ratio(_sample(self.image, self.affine, where))
+        ell = self.model.log_ratio(sample(self.image, self.affine, where))
         if self.valid is not None:  # outside the data: no evidence either way
-            ell = ell * (_sample(self.valid, self.affine, where) > 0.99)
+            ell = ell * (sample(self.valid, self.affine, where) > 0.99)
         ell = np.clip(ell, -8.0, 8.0)
         # score of a split before sample j: inside-evidence before, outside after
         before = np.concatenate((np.zeros((len(x), 1)), np.cumsum(ell, axis=1)), 1)
@@ -190,9 +185,9 @@ def learn_region(
 
     def band_values(sign: float) -> FloatArray:
         where = x[:, None, :] + sign * depths[None, :, None] * n[:, None, :]
-        values = _sample(smooth, a, where).ravel()
+        values = sample(smooth, a, where).ravel()
         if valid is not None:
-            inside = _sample(np.asarray(valid, dtype=np.float64), a, where).ravel()
+            inside = sample(np.asarray(valid, dtype=np.float64), a, where).ravel()
             values = values[inside > 0.99]
         return values
 

@@ -22,7 +22,7 @@ from modalmotion._typing import FloatArray, IntArray
 from modalmotion.core import Lattice
 from modalmotion.core._validate import as_count
 from modalmotion.errors import InputError
-from modalmotion.imaging._masks import as_region
+from modalmotion.imaging._masks import as_region, as_support
 
 __all__ = [
     "LatticePatch",
@@ -70,14 +70,7 @@ class _GridSurface:
                 f"nodes of shape {self.nodes.shape} do not match grid {self.grid}"
             )
         self.nodes.flags.writeable = False
-        if self.support is not None:
-            w = np.asarray(self.support, dtype=np.float64)
-            if w.shape != (len(self.nodes),) or not np.all((w >= 0) & (w <= 1)):
-                raise InputError(
-                    f"support of shape {w.shape} must be {len(self.nodes)} weights "
-                    "in [0, 1]"
-                )
-            object.__setattr__(self, "support", w)
+        object.__setattr__(self, "support", as_support(self.support, len(self.nodes)))
 
     def faces(self) -> IntArray:  # pragma: no cover - every subclass defines it
         """Triangles ``(F, 3)`` node indices."""
