@@ -118,6 +118,16 @@ def _ultrasound_calibration(ds: Any) -> tuple[tuple[float, float], Any] | None:
     return None if best is None else (best[1], best[2])
 
 
+def _check_frame_size(path: Path, shape: tuple[int, ...]) -> None:
+    """Refuse, before any frame is decoded, frames a damaged header makes huge."""
+    voxels = int(np.prod(np.asarray(shape, dtype=np.int64)))
+    if voxels > _MAX_FRAME_VOXELS:
+        raise InputError(
+            f"DICOM {str(path)!r} claims frames of {shape} voxels "
+            f"({voxels:.3g}, over {_MAX_FRAME_VOXELS:.3g}); the header is damaged"
+        )
+
+
 def _frame_times(ds: Any, n: int, frame_duration: float | None) -> FloatArray:
     """Seconds at each frame: ``FrameTimeVector``, ``FrameTime``, or the given step."""
     if frame_duration is not None:
@@ -242,11 +252,12 @@ def _open_multiframe(
         raise InputError(
             f"DICOM file {str(path)!r} has pixel size {spacing}; it must be positive"
         )
+    cols, rows = int(ds.Columns), int(ds.Rows)
+    _check_frame_size(path, (cols, rows, 1))
     times = _frame_times(ds, n, frame_duration)
     digests = _frame_digests(ds, n)
     keep = [0] + [i for i in range(1, n) if digests[i] != digests[i - 1]]
     decode = _decoder(ds, path)
-    cols, rows = int(ds.Columns), int(ds.Rows)
     affine = np.diag([spacing[0], spacing[1], 1.0, 1.0])
     valid = None
     if str(ds.get("Modality", "")) == "US" or str(ds.SOPClassUID) == _ULTRASOUND:
@@ -350,6 +361,7 @@ def _build(
     index = {k: i for i, k in enumerate(keys)}
     slices = [positions[i] for i in order]
     rows, cols = shape
+    _check_frame_size(path, (cols, rows, len(slices)))
 
     def read(t: int) -> FloatArray:
         out = np.empty((cols, rows, len(slices)))
@@ -526,10 +538,4 @@ def open_dicom_sequence(
             f"DICOM {str(path)!r} has a damaged or unsupported header "
             f"({type(exc).__name__}: {exc})"
         ) from None
-    voxels = int(np.prod(seq.shape))
-    if voxels > _MAX_FRAME_VOXELS:
-        raise InputError(
-            f"DICOM {str(path)!r} claims frames of {seq.shape} voxels "
-            f"({voxels:.3g}, over {_MAX_FRAME_VOXELS:.3g}); the header is damaged"
-        )
     return seq
