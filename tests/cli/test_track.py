@@ -256,3 +256,33 @@ def test_huge_sigma_is_refused_before_anything_is_written(capsys, phantom, tmp_p
     assert code == 2
     assert "--sigma" in capsys.readouterr().err
     assert not (tmp_path / "o").exists()
+
+
+def test_a_frame_that_cannot_be_read_keeps_the_frames_before_it(capsys, tmp_path):
+    # frames as files, the third one damaged: frames 0-1 are saved, exit 2
+    from modalmotion.imaging import heart_phantom
+
+    images, affine, mask0, _ = heart_phantom(frames=4, size=32, rng=0)
+    for t in range(4):
+        save_volume(tmp_path / f"f{t}.nii.gz", images[..., t], affine)
+    save_volume(tmp_path / "m.nii.gz", mask0, affine)
+    (tmp_path / "f2.nii.gz").write_bytes((tmp_path / "f2.nii.gz").read_bytes()[:200])
+    code = main(
+        [
+            "track",
+            str(tmp_path / "f*.nii.gz"),
+            "--mask",
+            str(tmp_path / "m.nii.gz"),
+            "--grid",
+            "12x24",
+            "--modes",
+            "20",
+            "--out",
+            str(tmp_path / "run"),
+        ]
+    )
+    err = capsys.readouterr().err
+    assert code == 2
+    assert "frames before it were saved" in err
+    summary = json.loads((tmp_path / "run" / "summary.json").read_text())
+    assert summary["frames_tracked"] == 2

@@ -193,9 +193,9 @@ def run_track(args: argparse.Namespace) -> int:
         )
     assert seq.times is not None
     record = TrackRecord(start=start, times=seq.times, settings=settings)
-    out.mkdir(parents=True, exist_ok=True)
     console = Console(highlight=False)
     status = 0
+    failure: InputError | None = None
     frames = (first if t == 0 else seq.frame(t) for t in range(seq.n_frames))
     with Progress(console=console, transient=True) as progress:
         task = progress.add_task("tracking frames", total=seq.n_frames)
@@ -205,8 +205,10 @@ def run_track(args: argparse.Namespace) -> int:
                 progress.update(task, completed=done.index + 1)
         except KeyboardInterrupt:
             status = 130
+        except InputError as exc:  # a frame that cannot be read: keep those done
+            failure = exc
     if not record.nodes:
-        raise InputError(
+        raise failure or InputError(
             "interrupted before the first frame was tracked; nothing written"
         )
     summary: dict[str, Any] = {
@@ -219,6 +221,7 @@ def run_track(args: argparse.Namespace) -> int:
         "preset": args.preset,
         "source": seq.info,
     } | record.summary()
+    out.mkdir(parents=True, exist_ok=True)
     _write(out, outputs, record, summary, grid)
     print_summary(
         console,
@@ -230,6 +233,10 @@ def run_track(args: argparse.Namespace) -> int:
     console.print(f"[{style}]{summary['reliability']}[/]")
     if status:
         console.print(f"interrupted: the {len(record.nodes)} frames done were saved")
+    if failure is not None:
+        raise InputError(
+            f"{failure} (the {len(record.nodes)} frames before it were saved)"
+        )
     return status
 
 
