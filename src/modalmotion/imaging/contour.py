@@ -109,8 +109,8 @@ def _plane_frame(affine: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray
     """In-plane unit axes ``e1, e2`` and the unit normal of a 2D image's plane.
 
     Fixed by the world frame alone (the normal points to the side of +z,
-    else +y, else +x; ``e1`` is the world axis least aligned with the
-    normal, made orthogonal to it), so that a flipped or transposed copy of
+    else +y, else +x; ``e1`` is the first world axis at 30 degrees or more from
+    the normal, made orthogonal to it), so that a flipped or transposed copy of
     the same image gives the same contour nodes.
     """
     from modalmotion.imaging.surface import _world_reference

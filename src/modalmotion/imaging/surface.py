@@ -12,6 +12,7 @@ volume).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any, Self
 
@@ -153,13 +154,21 @@ def _vertex_normals(x: FloatArray, faces: IntArray) -> FloatArray:
 def _world_reference(axis: FloatArray) -> FloatArray:
     """A unit vector orthogonal to ``axis`` fixed by the world frame alone.
 
-    The world axis least aligned with ``axis`` (ties to the lower index),
-    made orthogonal to it: the nodes' angular origin then depends on the
-    anatomy's position in the world, not on the voxel layout (a flipped or
-    transposed copy of the same image) nor on the eigensolver's signs or
-    its choice between the two short principal axes of a round shape.
+    The first world axis (x, then y, then z) at 30 degrees or more from
+    ``axis``, made orthogonal to it: the nodes' angular origin then depends
+    on the anatomy's orientation in the world, not on the voxel layout (a
+    flipped or transposed copy of the same image) nor on the eigensolver's
+    signs or its choice between the two short principal axes of a round
+    shape. The choice jumps only where ``axis`` crosses 30 degrees from x
+    (or from y with x excluded), far from the usual long axes, so that
+    hearts of a cohort, tilted a little one way or the other, get the same
+    origin (the world axis *least* aligned with ``axis`` would flip between
+    x and y for an axis near z).
     """
-    w = np.eye(3)[int(np.argmin(np.round(np.abs(axis), 9)))]
+    limit = math.cos(math.radians(30.0))
+    absa = np.abs(axis)
+    j = next(k for k in range(3) if absa[k] <= limit)
+    w = np.eye(3)[j]
     e1 = w - (w @ axis) * axis
     return np.asarray(e1 / np.linalg.norm(e1))
 
