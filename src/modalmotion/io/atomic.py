@@ -12,8 +12,10 @@ from __future__ import annotations
 import contextlib
 import json
 import os
+import shutil
 import stat
-from collections.abc import Iterator
+import uuid
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -22,7 +24,9 @@ import numpy as np
 from modalmotion.errors import InputError
 
 __all__ = [
+    "atomic_folder",
     "atomic_path",
+    "refuse_inside",
     "refuse_overwrite",
     "save_bytes",
     "save_json",
@@ -59,6 +63,90 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
     finally:
         with contextlib.suppress(FileNotFoundError):
             tmp.unlink()
+
+
+@contextlib.contextmanager
+def atomic_folder(
+    path: str | os.PathLike[str], *, replace: bool = False, staging: Path | None = None
+) -> Iterator[Path]:
+    """Yield a temporary folder; rename it to ``path`` when the body succeeds.
+
+    A folder of results appears whole or not at all: the body writes into
+    ``.{name}.partial-{random}`` beside ``path`` (or inside ``staging``, a
+    folder on the same file system), removed if the body raises.
+
+    Parameters
+    ----------
+    path : path
+        The folder to create. It must not exist unless ``replace``.
+    replace : bool, default False
+        Swap out an existing folder (``path`` is renamed aside, the new one
+        renamed in, then the old one removed): readers see the old or the new
+        folder, never a mixture.
+    staging : path, optional
+        Where the temporary folder lives (default: beside ``path``).
+
+    Raises
+    ------
+    InputError
+        ``path`` exists and is not a folder, or exists and ``replace`` is
+        false, or its parent does not exist.
+    FileExistsError
+        Another writer created ``path`` while the body ran (``replace``
+        false): the other folder is kept, ours removed.
+    """
+    target = Path(path)
+    if target.is_symlink() or (target.exists() and not target.is_dir()):
+        raise InputError(
+            f"output folder {str(target)!r} exists and is not a folder; it is never "
+            "replaced: give another name"
+        )
+    if target.exists() and not replace:
+        raise InputError(
+            f"output folder {str(target)!r} exists; remove it or give another name"
+        )
+    if not target.parent.is_dir():
+        raise InputError(
+            f"output folder {str(target.parent)!r} does not exist; create it first"
+        )
+    where = staging if staging is not None else target.parent
+    where.mkdir(parents=True, exist_ok=True)
+    tmp = where / f".{target.name}.partial-{uuid.uuid4().hex[:12]}"
+    tmp.mkdir()
+    try:
+        yield tmp
+        if replace and target.is_dir():
+            old = where / f".{target.name}.old-{uuid.uuid4().hex[:12]}"
+            os.rename(target, old)
+            os.rename(tmp, target)
+            shutil.rmtree(old, ignore_errors=True)
+        else:
+            os.rename(tmp, target)  # fails if another writer finished first
+    except OSError as exc:
+        if target.is_dir() and not replace:
+            raise FileExistsError(str(target)) from exc
+        raise
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def refuse_inside(
+    folders: Sequence[str | os.PathLike[str]], inputs: Sequence[str | os.PathLike[str]]
+) -> None:
+    """Refuse an input that lies inside an output folder (which may be replaced).
+
+    Compared on resolved paths (through symbolic links).
+    """
+    for folder in folders:
+        f = Path(folder).resolve()
+        for given in inputs:
+            p = Path(given).resolve()
+            if p == f or f in p.parents:
+                raise InputError(
+                    f"input {str(given)!r} lies inside the output folder "
+                    f"{str(folder)!r}, which is written anew; move it or choose "
+                    "another output folder"
+                )
 
 
 def _kind(path: Path) -> str:
