@@ -12,9 +12,11 @@ from rich.progress import Progress
 
 from modalmotion.cli._output import print_summary
 from modalmotion.errors import InputError
-from modalmotion.imaging import HeartPhantom, heart_phantom
+from modalmotion.imaging import HeartPhantom, draw_cohort, heart_phantom
 from modalmotion.io import save_npz
+from modalmotion.io.atomic import atomic_folder, save_json
 from modalmotion.io.images import save_sequence, save_volume
+from modalmotion.io.tables import save_csv
 
 __all__ = ["register"]
 
@@ -85,6 +87,112 @@ def run_phantom(args: argparse.Namespace) -> int:
     return 0
 
 
+_TRUTH_COLUMNS = (
+    "id",
+    "edv_ml",
+    "esv_ml",
+    "ejection_fraction_percent",
+    "ef_parameter_percent",
+    "thickness_mm",
+    "thickening_percent",
+    "shortening_percent",
+    "twist_deg",
+    "period_s",
+    "frames",
+    "voxel_mm",
+    "noise",
+    "realistic",
+)
+
+
+def run_cohort(args: argparse.Namespace) -> int:
+    """Write a varied phantom cohort, its truth and ``manifest.csv`` into a folder."""
+    out = Path(args.out)
+    if args.seed < 0:
+        raise InputError(f"--seed {args.seed} must be 0 or more")
+    subjects = draw_cohort(args.n, size=args.size, frames=args.frames, rng=args.seed)
+    console = Console(highlight=False)
+    truth_rows: list[dict[str, Any]] = []
+    manifest: list[dict[str, Any]] = []
+    with atomic_folder(out) as tmp, Progress(console=console, transient=True) as bar:
+        task = bar.add_task("phantom subjects", total=len(subjects))
+        for k, subject in enumerate(subjects):
+            images, affine, mask0, truth = heart_phantom(
+                frames=subject.frames,
+                spacing=subject.spacing,
+                noise=subject.noise,
+                rng=args.seed * 1000 + k,
+                params=subject.params,
+            )
+            name = subject.id
+            duration = float(truth.times[1] - truth.times[0])
+            save_sequence(
+                tmp / f"{name}.nii.gz", images, affine, frame_duration=duration
+            )
+            save_volume(tmp / f"{name}_mask0.nii.gz", mask0, affine)
+            save_npz(tmp / f"{name}_truth.npz", affine=affine, **truth.as_arrays())
+            v = truth.volumes_ml
+            p = subject.params
+            truth_rows.append(
+                {
+                    "id": name,
+                    "edv_ml": round(float(v.max()), 3),
+                    "esv_ml": round(float(v.min()), 3),
+                    "ejection_fraction_percent": round(
+                        float(100 * (1 - v.min() / v.max())), 3
+                    ),
+                    "ef_parameter_percent": round(100 * p.ef, 3),
+                    "thickness_mm": round(p.thickness, 3),
+                    "thickening_percent": round(100 * p.thickening, 2),
+                    "shortening_percent": round(100 * p.shortening, 2),
+                    "twist_deg": round(p.twist, 2),
+                    "period_s": round(p.period_s, 4),
+                    "frames": subject.frames,
+                    "voxel_mm": "x".join(f"{h:.3g}" for h in subject.spacing),
+                    "noise": round(subject.noise, 4),
+                    "realistic": int(subject.valve_plane),
+                }
+            )
+            manifest.append(
+                {
+                    "id": name,
+                    "sequence": f"{name}.nii.gz",
+                    "mask": f"{name}_mask0.nii.gz",
+                    # every subject's first-frame cavity ends in the flat base
+                    # plane: one lattice parametrisation (valve plane carried)
+                    # for all, so that node n is the same place in every heart
+                    "valve_plane": "true",
+                }
+            )
+            bar.update(task, completed=k + 1)
+        save_csv(
+            tmp / "manifest.csv", manifest, ("id", "sequence", "mask", "valve_plane")
+        )
+        save_csv(tmp / "truth.csv", truth_rows, _TRUTH_COLUMNS)
+        save_json(
+            tmp / "cohort_phantom.json",
+            {
+                "n": len(subjects),
+                "size": args.size,
+                "frames": args.frames,
+                "seed": args.seed,
+            },
+        )
+    efs = [r["ejection_fraction_percent"] for r in truth_rows]
+    edvs = [r["edv_ml"] for r in truth_rows]
+    print_summary(
+        console,
+        f"phantom cohort of {len(subjects)} subjects",
+        [
+            ("EF range (%)", f"{min(efs):.1f} - {max(efs):.1f}"),
+            ("EDV range (mL)", f"{min(edvs):.0f} - {max(edvs):.0f}"),
+            ("realistic anatomy", str(sum(r["realistic"] for r in truth_rows))),
+        ],
+        (out / "manifest.csv", out / "truth.csv"),
+    )
+    return 0
+
+
 def register(sub: Any) -> None:
     """Add the ``phantom`` subcommand (``phantom heart``)."""
     p = sub.add_parser(
@@ -149,3 +257,24 @@ def register(sub: Any) -> None:
         "blood every frame (default 0)",
     )
     h.set_defaults(run=run_phantom)
+    c = kinds.add_parser(
+        "cohort",
+        help="varied beating-heart subjects with their truth and a batch manifest",
+        description="N phantom subjects (EF 30-70 %%, EDV 80-200 mL, wall thickness, "
+        "thickening, twist, heart rate, noise, voxel size and frame count varied; "
+        "every sixth with the realistic anatomy) written into DIR: SUBJECT.nii.gz, "
+        "SUBJECT_mask0.nii.gz, SUBJECT_truth.npz, truth.csv and manifest.csv for "
+        "'modalmotion batch'. DIR appears only when complete.",
+    )
+    c.add_argument("--out", required=True, metavar="DIR", help="a new folder")
+    c.add_argument("--n", type=int, default=24, help="subjects (default 24)")
+    c.add_argument(
+        "--size", type=int, default=48, help="typical voxels per axis (default 48)"
+    )
+    c.add_argument(
+        "--frames", type=int, default=12, help="typical frames per cycle (default 12)"
+    )
+    c.add_argument(
+        "--seed", type=int, default=0, help="random seed, 0 or more (default 0)"
+    )
+    c.set_defaults(run=run_cohort)

@@ -14,7 +14,13 @@ from modalmotion.imaging.fit import (
     surface_normals,
     track_surface,
 )
-from modalmotion.imaging.phantom import HeartPhantom, HeartTruth, heart_phantom
+from modalmotion.imaging.phantom import (
+    CohortSubject,
+    HeartPhantom,
+    HeartTruth,
+    draw_cohort,
+    heart_phantom,
+)
 from modalmotion.imaging.pipeline import TrackingSettings, track
 from modalmotion.imaging.surface import (
     LatticePatch,
@@ -27,6 +33,7 @@ from modalmotion.imaging.surface import (
 )
 
 __all__ = [
+    "CohortSubject",
     "EdgeMap",
     "FitResult",
     "HeartPhantom",
@@ -39,6 +46,7 @@ __all__ = [
     "contour_from_mask",
     "cylinder_faces",
     "cylinder_from_mask",
+    "draw_cohort",
     "edge_map",
     "fit_surface",
     "heart_phantom",

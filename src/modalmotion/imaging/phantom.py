@@ -50,7 +50,13 @@ from modalmotion.core._validate import (
 )
 from modalmotion.errors import InputError
 
-__all__ = ["HeartPhantom", "HeartTruth", "heart_phantom"]
+__all__ = [
+    "CohortSubject",
+    "HeartPhantom",
+    "HeartTruth",
+    "draw_cohort",
+    "heart_phantom",
+]
 
 _BETA = 0.5  # base plane of the cavity at z = beta c
 _BLOOD, _MYO, _BACKGROUND = 1.0, 0.35, 0.08
@@ -601,3 +607,118 @@ def heart_phantom(
         },
     )
     return images, affine, mask0, truth
+
+
+@dataclass(frozen=True)
+class CohortSubject:
+    """One subject of a phantom cohort: the heart and how it is imaged.
+
+    Attributes
+    ----------
+    id : str
+        ``"subject-001"``, ...
+    params : HeartPhantom
+        The heart (EDV, EF, wall, twist, anatomy).
+    spacing : (float, float, float)
+        Voxel size (mm); the field of view is 144 mm.
+    frames : int
+        Frames over the cycle.
+    noise : float
+        Rician noise level.
+    valve_plane : bool
+        The subject has the realistic anatomy (an atrium continuous with the
+        cavity): its tracking should carry the valve plane.
+    """
+
+    id: str
+    params: HeartPhantom
+    spacing: tuple[float, float, float]
+    frames: int
+    noise: float
+    valve_plane: bool
+
+
+def draw_cohort(
+    n: int,
+    *,
+    size: int = 48,
+    frames: int = 12,
+    rng: np.random.Generator | int | None = 0,
+    realistic_every: int = 6,
+) -> list[CohortSubject]:
+    """Draw ``n`` varied phantom subjects.
+
+    EF and EDV are stratified (each of ``n`` equal bins of EF 30-70 % and EDV
+    80-200 mL holds one subject, in independent random orders) so that
+    small cohorts span the range; the long axis grows as ``EDV^(1/3)``
+    (times 0.92-1.08). Long-axis shortening, wall thickening and twist fall
+    with EF as they do in patients (mitral annular excursion, thickening and
+    torsion are reduced in a failing ventricle), each with its own scatter:
+    with ``e = (EF - 30 %) / 40 %``, shortening ``8 + 10 e`` % (+-2),
+    thickening ``25 + 30 e`` % (+-5), twist ``6 + 10 e`` degrees (+-3). Wall
+    thickness 7-12 mm, period 0.6-1.1 s, noise 0.02-0.08, isotropic voxels
+    of ``144 / size`` mm times 0.85-1.2 (the second of every three subjects
+    with slices 1.5 times thicker), ``frames - 2`` to ``frames + 4`` frames;
+    every ``realistic_every``-th subject has the realistic anatomy (atrium,
+    aortic outflow, papillary muscles).
+
+    Parameters
+    ----------
+    n : int
+        Subjects, 1 or more.
+    size : int, default 48
+        Typical voxels per axis.
+    frames : int, default 12
+        Typical frames per cycle (4 or more).
+    rng : numpy.random.Generator, int or None
+        Seed.
+    realistic_every : int, default 6
+        0: no realistic anatomy.
+
+    Returns
+    -------
+    list of CohortSubject
+    """
+    count = as_count("n", n)
+    base = as_count("size", size, low=16)
+    t0 = as_count("frames", frames, low=4)
+    if realistic_every < 0:
+        raise InputError(f"realistic_every={realistic_every!r} must be 0 or more")
+    gen = np.random.default_rng(rng)
+
+    def stratified(lo: float, hi: float) -> FloatArray:
+        u = (gen.permutation(count) + gen.uniform(0.05, 0.95, count)) / count
+        return lo + (hi - lo) * u
+
+    ef, edv = stratified(0.30, 0.70), stratified(80.0, 200.0)
+    subjects = []
+    for i in range(count):
+        h = 144.0 / base * gen.uniform(0.85, 1.2)
+        spacing = (h, h, h * (1.5 if i % 3 == 1 else 1.0))
+        realistic = realistic_every > 0 and i % realistic_every == realistic_every - 1
+        e = (ef[i] - 0.30) / 0.40
+        params = HeartPhantom(
+            edv_ml=float(edv[i]),
+            ef=float(ef[i]),
+            thickness=float(gen.uniform(7.0, 12.0)),
+            thickening=float(0.25 + 0.30 * e + gen.uniform(-0.05, 0.05)),
+            shortening=float(0.08 + 0.10 * e + gen.uniform(-0.02, 0.02)),
+            twist=float(6.0 + 10.0 * e + gen.uniform(-3.0, 3.0)),
+            long_axis=float(
+                45.0 * (edv[i] / 120.0) ** (1 / 3) * gen.uniform(0.92, 1.08)
+            ),
+            period_s=float(gen.uniform(0.6, 1.1)),
+            atrium=realistic,
+            papillary=realistic,
+        )
+        subjects.append(
+            CohortSubject(
+                id=f"subject-{i + 1:03d}",
+                params=params,
+                spacing=tuple(float(v) for v in spacing),  # type: ignore[arg-type]
+                frames=max(4, int(t0 + gen.integers(-2, 5))),
+                noise=float(gen.uniform(0.02, 0.08)),
+                valve_plane=realistic,
+            )
+        )
+    return subjects
