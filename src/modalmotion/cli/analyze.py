@@ -122,7 +122,7 @@ def run_analyze(args: argparse.Namespace) -> int:
         }
     )
     save_json(summary_path, summary)
-    console = Console(highlight=False)
+    console = Console(highlight=False, quiet=args.quiet)
     table = Table(title=f"modal analysis of {folder / 'track.npz'}")
     table.add_column("modes p", justify="right")
     table.add_column("energy", justify="right")
@@ -157,4 +157,5 @@ def register(sub: Any) -> None:
     p.add_argument(
         "--modes", type=int, help="modes for the amplitude plot (default all)"
     )
+    p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.set_defaults(run=run_analyze)

@@ -237,12 +237,23 @@ def run_demo(args: argparse.Namespace) -> int:
 
 def register(sub: Any) -> None:
     """Add the subcommands to an argparse subparsers object."""
-    from modalmotion.cli import analyze, animate, phantom, simulate, track, view
+    from modalmotion.cli import (
+        analyze,
+        animate,
+        batch,
+        cohort,
+        phantom,
+        simulate,
+        track,
+        view,
+    )
 
     simulate.register(sub)
     phantom.register(sub)
     track.register(sub)
     analyze.register(sub)
+    batch.register(sub)
+    cohort.register(sub)
     view.register(sub)
     animate.register(sub)
     p = sub.add_parser(

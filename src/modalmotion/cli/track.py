@@ -193,7 +193,7 @@ def run_track(args: argparse.Namespace) -> int:
         )
     assert seq.times is not None
     record = TrackRecord(start=start, times=seq.times, settings=settings)
-    console = Console(highlight=False)
+    console = Console(highlight=False, quiet=args.quiet)
     status = 0
     failure: InputError | None = None
     frames = (first if t == 0 else seq.frame(t) for t in range(seq.n_frames))
@@ -256,69 +256,105 @@ def register(sub: Any) -> None:
         help="4D NIfTI (X, Y, Z, T), or one 3D file per frame (a folder or a quoted "
         "glob; NIfTI, MetaImage, NRRD or DICOM); 2D+time as (X, Y, 1, T)",
     )
+    add_subject_options(p)
+    add_model_options(p)
+    p.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    p.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    p.set_defaults(run=run_track)
+
+
+def add_subject_options(p: Any, *, suppress: bool = False) -> None:
+    """The options that describe one subject's input: its region and calibration.
+
+    With ``suppress`` the options have no defaults (absent from the
+    namespace unless given), for the manifest rows of ``batch``.
+    """
+    d: dict[str, Any] = {"default": argparse.SUPPRESS} if suppress else {}
     p.add_argument(
-        "--mask", help="binary mask of the region in the first frame (same grid)"
+        "--mask", help="binary mask of the region in the first frame (same grid)", **d
     )
-    p.add_argument("--seed", help="a point inside the region, x,y,z in mm")
+    p.add_argument("--seed", help="a point inside the region, x,y,z in mm", **d)
     p.add_argument(
         "--contour",
         metavar="POINTS.json",
         help="the region as a polygon in world mm, for 2D+time images: a JSON list "
         '[[x, y], ...] or {"points": [...]}',
+        **d,
     )
     p.add_argument(
         "--pixel-size",
         type=float,
         metavar="MM",
         help="mm per pixel, only for a DICOM file without calibration",
-    )
-    p.add_argument(
-        "--threshold",
-        type=float,
-        help="intensity threshold with --seed (default half the seed's)",
-    )
-    p.add_argument(
-        "--topology",
-        choices=["cylinder", "sphere"],
-        default="sphere",
-        help="sphere: closed (poles at both ends; default); cylinder: open end",
-    )
-    p.add_argument(
-        "--grid",
-        help="rings x nodes around (default 24x48); for 2D images (X, Y, 1, T) the "
-        "contour's nodes (default 64)",
+        **d,
     )
     p.add_argument(
         "--frame-duration",
         type=float,
         help="seconds between frames (default: the file's, or 1)",
+        **d,
+    )
+
+
+def add_model_options(p: Any, *, suppress: bool = False) -> None:
+    """The options of the model and the tracking (shared by ``track`` and ``batch``).
+
+    With ``suppress`` the options have no defaults (absent from the
+    namespace unless given): ``batch`` applies only those given.
+    """
+    d: dict[str, Any] = {"default": argparse.SUPPRESS} if suppress else {}
+    p.add_argument(
+        "--threshold",
+        type=float,
+        help="intensity threshold with --seed (default half the seed's)",
+        **d,
+    )
+    p.add_argument(
+        "--topology",
+        choices=["cylinder", "sphere"],
+        **({} if suppress else {"default": "sphere"}),
+        help="sphere: closed (poles at both ends; default); cylinder: open end",
+        **d,
+    )
+    p.add_argument(
+        "--grid",
+        help="rings x nodes around (default 24x48); for 2D images (X, Y, 1, T) the "
+        "contour's nodes (default 64)",
+        **d,
     )
     p.add_argument(
         "--preset",
         choices=sorted(PRESETS),
-        default="phantom",
+        **({} if suppress else {"default": "phantom"}),
         help="settings for a kind of image (default phantom: edges of 3D volumes; "
         "echo: block matching, region term and a smoother model for 2D echo); the "
         "options below change single fields",
+        **d,
     )
     p.add_argument(
-        "--modes", type=int, help="number of modes (default 60; echo preset 12)"
+        "--modes",
+        type=int,
+        help="number of modes (default 60; echo preset 12)",
+        **d,
     )
     p.add_argument(
         "--stiffness",
         type=float,
         help="spring stiffness relative to the image force (default 0.3; echo 3)",
+        **d,
     )
     p.add_argument(
         "--sigma",
         type=float,
         help="edge smoothing in voxels along each axis (default 1.0)",
+        **d,
     )
     p.add_argument(
         "--margin",
         type=float,
         help="image forces on the surface's box grown by this, mm (0: whole frame; "
         "default 15)",
+        **d,
     )
     p.add_argument(
         "--levels",
@@ -326,44 +362,54 @@ def register(sub: Any) -> None:
         choices=[1, 2],
         help="2: fit a half-resolution image first, for few frames a cycle "
         "(large motion between frames; default 1)",
+        **d,
     )
     p.add_argument(
         "--appearance",
         type=float,
         help="weight of the patch term (Lucas-Kanade against the previous frame) "
         "relative to the edges (default 0)",
+        **d,
     )
     p.add_argument(
         "--matching",
         type=float,
         help="weight of block matching against the previous frame (speckle "
         "tracking; default 0, echo 1)",
+        **d,
     )
     p.add_argument(
         "--anchor",
         type=float,
         help="weight of block matching against the first frame, against drift "
         "(default 0, echo 1)",
+        **d,
     )
     p.add_argument(
         "--region",
         type=float,
         help="weight of the inside/outside intensity term learned on the first "
         "frame (default 0, echo 1)",
+        **d,
     )
     p.add_argument(
-        "--search", type=float, help="block-matching window half-width, mm (default 6)"
+        "--search",
+        type=float,
+        help="block-matching window half-width, mm (default 6)",
+        **d,
     )
     p.add_argument(
         "--patch-radius",
         type=float,
         help="radius of the matched patches, mm (default 4)",
+        **d,
     )
     p.add_argument(
         "--as-drawn",
         action="store_true",
         help="take the first frame's outline as drawn instead of fitting it to "
         "the edges (the echo preset does)",
+        **d,
     )
     p.add_argument(
         "--valve-plane",
@@ -372,6 +418,5 @@ def register(sub: Any) -> None:
         "--contour the polygon's closing side (last point to first, between the "
         "mitral hinges); with a 3D mask and --topology sphere the mask's flat end "
         "(for an atrium continuous with the cavity)",
+        **d,
     )
-    p.add_argument("--out", required=True, metavar="DIR", help="output folder")
-    p.set_defaults(run=run_track)

@@ -17,6 +17,7 @@ if TYPE_CHECKING:
 __all__ = [
     "plot_amplitudes",
     "plot_branches",
+    "plot_cohort",
     "plot_contours_over_frames",
     "plot_dispersion",
     "plot_dominant_modes",
@@ -286,4 +287,75 @@ def plot_size_curve(
     ax.set_title(title, fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, ncol=5, loc="upper center", bbox_to_anchor=(0.5, -0.2))
+    return _save(fig, path)
+
+
+def plot_cohort(
+    path: str | os.PathLike[str],
+    *,
+    metric: Any,
+    scores: Any,
+    explained: Any,
+    phases: Any,
+    curves: dict[str, Any],
+    metric_name: str = "ejection fraction (%)",
+    size_name: str = "volume (mL)",
+    outliers: Any = None,
+    title: str = "",
+) -> Path:
+    """Four panels of a cohort: metric distribution, PC1-PC2 scores, variance, curves.
+
+    Parameters
+    ----------
+    metric : array_like, shape (S,)
+        The subjects' EF (or FAC), colouring the scores.
+    scores : array_like, shape (S, K)
+        Coordinates on the principal modes of variation (``K >= 1``).
+    explained : array_like, shape (K,)
+        Fraction of variance per component.
+    phases : array_like, shape (P,)
+        Cycle phases in ``[0, 1)``.
+    curves : dict
+        Label to size per phase ``(P,)``: the mean motion, mean +- 2 SD.
+    outliers : array_like of bool, shape (S,), optional
+        Subjects ringed in red.
+    """
+    plt = _pyplot()
+    m = np.asarray(metric, dtype=np.float64)
+    sc = np.asarray(scores, dtype=np.float64)
+    ex = np.asarray(explained, dtype=np.float64)
+    fig, axes = plt.subplots(1, 4, figsize=(16, 3.6))
+    axes[0].hist(m, bins=min(12, max(3, len(m) // 2)), color="#4c72b0", edgecolor="w")
+    axes[0].set_xlabel(metric_name)
+    axes[0].set_ylabel("subjects")
+    axes[0].set_title(f"{len(m)} subjects", fontsize=10)
+    y = sc[:, 1] if sc.shape[1] > 1 else np.zeros(len(sc))
+    pts = axes[1].scatter(sc[:, 0], y, c=m, cmap="viridis", s=28)
+    if outliers is not None and np.any(outliers):
+        o = np.asarray(outliers, dtype=bool)
+        axes[1].scatter(sc[o, 0], y[o], s=110, facecolors="none", edgecolors="r")
+    fig.colorbar(pts, ax=axes[1], label=metric_name)
+    axes[1].set_xlabel(f"score on mode of variation 1 (mm; {100 * ex[0]:.0f} %)")
+    axes[1].set_ylabel(
+        f"mode of variation 2 (mm; {100 * ex[1]:.0f} %)" if len(ex) > 1 else ""
+    )
+    axes[1].set_title("subjects' scores", fontsize=10)
+    k = min(10, len(ex))
+    axes[2].bar(np.arange(1, k + 1), 100 * ex[:k], color="#55a868")
+    axes[2].plot(np.arange(1, k + 1), 100 * np.cumsum(ex[:k]), "k.-", lw=1)
+    axes[2].set_xlabel("mode of variation")
+    axes[2].set_ylabel("% of the cohort's variance")
+    axes[2].set_title("variance (bars) and cumulative", fontsize=10)
+    ph = np.asarray(phases, dtype=np.float64)
+    for label, v in curves.items():
+        vv = np.asarray(v, dtype=np.float64)
+        axes[3].plot(np.append(ph, 1.0), np.append(vv, vv[0]), lw=1.5, label=label)
+    axes[3].set_xlabel("cycle phase (0: end-diastole)")
+    axes[3].set_ylabel(size_name)
+    axes[3].legend(fontsize=8)
+    axes[3].set_title("mean motion and mode 1 at +- 2 SD", fontsize=10)
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    if title:
+        fig.suptitle(title, fontsize=11)
     return _save(fig, path)

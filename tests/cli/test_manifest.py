@@ -1,0 +1,95 @@
+"""Bad manifests: one line naming the row and the column, exit 2, nothing written."""
+
+import pytest
+from clitools import run
+
+
+@pytest.fixture
+def files(tmp_path):
+    for name in ("a.nii.gz", "a_mask.nii.gz", "b.nii.gz", "b_mask.nii.gz"):
+        (tmp_path / name).write_bytes(b"not read before the manifest is checked")
+    return tmp_path
+
+
+def _batch(capsys, folder, text):
+    manifest = folder / "m.csv"
+    manifest.write_text(text)
+    out = folder / "out"
+    code, _stdout, err = run(capsys, "batch", str(manifest), "--out", str(out))
+    assert not out.exists()  # nothing written
+    return code, err
+
+
+GOOD = "a,a.nii.gz,a_mask.nii.gz\nb,b.nii.gz,b_mask.nii.gz\n"
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("id,mask\na,a_mask.nii.gz\n", "no 'sequence' column"),
+        ("sequence,mask\na.nii.gz,a_mask.nii.gz\n", "no 'id' column"),
+        ("id,sequence\na,a.nii.gz\n", "none of the columns mask, seed or contour"),
+        (
+            "id,sequence,mask,colour\na,a.nii.gz,a_mask.nii.gz,red\n",
+            "unknown column 'colour'",
+        ),
+        (
+            "id,sequence,mask\n" + GOOD + "a,b.nii.gz,b_mask.nii.gz\n",
+            "line 4 (id 'a'), column 'id': the id repeats line 2",
+        ),
+        (
+            "id,sequence,mask\na,a.nii.gz,missing.nii.gz\n",
+            "line 2 (id 'a'), column 'mask'",
+        ),
+        ("id,sequence,mask\na,nope.nii.gz,a_mask.nii.gz\n", "column 'sequence'"),
+        (
+            'id,sequence,mask,seed\na,a.nii.gz,a_mask.nii.gz,"1,2,3"\n',
+            "line 2 (id 'a'): mask and seed",
+        ),
+        ("id,sequence,mask,seed\na,a.nii.gz,,\n", "none of mask / seed / contour"),
+        ("id,sequence,mask,modes\na,a.nii.gz,a_mask.nii.gz,many\n", "column 'modes'"),
+        (
+            "id,sequence,mask,valve_plane\na,a.nii.gz,a_mask.nii.gz,maybe\n",
+            "'maybe' is not true or false",
+        ),
+        (
+            "id,sequence,mask\n../up,a.nii.gz,a_mask.nii.gz\n",
+            "not a usable folder name",
+        ),
+        ("id,sequence,mask\n", "no subject rows"),
+        ("", "is empty"),
+        ("id,sequence,mask\na,a.nii.gz,a_mask.nii.gz,extra\n", "line 2 has 4 fields"),
+    ],
+)
+def test_bad_manifest_is_one_line_naming_row_and_column(capsys, files, text, expected):
+    code, err = _batch(capsys, files, text)
+    assert code == 2
+    assert expected in err
+    assert err.startswith("error: ")
+    assert err.count("\n") == 1
+
+
+def test_output_folder_holding_an_input_is_refused(capsys, files):
+    (files / "a").mkdir()
+    (files / "a" / "seq.nii.gz").write_bytes(b"x")
+    manifest = files / "m.csv"
+    manifest.write_text("id,sequence,mask\na,a/seq.nii.gz,a_mask.nii.gz\n")
+    code, _, err = run(capsys, "batch", str(manifest), "--out", str(files))
+    assert code == 2
+    assert "lies inside the output folder" in err
+    assert (files / "a" / "seq.nii.gz").read_bytes() == b"x"
+
+
+def test_bad_batch_options_are_refused(capsys, files):
+    manifest = files / "m.csv"
+    manifest.write_text("id,sequence,mask\n" + GOOD)
+    for argv, expected in (
+        (["--workers", "0"], "--workers 0"),
+        (["--retries", "-1"], "--retries -1"),
+    ):
+        code, _, err = run(
+            capsys, "batch", str(manifest), "--out", str(files / "o"), *argv
+        )
+        assert code == 2
+        assert expected in err
+        assert not (files / "o").exists()
