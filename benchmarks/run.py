@@ -1,6 +1,6 @@
 """Run the benchmarks and print tables of ratios to baselines measured in the same run.
 
-Usage: ``python benchmarks/run.py [--quick] [--only modes|transform|dynamics|tracking|echo|viewer]``. Results
+Usage: ``python benchmarks/run.py [--quick] [--only modes|transform|dynamics|tracking|echo|cohort|viewer]``. Results
 also go to ``bench-out/results.json`` and ``bench-out/tables.md``. Times are
 medians of up to 7 repeats (fewer for baselines slower than 20 s); a baseline
 still running after 180 s is stopped and printed as ``>180 s``. Peak memory is
@@ -19,6 +19,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
 
+import bench_cohort
 import bench_dynamics
 import bench_echo
 import bench_modes
@@ -182,7 +183,15 @@ def main():
     parser.add_argument("--quick", action="store_true", help="small sizes only")
     parser.add_argument(
         "--only",
-        choices=["modes", "transform", "dynamics", "tracking", "echo", "viewer"],
+        choices=[
+            "modes",
+            "transform",
+            "dynamics",
+            "tracking",
+            "echo",
+            "cohort",
+            "viewer",
+        ],
     )
     args = parser.parse_args()
     out = Path("bench-out")
@@ -222,6 +231,11 @@ def main():
     if args.only in (None, "echo"):
         results["echo"] = bench_echo.rows(quick=args.quick)
         tables.append(bench_echo.table(results["echo"]))
+    if args.only in (None, "cohort"):
+        results["cohort_scaling"] = bench_cohort.rows(quick=args.quick)
+        tables.append(bench_cohort.table(results["cohort_scaling"]))
+        results["cohort_atlas"] = bench_cohort.atlas_rows(quick=args.quick)
+        tables.append(bench_cohort.atlas_table(results["cohort_atlas"]))
     if args.only in (None, "viewer"):
         results["viewer"] = bench_viewer.rows(quick=args.quick)
         tables.append(viewer_table(results["viewer"]))
