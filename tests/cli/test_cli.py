@@ -266,6 +266,17 @@ def test_demo_quick(capsys, tmp_path):
     assert "ejection_fraction_percent" not in page
     assert not re.search(r"\d\.\d{8,}", page.split("<script")[0])
     assert "echo_contours.png" in page
+    # the cohort: 6 subjects tracked on the local Dask cluster, in the report
+    cohort = summary["cohort"]
+    assert len(cohort["subjects"]) == 6
+    assert all(s["status"] != "failed" for s in cohort["subjects"])
+    for s in cohort["subjects"]:
+        assert (
+            abs(s["ejection_fraction_percent"] - s["true_ejection_fraction_percent"])
+            < 6
+        )
+    assert "Phantom cohort on a Dask cluster" in page
+    assert "cohort_batch/cohort/cohort.png" in page
 
 
 EXAMPLES = __import__("pathlib").Path(__file__).resolve().parents[2] / "examples"

@@ -6,6 +6,11 @@ finished. Later issues extend this into the full imaging pipeline.
 
 from __future__ import annotations
 
+import csv
+import json
+import shutil
+import subprocess
+import sys
 import time
 from pathlib import Path
 from typing import Any
@@ -238,6 +243,76 @@ def _echo(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     }
 
 
+def _cohort(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
+    """A small phantom cohort tracked by ``batch`` on a local Dask cluster."""
+    phantom, batch = out / "cohort_phantom", out / "cohort_batch"
+    for folder in (phantom, batch):  # the demo's own outputs of an earlier run
+        if folder.is_dir() and not folder.is_symlink():
+            shutil.rmtree(folder)
+    n = 6
+    steps = [
+        ["phantom", "cohort", "--n", str(n), "--size", "32", "--frames", "8",
+         "--out", str(phantom)],
+        ["batch", str(phantom / "manifest.csv"), "--out", str(batch),
+         "--workers", "2"],
+    ]  # fmt: skip
+    t0 = time.perf_counter()
+    for argv in steps:
+        r = subprocess.run(
+            [sys.executable, "-m", "modalmotion.cli", *argv],
+            capture_output=True,
+            text=True,
+            check=False,
+        )
+        if r.returncode != 0:
+            last = (r.stderr.strip() or r.stdout.strip()).splitlines()[-1:]
+            raise InputError(f"demo cohort: 'modalmotion {argv[0]}' failed: {last}")
+    seconds = time.perf_counter() - t0
+
+    def table(path: Path) -> dict[str, dict[str, str]]:
+        with open(path, newline="", encoding="utf-8") as f:
+            return {r["id"]: r for r in csv.DictReader(f)}
+
+    rows, truth = table(batch / "cohort.csv"), table(phantom / "truth.csv")
+    scores = table(batch / "cohort" / "scores.csv")
+    analysis = json.loads((batch / "cohort" / "cohort.json").read_text("utf-8"))
+    ids = list(rows)
+    true_ef = np.array([float(truth[i]["ejection_fraction_percent"]) for i in ids])
+    pc1 = np.array([float(scores[i]["score_1_mm"]) for i in ids])
+    files += ["cohort_batch/cohort/cohort.png", "cohort_batch/cohort.csv"]
+    return {
+        "subjects": [
+            {
+                "id": i,
+                "status": rows[i]["status"],
+                "ejection_fraction_percent": float(
+                    rows[i]["ejection_fraction_percent"]
+                ),
+                "true_ejection_fraction_percent": float(
+                    truth[i]["ejection_fraction_percent"]
+                ),
+                "edv_ml": float(rows[i]["edv_ml"]),
+                "true_edv_ml": float(truth[i]["edv_ml"]),
+                "voxel_mm": truth[i]["voxel_mm"],
+                "frames": int(truth[i]["frames"]),
+                "seconds": float(rows[i]["seconds"]),
+                "worker": rows[i]["worker"],
+            }
+            for i in ids
+        ],
+        "seconds": seconds,
+        "subjects_mean_ef_percent": analysis["subjects_mean_metric"],
+        "mean_motion_ef_percent": analysis["mean_motion_metric"],
+        "mode1_explained": analysis["explained_variance"][0],
+        "mode1_correlation_with_true_ef": float(np.corrcoef(pc1, true_ef)[0, 1]),
+        "mode1_2sd_ef_percent": [
+            analysis["mode1_minus_2sd_metric"],
+            analysis["mode1_plus_2sd_metric"],
+        ],
+        "outliers": analysis["outliers"],
+    }
+
+
 def _phonons(out: Path, files: list[str]) -> None:
     """Branches of the bundled coupling examples along the usual paths."""
     from modalmotion.core.dynmat import Couplings, bands, kpath
@@ -292,7 +367,7 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
     }
     fast_shape = (128, 128) if quick else (512, 512)
     with Progress(console=console, transient=True) as progress:
-        task = progress.add_task("demo", total=10)
+        task = progress.add_task("demo", total=11)
 
         progress.update(task, description="lowest modes, checked against eigsh/eigh")
         modes_summary = {}
@@ -406,6 +481,10 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
         summary["echo"] = _echo(out, summary["files"], quick=quick)
         progress.advance(task)
 
+        progress.update(task, description="a phantom cohort on a local Dask cluster")
+        summary["cohort"] = _cohort(out, summary["files"], quick=quick)
+        progress.advance(task)
+
         progress.update(task, description="MR head: face lattice, a push, viewer")
         from modalmotion.cli.demo_media import head_media, write_report
 
@@ -464,6 +543,13 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
         f"{heart['true_ejection_fraction_percent']:.1f} %); modes for 95/99 % of the "
         f"motion: true {heart['true_motion_modes_for_95_99']}, tracked "
         f"{heart['tracked_motion_modes_for_95_99']}"
+    )
+    c = summary["cohort"]
+    console.print(
+        f"phantom cohort of {len(c['subjects'])} subjects on 2 Dask workers "
+        f"({c['seconds']:.0f} s): mean EF {c['subjects_mean_ef_percent']:.1f} %, the "
+        f"mean motion's {c['mean_motion_ef_percent']:.1f} %; mode of variation 1 vs "
+        f"true EF r = {c['mode1_correlation_with_true_ef']:+.2f}"
     )
     console.print(
         f"wrote {len(summary['files'])} files to {out}/ (open {out / 'index.html'})"

@@ -165,6 +165,58 @@ def _heart_rows(heart: dict[str, Any]) -> list[tuple[str, str]]:
     return rows
 
 
+def _cohort_html(cohort: dict[str, Any] | None) -> str:
+    """The cohort section of the report: the table and the atlas figure."""
+    if not cohort:
+        return ""
+    rows = "".join(
+        "<tr>"
+        + "".join(
+            f"<td>{html.escape(v)}</td>"
+            for v in (
+                s["id"],
+                s["status"],
+                f"{s['ejection_fraction_percent']:.1f} % "
+                f"({s['true_ejection_fraction_percent']:.1f} %)",
+                f"{s['edv_ml']:.0f} mL ({s['true_edv_ml']:.0f} mL)",
+                f"{s['voxel_mm']} mm, {s['frames']} frames",
+                f"{s['seconds']:.1f} s",
+            )
+        )
+        + "</tr>"
+        for s in cohort["subjects"]
+    )
+    lo, hi = cohort["mode1_2sd_ef_percent"]
+    outliers = ", ".join(cohort["outliers"]) or "none"
+    return f"""<h2>Phantom cohort on a Dask cluster</h2>
+<p>{len(cohort["subjects"])} phantom subjects of different sizes, ejection
+fractions, voxel sizes and frame counts (<code>modalmotion phantom cohort</code>),
+tracked by <code>modalmotion batch</code> on a local Dask cluster of 2 workers
+({cohort["seconds"]:.0f} s with the cluster's start), then compared in the lowest
+30 modes of their common lattice (<code>modalmotion cohort</code>).</p>
+<table><tr><th>subject</th><th>status</th><th>EF tracked (truth)</th>
+<th>EDV tracked (truth)</th><th>images</th><th>time</th></tr>{rows}</table>
+<table><tr><td>subjects' mean EF</td>
+<td>{cohort["subjects_mean_ef_percent"]:.1f} %</td></tr>
+<tr><td>EF of the cohort's mean motion</td>
+<td>{cohort["mean_motion_ef_percent"]:.1f} %</td></tr>
+<tr><td>first mode of variation: share of the variance, EF at -2 / +2 SD</td>
+<td>{100 * cohort["mode1_explained"]:.0f} %, {lo:.0f} % / {hi:.0f} %</td></tr>
+<tr><td>correlation of its scores with the true EF</td>
+<td>{cohort["mode1_correlation_with_true_ef"]:+.2f}</td></tr>
+<tr><td>outliers (Mahalanobis, chi-square 1 %)</td><td>{outliers}</td></tr></table>
+<figure><img src="cohort_batch/cohort/cohort.png" alt="cohort atlas"
+ style="max-width:960px"><figcaption>EF distribution, the subjects' scores on the
+first two modes of variation (colour: EF), the variance per mode, and the volume
+curves of the mean motion and of the first mode at -2 / +2 SD. The mean motion
+and the first mode at +-2 SD as animations:
+<a href="cohort_batch/cohort/mean_motion.glb">mean_motion.glb</a>,
+<a href="cohort_batch/cohort/mode1_minus_2sd.glb">-2 SD</a>,
+<a href="cohort_batch/cohort/mode1_plus_2sd.glb">+2 SD</a>, and in the
+<a href="cohort_batch/cohort/mean_motion.html">viewer</a>.</figcaption></figure>
+"""
+
+
 def write_report(out: Path, summary: dict[str, Any]) -> Path:
     """``index.html``: the numbers, the plots and the two viewers."""
     heart = summary.get("heart", {})
@@ -204,7 +256,8 @@ stays below the manual one at ED.</figcaption></figure>
 (blue) frames, frames flagged by the confidence checks (orange) and the
 manual areas (circles).</figcaption></figure>
 """
-    images = [i for i in images if not i.startswith("echo_")]
+    cohort_html = _cohort_html(summary.get("cohort"))
+    images = [i for i in images if not i.startswith(("echo_", "cohort_"))]
     figures = "".join(
         f'<figure><img src="{html.escape(f)}" alt="{html.escape(f)}">'
         f"<figcaption>{html.escape(f)}</figcaption></figure>"
@@ -228,6 +281,7 @@ systole; the MR head animated in real time by modal superposition on the GPU.
 Files: <a href="summary.json">summary.json</a>.</p>
 <h2>Heart phantom</h2><table>{rows}</table>
 {echo_html}
+{cohort_html}
 {viewers}
 <h2>Figures</h2>{figures}
 </body></html>

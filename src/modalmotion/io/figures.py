@@ -324,7 +324,7 @@ def plot_cohort(
     m = np.asarray(metric, dtype=np.float64)
     sc = np.asarray(scores, dtype=np.float64)
     ex = np.asarray(explained, dtype=np.float64)
-    fig, axes = plt.subplots(1, 4, figsize=(16, 3.6))
+    fig, axes = plt.subplots(1, 4, figsize=(18, 4.0), layout="constrained")
     axes[0].hist(m, bins=min(12, max(3, len(m) // 2)), color="#4c72b0", edgecolor="w")
     axes[0].set_xlabel(metric_name)
     axes[0].set_ylabel("subjects")
@@ -334,7 +334,7 @@ def plot_cohort(
     if outliers is not None and np.any(outliers):
         o = np.asarray(outliers, dtype=bool)
         axes[1].scatter(sc[o, 0], y[o], s=110, facecolors="none", edgecolors="r")
-    fig.colorbar(pts, ax=axes[1], label=metric_name)
+    fig.colorbar(pts, ax=axes[1], label=metric_name, pad=0.02)
     axes[1].set_xlabel(f"score on mode of variation 1 (mm; {100 * ex[0]:.0f} %)")
     axes[1].set_ylabel(
         f"mode of variation 2 (mm; {100 * ex[1]:.0f} %)" if len(ex) > 1 else ""
@@ -353,7 +353,7 @@ def plot_cohort(
     axes[3].set_xlabel("cycle phase (0: end-diastole)")
     axes[3].set_ylabel(size_name)
     axes[3].legend(fontsize=8)
-    axes[3].set_title("mean motion and mode 1 at +- 2 SD", fontsize=10)
+    axes[3].set_title("mean motion and mode 1 at \u00b12 SD", fontsize=10)
     for ax in axes:
         ax.grid(alpha=0.3)
     if title:
