@@ -93,3 +93,15 @@ def test_bad_batch_options_are_refused(capsys, files):
         assert code == 2
         assert expected in err
         assert not (files / "o").exists()
+
+
+def test_unreachable_scheduler_leaves_nothing_behind(capsys, files):
+    manifest = files / "m.csv"
+    manifest.write_text("id,sequence,mask\n" + GOOD)
+    out = files / "o"
+    code, _, err = run(
+        capsys, "batch", str(manifest), "--out", str(out), "--scheduler", "nowhere"
+    )
+    assert code == 2
+    assert "cannot reach a Dask scheduler" in err
+    assert not out.exists()

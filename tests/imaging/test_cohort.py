@@ -194,3 +194,29 @@ def test_angular_origin_is_the_same_for_long_axes_tilted_either_way(tx, ty, sign
     assert e1[0] > 0.95  # x made orthogonal to the axis, never y
     lattice = Lattice.cylinder(*GRID)
     assert lattice.n_nodes == np.prod(GRID)
+
+
+def test_contours_of_a_2d_cohort_compare_by_fractional_area_change():
+    n, frames = 64, 12
+    t = 2 * np.pi * np.arange(n) / n
+    changes = np.array([0.2, 0.35, 0.5, 0.65])
+    nodes, times = [], []
+    for k, c in enumerate(changes):
+        r = (20 + 3 * k) * np.sqrt(1 - c * _contraction(np.arange(frames) / frames))
+        x = np.stack(
+            [
+                r[:, None] * np.cos(t),
+                (r[:, None] * 1.3) * np.sin(t),
+                np.zeros((frames, n)),
+            ],
+            -1,
+        )
+        nodes.append(x)
+        times.append(np.arange(frames) * 0.07)
+    model = cohort_model(
+        ["a", "b", "c", "d"], nodes, times, (n,), n_modes=16, phases=12
+    )
+    assert model.lattice.topology == "closed-chain"
+    fac = [1 - shape_sizes(x, (n,)).min() / shape_sizes(x, (n,)).max() for x in nodes]
+    np.testing.assert_allclose(fac, changes, atol=0.02)
+    assert abs(np.corrcoef(model.scores[:, 0], changes)[0, 1]) > 0.99

@@ -341,6 +341,36 @@ def _run_tasks(
     return True
 
 
+def _plan(
+    subjects: list[Subject], out: Path
+) -> tuple[dict[str, dict[str, Any]], list[dict[str, Any]]]:
+    """Rows of the subjects already complete, and the tasks of the others."""
+    rows: dict[str, dict[str, Any]] = {}
+    tasks = []
+    for s in subjects:
+        fingerprint = _fingerprint(s)
+        done = _done_row(out / s.id, fingerprint)
+        if done is not None:
+            rows[s.id] = done
+        else:
+            tasks.append(
+                {
+                    "id": s.id,
+                    "folder": str((out / s.id).resolve()),
+                    "options": s.options,
+                    "fingerprint": fingerprint,
+                }
+            )
+    return rows, tasks
+
+
+def _close(client: Any, cluster: Any) -> None:
+    """Close the client and the local cluster."""
+    client.close()
+    if cluster is not None:
+        cluster.close()
+
+
 def run_batch(args: argparse.Namespace) -> int:
     """Track every subject of the manifest; write the cohort table and analysis."""
     out = Path(args.out)
@@ -361,45 +391,35 @@ def run_batch(args: argparse.Namespace) -> int:
     tables = [out / "cohort.csv", out / "cohort.parquet"]
     refuse_overwrite(tables, inputs)  # type: ignore[arg-type]
     console = Console(highlight=False)
-    out.mkdir(parents=True, exist_ok=True)
-    with _lock(out):
+    with contextlib.ExitStack() as stack:
+        if out.is_dir():  # a rerun: take the lock before starting anything
+            stack.enter_context(_lock(out))
+        rows, tasks = _plan(subjects, out)
+        client = cluster = None
+        if tasks:  # connect first: an unreachable scheduler leaves nothing behind
+            client, cluster = _client(args)
+            closing = stack.enter_context(contextlib.ExitStack())
+            closing.callback(_close, client, cluster)
+        if not out.is_dir():
+            out.mkdir(parents=True)
+            stack.enter_context(_lock(out))
+            rows, tasks = _plan(subjects, out)
         shutil.rmtree(out / _PARTIAL, ignore_errors=True)  # earlier runs' leftovers
-        rows: dict[str, dict[str, Any]] = {}
-        tasks = []
-        for s in subjects:
-            fingerprint = _fingerprint(s)
-            done = _done_row(out / s.id, fingerprint)
-            if done is not None:
-                rows[s.id] = done
-            else:
-                tasks.append(
-                    {
-                        "id": s.id,
-                        "folder": str((out / s.id).resolve()),
-                        "options": s.options,
-                        "fingerprint": fingerprint,
-                    }
-                )
         if rows:
             console.print(
                 f"{len(rows)} of {len(subjects)} subjects already complete in "
                 f"{str(out)!r}; {len(tasks)} to do"
             )
         finished = True
-        if tasks:
-            client, cluster = _client(args)
-            try:
-                link = client.dashboard_link
-                where = (
-                    args.scheduler
-                    or f"a local cluster of {args.workers or os.cpu_count()} workers"
-                )
-                console.print(f"on {where}; dashboard {link}")
-                finished = _run_tasks(client, tasks, args.retries, console, rows)
-            finally:
-                client.close()
-                if cluster is not None:
-                    cluster.close()
+        if tasks and client is not None:
+            where = (
+                args.scheduler
+                or f"a local cluster of {args.workers or os.cpu_count()} workers"
+            )
+            console.print(f"on {where}; dashboard {client.dashboard_link}")
+            finished = _run_tasks(client, tasks, args.retries, console, rows)
+        if client is not None:
+            closing.close()  # stop the cluster before the tables are written
         for s in subjects:  # a task that finished while we stopped still counts
             if s.id not in rows:
                 late = _done_row(out / s.id, _fingerprint(s))
