@@ -29,6 +29,7 @@ from modalmotion.core.dynmat import (
     lattice_couplings,
     normal_modes,
 )
+from modalmotion.core.embedded import EmbeddedModes, axis_factors
 from modalmotion.core.lattice import TOPOLOGIES, Lattice, Topology
 from modalmotion.core.modes import (
     CLUSTER_RTOL,
@@ -55,12 +56,14 @@ __all__ = [
     "TOPOLOGIES",
     "Couplings",
     "DispersionCurve",
+    "EmbeddedModes",
     "Lattice",
     "ModeSet",
     "PhononBands",
     "Topology",
     "allowed_kpoints",
     "allowed_wavenumbers",
+    "axis_factors",
     "axis_omega2",
     "axis_vectors",
     "bands",
