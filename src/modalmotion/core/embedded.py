@@ -325,9 +325,9 @@ class EmbeddedModes:
         pairs, pair_of, k2 = self._pairs
         k2_count = len(self._unique[2][0])
         # amplitudes as (pairs * C, K2): the row of a pair and a component
-        table = np.zeros((len(pairs), c, k2_count))
-        table[pair_of, :, k2] = q
-        table = table.reshape(-1, k2_count)
+        grouped = np.zeros((len(pairs), c, k2_count))
+        grouped[pair_of, :, k2] = q
+        table = grouped.reshape(-1, k2_count)
         out = np.empty((c, len(x)))  # component rows, transposed at the end
         step = as_count("chunk", chunk)
         for start in range(0, len(x), step):
