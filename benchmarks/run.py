@@ -1,6 +1,6 @@
 """Run the benchmarks and print tables of ratios to baselines measured in the same run.
 
-Usage: ``python benchmarks/run.py [--quick] [--only modes|transform|dynamics|tracking|echo|cohort|viewer]``. Results
+Usage: ``python benchmarks/run.py [--quick] [--only modes|transform|dynamics|tracking|echo|cohort|embedded|viewer]``. Results
 also go to ``bench-out/results.json`` and ``bench-out/tables.md``. Times are
 medians of up to 7 repeats (fewer for baselines slower than 20 s); a baseline
 still running after 180 s is stopped and printed as ``>180 s``. Peak memory is
@@ -21,6 +21,7 @@ sys.path.insert(0, str(Path(__file__).parent))
 
 import bench_cohort
 import bench_dynamics
+import bench_embedded
 import bench_echo
 import bench_modes
 import bench_tracking
@@ -236,6 +237,9 @@ def main():
         tables.append(bench_cohort.table(results["cohort_scaling"]))
         results["cohort_atlas"] = bench_cohort.atlas_rows(quick=args.quick)
         tables.append(bench_cohort.atlas_table(results["cohort_atlas"]))
+    if args.only in (None, "embedded"):
+        results["embedded"] = bench_embedded.rows(quick=args.quick)
+        tables.append(bench_embedded.table(results["embedded"]))
     if args.only in (None, "viewer"):
         results["viewer"] = bench_viewer.rows(quick=args.quick)
         tables.append(viewer_table(results["viewer"]))

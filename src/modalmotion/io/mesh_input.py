@@ -1,0 +1,340 @@
+"""Reading any triangle mesh, checked: STL, OBJ, PLY, OFF, VTK, VTU, VTP, glTF.
+
+:func:`load_mesh` reads a surface mesh through meshio (OBJ, PLY, OFF,
+legacy VTK, VTU), numpy (binary and ASCII STL, the corners merged into
+vertices), VTK's reader (``.vtp``) or pygltflib (``.gltf``, ``.glb``),
+and returns a :class:`Mesh` of triangles (quads and polygons are split into
+fans). Before anything is parsed, the counts a header declares
+(PLY, OFF, binary STL) and the file's size are checked against the memory
+available; after, the mesh is checked: no vertices or no triangles, a vertex
+that is not finite, faces naming missing vertices, and edges shared by more
+than two triangles (non-manifold) are refused with one line that names the
+problem. Triangles that repeat a vertex are dropped (counted).
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import struct
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from modalmotion._typing import FloatArray, IntArray
+from modalmotion.core._validate import check_fits_in_memory
+from modalmotion.errors import InputError
+
+__all__ = ["MESH_SUFFIXES", "Mesh", "check_mesh", "load_mesh"]
+
+MESH_SUFFIXES = (
+    ".stl",
+    ".obj",
+    ".ply",
+    ".off",
+    ".vtk",
+    ".vtu",
+    ".vtp",
+    ".gltf",
+    ".glb",
+)
+_MAX_FACES = 2**31 - 1  # int32 indices (GPUs, glTF)
+_BYTES_PER_FACE = 3 * 8 + 64  # int64 indices plus parsing overhead
+_BYTES_PER_VERTEX = 3 * 8 + 64
+
+
+@dataclass(frozen=True, eq=False)
+class Mesh:
+    """A checked triangle mesh.
+
+    Attributes
+    ----------
+    points : ndarray, shape (N, 3)
+        Vertex positions (the file's units; mm for medical meshes).
+    faces : ndarray of int64, shape (F, 3)
+        Triangles, vertex indices.
+    dropped : int
+        Triangles dropped for repeating a vertex.
+    """
+
+    points: FloatArray
+    faces: IntArray
+    dropped: int = 0
+
+
+def _declared_counts(path: Path) -> tuple[int, int] | None:
+    """Vertices and faces a PLY, OFF or binary STL header declares (else None)."""
+    suffix = path.suffix.lower()
+    with open(path, "rb") as f:
+        head = f.read(65536)
+    if suffix == ".ply":
+        text = head.split(b"end_header", 1)[0].decode("ascii", "replace")
+        v = re.search(r"element\s+vertex\s+(\d+)", text)
+        fc = re.search(r"element\s+face\s+(\d+)", text)
+        if v or fc:
+            return int(v.group(1)) if v else 0, int(fc.group(1)) if fc else 0
+    if suffix == ".off":
+        lines = [
+            ln.strip()
+            for ln in head.decode("ascii", "replace").splitlines()
+            if ln.strip() and not ln.strip().startswith("#")
+        ]
+        if lines and lines[0].upper().endswith("OFF"):
+            rest = lines[0][3:].split() or (lines[1].split() if len(lines) > 1 else [])
+            if len(rest) >= 2 and rest[0].isdigit() and rest[1].isdigit():
+                return int(rest[0]), int(rest[1])
+    if (
+        suffix == ".stl"
+        and len(head) >= 84
+        and not head[:80].lstrip().startswith(b"solid")
+    ):
+        (count,) = struct.unpack("<I", head[80:84])
+        size = path.stat().st_size
+        if 84 + 50 * count != size:
+            raise InputError(
+                f"mesh {str(path)!r} is a binary STL declaring {count} triangles "
+                f"({84 + 50 * count} bytes) in {size} bytes; the file is truncated "
+                "or damaged"
+            )
+        return 3 * count, count
+    return None
+
+
+def _guard(path: Path) -> None:
+    """Refuse, before parsing, a mesh too large for this machine's memory."""
+    size = path.stat().st_size
+    counts = _declared_counts(path)
+    if counts is not None:
+        n_vertices, n_faces = counts
+        if n_faces > _MAX_FACES:
+            raise InputError(
+                f"mesh {str(path)!r} declares {n_faces:,} faces, more than "
+                f"{_MAX_FACES:,} (32-bit indices); decimate it first"
+            )
+        check_fits_in_memory(
+            n_faces * _BYTES_PER_FACE + n_vertices * _BYTES_PER_VERTEX,
+            f"mesh {str(path)!r} of {n_vertices:,} vertices and {n_faces:,} faces",
+            "decimate the mesh first",
+        )
+    check_fits_in_memory(
+        6 * size, f"mesh file {str(path)!r} of {size:,} bytes", "decimate it first"
+    )
+
+
+def _triangles(blocks: list[tuple[str, Any]]) -> tuple[IntArray, list[str]]:
+    tri: list[IntArray] = []
+    other: list[str] = []
+    for kind, data in blocks:
+        if kind == "triangle":
+            tri.append(np.asarray(data, dtype=np.int64).reshape(-1, 3))
+        elif kind == "quad":
+            q = np.asarray(data, dtype=np.int64).reshape(-1, 4)
+            tri += [q[:, [0, 1, 2]], q[:, [0, 2, 3]]]
+        elif kind == "polygon" or kind.startswith("polygon"):
+            p = np.asarray(data, dtype=np.int64)
+            p = p.reshape(len(p), -1)
+            tri += [p[:, [0, k, k + 1]] for k in range(1, p.shape[1] - 1)]
+        else:
+            other.append(kind)
+    faces = np.concatenate(tri) if tri else np.zeros((0, 3), dtype=np.int64)
+    return faces, other
+
+
+def _read_meshio(path: Path) -> tuple[FloatArray, IntArray, list[str]]:
+    import meshio
+
+    try:
+        m = meshio.read(path)
+    except Exception as exc:  # meshio raises many kinds on damaged files
+        raise InputError(f"cannot read mesh {str(path)!r}: {exc}") from None
+    faces, other = _triangles([(c.type, c.data) for c in m.cells])
+    return np.asarray(m.points, dtype=np.float64), faces, other
+
+
+def _read_stl(path: Path) -> tuple[FloatArray, IntArray, list[str]]:
+    """Binary or ASCII STL, the triangles' repeated corners merged into vertices."""
+    data = path.read_bytes()
+    binary = len(data) >= 84 and 84 + 50 * struct.unpack("<I", data[80:84])[0] == len(
+        data
+    )
+    if binary:
+        rec = np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")])
+        corners = np.frombuffer(data, dtype=rec, offset=84)["v"].reshape(-1, 3)
+    else:
+        text = data.decode("ascii", "replace")
+        if not text.lstrip().startswith("solid"):
+            raise InputError(f"cannot read mesh {str(path)!r}: not an STL file")
+        num = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+        found = re.findall(rf"vertex\s+({num})\s+({num})\s+({num})", text)
+        corners = np.array(found, dtype=np.float64).reshape(-1, 3)
+        if len(corners) % 3:
+            raise InputError(
+                f"cannot read mesh {str(path)!r}: {len(corners)} vertices do not "
+                "make whole triangles"
+            )
+    points, inverse = np.unique(corners.astype(np.float64), axis=0, return_inverse=True)
+    return points, inverse.reshape(-1, 3).astype(np.int64), []
+
+
+def _read_vtp(path: Path) -> tuple[FloatArray, IntArray, list[str]]:
+    try:
+        import vtk
+        from vtk.util.numpy_support import vtk_to_numpy
+    except ImportError:
+        raise InputError(
+            f"reading {str(path)!r} (.vtp) needs VTK: pip install vtk, or save the "
+            "mesh as .vtk, .ply or .stl"
+        ) from None
+    reader = vtk.vtkXMLPolyDataReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    poly = reader.GetOutput()
+    if poly is None or poly.GetNumberOfPoints() == 0:
+        return np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64), []
+    tri_filter = vtk.vtkTriangleFilter()
+    tri_filter.SetInputData(poly)
+    tri_filter.Update()
+    out = tri_filter.GetOutput()
+    points = vtk_to_numpy(out.GetPoints().GetData()).astype(np.float64)
+    cells = vtk_to_numpy(out.GetPolys().GetConnectivityArray()).astype(np.int64)
+    return points, cells.reshape(-1, 3), []
+
+
+def _read_gltf(path: Path) -> tuple[FloatArray, IntArray, list[str]]:
+    try:
+        import pygltflib
+    except ImportError:
+        raise InputError(
+            f"reading {str(path)!r} needs pygltflib: pip install pygltflib"
+        ) from None
+    try:
+        gltf = pygltflib.GLTF2().load(str(path))
+        blob = gltf.binary_blob() if path.suffix.lower() == ".glb" else None
+        points_all, faces_all, offset = [], [], 0
+        for mesh in gltf.meshes:
+            for prim in mesh.primitives:
+                pos = _accessor(gltf, prim.attributes.POSITION, blob, path).reshape(
+                    -1, 3
+                )
+                if prim.indices is None:
+                    idx = np.arange(len(pos))
+                else:
+                    idx = _accessor(gltf, prim.indices, blob, path).ravel()
+                if prim.mode not in (None, 4):  # 4: TRIANGLES
+                    continue
+                points_all.append(pos.astype(np.float64))
+                faces_all.append(idx.astype(np.int64).reshape(-1, 3) + offset)
+                offset += len(pos)
+    except (ValueError, KeyError, IndexError, AttributeError, TypeError) as exc:
+        raise InputError(f"cannot read glTF {str(path)!r}: {exc}") from None
+    if not points_all:
+        return np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64), []
+    return np.concatenate(points_all), np.concatenate(faces_all), []
+
+
+def _accessor(gltf: Any, index: int, blob: bytes | None, path: Path) -> np.ndarray:
+    acc = gltf.accessors[index]
+    view = gltf.bufferViews[acc.bufferView]
+    if blob is None:
+        uri = gltf.buffers[view.buffer].uri or ""
+        if uri.startswith("data:"):
+            import base64
+
+            data = base64.b64decode(uri.split(",", 1)[1])
+        else:
+            data = (path.parent / uri).read_bytes()
+    else:
+        data = blob
+    types = {5126: "<f4", 5125: "<u4", 5123: "<u2", 5121: "u1"}
+    width = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}[acc.type]
+    dtype = np.dtype(types[acc.componentType])
+    start = (view.byteOffset or 0) + (acc.byteOffset or 0)
+    return np.frombuffer(data, dtype=dtype, count=acc.count * width, offset=start)
+
+
+def check_mesh(points: Any, faces: Any, *, name: str = "mesh") -> Mesh:
+    """Check a triangle mesh; drop triangles that repeat a vertex.
+
+    Raises
+    ------
+    InputError
+        No vertices or no triangles, a vertex that is not finite, a face
+        naming a missing vertex, or an edge shared by more than two
+        triangles (non-manifold).
+    """
+    x = np.asarray(points, dtype=np.float64)
+    f = np.asarray(faces, dtype=np.int64)
+    if x.ndim != 2 or x.shape[1] != 3 or len(x) == 0:
+        raise InputError(f"{name} has no vertices (points {x.shape})")
+    if f.ndim != 2 or f.shape[1] != 3 or len(f) == 0:
+        raise InputError(f"{name} has no triangles; give a surface mesh")
+    bad = ~np.isfinite(x).all(axis=1)
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise InputError(
+            f"{name}: vertex {i} is not finite ({x[i].tolist()}); {int(bad.sum())} "
+            "such vertices: repair the mesh"
+        )
+    if f.min() < 0 or f.max() >= len(x):
+        raise InputError(
+            f"{name}: faces name vertices {int(f.min())}..{int(f.max())} of "
+            f"{len(x)}; the file is damaged"
+        )
+    degenerate = (f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2]) | (f[:, 0] == f[:, 2])
+    f = f[~degenerate]
+    if len(f) == 0:
+        raise InputError(f"{name}: every triangle repeats a vertex; nothing to show")
+    edges = np.sort(np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]]), axis=1)
+    key = edges[:, 0] * len(x) + edges[:, 1]
+    uniq, counts = np.unique(key, return_counts=True)
+    over = counts > 2
+    if over.any():
+        first = int(uniq[np.argmax(over)])
+        a, b = divmod(first, len(x))
+        raise InputError(
+            f"{name} is not manifold: {int(over.sum())} edges are shared by more than "
+            f"two triangles (the first: vertices {a}-{b}, {int(counts[over][0])} "
+            "triangles); repair it (e.g. MeshLab, pymeshfix)"
+        )
+    return Mesh(points=x, faces=f, dropped=int(degenerate.sum()))
+
+
+def load_mesh(path: str | os.PathLike[str]) -> Mesh:
+    """Read and check a triangle mesh file (see the module notes).
+
+    Parameters
+    ----------
+    path : path
+        ``.stl``, ``.obj``, ``.ply``, ``.off``, ``.vtk``, ``.vtu``, ``.vtp``,
+        ``.gltf`` or ``.glb``.
+
+    Returns
+    -------
+    Mesh
+    """
+    p = Path(path)
+    suffix = p.suffix.lower()
+    if suffix not in MESH_SUFFIXES:
+        raise InputError(
+            f"mesh {str(path)!r}: unknown format {suffix or '(no suffix)'}; give one "
+            f"of {', '.join(MESH_SUFFIXES)}"
+        )
+    if not p.is_file():
+        raise InputError(f"mesh {str(path)!r} is not a file")
+    _guard(p)
+    if suffix == ".vtp":
+        x, f, other = _read_vtp(p)
+    elif suffix in (".gltf", ".glb"):
+        x, f, other = _read_gltf(p)
+    elif suffix == ".stl":
+        x, f, other = _read_stl(p)
+    else:
+        x, f, other = _read_meshio(p)
+    if len(f) == 0 and other:
+        raise InputError(
+            f"mesh {str(path)!r} has no surface faces (its cells: "
+            f"{', '.join(sorted(set(other)))}); give a triangle surface"
+        )
+    return check_mesh(x, f, name=f"mesh {str(path)!r}")
