@@ -42,7 +42,7 @@ def _edges(faces: np.ndarray) -> np.ndarray:
 
 def _grid_for(vertices: int) -> int:
     """Grid size whose blob has about ``vertices`` vertices (area ~ n^2)."""
-    return max(16, int(round(np.sqrt(vertices / 2.6))))
+    return max(16, round(float(np.sqrt(vertices / 2.6))))
 
 
 class _Numeric:

@@ -21,8 +21,8 @@ sys.path.insert(0, str(Path(__file__).parent))
 
 import bench_cohort
 import bench_dynamics
-import bench_embedded
 import bench_echo
+import bench_embedded
 import bench_modes
 import bench_tracking
 import bench_transform
