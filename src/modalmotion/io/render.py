@@ -1,8 +1,20 @@
-"""GIF renderings of an animated mesh for slides (matplotlib, Pillow writer).
+"""Renderings of an animated mesh for slides: GIF and MP4, no display, no GPU.
 
-Software rendering with matplotlib's ``Poly3DCollection`` (no display, no
-GPU): faces shaded by a fixed light and coloured by the displacement
-magnitude from frame 0. Written atomically.
+Two software renderers. :func:`render_gif` draws small meshes with
+matplotlib's ``Poly3DCollection`` (painter's algorithm). :func:`render_images`
+is a z-buffer rasteriser in numpy for meshes of any size (hundreds of
+thousands of triangles): every triangle is sampled at about two points per
+pixel it covers (barycentric, at least one), each sample keeps the depth,
+the interpolated Lambert shading (two lights, per-vertex normals) and the
+colour, the nearest sample wins each pixel; a pixel that the near surface's
+samples missed (and that would show the far side) is recognised by its
+depth (3 % of the depth range behind a neighbour) and takes the mean of its
+neighbours; the image is rendered at twice the size and averaged down
+(anti-aliasing). The camera is
+orthographic, aimed by elevation and azimuth as in matplotlib (azimuth 0
+looks from +x, 90 from +y), fitted to the extent of all frames so that the
+mesh does not jump. :func:`save_gif` (Pillow) and :func:`save_mp4`
+(imageio-ffmpeg's ffmpeg, H.264) write the frames atomically.
 """
 
 from __future__ import annotations
@@ -13,10 +25,11 @@ from typing import Any
 
 import numpy as np
 
+from modalmotion._typing import FloatArray
 from modalmotion.errors import InputError
 from modalmotion.io.atomic import atomic_path
 
-__all__ = ["render_gif"]
+__all__ = ["render_gif", "render_images", "save_gif", "save_mp4"]
 
 
 def render_gif(
@@ -101,3 +114,253 @@ def render_gif(
         os.replace(named, tmp)
     plt.close(fig)
     return target
+
+
+def _camera(elevation: float, azimuth: float) -> FloatArray:
+    """Rows: screen right, screen up, toward the viewer (world axes)."""
+    el, az = np.deg2rad(elevation), np.deg2rad(azimuth)
+    toward = np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
+    up0 = np.array([0.0, 0.0, 1.0])
+    right = np.cross(up0, toward)
+    if np.linalg.norm(right) < 1e-9:
+        right = np.array([0.0, 1.0, 0.0])
+    right /= np.linalg.norm(right)
+    up = np.cross(toward, right)
+    return np.stack([right, up, toward])
+
+
+def _vertex_normals(x: FloatArray, f: Any) -> FloatArray:
+    tri = x[f]
+    n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    out = np.zeros_like(x)
+    for k in range(3):
+        np.add.at(out, f[:, k], n)
+    norm = np.linalg.norm(out, axis=1, keepdims=True)
+    return np.asarray(out / np.maximum(norm, 1e-30))
+
+
+def render_images(
+    frames: Any,
+    faces: Any,
+    *,
+    view: tuple[float, float] = (15.0, -60.0),
+    size: tuple[int, int] = (480, 480),
+    color: Any = None,
+    background: tuple[int, int, int] = (255, 255, 255),
+    margin: float = 0.04,
+) -> Any:
+    """Shaded images of a triangle mesh's frames, ``(T, H, W, 3)`` uint8.
+
+    Parameters
+    ----------
+    frames : array_like, shape (T, N, 3)
+        Vertex positions (mm) per frame.
+    faces : array_like of int, shape (F, 3)
+    view : (elevation, azimuth)
+        Camera angles (degrees).
+    size : (width, height)
+        Pixels.
+    color : None, (3,) or (T, N) array
+        One RGB colour in [0, 1] for the surface (skin, say), or a value per
+        vertex and frame mapped through viridis; default: the displacement
+        magnitude from frame 0 through viridis.
+    background : (int, int, int)
+        RGB of the empty pixels.
+    margin : float
+        Fraction of the image left around the mesh.
+    """
+    import scipy.ndimage as ndi
+    from matplotlib import colormaps
+
+    x = np.asarray(frames, dtype=np.float64)
+    if x.ndim != 3 or x.shape[2] != 3 or len(x) == 0 or not np.all(np.isfinite(x)):
+        raise InputError(f"frames of shape {x.shape} must be finite (T, N, 3)")
+    f = np.asarray(faces, dtype=np.int64)
+    if f.ndim != 2 or f.shape[1] != 3 or len(f) == 0:
+        raise InputError(f"faces of shape {f.shape} must be (F >= 1, 3)")
+    if f.min() < 0 or f.max() >= x.shape[1]:
+        raise InputError(f"faces must index the {x.shape[1]} vertices")
+    width, height = (int(v) for v in size)
+    if not (16 <= width <= 8192 and 16 <= height <= 8192):
+        raise InputError(f"size {size!r} must be 16..8192 pixels each way")
+    rot = _camera(*view)
+    scr = x @ rot.T  # (T, N, 3): right, up, toward
+    lo, hi = (
+        scr[..., :2].reshape(-1, 2).min(axis=0),
+        scr[..., :2].reshape(-1, 2).max(axis=0),
+    )
+    sw, sh = 2 * width, 2 * height  # supersampled
+    scale = (1 - 2 * margin) * min(
+        sw / max(hi[0] - lo[0], 1e-9), sh / max(hi[1] - lo[1], 1e-9)
+    )
+    centre = (lo + hi) / 2
+    if color is None:
+        values = np.linalg.norm(x - x[:1], axis=2)
+    elif np.ndim(color) == 2:
+        values = np.asarray(color, dtype=np.float64)
+        if values.shape != x.shape[:2]:
+            raise InputError(f"color of shape {values.shape} must be {x.shape[:2]}")
+    else:
+        values = None
+        rgb = np.asarray(color, dtype=np.float64).reshape(3)
+    if values is not None:
+        top = float(np.abs(values).max()) or 1.0
+        lut = colormaps["viridis"](np.linspace(0, 1, 256))[:, :3]
+    lights = np.array([[0.35, 0.55, 0.75], [-0.6, 0.2, 0.3]])
+    lights /= np.linalg.norm(lights, axis=1, keepdims=True)
+    lights = lights @ rot  # fixed to the camera
+    images = np.empty((len(x), height, width, 3), dtype=np.uint8)
+    rng = np.random.default_rng(0)
+    tolerance = 0.03 * float(np.ptp(scr[..., 2]) or 1.0)
+    for t in range(len(x)):
+        p2 = (scr[t, :, :2] - centre) * scale + [sw / 2, sh / 2]
+        depth = scr[t, :, 2]
+        normals = _vertex_normals(x[t], f)
+        lam = np.clip(normals @ lights.T, 0.0, None)
+        back = (normals @ rot[2]) < 0  # seen from behind: light the other side
+        lam = np.where(back[:, None], np.clip(-(normals @ lights.T), 0, None), lam)
+        shade = 0.22 + 0.62 * lam[:, 0] + 0.22 * lam[:, 1]
+        if values is not None:
+            idx = np.clip((values[t] / top * 255).astype(int), 0, 255)
+            vcol = lut[idx]
+        else:
+            vcol = np.broadcast_to(rgb, (x.shape[1], 3))
+        tri = p2[f]
+        area = 0.5 * np.abs(
+            (tri[:, 1, 0] - tri[:, 0, 0]) * (tri[:, 2, 1] - tri[:, 0, 1])
+            - (tri[:, 2, 0] - tri[:, 0, 0]) * (tri[:, 1, 1] - tri[:, 0, 1])
+        )
+        count = np.maximum(np.ceil(2.0 * area).astype(np.int64), 1)
+        # at most a few samples per pixel of the image whatever the triangles
+        total = int(count.sum())
+        if total > 8 * sw * sh + len(f):
+            count = np.maximum((count * ((8 * sw * sh) / total)).astype(np.int64), 1)
+        owner = np.repeat(np.arange(len(f)), count)
+        # barycentric samples, uniform in each triangle (folded square)
+        a, b = rng.random(len(owner)), rng.random(len(owner))
+        fold = a + b > 1
+        a, b = np.where(fold, 1 - a, a), np.where(fold, 1 - b, b)
+        w = np.stack([1 - a - b, a, b], axis=1)
+        first = np.concatenate(([0], np.cumsum(count)[:-1]))
+        single = count == 1
+        w[first[single]] = 1.0 / 3.0  # one sample: the centroid
+        corners = f[owner]
+        pos = np.einsum("sk,skd->sd", w, p2[corners])
+        z = np.einsum("sk,sk->s", w, depth[corners])
+        lum = np.einsum("sk,sk->s", w, shade[corners])
+        col = np.einsum("sk,skc->sc", w, vcol[corners]) * lum[:, None]
+        # the triangles' corners too, so that thin slivers leave no holes
+        pos = np.vstack([pos, p2])
+        z = np.concatenate([z, depth])
+        col = np.vstack([col, vcol * shade[:, None]])
+        u = np.floor(pos[:, 0]).astype(np.int64)
+        v = np.floor(sh - pos[:, 1]).astype(np.int64)
+        ok = (u >= 0) & (u < sw) & (v >= 0) & (v < sh)
+        pix = v[ok] * sw + u[ok]
+        order = np.lexsort((-z[ok], pix))  # nearest (largest toward) first per pixel
+        pix_sorted = pix[order]
+        keep = np.ones(len(pix_sorted), dtype=bool)
+        keep[1:] = pix_sorted[1:] != pix_sorted[:-1]
+        canvas = np.zeros((sh * sw, 3))
+        zbuf = np.full(sh * sw, -np.inf)
+        canvas[pix_sorted[keep]] = col[ok][order[keep]]
+        zbuf[pix_sorted[keep]] = z[ok][order[keep]]
+        zbuf = zbuf.reshape(sh, sw)
+        filled = np.isfinite(zbuf)
+        # a pixel that no sample of the near surface hit shows the far one:
+        # much deeper than a neighbour, it is a hole of the near surface
+        near = ndi.maximum_filter(zbuf, size=3, mode="constant", cval=-np.inf)
+        front = filled & (zbuf >= near - tolerance)
+        big = _fill_holes(canvas.reshape(sh, sw, 3), front)
+        big[~_covered(front)] = np.asarray(background) / 255.0
+        big = np.clip(big, 0, 1)
+        small = big.reshape(height, 2, width, 2, 3).mean(axis=(1, 3))
+        images[t] = np.round(255 * small).astype(np.uint8)
+    return images
+
+
+def _covered(filled: Any) -> Any:
+    """Pixels of the surface: the samples' pixels and the pin-holes between them."""
+    import scipy.ndimage as ndi
+
+    return filled | ndi.binary_closing(filled, structure=np.ones((3, 3)))
+
+
+def _fill_holes(image: Any, filled: Any) -> Any:
+    """Pixels no sample fell in take the mean of their filled neighbours."""
+    import scipy.ndimage as ndi
+
+    weight = ndi.uniform_filter(filled.astype(np.float64), size=3, mode="constant")
+    out = image.copy()
+    holes = ~filled & (weight > 0)
+    for c in range(3):
+        mean = ndi.uniform_filter(image[..., c] * filled, size=3, mode="constant")
+        out[..., c][holes] = mean[holes] / weight[holes]
+    return out
+
+
+def save_gif(path: str | os.PathLike[str], images: Any, *, fps: float = 12.0) -> Path:
+    """Write ``images (T, H, W, 3)`` uint8 as a looping GIF (Pillow), atomically."""
+    from PIL import Image
+
+    frames = _images(images)
+    if not fps > 0:
+        raise InputError(f"fps={fps} must be positive")
+    pics = [
+        Image.fromarray(im).quantize(colors=255, method=Image.Quantize.MEDIANCUT)
+        for im in frames
+    ]
+    target = Path(path)
+    with atomic_path(target) as tmp:
+        pics[0].save(
+            tmp,
+            format="GIF",
+            save_all=True,
+            append_images=pics[1:],
+            duration=max(20, round(1000 / fps)),
+            loop=0,
+        )
+    return target
+
+
+def save_mp4(path: str | os.PathLike[str], images: Any, *, fps: float = 24.0) -> Path:
+    """Write ``images (T, H, W, 3)`` uint8 as an H.264 MP4 (imageio-ffmpeg), atomically.
+
+    Width and height must be multiples of 16 (the codec's blocks).
+    """
+    import imageio_ffmpeg
+
+    frames = _images(images)
+    h, w = frames.shape[1:3]
+    if h % 16 or w % 16:
+        raise InputError(f"MP4 frames of {w}x{h} pixels must be multiples of 16")
+    if not fps > 0:
+        raise InputError(f"fps={fps} must be positive")
+    target = Path(path)
+    with atomic_path(target) as tmp:
+        writer = imageio_ffmpeg.write_frames(
+            str(tmp),
+            (w, h),
+            fps=fps,
+            codec="libx264",
+            quality=8,
+            pix_fmt_out="yuv420p",
+            macro_block_size=16,
+            output_params=["-f", "mp4"],
+        )
+        writer.send(None)  # start ffmpeg
+        try:
+            for frame in frames:
+                writer.send(np.ascontiguousarray(frame))
+        finally:
+            writer.close()
+    return target
+
+
+def _images(images: Any) -> Any:
+    a = np.asarray(images)
+    if a.ndim != 4 or a.shape[3] != 3 or a.dtype != np.uint8 or len(a) == 0:
+        raise InputError(
+            f"images of shape {a.shape} ({a.dtype}) must be (T, H, W, 3) uint8"
+        )
+    return a
