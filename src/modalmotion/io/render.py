@@ -265,12 +265,12 @@ def render_images(
         zbuf = np.full(sh * sw, -np.inf)
         canvas[pix_sorted[keep]] = col[ok][order[keep]]
         zbuf[pix_sorted[keep]] = z[ok][order[keep]]
-        zbuf = zbuf.reshape(sh, sw)
-        filled = np.isfinite(zbuf)
+        depth_image = zbuf.reshape(sh, sw)
+        filled = np.isfinite(depth_image)
         # a pixel that no sample of the near surface hit shows the far one:
         # much deeper than a neighbour, it is a hole of the near surface
-        near = ndi.maximum_filter(zbuf, size=3, mode="constant", cval=-np.inf)
-        front = filled & (zbuf >= near - tolerance)
+        near = ndi.maximum_filter(depth_image, size=3, mode="constant", cval=-np.inf)
+        front = filled & (depth_image >= near - tolerance)
         big = _fill_holes(canvas.reshape(sh, sw, 3), front)
         big[~_covered(front)] = np.asarray(background) / 255.0
         big = np.clip(big, 0, 1)
