@@ -50,12 +50,12 @@ def test_the_nearer_of_two_overlapping_squares_wins_every_pixel():
     x = np.vstack([near, far])
     f = np.vstack([fn, ff + 4])
     colour = np.zeros((1, 8))
-    colour[0, :4] = 1.0  # near: yellow end of viridis; far: purple
+    colour[0, :4] = 1.0  # near: the vermilion end of the ramp; far: blue-grey
     im = render_images(x[None], f, view=(90.0, -90.0), size=(100, 100), color=colour)[0]
     centre = im[40:60, 40:60].reshape(-1, 3).astype(float)
-    assert np.all(centre[:, 0] > 150)  # yellow (red channel high), never purple
+    assert np.all(centre[:, 0] > centre[:, 2] + 40)  # red over blue: the near one
     corner = im[8:14, 8:14].reshape(-1, 3).astype(float)
-    assert np.all(corner[:, 0] < 120)  # the far square shows where the near is not
+    assert np.all(corner[:, 2] > corner[:, 0])  # the far square where the near is not
     again = render_images(x[None], f, view=(90.0, -90.0), size=(100, 100), color=colour)
     np.testing.assert_array_equal(again[0], im)
 

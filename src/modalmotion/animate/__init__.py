@@ -6,11 +6,28 @@ arrays out; exporting the frames is :mod:`modalmotion.io`).
 
 from __future__ import annotations
 
+from modalmotion.animate.embedded import (
+    cycle_amplitudes,
+    frames_of,
+    push_amplitudes,
+)
 from modalmotion.animate.modal import (
     ModalAnimation,
     drive,
     impulse_response,
+    modal_cycle,
     mode_values_at,
+    ring_down,
 )
 
-__all__ = ["ModalAnimation", "drive", "impulse_response", "mode_values_at"]
+__all__ = [
+    "ModalAnimation",
+    "cycle_amplitudes",
+    "drive",
+    "frames_of",
+    "impulse_response",
+    "modal_cycle",
+    "mode_values_at",
+    "push_amplitudes",
+    "ring_down",
+]

@@ -42,7 +42,14 @@ from modalmotion.dynamics import damping_coefficients
 from modalmotion.dynamics.oscillator import exact_step_map
 from modalmotion.errors import InputError
 
-__all__ = ["ModalAnimation", "drive", "impulse_response", "mode_values_at"]
+__all__ = [
+    "ModalAnimation",
+    "drive",
+    "impulse_response",
+    "modal_cycle",
+    "mode_values_at",
+    "ring_down",
+]
 
 Easing = Literal["linear", "eased", "periodic"]
 
@@ -292,25 +299,92 @@ def impulse_response(
     ratio ``zeta`` at ``omega_m = frequency_scale sqrt(omega2_m)`` (rigid
     modes get the lowest nonzero frequency), integrated in closed form.
     """
+    return ring_down(
+        modes.omega2,
+        mode_values_at(modes, node),
+        impulse,
+        times,
+        damping_ratio=damping_ratio,
+        frequency_scale=frequency_scale,
+    )
+
+
+def ring_down(
+    omega2: Any,
+    values: Any,
+    impulse: Any,
+    times: Any,
+    *,
+    damping_ratio: float = 0.05,
+    frequency_scale: float = 1.0,
+) -> FloatArray:
+    """Amplitudes ``(T, p, 3)`` of the free vibration after a push at one point.
+
+    The push is an impulse ``J`` (3,) at time 0 at a point where the modes
+    take ``values`` ``(p,)``: the modes start at rest with velocities
+    ``v_m = values_m J`` and ring down with damping ratio ``zeta`` at
+    ``omega_m = frequency_scale sqrt(omega2_m)`` (rigid modes get the lowest
+    nonzero frequency), integrated in closed form. Works for lattice modes
+    (:func:`mode_values_at` a node) and for embedded modes (their values at
+    any point).
+    """
     j = np.asarray(impulse, dtype=np.float64)
     if j.shape != (3,) or not np.all(np.isfinite(j)):
         raise InputError(f"impulse {impulse!r} must be a finite 3-vector")
     t = np.asarray(times, dtype=np.float64)
     if t.ndim != 1 or len(t) < 1 or t[0] < 0 or np.any(np.diff(t) <= 0):
         raise InputError("times must be increasing seconds from 0 (T,)")
+    phi = np.asarray(values, dtype=np.float64).reshape(-1)
     scale = as_positive("frequency_scale", frequency_scale)
-    w2 = np.asarray(modes.omega2) * scale**2
+    w2 = np.asarray(omega2, dtype=np.float64) * scale**2
+    if w2.shape != phi.shape:
+        raise InputError(f"omega2 {w2.shape} and values {phi.shape} must match")
     floor = w2[w2 > 0].min() if np.any(w2 > 0) else scale**2
     w2 = np.where(w2 > 0, w2, floor)
     c = damping_coefficients(w2, ratio=as_non_negative("damping_ratio", damping_ratio))
-    q = np.zeros((modes.n_modes, 3))
-    v = mode_values_at(modes, node)[:, None] * j[None, :]
+    q = np.zeros((len(phi), 3))
+    v = phi[:, None] * j[None, :]
     zero = np.zeros_like(q)
-    out = np.empty((len(t), modes.n_modes, 3))
+    out = np.empty((len(t), len(phi), 3))
     now = 0.0
     for i, ti in enumerate(t):
         if ti > now:
             q, v = exact_step_map(w2, c, float(ti - now)).apply(q, v, zero, zero)
             now = float(ti)
         out[i] = q
+    return out
+
+
+def modal_cycle(
+    omega2: Any,
+    times: Any,
+    *,
+    period: float,
+    count: int = 6,
+    seed: int = 0,
+) -> FloatArray:
+    """Amplitudes ``(T, p, 3)`` of a looping superposition of the lowest deformations.
+
+    The ``count`` lowest modes with ``omega2 > 0`` (the rigid ones left
+    still) oscillate with period ``period`` and its second harmonic, each
+    with a fixed random direction and phase (``seed``), amplitudes falling
+    as ``1 / omega``: a smooth, periodic "expression". Unit scale: multiply
+    by the displacement wanted.
+    """
+    t = np.asarray(times, dtype=np.float64)
+    w2 = np.asarray(omega2, dtype=np.float64)
+    per = as_positive("period", period)
+    live = np.nonzero(w2 > 1e-12 * max(float(w2.max(initial=0.0)), 1e-300))[0]
+    chosen = live[: as_count("count", count)]
+    rng = np.random.default_rng(seed)
+    out = np.zeros((len(t), len(w2), 3))
+    for rank, m in enumerate(chosen):
+        direction = rng.normal(size=3)
+        direction /= np.linalg.norm(direction)
+        harmonic = 1 + rank % 2
+        phase = rng.uniform(0, 2 * np.pi)
+        wave = np.sin(2 * np.pi * harmonic * t / per + phase)
+        out[:, m, :] = (
+            wave[:, None] * direction[None, :] / np.sqrt(w2[m] / w2[chosen[0]])
+        )
     return out

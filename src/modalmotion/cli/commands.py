@@ -242,6 +242,7 @@ def register(sub: Any) -> None:
         animate,
         batch,
         cohort,
+        mesh,
         phantom,
         simulate,
         track,
@@ -253,6 +254,7 @@ def register(sub: Any) -> None:
     track.register(sub)
     analyze.register(sub)
     batch.register(sub)
+    mesh.register(sub)
     cohort.register(sub)
     view.register(sub)
     animate.register(sub)

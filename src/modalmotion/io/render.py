@@ -162,15 +162,14 @@ def render_images(
         Pixels.
     color : None, (3,) or (T, N) array
         One RGB colour in [0, 1] for the surface (skin, say), or a value per
-        vertex and frame mapped through viridis; default: the displacement
-        magnitude from frame 0 through viridis.
+        vertex and frame mapped through a light blue-grey / sand / vermilion
+        ramp; default: the displacement magnitude from frame 0 on that ramp.
     background : (int, int, int)
         RGB of the empty pixels.
     margin : float
         Fraction of the image left around the mesh.
     """
     import scipy.ndimage as ndi
-    from matplotlib import colormaps
 
     x = np.asarray(frames, dtype=np.float64)
     if x.ndim != 3 or x.shape[2] != 3 or len(x) == 0 or not np.all(np.isfinite(x)):
@@ -205,13 +204,54 @@ def render_images(
         rgb = np.asarray(color, dtype=np.float64).reshape(3)
     if values is not None:
         top = float(np.abs(values).max()) or 1.0
-        lut = colormaps["viridis"](np.linspace(0, 1, 256))[:, :3]
+        # a light ramp that shading cannot drown: blue-grey, sand, vermilion
+        stops = np.array([[0.78, 0.82, 0.90], [0.98, 0.86, 0.50], [0.90, 0.33, 0.22]])
+        ramp = np.linspace(0, 1, 256)
+        lut = np.stack(
+            [np.interp(ramp, [0.0, 0.5, 1.0], stops[:, c]) for c in range(3)], axis=1
+        )
     lights = np.array([[0.35, 0.55, 0.75], [-0.6, 0.2, 0.3]])
     lights /= np.linalg.norm(lights, axis=1, keepdims=True)
     lights = lights @ rot  # fixed to the camera
     images = np.empty((len(x), height, width, 3), dtype=np.uint8)
     rng = np.random.default_rng(0)
     tolerance = 0.03 * float(np.ptp(scr[..., 2]) or 1.0)
+    # samples fixed on the surface for every frame (no flicker): counts from
+    # the largest projected area over the frames
+    area = np.zeros(len(f))
+    for t in range(len(x)):
+        tri = (scr[t, :, :2] * scale)[f]
+        area = np.maximum(
+            area,
+            0.5
+            * np.abs(
+                (tri[:, 1, 0] - tri[:, 0, 0]) * (tri[:, 2, 1] - tri[:, 0, 1])
+                - (tri[:, 2, 0] - tri[:, 0, 0]) * (tri[:, 1, 1] - tri[:, 0, 1])
+            ),
+        )
+    count = np.maximum(np.ceil(2.0 * area).astype(np.int64), 1)
+    total = int(count.sum())  # at most 8 samples per pixel whatever the triangles
+    if total > 8 * sw * sh + len(f):
+        count = np.maximum((count * ((8 * sw * sh) / total)).astype(np.int64), 1)
+    owner = np.repeat(np.arange(len(f)), count)
+    a, b = rng.random(len(owner)), rng.random(len(owner))
+    fold = a + b > 1  # uniform in the triangle: fold the unit square
+    a, b = np.where(fold, 1 - a, a), np.where(fold, 1 - b, b)
+    first = np.concatenate(([0], np.cumsum(count)[:-1]))[count == 1]
+    a[first], b[first] = 1.0 / 3.0, 1.0 / 3.0  # one sample: the centroid
+    w0, w1, w2 = 1 - a - b, a, b
+    c0, c1, c2 = f[owner, 0], f[owner, 1], f[owner, 2]
+
+    def blend(values: Any, at: Any = None) -> Any:
+        if at is None:
+            return w0 * values[c0] + w1 * values[c1] + w2 * values[c2]
+        i0, i1, i2 = c0[at], c1[at], c2[at]
+        return (
+            w0[at, None] * values[i0]
+            + w1[at, None] * values[i1]
+            + w2[at, None] * values[i2]
+        )
+
     for t in range(len(x)):
         p2 = (scr[t, :, :2] - centre) * scale + [sw / 2, sh / 2]
         depth = scr[t, :, 2]
@@ -222,49 +262,27 @@ def render_images(
         shade = 0.22 + 0.62 * lam[:, 0] + 0.22 * lam[:, 1]
         if values is not None:
             idx = np.clip((values[t] / top * 255).astype(int), 0, 255)
-            vcol = lut[idx]
+            vcol = lut[idx] * shade[:, None]
         else:
-            vcol = np.broadcast_to(rgb, (x.shape[1], 3))
-        tri = p2[f]
-        area = 0.5 * np.abs(
-            (tri[:, 1, 0] - tri[:, 0, 0]) * (tri[:, 2, 1] - tri[:, 0, 1])
-            - (tri[:, 2, 0] - tri[:, 0, 0]) * (tri[:, 1, 1] - tri[:, 0, 1])
-        )
-        count = np.maximum(np.ceil(2.0 * area).astype(np.int64), 1)
-        # at most a few samples per pixel of the image whatever the triangles
-        total = int(count.sum())
-        if total > 8 * sw * sh + len(f):
-            count = np.maximum((count * ((8 * sw * sh) / total)).astype(np.int64), 1)
-        owner = np.repeat(np.arange(len(f)), count)
-        # barycentric samples, uniform in each triangle (folded square)
-        a, b = rng.random(len(owner)), rng.random(len(owner))
-        fold = a + b > 1
-        a, b = np.where(fold, 1 - a, a), np.where(fold, 1 - b, b)
-        w = np.stack([1 - a - b, a, b], axis=1)
-        first = np.concatenate(([0], np.cumsum(count)[:-1]))
-        single = count == 1
-        w[first[single]] = 1.0 / 3.0  # one sample: the centroid
-        corners = f[owner]
-        pos = np.einsum("sk,skd->sd", w, p2[corners])
-        z = np.einsum("sk,sk->s", w, depth[corners])
-        lum = np.einsum("sk,sk->s", w, shade[corners])
-        col = np.einsum("sk,skc->sc", w, vcol[corners]) * lum[:, None]
-        # the triangles' corners too, so that thin slivers leave no holes
-        pos = np.vstack([pos, p2])
-        z = np.concatenate([z, depth])
-        col = np.vstack([col, vcol * shade[:, None]])
-        u = np.floor(pos[:, 0]).astype(np.int64)
-        v = np.floor(sh - pos[:, 1]).astype(np.int64)
-        ok = (u >= 0) & (u < sw) & (v >= 0) & (v < sh)
-        pix = v[ok] * sw + u[ok]
-        order = np.lexsort((-z[ok], pix))  # nearest (largest toward) first per pixel
-        pix_sorted = pix[order]
-        keep = np.ones(len(pix_sorted), dtype=bool)
-        keep[1:] = pix_sorted[1:] != pix_sorted[:-1]
-        canvas = np.zeros((sh * sw, 3))
+            vcol = rgb[None, :] * shade[:, None]
+        # the samples, then the vertices (so that slivers leave no holes)
+        u = np.concatenate([blend(p2[:, 0]), p2[:, 0]])
+        v = sh - np.concatenate([blend(p2[:, 1]), p2[:, 1]])
+        z = np.concatenate([blend(depth), depth])
+        ui, vi = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
+        ok = np.nonzero((ui >= 0) & (ui < sw) & (vi >= 0) & (vi < sh))[0]
+        pix = vi[ok] * sw + ui[ok]
         zbuf = np.full(sh * sw, -np.inf)
-        canvas[pix_sorted[keep]] = col[ok][order[keep]]
-        zbuf[pix_sorted[keep]] = z[ok][order[keep]]
+        np.maximum.at(zbuf, pix, z[ok])  # the nearest depth at each pixel
+        win = ok[z[ok] >= zbuf[pix]]
+        n_samples = len(owner)
+        from_sample = win[win < n_samples]
+        from_vertex = win[win >= n_samples] - n_samples
+        canvas = np.zeros((sh * sw, 3))
+        canvas[vi[from_sample] * sw + ui[from_sample]] = blend(vcol, from_sample)
+        canvas[vi[from_vertex + n_samples] * sw + ui[from_vertex + n_samples]] = vcol[
+            from_vertex
+        ]
         depth_image = zbuf.reshape(sh, sw)
         filled = np.isfinite(depth_image)
         # a pixel that no sample of the near surface hit shows the far one:

@@ -1,0 +1,310 @@
+"""``modalmotion mesh MESH --out DIR``: any mesh animated by embedded analytic modes.
+
+The mesh is embedded in a volume lattice on its bounding box; the lattice's
+lowest modes, evaluated at every vertex (:class:`~modalmotion.core.EmbeddedModes`),
+deform it. Written into DIR: ``NAME_push.glb`` (a push ringing down),
+``NAME_cycle.glb`` (a looping modal "expression"), ``NAME_push.gif`` /
+``.mp4`` (shaded renderings), ``NAME.mmscene`` and ``NAME.html`` (the
+viewer, when the mode shapes fit its budget) and ``NAME.json`` (the
+figures).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from rich.console import Console
+from rich.progress import Progress
+
+from modalmotion.animate import cycle_amplitudes, frames_of, push_amplitudes
+from modalmotion.cli._output import print_summary
+from modalmotion.core import EmbeddedModes
+from modalmotion.errors import InputError
+from modalmotion.io.atomic import refuse_overwrite, save_bytes, save_json
+
+__all__ = ["MeshMedia", "register", "write_mesh_media"]
+
+_SCENE_BYTES = 96 * 2**20  # uploaded mode shapes (float32 N x p) the viewer takes
+
+
+class MeshMedia:
+    """What :func:`write_mesh_media` needs: the options of a mesh animation."""
+
+    def __init__(
+        self,
+        *,
+        modes: int = 30,
+        nodes: int = 16,
+        frames: int = 36,
+        duration: float = 3.0,
+        size: tuple[int, int] = (480, 480),
+        view: tuple[float, float] = (15.0, -60.0),
+        color: Any = None,
+        amplitude: float | None = None,
+    ) -> None:
+        if not 1 <= modes <= 1000:
+            raise InputError(f"--modes {modes} is outside 1..1000")
+        if not 2 <= frames <= 600:
+            raise InputError(f"--frames {frames} is outside 2..600")
+        if not duration > 0:
+            raise InputError(f"--duration {duration} must be positive (s)")
+        if size[0] % 16 or size[1] % 16 or min(size) < 64:
+            raise InputError(
+                f"--size {size[0]}x{size[1]} must be multiples of 16, >= 64"
+            )
+        self.modes, self.nodes, self.frames = modes, nodes, frames
+        self.duration, self.size, self.view = duration, size, view
+        self.color, self.amplitude = color, amplitude
+
+
+def _normals(x: np.ndarray, f: np.ndarray) -> np.ndarray:
+    tri = x[f]
+    n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    out = np.zeros_like(x)
+    for k in range(3):
+        np.add.at(out, f[:, k], n)
+    norm = np.maximum(np.linalg.norm(out, axis=1, keepdims=True), 1e-30)
+    return np.asarray(out / norm)
+
+
+def facing_vertex(points: Any, faces: Any, view: tuple[float, float]) -> int:
+    """The vertex nearest the camera of ``view`` (elevation, azimuth), to push."""
+    el, az = np.deg2rad(view[0]), np.deg2rad(view[1])
+    toward = np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
+    x = np.asarray(points)
+    return int(np.argmax((x - x.mean(axis=0)) @ toward))
+
+
+def write_mesh_media(
+    out: Path,
+    name: str,
+    points: Any,
+    faces: Any,
+    options: MeshMedia,
+    *,
+    console: Console,
+    pushes: dict[str, int] | None = None,
+) -> dict[str, Any]:
+    """Embed, animate, render and write the mesh's files; return the figures."""
+    from modalmotion.io.gltf import save_glb
+    from modalmotion.io.render import render_images, save_gif, save_mp4
+    from modalmotion.viewer.page import write_html
+    from modalmotion.viewer.scene import Scene, encode_scene
+
+    x = np.asarray(points, dtype=np.float64)
+    f = np.asarray(faces, dtype=np.int64)
+    t0 = time.perf_counter()
+    emb = EmbeddedModes.around(x, options.modes, nodes=options.nodes)
+    setup_s = time.perf_counter() - t0
+    extent = float(np.ptp(x, axis=0).max())
+    peak = options.amplitude if options.amplitude is not None else 0.04 * extent
+    times = np.linspace(0.0, options.duration, options.frames)
+    period = options.duration / 2.5
+    normals = _normals(x, f)
+    where = pushes or {"push": facing_vertex(x, f, options.view)}
+    written: list[Path] = []
+    figures: dict[str, Any] = {
+        "vertices": len(x),
+        "faces": len(f),
+        "lattice": list(emb.lattice.shape),
+        "modes": emb.n_modes,
+        "setup_seconds": setup_s,
+        "pushes": {},
+    }
+    with Progress(console=console, transient=True) as bar:
+        task = bar.add_task("animating", total=len(where) + 2)
+        for label, vertex in where.items():
+            q = push_amplitudes(
+                emb,
+                x[vertex],
+                -normals[vertex],
+                times,
+                peak_mm=peak,
+                points=x,
+                period=period,
+            )
+            t1 = time.perf_counter()
+            frames = frames_of(emb, x, q)
+            per_frame = (time.perf_counter() - t1) / len(q)
+            save_glb(
+                out / f"{name}_{label}.glb", frames, f, times, name=f"{name}_{label}"
+            )
+            bar.update(task, description=f"rendering {label}")
+            images = render_images(
+                frames, f, view=options.view, size=options.size, color=options.color
+            )
+            save_gif(
+                out / f"{name}_{label}.gif",
+                images,
+                fps=options.frames / options.duration,
+            )
+            save_mp4(
+                out / f"{name}_{label}.mp4",
+                images,
+                fps=options.frames / options.duration,
+            )
+            written += [out / f"{name}_{label}.{s}" for s in ("glb", "gif", "mp4")]
+            figures["pushes"][label] = {
+                "vertex": int(vertex),
+                "position_mm": [round(float(v), 3) for v in x[vertex]],
+                "peak_mm": peak,
+                "reconstruct_seconds_per_frame": per_frame,
+            }
+            bar.advance(task)
+        bar.update(task, description="modal cycle")
+        q_cycle = cycle_amplitudes(emb, x, times, peak_mm=peak, period=options.duration)
+        cycle = frames_of(emb, x, q_cycle)
+        save_glb(
+            out / f"{name}_cycle.glb",
+            cycle,
+            f,
+            times + 1e-6 * np.arange(len(times)),
+            name=f"{name}_cycle",
+        )
+        written.append(out / f"{name}_cycle.glb")
+        bar.advance(task)
+        if 4 * len(x) * emb.n_modes <= _SCENE_BYTES:
+            first = next(iter(where))
+            q = push_amplitudes(
+                emb,
+                x[where[first]],
+                -normals[where[first]],
+                times,
+                peak_mm=peak,
+                points=x,
+                period=period,
+            )
+            scene = Scene.from_shapes(
+                emb.evaluate(x),
+                np.asarray(emb.omega2) * _rate_squared(emb, period),
+                x,
+                f,
+                times,
+                q,
+                title=f"{name}: {len(x):,} vertices in the modes of a "
+                f"{'x'.join(map(str, emb.lattice.shape))} lattice",
+            )
+            data = encode_scene(scene)
+            save_bytes(out / f"{name}.mmscene", data)
+            write_html(out / f"{name}.html", data, scene.title)
+            written += [out / f"{name}.mmscene", out / f"{name}.html"]
+            figures["scene"] = True
+        else:
+            figures["scene"] = False
+            console.print(
+                f"note: {len(x):,} vertices x {emb.n_modes} modes exceed the viewer's "
+                "uploaded-shapes budget; no .mmscene (use the .glb files)"
+            )
+        bar.advance(task)
+    save_json(out / f"{name}.json", figures)
+    written.append(out / f"{name}.json")
+    figures["written"] = [str(p) for p in written]
+    return figures
+
+
+def _rate_squared(emb: EmbeddedModes, period: float) -> float:
+    w2 = np.asarray(emb.omega2)
+    live = w2[w2 > 1e-12 * max(float(w2.max(initial=0.0)), 1e-300)]
+    lowest = float(live.min()) if live.size else 1.0
+    return float((2.0 * np.pi / period) ** 2 / lowest)
+
+
+def _pair(text: str, what: str, kind: type = float) -> tuple[Any, Any]:
+    parts = text.lower().replace("x", ",").split(",")
+    try:
+        a, b = (kind(v) for v in parts)
+    except ValueError:
+        raise InputError(f"{what} {text!r} must be two numbers") from None
+    return a, b
+
+
+def run_mesh(args: argparse.Namespace) -> int:
+    """Read, check, embed, animate and write a mesh."""
+    from modalmotion.io.mesh_input import load_mesh
+
+    out = Path(args.out)
+    name = Path(args.mesh).name.split(".")[0] or "mesh"
+    options = MeshMedia(
+        modes=args.modes,
+        nodes=args.nodes,
+        frames=args.frames,
+        duration=args.duration,
+        size=_pair(args.size, "--size", int),
+        view=_pair(args.view, "--view"),
+        amplitude=args.amplitude,
+    )
+    suffixes = (
+        "_push.glb",
+        "_push.gif",
+        "_push.mp4",
+        "_cycle.glb",
+        ".mmscene",
+        ".html",
+        ".json",
+    )
+    refuse_overwrite([out / f"{name}{s}" for s in suffixes], [args.mesh])
+    mesh = load_mesh(args.mesh)
+    if out.exists() and not out.is_dir():
+        raise InputError(f"--out {str(out)!r} is a file; give a folder")
+    out.mkdir(parents=True, exist_ok=True)
+    console = Console(highlight=False)
+    figures = write_mesh_media(
+        out, name, mesh.points, mesh.faces, options, console=console
+    )
+    push = figures["pushes"]["push"]
+    print_summary(
+        console,
+        f"{name}: {figures['vertices']:,} vertices, {figures['faces']:,} triangles",
+        [
+            ("embedding lattice", "x".join(map(str, figures["lattice"]))),
+            ("modes", str(figures["modes"])),
+            ("set-up (s)", figures["setup_seconds"]),
+            ("reconstruction per frame (s)", push["reconstruct_seconds_per_frame"]),
+            ("push at vertex", str(push["vertex"])),
+            ("triangles dropped (repeated vertex)", str(mesh.dropped)),
+        ],
+        figures["written"],
+    )
+    return 0
+
+
+def register(sub: Any) -> None:
+    """Add the ``mesh`` subcommand."""
+    p = sub.add_parser(
+        "mesh",
+        help="animate any mesh with the analytic modes of an embedding lattice",
+        description="Read a triangle mesh (STL, OBJ, PLY, OFF, VTK, VTU, VTP, glTF), "
+        "embed it in a volume lattice on its bounding box and deform it with the "
+        "lattice's lowest modes evaluated at every vertex: a push ringing down and "
+        "a looping modal cycle, written as .glb, shaded GIF and MP4, and a viewer "
+        "scene, into DIR.",
+    )
+    p.add_argument("mesh", metavar="MESH", help="the mesh file")
+    p.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    p.add_argument("--modes", type=int, default=30, help="modes (default 30)")
+    p.add_argument(
+        "--nodes",
+        type=int,
+        default=16,
+        help="lattice nodes along the longest side of the box (default 16)",
+    )
+    p.add_argument("--frames", type=int, default=36, help="frames (default 36)")
+    p.add_argument(
+        "--duration", type=float, default=3.0, help="seconds of animation (default 3)"
+    )
+    p.add_argument(
+        "--amplitude",
+        type=float,
+        help="largest displacement, mm (default 4 %% of the mesh's size)",
+    )
+    p.add_argument("--size", default="480x480", help="GIF/MP4 pixels (default 480x480)")
+    p.add_argument(
+        "--view",
+        default="15,-60",
+        help="camera elevation,azimuth in degrees (default 15,-60)",
+    )
+    p.set_defaults(run=run_mesh)

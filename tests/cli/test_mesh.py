@@ -1,0 +1,123 @@
+"""``modalmotion mesh``: any mesh file in, embedded-mode animations out, checked."""
+
+import json
+
+import meshio
+import numpy as np
+import pygltflib
+import pytest
+from clitools import run
+from numpy.testing import assert_allclose
+from skimage.measure import marching_cubes
+
+from modalmotion.animate import frames_of, push_amplitudes
+from modalmotion.core import EmbeddedModes
+
+
+def _blob(n=28):
+    c = np.linspace(-1.3, 1.3, n)
+    x, y, z = np.meshgrid(c, c, c, indexing="ij")
+    field = np.sqrt(x**2 + (1.4 * y) ** 2 + (0.8 * z) ** 2) - 1.0 - 0.1 * np.sin(3 * x)
+    verts, faces, _, _ = marching_cubes(field, 0.0, spacing=(4.0, 4.0, 4.0))
+    return verts, faces
+
+
+def _glb_frames(path):
+    g = pygltflib.GLTF2().load(str(path))
+    blob = g.binary_blob()
+
+    def read(index):
+        acc = g.accessors[index]
+        view = g.bufferViews[acc.bufferView]
+        raw = blob[view.byteOffset : view.byteOffset + view.byteLength]
+        return np.frombuffer(raw, dtype="<f4").reshape(acc.count, 3)
+
+    prim = g.meshes[0].primitives[0]
+    base = read(prim.attributes.POSITION)
+    return np.stack([base] + [base + read(t["POSITION"]) for t in prim.targets]) * 1e3
+
+
+@pytest.mark.parametrize("suffix", [".stl", ".ply", ".obj"])
+def test_mesh_file_is_animated_by_the_embedded_modes(capsys, tmp_path, suffix):
+    verts, faces = _blob()
+    path = tmp_path / f"blob{suffix}"
+    meshio.write(path, meshio.Mesh(verts, [("triangle", faces.astype(np.int32))]))
+    out = tmp_path / "out"
+    code, _, err = run(
+        capsys, "mesh", str(path), "--out", str(out), "--frames", "5",
+        "--size", "128x128", "--modes", "20",
+    )  # fmt: skip
+    assert code == 0, err
+    for name in ("push.glb", "push.gif", "push.mp4", "cycle.glb"):
+        assert (out / f"blob_{name}").stat().st_size > 0
+    assert (out / "blob.html").is_file()
+    figures = json.loads((out / "blob.json").read_text())
+    assert figures["modes"] == 20
+    push = figures["pushes"]["push"]
+    # the glb's frames are the embedded modes' push, recomputed independently here
+    frames = _glb_frames(out / "blob_push.glb")
+    if suffix != ".stl":  # STL merges corners: vertex order differs
+        emb = EmbeddedModes.around(verts, 20, nodes=16)
+        normals = np.zeros_like(verts)
+        tri = verts[faces]
+        n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+        for k in range(3):
+            np.add.at(normals, faces[:, k], n)
+        normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+        v = push["vertex"]
+        q = push_amplitudes(
+            emb, verts[v], -normals[v], np.linspace(0, 3.0, 5),
+            peak_mm=push["peak_mm"], points=verts, period=3.0 / 2.5,
+        )  # fmt: skip
+        want = frames_of(emb, verts, q)
+        assert_allclose(frames, want, atol=2e-3 * np.ptp(verts))
+    moved = np.linalg.norm(frames - frames[:1], axis=2).max()
+    assert moved == pytest.approx(push["peak_mm"], rel=1e-3)  # as asked, in mm
+
+
+def _write_ply(path, points, faces):
+    header = (
+        f"ply\nformat ascii 1.0\nelement vertex {len(points)}\nproperty float x\n"
+        f"property float y\nproperty float z\nelement face {len(faces)}\n"
+        "property list uchar int vertex_indices\nend_header\n"
+    )
+    body = "".join(f"{a} {b} {c}\n" for a, b, c in points)
+    body += "".join(f"3 {a} {b} {c}\n" for a, b, c in faces)
+    path.write_text(header + body)
+
+
+@pytest.mark.parametrize(
+    ("points", "faces", "expected"),
+    [
+        ([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [], "no triangles"),
+        ([[0, 0, 0], ["nan", 0, 0], [0, 1, 0]], [[0, 1, 2]], "vertex 1 is not finite"),
+        (
+            [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1]],
+            [[0, 1, 2], [1, 0, 3], [0, 1, 4]],
+            "not manifold",
+        ),
+    ],
+)
+def test_hostile_meshes_exit_2_with_one_line_and_write_nothing(
+    capsys, tmp_path, points, faces, expected
+):
+    path = tmp_path / "bad.ply"
+    _write_ply(path, points, faces)
+    out = tmp_path / "out"
+    code, _, err = run(capsys, "mesh", str(path), "--out", str(out))
+    assert code == 2
+    assert expected in err
+    assert err.count("\n") == 1
+    assert not out.exists()
+
+
+def test_a_billion_faces_are_refused_before_reading(capsys, tmp_path):
+    path = tmp_path / "huge.ply"
+    path.write_text(
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1000000000\nproperty list uchar int "
+        "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"
+    )
+    code, _, err = run(capsys, "mesh", str(path), "--out", str(tmp_path / "o"))
+    assert code == 2
+    assert "1,000,000,000 faces" in err
