@@ -242,6 +242,7 @@ def register(sub: Any) -> None:
         animate,
         batch,
         cohort,
+        head,
         mesh,
         phantom,
         simulate,
@@ -255,6 +256,7 @@ def register(sub: Any) -> None:
     analyze.register(sub)
     batch.register(sub)
     mesh.register(sub)
+    head.register(sub)
     cohort.register(sub)
     view.register(sub)
     animate.register(sub)

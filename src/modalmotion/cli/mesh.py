@@ -45,6 +45,9 @@ class MeshMedia:
         view: tuple[float, float] = (15.0, -60.0),
         color: Any = None,
         amplitude: float | None = None,
+        render: tuple[str, ...] | None = None,
+        keyframes: int = 12,
+        scene: bool = True,
     ) -> None:
         if not 1 <= modes <= 1000:
             raise InputError(f"--modes {modes} is outside 1..1000")
@@ -59,14 +62,22 @@ class MeshMedia:
         self.modes, self.nodes, self.frames = modes, nodes, frames
         self.duration, self.size, self.view = duration, size, view
         self.color, self.amplitude = color, amplitude
+        self.render = render  # which pushes get a GIF and an MP4 (None: all)
+        self.keyframes = max(2, keyframes)  # frames kept in a .glb (it interpolates)
+        self.scene = scene
 
 
 def _normals(x: np.ndarray, f: np.ndarray) -> np.ndarray:
     tri = x[f]
     n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
-    out = np.zeros_like(x)
-    for k in range(3):
-        np.add.at(out, f[:, k], n)
+    corners = np.asarray(f).ravel()
+    out = np.stack(
+        [
+            np.bincount(corners, np.repeat(n[:, c], 3), minlength=len(x))
+            for c in range(3)
+        ],
+        axis=1,
+    )
     norm = np.maximum(np.linalg.norm(out, axis=1, keepdims=True), 1e-30)
     return np.asarray(out / norm)
 
@@ -130,24 +141,24 @@ def write_mesh_media(
             t1 = time.perf_counter()
             frames = frames_of(emb, x, q)
             per_frame = (time.perf_counter() - t1) / len(q)
+            keep = _keys(len(times), options.keyframes)
             save_glb(
-                out / f"{name}_{label}.glb", frames, f, times, name=f"{name}_{label}"
+                out / f"{name}_{label}.glb",
+                frames[keep],
+                f,
+                times[keep],
+                name=f"{name}_{label}",
             )
-            bar.update(task, description=f"rendering {label}")
-            images = render_images(
-                frames, f, view=options.view, size=options.size, color=options.color
-            )
-            save_gif(
-                out / f"{name}_{label}.gif",
-                images,
-                fps=options.frames / options.duration,
-            )
-            save_mp4(
-                out / f"{name}_{label}.mp4",
-                images,
-                fps=options.frames / options.duration,
-            )
-            written += [out / f"{name}_{label}.{s}" for s in ("glb", "gif", "mp4")]
+            written.append(out / f"{name}_{label}.glb")
+            if options.render is None or label in options.render:
+                bar.update(task, description=f"rendering {label}")
+                images = render_images(
+                    frames, f, view=options.view, size=options.size, color=options.color
+                )
+                fps = options.frames / options.duration
+                save_gif(out / f"{name}_{label}.gif", images, fps=fps)
+                save_mp4(out / f"{name}_{label}.mp4", images, fps=fps)
+                written += [out / f"{name}_{label}.{s}" for s in ("gif", "mp4")]
             figures["pushes"][label] = {
                 "vertex": int(vertex),
                 "position_mm": [round(float(v), 3) for v in x[vertex]],
@@ -157,17 +168,14 @@ def write_mesh_media(
             bar.advance(task)
         bar.update(task, description="modal cycle")
         q_cycle = cycle_amplitudes(emb, x, times, peak_mm=peak, period=options.duration)
-        cycle = frames_of(emb, x, q_cycle)
-        save_glb(
-            out / f"{name}_cycle.glb",
-            cycle,
-            f,
-            times + 1e-6 * np.arange(len(times)),
-            name=f"{name}_cycle",
-        )
+        keep = _keys(len(times), options.keyframes)
+        cycle = frames_of(emb, x, q_cycle[keep])
+        save_glb(out / f"{name}_cycle.glb", cycle, f, times[keep], name=f"{name}_cycle")
         written.append(out / f"{name}_cycle.glb")
         bar.advance(task)
-        if 4 * len(x) * emb.n_modes <= _SCENE_BYTES:
+        if not options.scene:
+            figures["scene"] = False
+        elif 4 * len(x) * emb.n_modes <= _SCENE_BYTES:
             first = next(iter(where))
             q = push_amplitudes(
                 emb,
@@ -204,6 +212,13 @@ def write_mesh_media(
     written.append(out / f"{name}.json")
     figures["written"] = [str(p) for p in written]
     return figures
+
+
+def _keys(count: int, keyframes: int) -> Any:
+    """Indices of at most ``keyframes`` frames, evenly spread, first and last kept."""
+    return np.unique(
+        np.round(np.linspace(0, count - 1, min(count, keyframes))).astype(int)
+    )
 
 
 def _rate_squared(emb: EmbeddedModes, period: float) -> float:

@@ -21,7 +21,13 @@ from modalmotion.errors import InputError
 from modalmotion.imaging.edges import _spacing
 from modalmotion.imaging.surface import LatticePatch, plane_from_mask
 
-__all__ = ["face_patch", "otsu_threshold", "skin_mask"]
+__all__ = [
+    "face_landmarks",
+    "face_patch",
+    "otsu_threshold",
+    "skin_mask",
+    "skin_surface",
+]
 
 
 def otsu_threshold(values: Any, *, bins: int = 256) -> float:
@@ -41,10 +47,25 @@ def otsu_threshold(values: Any, *, bins: int = 256) -> float:
 
 
 def skin_mask(volume: Any, affine: Any, *, threshold: float | None = None) -> BoolArray:
-    """The head as a filled mask (X, Y, Z) of an MR volume (Otsu unless given)."""
+    """The head as a filled mask (X, Y, Z) of an MR volume (Otsu unless given).
+
+    Raises
+    ------
+    InputError
+        A volume that is not 3D, not finite, constant (all background or all
+        foreground: no head), or whose head would fill the whole field of
+        view (no background around it).
+    """
     img = np.asarray(volume, dtype=np.float32)
     if img.ndim != 3:
         raise InputError(f"volume of shape {img.shape} must be 3D")
+    if not np.all(np.isfinite(img)):
+        raise InputError("the volume has values that are not finite (NaN or inf)")
+    if float(img.min()) == float(img.max()):
+        raise InputError(
+            f"the volume is constant ({float(img.min()):g} everywhere): there is no "
+            "head in it"
+        )
     sigma = 1.0 / _spacing(affine)
     smooth = ndi.gaussian_filter(img, sigma)
     level = otsu_threshold(smooth) if threshold is None else float(threshold)
@@ -53,8 +74,19 @@ def skin_mask(volume: Any, affine: Any, *, threshold: float | None = None) -> Bo
     if count == 0:
         raise InputError(f"no voxel is above the threshold {level:.4g}")
     sizes = np.bincount(labels.ravel())[1:]
-    head = labels == (int(np.argmax(sizes)) + 1)
-    return np.asarray(ndi.binary_fill_holes(head))
+    head = np.asarray(ndi.binary_fill_holes(labels == (int(np.argmax(sizes)) + 1)))
+    fraction = float(head.mean())
+    if fraction > 0.9:
+        raise InputError(
+            f"the head would fill {100 * fraction:.0f} % of the volume: no background "
+            "around it (all foreground?); give a volume with air around the head"
+        )
+    if head.sum() < 1000:
+        raise InputError(
+            f"the largest bright region has {int(head.sum())} voxels: no head in this "
+            "volume"
+        )
+    return head
 
 
 def face_patch(
@@ -77,3 +109,95 @@ def face_patch(
         grid=grid,
         coverage=coverage,
     )
+
+
+def skin_surface(
+    volume: Any, affine: Any, *, threshold: float | None = None, smoothing: float = 1.0
+) -> tuple[Any, Any]:
+    """The whole head's skin as a triangle mesh at the volume's native resolution.
+
+    The volume is smoothed by a Gaussian of ``smoothing`` mm and its level
+    set at Otsu's threshold extracted by marching cubes (scikit-image) with
+    one voxel per step, kept to the skin by the filled head mask
+    (:func:`skin_mask`: raised three voxels inside it, lowered three
+    outside), then its largest connected piece: every vertex the resolution
+    gives, and smooth where the skin is (a binary mask's own isosurface has
+    voxel terraces). Faces are oriented outward; vertices are world mm.
+
+    Returns
+    -------
+    points : ndarray, shape (N, 3)
+    faces : ndarray of int64, shape (F, 3)
+    """
+    from skimage.measure import marching_cubes
+
+    a = np.asarray(affine, dtype=np.float64)
+    img = np.asarray(volume, dtype=np.float32)
+    head = skin_mask(img, a, threshold=threshold)
+    sigma = smoothing / _spacing(a)
+    soft = ndi.gaussian_filter(img, sigma)
+    level = otsu_threshold(soft) if threshold is None else float(threshold)
+    # the smoothed intensity's own level set (sub-voxel, no terraces), kept to
+    # the skin: deep inside the head it is raised, far outside lowered
+    inner = ndi.binary_erosion(head, iterations=3)
+    outer = ndi.binary_dilation(head, iterations=3)
+    high, low = max(float(soft.max()), 2 * level), min(float(soft.min()), 0.0)
+    soft[inner] = high
+    soft[~outer] = low
+    soft = np.pad(soft, 2, constant_values=low)
+    verts, faces, _, _ = marching_cubes(soft, level)  # type: ignore[no-untyped-call]
+    verts, faces = _largest_component(verts, faces.astype(np.int64))
+    verts = verts - 2.0  # the padding
+    points = verts @ a[:3, :3].T + a[:3, 3]
+    f = faces.astype(np.int64)
+    if np.linalg.det(a[:3, :3]) < 0:  # a mirrored affine turns the faces inside out
+        f = f[:, ::-1]
+    # marching cubes' faces face the lower values (outside): keep them outward
+    tri = points[f]
+    normal = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    if float(np.einsum("ij,ij->", normal, tri.mean(axis=1) - points.mean(axis=0))) < 0:
+        f = f[:, ::-1]
+    return points, np.ascontiguousarray(f)
+
+
+def _largest_component(verts: Any, faces: Any) -> tuple[Any, Any]:
+    """The largest edge-connected piece of a mesh, vertices renumbered."""
+    import scipy.sparse as sp
+    from scipy.sparse.csgraph import connected_components
+
+    n = len(verts)
+    e = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]]])
+    graph = sp.coo_array((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(n, n))
+    count, label = connected_components(graph, directed=False)
+    if count == 1:
+        return verts, faces
+    keep = label == np.argmax(np.bincount(label))
+    index = -np.ones(n, dtype=np.int64)
+    index[keep] = np.arange(int(keep.sum()))
+    f = index[faces]
+    return verts[keep], f[(f >= 0).all(axis=1)]
+
+
+def face_landmarks(points: Any) -> dict[str, int]:
+    """Vertices of the nose tip, the chin and the left cheek of a head's skin.
+
+    In RAS+ world mm (the face looks along +y): the nose tip is the most
+    anterior vertex; the chin the most anterior one 45-100 mm below it
+    within 15 mm of the midline (the nose's x); the cheek the most anterior
+    one 30-50 mm to the left (+x) of the nose within 15 mm of its height.
+    """
+    x = np.asarray(points, dtype=np.float64)
+    nose = int(np.argmax(x[:, 1]))
+    nx, _, nz = x[nose]
+
+    def front(mask: Any, fallback: int) -> int:
+        idx = np.nonzero(mask)[0]
+        return int(idx[np.argmax(x[idx, 1])]) if idx.size else fallback
+
+    chin = front(
+        (np.abs(x[:, 0] - nx) < 15) & (x[:, 2] < nz - 45) & (x[:, 2] > nz - 100), nose
+    )
+    cheek = front(
+        (x[:, 0] > nx + 30) & (x[:, 0] < nx + 50) & (np.abs(x[:, 2] - nz) < 15), nose
+    )
+    return {"nose": nose, "chin": chin, "cheek": cheek}

@@ -132,9 +132,14 @@ def _camera(elevation: float, azimuth: float) -> FloatArray:
 def _vertex_normals(x: FloatArray, f: Any) -> FloatArray:
     tri = x[f]
     n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
-    out = np.zeros_like(x)
-    for k in range(3):
-        np.add.at(out, f[:, k], n)
+    corners = np.asarray(f).ravel()
+    out = np.stack(
+        [
+            np.bincount(corners, np.repeat(n[:, c], 3), minlength=len(x))
+            for c in range(3)
+        ],
+        axis=1,
+    )
     norm = np.linalg.norm(out, axis=1, keepdims=True)
     return np.asarray(out / np.maximum(norm, 1e-30))
 
