@@ -313,6 +313,39 @@ def _cohort(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     }
 
 
+def _whole_head(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
+    """The pydeface head through ``modalmotion head``: the whole skin, pushed."""
+    from modalmotion.io.data import mr_head_path
+
+    folder = out / "head_whole"
+    if folder.is_dir() and not folder.is_symlink():
+        shutil.rmtree(folder)  # the demo's own output of an earlier run
+    frames = "8" if quick else "16"
+    argv = ["head", str(mr_head_path()), "--out", str(folder), "--pushes", "nose",
+            "--frames", frames, "--size", "384x384", "--no-scene"]  # fmt: skip
+    r = subprocess.run(
+        [sys.executable, "-m", "modalmotion.cli", *argv],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    if r.returncode != 0:
+        last = (r.stderr.strip() or r.stdout.strip()).splitlines()[-1:]
+        raise InputError(f"demo head: 'modalmotion head' failed: {last}")
+    figures = json.loads((folder / "head.json").read_text("utf-8"))
+    files += ["head_whole/head_nose.gif", "head_whole/head_nose.mp4"]
+    return {
+        "vertices": figures["vertices"],
+        "faces": figures["faces"],
+        "lattice": figures["lattice"],
+        "modes": figures["modes"],
+        "setup_seconds": figures["setup_seconds"],
+        "reconstruct_seconds_per_frame": figures["pushes"]["nose"][
+            "reconstruct_seconds_per_frame"
+        ],
+    }
+
+
 def _phonons(out: Path, files: list[str]) -> None:
     """Branches of the bundled coupling examples along the usual paths."""
     from modalmotion.core.dynmat import Couplings, bands, kpath
@@ -367,7 +400,7 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
     }
     fast_shape = (128, 128) if quick else (512, 512)
     with Progress(console=console, transient=True) as progress:
-        task = progress.add_task("demo", total=11)
+        task = progress.add_task("demo", total=12)
 
         progress.update(task, description="lowest modes, checked against eigsh/eigh")
         modes_summary = {}
@@ -489,6 +522,10 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
         from modalmotion.cli.demo_media import head_media, write_report
 
         summary["head"] = head_media(out, summary["files"], quick=quick)
+        progress.advance(task)
+
+        progress.update(task, description="the whole MR head: embedded modes")
+        summary["head_whole"] = _whole_head(out, summary["files"], quick=quick)
         progress.advance(task)
 
         progress.update(task, description="summary and report page")

@@ -257,7 +257,22 @@ stays below the manual one at ED.</figcaption></figure>
 manual areas (circles).</figcaption></figure>
 """
     cohort_html = _cohort_html(summary.get("cohort"))
-    images = [i for i in images if not i.startswith(("echo_", "cohort_"))]
+    whole = summary.get("head_whole")
+    whole_html = ""
+    if whole:
+        whole_html = f"""<h2>The whole MR head, any mesh</h2>
+<p>The pydeface head through <code>modalmotion head</code>: the skin of the whole
+head at the volume's native resolution ({whole["vertices"]:,} vertices,
+{whole["faces"]:,} triangles), embedded in a {"x".join(map(str, whole["lattice"]))}
+volume lattice and pushed at the nose; the lowest {whole["modes"]} analytic modes,
+evaluated at every vertex, set up in {1e3 * whole["setup_seconds"]:.0f} ms and
+reconstructed in {1e3 * whole["reconstruct_seconds_per_frame"]:.0f} ms a frame.
+(<a href="head_whole/head_nose.mp4">MP4</a>)</p>
+<figure><img src="head_whole/head_nose.gif" alt="the whole head pushed at the nose"
+ style="max-width:384px"><figcaption>Shaded software rendering, three-quarter
+view.</figcaption></figure>
+"""
+    images = [i for i in images if not i.startswith(("echo_", "cohort_", "head_whole"))]
     figures = "".join(
         f'<figure><img src="{html.escape(f)}" alt="{html.escape(f)}">'
         f"<figcaption>{html.escape(f)}</figcaption></figure>"
@@ -282,6 +297,7 @@ Files: <a href="summary.json">summary.json</a>.</p>
 <h2>Heart phantom</h2><table>{rows}</table>
 {echo_html}
 {cohort_html}
+{whole_html}
 {viewers}
 <h2>Figures</h2>{figures}
 </body></html>

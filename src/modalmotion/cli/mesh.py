@@ -153,7 +153,12 @@ def write_mesh_media(
             if options.render is None or label in options.render:
                 bar.update(task, description=f"rendering {label}")
                 images = render_images(
-                    frames, f, view=options.view, size=options.size, color=options.color
+                    frames,
+                    f,
+                    view=options.view,
+                    size=options.size,
+                    color=options.color,
+                    tint=options.color is not None,
                 )
                 fps = options.frames / options.duration
                 save_gif(out / f"{name}_{label}.gif", images, fps=fps)

@@ -153,6 +153,7 @@ def render_images(
     color: Any = None,
     background: tuple[int, int, int] = (255, 255, 255),
     margin: float = 0.04,
+    tint: bool = False,
 ) -> Any:
     """Shaded images of a triangle mesh's frames, ``(T, H, W, 3)`` uint8.
 
@@ -173,6 +174,9 @@ def render_images(
         RGB of the empty pixels.
     margin : float
         Fraction of the image left around the mesh.
+    tint : bool
+        With one RGB ``color``: blend it toward vermilion by the
+        displacement magnitude from frame 0 (where the surface moves).
     """
     import scipy.ndimage as ndi
 
@@ -207,6 +211,9 @@ def render_images(
     else:
         values = None
         rgb = np.asarray(color, dtype=np.float64).reshape(3)
+    if tint:
+        moved = np.linalg.norm(x - x[:1], axis=2)
+        moved_top = float(moved.max()) or 1.0
     if values is not None:
         top = float(np.abs(values).max()) or 1.0
         # a light ramp that shading cannot drown: blue-grey, sand, vermilion
@@ -268,6 +275,12 @@ def render_images(
         if values is not None:
             idx = np.clip((values[t] / top * 255).astype(int), 0, 255)
             vcol = lut[idx] * shade[:, None]
+        elif tint:
+            m = np.clip(moved[t] / moved_top, 0.0, 1.0)[:, None]
+            red = np.array([0.92, 0.28, 0.18])
+            vcol = (rgb[None, :] * (1 - 0.7 * m) + red[None, :] * 0.7 * m) * shade[
+                :, None
+            ]
         else:
             vcol = rgb[None, :] * shade[:, None]
         # the samples, then the vertices (so that slivers leave no holes)
