@@ -121,3 +121,31 @@ def test_a_billion_faces_are_refused_before_reading(capsys, tmp_path):
     code, _, err = run(capsys, "mesh", str(path), "--out", str(tmp_path / "o"))
     assert code == 2
     assert "1,000,000,000 faces" in err
+
+
+def test_view_opens_a_mesh_file_directly_as_an_embedded_scene(capsys, tmp_path):
+    from modalmotion.viewer.scene import read_scene
+
+    verts, faces = _blob(20)
+    path = tmp_path / "blob.obj"
+    meshio.write(path, meshio.Mesh(verts, [("triangle", faces.astype(np.int32))]))
+    page = tmp_path / "blob.html"
+    code, _, err = run(capsys, "view", str(path), "--html", str(page), "--modes", "16")
+    assert code == 0, err
+    assert page.stat().st_size > 0
+    # the mesh command's scene: embedded, nothing N x p inside
+    out = tmp_path / "out"
+    code, _, err = run(
+        capsys, "mesh", str(path), "--out", str(out), "--frames", "4",
+        "--size", "64x64", "--modes", "16",
+    )  # fmt: skip
+    assert code == 0, err
+    scene = read_scene(out / "blob.mmscene")
+    assert scene.embedded is not None
+    assert scene.shapes is None
+    emb = EmbeddedModes.around(verts, 16, nodes=16)
+    assert_allclose(
+        scene.displacement(scene.amplitudes[-1]),
+        emb.reconstruct(verts, scene.amplitudes[-1]),
+        atol=1e-3,
+    )

@@ -1,15 +1,26 @@
-"""Regenerate viewer/test/fixtures/tiny.mmscene (read by the Python and JS tests)."""
+"""Regenerate viewer/test/fixtures/*.mmscene (read by the Python and JS tests)."""
 
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
 
-from test_scene import FIXTURE, MESH_FIXTURE, mesh_scene, tiny_scene
+from test_scene import (
+    EMBEDDED_FIXTURE,
+    FIXTURE,
+    MESH_FIXTURE,
+    embedded_scene,
+    mesh_scene,
+    tiny_scene,
+)
 
 from modalmotion.viewer.scene import write_scene
 
 if __name__ == "__main__":
-    for path, scene in ((FIXTURE, tiny_scene()), (MESH_FIXTURE, mesh_scene())):
+    for path, scene in (
+        (FIXTURE, tiny_scene()),
+        (MESH_FIXTURE, mesh_scene()),
+        (EMBEDDED_FIXTURE, embedded_scene()),
+    ):
         write_scene(path, scene)
         sys.stdout.write(f"wrote {path}\n")

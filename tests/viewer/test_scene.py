@@ -24,6 +24,7 @@ from modalmotion.viewer.scene import (
 FIXTURES = Path(__file__).parents[2] / "viewer" / "test" / "fixtures"
 FIXTURE = FIXTURES / "tiny.mmscene"
 MESH_FIXTURE = FIXTURES / "mesh.mmscene"
+EMBEDDED_FIXTURE = FIXTURES / "embedded.mmscene"
 
 
 def tiny_scene():
@@ -54,6 +55,54 @@ def mesh_scene():
     q = np.stack([modes.project(ut) for ut in u])
     return Scene.from_shapes(
         modes.vectors, modes.omega2, x0, lattice.faces, t, q, title="mesh"
+    )
+
+
+def embedded_scene():
+    """An embedded scene: an ellipsoid's mesh in a 5x4x6 lattice (axis 1 closed)."""
+    from modalmotion.core import EmbeddedModes
+
+    rings, around = 8, 12
+    th = np.pi * (np.arange(rings) + 0.5) / rings
+    ps = 2 * np.pi * np.arange(around) / around
+    t, p = np.meshgrid(th, ps, indexing="ij")
+    x0 = np.stack(
+        [30 * np.sin(t) * np.cos(p), 20 * np.sin(t) * np.sin(p), 45 * np.cos(t)], -1
+    ).reshape(-1, 3)
+    lattice = Lattice.volume(5, 4, 6, closed=(False, True, False), mass=2.0)
+    emb = EmbeddedModes(lattice.lowest_modes(18), [-35.0, -25.0, -50.0], [70, 50, 100])
+    times = np.arange(5) * 0.1
+    q = np.zeros((5, 18, 3))
+    for k in range(5):
+        q[k, :, 0] = np.sin(0.7 * np.arange(18) + k) * 4.0
+        q[k, :, 2] = np.cos(0.3 * np.arange(18) - k) * 3.0
+    return Scene.from_embedded(
+        emb, x0, cylinder_faces(rings, around), times, q, title="embedded"
+    )
+
+
+def test_embedded_scene_round_trip_without_any_n_by_p_buffer(tmp_path):
+    scene = embedded_scene()
+    write_scene(tmp_path / "e.mmscene", scene)
+    data = (tmp_path / "e.mmscene").read_bytes()
+    import json
+
+    (length,) = struct.unpack("<I", data[8:12])
+    header = json.loads(data[12 : 12 + length])
+    assert header["kind"] == "embedded"
+    assert "shapes" not in header["buffers"]
+    assert header["buffers"]["mode_index"]["shape"] == [18, 3]
+    back = read_scene(tmp_path / "e.mmscene")
+    assert back.embedded is not None
+    assert back.embedded.lattice.shape == (5, 4, 6)
+    # the mode values come back from the wave numbers and the box alone
+    assert_allclose(
+        back.mode_shapes(), scene.embedded.evaluate(scene.reference), atol=1e-5
+    )
+    assert_allclose(
+        back.displacement(back.amplitudes[3]),
+        scene.embedded.reconstruct(scene.reference, scene.amplitudes[3]),
+        atol=1e-3,
     )
 
 
@@ -99,7 +148,11 @@ def test_round_trip_and_check_buffer(tmp_path):
 def test_the_shared_fixtures_are_current():
     # the JS tests (viewer/test/) read the same files; float32 content compared
     # with a tolerance (the last bit of a cosine may differ between machines)
-    for path, scene in ((FIXTURE, tiny_scene()), (MESH_FIXTURE, mesh_scene())):
+    for path, scene in (
+        (FIXTURE, tiny_scene()),
+        (MESH_FIXTURE, mesh_scene()),
+        (EMBEDDED_FIXTURE, embedded_scene()),
+    ):
         stored = read_scene(path)
         hint = f"{path.name} is stale: run 'python tests/viewer/make_fixture.py'"
         assert stored.title == scene.title, hint

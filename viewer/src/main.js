@@ -3,7 +3,7 @@
 // their wave numbers; the axis-1 sums G_g(i1) = sum_m q_m Y_m(i1) (p x n1 work)
 // are uploaded as a small float texture each frame. No N x p basis is stored.
 import * as THREE from "three";
-import { Oscillators, ShapeSuperposition, Superposition, axisTerms, parseScene, recordedAt } from "./modal.js";
+import { EmbeddedSuperposition, Oscillators, ShapeSuperposition, Superposition, axisTerms, parseScene, recordedAt } from "./modal.js";
 
 // The superposition u(i0, i1) = sum_g X_g(i0) G_g(i1): the axis-0 factors from
 // their wave numbers, the axis-1 sums G from a (n1 x groups) float texture.
@@ -89,6 +89,43 @@ void main() {
   outValue = vec4(u, 0.0);
 }`;
 
+// a mesh in the box of a volume lattice (embedded modes): node k's reference
+// position from a texture, its box coordinates, and the modes evaluated here
+// from their wave numbers: (A, B, s) per mode and axis in a (p x 3) texture
+const EMBEDDED_FRAGMENT = `
+precision highp float;
+precision highp sampler2D;
+uniform sampler2D uRef;      // (width x rows) RGBA32F: reference positions, mm
+uniform sampler2D uTerms3;   // (p x 3) RGBA32F: A, B, s of each mode on each axis
+uniform sampler2D uQ;
+uniform int uCount;
+uniform int uNodes;
+uniform int uWidth;
+uniform vec3 uOrigin;
+uniform vec3 uSize;
+uniform vec3 uShape;
+out vec4 outValue;
+void main() {
+  ivec2 at = ivec2(gl_FragCoord.xy);
+  vec3 u = vec3(0.0);
+  if (at.y * uWidth + at.x < uNodes) {
+    vec3 s = (texelFetch(uRef, at, 0).xyz - uOrigin) / uSize * uShape - 0.5;
+    vec3 quarter = 3.14159265358979 / (2.0 * uShape);
+    for (int m = 0; m < uCount; m++) {
+      vec4 t0 = texelFetch(uTerms3, ivec2(m, 0), 0);
+      vec4 t1 = texelFetch(uTerms3, ivec2(m, 1), 0);
+      vec4 t2 = texelFetch(uTerms3, ivec2(m, 2), 0);
+      // phases folded into one period around 0 (4 n quarter-steps) before the cosine
+      vec3 phase = mod(vec3(t0.x * s.x + t0.y, t1.x * s.y + t1.y, t2.x * s.z + t2.y)
+                       + 2.0 * uShape, 4.0 * uShape) - 2.0 * uShape;  // in [-2n, 2n): |angle| <= pi
+      vec3 c = cos(quarter * phase);
+      float v = t0.z * c.x * t1.z * c.y * t2.z * c.z;
+      u += v * texelFetch(uQ, ivec2(m, 0), 0).xyz;
+    }
+  }
+  outValue = vec4(u, 0.0);
+}`;
+
 const GRID_FRAGMENT = `
 precision highp float;
 precision highp sampler2D;
@@ -131,11 +168,13 @@ export async function start(source, options = {}) {
   const { header } = scene;
   const N = header.nodes, P = header.modes;
   const meshMode = !header.lattice;
+  const embeddedMode = meshMode && !!header.embedded;
   // a lattice: the (n0 x n1) grid; a mesh: nodes laid out in rows of `width`
   const width = meshMode ? Math.min(N, 2048) : header.lattice.shape[1];
   const rows = meshMode ? Math.ceil(N / width) : header.lattice.shape[0];
   const [n0, n1] = [rows, width];
-  const sup = meshMode ? new ShapeSuperposition(scene) : new Superposition(scene);
+  const sup = embeddedMode ? new EmbeddedSuperposition(scene)
+    : meshMode ? new ShapeSuperposition(scene) : new Superposition(scene);
   const osc = new Oscillators(scene.omega2, header.damping_ratio, options.frequencyScale ?? 3);
 
   // --- three.js scene ------------------------------------------------------
@@ -181,11 +220,28 @@ export async function start(source, options = {}) {
   uniforms.uDisplacement.value = grid.texture;
   const gridScene = new THREE.Scene();
   gridScene.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), new THREE.ShaderMaterial({
-    vertexShader: GRID_VERTEX, fragmentShader: meshMode ? SHAPES_FRAGMENT : GRID_FRAGMENT,
+    vertexShader: GRID_VERTEX,
+    fragmentShader: embeddedMode ? EMBEDDED_FRAGMENT : meshMode ? SHAPES_FRAGMENT : GRID_FRAGMENT,
     uniforms, glslVersion: THREE.GLSL3,
   })));
   const qData = new Float32Array(4 * P);
-  if (meshMode) {
+  if (embeddedMode) {
+    // reference positions, one texel per node, and the modes' (A, B, s) terms
+    const ref = new Float32Array(4 * width * rows);
+    for (let k = 0; k < N; k++) ref.set(scene.reference.subarray(3 * k, 3 * k + 3), 4 * k);
+    const terms = new Float32Array(4 * P * 3);
+    for (let m = 0; m < P; m++) {
+      for (let a = 0; a < 3; a++) terms.set(sup.terms.subarray(9 * m + 3 * a, 9 * m + 3 * a + 3), 4 * (a * P + m));
+    }
+    const e = header.embedded;
+    Object.assign(uniforms, {
+      uRef: { value: makeTexture(ref, width, rows) }, uTerms3: { value: makeTexture(terms, P, 3) },
+      uQ: { value: makeTexture(qData, P, 1) }, uCount: { value: P }, uRows: { value: rows },
+      uNodes: { value: N }, uWidth: { value: width },
+      uOrigin: { value: new THREE.Vector3(...e.origin) }, uSize: { value: new THREE.Vector3(...e.size) },
+      uShape: { value: new THREE.Vector3(...e.shape) },
+    });
+  } else if (meshMode) {
     // shapes (N x p, node-major) into a (width x rows*p) single-channel texture
     const tex = new Float32Array(width * rows * P);
     for (let k = 0; k < N; k++) {
@@ -290,7 +346,8 @@ export async function start(source, options = {}) {
   const sliders = el("div", { id: "sliders" }, panel);
   (header.dominant ?? []).forEach((m) => {
     const d = el("div", { className: "row" }, sliders);
-    const index = scene.mode_index ? ` (${Array.from(scene.mode_index.subarray(2 * m, 2 * m + 2)).join(",")})` : "";
+    const dims = embeddedMode ? 3 : 2;
+    const index = scene.mode_index ? ` (${Array.from(scene.mode_index.subarray(dims * m, dims * m + dims)).join(",")})` : "";
     el("label", { textContent: `mode ${m}${index}` }, d);
     const s = el("input", { className: "mode-slider", type: "range", min: -1, max: 1, step: 0.01, value: 0 }, d);
     s.dataset.mode = String(m);
@@ -392,6 +449,8 @@ export async function start(source, options = {}) {
     push,
     // CPU evaluation of the current displacement at nodes (the shader's sum)
     displacementAt(nodes) { return Array.from(sup.displacementAt(amplitudes(), nodes)); },
+    // Python's displacement of the last recorded frame (the scene's check buffer)
+    check: () => Array.from(scene.check ?? []),
     energy: () => osc.energy(),
     axisTerms,
     medianUpdateMs: () => median(state.updateMs),

@@ -31,6 +31,10 @@ export function parseScene(buffer) {
   if (header.lattice) {
     const [n0, n1] = header.lattice.shape;
     if (n0 * n1 !== header.nodes) throw new Error("scene sizes disagree: nodes and lattice shape");
+  } else if (header.embedded) {
+    if (arrays.mode_index?.length !== 3 * header.modes) {
+      throw new Error("scene sizes disagree: mode_index and modes (embedded: 3 per mode)");
+    }
   } else if (arrays.shapes?.length !== header.nodes * header.modes) {
     throw new Error("scene sizes disagree: shapes, nodes and modes");
   }
@@ -169,6 +173,63 @@ export class ShapeSuperposition {
 
   shapesAt(node) {
     return Float64Array.from(this.scene.shapes.subarray(node * this.p, node * this.p + this.count));
+  }
+}
+
+// Modes of a volume lattice evaluated at any point of its box (embedded modes):
+// mode m at box coordinate s_a (node i at s = i + 1/2) is
+// prod_a s_am cos(pi / (2 n_a) * (A_am (s_a - 1/2) + B_am)), the integer-phase form of
+// axisTerms with a continuous index. Nothing of size N x p is stored.
+export class EmbeddedSuperposition {
+  constructor(scene) {
+    this.scene = scene;
+    const e = scene.header.embedded;
+    this.n = scene.header.nodes;
+    this.p = scene.header.modes;
+    this.shape = e.shape;
+    this.origin = e.origin;
+    this.size = e.size;
+    this.massScale = 1 / Math.sqrt(e.mass ?? 1);
+    this.terms = new Float64Array(9 * this.p); // per mode, per axis: A, B, s
+    for (let m = 0; m < this.p; m++) {
+      for (let a = 0; a < 3; a++) {
+        const [A, B, s] = axisTerms(e.shape[a], scene.mode_index[3 * m + a], e.closed[a]);
+        this.terms.set([A, B, a === 0 ? s * this.massScale : s], 9 * m + 3 * a);
+      }
+    }
+    this.setModes(this.p);
+  }
+
+  setModes(count) {
+    this.count = Math.max(1, Math.min(this.p, count | 0));
+    this.groups = [];
+  }
+
+  // the mode values at one node (vertex), (count,)
+  shapesAt(node) {
+    const ref = this.scene.reference, t = this.terms;
+    const s = [0, 1, 2].map((a) => ((ref[3 * node + a] - this.origin[a]) / this.size[a]) * this.shape[a] - 0.5);
+    const out = new Float64Array(this.count);
+    for (let m = 0; m < this.count; m++) {
+      let v = 1;
+      for (let a = 0; a < 3; a++) {
+        const k = 9 * m + 3 * a;
+        v *= t[k + 2] * Math.cos((Math.PI / (2 * this.shape[a])) * (t[k] * s[a] + t[k + 1]));
+      }
+      out[m] = v;
+    }
+    return out;
+  }
+
+  displacementAt(q, nodes) {
+    const out = new Float64Array(3 * nodes.length);
+    nodes.forEach((node, r) => {
+      const v = this.shapesAt(node);
+      for (let m = 0; m < this.count; m++) {
+        for (let c = 0; c < 3; c++) out[3 * r + c] += v[m] * q[3 * m + c];
+      }
+    });
+    return out;
   }
 }
 

@@ -171,6 +171,36 @@ test("a mesh with uploaded shapes: the GPU pass equals the CPU sum", async () =>
   assert.ok(worst < 1e-4 * scale, `GPU vs CPU: ${worst} of ${scale}`);
 });
 
+test("embedded modes: the shader's evaluation equals the CPU's and Python's", async () => {
+  execFileSync(cli, ["view", `${here}fixtures/embedded.mmscene`, "--html", `${artifacts}/embedded.html`]);
+  const other = await browser.newPage({ viewport: { width: 1000, height: 520 } });
+  const problems = [];
+  other.on("pageerror", (e) => problems.push(String(e)));
+  other.on("console", (m) => { if (m.type() === "error") problems.push(m.text()); });
+  await other.goto(`file://${artifacts}/embedded.html`);
+  await other.waitForFunction(() => window.modalViewer?.state.frames > 3, null, { timeout: 30000 });
+  // the last recorded frame: Python wrote its displacement in the check buffer
+  const [gpu, cpu, check] = await other.evaluate(() => {
+    const v = window.modalViewer;
+    v.setTime(0.4);
+    return [v.gpuDisplacement(), v.displacementAt([...Array(v.header.nodes).keys()]), v.check()];
+  });
+  let worst = 0, worstPython = 0, scale = 0;
+  for (let i = 0; i < cpu.length; i++) {
+    worst = Math.max(worst, Math.abs(gpu[i] - cpu[i]));
+    worstPython = Math.max(worstPython, Math.abs(gpu[i] - check[i]));
+    scale = Math.max(scale, Math.abs(cpu[i]));
+  }
+  await other.locator("#view").screenshot({ path: `${artifacts}/embedded.png` });
+  await other.close();
+  assert.deepEqual(problems, []);
+  assert.ok(scale > 0.1, "the embedded fixture moves at its last frame");
+  // three float32 cosines a mode in the shader (software GL here): measured
+  // 1.5e-4 of the largest displacement; the CPU sum agrees with Python to 1e-7
+  assert.ok(worst < 1e-3 * scale, `GPU vs CPU: ${worst} of ${scale}`);
+  assert.ok(worstPython < 1e-3 * scale, `GPU vs Python: ${worstPython} of ${scale}`);
+});
+
 test("the served viewer (modalmotion view, 127.0.0.1) loads its scene", async () => {
   const { spawn } = await import("node:child_process");
   const server = spawn(cli, ["view", `${here}fixtures/tiny.mmscene`, "--seconds", "30"]);

@@ -3,7 +3,7 @@
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { test } from "node:test";
-import { Oscillators, ShapeSuperposition, Superposition, axisTerms, axisValue, parseScene, recordedAt } from "../src/modal.js";
+import { EmbeddedSuperposition, Oscillators, ShapeSuperposition, Superposition, axisTerms, axisValue, parseScene, recordedAt } from "../src/modal.js";
 
 const buffer = readFileSync(new URL("./fixtures/tiny.mmscene", import.meta.url));
 const raw = buffer.buffer.slice(buffer.byteOffset, buffer.byteOffset + buffer.byteLength);
@@ -104,6 +104,24 @@ test("uploaded mode shapes (a mesh scene) reproduce Python's Phi q", () => {
   const sup = new ShapeSuperposition(s);
   const last = s.amplitudes.subarray(3 * 30, 4 * 30);
   const u = sup.displacementAt(last, [...Array(60).keys()]);
+  let worst = 0, scale = 0;
+  for (let i = 0; i < u.length; i++) {
+    worst = Math.max(worst, Math.abs(u[i] - s.check[i]));
+    scale = Math.max(scale, Math.abs(s.check[i]));
+  }
+  assert.ok(scale > 0.1 && worst < 1e-4 * scale, `max error ${worst} of ${scale}`);
+});
+
+test("embedded modes (a mesh in a volume lattice's box) reproduce Python's Phi q", () => {
+  const file = readFileSync(new URL("./fixtures/embedded.mmscene", import.meta.url));
+  const s = parseScene(file.buffer.slice(file.byteOffset, file.byteOffset + file.byteLength));
+  assert.equal(s.header.kind, "embedded");
+  assert.equal(s.shapes, undefined);  // nothing of size N x p in the file
+  assert.equal(s.mode_index.length, 3 * 18);
+  const sup = new EmbeddedSuperposition(s);
+  const P = s.header.modes, T = s.header.frames;
+  const last = s.amplitudes.subarray(3 * P * (T - 1), 3 * P * T);
+  const u = sup.displacementAt(last, [...Array(s.header.nodes).keys()]);
   let worst = 0, scale = 0;
   for (let i = 0; i < u.length; i++) {
     worst = Math.max(worst, Math.abs(u[i] - s.check[i]));

@@ -5,8 +5,9 @@ lowest modes, evaluated at every vertex (:class:`~modalmotion.core.EmbeddedModes
 deform it. Written into DIR: ``NAME_push.glb`` (a push ringing down),
 ``NAME_cycle.glb`` (a looping modal "expression"), ``NAME_push.gif`` /
 ``.mp4`` (shaded renderings), ``NAME.mmscene`` and ``NAME.html`` (the
-viewer, when the mode shapes fit its budget) and ``NAME.json`` (the
-figures).
+viewer: an embedded scene, the modes evaluated in the shader from the
+lattice's wave numbers and each vertex's position, nothing of size ``N x p``
+in the file) and ``NAME.json`` (the figures).
 """
 
 from __future__ import annotations
@@ -26,9 +27,7 @@ from modalmotion.core import EmbeddedModes
 from modalmotion.errors import InputError
 from modalmotion.io.atomic import refuse_overwrite, save_bytes, save_json
 
-__all__ = ["MeshMedia", "register", "write_mesh_media"]
-
-_SCENE_BYTES = 96 * 2**20  # uploaded mode shapes (float32 N x p) the viewer takes
+__all__ = ["MeshMedia", "mesh_scene", "register", "write_mesh_media"]
 
 
 class MeshMedia:
@@ -104,7 +103,7 @@ def write_mesh_media(
     from modalmotion.io.gltf import save_glb
     from modalmotion.io.render import render_images, save_gif, save_mp4
     from modalmotion.viewer.page import write_html
-    from modalmotion.viewer.scene import Scene, encode_scene
+    from modalmotion.viewer.scene import encode_scene
 
     x = np.asarray(points, dtype=np.float64)
     f = np.asarray(faces, dtype=np.int64)
@@ -178,45 +177,62 @@ def write_mesh_media(
         save_glb(out / f"{name}_cycle.glb", cycle, f, times[keep], name=f"{name}_cycle")
         written.append(out / f"{name}_cycle.glb")
         bar.advance(task)
-        if not options.scene:
-            figures["scene"] = False
-        elif 4 * len(x) * emb.n_modes <= _SCENE_BYTES:
+        if options.scene:
             first = next(iter(where))
-            q = push_amplitudes(
-                emb,
-                x[where[first]],
-                -normals[where[first]],
-                times,
-                peak_mm=peak,
-                points=x,
-                period=period,
-            )
-            scene = Scene.from_shapes(
-                emb.evaluate(x),
-                np.asarray(emb.omega2) * _rate_squared(emb, period),
-                x,
-                f,
-                times,
-                q,
+            scene = mesh_scene(
+                emb, x, f, times, normals, where[first], peak=peak, period=period,
                 title=f"{name}: {len(x):,} vertices in the modes of a "
                 f"{'x'.join(map(str, emb.lattice.shape))} lattice",
-            )
+            )  # fmt: skip
             data = encode_scene(scene)
             save_bytes(out / f"{name}.mmscene", data)
             write_html(out / f"{name}.html", data, scene.title)
             written += [out / f"{name}.mmscene", out / f"{name}.html"]
-            figures["scene"] = True
-        else:
-            figures["scene"] = False
-            console.print(
-                f"note: {len(x):,} vertices x {emb.n_modes} modes exceed the viewer's "
-                "uploaded-shapes budget; no .mmscene (use the .glb files)"
-            )
+        figures["scene"] = options.scene
         bar.advance(task)
     save_json(out / f"{name}.json", figures)
     written.append(out / f"{name}.json")
     figures["written"] = [str(p) for p in written]
     return figures
+
+
+def mesh_scene(
+    emb: EmbeddedModes,
+    points: Any,
+    faces: Any,
+    times: Any,
+    normals: Any,
+    vertex: int,
+    *,
+    peak: float,
+    period: float,
+    title: str,
+) -> Any:
+    """A viewer scene of a mesh pushed at ``vertex``, its modes evaluated in the page.
+
+    An embedded scene: the lattice's wave numbers and box, nothing of size
+    ``N x p``; the in-page oscillators get the push's frequencies.
+    """
+    from modalmotion.viewer.scene import Scene
+
+    q = push_amplitudes(
+        emb,
+        points[vertex],
+        -normals[vertex],
+        times,
+        peak_mm=peak,
+        points=points,
+        period=period,
+    )
+    return Scene.from_embedded(
+        emb,
+        points,
+        faces,
+        times,
+        q,
+        omega2=np.asarray(emb.omega2) * _rate_squared(emb, period),
+        title=title,
+    )
 
 
 def _keys(count: int, keyframes: int) -> Any:

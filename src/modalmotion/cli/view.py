@@ -24,8 +24,12 @@ __all__ = ["register", "scene_bytes"]
 
 
 def scene_bytes(result: str, n_modes: int) -> tuple[bytes, str]:
-    """The scene file's bytes for RESULT (a .mmscene file or a track folder)."""
+    """The scene file's bytes for RESULT (a .mmscene file, a track folder or a mesh)."""
+    from modalmotion.io.mesh_input import MESH_SUFFIXES
+
     path = Path(result)
+    if path.suffix.lower() in MESH_SUFFIXES:
+        return _mesh_scene_bytes(path, n_modes)
     if path.is_dir():
         track = path / "track.npz"
         if not track.is_file():
@@ -55,6 +59,34 @@ def scene_bytes(result: str, n_modes: int) -> tuple[bytes, str]:
         return encode_scene(scene), scene.title
     scene = read_scene(path)  # validates
     return path.read_bytes(), scene.title or path.stem
+
+
+def _mesh_scene_bytes(path: Path, n_modes: int) -> tuple[bytes, str]:
+    """A mesh file as an embedded scene: pushed where it faces the camera."""
+    from modalmotion.cli.mesh import _normals, facing_vertex, mesh_scene
+    from modalmotion.core import EmbeddedModes
+    from modalmotion.io.mesh_input import load_mesh
+
+    mesh = load_mesh(path)
+    x, f = mesh.points, mesh.faces
+    emb = EmbeddedModes.around(x, min(n_modes, 100), nodes=16)
+    eye = (0.4, -1.0, 0.5)
+    view = (
+        float(np.degrees(np.arcsin(eye[2] / np.linalg.norm(eye)))),
+        float(np.degrees(np.arctan2(eye[1], eye[0]))),
+    )
+    scene = mesh_scene(
+        emb,
+        x,
+        f,
+        np.linspace(0.0, 3.0, 36),
+        _normals(x, f),
+        facing_vertex(x, f, view),
+        peak=0.04 * float(np.ptp(x, axis=0).max()),
+        period=1.2,
+        title=f"{path.name}: {len(x):,} vertices, embedded modes",
+    )
+    return encode_scene(scene), scene.title
 
 
 def screenshot(data: bytes, title: str, target: Path, *, browser: str) -> Path:
@@ -130,7 +162,12 @@ def register(sub: Any) -> None:
         description="Serve the viewer on 127.0.0.1 (a free port, URL printed), or "
         "write one self-contained HTML file with --html.",
     )
-    p.add_argument("result", metavar="RESULT", help="a .mmscene file or a track folder")
+    p.add_argument(
+        "result",
+        metavar="RESULT",
+        help="a .mmscene file, a track folder, or a mesh file (STL, OBJ, PLY, OFF, "
+        "VTK, VTU, VTP, glTF; animated by embedded modes)",
+    )
     p.add_argument("--html", metavar="OUT", help="write a self-contained page instead")
     p.add_argument("--port", type=int, default=0, help="port (default: a free one)")
     p.add_argument(
@@ -142,7 +179,7 @@ def register(sub: Any) -> None:
         help="browser for --screenshot (default chromium)",
     )
     p.add_argument(
-        "--modes", type=int, default=60, help="modes of a track (default 60)"
+        "--modes", type=int, default=60, help="modes of a track or a mesh (default 60)"
     )
     p.add_argument(
         "--seconds", type=float, help=argparse.SUPPRESS

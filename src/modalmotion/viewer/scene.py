@@ -25,6 +25,13 @@ mode indices ``k`` of :mod:`modalmotion.core.modes`), ``omega2 (p,)`` float32
 displacement ``Phi q`` of the last frame computed in Python, against which a
 reader verifies its own evaluation of the mode shapes.
 
+An embedded scene (``"kind": "embedded"``: a mesh in the box of a volume
+lattice) has ``"embedded": {"shape": [n0, n1, n2], "closed", "stiffness",
+"mass", "origin": [mm], "size": [mm]}`` instead of ``"lattice"`` and a
+``mode_index (p, 3)``; the viewer evaluates mode ``m`` at each vertex's box
+coordinates ``s_a = n_a (x_a - o_a) / L_a`` with the closed form below and
+``i_a = s_a - 1/2`` (:mod:`modalmotion.core.embedded`).
+
 The viewer never stores the ``N x p`` basis: mode ``m`` at node
 ``(i_0, i_1)`` is ``prod_a s_a cos(pi / (2 n_a) * ((A_a i_a + B_a) mod 4 n_a))``
 with, for an open axis, ``A = 2k``, ``B = k``, ``s = sqrt((1 if k == 0 else 2) / n)``,
@@ -47,7 +54,7 @@ from typing import Any
 import numpy as np
 
 from modalmotion._typing import FloatArray
-from modalmotion.core import Lattice, ModeSet
+from modalmotion.core import EmbeddedModes, Lattice, ModeSet
 from modalmotion.errors import InputError
 from modalmotion.io.atomic import save_bytes
 
@@ -104,6 +111,54 @@ class Scene:
     eye: tuple[float, float, float] = (0.4, -1.0, 0.5)
     color_scale: float = 0.0
     shapes: FloatArray | None = None
+    embedded: EmbeddedModes | None = None
+
+    @classmethod
+    def from_embedded(
+        cls,
+        modes: EmbeddedModes,
+        reference: Any,
+        faces: Any,
+        times: Any,
+        amplitudes: Any,
+        *,
+        omega2: Any = None,
+        title: str = "",
+        damping_ratio: float = 0.05,
+        n_sliders: int = 8,
+        eye: tuple[float, float, float] = (0.4, -1.0, 0.5),
+    ) -> Scene:
+        """A scene of any mesh deformed by embedded modes, evaluated by the viewer.
+
+        Nothing of size ``N x p`` goes in the file: the viewer evaluates the
+        modes at each vertex from the lattice's wave numbers and its box.
+        ``omega2`` (default the lattice's) sets the in-page oscillators.
+        """
+        x0 = np.asarray(reference, dtype=np.float64)
+        q = np.asarray(amplitudes, dtype=np.float64)
+        t = np.asarray(times, dtype=np.float64)
+        p = modes.n_modes
+        if x0.ndim != 2 or x0.shape[1] != 3:
+            raise InputError(f"reference of shape {x0.shape} must be (N, 3)")
+        _check_amplitudes(q, t, p)
+        w2 = np.asarray(modes.omega2 if omega2 is None else omega2, dtype=np.float64)
+        if w2.shape != (p,):
+            raise InputError(f"omega2 of shape {w2.shape} must be ({p},)")
+        return cls(
+            lattice=None,
+            reference=x0,
+            faces=np.asarray(faces),
+            mode_index=np.asarray(modes.wavenumbers),
+            omega2=w2,
+            times=t,
+            amplitudes=q,
+            title=title,
+            damping_ratio=float(damping_ratio),
+            dominant=_dominant(q, n_sliders),
+            eye=(float(eye[0]), float(eye[1]), float(eye[2])),
+            color_scale=_peak(lambda qt: modes.reconstruct(x0, qt), q),
+            embedded=modes,
+        )
 
     @classmethod
     def from_shapes(
@@ -221,6 +276,8 @@ class Scene:
 
     def mode_shapes(self) -> FloatArray:
         """The ``(N, p)`` mode matrix (small lattices: it is ``N p`` numbers)."""
+        if self.embedded is not None:
+            return self.embedded.evaluate(self.reference)
         if self.shapes is not None:
             return self.shapes
         x, y = self.axis_factors()
@@ -228,6 +285,8 @@ class Scene:
 
     def displacement(self, q: Any) -> FloatArray:
         """``Phi q`` ``(N, 3)`` for amplitudes ``q (p, 3)``, axis by axis (no basis)."""
+        if self.embedded is not None:
+            return self.embedded.reconstruct(self.reference, q)
         if self.shapes is not None:
             return np.asarray(self.shapes @ np.asarray(q, dtype=np.float64))
         x, y = self.axis_factors()
@@ -298,6 +357,7 @@ def encode_scene(scene: Scene) -> bytes:
         arrays["mode_index"] = np.asarray(scene.mode_index).astype("<i4")
     else:
         arrays["shapes"] = scene.shapes.astype("<f4")
+    emb = scene.embedded
     body = bytearray()
     table: dict[str, Any] = {}
     for name, arr in arrays.items():
@@ -316,7 +376,7 @@ def encode_scene(scene: Scene) -> bytes:
         "version": VERSION,
         "units": "mm",
         "title": scene.title,
-        "kind": "lattice" if lat is not None else "mesh",
+        "kind": "lattice" if lat is not None else "embedded" if emb else "mesh",
         "lattice": None
         if lat is None
         else {
@@ -324,6 +384,16 @@ def encode_scene(scene: Scene) -> bytes:
             "closed": list(lat.closed),
             "stiffness": list(lat.stiffness),
             "mass": lat.mass,
+        },
+        "embedded": None
+        if emb is None
+        else {
+            "shape": list(emb.lattice.shape),
+            "closed": list(emb.lattice.closed),
+            "stiffness": list(emb.lattice.stiffness),
+            "mass": emb.lattice.mass,
+            "origin": [float(v) for v in emb.origin],
+            "size": [float(v) for v in emb.size],
         },
         "nodes": scene.n_nodes,
         "modes": len(scene.omega2),
@@ -382,9 +452,16 @@ def read_scene(path: str | os.PathLike[str]) -> Scene:
         )
     )
     n, pm, t = header["nodes"], header["modes"], header["frames"]
+    emb_spec = header.get("embedded")
+    if lattice is not None:
+        basis: dict[str, tuple[int, ...]] = {"mode_index": (pm, 2)}
+    elif emb_spec is not None:
+        basis = {"mode_index": (pm, 3)}
+    else:
+        basis = {"shapes": (n, pm)}
     expected = {
         "reference": (n, 3),
-        **({"mode_index": (pm, 2)} if lattice is not None else {"shapes": (n, pm)}),
+        **basis,
         "omega2": (pm,),
         "times": (t,),
         "amplitudes": (t, pm, 3),
@@ -400,11 +477,27 @@ def read_scene(path: str | os.PathLike[str]) -> Scene:
         raise InputError(
             f"scene {str(p)!r}: {n} nodes for a lattice of {lattice.n_nodes}"
         )
+    embedded = None
+    if emb_spec is not None:
+        emb_lattice = Lattice(
+            tuple(emb_spec["shape"]),
+            closed=tuple(emb_spec["closed"]),
+            stiffness=emb_spec["stiffness"],
+            mass=emb_spec["mass"],
+        )
+        index = arrays["mode_index"].astype(np.int64)
+        if index.min(initial=0) < 0 or np.any(index >= np.array(emb_lattice.shape)):
+            raise InputError(f"scene {str(p)!r}: mode indices outside the lattice")
+        embedded = EmbeddedModes(
+            _modes_of(emb_lattice, index), emb_spec["origin"], emb_spec["size"]
+        )
     return Scene(
         lattice=lattice,
         reference=arrays["reference"].astype(np.float64),
         faces=arrays["faces"].astype(np.int64),
-        mode_index=None if lattice is None else arrays["mode_index"].astype(np.int64),
+        mode_index=None
+        if lattice is None and embedded is None
+        else arrays["mode_index"].astype(np.int64),
         omega2=arrays["omega2"].astype(np.float64),
         times=arrays["times"].astype(np.float64),
         amplitudes=arrays["amplitudes"].astype(np.float64),
@@ -413,7 +506,32 @@ def read_scene(path: str | os.PathLike[str]) -> Scene:
         dominant=tuple(int(i) for i in header.get("dominant", [])),
         eye=tuple(float(v) for v in header.get("eye", (0.4, -1.0, 0.5))),  # type: ignore[arg-type]
         color_scale=float(header.get("color_scale", 0.0)),
-        shapes=arrays["shapes"].astype(np.float64) if lattice is None else None,
+        shapes=arrays["shapes"].astype(np.float64)
+        if lattice is None and embedded is None
+        else None,
+        embedded=embedded,
+    )
+
+
+def _modes_of(lattice: Lattice, index: Any) -> ModeSet:
+    """The ModeSet of given per-axis mode indices ``(p, d)`` of a lattice."""
+    from modalmotion.core.modes import axis_omega2
+
+    w2 = np.zeros(len(index))
+    for a, n in enumerate(lattice.shape):
+        per_axis = axis_omega2(
+            n,
+            closed=lattice.closed[a],
+            stiffness=lattice.stiffness[a],
+            mass=lattice.mass,
+        )
+        w2 += per_axis[index[:, a]]
+    return ModeSet(
+        omega2=w2,
+        wavenumbers=np.asarray(index, dtype=np.int64),
+        multiplicity=np.ones(len(index), dtype=np.int64),
+        cuts_cluster=False,
+        lattice=lattice,
     )
 
 
