@@ -55,7 +55,9 @@ for (const p of counts) {
 }
 const header = await page.evaluate(() => window.modalViewer.header);
 await browser.close();
-console.log(`| head ${header.lattice.shape.join("x")} (${header.nodes} nodes) | superposition | modal update ms (in page) | animated fps | static fps | animated / static |`);
+const what = header.lattice ? `lattice ${header.lattice.shape.join("x")}`
+  : header.embedded ? `embedded in ${header.embedded.shape.join("x")}` : "mesh";
+console.log(`| ${what} (${header.nodes} nodes) | superposition | modal update ms (in page) | animated fps | static fps | animated / static |`);
 console.log("|---|---|---:|---:|---:|---:|");
 for (const r of rows) {
   const how = r.mode === "grid" ? "grid pass (default)" : "in the vertex shader";

@@ -89,37 +89,47 @@ void main() {
   outValue = vec4(u, 0.0);
 }`;
 
-// a mesh in the box of a volume lattice (embedded modes): node k's reference
-// position from a texture, its box coordinates, and the modes evaluated here
-// from their wave numbers: (A, B, s) per mode and axis in a (p x 3) texture
+// a mesh in the box of a volume lattice (embedded modes): the modes evaluated
+// here from their wave numbers. Per axis one base angle of the vertex's box
+// coordinate s (open: pi s / n; closed: 2 pi (s - 1/2) / n), whose cosine and
+// sine are computed once in JS (the reference does not move); its harmonics by
+// angle addition; each mode a product of three looked-up factors. No
+// trigonometry per frame, nothing of size N x p.
 const EMBEDDED_FRAGMENT = `
 precision highp float;
 precision highp sampler2D;
-uniform sampler2D uRef;      // (width x rows) RGBA32F: reference positions, mm
-uniform sampler2D uTerms3;   // (p x 3) RGBA32F: A, B, s of each mode on each axis
+uniform sampler2D uCos;      // (width x rows) RGBA32F: cos of each axis's base angle
+uniform sampler2D uSin;      // (width x rows) RGBA32F: its sine (both computed once, in JS)
+uniform sampler2D uModes;    // (p x 2) RGBA32F: harmonic of each axis + scale; sine flags
 uniform sampler2D uQ;
 uniform int uCount;
 uniform int uNodes;
 uniform int uWidth;
-uniform vec3 uOrigin;
-uniform vec3 uSize;
-uniform vec3 uShape;
+uniform ivec3 uHarmonics;    // the highest harmonic used on each axis (< 24)
 out vec4 outValue;
+const int H = 24;
 void main() {
   ivec2 at = ivec2(gl_FragCoord.xy);
   vec3 u = vec3(0.0);
   if (at.y * uWidth + at.x < uNodes) {
-    vec3 s = (texelFetch(uRef, at, 0).xyz - uOrigin) / uSize * uShape - 0.5;
-    vec3 quarter = 3.14159265358979 / (2.0 * uShape);
+    vec3 c1 = texelFetch(uCos, at, 0).xyz, s1 = texelFetch(uSin, at, 0).xyz;
+    float cx[H], sx[H], cy[H], sy[H], cz[H], sz[H];
+    cx[0] = 1.0; sx[0] = 0.0; cy[0] = 1.0; sy[0] = 0.0; cz[0] = 1.0; sz[0] = 0.0;
+    for (int m = 1; m <= uHarmonics.x; m++) {
+      cx[m] = cx[m - 1] * c1.x - sx[m - 1] * s1.x; sx[m] = sx[m - 1] * c1.x + cx[m - 1] * s1.x;
+    }
+    for (int m = 1; m <= uHarmonics.y; m++) {
+      cy[m] = cy[m - 1] * c1.y - sy[m - 1] * s1.y; sy[m] = sy[m - 1] * c1.y + cy[m - 1] * s1.y;
+    }
+    for (int m = 1; m <= uHarmonics.z; m++) {
+      cz[m] = cz[m - 1] * c1.z - sz[m - 1] * s1.z; sz[m] = sz[m - 1] * c1.z + cz[m - 1] * s1.z;
+    }
     for (int m = 0; m < uCount; m++) {
-      vec4 t0 = texelFetch(uTerms3, ivec2(m, 0), 0);
-      vec4 t1 = texelFetch(uTerms3, ivec2(m, 1), 0);
-      vec4 t2 = texelFetch(uTerms3, ivec2(m, 2), 0);
-      // phases folded into one period around 0 (4 n quarter-steps) before the cosine
-      vec3 phase = mod(vec3(t0.x * s.x + t0.y, t1.x * s.y + t1.y, t2.x * s.z + t2.y)
-                       + 2.0 * uShape, 4.0 * uShape) - 2.0 * uShape;  // in [-2n, 2n): |angle| <= pi
-      vec3 c = cos(quarter * phase);
-      float v = t0.z * c.x * t1.z * c.y * t2.z * c.z;
+      vec4 h = texelFetch(uModes, ivec2(m, 0), 0);
+      vec4 f = texelFetch(uModes, ivec2(m, 1), 0);
+      ivec3 k = ivec3(h.xyz + 0.5);
+      float v = h.w * (f.x > 0.5 ? sx[k.x] : cx[k.x]) * (f.y > 0.5 ? sy[k.y] : cy[k.y])
+                    * (f.z > 0.5 ? sz[k.z] : cz[k.z]);
       u += v * texelFetch(uQ, ivec2(m, 0), 0).xyz;
     }
   }
@@ -226,20 +236,42 @@ export async function start(source, options = {}) {
   })));
   const qData = new Float32Array(4 * P);
   if (embeddedMode) {
-    // reference positions, one texel per node, and the modes' (A, B, s) terms
-    const ref = new Float32Array(4 * width * rows);
-    for (let k = 0; k < N; k++) ref.set(scene.reference.subarray(3 * k, 3 * k + 3), 4 * k);
-    const terms = new Float32Array(4 * P * 3);
-    for (let m = 0; m < P; m++) {
-      for (let a = 0; a < 3; a++) terms.set(sup.terms.subarray(9 * m + 3 * a, 9 * m + 3 * a + 3), 4 * (a * P + m));
-    }
+    // each vertex's base angles (cos, sin), one texel per node
     const e = header.embedded;
+    const cosines = new Float32Array(4 * width * rows), sines = new Float32Array(4 * width * rows);
+    for (let k = 0; k < N; k++) {
+      for (let a = 0; a < 3; a++) {
+        const sa = ((scene.reference[3 * k + a] - e.origin[a]) / e.size[a]) * e.shape[a];
+        const beta = e.closed[a] ? (2 * Math.PI * (sa - 0.5)) / e.shape[a] : (Math.PI * sa) / e.shape[a];
+        cosines[4 * k + a] = Math.cos(beta);
+        sines[4 * k + a] = Math.sin(beta);
+      }
+    }
+    // per mode: the harmonic on each axis (open: k; closed: j = (k + 1) / 2), the
+    // product of the three scales, and which axes take the sine
+    const modes = new Float32Array(4 * P * 2);
+    const top = [0, 0, 0];
+    for (let m = 0; m < P; m++) {
+      let scale = 1;
+      for (let a = 0; a < 3; a++) {
+        const k = scene.mode_index[3 * m + a], n = e.shape[a];
+        const closed = e.closed[a];
+        const h = closed ? Math.floor((k + 1) / 2) : k;
+        const sine = closed && k % 2 === 0 && k > 0 && !(n % 2 === 0 && k === n - 1);
+        scale *= sup.terms[9 * m + 3 * a + 2];
+        modes[4 * m + a] = h;
+        modes[4 * (P + m) + a] = sine ? 1 : 0;
+        top[a] = Math.max(top[a], h);
+      }
+      modes[4 * m + 3] = scale;
+    }
+    if (Math.max(...top) >= 24) throw new Error(`embedded modes up to harmonic ${Math.max(...top)}; the viewer takes < 24`);
     Object.assign(uniforms, {
-      uRef: { value: makeTexture(ref, width, rows) }, uTerms3: { value: makeTexture(terms, P, 3) },
+      uCos: { value: makeTexture(cosines, width, rows) }, uSin: { value: makeTexture(sines, width, rows) },
+      uModes: { value: makeTexture(modes, P, 2) },
       uQ: { value: makeTexture(qData, P, 1) }, uCount: { value: P }, uRows: { value: rows },
       uNodes: { value: N }, uWidth: { value: width },
-      uOrigin: { value: new THREE.Vector3(...e.origin) }, uSize: { value: new THREE.Vector3(...e.size) },
-      uShape: { value: new THREE.Vector3(...e.shape) },
+      uHarmonics: { value: new Int32Array(top) },
     });
   } else if (meshMode) {
     // shapes (N x p, node-major) into a (width x rows*p) single-channel texture

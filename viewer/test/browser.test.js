@@ -195,10 +195,10 @@ test("embedded modes: the shader's evaluation equals the CPU's and Python's", as
   await other.close();
   assert.deepEqual(problems, []);
   assert.ok(scale > 0.1, "the embedded fixture moves at its last frame");
-  // three float32 cosines a mode in the shader (software GL here): measured
-  // 1.5e-4 of the largest displacement; the CPU sum agrees with Python to 1e-7
-  assert.ok(worst < 1e-3 * scale, `GPU vs CPU: ${worst} of ${scale}`);
-  assert.ok(worstPython < 1e-3 * scale, `GPU vs Python: ${worstPython} of ${scale}`);
+  // float32 throughout (the base angles' cos / sin from JS; software GL's own
+  // cos is good to about 1e-4 only): measured 2.5e-7 of 1.98 mm
+  assert.ok(worst < 1e-5 * scale, `GPU vs CPU: ${worst} of ${scale}`);
+  assert.ok(worstPython < 1e-5 * scale, `GPU vs Python: ${worstPython} of ${scale}`);
 });
 
 test("the served viewer (modalmotion view, 127.0.0.1) loads its scene", async () => {

@@ -322,7 +322,7 @@ def _whole_head(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
         shutil.rmtree(folder)  # the demo's own output of an earlier run
     frames = "8" if quick else "16"
     argv = ["head", str(mr_head_path()), "--out", str(folder), "--pushes", "nose",
-            "--frames", frames, "--size", "384x384", "--no-scene"]  # fmt: skip
+            "--frames", frames, "--size", "384x384"]  # fmt: skip
     r = subprocess.run(
         [sys.executable, "-m", "modalmotion.cli", *argv],
         capture_output=True,
@@ -333,7 +333,11 @@ def _whole_head(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
         last = (r.stderr.strip() or r.stdout.strip()).splitlines()[-1:]
         raise InputError(f"demo head: 'modalmotion head' failed: {last}")
     figures = json.loads((folder / "head.json").read_text("utf-8"))
-    files += ["head_whole/head_nose.gif", "head_whole/head_nose.mp4"]
+    files += [
+        "head_whole/head_nose.gif",
+        "head_whole/head_nose.mp4",
+        "head_whole/head.html",
+    ]
     return {
         "vertices": figures["vertices"],
         "faces": figures["faces"],

@@ -280,7 +280,11 @@ view.</figcaption></figure>
     )
     viewers = "".join(
         f'<h2>{title}</h2><iframe src="{name}" width="960" height="520"></iframe>'
-        for name, title in (("heart.html", "Heart"), ("head.html", "MR head"))
+        for name, title in (
+            ("heart.html", "Heart"),
+            ("head.html", "MR head: the face lattice"),
+            ("head_whole/head.html", "MR head, whole: embedded modes in the shader"),
+        )
         if name in summary.get("files", [])
     )
     text = f"""<!doctype html>
