@@ -47,6 +47,7 @@ class MeshMedia:
         render: tuple[str, ...] | None = None,
         keyframes: int = 12,
         scene: bool = True,
+        eye: tuple[float, float, float] | None = None,
     ) -> None:
         if not 1 <= modes <= 1000:
             raise InputError(f"--modes {modes} is outside 1..1000")
@@ -64,6 +65,7 @@ class MeshMedia:
         self.render = render  # which pushes get a GIF and an MP4 (None: all)
         self.keyframes = max(2, keyframes)  # frames kept in a .glb (it interpolates)
         self.scene = scene
+        self.eye = eye  # the viewer's camera direction (default: from the view)
 
 
 def _normals(x: np.ndarray, f: np.ndarray) -> np.ndarray:
@@ -183,6 +185,7 @@ def write_mesh_media(
                 emb, x, f, times, normals, where[first], peak=peak, period=period,
                 title=f"{name}: {len(x):,} vertices in the modes of a "
                 f"{'x'.join(map(str, emb.lattice.shape))} lattice",
+                eye=options.eye or _eye(options.view),
             )  # fmt: skip
             data = encode_scene(scene)
             save_bytes(out / f"{name}.mmscene", data)
@@ -207,6 +210,7 @@ def mesh_scene(
     peak: float,
     period: float,
     title: str,
+    eye: tuple[float, float, float] = (0.4, -1.0, 0.5),
 ) -> Any:
     """A viewer scene of a mesh pushed at ``vertex``, its modes evaluated in the page.
 
@@ -232,6 +236,17 @@ def mesh_scene(
         q,
         omega2=np.asarray(emb.omega2) * _rate_squared(emb, period),
         title=title,
+        eye=eye,
+    )
+
+
+def _eye(view: tuple[float, float]) -> tuple[float, float, float]:
+    """The camera direction of (elevation, azimuth) degrees, as the renderer's."""
+    el, az = np.deg2rad(view[0]), np.deg2rad(view[1])
+    return (
+        float(np.cos(el) * np.cos(az)),
+        float(np.cos(el) * np.sin(az)),
+        float(np.sin(el)),
     )
 
 
