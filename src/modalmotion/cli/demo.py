@@ -243,6 +243,19 @@ def _echo(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     }
 
 
+def _run_cli(argv: list[str]) -> None:
+    """Run a modalmotion command in a child process (its own progress display)."""
+    r = subprocess.run(
+        [sys.executable, "-m", "modalmotion.cli", *argv],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    if r.returncode != 0:
+        last = (r.stderr.strip() or r.stdout.strip()).splitlines()[-1:]
+        raise InputError(f"demo: 'modalmotion {argv[0]}' failed: {last}")
+
+
 def _cohort(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     """A small phantom cohort tracked by ``batch`` on a local Dask cluster."""
     phantom, batch = out / "cohort_phantom", out / "cohort_batch"
@@ -258,15 +271,7 @@ def _cohort(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     ]  # fmt: skip
     t0 = time.perf_counter()
     for argv in steps:
-        r = subprocess.run(
-            [sys.executable, "-m", "modalmotion.cli", *argv],
-            capture_output=True,
-            text=True,
-            check=False,
-        )
-        if r.returncode != 0:
-            last = (r.stderr.strip() or r.stdout.strip()).splitlines()[-1:]
-            raise InputError(f"demo cohort: 'modalmotion {argv[0]}' failed: {last}")
+        _run_cli(argv)
     seconds = time.perf_counter() - t0
 
     def table(path: Path) -> dict[str, dict[str, str]]:
@@ -323,15 +328,7 @@ def _whole_head(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     frames = "8" if quick else "16"
     argv = ["head", str(mr_head_path()), "--out", str(folder), "--pushes", "nose",
             "--frames", frames, "--size", "384x384"]  # fmt: skip
-    r = subprocess.run(
-        [sys.executable, "-m", "modalmotion.cli", *argv],
-        capture_output=True,
-        text=True,
-        check=False,
-    )
-    if r.returncode != 0:
-        last = (r.stderr.strip() or r.stdout.strip()).splitlines()[-1:]
-        raise InputError(f"demo head: 'modalmotion head' failed: {last}")
+    _run_cli(argv)
     figures = json.loads((folder / "head.json").read_text("utf-8"))
     files += [
         "head_whole/head_nose.gif",

@@ -22,7 +22,12 @@ from typing import Any
 from rich.console import Console
 
 from modalmotion.cli._output import print_summary
-from modalmotion.cli.mesh import MeshMedia, _pair, write_mesh_media
+from modalmotion.cli.mesh import (
+    MeshMedia,
+    _pair,
+    add_animation_options,
+    write_mesh_media,
+)
 from modalmotion.errors import InputError
 from modalmotion.io.atomic import refuse_overwrite
 
@@ -142,20 +147,6 @@ def register(sub: Any) -> None:
         default=1.0,
         help="Gaussian smoothing before the surface, mm (default 1)",
     )
-    p.add_argument("--modes", type=int, default=30, help="modes (default 30)")
-    p.add_argument(
-        "--nodes", type=int, default=16, help="lattice nodes along the longest side"
-    )
-    p.add_argument("--frames", type=int, default=24, help="frames (default 24)")
-    p.add_argument(
-        "--duration", type=float, default=3.0, help="seconds of animation (default 3)"
-    )
-    p.add_argument(
-        "--amplitude",
-        type=float,
-        default=10.0,
-        help="largest displacement, mm (default 10)",
-    )
     p.add_argument(
         "--pushes",
         default="nose,chin,cheek",
@@ -165,11 +156,5 @@ def register(sub: Any) -> None:
     p.add_argument(
         "--no-scene", action="store_true", help="no viewer scene (.mmscene, .html)"
     )
-    p.add_argument("--size", default="480x480", help="GIF/MP4 pixels (default 480x480)")
-    p.add_argument(
-        "--view",
-        default="10,55",
-        help="camera elevation,azimuth, degrees (default 10,55: a three-quarter "
-        "view of the face in RAS+ world)",
-    )
+    add_animation_options(p, frames=24, amplitude=10.0, view="10,55")
     p.set_defaults(run=run_head)

@@ -27,7 +27,13 @@ from modalmotion.core import EmbeddedModes
 from modalmotion.errors import InputError
 from modalmotion.io.atomic import refuse_overwrite, save_bytes, save_json
 
-__all__ = ["MeshMedia", "mesh_scene", "register", "write_mesh_media"]
+__all__ = [
+    "MeshMedia",
+    "add_animation_options",
+    "mesh_scene",
+    "register",
+    "write_mesh_media",
+]
 
 
 class MeshMedia:
@@ -336,6 +342,14 @@ def register(sub: Any) -> None:
     )
     p.add_argument("mesh", metavar="MESH", help="the mesh file")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    add_animation_options(p, frames=36, amplitude=None, view="15,-60")
+    p.set_defaults(run=run_mesh)
+
+
+def add_animation_options(
+    p: Any, *, frames: int, amplitude: float | None, view: str
+) -> None:
+    """The options of an embedded-mode animation (``mesh`` and ``head``)."""
     p.add_argument("--modes", type=int, default=30, help="modes (default 30)")
     p.add_argument(
         "--nodes",
@@ -343,19 +357,22 @@ def register(sub: Any) -> None:
         default=16,
         help="lattice nodes along the longest side of the box (default 16)",
     )
-    p.add_argument("--frames", type=int, default=36, help="frames (default 36)")
+    p.add_argument(
+        "--frames", type=int, default=frames, help=f"frames (default {frames})"
+    )
     p.add_argument(
         "--duration", type=float, default=3.0, help="seconds of animation (default 3)"
     )
     p.add_argument(
         "--amplitude",
         type=float,
-        help="largest displacement, mm (default 4 %% of the mesh's size)",
+        default=amplitude,
+        help="largest displacement, mm (default "
+        + ("4 %% of the mesh's size)" if amplitude is None else f"{amplitude:g})"),
     )
     p.add_argument("--size", default="480x480", help="GIF/MP4 pixels (default 480x480)")
     p.add_argument(
         "--view",
-        default="15,-60",
-        help="camera elevation,azimuth in degrees (default 15,-60)",
+        default=view,
+        help=f"camera elevation,azimuth in degrees (default {view})",
     )
-    p.set_defaults(run=run_mesh)

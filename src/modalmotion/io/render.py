@@ -29,7 +29,7 @@ from modalmotion._typing import FloatArray
 from modalmotion.errors import InputError
 from modalmotion.io.atomic import atomic_path
 
-__all__ = ["render_gif", "render_images", "save_gif", "save_mp4"]
+__all__ = ["render_gif", "render_images", "save_gif", "save_mp4", "vertex_normals"]
 
 
 def render_gif(
@@ -129,7 +129,8 @@ def _camera(elevation: float, azimuth: float) -> FloatArray:
     return np.stack([right, up, toward])
 
 
-def _vertex_normals(x: FloatArray, f: Any) -> FloatArray:
+def vertex_normals(x: FloatArray, f: Any) -> FloatArray:
+    """Unit normals ``(N, 3)`` at the vertices: the sums of their faces' normals."""
     tri = x[f]
     n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
     corners = np.asarray(f).ravel()
@@ -267,7 +268,7 @@ def render_images(
     for t in range(len(x)):
         p2 = (scr[t, :, :2] - centre) * scale + [sw / 2, sh / 2]
         depth = scr[t, :, 2]
-        normals = _vertex_normals(x[t], f)
+        normals = vertex_normals(x[t], f)
         lam = np.clip(normals @ lights.T, 0.0, None)
         back = (normals @ rot[2]) < 0  # seen from behind: light the other side
         lam = np.where(back[:, None], np.clip(-(normals @ lights.T), 0, None), lam)
