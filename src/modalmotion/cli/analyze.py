@@ -37,6 +37,12 @@ def _load_track(folder: Path) -> dict[str, Any]:
         if key not in data:
             raise InputError(f"{str(path)!r} lacks {key!r}; it is not a track file")
     nodes, grid = data["nodes"], tuple(int(v) for v in data["grid"])
+    if len(grid) == 3:
+        raise InputError(
+            f"{str(path)!r} tracks a surface embedded in a volume lattice (--topology "
+            "any or --surface); its modal analysis is not available yet: analyze a "
+            "lattice track (--topology sphere or cylinder)"
+        )
     if (
         len(grid) not in (1, 2)
         or nodes.ndim != 3

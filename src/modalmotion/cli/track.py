@@ -73,7 +73,21 @@ def _start(args: argparse.Namespace, seq: Any, first: np.ndarray) -> tuple[Any, 
             points, seq.affine, n_nodes=grid[0], valve_plane=args.valve_plane
         )
         return start, grid
+    if getattr(args, "surface", None) is not None:
+        from modalmotion.imaging.surface import EmbeddedSurface
+        from modalmotion.io.mesh_input import load_mesh
+
+        if planar:
+            raise InputError("--surface is a 3D mesh; this sequence is 2D")
+        mesh = load_mesh(args.surface)
+        given = EmbeddedSurface.around(mesh.points, mesh.faces)
+        return given, given.shape
     region = _region(args, seq, first)
+    if not planar and args.topology == "any":
+        from modalmotion.imaging.surface import embedded_from_mask
+
+        embedded = embedded_from_mask(region, seq.affine)
+        return embedded, embedded.shape
     if planar or args.topology != "sphere":
         if args.valve_plane:
             raise InputError(
@@ -174,11 +188,15 @@ def run_track(args: argparse.Namespace) -> int:
     """Track a surface through the sequence and write track.npz and summary.json."""
     out = Path(args.out)
     outputs = [out / "track.npz", out / "summary.json", out / "surface.pvd"]
-    inputs = [args.sequence] + [v for v in (args.mask, args.contour) if v]
+    inputs = [args.sequence] + [
+        v for v in (args.mask, args.contour, getattr(args, "surface", None)) if v
+    ]
     refuse_overwrite(outputs, inputs)  # type: ignore[arg-type]
-    if sum(v is not None for v in (args.mask, args.seed, args.contour)) != 1:
+    given = (args.mask, args.seed, args.contour, getattr(args, "surface", None))
+    if sum(v is not None for v in given) != 1:
         raise InputError(
-            "give exactly one of --mask MASK, --contour POINTS.json or --seed x,y,z"
+            "give exactly one of --mask MASK, --contour POINTS.json, --seed x,y,z or "
+            "--surface MESH"
         )
     seq = open_sequence(
         args.sequence, frame_duration=args.frame_duration, pixel_size=args.pixel_size
@@ -215,7 +233,11 @@ def run_track(args: argparse.Namespace) -> int:
         "sequence": str(args.sequence),
         "frames_tracked": len(record.nodes),
         "frames_total": seq.n_frames,
-        "topology": "contour" if record.planar else args.topology,
+        "topology": "contour"
+        if record.planar
+        else "any"
+        if len(grid) == 3
+        else args.topology,
         "grid": list(grid),
         "modes": settings.n_modes,
         "preset": args.preset,
@@ -275,6 +297,14 @@ def add_subject_options(p: Any, *, suppress: bool = False) -> None:
     )
     p.add_argument("--seed", help="a point inside the region, x,y,z in mm", **d)
     p.add_argument(
+        "--surface",
+        metavar="MESH",
+        help="the first frame's shape as a triangle mesh in world mm (STL, OBJ, PLY, "
+        "OFF, VTK, VTU, VTP, glTF), any topology, deformed by the modes of a volume "
+        "lattice on its box",
+        **d,
+    )
+    p.add_argument(
         "--contour",
         metavar="POINTS.json",
         help="the region as a polygon in world mm, for 2D+time images: a JSON list "
@@ -311,9 +341,11 @@ def add_model_options(p: Any, *, suppress: bool = False) -> None:
     )
     p.add_argument(
         "--topology",
-        choices=["cylinder", "sphere"],
+        choices=["cylinder", "sphere", "any"],
         **({} if suppress else {"default": "sphere"}),
-        help="sphere: closed (poles at both ends; default); cylinder: open end",
+        help="sphere: closed (poles at both ends; default); cylinder: open end; "
+        "any: the mask's boundary whatever its topology (both ventricles, holes), "
+        "deformed by the modes of a volume lattice on its box",
         **d,
     )
     p.add_argument(

@@ -229,7 +229,10 @@ def fit_surface(
         w2 = np.asarray(modes.omega2) * (
             k / modes.lattice.stiffness[0] if modes.lattice else 1.0
         )
-        phi = modes.vectors  # (N, p), orthonormal (unit masses)
+        values = getattr(reference, "mode_values", None)
+        # a lattice shape: its own (orthonormal) modes; an embedded surface:
+        # the embedding lattice's modes at its vertices
+        phi = values(modes) if values is not None else modes.vectors  # (N, p)
         shape = (modes.n_modes, 3)
 
         def step(a: FloatArray, b: FloatArray, damping: float, c: FloatArray) -> Any:

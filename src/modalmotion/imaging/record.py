@@ -157,7 +157,11 @@ class TrackRecord:
                 out["per_beat_change_percent"] = [
                     round(b.change_percent, 2) for b in cycle.beats
                 ]
-        if len(x) > 1 and np.ptp(x, axis=0).max() > 0:
+        if (
+            len(x) > 1
+            and np.ptp(x, axis=0).max() > 0
+            and getattr(self.start, "mode_values", None) is None  # a lattice shape
+        ):
             spectrum = motion_spectrum(self.start.lattice, x)
             out["modes_for_95_percent"] = spectrum.modes_for(0.95)
             out["modes_for_99_percent"] = spectrum.modes_for(0.99)

@@ -26,10 +26,12 @@ from modalmotion.errors import InputError
 from modalmotion.imaging._masks import as_region, as_support
 
 __all__ = [
+    "EmbeddedSurface",
     "LatticePatch",
     "LatticeSurface",
     "cylinder_faces",
     "cylinder_from_mask",
+    "embedded_from_mask",
     "plane_faces",
     "plane_from_mask",
     "sphere_from_mask",
@@ -479,3 +481,136 @@ def plane_from_mask(
     depth = np.minimum(depth, far)
     nodes = origins + depth[..., None] * d
     return LatticePatch(nodes=np.ascontiguousarray(nodes.reshape(-1, 3)), grid=(n0, n1))
+
+
+@dataclass(frozen=True, eq=False)
+class EmbeddedSurface:
+    """Any triangle surface deformed by the modes of a volume lattice on its box.
+
+    The shape of any topology (both ventricles together, a surface with
+    holes, several pieces): its vertices are not lattice nodes, they sit in
+    the box of a volume lattice whose analytic modes, evaluated at them
+    (:class:`~modalmotion.core.embedded.EmbeddedModes`), deform it.
+
+    Attributes
+    ----------
+    nodes : ndarray, shape (N, 3)
+        Vertex positions (mm).
+    triangles : ndarray of int, shape (F, 3)
+        Faces, oriented outward.
+    origin, size : ndarray, shape (3,)
+        The embedding box (mm), fixed when the surface is made (copies with
+        other nodes keep it).
+    shape : (int, int, int)
+        The embedding lattice's nodes per axis.
+    support : ndarray, shape (N,), or None
+        Weight of the image forces at each vertex.
+    """
+
+    nodes: FloatArray
+    triangles: IntArray
+    origin: FloatArray
+    size: FloatArray
+    shape: tuple[int, int, int]
+    support: FloatArray | None = None
+
+    def __post_init__(self) -> None:
+        """Check the shapes; make the nodes read-only."""
+        if self.nodes.ndim != 2 or self.nodes.shape[1] != 3 or len(self.nodes) < 4:
+            raise InputError(f"nodes of shape {self.nodes.shape} must be (N >= 4, 3)")
+        t = np.asarray(self.triangles)
+        if t.ndim != 2 or t.shape[1] != 3 or t.min() < 0 or t.max() >= len(self.nodes):
+            raise InputError("triangles must index the nodes, shape (F, 3)")
+        self.nodes.flags.writeable = False
+        object.__setattr__(self, "support", as_support(self.support, len(self.nodes)))
+
+    @classmethod
+    def around(
+        cls, points: Any, triangles: Any, *, nodes: int = 12, margin: float = 0.15
+    ) -> EmbeddedSurface:
+        """A surface embedded in a lattice on its bounding box grown by ``margin``.
+
+        ``nodes`` along the longest edge, the other axes in proportion.
+        """
+        x = np.array(points, dtype=np.float64)
+        lo, hi = x.min(axis=0), x.max(axis=0)
+        extent = np.maximum(hi - lo, 1e-3 * float((hi - lo).max()))
+        origin = lo - margin * extent
+        size = extent * (1 + 2 * margin)
+        top = as_count("nodes", nodes, low=2)
+        shape = tuple(int(max(2, round(top * v / size.max()))) for v in size)
+        return cls(x, np.asarray(triangles, dtype=np.int64), origin, size, shape)  # type: ignore[arg-type]
+
+    @property
+    def lattice(self) -> Lattice:
+        """The embedding volume lattice (open axes)."""
+        return Lattice.volume(*self.shape, closed=(False, False, False))
+
+    def mode_values(self, modes: Any) -> FloatArray:
+        """The modes ``(N, p)`` of the embedding lattice at the vertices."""
+        from modalmotion.core.embedded import EmbeddedModes
+
+        return EmbeddedModes(modes, self.origin, self.size).evaluate(self.nodes)
+
+    def faces(self) -> IntArray:
+        """Triangles ``(F, 3)``."""
+        return np.asarray(self.triangles)
+
+    def normals(self) -> FloatArray:
+        """Unit normals ``(N, 3)`` at the vertices (area-weighted face normals)."""
+        return _vertex_normals(self.nodes, self.faces())
+
+    def with_nodes(self, nodes: Any) -> EmbeddedSurface:
+        """The same surface (and box) with other vertex positions."""
+        x = np.array(nodes, dtype=np.float64)
+        if x.shape != self.nodes.shape:
+            raise InputError(f"nodes {x.shape} must match {self.nodes.shape}")
+        return EmbeddedSurface(
+            x, self.triangles, self.origin, self.size, self.shape, self.support
+        )
+
+    def displaced(self, u: Any) -> EmbeddedSurface:
+        """The surface moved by a displacement ``(N, 3)`` (mm)."""
+        return self.with_nodes(self.nodes + np.asarray(u, dtype=np.float64))
+
+    def volume(self) -> float:
+        """Enclosed volume (mm^3) of the closed pieces (divergence theorem)."""
+        t = self.nodes[self.faces()]
+        return float(
+            abs(np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])).sum() / 6.0)
+        )
+
+
+def embedded_from_mask(
+    mask: Any,
+    affine: Any,
+    *,
+    nodes: int = 12,
+    smoothing: float = 1.0,
+    margin: float = 0.15,
+) -> EmbeddedSurface:
+    """The boundary of a region of any topology, embedded in a volume lattice.
+
+    Marching cubes (scikit-image) of the mask smoothed by ``smoothing``
+    voxels at its 0.5 level: every piece of the region (two ventricles, a
+    region with holes), in world mm, faces outward.
+    """
+    from skimage.measure import marching_cubes
+
+    m = as_region(mask)
+    a = np.asarray(affine, dtype=np.float64)
+    soft = ndi.gaussian_filter(np.pad(m, 2).astype(np.float32), smoothing)
+    verts, faces, _, _ = marching_cubes(soft, 0.5)  # type: ignore[no-untyped-call]
+    points = (verts - 2.0) @ a[:3, :3].T + a[:3, 3]
+    f = faces.astype(np.int64)
+    if np.linalg.det(a[:3, :3]) < 0:
+        f = f[:, ::-1]
+    surface = EmbeddedSurface.around(points, f, nodes=nodes, margin=margin)
+    # marching cubes' triangles face the lower values (outside): check, flip
+    t = points[f]
+    outward = np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])
+    if float(np.einsum("ij,ij->", outward, t.mean(axis=1) - points.mean(axis=0))) < 0:
+        surface = EmbeddedSurface(
+            surface.nodes, f[:, ::-1], surface.origin, surface.size, surface.shape
+        )
+    return surface
