@@ -205,7 +205,7 @@ def test_animate_a_track(tracked, tmp_path):
                 "--frames",
                 "8",
                 "--format",
-                "glb,vtp,obj,gif",
+                "glb,vtp,obj,gif,mp4",
             ]
         )
     assert code == 0
@@ -217,6 +217,7 @@ def test_animate_a_track(tracked, tmp_path):
     assert len(list(root.iter("DataSet"))) == 8
     assert (out / "animation_0000.obj").is_file()
     assert (out / "animation.gif").is_file()
+    assert (out / "animation.mp4").read_bytes()[4:8] == b"ftyp"  # an MP4 container
     # all modes: the tracked frames come back (RMS error at rounding level)
     line = text.split("RMS error at the tracked frames (mm)")[1].split("\n")[0]
     assert float(line.strip(" │|")) < 1e-9

@@ -16,7 +16,7 @@ from modalmotion.errors import InputError
 
 __all__ = ["register"]
 
-_FORMATS = ("glb", "vtp", "obj", "ply", "gif")
+_FORMATS = ("glb", "vtp", "obj", "ply", "gif", "mp4")
 
 
 def run_animate(args: argparse.Namespace) -> int:
@@ -73,6 +73,12 @@ def run_animate(args: argparse.Namespace) -> int:
             )
         elif fmt in ("obj", "ply"):
             written += save_mesh_series(out, "animation", frames, faces, fmt=fmt)[:1]
+        elif fmt == "mp4":
+            from modalmotion.io.render import render_images, save_mp4
+
+            images = render_images(frames, faces, size=(480, 480))
+            fps = args.frames / max(t[-1], 1e-9) if t[-1] > 0 else 10
+            written.append(save_mp4(out / "animation.mp4", images, fps=fps))
         else:
             written.append(
                 render_gif(
@@ -100,7 +106,7 @@ def register(sub: Any) -> None:
         "animate",
         help="animate a tracked motion in modal space and export it",
         description="Interpolate the modal amplitudes of a track folder's frames "
-        "(level of detail by --modes) and write glTF, VTP+PVD, OBJ, PLY or GIF.",
+        "(level of detail by --modes) and write glTF, VTP+PVD, OBJ, PLY, GIF or MP4.",
     )
     p.add_argument("result", metavar="DIR", help="a track folder (track.npz)")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
