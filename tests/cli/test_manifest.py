@@ -28,7 +28,10 @@ GOOD = "a,a.nii.gz,a_mask.nii.gz\nb,b.nii.gz,b_mask.nii.gz\n"
     [
         ("id,mask\na,a_mask.nii.gz\n", "no 'sequence' column"),
         ("sequence,mask\na.nii.gz,a_mask.nii.gz\n", "no 'id' column"),
-        ("id,sequence\na,a.nii.gz\n", "none of the columns mask, seed or contour"),
+        (
+            "id,sequence\na,a.nii.gz\n",
+            "none of the columns mask, seed, contour or surface",
+        ),
         (
             "id,sequence,mask,colour\na,a.nii.gz,a_mask.nii.gz,red\n",
             "unknown column 'colour'",
@@ -46,7 +49,10 @@ GOOD = "a,a.nii.gz,a_mask.nii.gz\nb,b.nii.gz,b_mask.nii.gz\n"
             'id,sequence,mask,seed\na,a.nii.gz,a_mask.nii.gz,"1,2,3"\n',
             "line 2 (id 'a'): mask and seed",
         ),
-        ("id,sequence,mask,seed\na,a.nii.gz,,\n", "none of mask / seed / contour"),
+        (
+            "id,sequence,mask,seed\na,a.nii.gz,,\n",
+            "none of mask / seed / contour / surface",
+        ),
         ("id,sequence,mask,modes\na,a.nii.gz,a_mask.nii.gz,many\n", "column 'modes'"),
         (
             "id,sequence,mask,valve_plane\na,a.nii.gz,a_mask.nii.gz,maybe\n",

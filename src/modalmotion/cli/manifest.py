@@ -1,6 +1,7 @@
 """The manifest of ``modalmotion batch``: one CSV row per subject, checked whole.
 
-Columns: ``id``, ``sequence`` and one of ``mask``, ``seed`` or ``contour``
+Columns: ``id``, ``sequence`` and one of ``mask``, ``seed``, ``contour`` or
+``surface``
 (paths relative to the manifest's folder), and optionally any option of
 ``modalmotion track`` (``frame_duration``, ``modes``, ``valve_plane``...,
 with ``_`` or ``-``). An empty cell takes the batch's value. Every row is
@@ -23,8 +24,8 @@ from modalmotion.io.tables import read_csv
 __all__ = ["Subject", "model_dests", "read_manifest"]
 
 _ID = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,99}")
-_PATHS = ("sequence", "mask", "contour")
-_REGION = ("mask", "seed", "contour")
+_PATHS = ("sequence", "mask", "contour", "surface")
+_REGION = ("mask", "seed", "contour", "surface")
 _TRUE, _FALSE = {"1", "true", "yes", "y"}, {"0", "false", "no", "n"}
 
 
@@ -118,8 +119,8 @@ def read_manifest(
             )
     if not any(c in columns.values() for c in _REGION):
         raise InputError(
-            f"manifest {str(path)!r} has none of the columns mask, seed or contour; "
-            "each subject needs its first-frame region"
+            f"manifest {str(path)!r} has none of the columns mask, seed, contour or "
+            "surface; each subject needs its first-frame region"
         )
     for h, c in columns.items():
         if c not in ("id", "sequence") and c not in known:
@@ -152,8 +153,8 @@ def read_manifest(
         if len(given) != 1:
             what = " and ".join(given) if given else "none"
             raise InputError(
-                f"{_where(manifest, line, sid)}: {what} of mask / seed / contour "
-                "given; give exactly one"
+                f"{_where(manifest, line, sid)}: {what} of mask / seed / contour / "
+                "surface given; give exactly one"
             )
         inputs = []
         for c in _PATHS:
