@@ -87,6 +87,13 @@ def test_track_any_topology_and_a_surface_mesh_from_the_command_line(
     summary = json.loads((tmp_path / "a" / "summary.json").read_text())
     assert summary["topology"] == "any"
     assert summary["frames_tracked"] == FRAMES
+    # the modal analysis of an embedded track: nested least squares
+    code, _, err = run(capsys, "analyze", str(tmp_path / "a"), "--quiet")
+    assert code == 0, err
+    analysis = json.loads((tmp_path / "a" / "summary.json").read_text())
+    assert 1 <= analysis["modes_for_95_percent"] <= 60
+    # tracked in the lowest 60 modes: they explain (almost) all of it
+    assert analysis["rms_error_percent_at_p"]["60"] < 2.0
     # the same start as a mesh file
     start = embedded_from_mask(m0, affine)
     save_ply(tmp_path / "start.ply", start.nodes, start.faces())

@@ -38,11 +38,9 @@ def _load_track(folder: Path) -> dict[str, Any]:
             raise InputError(f"{str(path)!r} lacks {key!r}; it is not a track file")
     nodes, grid = data["nodes"], tuple(int(v) for v in data["grid"])
     if len(grid) == 3:
-        raise InputError(
-            f"{str(path)!r} tracks a surface embedded in a volume lattice (--topology "
-            "any or --surface); its modal analysis is not available yet: analyze a "
-            "lattice track (--topology sphere or cylinder)"
-        )
+        if "box" not in data or data["box"].shape != (2, 3) or nodes.ndim != 3:
+            raise InputError(f"{str(path)!r}: an embedded track without its box")
+        return data
     if (
         len(grid) not in (1, 2)
         or nodes.ndim != 3
@@ -69,19 +67,36 @@ def run_analyze(args: argparse.Namespace) -> int:
     )
     if nodes.shape[0] < 2:
         raise InputError("the track has a single frame; there is no motion to analyse")
-    # a contour (one size) is a closed chain, a surface a cylinder lattice
-    lattice = (
-        Lattice.chain(grid[0], closed=True)
-        if len(grid) == 1
-        else Lattice.cylinder(*grid)
-    )
-    spectrum = motion_spectrum(lattice, nodes)
-    p = lattice.n_nodes if args.modes is None else args.modes
-    if not 1 <= p <= lattice.n_nodes:
-        raise InputError(f"--modes {args.modes} is outside 1..{lattice.n_nodes}")
-    modes = lattice.lowest_modes(min(p, lattice.n_nodes))
     u = nodes - nodes[:1]
-    amplitudes = np.stack([modes.project(ut) for ut in u])  # (T, p, 3)
+    if len(grid) == 3:  # a surface embedded in a volume lattice
+        from modalmotion.core import EmbeddedModes
+        from modalmotion.imaging.analysis import embedded_spectrum
+
+        lattice = Lattice.volume(*grid, closed=False)
+        top = min(100, lattice.n_nodes, nodes.shape[1])
+        p = top if args.modes is None else args.modes
+        if not 1 <= p <= top:
+            raise InputError(f"--modes {args.modes} is outside 1..{top}")
+        emb = EmbeddedModes(lattice.lowest_modes(top), data["box"][0], data["box"][1])
+        spectrum = embedded_spectrum(emb, nodes[0], nodes)
+        fit = EmbeddedModes(lattice.lowest_modes(p), data["box"][0], data["box"][1])
+        modes = fit.modes
+        amplitudes = np.stack([fit.project(nodes[0], ut) for ut in u])  # (T, p, 3)
+        n_modes_total = top
+    else:
+        # a contour (one size) is a closed chain, a surface a cylinder lattice
+        lattice = (
+            Lattice.chain(grid[0], closed=True)
+            if len(grid) == 1
+            else Lattice.cylinder(*grid)
+        )
+        spectrum = motion_spectrum(lattice, nodes)
+        p = lattice.n_nodes if args.modes is None else args.modes
+        if not 1 <= p <= lattice.n_nodes:
+            raise InputError(f"--modes {args.modes} is outside 1..{lattice.n_nodes}")
+        modes = lattice.lowest_modes(min(p, lattice.n_nodes))
+        amplitudes = np.stack([modes.project(ut) for ut in u])  # (T, p, 3)
+        n_modes_total = lattice.n_nodes
     plot_dominant_modes(
         times,
         amplitudes,
@@ -112,7 +127,7 @@ def run_analyze(args: argparse.Namespace) -> int:
             summary = json.loads(summary_path.read_text(encoding="utf-8"))
         except json.JSONDecodeError:
             summary = {}
-    checkpoints = [m for m in (1, 5, 10, 20, 60, 100) if m <= lattice.n_nodes]
+    checkpoints = [m for m in (1, 5, 10, 20, 60, 100) if m <= n_modes_total]
     summary.update(
         {
             "modes_for_95_percent": spectrum.modes_for(0.95),

@@ -153,6 +153,11 @@ def _write(
         topology=np.array(topology),
         times=times,
         **({"areas_mm2": sizes} if record.planar else {"volumes_ml": sizes}),
+        **(
+            {"box": np.stack([record.start.origin, record.start.size])}
+            if len(grid) == 3
+            else {}
+        ),
     )
     displacement = x - x[0]
     save_vtp_series(

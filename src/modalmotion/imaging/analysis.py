@@ -19,7 +19,7 @@ from modalmotion._typing import FloatArray
 from modalmotion.core import Lattice, mode_order
 from modalmotion.errors import InputError
 
-__all__ = ["MotionSpectrum", "motion_spectrum"]
+__all__ = ["MotionSpectrum", "embedded_spectrum", "motion_spectrum"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -48,10 +48,15 @@ class MotionSpectrum:
     wavenumbers: Any
 
     def modes_for(self, fraction: float) -> int:
-        """Smallest ``p`` whose modes carry at least ``fraction`` of the energy."""
+        """Smallest ``p`` whose modes carry at least ``fraction`` of the energy.
+
+        ``len(energy) + 1`` when even all the modes of the spectrum carry
+        less (an embedded spectrum of fewer modes than the motion needs).
+        """
         if not 0.0 < fraction <= 1.0:
             raise InputError(f"fraction={fraction!r} must lie in (0, 1]")
-        return int(np.argmax(self.cumulative >= fraction - 1e-12))
+        reached = self.cumulative >= fraction - 1e-12
+        return int(np.argmax(reached)) if reached.any() else len(self.cumulative)
 
 
 def motion_spectrum(lattice: Lattice, nodes: Any) -> MotionSpectrum:
@@ -78,4 +83,52 @@ def motion_spectrum(lattice: Lattice, nodes: Any) -> MotionSpectrum:
         rms_error_mm=np.sqrt(np.maximum(tail, 0.0) / count),
         rms_displacement_mm=float(np.sqrt(total / count)),
         wavenumbers=np.stack(np.unravel_index(order, lattice.shape), axis=1),
+    )
+
+
+def embedded_spectrum(modes: Any, reference: Any, nodes: Any) -> MotionSpectrum:
+    """The spectrum of a motion of points deformed by embedded modes.
+
+    The modes (:class:`~modalmotion.core.embedded.EmbeddedModes`) are not
+    orthonormal over the points, so the energy of mode ``m`` is what adding
+    it to the lowest ``m`` removes from the least-squares residual of every
+    frame's displacement ``U_t = X_t - X_0``: nested fits, ``cumulative[p]``
+    the fraction of the displacement's energy the lowest ``p`` modes explain
+    and ``rms_error_mm[p]`` the RMS residual (mm).
+
+    Parameters
+    ----------
+    modes : EmbeddedModes
+        ``p`` modes of the embedding lattice.
+    reference : array_like, shape (N, 3)
+        ``X_0`` (mm), where the modes are evaluated.
+    nodes : array_like, shape (T, N, 3)
+        The trajectories.
+    """
+    x = np.asarray(nodes, dtype=np.float64)
+    x0 = np.asarray(reference, dtype=np.float64)
+    if x.ndim != 3 or x.shape[1:] != x0.shape:
+        raise InputError(f"nodes {x.shape} must be (T, {x0.shape[0]}, 3)")
+    u = (x - x[:1]).transpose(1, 0, 2).reshape(len(x0), -1)  # (N, 3T)
+    total = float(np.sum(u * u))
+    if total == 0.0:
+        raise InputError("the nodes do not move; the motion spectrum is undefined")
+    phi = modes.evaluate(x0)  # (N, p), p small
+    gram = phi.T @ phi
+    rhs = phi.T @ u
+    p = phi.shape[1]
+    residual = np.empty(p + 1)
+    residual[0] = total
+    for m in range(1, p + 1):
+        g, r = gram[:m, :m], rhs[:m]
+        q = np.linalg.lstsq(g, r, rcond=1e-12)[0]
+        residual[m] = max(total - float(np.sum(q * r)), 0.0)
+    residual = np.minimum.accumulate(residual)  # nested fits: never worse
+    count = u.size
+    return MotionSpectrum(
+        energy=-np.diff(residual),
+        cumulative=1.0 - residual / total,
+        rms_error_mm=np.sqrt(residual / count),
+        rms_displacement_mm=float(np.sqrt(total / count)),
+        wavenumbers=np.asarray(modes.wavenumbers),
     )

@@ -105,6 +105,19 @@ class TrackRecord:
         """Segments (contours) or triangles (surfaces) of the shape."""
         return self.start.segments() if self.planar else self.start.faces()
 
+    def spectrum(self) -> Any:
+        """The motion's modal spectrum (embedded surfaces: nested least squares)."""
+        x = self.positions()
+        if getattr(self.start, "mode_values", None) is None:  # a lattice shape
+            return motion_spectrum(self.start.lattice, x)
+        from modalmotion.core.embedded import EmbeddedModes
+        from modalmotion.imaging.analysis import embedded_spectrum
+
+        lattice = self.start.lattice
+        modes = lattice.lowest_modes(min(100, lattice.n_nodes, len(x[0])))
+        emb = EmbeddedModes(modes, self.start.origin, self.start.size)
+        return embedded_spectrum(emb, x[0], x)
+
     def flagged(self) -> list[int]:
         """Frames whose confidence checks failed."""
         return [t for t, q in enumerate(self.quality) if q["flagged"]]
@@ -157,12 +170,8 @@ class TrackRecord:
                 out["per_beat_change_percent"] = [
                     round(b.change_percent, 2) for b in cycle.beats
                 ]
-        if (
-            len(x) > 1
-            and np.ptp(x, axis=0).max() > 0
-            and getattr(self.start, "mode_values", None) is None  # a lattice shape
-        ):
-            spectrum = motion_spectrum(self.start.lattice, x)
+        if len(x) > 1 and np.ptp(x, axis=0).max() > 0:
+            spectrum = self.spectrum()
             out["modes_for_95_percent"] = spectrum.modes_for(0.95)
             out["modes_for_99_percent"] = spectrum.modes_for(0.99)
         return out
