@@ -141,7 +141,14 @@ def test_a_truncated_subject_fails_alone_and_the_others_equal_single_runs(
     # the cohort analysis ran on the 5 tracked subjects
     summary = json.loads((out / "cohort" / "cohort.json").read_text())
     assert summary["subjects"] == 5
-    for name in ("scores.csv", "cohort.png", "mean_motion.glb", "mean_motion.html"):
+    for name in (
+        "scores.csv",
+        "cohort.png",
+        "mean_motion.glb",
+        "mean_motion.html",
+        "mode1_minus_2sd.html",
+        "mode1_plus_2sd.mmscene",
+    ):
         assert (out / "cohort" / name).stat().st_size > 0
     # a rerun skips every complete subject, retries the failed one (still failed)
     stamp = (out / "subject-001" / "subject.json").stat().st_mtime_ns

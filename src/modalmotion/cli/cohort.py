@@ -7,8 +7,9 @@ subject: metric, scores on the modes of variation, distance to the mean,
 outlier), ``model.npz`` (the arrays of
 :class:`~modalmotion.imaging.cohort.CohortModel`), ``cohort.png`` (EF
 distribution, scores, variance, mean +- 2 SD curves), the mean motion and
-the first mode of variation at -2 / +2 SD as looped ``.glb`` animations,
-and the mean motion as a viewer scene (``mean_motion.mmscene``, ``.html``).
+the first mode of variation at -2 / +2 SD as looped ``.glb`` animations
+and as viewer scenes (``mean_motion.mmscene`` / ``.html``,
+``mode1_minus_2sd.*``, ``mode1_plus_2sd.*``).
 """
 
 from __future__ import annotations
@@ -236,17 +237,24 @@ def _media(
         ("mean_motion", "mode1_minus_2sd", "mode1_plus_2sd"), motions, strict=True
     ):
         save_glb(folder / f"{name}.glb", m, faces, t, name=name)
-    scene = scene_from_nodes(
-        model.lattice,
-        motions[0],
-        t,
-        faces,
-        n_modes=model.n_modes,
-        title=f"cohort mean motion ({summary['subjects']} subjects)",
-    )
-    data = encode_scene(scene)
-    save_bytes(folder / "mean_motion.mmscene", data)
-    write_html(folder / "mean_motion.html", data, scene.title)
+    labels = ("mean motion", "mode 1 at -2 SD", "mode 1 at +2 SD")
+    for name, label, m in zip(
+        ("mean_motion", "mode1_minus_2sd", "mode1_plus_2sd"),
+        labels,
+        motions,
+        strict=True,
+    ):
+        scene = scene_from_nodes(
+            model.lattice,
+            m,
+            t,
+            faces,
+            n_modes=model.n_modes,
+            title=f"cohort {label} ({summary['subjects']} subjects)",
+        )
+        data = encode_scene(scene)
+        save_bytes(folder / f"{name}.mmscene", data)
+        write_html(folder / f"{name}.html", data, scene.title)
 
 
 def run_cohort(args: argparse.Namespace) -> int:
