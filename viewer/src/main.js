@@ -100,8 +100,8 @@ precision highp float;
 precision highp sampler2D;
 uniform sampler2D uCos;      // (width x rows) RGBA32F: cos of each axis's base angle
 uniform sampler2D uSin;      // (width x rows) RGBA32F: its sine (both computed once, in JS)
-uniform sampler2D uModes;    // (p x 2) RGBA32F: harmonic of each axis + scale; sine flags
-uniform sampler2D uQ;
+uniform vec4 uModeCode[MODES];  // per mode: 2 h + sine on each axis, and the scale
+uniform vec4 uModeQ[MODES];     // per mode: the amplitudes (xyz)
 uniform int uCount;
 uniform int uNodes;
 uniform int uWidth;
@@ -113,24 +113,25 @@ void main() {
   vec3 u = vec3(0.0);
   if (at.y * uWidth + at.x < uNodes) {
     vec3 c1 = texelFetch(uCos, at, 0).xyz, s1 = texelFetch(uSin, at, 0).xyz;
-    float cx[H], sx[H], cy[H], sy[H], cz[H], sz[H];
-    cx[0] = 1.0; sx[0] = 0.0; cy[0] = 1.0; sy[0] = 0.0; cz[0] = 1.0; sz[0] = 0.0;
+    // per axis, cos and sin of the harmonics interleaved: [c0, s0, c1, s1, ...]
+    float tx[2 * H], ty[2 * H], tz[2 * H];
+    tx[0] = 1.0; tx[1] = 0.0; ty[0] = 1.0; ty[1] = 0.0; tz[0] = 1.0; tz[1] = 0.0;
     for (int m = 1; m <= uHarmonics.x; m++) {
-      cx[m] = cx[m - 1] * c1.x - sx[m - 1] * s1.x; sx[m] = sx[m - 1] * c1.x + cx[m - 1] * s1.x;
+      tx[2 * m] = tx[2 * m - 2] * c1.x - tx[2 * m - 1] * s1.x;
+      tx[2 * m + 1] = tx[2 * m - 1] * c1.x + tx[2 * m - 2] * s1.x;
     }
     for (int m = 1; m <= uHarmonics.y; m++) {
-      cy[m] = cy[m - 1] * c1.y - sy[m - 1] * s1.y; sy[m] = sy[m - 1] * c1.y + cy[m - 1] * s1.y;
+      ty[2 * m] = ty[2 * m - 2] * c1.y - ty[2 * m - 1] * s1.y;
+      ty[2 * m + 1] = ty[2 * m - 1] * c1.y + ty[2 * m - 2] * s1.y;
     }
     for (int m = 1; m <= uHarmonics.z; m++) {
-      cz[m] = cz[m - 1] * c1.z - sz[m - 1] * s1.z; sz[m] = sz[m - 1] * c1.z + cz[m - 1] * s1.z;
+      tz[2 * m] = tz[2 * m - 2] * c1.z - tz[2 * m - 1] * s1.z;
+      tz[2 * m + 1] = tz[2 * m - 1] * c1.z + tz[2 * m - 2] * s1.z;
     }
     for (int m = 0; m < uCount; m++) {
-      vec4 h = texelFetch(uModes, ivec2(m, 0), 0);
-      vec4 f = texelFetch(uModes, ivec2(m, 1), 0);
-      ivec3 k = ivec3(h.xyz + 0.5);
-      float v = h.w * (f.x > 0.5 ? sx[k.x] : cx[k.x]) * (f.y > 0.5 ? sy[k.y] : cy[k.y])
-                    * (f.z > 0.5 ? sz[k.z] : cz[k.z]);
-      u += v * texelFetch(uQ, ivec2(m, 0), 0).xyz;
+      vec4 code = uModeCode[m];
+      ivec3 k = ivec3(code.xyz + 0.5);
+      u += (code.w * tx[k.x] * ty[k.y] * tz[k.z]) * uModeQ[m].xyz;
     }
   }
   outValue = vec4(u, 0.0);
@@ -231,10 +232,12 @@ export async function start(source, options = {}) {
   const gridScene = new THREE.Scene();
   gridScene.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), new THREE.ShaderMaterial({
     vertexShader: GRID_VERTEX,
-    fragmentShader: embeddedMode ? EMBEDDED_FRAGMENT : meshMode ? SHAPES_FRAGMENT : GRID_FRAGMENT,
+    fragmentShader: embeddedMode ? EMBEDDED_FRAGMENT.replace(/MODES/g, String(Math.max(1, P)))
+      : meshMode ? SHAPES_FRAGMENT : GRID_FRAGMENT,
     uniforms, glslVersion: THREE.GLSL3,
   })));
   const qData = new Float32Array(4 * P);
+  let embeddedAmplitudes = null;  // uniform vec4s of an embedded scene
   if (embeddedMode) {
     // each vertex's base angles (cos, sin), one texel per node
     const e = header.embedded;
@@ -247,30 +250,32 @@ export async function start(source, options = {}) {
         sines[4 * k + a] = Math.sin(beta);
       }
     }
-    // per mode: the harmonic on each axis (open: k; closed: j = (k + 1) / 2), the
-    // product of the three scales, and which axes take the sine
-    const modes = new Float32Array(4 * P * 2);
+    // per mode: 2 h + sine on each axis (open: h = k; closed: h = (k + 1) / 2),
+    // and the product of the three scales, as uniform arrays (no texture reads)
+    const codes = [], amps = [];
     const top = [0, 0, 0];
     for (let m = 0; m < P; m++) {
       let scale = 1;
+      const code = new THREE.Vector4();
       for (let a = 0; a < 3; a++) {
         const k = scene.mode_index[3 * m + a], n = e.shape[a];
         const closed = e.closed[a];
         const h = closed ? Math.floor((k + 1) / 2) : k;
         const sine = closed && k % 2 === 0 && k > 0 && !(n % 2 === 0 && k === n - 1);
         scale *= sup.terms[9 * m + 3 * a + 2];
-        modes[4 * m + a] = h;
-        modes[4 * (P + m) + a] = sine ? 1 : 0;
+        code.setComponent(a, 2 * h + (sine ? 1 : 0));
         top[a] = Math.max(top[a], h);
       }
-      modes[4 * m + 3] = scale;
+      code.w = scale;
+      codes.push(code);
+      amps.push(new THREE.Vector4());
     }
     if (Math.max(...top) >= 24) throw new Error(`embedded modes up to harmonic ${Math.max(...top)}; the viewer takes < 24`);
+    embeddedAmplitudes = amps;
     Object.assign(uniforms, {
       uCos: { value: makeTexture(cosines, width, rows) }, uSin: { value: makeTexture(sines, width, rows) },
-      uModes: { value: makeTexture(modes, P, 2) },
-      uQ: { value: makeTexture(qData, P, 1) }, uCount: { value: P }, uRows: { value: rows },
-      uNodes: { value: N }, uWidth: { value: width },
+      uModeCode: { value: codes }, uModeQ: { value: amps },
+      uCount: { value: P }, uRows: { value: rows }, uNodes: { value: N }, uWidth: { value: width },
       uHarmonics: { value: new Int32Array(top) },
     });
   } else if (meshMode) {
@@ -349,7 +354,9 @@ export async function start(source, options = {}) {
   function update() {
     const t0 = performance.now();
     const q = amplitudes();
-    if (meshMode) {
+    if (embeddedAmplitudes) {
+      for (let m = 0; m < P; m++) embeddedAmplitudes[m].set(q[3 * m], q[3 * m + 1], q[3 * m + 2], 0);
+    } else if (meshMode) {
       for (let m = 0; m < P; m++) qData.set([q[3 * m], q[3 * m + 1], q[3 * m + 2], 0], 4 * m);
       uniforms.uQ.value.needsUpdate = true;
     } else {
