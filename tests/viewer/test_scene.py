@@ -106,6 +106,17 @@ def test_embedded_scene_round_trip_without_any_n_by_p_buffer(tmp_path):
     )
 
 
+def test_embedded_scenes_keep_to_the_viewers_mode_budget():
+    from modalmotion.core import EmbeddedModes
+
+    emb = EmbeddedModes(
+        Lattice.volume(8, 8, 8, closed=False).lowest_modes(101), [0, 0, 0], [1, 1, 1]
+    )
+    x0 = np.random.default_rng(0).uniform(size=(5, 3))
+    with pytest.raises(InputError, match="at most 100"):
+        Scene.from_embedded(emb, x0, [[0, 1, 2]], [0.0], np.zeros((1, 101, 3)))
+
+
 @pytest.mark.parametrize(
     "lattice",
     [Lattice.cylinder(5, 8, mass=2.0), Lattice.plane(4, 7), Lattice.torus(6, 5)],

@@ -223,8 +223,12 @@ def mesh_scene(
     An embedded scene: the lattice's wave numbers and box, nothing of size
     ``N x p``; the in-page oscillators get the push's frequencies.
     """
-    from modalmotion.viewer.scene import Scene
+    from modalmotion.viewer.scene import MAX_EMBEDDED_MODES, Scene
 
+    if emb.n_modes > MAX_EMBEDDED_MODES:  # the viewer shows the lowest ones
+        emb = EmbeddedModes(
+            emb.lattice.lowest_modes(MAX_EMBEDDED_MODES), emb.origin, emb.size
+        )
     q = push_amplitudes(
         emb,
         points[vertex],

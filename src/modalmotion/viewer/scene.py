@@ -60,6 +60,7 @@ from modalmotion.io.atomic import save_bytes
 
 __all__ = [
     "MAGIC",
+    "MAX_EMBEDDED_MODES",
     "Scene",
     "encode_scene",
     "read_scene",
@@ -68,6 +69,9 @@ __all__ = [
 ]
 
 MAGIC = b"MMSCENE\x00"
+#: Embedded modes the viewer's shader takes (two uniform vec4 a mode; WebGL 2
+#: guarantees 224 fragment uniform vectors).
+MAX_EMBEDDED_MODES = 100
 VERSION = 1
 _DTYPES = {"float32": "<f4", "uint32": "<u4", "int32": "<i4"}
 
@@ -138,6 +142,11 @@ class Scene:
         q = np.asarray(amplitudes, dtype=np.float64)
         t = np.asarray(times, dtype=np.float64)
         p = modes.n_modes
+        if p > MAX_EMBEDDED_MODES:
+            raise InputError(
+                f"{p} embedded modes: the viewer evaluates at most "
+                f"{MAX_EMBEDDED_MODES} (its uniform arrays); keep the lowest ones"
+            )
         if x0.ndim != 2 or x0.shape[1] != 3:
             raise InputError(f"reference of shape {x0.shape} must be (N, 3)")
         _check_amplitudes(q, t, p)
