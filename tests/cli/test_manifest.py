@@ -92,6 +92,7 @@ def test_bad_batch_options_are_refused(capsys, files):
     for argv, expected in (
         (["--workers", "0"], "--workers 0"),
         (["--retries", "-1"], "--retries -1"),
+        (["--cohort-modes", "0"], "--cohort-modes 0"),
     ):
         code, _, err = run(
             capsys, "batch", str(manifest), "--out", str(files / "o"), *argv

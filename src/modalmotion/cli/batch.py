@@ -378,6 +378,8 @@ def run_batch(args: argparse.Namespace) -> int:
         raise InputError(f"--workers {args.workers} must be 1 or more")
     if args.retries < 0:
         raise InputError(f"--retries {args.retries} must be 0 or more")
+    if args.cohort_modes < 1:
+        raise InputError(f"--cohort-modes {args.cohort_modes} must be 1 or more")
     base = {
         k: getattr(args, k)
         for k in [*model_dests(), "frame_duration"]

@@ -110,6 +110,10 @@ def run_cohort(args: argparse.Namespace) -> int:
     out = Path(args.out)
     if args.seed < 0:
         raise InputError(f"--seed {args.seed} must be 0 or more")
+    for name, value, low in (("--n", args.n, 1), ("--size", args.size, 16),
+                             ("--frames", args.frames, 4)):  # fmt: skip
+        if value < low:
+            raise InputError(f"{name} {value} must be {low} or more")
     subjects = draw_cohort(args.n, size=args.size, frames=args.frames, rng=args.seed)
     console = Console(highlight=False)
     truth_rows: list[dict[str, Any]] = []
