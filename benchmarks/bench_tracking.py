@@ -309,6 +309,8 @@ def anatomy_rows(*, quick: bool = False):
         rows.append(
             {
                 "case": name,
+                "size": size,
+                "frames": frames,
                 "worst_mean_voxels": float(max(d.mean() for d in dist)),
                 "worst_p95_voxels": float(max(np.percentile(d, 95) for d in dist)),
                 "ef_percent": float(100 * (1 - volumes.min() / volumes.max())),
@@ -328,8 +330,9 @@ def anatomy_rows(*, quick: bool = False):
 
 
 def anatomy_table(rows):
+    size, frames = (rows[0]["size"], rows[0]["frames"]) if rows else (64, 10)
     lines = [
-        "| realistic phantom (64^3, 10 frames) | worst frame: mean / p95 distance (voxels) "
+        f"| realistic phantom ({size}^3, {frames} frames) | worst frame: mean / p95 distance (voxels) "
         "| EF % tracked / true | modes 95 / 99 % | twist deg tracked / true | flagged | s / frame |",
         "|---|---:|---:|---:|---:|---:|---:|",
     ]
