@@ -9,6 +9,7 @@ from __future__ import annotations
 from modalmotion.animate.embedded import (
     cycle_amplitudes,
     frames_of,
+    frequency_scale,
     push_amplitudes,
 )
 from modalmotion.animate.modal import (
@@ -25,6 +26,7 @@ __all__ = [
     "cycle_amplitudes",
     "drive",
     "frames_of",
+    "frequency_scale",
     "impulse_response",
     "modal_cycle",
     "mode_values_at",

@@ -18,11 +18,14 @@ from modalmotion.core._validate import as_positive, check_fits_in_memory
 from modalmotion.core.embedded import EmbeddedModes
 from modalmotion.errors import InputError
 
-__all__ = ["cycle_amplitudes", "frames_of", "push_amplitudes"]
+__all__ = ["cycle_amplitudes", "frames_of", "frequency_scale", "push_amplitudes"]
 
 
-def _rate(emb: EmbeddedModes, period: float) -> float:
-    """Frequency scale giving the lowest deforming mode the period ``period``."""
+def frequency_scale(emb: EmbeddedModes, period: float) -> float:
+    """Frequency scale giving the lowest deforming mode the period ``period`` (s).
+
+    ``omega = frequency_scale * sqrt(omega2)`` (rad/s) for the lattice's modes.
+    """
     w2 = np.asarray(emb.omega2)
     live = w2[w2 > 1e-12 * max(float(w2.max(initial=0.0)), 1e-300)]
     lowest = float(live.min()) if live.size else 1.0
@@ -75,7 +78,7 @@ def push_amplitudes(
         d / np.linalg.norm(d),
         times,
         damping_ratio=damping_ratio,
-        frequency_scale=_rate(emb, period),
+        frequency_scale=frequency_scale(emb, period),
     )
     top = _largest(emb, x if points is None else points, q)
     if top <= 0:

@@ -207,6 +207,21 @@ class ModalAnimation:
         return modes, np.asarray(self.coefficients[:, order, :])
 
 
+def _times(times: Any) -> FloatArray:
+    """Seconds from 0, increasing, ``(T,)``."""
+    t = np.asarray(times, dtype=np.float64)
+    if t.ndim != 1 or len(t) < 1 or t[0] < 0 or np.any(np.diff(t) <= 0):
+        raise InputError("times must be increasing seconds from 0 (T,)")
+    return t
+
+
+def _springs(omega2: Any, scale: float) -> FloatArray:
+    """``scale^2 omega2``, rigid modes given the slowest nonzero spring."""
+    w2 = np.asarray(omega2, dtype=np.float64) * scale**2
+    floor = w2[w2 > 0].min() if np.any(w2 > 0) else scale**2
+    return np.asarray(np.where(w2 > 0, w2, floor))
+
+
 def drive(
     animation: ModalAnimation,
     times: Any,
@@ -235,9 +250,7 @@ def drive(
     p : int, optional
         Keep the lowest ``p`` modes (default all).
     """
-    t = np.asarray(times, dtype=np.float64)
-    if t.ndim != 1 or len(t) < 1 or t[0] < 0 or np.any(np.diff(t) <= 0):
-        raise InputError("times must be increasing seconds from 0 (T,)")
+    t = _times(times)
     zeta = as_non_negative("damping_ratio", damping_ratio)
     scale = as_positive("frequency_scale", frequency_scale)
     k = len(animation.times)
@@ -248,9 +261,7 @@ def drive(
     order, omega2 = mode_order(lat)
     count = lat.n_nodes if p is None else as_count("p", p, high=lat.n_nodes)
     idx = order[:count]
-    w2 = omega2[:count] * scale**2
-    floor = w2[w2 > 0].min() if np.any(w2 > 0) else scale**2
-    w2 = np.where(w2 > 0, w2, floor)  # rigid modes: the slowest spring
+    w2 = _springs(omega2[:count], scale)
     c = damping_coefficients(w2, ratio=zeta)
     q_to = animation.coefficients[target][idx]
     q = animation.coefficients[start][idx] - q_to  # relative to the equilibrium
@@ -331,16 +342,12 @@ def ring_down(
     j = np.asarray(impulse, dtype=np.float64)
     if j.shape != (3,) or not np.all(np.isfinite(j)):
         raise InputError(f"impulse {impulse!r} must be a finite 3-vector")
-    t = np.asarray(times, dtype=np.float64)
-    if t.ndim != 1 or len(t) < 1 or t[0] < 0 or np.any(np.diff(t) <= 0):
-        raise InputError("times must be increasing seconds from 0 (T,)")
+    t = _times(times)
     phi = np.asarray(values, dtype=np.float64).reshape(-1)
     scale = as_positive("frequency_scale", frequency_scale)
-    w2 = np.asarray(omega2, dtype=np.float64) * scale**2
+    w2 = _springs(omega2, scale)
     if w2.shape != phi.shape:
         raise InputError(f"omega2 {w2.shape} and values {phi.shape} must match")
-    floor = w2[w2 > 0].min() if np.any(w2 > 0) else scale**2
-    w2 = np.where(w2 > 0, w2, floor)
     c = damping_coefficients(w2, ratio=as_non_negative("damping_ratio", damping_ratio))
     q = np.zeros((len(phi), 3))
     v = phi[:, None] * j[None, :]

@@ -79,7 +79,11 @@ def run_analyze(args: argparse.Namespace) -> int:
             raise InputError(f"--modes {args.modes} is outside 1..{top}")
         emb = EmbeddedModes(lattice.lowest_modes(top), data["box"][0], data["box"][1])
         spectrum = embedded_spectrum(emb, nodes[0], nodes)
-        fit = EmbeddedModes(lattice.lowest_modes(p), data["box"][0], data["box"][1])
+        fit = (
+            emb
+            if p == top
+            else EmbeddedModes(lattice.lowest_modes(p), data["box"][0], data["box"][1])
+        )
         modes = fit.modes
         amplitudes = np.stack([fit.project(nodes[0], ut) for ut in u])  # (T, p, 3)
         n_modes_total = top

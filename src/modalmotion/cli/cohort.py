@@ -93,9 +93,18 @@ def analyse_cohort(
     metric_name = "fractional area change (%)" if planar else "ejection fraction (%)"
     metric = np.array([_change(shape_sizes(x, grid)) for x in nodes])
     mean_shapes = model.motion()
-    mean_change = _change(shape_sizes(mean_shapes, grid))
     plus = model.motion({0: 2.0})
     minus = model.motion({0: -2.0})
+    # size curves over the cycle of the mean and of mode 1 at -2 / +2 SD
+    curves = {
+        label: shape_sizes(m, grid)
+        for label, m in zip(
+            ("mean", "mode 1, -2 SD", "mode 1, +2 SD"),
+            (mean_shapes, minus, plus),
+            strict=True,
+        )
+    }
+    mean_change, minus_change, plus_change = (_change(v) for v in curves.values())
     distance = model.distances_mm()
     maha, k_used = model.mahalanobis()
     outliers = model.outliers()
@@ -111,8 +120,8 @@ def analyse_cohort(
         "subjects_mean_metric": float(metric.mean()),
         "subjects_sd_metric": float(metric.std(ddof=1)),
         "mean_motion_metric": mean_change,
-        "mode1_minus_2sd_metric": _change(shape_sizes(minus, grid)),
-        "mode1_plus_2sd_metric": _change(shape_sizes(plus, grid)),
+        "mode1_minus_2sd_metric": minus_change,
+        "mode1_plus_2sd_metric": plus_change,
         "explained_variance": [round(float(v), 5) for v in model.explained[:10]],
         "mode1_correlation_with_metric": r1,
         "mahalanobis_components": k_used,
@@ -147,7 +156,9 @@ def analyse_cohort(
         save_json(tmp / "cohort.json", summary)
         save_csv(tmp / "scores.csv", rows, columns)
         _save_model(tmp / "model.npz", model)
-        _media(tmp, model, metric, summary, (mean_shapes, minus, plus), outliers)
+        _media(
+            tmp, model, metric, summary, (mean_shapes, minus, plus), curves, outliers
+        )
     console.print(
         f"cohort of {len(ids)} subjects in the lowest {model.n_modes} modes of the "
         f"{'x'.join(map(str, grid))} lattice"
@@ -198,18 +209,13 @@ def _media(
     metric: Any,
     summary: dict[str, Any],
     motions: tuple[Any, Any, Any],
+    curves: dict[str, Any],
     outliers: Any,
 ) -> None:
     from modalmotion.io.figures import plot_cohort
 
     grid = model.grid
     planar = len(grid) == 1
-    curves = {
-        label: shape_sizes(m, grid)
-        for label, m in zip(
-            ("mean", "mode 1, -2 SD", "mode 1, +2 SD"), motions, strict=True
-        )
-    }
     plot_cohort(
         folder / "cohort.png",
         metric=metric,

@@ -29,7 +29,7 @@ from modalmotion.cli.mesh import (
     write_mesh_media,
 )
 from modalmotion.errors import InputError
-from modalmotion.io.atomic import refuse_overwrite
+from modalmotion.io.atomic import output_folder, refuse_overwrite
 
 __all__ = ["register"]
 
@@ -93,13 +93,11 @@ def run_head(args: argparse.Namespace) -> int:
     extract_s = time.perf_counter() - t0
     marks = face_landmarks(points)
     pushes = {k: marks[k] for k in chosen}
-    if out.exists() and not out.is_dir():
-        raise InputError(f"--out {str(out)!r} is a file; give a folder")
-    out.mkdir(parents=True, exist_ok=True)
-    save_ply(out / "head.ply", points, faces)
-    figures = write_mesh_media(
-        out, "head", points, faces, options, console=console, pushes=pushes
-    )
+    with output_folder(out) as folder:
+        save_ply(folder / "head.ply", points, faces)
+        figures = write_mesh_media(
+            folder, "head", points, faces, options, console=console, pushes=pushes
+        )
     nose = next(iter(figures["pushes"].values()))
     print_summary(
         console,
@@ -118,7 +116,7 @@ def run_head(args: argparse.Namespace) -> int:
                 ),
             ),
         ],
-        [out / "head.ply", *figures["written"]],
+        [out / n for n in ("head.ply", *figures["written"])],
     )
     return 0
 

@@ -21,11 +21,22 @@ import numpy as np
 from rich.console import Console
 from rich.progress import Progress
 
-from modalmotion.animate import cycle_amplitudes, frames_of, push_amplitudes
+from modalmotion.animate import (
+    cycle_amplitudes,
+    frames_of,
+    frequency_scale,
+    push_amplitudes,
+)
 from modalmotion.cli._output import print_summary
 from modalmotion.core import EmbeddedModes
 from modalmotion.errors import InputError
-from modalmotion.io.atomic import refuse_overwrite, save_bytes, save_json
+from modalmotion.imaging.surface import vertex_normals
+from modalmotion.io.atomic import (
+    output_folder,
+    refuse_overwrite,
+    save_bytes,
+    save_json,
+)
 
 __all__ = [
     "MeshMedia",
@@ -74,27 +85,10 @@ class MeshMedia:
         self.eye = eye  # the viewer's camera direction (default: from the view)
 
 
-def _normals(x: np.ndarray, f: np.ndarray) -> np.ndarray:
-    tri = x[f]
-    n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
-    corners = np.asarray(f).ravel()
-    out = np.stack(
-        [
-            np.bincount(corners, np.repeat(n[:, c], 3), minlength=len(x))
-            for c in range(3)
-        ],
-        axis=1,
-    )
-    norm = np.maximum(np.linalg.norm(out, axis=1, keepdims=True), 1e-30)
-    return np.asarray(out / norm)
-
-
-def facing_vertex(points: Any, faces: Any, view: tuple[float, float]) -> int:
-    """The vertex nearest the camera of ``view`` (elevation, azimuth), to push."""
-    el, az = np.deg2rad(view[0]), np.deg2rad(view[1])
-    toward = np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
+def facing_vertex(points: Any, toward: Any) -> int:
+    """The vertex farthest along ``toward`` (the camera's side), to push."""
     x = np.asarray(points)
-    return int(np.argmax((x - x.mean(axis=0)) @ toward))
+    return int(np.argmax((x - x.mean(axis=0)) @ np.asarray(toward, dtype=np.float64)))
 
 
 def write_mesh_media(
@@ -109,7 +103,12 @@ def write_mesh_media(
 ) -> dict[str, Any]:
     """Embed, animate, render and write the mesh's files; return the figures."""
     from modalmotion.io.gltf import save_glb
-    from modalmotion.io.render import render_images, save_gif, save_mp4
+    from modalmotion.io.render import (
+        camera_direction,
+        render_images,
+        save_gif,
+        save_mp4,
+    )
     from modalmotion.viewer.page import write_html
     from modalmotion.viewer.scene import encode_scene
 
@@ -122,8 +121,9 @@ def write_mesh_media(
     peak = options.amplitude if options.amplitude is not None else 0.04 * extent
     times = np.linspace(0.0, options.duration, options.frames)
     period = options.duration / 2.5
-    normals = _normals(x, f)
-    where = pushes or {"push": facing_vertex(x, f, options.view)}
+    normals = vertex_normals(x, f)
+    toward = camera_direction(*options.view)
+    where = pushes or {"push": facing_vertex(x, toward)}
     written: list[Path] = []
     figures: dict[str, Any] = {
         "vertices": len(x),
@@ -191,7 +191,7 @@ def write_mesh_media(
                 emb, x, f, times, normals, where[first], peak=peak, period=period,
                 title=f"{name}: {len(x):,} vertices in the modes of a "
                 f"{'x'.join(map(str, emb.lattice.shape))} lattice",
-                eye=options.eye or _eye(options.view),
+                eye=options.eye or tuple(toward),
             )  # fmt: skip
             data = encode_scene(scene)
             save_bytes(out / f"{name}.mmscene", data)
@@ -201,7 +201,7 @@ def write_mesh_media(
         bar.advance(task)
     save_json(out / f"{name}.json", figures)
     written.append(out / f"{name}.json")
-    figures["written"] = [str(p) for p in written]
+    figures["written"] = [p.name for p in written]
     return figures
 
 
@@ -244,19 +244,9 @@ def mesh_scene(
         faces,
         times,
         q,
-        omega2=np.asarray(emb.omega2) * _rate_squared(emb, period),
+        omega2=np.asarray(emb.omega2) * frequency_scale(emb, period) ** 2,
         title=title,
         eye=eye,
-    )
-
-
-def _eye(view: tuple[float, float]) -> tuple[float, float, float]:
-    """The camera direction of (elevation, azimuth) degrees, as the renderer's."""
-    el, az = np.deg2rad(view[0]), np.deg2rad(view[1])
-    return (
-        float(np.cos(el) * np.cos(az)),
-        float(np.cos(el) * np.sin(az)),
-        float(np.sin(el)),
     )
 
 
@@ -265,13 +255,6 @@ def _keys(count: int, keyframes: int) -> Any:
     return np.unique(
         np.round(np.linspace(0, count - 1, min(count, keyframes))).astype(int)
     )
-
-
-def _rate_squared(emb: EmbeddedModes, period: float) -> float:
-    w2 = np.asarray(emb.omega2)
-    live = w2[w2 > 1e-12 * max(float(w2.max(initial=0.0)), 1e-300)]
-    lowest = float(live.min()) if live.size else 1.0
-    return float((2.0 * np.pi / period) ** 2 / lowest)
 
 
 def _pair(text: str, what: str, kind: type = float) -> tuple[Any, Any]:
@@ -309,13 +292,11 @@ def run_mesh(args: argparse.Namespace) -> int:
     )
     refuse_overwrite([out / f"{name}{s}" for s in suffixes], [args.mesh])
     mesh = load_mesh(args.mesh)
-    if out.exists() and not out.is_dir():
-        raise InputError(f"--out {str(out)!r} is a file; give a folder")
-    out.mkdir(parents=True, exist_ok=True)
     console = Console(highlight=False)
-    figures = write_mesh_media(
-        out, name, mesh.points, mesh.faces, options, console=console
-    )
+    with output_folder(out) as folder:
+        figures = write_mesh_media(
+            folder, name, mesh.points, mesh.faces, options, console=console
+        )
     push = figures["pushes"]["push"]
     print_summary(
         console,
@@ -328,7 +309,7 @@ def run_mesh(args: argparse.Namespace) -> int:
             ("push at vertex", str(push["vertex"])),
             ("triangles dropped (repeated vertex)", str(mesh.dropped)),
         ],
-        figures["written"],
+        [out / n for n in figures["written"]],
     )
     return 0
 

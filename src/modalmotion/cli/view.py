@@ -63,28 +63,26 @@ def scene_bytes(result: str, n_modes: int) -> tuple[bytes, str]:
 
 def _mesh_scene_bytes(path: Path, n_modes: int) -> tuple[bytes, str]:
     """A mesh file as an embedded scene: pushed where it faces the camera."""
-    from modalmotion.cli.mesh import _normals, facing_vertex, mesh_scene
+    from modalmotion.cli.mesh import facing_vertex, mesh_scene
     from modalmotion.core import EmbeddedModes
+    from modalmotion.imaging.surface import vertex_normals
     from modalmotion.io.mesh_input import load_mesh
 
     mesh = load_mesh(path)
     x, f = mesh.points, mesh.faces
     emb = EmbeddedModes.around(x, min(n_modes, 100), nodes=16)
-    eye = (0.4, -1.0, 0.5)
-    view = (
-        float(np.degrees(np.arcsin(eye[2] / np.linalg.norm(eye)))),
-        float(np.degrees(np.arctan2(eye[1], eye[0]))),
-    )
+    eye = (0.4, -1.0, 0.5)  # the viewer's default camera
     scene = mesh_scene(
         emb,
         x,
         f,
         np.linspace(0.0, 3.0, 36),
-        _normals(x, f),
-        facing_vertex(x, f, view),
+        vertex_normals(x, f),
+        facing_vertex(x, eye),
         peak=0.04 * float(np.ptp(x, axis=0).max()),
         period=1.2,
         title=f"{path.name}: {len(x):,} vertices, embedded modes",
+        eye=eye,
     )
     return encode_scene(scene), scene.title
 

@@ -84,6 +84,10 @@ class LatticeContour:
         n = len(self.nodes)
         return np.column_stack((np.arange(n), (np.arange(n) + 1) % n))
 
+    def mode_values(self, modes: Any) -> FloatArray:
+        """The chain's own mode vectors ``(N, p)`` (the nodes are its nodes)."""
+        return np.asarray(modes.vectors)
+
     def normals(self) -> FloatArray:
         """Outward unit normals ``(N, 3)`` in the plane (from the two segments)."""
         x = self.nodes

@@ -75,9 +75,10 @@ class ForceTerm(Protocol):
 class DeformableShape(Protocol):
     """What a fit needs of a shape: nodes, lattice, normals, a copy with new nodes.
 
-    :class:`~modalmotion.imaging.surface.LatticeSurface` (surfaces in 3D) and
+    :class:`~modalmotion.imaging.surface.LatticeSurface` (surfaces in 3D),
     :class:`~modalmotion.imaging.contour.LatticeContour` (closed contours in
-    2D images) implement it.
+    2D images) and :class:`~modalmotion.imaging.surface.EmbeddedSurface` (any
+    surface in a volume lattice's box) implement it.
     """
 
     @property
@@ -96,6 +97,14 @@ class DeformableShape(Protocol):
 
     def with_nodes(self, nodes: Any) -> Any:
         """The same shape with other node positions."""
+        ...
+
+    def mode_values(self, modes: ModeSet) -> FloatArray:
+        """The modes' values at the nodes, ``(N, p)``.
+
+        A lattice shape's own (orthonormal) mode vectors, or an embedding
+        lattice's modes at an embedded surface's vertices.
+        """
         ...
 
 
@@ -229,10 +238,7 @@ def fit_surface(
         w2 = np.asarray(modes.omega2) * (
             k / modes.lattice.stiffness[0] if modes.lattice else 1.0
         )
-        values = getattr(reference, "mode_values", None)
-        # a lattice shape: its own (orthonormal) modes; an embedded surface:
-        # the embedding lattice's modes at its vertices
-        phi = values(modes) if values is not None else modes.vectors  # (N, p)
+        phi = reference.mode_values(modes)  # (N, p)
         shape = (modes.n_modes, 3)
 
         def step(a: FloatArray, b: FloatArray, damping: float, c: FloatArray) -> Any:

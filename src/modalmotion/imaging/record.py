@@ -105,13 +105,18 @@ class TrackRecord:
         """Segments (contours) or triangles (surfaces) of the shape."""
         return self.start.segments() if self.planar else self.start.faces()
 
-    def spectrum(self) -> Any:
-        """The motion's modal spectrum (embedded surfaces: nested least squares)."""
-        x = self.positions()
-        if getattr(self.start, "mode_values", None) is None:  # a lattice shape
-            return motion_spectrum(self.start.lattice, x)
+    def spectrum(self, x: Any = None) -> Any:
+        """The motion's modal spectrum (embedded surfaces: nested least squares).
+
+        ``x``: the positions (default :meth:`positions`).
+        """
         from modalmotion.core.embedded import EmbeddedModes
         from modalmotion.imaging.analysis import embedded_spectrum
+        from modalmotion.imaging.surface import EmbeddedSurface
+
+        x = self.positions() if x is None else x
+        if not isinstance(self.start, EmbeddedSurface):  # a lattice shape
+            return motion_spectrum(self.start.lattice, x)
 
         lattice = self.start.lattice
         modes = lattice.lowest_modes(min(100, lattice.n_nodes, len(x[0])))
@@ -171,7 +176,7 @@ class TrackRecord:
                     round(b.change_percent, 2) for b in cycle.beats
                 ]
         if len(x) > 1 and np.ptp(x, axis=0).max() > 0:
-            spectrum = self.spectrum()
+            spectrum = self.spectrum(x)
             out["modes_for_95_percent"] = spectrum.modes_for(0.95)
             out["modes_for_99_percent"] = spectrum.modes_for(0.99)
         return out

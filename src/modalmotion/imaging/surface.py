@@ -35,6 +35,7 @@ __all__ = [
     "plane_faces",
     "plane_from_mask",
     "sphere_from_mask",
+    "vertex_normals",
 ]
 
 
@@ -98,7 +99,11 @@ class _GridSurface:
 
     def normals(self) -> FloatArray:
         """Unit normals ``(N, 3)`` at the nodes (area-weighted face normals)."""
-        return _vertex_normals(self.nodes, self.faces())
+        return vertex_normals(self.nodes, self.faces())
+
+    def mode_values(self, modes: Any) -> FloatArray:
+        """The lattice's own mode vectors ``(N, p)`` (the nodes are its nodes)."""
+        return np.asarray(modes.vectors)
 
 
 @dataclass(frozen=True, eq=False)
@@ -143,12 +148,22 @@ class LatticeSurface(_GridSurface):
         return float(abs(signed))
 
 
-def _vertex_normals(x: FloatArray, faces: IntArray) -> FloatArray:
-    t = x[faces]
+def vertex_normals(x: FloatArray, faces: Any) -> FloatArray:
+    """Unit normals ``(N, 3)`` at the vertices: the sums of their faces' normals.
+
+    Area-weighted (the cross products' lengths); zero at a vertex no face uses.
+    """
+    f = np.asarray(faces)
+    t = x[f]
     n = np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])
-    out = np.zeros_like(x)
-    for k in range(3):
-        np.add.at(out, faces[:, k], n)
+    corners = f.ravel()
+    out = np.stack(
+        [
+            np.bincount(corners, np.repeat(n[:, c], 3), minlength=len(x))
+            for c in range(3)
+        ],
+        axis=1,
+    )
     norm = np.linalg.norm(out, axis=1, keepdims=True)
     return np.asarray(np.divide(out, norm, out=np.zeros_like(out), where=norm > 0))
 
@@ -558,7 +573,7 @@ class EmbeddedSurface:
 
     def normals(self) -> FloatArray:
         """Unit normals ``(N, 3)`` at the vertices (area-weighted face normals)."""
-        return _vertex_normals(self.nodes, self.faces())
+        return vertex_normals(self.nodes, self.faces())
 
     def with_nodes(self, nodes: Any) -> EmbeddedSurface:
         """The same surface (and box) with other vertex positions."""

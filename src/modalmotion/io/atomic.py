@@ -26,6 +26,7 @@ from modalmotion.errors import InputError
 __all__ = [
     "atomic_folder",
     "atomic_path",
+    "output_folder",
     "refuse_inside",
     "refuse_overwrite",
     "save_bytes",
@@ -128,6 +129,25 @@ def atomic_folder(
         raise
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
+
+
+@contextlib.contextmanager
+def output_folder(path: str | os.PathLike[str]) -> Iterator[Path]:
+    """Where a command writes its files: a new folder appears only when complete.
+
+    A folder that does not exist yet is built with :func:`atomic_folder`
+    (nothing there until the body succeeds); one that exists (the user's) is
+    written into, each file atomically.
+    """
+    target = Path(path)
+    if target.exists() or target.is_symlink():
+        if not target.is_dir():
+            raise InputError(f"output {str(target)!r} is not a folder; give a folder")
+        yield target
+        return
+    target.parent.mkdir(parents=True, exist_ok=True)
+    with atomic_folder(target) as tmp:
+        yield tmp
 
 
 def refuse_inside(

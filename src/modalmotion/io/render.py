@@ -26,10 +26,12 @@ from typing import Any
 import numpy as np
 
 from modalmotion._typing import FloatArray
+from modalmotion.core._validate import check_fits_in_memory
 from modalmotion.errors import InputError
+from modalmotion.imaging.surface import vertex_normals
 from modalmotion.io.atomic import atomic_path
 
-__all__ = ["render_gif", "render_images", "save_gif", "save_mp4", "vertex_normals"]
+__all__ = ["camera_direction", "render_gif", "render_images", "save_gif", "save_mp4"]
 
 
 def render_gif(
@@ -116,10 +118,18 @@ def render_gif(
     return target
 
 
+def camera_direction(elevation: float, azimuth: float) -> FloatArray:
+    """Unit vector from the scene toward the camera of (elevation, azimuth) degrees.
+
+    Matplotlib's convention: azimuth 0 looks from +x, 90 from +y.
+    """
+    el, az = np.deg2rad(elevation), np.deg2rad(azimuth)
+    return np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
+
+
 def _camera(elevation: float, azimuth: float) -> FloatArray:
     """Rows: screen right, screen up, toward the viewer (world axes)."""
-    el, az = np.deg2rad(elevation), np.deg2rad(azimuth)
-    toward = np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
+    toward = camera_direction(elevation, azimuth)
     up0 = np.array([0.0, 0.0, 1.0])
     right = np.cross(up0, toward)
     if np.linalg.norm(right) < 1e-9:
@@ -127,22 +137,6 @@ def _camera(elevation: float, azimuth: float) -> FloatArray:
     right /= np.linalg.norm(right)
     up = np.cross(toward, right)
     return np.stack([right, up, toward])
-
-
-def vertex_normals(x: FloatArray, f: Any) -> FloatArray:
-    """Unit normals ``(N, 3)`` at the vertices: the sums of their faces' normals."""
-    tri = x[f]
-    n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
-    corners = np.asarray(f).ravel()
-    out = np.stack(
-        [
-            np.bincount(corners, np.repeat(n[:, c], 3), minlength=len(x))
-            for c in range(3)
-        ],
-        axis=1,
-    )
-    norm = np.linalg.norm(out, axis=1, keepdims=True)
-    return np.asarray(out / np.maximum(norm, 1e-30))
 
 
 def render_images(
@@ -246,6 +240,11 @@ def render_images(
     total = int(count.sum())  # at most 8 samples per pixel whatever the triangles
     if total > 8 * sw * sh + len(f):
         count = np.maximum((count * ((8 * sw * sh) / total)).astype(np.int64), 1)
+    check_fits_in_memory(  # the samples' weights, indices and per-frame values
+        int(count.sum() + len(x)) * 160 + sw * sh * 64,
+        f"a {width}x{height} rendering of {len(f):,} triangles",
+        "render fewer triangles or a smaller size",
+    )
     owner = np.repeat(np.arange(len(f)), count)
     a, b = rng.random(len(owner)), rng.random(len(owner))
     fold = a + b > 1  # uniform in the triangle: fold the unit square
