@@ -305,3 +305,23 @@ def test_the_real_echo_clip_read_straight_from_its_dicom():
     # the fan holds the tissue; outside it only black, text and icons
     assert 0.25 < valid.mean() < 0.4
     assert frame[valid].mean() > 4 * frame[~valid].mean()
+
+
+def test_full_range_ybr_is_read_as_its_luminance_channel():
+    """The clip's YBR_FULL_422 JPEG: Y is the BT.601 luminance of its RGB."""
+    import pydicom
+    from pydicom.pixels import pixel_array
+
+    from modalmotion.io.data import echo_clip_path
+
+    pytest.importorskip("data_store")
+    path = echo_clip_path()
+    ds = pydicom.dcmread(path)
+    assert ds.PhotometricInterpretation == "YBR_FULL_422"
+    seq = open_sequence(path)
+    ours = seq.frame(5)[:, :, 0].T  # frame 5 is the file's (no duplicate before it)
+    rgb = pixel_array(ds, index=5)  # pydicom's conversion to RGB, then BT.601
+    difference = np.abs(ours - luminance(rgb))
+    # the same up to the RGB trip's rounding to 8 bits (and clipping)
+    assert np.median(difference) < 0.5
+    assert np.percentile(difference, 99.9) < 2.0

@@ -34,11 +34,12 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import scipy.fft
 
 from modalmotion._typing import FloatArray
-from modalmotion.core._validate import as_positive
+from modalmotion.core._validate import as_non_negative, as_positive
 from modalmotion.errors import InputError
-from modalmotion.imaging._sampling import frame_pair, sample
+from modalmotion.imaging._sampling import frame_pair, sample, to_voxels
 
 __all__ = [
     "AppearanceMap",
@@ -189,7 +190,8 @@ def appearance_map(
         Patch radius (mm).
     sigma : float, default 1.0
         Smoothing of both frames before matching (voxels), against speckle
-        noise and for a smooth gradient.
+        noise and for a smooth gradient; 0 takes them as given (smoothed
+        once by the caller, :func:`~modalmotion.imaging._sampling.smooth_frame`).
     valid, previous_valid : array_like of bool, optional
         The frames' valid regions (an ultrasound sector); samples outside
         carry no weight.
@@ -199,7 +201,7 @@ def appearance_map(
         the tissue where the blood pool's does not.
     """
     r = as_positive("radius", radius)
-    s = as_positive("sigma", sigma)
+    s = as_non_negative("sigma", sigma)
     prev_s, cur_s, planar = frame_pair(previous, current, s)
     a_cur = np.asarray(current_affine, dtype=np.float64)
     a_prev = np.asarray(previous_affine, dtype=np.float64)
@@ -308,16 +310,24 @@ def _batch_ncc(windows: FloatArray, templates: FloatArray) -> FloatArray:
     returns ``(N, *(W - T + 1))`` (0 where the window or template is flat),
     by FFT correlation along the image axes and box sums of the window.
     """
-    from scipy.signal import fftconvolve
-
     axes = tuple(range(1, windows.ndim))
     k = int(np.prod(templates.shape[1:]))
     t = templates - templates.reshape(len(templates), -1).mean(1).reshape(
         -1, *[1] * len(axes)
     )
     t_norm = np.sqrt((t * t).reshape(len(t), -1).sum(1))
-    flipped = t[(slice(None), *[slice(None, None, -1)] * len(axes))]
-    num = fftconvolve(windows, flipped, mode="valid", axes=axes)
+    # circular correlation on transforms of the window's own length (or the
+    # next fast one): the valid positions (W - T + 1 per axis) do not wrap
+    size = [scipy.fft.next_fast_len(n, real=True) for n in windows.shape[1:]]
+    product = scipy.fft.rfftn(windows, size, axes=axes) * np.conj(
+        scipy.fft.rfftn(t, size, axes=axes)
+    )
+    full = scipy.fft.irfftn(product, size, axes=axes)
+    valid = tuple(
+        slice(0, w - m + 1)
+        for w, m in zip(windows.shape[1:], templates.shape[1:], strict=True)
+    )
+    num = full[(slice(None), *valid)]
     s1 = _box_sums(windows, templates.shape[1:])
     s2 = _box_sums(windows * windows, templates.shape[1:])
     var = np.maximum(s2 - s1 * s1 / k, 0.0)
@@ -326,27 +336,25 @@ def _batch_ncc(windows: FloatArray, templates: FloatArray) -> FloatArray:
     return np.asarray(np.divide(num, den, out=np.zeros_like(num), where=den > floor))
 
 
-def _voxel_patches(
-    volume: Any, affine: FloatArray, centres: FloatArray, grid: Any
-) -> tuple[Any, Any]:
-    """A volume's own voxels ``(N, K)`` around the voxel nearest each centre.
+def _voxel_box(volume: Any, origin: Any, axes: list[Any]) -> Any:
+    """A volume's own voxels ``(N, n_0, n_1, n_2)`` at ``origin + axes``.
 
-    ``grid (K, 3)`` holds integer voxel offsets; also returns those nearest
-    voxels ``(N, 3)``. Beyond the volume: the nearest edge value (a boolean
-    volume: False).
+    ``origin (N, 3)`` are integer voxels and ``axes[k]`` the integer offsets
+    along axis ``k`` (an open mesh: nothing ``N x K x 3`` is formed). Beyond
+    the volume: the nearest edge value (a boolean volume: False).
     """
-    homo = np.column_stack((centres, np.ones(len(centres))))
-    origin = np.rint(np.linalg.solve(affine, homo.T).T[:, :3]).astype(np.int64)
-    pad = np.abs(np.asarray(grid)).max(axis=0) + 1
-    widths = [(int(k), int(k)) for k in pad]
-    if volume.dtype == bool:
-        padded = np.pad(volume, widths, mode="constant")
-    else:
-        padded = np.pad(volume, widths, mode="edge")
-    index = np.clip(
-        origin[:, None, :] + grid[None] + pad, 0, np.array(padded.shape) - 1
-    )
-    return padded[index[..., 0], index[..., 1], index[..., 2]], origin
+    index, beyond = [], None
+    for k, offsets in enumerate(axes):
+        want = origin[:, k, None] + offsets[None]
+        clipped = np.clip(want, 0, volume.shape[k] - 1)
+        shape = [len(origin), 1, 1, 1]
+        shape[k + 1] = len(offsets)
+        index.append(clipped.reshape(shape))
+        if volume.dtype == bool:
+            out = (clipped != want).reshape(shape)
+            beyond = out if beyond is None else beyond | out
+    values = volume[index[0], index[1], index[2]]
+    return values if beyond is None else values & ~beyond
 
 
 def block_match(
@@ -376,6 +384,8 @@ def block_match(
     method (:func:`appearance_map`) only refines. ``around`` (N, 3) centres
     the search elsewhere than the template's nodes (a first-frame template
     searched around the latest nodes: the anchor against drift).
+    ``sigma`` smooths both frames first (voxels; 0: taken as given, as in
+    :func:`appearance_map`).
 
     Returns
     -------
@@ -383,7 +393,7 @@ def block_match(
     """
     r = as_positive("radius", radius)
     reach = as_positive("search", search)
-    s = as_positive("sigma", sigma)
+    s = as_non_negative("sigma", sigma)
     prev_s, cur_s, planar = frame_pair(previous, current, s)
     a_cur = np.asarray(current_affine, dtype=np.float64)
     a_prev = np.asarray(previous_affine, dtype=np.float64)
@@ -394,8 +404,6 @@ def block_match(
         half[2] = room[2] = 0
     axes_t = [np.arange(-h, h + 1) for h in half]
     axes_s = [np.arange(-h - m, h + m + 1) for h, m in zip(half, room, strict=True)]
-    grid_t = np.stack(np.meshgrid(*axes_t, indexing="ij"), -1).reshape(-1, 3)
-    grid_s = np.stack(np.meshgrid(*axes_s, indexing="ij"), -1).reshape(-1, 3)
     steps = a_cur[:3, :3]
     nodes = np.asarray(previous_nodes, dtype=np.float64)
     centres = nodes if shift is None else nodes + np.asarray(shift, dtype=np.float64)
@@ -405,30 +413,22 @@ def block_match(
     if same_grid:
         # the template on the previous frame's own voxels, around the voxel
         # nearest each patch centre (no interpolation, as the windows below)
-        templates, t_origin = _voxel_patches(prev_s, a_prev, centres, grid_t)
+        t_origin = np.rint(to_voxels(a_prev, centres)).astype(np.int64)
+        templates = _voxel_box(prev_s, t_origin, axes_t)
         anchor = t_origin @ a_prev[:3, :3].T + a_prev[:3, 3]  # the template's centre
     else:
+        grid_t = np.stack(np.meshgrid(*axes_t, indexing="ij"), -1).reshape(-1, 3)
         templates = sample(prev_s, a_prev, centres[:, None, :] + grid_t @ steps.T)
         anchor = centres
     seek = nodes if around is None else np.asarray(around, dtype=np.float64)
     seek_centres = centres + (seek - nodes)
     # windows on the current frame's own voxels around the nearest voxel of
     # each search centre: plain indexing, no interpolation
-    homogeneous = np.column_stack((seek_centres, np.ones(len(seek_centres))))
-    origin = np.rint(np.linalg.solve(a_cur, homogeneous.T).T[:, :3]).astype(np.int64)
-    pad = half + room + 1
-    index = origin[:, None, :] + grid_s[None] + pad
-    padded = np.pad(cur_s, [(int(k), int(k)) for k in pad], mode="edge")
-    index = np.clip(index, 0, np.array(padded.shape) - 1)
-    windows = padded[index[..., 0], index[..., 1], index[..., 2]]
+    origin = np.rint(to_voxels(a_cur, seek_centres)).astype(np.int64)
+    windows = _voxel_box(cur_s, origin, axes_s)  # beyond the frame: its edge
     mask = None
-    if valid is not None:
-        v = np.pad(
-            np.asarray(valid, dtype=bool),
-            [(int(k), int(k)) for k in pad],
-            mode="constant",
-        )
-        mask = v[index[..., 0], index[..., 1], index[..., 2]]
+    if valid is not None:  # beyond the frame: not valid
+        mask = _voxel_box(np.asarray(valid, dtype=bool), origin, axes_s)
     keep = [i for i in range(3) if shape_t[i] > 1]
     w_shape = [shape_s[k] for k in keep]
     t_shape = [shape_t[k] for k in keep]

@@ -22,6 +22,7 @@ from modalmotion.core import Lattice
 from modalmotion.core._validate import as_count
 from modalmotion.errors import InputError
 from modalmotion.imaging._masks import as_region, as_support
+from modalmotion.imaging._sampling import to_voxels
 from modalmotion.imaging.surface import _cast
 
 __all__ = [
@@ -256,7 +257,7 @@ def polygon_mask(points: Any, shape: Any, affine: Any) -> BoolArray:
         raise InputError("polygon has NaN or infinite coordinates")
     if pts.shape[1] == 2:
         pts = np.column_stack((pts, np.full(len(pts), a[2, 3])))
-    vox = np.linalg.solve(a, np.column_stack((pts, np.ones(len(pts)))).T).T[:, :3]
+    vox = to_voxels(a, pts)
     if np.abs(vox[:, 2]).max() > 0.5:
         raise InputError(
             "polygon points lie off the image plane (z in voxels up to "

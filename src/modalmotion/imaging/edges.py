@@ -27,6 +27,7 @@ from modalmotion._typing import BoolArray, FloatArray, IntArray
 from modalmotion.core._validate import as_non_negative, as_positive
 from modalmotion.errors import InputError
 from modalmotion.imaging._masks import as_region
+from modalmotion.imaging._sampling import to_voxels
 
 __all__ = ["EdgeMap", "canny_edges", "edge_map", "mask_boundary"]
 
@@ -287,39 +288,40 @@ class EdgeMap:
                     f"normals of shape {nrm.shape} must match points {p.shape}"
                 )
         shape = np.array(self.distance.shape)
-        homo = np.column_stack((p, np.ones(len(p))))
-        vox = np.linalg.solve(self.affine, homo.T).T[:, :3]
+        vox = to_voxels(self.affine, p)
         vox = np.clip(vox, 0.0, shape - 1.0)
         low = np.minimum(np.floor(vox).astype(np.int64), np.maximum(shape - 2, 0))
         frac = vox - low
         h = float(np.linalg.norm(self.affine[:3, :3], axis=0).max())
-        a_sum = np.zeros((len(p), 3, 3))
-        b_sum = np.zeros((len(p), 3))
+        # the voxel corners around each point, all at once: (C, N); along an
+        # axis of one voxel (a 2D image) only the first corner has weight
+        corners = np.array(list(np.ndindex(*np.where(shape > 1, 2, 1))))  # (C, 3)
+        ijk = np.minimum(low[None] + corners[:, None, :], shape - 1)
+        weight = np.prod(
+            np.where(corners[:, None, :] == 1, frac[None], 1.0 - frac[None]), axis=2
+        )
+        edge = self._nearest_at(ijk.reshape(-1, 3)).reshape(weight.shape)
+        e = self.points[edge]  # (C, N, 3)
         eye = np.eye(3)
-        for corner in np.ndindex(2, 2, 2):
-            c = np.asarray(corner)
-            ijk = np.minimum(low + c, shape - 1)
-            weight = np.prod(np.where(c == 1, frac, 1.0 - frac), axis=1)
-            edge = self._nearest_at(ijk)
-            e = self.points[edge]
-            proj = np.broadcast_to(eye, (len(p), 3, 3))
-            if metric == "plane":
-                assert self.normals is not None
-                n = self.normals[edge]
-                d = e - p
-                tangential = d - np.einsum("ij,ij->i", d, n)[:, None] * n
-                t = np.linalg.norm(tangential, axis=1)
-                w = np.clip((t - h) / h, 0.0, 1.0) ** 2
-                nn = n[:, :, None] * n[:, None, :]
-                proj = nn + w[:, None, None] * (eye - nn)
-            if nrm is not None:
-                assert self.normals is not None
-                dot = np.einsum("ij,ij->i", self.normals[edge], nrm)
-                weight = weight * ((dot > 0) if polarity == "along" else (dot < 0))
-            wp = weight[:, None, None] * proj
-            a_sum += wp
-            b_sum += np.einsum("nab,nb->na", wp, e)
-        return a_sum, b_sum
+        if metric == "plane":
+            assert self.normals is not None
+            n = self.normals[edge]
+            d = e - p[None]
+            tangential = d - np.einsum("cij,cij->ci", d, n)[..., None] * n
+            t = np.linalg.norm(tangential, axis=2)
+            w = np.clip((t - h) / h, 0.0, 1.0) ** 2
+            nn = n[..., :, None] * n[..., None, :]
+            proj = nn + w[..., None, None] * (eye - nn)
+        else:
+            proj = np.broadcast_to(eye, (*weight.shape, 3, 3))
+        if nrm is not None:
+            assert self.normals is not None
+            dot = np.einsum("cij,ij->ci", self.normals[edge], nrm)
+            weight = weight * ((dot > 0) if polarity == "along" else (dot < 0))
+        wp = weight[..., None, None] * proj
+        a_sum = wp.sum(axis=0)
+        b_sum = np.einsum("cnab,cnb->na", wp, e)
+        return np.asarray(a_sum), np.asarray(b_sum)
 
     def force(
         self,

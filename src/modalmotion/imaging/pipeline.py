@@ -23,6 +23,7 @@ from modalmotion._typing import FloatArray
 from modalmotion.core import ModeSet
 from modalmotion.core._validate import as_count, as_non_negative, as_positive
 from modalmotion.errors import InputError
+from modalmotion.imaging._sampling import smooth_frame, to_voxels
 from modalmotion.imaging.appearance import appearance_map, block_match
 from modalmotion.imaging.edges import EdgeMap, _spacing, canny_edges, edge_map
 from modalmotion.imaging.fit import (
@@ -189,6 +190,9 @@ class TrackingSettings:
         return replace(self, **changes)
 
 
+PATCH_SIGMA = 1.0
+"""Smoothing (voxels) of the frames before the patch terms, against speckle."""
+
 PRESETS: dict[str, dict[str, Any]] = {
     "phantom": {},
     "echo": {
@@ -229,7 +233,7 @@ def crop_box(
     a = np.asarray(affine, dtype=np.float64)
     spacing = _spacing(a)
     p = np.asarray(points, dtype=np.float64)
-    vox = np.linalg.solve(a, np.column_stack((p, np.ones(len(p)))).T).T[:, :3]
+    vox = to_voxels(a, p)
     grow = margin / spacing
     lo = np.clip(np.floor(vox.min(axis=0) - grow).astype(int), 0, np.array(shape) - 1)
     hi = np.clip(np.ceil(vox.max(axis=0) + grow).astype(int) + 1, lo + 1, shape)
@@ -324,7 +328,8 @@ def _patch_args(
 ) -> dict[str, Any]:
     """Arguments matching the patches of a past frame ``ref`` in this frame.
 
-    ``ref`` is ``(image, affine, valid, (nodes, normals))`` of that frame.
+    ``ref`` is ``(image, affine, valid, (nodes, normals))`` of that frame;
+    both images are smoothed already (:data:`PATCH_SIGMA`).
     """
     img, aff, _, (nodes, normals) = ref
     return {
@@ -336,6 +341,7 @@ def _patch_args(
         "radius": s.patch_radius,
         "valid": valid,
         "shift": None if s.patch_offset == 0 else s.patch_offset * normals,
+        "sigma": 0.0,
         **extra,
     }
 
@@ -445,7 +451,8 @@ def track(
             pyramid.append((coarse, coarse_affine, coarse_valid))
         t_fit = 0.0
 
-        here = (full[0], full[1], crop_valid, s)
+        smoothed = smooth_frame(full[0], PATCH_SIGMA)  # once for every patch term
+        here = (smoothed, full[1], crop_valid, s)
         matcher = matched = anchored = None
         if previous is not None:  # the match is also the quality's evidence
             matcher = appearance_map(
@@ -520,7 +527,7 @@ def track(
         if ncc is not None and not quality.flagged:
             history.append(ncc)
         size_before = size
-        previous = (full[0], full[1], crop_valid, (current, shape.normals()))
+        previous = (smoothed, full[1], crop_valid, (current, shape.normals()))
         if t == 0:
             first = previous
         yield TrackedFrame(

@@ -162,6 +162,10 @@ def _frame_digests(ds: Any, n: int) -> list[bytes]:
     return [hashlib.sha1(raw[i * size : (i + 1) * size]).digest() for i in range(n)]
 
 
+_FULL_RANGE_YBR = ("YBR_FULL", "YBR_FULL_422", "YBR_ICT")
+"""Photometric interpretations whose first sample is BT.601 luminance."""
+
+
 def _decoder(ds: Any, path: Path) -> Callable[[int], FloatArray]:
     """Frame ``i`` of a multi-frame dataset as float64 luminance ``(rows, cols)``."""
     from pydicom.pixels import pixel_array  # type: ignore[attr-defined]
@@ -169,18 +173,28 @@ def _decoder(ds: Any, path: Path) -> Callable[[int], FloatArray]:
     samples = int(ds.get("SamplesPerPixel", 1))
     slope = float(ds.get("RescaleSlope", 1.0))
     intercept = float(ds.get("RescaleIntercept", 0.0))
-    invert = str(ds.get("PhotometricInterpretation", "")) == "MONOCHROME1"
+    photometric = str(ds.get("PhotometricInterpretation", ""))
+    invert = photometric == "MONOCHROME1"
+    # full-range YCbCr (JPEG's own colour space) carries the BT.601 luminance
+    # as Y: decoded as stored, with no trip through RGB (half the time, and no
+    # clipping of saturated colours)
+    as_luma = samples == 3 and photometric in _FULL_RANGE_YBR
 
     def decode(i: int) -> FloatArray:
         try:
-            arr = pixel_array(ds, index=i)
+            arr = pixel_array(ds, index=i, as_rgb=not as_luma)
         except Exception as exc:  # decoders raise many unrelated types
             raise InputError(
                 f"DICOM file {str(path)!r}: frame {i} cannot be decoded "
                 f"({type(exc).__name__}: {exc}); compressed DICOM needs pylibjpeg "
                 "and pylibjpeg-libjpeg (installed with modalmotion)"
             ) from None
-        out = luminance(arr) if samples == 3 else np.asarray(arr, dtype=np.float64)
+        if as_luma:
+            out = np.asarray(arr[..., 0], dtype=np.float64)
+        elif samples == 3:
+            out = luminance(arr)
+        else:
+            out = np.asarray(arr, dtype=np.float64)
         if invert:
             out = out.max() - out
         return np.asarray(out * slope + intercept)
