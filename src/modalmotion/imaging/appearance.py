@@ -30,6 +30,7 @@ previous frame (so the term does not depend on the scanner's grey scale).
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from typing import Any
 
@@ -77,8 +78,6 @@ class AppearanceMap:
     ----------
     image : ndarray, shape (X, Y, Z)
         The current frame, normalised.
-    gradient : ndarray, shape (X, Y, Z, 3)
-        The current frame's gradient in world axes (per mm).
     affine : ndarray, shape (4, 4)
         Voxel to world (mm) of ``image``.
     offsets : ndarray, shape (K, 3)
@@ -87,21 +86,49 @@ class AppearanceMap:
         Gaussian weight of each sample (0 outside the valid region).
     template : ndarray, shape (N, K)
         The previous frame's patch of each node.
-    scale : float
-        Normaliser of ``A`` (median trace over the nodes at the start).
+    nodes : ndarray, shape (N, 3)
+        The nodes in the previous frame (mm), where the patches were taken.
     shift : ndarray, shape (N, 3), or None
         Where each node's patch is centred relative to the node (mm): the
         patches can sit in the wall beside a contour rather than on it.
+
+    ``gradient`` and ``scale`` are computed on first use.
     """
 
     image: FloatArray
-    gradient: FloatArray
     affine: FloatArray
     offsets: FloatArray
     weights: FloatArray
     template: FloatArray
-    scale: float
+    nodes: FloatArray
     shift: FloatArray | None = None
+
+    @functools.cached_property
+    def gradient(self) -> FloatArray:
+        """The current frame's gradient ``(X, Y, Z, 3)`` in world axes (per mm).
+
+        Computed on first use: the confidence's correlation
+        (:meth:`ncc`) does not need it.
+        """
+        spacing = np.linalg.norm(self.affine[:3, :3], axis=0)
+        img = self.image
+        grad_vox = np.stack(
+            [
+                np.gradient(img, axis=i) / spacing[i]
+                if img.shape[i] > 1
+                else np.zeros_like(img)
+                for i in range(3)
+            ],
+            -1,
+        )
+        return np.asarray(grad_vox @ (self.affine[:3, :3] / spacing[None, :]).T)
+
+    @functools.cached_property
+    def scale(self) -> float:
+        """Normaliser of ``A``: its median trace over the nodes at the start."""
+        a, _ = self._force(self.nodes, 1.0)
+        traces = np.trace(a, axis1=1, axis2=2)
+        return float(np.median(traces[traces > 0])) if np.any(traces > 0) else 1.0
 
     def _centre_offsets(self) -> FloatArray:
         if self.shift is None:
@@ -122,15 +149,17 @@ class AppearanceMap:
             of the edge term).
         b : ndarray, shape (N, 3)
         """
-        x = np.asarray(points, dtype=np.float64)
+        return self._force(np.asarray(points, dtype=np.float64), self.scale)
+
+    def _force(self, x: FloatArray, scale: float) -> tuple[FloatArray, FloatArray]:
         where = x[:, None, :] + self._centre_offsets()
         residual = sample(self.image, self.affine, where) - self.template
         g = np.stack(
             [sample(self.gradient[..., i], self.affine, where) for i in range(3)], -1
         )
         wg = self.weights[..., None] * g
-        a = np.einsum("nki,nkj->nij", wg, g) / self.scale
-        pull = -np.einsum("nki,nk->ni", wg, residual) / self.scale
+        a = np.einsum("nki,nkj->nij", wg, g) / scale
+        pull = -np.einsum("nki,nk->ni", wg, residual) / scale
         b = np.einsum("nij,nj->ni", a, x) + pull
         return a, b
 
@@ -207,17 +236,6 @@ def appearance_map(
     a_prev = np.asarray(previous_affine, dtype=np.float64)
     prev_s, spread = _normalised(prev_s, previous_valid)
     cur_s = cur_s / spread
-    spacing = np.linalg.norm(a_cur[:3, :3], axis=0)
-    grad_vox = np.stack(
-        [
-            np.gradient(cur_s, axis=i) / spacing[i]
-            if cur_s.shape[i] > 1
-            else np.zeros_like(cur_s)
-            for i in range(3)
-        ],
-        -1,
-    )
-    gradient = grad_vox @ (a_cur[:3, :3] / spacing[None, :]).T
     offsets = _offsets(a_cur, planar, r)
     nodes = np.asarray(previous_nodes, dtype=np.float64)
     centre = None if shift is None else np.asarray(shift, dtype=np.float64)
@@ -235,27 +253,13 @@ def appearance_map(
         if mask is not None:
             inside = sample(np.asarray(mask, dtype=np.float64), aff, where)
             weights *= inside > 0.99
-    result = AppearanceMap(
-        image=cur_s,
-        gradient=gradient,
-        affine=a_cur,
-        offsets=offsets,
-        weights=weights,
-        template=template,
-        scale=1.0,
-        shift=centre,
-    )
-    a, _ = result.linear_force(nodes)
-    traces = np.trace(a, axis1=1, axis2=2)
-    scale = float(np.median(traces[traces > 0])) if np.any(traces > 0) else 1.0
     return AppearanceMap(
         image=cur_s,
-        gradient=gradient,
         affine=a_cur,
         offsets=offsets,
         weights=weights,
         template=template,
-        scale=scale,
+        nodes=nodes,
         shift=centre,
     )
 
