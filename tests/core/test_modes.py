@@ -155,7 +155,7 @@ def test_size_one_lattice_has_the_rigid_mode_only():
 def test_best_first_search_equals_sorting_all_modes(
     shape, closed_bits, stiffness, mass, frac
 ):
-    from modalmotion.core.modes import _cluster_ids, _search
+    from modalmotion.core.ordering import _cluster_ids, _search
 
     closed = tuple(bool(closed_bits >> a & 1) for a in range(len(shape)))
     lat = Lattice(shape, closed=closed, stiffness=stiffness[: len(shape)], mass=mass)
@@ -164,7 +164,7 @@ def test_best_first_search_equals_sorting_all_modes(
     flat, values = mode_order(lat)
     ids = _cluster_ids(values)
     r = int(np.searchsorted(ids, ids[p - 1], side="right"))  # p plus the cut cluster
-    from modalmotion.core.modes import _order
+    from modalmotion.core.ordering import _order
 
     index, vals = _search(lat, p)
     got = np.ravel_multi_index(tuple(index.T), lat.shape)

@@ -33,6 +33,8 @@ from modalmotion.core.embedded import EmbeddedModes, axis_factors
 from modalmotion.core.lattice import TOPOLOGIES, Lattice, Topology
 from modalmotion.core.modes import (
     CLUSTER_RTOL,
+    LatticeModes,
+    MatrixModes,
     ModeSet,
     axis_omega2,
     axis_vectors,
@@ -58,6 +60,8 @@ __all__ = [
     "DispersionCurve",
     "EmbeddedModes",
     "Lattice",
+    "LatticeModes",
+    "MatrixModes",
     "ModeSet",
     "PhononBands",
     "Topology",

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any, Literal, get_args
 import numpy as np
 
 from modalmotion._typing import FloatArray
-from modalmotion.core import assembly, modes, transform
+from modalmotion.core._chain import axis_omega2
 from modalmotion.core._validate import as_count, as_positive
 from modalmotion.errors import InputError
 
@@ -264,7 +264,7 @@ class Lattice:
         (non-decreasing in ``k``); ``omega^2`` of a mode is the sum over axes.
         """
         a = as_count("axis", axis, low=0, high=self.ndim - 1)
-        return modes.axis_omega2(
+        return axis_omega2(
             self.shape[a],
             closed=self.closed[a],
             stiffness=self.stiffness[a],
@@ -284,27 +284,39 @@ class Lattice:
             grid = grid + self.axis_omega2(a)[tuple(index)]
         return grid
 
-    # -- modes, transform, matrices ---------------------------------------------
+    # -- thin aliases of the free functions of the layers above ----------------
+    # (imported when called: the lattice is the data the stack is built on, and
+    # imports nothing above it when loaded; see the contract in pyproject.toml)
 
     def lowest_modes(self, n_modes: int) -> ModeSet:
         """Return the ``n_modes`` lowest analytic modes; see :func:`~modalmotion.core.modes.lowest_modes`."""  # noqa: E501
-        return modes.lowest_modes(self, n_modes)
+        from modalmotion.core.modes import lowest_modes
+
+        return lowest_modes(self, n_modes)
 
     def transform(self, field: Any) -> FloatArray:
         """Return all modal coefficients of a field; see :func:`~modalmotion.core.transform.forward`."""  # noqa: E501
-        return transform.forward(self, field)
+        from modalmotion.core.transform import forward
+
+        return forward(self, field)
 
     def inverse_transform(self, coefficients: Any) -> FloatArray:
         """Return the field with these modal coefficients; see :func:`~modalmotion.core.transform.inverse`."""  # noqa: E501
-        return transform.inverse(self, coefficients)
+        from modalmotion.core.transform import inverse
+
+        return inverse(self, coefficients)
 
     def stiffness_matrix(self) -> csr_array:
         """Return the assembled ``N x N`` stiffness matrix ``K`` (CSR)."""
-        return assembly.stiffness_matrix(self)
+        from modalmotion.core.assembly import stiffness_matrix
+
+        return stiffness_matrix(self)
 
     def mass_matrix(self) -> csr_array:
         """Return the assembled ``N x N`` lumped mass matrix ``M = m I`` (CSR)."""
-        return assembly.mass_matrix(self)
+        from modalmotion.core.assembly import mass_matrix
+
+        return mass_matrix(self)
 
     def __repr__(self) -> str:
         return (

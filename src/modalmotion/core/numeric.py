@@ -28,7 +28,8 @@ import scipy.sparse.linalg as spla
 
 from modalmotion._typing import FloatArray
 from modalmotion.core._validate import as_count, check_fits_in_memory
-from modalmotion.core.modes import ModeSet, _cluster_ids, cluster_sizes
+from modalmotion.core.modes import MatrixModes, ModeSet
+from modalmotion.core.ordering import _cluster_ids, cluster_sizes
 from modalmotion.errors import InputError, NumericalError
 
 __all__ = ["count_eigenvalues_below", "numeric_modes"]
@@ -187,7 +188,7 @@ def numeric_modes(
             warnings.warn(message, RuntimeWarning, stacklevel=3)
         sizes = cluster_sizes(vals, atol=atol)
         ids = _cluster_ids(vals, atol)
-        return ModeSet(
+        return MatrixModes(
             omega2=np.ascontiguousarray(vals[:p]),
             wavenumbers=np.zeros((p, 0), dtype=np.int64),
             multiplicity=np.ascontiguousarray(sizes[:p]),

@@ -30,7 +30,9 @@ import numpy as np
 import scipy.fft
 
 from modalmotion._typing import FloatArray, IntArray
+from modalmotion.core._chain import axis_vectors
 from modalmotion.core._validate import as_field
+from modalmotion.core.ordering import mode_order
 from modalmotion.errors import InputError
 
 if TYPE_CHECKING:
@@ -232,8 +234,6 @@ def _separable_project(
     ``(k_0, ..., k_a)`` of the requested modes; each prefix group is one
     matrix product of the per-axis vectors with the partial sum it extends.
     """
-    from modalmotion.core.modes import axis_vectors
-
     c = x.shape[-1]
     partial = x.reshape(1, *lattice.shape, c)  # one group: the empty prefix
     group = np.zeros(index[0].size, dtype=np.int64)  # prefix group of each mode
@@ -293,8 +293,6 @@ def _separable_reconstruct(
     the distinct prefixes ``(k_0, ..., k_a)`` are expanded along axis ``a``
     and summed into their parent prefix, one matrix product per parent.
     """
-    from modalmotion.core.modes import axis_vectors
-
     keys = np.zeros(index[0].size, dtype=np.int64)
     for a, n in enumerate(lattice.shape):
         keys = keys * n + index[a]
@@ -356,8 +354,6 @@ def truncation_error(lattice: Lattice, field: Any) -> FloatArray:
         kept, in the order of :func:`~modalmotion.core.modes.mode_order`;
         entry 0 is 1 and entry N is 0.
     """
-    from modalmotion.core.modes import mode_order
-
     energy = mode_energy(lattice, field).ravel()
     total = float(energy.sum())
     if total == 0.0:

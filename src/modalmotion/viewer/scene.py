@@ -54,7 +54,8 @@ from typing import Any
 import numpy as np
 
 from modalmotion._typing import FloatArray
-from modalmotion.core import EmbeddedModes, Lattice, ModeSet
+from modalmotion.core import EmbeddedModes, Lattice, LatticeModes, ModeSet
+from modalmotion.core.modes import axis_omega2
 from modalmotion.errors import InputError
 from modalmotion.io.atomic import save_bytes
 
@@ -524,8 +525,6 @@ def read_scene(path: str | os.PathLike[str]) -> Scene:
 
 def _modes_of(lattice: Lattice, index: Any) -> ModeSet:
     """The ModeSet of given per-axis mode indices ``(p, d)`` of a lattice."""
-    from modalmotion.core.modes import axis_omega2
-
     w2 = np.zeros(len(index))
     for a, n in enumerate(lattice.shape):
         per_axis = axis_omega2(
@@ -535,7 +534,7 @@ def _modes_of(lattice: Lattice, index: Any) -> ModeSet:
             mass=lattice.mass,
         )
         w2 += per_axis[index[:, a]]
-    return ModeSet(
+    return LatticeModes(
         omega2=w2,
         wavenumbers=np.asarray(index, dtype=np.int64),
         multiplicity=np.ones(len(index), dtype=np.int64),
