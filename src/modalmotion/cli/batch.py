@@ -61,9 +61,11 @@ _PARTIAL = ".partial"
 
 def track_defaults() -> dict[str, Any]:
     """Every option of ``track`` at its default (argparse dests), for one subject."""
-    from modalmotion.cli.main import build_parser
+    from modalmotion.cli import track
 
-    defaults = vars(build_parser().parse_args(["track", "SEQ", "--out", "DIR"]))
+    parser = argparse.ArgumentParser(add_help=False)
+    track.register(parser.add_subparsers(dest="command"))
+    defaults = vars(parser.parse_args(["track", "SEQ", "--out", "DIR"]))
     for key in ("run", "command", "traceback", "out", "quiet", "sequence"):
         defaults.pop(key, None)
     return defaults

@@ -40,6 +40,7 @@ import numpy as np
 
 from modalmotion._typing import FloatArray
 from modalmotion.errors import InputError
+from modalmotion.io.sequence import ImageSequence
 
 __all__ = [
     "is_dicom_file",
@@ -234,8 +235,6 @@ def _sector_mask(
 def _open_multiframe(
     path: Path, pixel_size: float | None, frame_duration: float | None
 ) -> Any:
-    from modalmotion.io.images import ImageSequence
-
     ds = _read(path)
     if "PixelData" not in ds:
         raise InputError(f"DICOM file {str(path)!r} holds no image (no PixelData)")
@@ -362,8 +361,6 @@ def _build(
 
     ``exact`` maps a rounded position to the position as stored (mm, LPS).
     """
-    from modalmotion.io.images import ImageSequence
-
     times, positions = _phases(keys)
     if len(times) < 2:
         raise InputError(
