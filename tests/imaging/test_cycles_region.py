@@ -152,3 +152,34 @@ def test_batched_ncc_equals_skimage_match_template(dims):
     for i in range(4):
         assert_allclose(ours[i], match_template(windows[i], templates[i]), atol=1e-9)
     assert ours[1].max() == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize("dims", [2, 3])
+def test_block_match_equals_match_template_node_by_node_near_the_borders(dims):
+    """The box sums taken once on the frame equal each window's own (skimage)."""
+    from skimage.feature import match_template
+
+    rng = np.random.default_rng(10 + dims)
+    shape = (24, 22, 1) if dims == 2 else (20, 18, 16)
+    sigma = (1.0, 1.0, 0) if dims == 2 else 1.0
+    previous = ndi.gaussian_filter(rng.standard_normal(shape), sigma)
+    current = ndi.shift(previous, (1.3, -0.7, 0) if dims == 2 else (1.3, -0.7, 0.4))
+    affine = np.diag([0.5, 0.5, 0.5, 1.0])
+    # nodes inside, and near or on the border, where windows reach past it
+    nodes = rng.uniform(0, 1, (12, 3)) * (np.array(shape) - 1) * 0.5
+    nodes[:3] = [[0.0, 0.0, 0.0], [0.2, 5.0, 0.0], (np.array(shape) - 1) * 0.5]
+    if dims == 2:
+        nodes[:, 2] = 0.0
+    found = block_match(
+        previous, affine, nodes, current, affine, radius=1.0, search=1.5, sigma=0.0
+    )
+    half, room = 2, 3  # voxels: ceil(1.0 / 0.5), ceil(1.5 / 0.5)
+    keep = slice(None) if dims == 3 else (slice(None), slice(None), 0)
+    pad = half + room
+    padded_cur = np.pad(current, pad, mode="edge")[keep]
+    padded_prev = np.pad(previous, half, mode="edge")[keep]
+    for node, score in zip(nodes, found.scores, strict=True):
+        v = np.rint(node / 0.5).astype(int)[:dims]
+        template = padded_prev[tuple(slice(c, c + 2 * half + 1) for c in v)]
+        window = padded_cur[tuple(slice(c, c + 2 * (half + room) + 1) for c in v)]
+        assert score == pytest.approx(match_template(window, template).max(), abs=1e-9)

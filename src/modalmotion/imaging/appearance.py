@@ -36,6 +36,7 @@ from typing import Any
 
 import numpy as np
 import scipy.fft
+import scipy.ndimage as ndi
 
 from modalmotion._typing import FloatArray
 from modalmotion.core._validate import as_non_negative, as_positive
@@ -307,12 +308,20 @@ def _box_sums(values: FloatArray, size: tuple[int, ...]) -> FloatArray:
     return np.asarray(out)
 
 
-def _batch_ncc(windows: FloatArray, templates: FloatArray) -> FloatArray:
+def _batch_ncc(
+    windows: FloatArray,
+    templates: FloatArray,
+    *,
+    sums: tuple[FloatArray, FloatArray] | None = None,
+) -> FloatArray:
     """NCC of each template over its window (valid positions), all nodes at once.
 
     ``windows (N, *W)``, ``templates (N, *T)`` with ``W >= T`` per axis;
     returns ``(N, *(W - T + 1))`` (0 where the window or template is flat),
     by FFT correlation along the image axes and box sums of the window.
+    ``sums``: the windows' sums and sums of squares over each template-sized
+    box ``(N, *(W - T + 1))`` when known (:func:`_frame_box_sums`: once on
+    the frame, not per window).
     """
     axes = tuple(range(1, windows.ndim))
     k = int(np.prod(templates.shape[1:]))
@@ -332,12 +341,58 @@ def _batch_ncc(windows: FloatArray, templates: FloatArray) -> FloatArray:
         for w, m in zip(windows.shape[1:], templates.shape[1:], strict=True)
     )
     num = full[(slice(None), *valid)]
-    s1 = _box_sums(windows, templates.shape[1:])
-    s2 = _box_sums(windows * windows, templates.shape[1:])
+    if sums is None:
+        s1 = _box_sums(windows, templates.shape[1:])
+        s2 = _box_sums(windows * windows, templates.shape[1:])
+    else:
+        s1, s2 = (v.reshape(num.shape) for v in sums)
     var = np.maximum(s2 - s1 * s1 / k, 0.0)
     den = np.sqrt(var) * t_norm.reshape(-1, *[1] * len(axes))
     floor = 1e-9 * max(float(den.max(initial=0.0)), 1e-300)
     return np.asarray(np.divide(num, den, out=np.zeros_like(num), where=den > floor))
+
+
+def _frame_box_sums(
+    frame: FloatArray, origin: Any, half: Any, room: Any
+) -> tuple[FloatArray, FloatArray]:
+    """Sums and sums of squares of ``frame`` over boxes of ``2 half + 1`` voxels.
+
+    Centred at ``origin (N, 3) + j``, ``|j| <= room`` per axis: the box sums
+    of every search window at every displacement (what :func:`_box_sums`
+    finds window by window), by one running-sum filter of the frame,
+    edge-extended as the windows are (:func:`_voxel_box`). Returns two
+    ``(N, *(2 room + 1))`` arrays.
+    """
+    pad = [int(h + m) for h, m in zip(half, room, strict=True)]
+    extended = np.pad(frame, [(k, k) for k in pad], mode="edge")
+    size = tuple(int(2 * h + 1) for h in half)
+    count = float(np.prod(size))
+    axes = [np.arange(-int(m), int(m) + 1) for m in room]
+    at = np.asarray(origin) + np.array(pad)
+    out = []
+    for values in (extended, extended * extended):
+        box = ndi.uniform_filter(values, size, mode="nearest") * count
+        out.append(np.asarray(_voxel_box(box, at, axes)))
+    return out[0], out[1]
+
+
+def _filled(frame: FloatArray, valid: Any, half: Any) -> FloatArray:
+    """The frame with no texture outside its valid region.
+
+    Outside, the local mean of the valid samples (a Gaussian of the patch's
+    half-width, normalised by the valid fraction), or far from any their
+    mean: a patch reaching past the data (an ultrasound sector's border)
+    matches by what it holds of the data alone.
+    """
+    v = np.asarray(valid, dtype=bool)
+    if v.all() or not v.any():
+        return frame
+    sigma = [float(h) if n > 1 else 0.0 for h, n in zip(half, frame.shape, strict=True)]
+    weight = ndi.gaussian_filter(v.astype(np.float64), sigma)
+    local = ndi.gaussian_filter(np.where(v, frame, 0.0), sigma)
+    mean = float(frame[v].mean())
+    fill = np.divide(local, weight, out=np.full_like(local, mean), where=weight > 1e-3)
+    return np.where(v, frame, fill)
 
 
 def _voxel_box(volume: Any, origin: Any, axes: list[Any]) -> Any:
@@ -429,20 +484,17 @@ def block_match(
     # windows on the current frame's own voxels around the nearest voxel of
     # each search centre: plain indexing, no interpolation
     origin = np.rint(to_voxels(a_cur, seek_centres)).astype(np.int64)
-    windows = _voxel_box(cur_s, origin, axes_s)  # beyond the frame: its edge
-    mask = None
-    if valid is not None:  # beyond the frame: not valid
-        mask = _voxel_box(np.asarray(valid, dtype=bool), origin, axes_s)
+    frame = cur_s if valid is None else _filled(cur_s, valid, half)
+    windows = _voxel_box(frame, origin, axes_s)  # beyond the frame: its edge
     keep = [i for i in range(3) if shape_t[i] > 1]
     w_shape = [shape_s[k] for k in keep]
     t_shape = [shape_t[k] for k in keep]
     win = windows.reshape(len(nodes), *w_shape)
-    if mask is not None:  # outside the data: the window's mean (no texture)
-        inside = mask.reshape(win.shape)
-        fill = np.nanmean(np.where(inside, win, np.nan).reshape(len(nodes), -1), 1)
-        fill = np.where(np.isfinite(fill), fill, 0.0)
-        win = np.where(inside, win, fill.reshape(-1, *[1] * len(keep)))
-    score = _batch_ncc(win, templates.reshape(len(nodes), *t_shape))
+    score = _batch_ncc(
+        win,
+        templates.reshape(len(nodes), *t_shape),
+        sums=_frame_box_sums(frame, origin, half, room),
+    )
     flat = score.reshape(len(nodes), -1)
     best = np.argmax(flat, axis=1)
     peak = np.stack(np.unravel_index(best, score.shape[1:]), axis=1)  # (N, d)
