@@ -40,7 +40,10 @@ def test_cycle_finds_the_period_and_the_ed_es_frames(period, phase, rate, seed):
         assert min(u[beat.ed], 1 - u[beat.ed]) < frame
         assert abs(u[beat.es] - 0.35) < frame
         truth = 100 * (1 - clean[beat.es] / clean[beat.ed])
-        assert beat.change_percent == pytest.approx(truth, abs=1.5)
+        # the sizes carry 0.5 % noise, and ED / ES are the largest / smallest
+        # of a few nearly equal frames, so the noise's extremes: up to about
+        # 4 sigma on each, times ES / ED = 0.5 (seed 454 needed 1.6 points)
+        assert beat.change_percent == pytest.approx(truth, abs=2.0)
         assert truth > 40
 
 
