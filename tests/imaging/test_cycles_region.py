@@ -185,4 +185,5 @@ def test_block_match_equals_match_template_node_by_node_near_the_borders(dims):
         v = np.rint(node / 0.5).astype(int)[:dims]
         template = padded_prev[tuple(slice(c, c + 2 * half + 1) for c in v)]
         window = padded_cur[tuple(slice(c, c + 2 * (half + room) + 1) for c in v)]
-        assert score == pytest.approx(match_template(window, template).max(), abs=1e-9)
+        # (block matching transforms in float32: equal to about 1e-7)
+        assert score == pytest.approx(match_template(window, template).max(), abs=1e-6)

@@ -31,14 +31,14 @@ previous frame (so the term does not depend on the scanner's grey scale).
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 import scipy.fft
 import scipy.ndimage as ndi
 
-from modalmotion._typing import FloatArray
+from modalmotion._typing import FloatArray, IntArray
 from modalmotion.core._validate import as_non_negative, as_positive
 from modalmotion.errors import InputError
 from modalmotion.imaging._sampling import frame_pair, sample, to_voxels
@@ -46,9 +46,11 @@ from modalmotion.imaging._sampling import frame_pair, sample, to_voxels
 __all__ = [
     "AppearanceMap",
     "MatchedTargets",
+    "SearchWindows",
     "appearance_map",
     "block_match",
     "patch_ncc",
+    "search_windows",
 ]
 
 
@@ -308,48 +310,94 @@ def _box_sums(values: FloatArray, size: tuple[int, ...]) -> FloatArray:
     return np.asarray(out)
 
 
+_FFT_DTYPE = np.float32
+"""The block matching's transforms: float32 (2-3x faster than float64 for
+thousands of small 3D transforms; the NCC to about 1e-6, its variance terms
+in float64)."""
+
+
+def _rfftn_padded(values: Any, size: list[int]) -> Any:
+    """``rfftn`` of ``values (N, *T)`` zero-padded to ``size`` along the axes.
+
+    Axis by axis, each transform only over the rows that hold data: a small
+    template padded into a larger window costs less than padding it first.
+    """
+    axes = list(range(1, values.ndim))
+    out = scipy.fft.rfft(values, size[-1], axis=axes[-1])
+    for axis in reversed(axes[:-1]):
+        out = scipy.fft.fft(out, size[axis - 1], axis=axis)
+    return out
+
+
+def _correlate(
+    spectrum: Any, size: list[int], templates: Any, n_valid: list[int]
+) -> tuple[FloatArray, FloatArray]:
+    """The correlation numerator ``(N, *n_valid)`` and each template's norm.
+
+    ``spectrum`` is the windows' ``rfftn`` at ``size``: circular
+    correlation on transforms of the window's own length, whose valid
+    positions (``W - T + 1`` per axis) do not wrap.
+    """
+    axes = tuple(range(1, templates.ndim))
+    t = templates - templates.reshape(len(templates), -1).mean(1).reshape(
+        -1, *[1] * len(axes)
+    )
+    t_norm = np.sqrt((t * t).reshape(len(t), -1).sum(1))
+    product = spectrum * np.conj(_rfftn_padded(t.astype(spectrum.real.dtype), size))
+    full = scipy.fft.irfftn(product, size, axes=axes)
+    num = full[(slice(None), *[slice(0, n) for n in n_valid])]
+    return np.asarray(num, dtype=np.float64), np.asarray(t_norm)
+
+
+def _window_spread(
+    s1: FloatArray, s2: FloatArray, k: int, mean: FloatArray
+) -> FloatArray:
+    """Each box's ``sqrt(sum (w - mean_box)^2)``, 0 where it holds no texture.
+
+    From the windows' box sums ``s1, s2 (N, ...)`` over ``k`` voxels. The
+    numerator correlates the templates with the windows less their means
+    ``mean (N,)`` (the same numerator: the templates have zero mean, but
+    float32 transforms keep their precision); a box whose variance is below
+    ``1e-10`` of its energy about that mean holds rounding noise only (an
+    edge-clamped region beyond the frame): spread 0, NCC 0.
+    """
+    var = np.maximum(s2 - s1 * s1 / k, 0.0)
+    m = mean.reshape(-1, *[1] * (s1.ndim - 1))
+    energy = np.maximum(s2 - 2 * m * s1 + k * m * m, 0.0)
+    return np.asarray(np.where(var > 1e-10 * energy, np.sqrt(var), 0.0))
+
+
+def _ncc(num: FloatArray, t_norm: FloatArray, spread: FloatArray) -> FloatArray:
+    """NCC from the numerator, the template norms and the boxes' spreads."""
+    den = spread * t_norm.reshape(-1, *[1] * (num.ndim - 1))
+    floor = 1e-9 * max(float(den.max(initial=0.0)), 1e-300)
+    out = np.divide(num, den, out=np.zeros_like(num), where=den > floor)
+    return np.asarray(np.clip(out, -1.0, 1.0))
+
+
 def _batch_ncc(
-    windows: FloatArray,
-    templates: FloatArray,
-    *,
-    sums: tuple[FloatArray, FloatArray] | None = None,
+    windows: FloatArray, templates: FloatArray, *, dtype: Any = np.float64
 ) -> FloatArray:
     """NCC of each template over its window (valid positions), all nodes at once.
 
     ``windows (N, *W)``, ``templates (N, *T)`` with ``W >= T`` per axis;
     returns ``(N, *(W - T + 1))`` (0 where the window or template is flat),
-    by FFT correlation along the image axes and box sums of the window.
-    ``sums``: the windows' sums and sums of squares over each template-sized
-    box ``(N, *(W - T + 1))`` when known (:func:`_frame_box_sums`: once on
-    the frame, not per window).
+    by FFT correlation along the image axes and box sums of each window
+    (:class:`SearchWindows` takes the box sums once on the frame).
     """
     axes = tuple(range(1, windows.ndim))
+    size = list(windows.shape[1:])  # no padding: see search_windows
+    mean = windows.reshape(len(windows), -1).mean(1)
+    centred = windows - mean.reshape(-1, *[1] * len(axes))
+    spectrum = scipy.fft.rfftn(centred.astype(dtype), size, axes=axes)
+    n_valid = [
+        w - m + 1 for w, m in zip(windows.shape[1:], templates.shape[1:], strict=True)
+    ]
+    num, t_norm = _correlate(spectrum, size, templates, n_valid)
+    s1 = _box_sums(windows, templates.shape[1:])
+    s2 = _box_sums(windows * windows, templates.shape[1:])
     k = int(np.prod(templates.shape[1:]))
-    t = templates - templates.reshape(len(templates), -1).mean(1).reshape(
-        -1, *[1] * len(axes)
-    )
-    t_norm = np.sqrt((t * t).reshape(len(t), -1).sum(1))
-    # circular correlation on transforms of the window's own length (or the
-    # next fast one): the valid positions (W - T + 1 per axis) do not wrap
-    size = [scipy.fft.next_fast_len(n, real=True) for n in windows.shape[1:]]
-    product = scipy.fft.rfftn(windows, size, axes=axes) * np.conj(
-        scipy.fft.rfftn(t, size, axes=axes)
-    )
-    full = scipy.fft.irfftn(product, size, axes=axes)
-    valid = tuple(
-        slice(0, w - m + 1)
-        for w, m in zip(windows.shape[1:], templates.shape[1:], strict=True)
-    )
-    num = full[(slice(None), *valid)]
-    if sums is None:
-        s1 = _box_sums(windows, templates.shape[1:])
-        s2 = _box_sums(windows * windows, templates.shape[1:])
-    else:
-        s1, s2 = (v.reshape(num.shape) for v in sums)
-    var = np.maximum(s2 - s1 * s1 / k, 0.0)
-    den = np.sqrt(var) * t_norm.reshape(-1, *[1] * len(axes))
-    floor = 1e-9 * max(float(den.max(initial=0.0)), 1e-300)
-    return np.asarray(np.divide(num, den, out=np.zeros_like(num), where=den > floor))
+    return _ncc(num, t_norm, _window_spread(s1, s2, k, mean))
 
 
 def _frame_box_sums(
@@ -416,6 +464,193 @@ def _voxel_box(volume: Any, origin: Any, axes: list[Any]) -> Any:
     return values if beyond is None else values & ~beyond
 
 
+@dataclass(frozen=True, eq=False)
+class SearchWindows:
+    """One frame's search windows around a set of centres, transformed once.
+
+    Built by :func:`search_windows`; :meth:`match` finds the patches of any
+    earlier frame in them (the previous frame's, the first frame's: the
+    pipeline matches both against the same windows, so the frame's
+    transforms and box sums are taken once).
+
+    Attributes
+    ----------
+    frame : ndarray, shape (X, Y, Z)
+        The (smoothed) frame, with no texture outside its valid region.
+    affine : ndarray, shape (4, 4)
+        Voxel to world (mm) of ``frame``.
+    origin : ndarray of int64, shape (N, 3)
+        The voxel at each window's centre.
+    half, room : ndarray of int64, shape (3,)
+        Template half-width and search reach (voxels) along each axis (0 off
+        the plane of a 2D image).
+    """
+
+    frame: FloatArray
+    affine: FloatArray
+    origin: IntArray
+    half: IntArray
+    room: IntArray
+    spectrum: Any = field(repr=False)
+    size: list[int] = field(repr=False)
+    spread: FloatArray = field(repr=False)
+
+    @property
+    def _keep(self) -> list[int]:
+        return [i for i in range(3) if self.half[i] > 0]
+
+    def match(
+        self,
+        previous: Any,
+        previous_affine: Any,
+        previous_nodes: Any,
+        *,
+        shift: Any = None,
+        floor: float = 0.3,
+    ) -> MatchedTargets:
+        """Find each node's patch of an earlier (smoothed) frame in its window.
+
+        Parameters
+        ----------
+        previous : array_like, shape (X, Y, Z)
+            The earlier frame, smoothed as :attr:`frame` was.
+        previous_affine : array_like, shape (4, 4)
+            Its voxel to world (mm).
+        previous_nodes : array_like, shape (N, 3)
+            The nodes there (mm); node ``n``'s patch is searched in window
+            ``n``.
+        shift : array_like, shape (N, 3), optional
+            Patch centres relative to the nodes (mm).
+        floor : float, default 0.3
+            Correlation below which a match does not pull.
+        """
+        prev = np.asarray(previous, dtype=np.float64)
+        a_prev = np.asarray(previous_affine, dtype=np.float64)
+        nodes = np.asarray(previous_nodes, dtype=np.float64)
+        if nodes.shape != (len(self.origin), 3):
+            raise InputError(
+                f"nodes of shape {nodes.shape} must be one per window "
+                f"({len(self.origin)}, 3)"
+            )
+        centres = nodes if shift is None else nodes + np.asarray(shift, np.float64)
+        axes_t = [np.arange(-h, h + 1) for h in self.half]
+        steps = self.affine[:3, :3]
+        if np.allclose(a_prev[:3, :3], steps):
+            # the template on the earlier frame's own voxels, around the
+            # voxel nearest each patch centre (no interpolation, as the windows)
+            t_origin = np.rint(to_voxels(a_prev, centres)).astype(np.int64)
+            templates = _voxel_box(prev, t_origin, axes_t)
+            anchor = t_origin @ a_prev[:3, :3].T + a_prev[:3, 3]  # the template centre
+        else:
+            grid = np.stack(np.meshgrid(*axes_t, indexing="ij"), -1).reshape(-1, 3)
+            templates = sample(prev, a_prev, centres[:, None, :] + grid @ steps.T)
+            anchor = centres
+        keep = self._keep
+        t_shape = [2 * int(self.half[k]) + 1 for k in keep]
+        n_valid = [2 * int(self.room[k]) + 1 for k in keep]
+        num, t_norm = _correlate(
+            self.spectrum, self.size, templates.reshape(len(nodes), *t_shape), n_valid
+        )
+        score = _ncc(num, t_norm, self.spread.reshape(num.shape))
+        flat = score.reshape(len(nodes), -1)
+        best = np.argmax(flat, axis=1)
+        peak = np.stack(np.unravel_index(best, score.shape[1:]), axis=1)  # (N, d)
+        scores = flat[np.arange(len(nodes)), best]
+        offset = np.zeros((len(nodes), 3))
+        rows = np.arange(len(nodes))
+        for axis, k in enumerate(keep):
+            j = peak[:, axis]
+            inner = (j > 0) & (j < score.shape[1 + axis] - 1)
+            lo, hi = peak.copy(), peak.copy()
+            lo[:, axis] = np.clip(j - 1, 0, None)
+            hi[:, axis] = np.clip(j + 1, None, score.shape[1 + axis] - 1)
+            f0 = score[(rows, *lo.T)]
+            f2 = score[(rows, *hi.T)]
+            curve = f0 - 2 * scores + f2
+            sub = np.divide(
+                0.5 * (f0 - f2), curve, out=np.zeros(len(nodes)), where=curve < 0
+            )
+            sub = np.where(inner, np.clip(sub, -0.5, 0.5), 0.0)
+            offset[:, k] = j - self.room[k] + sub
+        # the template's centre found at voxel origin + offset; the node keeps
+        # its offset from that centre (a local translation)
+        found = (self.origin + offset) @ steps.T + self.affine[:3, 3]
+        targets = found + (nodes - anchor)
+        weights = np.clip((scores - floor) / (1.0 - floor), 0.0, 1.0)
+        return MatchedTargets(targets=targets, scores=scores, weights=weights)
+
+
+def search_windows(
+    current: Any,
+    current_affine: Any,
+    centres: Any,
+    *,
+    radius: float = 4.0,
+    search: float = 6.0,
+    valid: Any = None,
+) -> SearchWindows:
+    """The search windows of a (smoothed) frame around world points.
+
+    Parameters
+    ----------
+    current : array_like, shape (X, Y, Z)
+        The frame, already smoothed (``Z = 1`` for 2D images).
+    current_affine : array_like, shape (4, 4)
+        Voxel to world (mm).
+    centres : array_like, shape (N, 3)
+        Where each window is centred (mm): the patches' centres in the frame
+        before.
+    radius : float, default 4.0
+        Patch radius (mm).
+    search : float, default 6.0
+        Half-width (mm) of the displacements searched.
+    valid : array_like of bool, shape (X, Y, Z), optional
+        Where the frame holds data; outside, the local mean (no texture).
+    """
+    r = as_positive("radius", radius)
+    reach = as_positive("search", search)
+    cur = np.asarray(current, dtype=np.float64)
+    if cur.ndim != 3:
+        raise InputError("frames must be 3D (X, Y, Z); 2D images are (X, Y, 1)")
+    a_cur = np.asarray(current_affine, dtype=np.float64)
+    spacing = np.linalg.norm(a_cur[:3, :3], axis=0)
+    half = np.maximum(np.ceil(r / spacing).astype(np.int64), 1)
+    room = np.maximum(np.ceil(reach / spacing).astype(np.int64), 1)
+    if cur.shape[2] == 1:
+        half[2] = room[2] = 0
+    # windows on the frame's own voxels around the nearest voxel of each
+    # centre: plain indexing, no interpolation; beyond the frame, its edge
+    origin = np.rint(to_voxels(a_cur, np.asarray(centres, np.float64))).astype(np.int64)
+    frame = cur if valid is None else _filled(cur, valid, half)
+    axes_s = [np.arange(-h - m, h + m + 1) for h, m in zip(half, room, strict=True)]
+    keep = [i for i in range(3) if half[i] > 0]
+    windows = _voxel_box(frame, origin, axes_s).reshape(
+        len(origin), *[len(axes_s[k]) for k in keep]
+    )
+    # transforms of the windows' own length: padding to a "fast" length (21
+    # to 24) cost 2.5x more than pocketfft's radix-7 pass saves
+    size = list(windows.shape[1:])
+    axes = tuple(range(1, windows.ndim))
+    centred = windows.astype(_FFT_DTYPE)
+    mean = centred.reshape(len(centred), -1).mean(1, dtype=np.float64)
+    centred -= mean.astype(_FFT_DTYPE).reshape(-1, *[1] * len(axes))
+    spectrum = scipy.fft.rfftn(centred, size, axes=axes)
+    return SearchWindows(
+        frame=frame,
+        affine=a_cur,
+        origin=origin,
+        half=half,
+        room=room,
+        spectrum=spectrum,
+        size=size,
+        spread=_window_spread(
+            *_frame_box_sums(frame, origin, half, room),
+            int(np.prod(2 * half + 1)),
+            mean,
+        ),
+    )
+
+
 def block_match(
     previous: Any,
     previous_affine: Any,
@@ -444,80 +679,25 @@ def block_match(
     the search elsewhere than the template's nodes (a first-frame template
     searched around the latest nodes: the anchor against drift).
     ``sigma`` smooths both frames first (voxels; 0: taken as given, as in
-    :func:`appearance_map`).
+    :func:`appearance_map`). :func:`search_windows` and
+    :meth:`SearchWindows.match` do the same in two steps, to match several
+    frames' patches in one frame's windows.
 
     Returns
     -------
     MatchedTargets
     """
-    r = as_positive("radius", radius)
-    reach = as_positive("search", search)
     s = as_non_negative("sigma", sigma)
-    prev_s, cur_s, planar = frame_pair(previous, current, s)
-    a_cur = np.asarray(current_affine, dtype=np.float64)
-    a_prev = np.asarray(previous_affine, dtype=np.float64)
-    spacing = np.linalg.norm(a_cur[:3, :3], axis=0)
-    half = np.maximum(np.ceil(r / spacing).astype(int), 1)
-    room = np.maximum(np.ceil(reach / spacing).astype(int), 1)
-    if planar:
-        half[2] = room[2] = 0
-    axes_t = [np.arange(-h, h + 1) for h in half]
-    axes_s = [np.arange(-h - m, h + m + 1) for h, m in zip(half, room, strict=True)]
-    steps = a_cur[:3, :3]
+    prev_s, cur_s, _ = frame_pair(previous, current, s)
     nodes = np.asarray(previous_nodes, dtype=np.float64)
     centres = nodes if shift is None else nodes + np.asarray(shift, dtype=np.float64)
-    shape_t = tuple(len(v) for v in axes_t)
-    shape_s = tuple(len(v) for v in axes_s)
-    same_grid = np.allclose(a_prev[:3, :3], a_cur[:3, :3])
-    if same_grid:
-        # the template on the previous frame's own voxels, around the voxel
-        # nearest each patch centre (no interpolation, as the windows below)
-        t_origin = np.rint(to_voxels(a_prev, centres)).astype(np.int64)
-        templates = _voxel_box(prev_s, t_origin, axes_t)
-        anchor = t_origin @ a_prev[:3, :3].T + a_prev[:3, 3]  # the template's centre
-    else:
-        grid_t = np.stack(np.meshgrid(*axes_t, indexing="ij"), -1).reshape(-1, 3)
-        templates = sample(prev_s, a_prev, centres[:, None, :] + grid_t @ steps.T)
-        anchor = centres
     seek = nodes if around is None else np.asarray(around, dtype=np.float64)
-    seek_centres = centres + (seek - nodes)
-    # windows on the current frame's own voxels around the nearest voxel of
-    # each search centre: plain indexing, no interpolation
-    origin = np.rint(to_voxels(a_cur, seek_centres)).astype(np.int64)
-    frame = cur_s if valid is None else _filled(cur_s, valid, half)
-    windows = _voxel_box(frame, origin, axes_s)  # beyond the frame: its edge
-    keep = [i for i in range(3) if shape_t[i] > 1]
-    w_shape = [shape_s[k] for k in keep]
-    t_shape = [shape_t[k] for k in keep]
-    win = windows.reshape(len(nodes), *w_shape)
-    score = _batch_ncc(
-        win,
-        templates.reshape(len(nodes), *t_shape),
-        sums=_frame_box_sums(frame, origin, half, room),
+    windows = search_windows(
+        cur_s,
+        current_affine,
+        centres + (seek - nodes),
+        radius=radius,
+        search=search,
+        valid=valid,
     )
-    flat = score.reshape(len(nodes), -1)
-    best = np.argmax(flat, axis=1)
-    peak = np.stack(np.unravel_index(best, score.shape[1:]), axis=1)  # (N, d)
-    scores = flat[np.arange(len(nodes)), best]
-    offset = np.zeros((len(nodes), 3))
-    rows = np.arange(len(nodes))
-    for axis, k in enumerate(keep):
-        j = peak[:, axis]
-        inner = (j > 0) & (j < score.shape[1 + axis] - 1)
-        lo, hi = peak.copy(), peak.copy()
-        lo[:, axis] = np.clip(j - 1, 0, None)
-        hi[:, axis] = np.clip(j + 1, None, score.shape[1 + axis] - 1)
-        f0 = score[(rows, *lo.T)]
-        f2 = score[(rows, *hi.T)]
-        curve = f0 - 2 * scores + f2
-        sub = np.divide(
-            0.5 * (f0 - f2), curve, out=np.zeros(len(nodes)), where=curve < 0
-        )
-        sub = np.where(inner, np.clip(sub, -0.5, 0.5), 0.0)
-        offset[:, k] = j - room[k] + sub
-    # the template's centre found at voxel origin + offset; the node keeps its
-    # offset from that centre (a local translation)
-    found = (origin + offset) @ steps.T + a_cur[:3, 3]
-    targets = found + (nodes - anchor)
-    weights = np.clip((scores - floor) / (1.0 - floor), 0.0, 1.0)
-    return MatchedTargets(targets=targets, scores=scores, weights=weights)
+    return windows.match(prev_s, previous_affine, nodes, shift=shift, floor=floor)

@@ -24,7 +24,12 @@ from modalmotion.core import ModeSet
 from modalmotion.core._validate import as_count, as_non_negative, as_positive
 from modalmotion.errors import InputError
 from modalmotion.imaging._sampling import smooth_frame, to_voxels
-from modalmotion.imaging.appearance import appearance_map, block_match
+from modalmotion.imaging.appearance import (
+    MatchedTargets,
+    appearance_map,
+    block_match,
+    search_windows,
+)
 from modalmotion.imaging.edges import EdgeMap, _spacing, canny_edges, edge_map
 from modalmotion.imaging.fit import (
     DeformableShape,
@@ -346,6 +351,41 @@ def _patch_args(
     }
 
 
+def _block_matches(
+    previous: Any, first: Any, here: tuple[Any, ...]
+) -> tuple[MatchedTargets | None, MatchedTargets | None]:
+    """Block matching against the previous frame and against the first (the anchor).
+
+    Both search around the previous frame's nodes: with patches centred on
+    the nodes (``patch_offset = 0``) one set of this frame's windows
+    (:func:`~modalmotion.imaging.appearance.search_windows`, transformed
+    once) serves both.
+    """
+    image, affine, valid, s = here
+    if s.matching == 0 and s.anchor == 0:
+        return None, None
+    nodes, normals = previous[3]
+    offset = None if s.patch_offset == 0 else s.patch_offset * normals
+    windows = search_windows(
+        image,
+        affine,
+        nodes if offset is None else nodes + offset,
+        radius=s.patch_radius,
+        search=s.search,
+        valid=valid,
+    )
+    matched = anchored = None
+    if s.matching > 0:
+        matched = windows.match(previous[0], previous[1], nodes, shift=offset)
+    if s.anchor > 0 and s.patch_offset == 0:
+        anchored = windows.match(first[0], first[1], first[3][0], floor=0.6)
+    elif s.anchor > 0:  # the first frame's patches sit along its own normals
+        anchored = block_match(
+            **_patch_args(first, *here, search=s.search, around=nodes, floor=0.6)
+        )
+    return matched, anchored
+
+
 def _as_given(
     reference: DeformableShape, forces: EdgeMap, q: Any, s: TrackingSettings
 ) -> FitResult:
@@ -458,13 +498,7 @@ def track(
             matcher = appearance_map(
                 **_patch_args(previous, *here, previous_valid=previous[2])
             )
-            if s.matching > 0:
-                matched = block_match(**_patch_args(previous, *here, search=s.search))
-        if first is not None and s.anchor > 0:
-            around = previous[3][0] if previous is not None else None
-            anchored = block_match(
-                **_patch_args(first, *here, search=s.search, around=around, floor=0.6)
-            )
+            matched, anchored = _block_matches(previous, first, here)
         for k, (level_image, lev_affine, lev_valid) in enumerate(reversed(pyramid)):
             forces = image_forces(level_image, lev_affine, s, valid=lev_valid)
             t1 = time.perf_counter()
