@@ -145,7 +145,7 @@ def canny_edges(
             f"thresholds low={lo} and high={hi} need 0 <= low <= high <= 1"
         )
     grad = _gradient(img, s, spacing)
-    mag = np.linalg.norm(grad, axis=-1)
+    mag = np.sqrt(np.einsum("...i,...i->...", grad, grad))
     if valid is not None:
         v = np.asarray(valid, dtype=bool)
         if v.shape != img.shape:
@@ -190,11 +190,14 @@ class EdgeMap:
     ----------
     affine : ndarray, shape (4, 4)
         Voxel to world (mm) of the grid the map covers (a crop has its own).
+    edges : ndarray of bool, shape (X, Y, Z)
+        The edge voxels.
     distance : ndarray of float64, shape (X, Y, Z)
         Distance (mm) from each voxel centre to the nearest edge voxel
-        (Euclidean, anisotropic spacing honoured).
+        (Euclidean, anisotropic spacing honoured); computed on first use (the
+        forces do not need it).
     nearest : ndarray of int32, shape (X, Y, Z)
-        Index into ``points`` of that edge.
+        Index into ``points`` of that edge (on first use, as ``distance``).
     points : ndarray of float64, shape (E, 3)
         The edge points (world mm): sub-voxel positions of the gradient
         maximum when the map was built from a gradient, voxel centres otherwise.
@@ -210,11 +213,31 @@ class EdgeMap:
     """
 
     affine: FloatArray
-    distance: FloatArray
-    nearest: IntArray
+    edges: Any
     points: FloatArray
     normals: FloatArray | None
     _cache: dict[str, Any] = field(default_factory=dict, repr=False, compare=False)
+
+    def _transform(self) -> tuple[FloatArray, IntArray]:
+        if "edt" not in self._cache:
+            distance, index = ndi.distance_transform_edt(
+                ~self.edges, sampling=_spacing(self.affine), return_indices=True
+            )
+            where = np.nonzero(self.edges)
+            ids = np.full(self.edges.shape, -1, dtype=np.int32)
+            ids[where] = np.arange(len(where[0]), dtype=np.int32)
+            self._cache["edt"] = (distance, ids[index[0], index[1], index[2]])
+        return self._cache["edt"]  # type: ignore[no-any-return]
+
+    @property
+    def distance(self) -> FloatArray:
+        """Distance (mm) from each voxel centre to the nearest edge voxel."""
+        return self._transform()[0]
+
+    @property
+    def nearest(self) -> IntArray:
+        """Index into ``points`` of each voxel's nearest edge voxel."""
+        return self._transform()[1]
 
     def _nearest_at(self, ijk: IntArray) -> IntArray:
         """The nearest sub-voxel edge point of voxels ``ijk (M, 3)``, in world mm.
@@ -229,17 +252,18 @@ class EdgeMap:
             from scipy.spatial import cKDTree
 
             self._cache["tree"] = cKDTree(self.points)
-            cache = np.full(self.nearest.shape, -1, dtype=np.int64)
+            cache = np.full(self.edges.size, -1, dtype=np.int64)  # flat, C order
             self._cache["nearest"] = cache
-        found = cache[ijk[:, 0], ijk[:, 1], ijk[:, 2]]
+        flat = np.ravel_multi_index(tuple(ijk.T), self.edges.shape)
+        found = cache[flat]
         missing = found < 0
         if missing.any():
-            todo = np.unique(ijk[missing], axis=0)
+            todo = np.unique(flat[missing])
+            voxels = np.stack(np.unravel_index(todo, self.edges.shape), axis=1)
             a = self.affine
-            centres = todo @ a[:3, :3].T + a[:3, 3]
-            _, idx = self._cache["tree"].query(centres)
-            cache[todo[:, 0], todo[:, 1], todo[:, 2]] = idx
-            found = cache[ijk[:, 0], ijk[:, 1], ijk[:, 2]]
+            _, idx = self._cache["tree"].query(voxels @ a[:3, :3].T + a[:3, 3])
+            cache[todo] = idx
+            found = cache[flat]
         return np.asarray(found)
 
     def linear_force(
@@ -287,7 +311,7 @@ class EdgeMap:
                 raise InputError(
                     f"normals of shape {nrm.shape} must match points {p.shape}"
                 )
-        shape = np.array(self.distance.shape)
+        shape = np.array(self.edges.shape)
         vox = to_voxels(self.affine, p)
         vox = np.clip(vox, 0.0, shape - 1.0)
         low = np.minimum(np.floor(vox).astype(np.int64), np.maximum(shape - 2, 0))
@@ -397,13 +421,7 @@ def edge_map(
         raise InputError("no edge voxels: lower the thresholds or check the image")
     a = np.asarray(affine, dtype=np.float64)
     spacing = _spacing(a)
-    distance, nearest = ndi.distance_transform_edt(
-        ~e, sampling=spacing, return_indices=True
-    )
     where = np.nonzero(e)
-    ids = np.full(e.shape, -1, dtype=np.int32)
-    ids[where] = np.arange(len(where[0]), dtype=np.int32)
-    nearest_id = ids[nearest[0], nearest[1], nearest[2]]
     vox = np.stack(where, axis=1).astype(np.float64)
     normals = None
     if gradient is not None:
@@ -413,7 +431,7 @@ def edge_map(
                 f"gradient of shape {g.shape} must be {(*e.shape, 3)} (edges + (3,))"
             )
         if subvoxel:
-            mag = np.linalg.norm(g, axis=-1)
+            mag = np.sqrt(np.einsum("...i,...i->...", g, g))
             ahead, behind, step = _along_gradient(mag, g, spacing, where)
             here = mag[where]
             curvature = behind - 2.0 * here + ahead
@@ -432,8 +450,7 @@ def edge_map(
     world = vox @ a[:3, :3].T + a[:3, 3]
     return EdgeMap(
         affine=a,
-        distance=distance,
-        nearest=nearest_id,
+        edges=e,
         points=world,
         normals=normals,
     )

@@ -351,6 +351,17 @@ def _patch_args(
     }
 
 
+QUALITY_NODES = 256
+"""Nodes (evenly spread) whose patch correlation gives a frame's confidence."""
+
+
+def _sample_of(n: int, most: int) -> Any:
+    """Up to ``most`` of ``n`` indices, evenly spread (all when ``n <= most``)."""
+    if n <= most:
+        return slice(None)
+    return np.unique(np.linspace(0, n - 1, most).round().astype(np.int64))
+
+
 def _block_matches(
     previous: Any, first: Any, here: tuple[Any, ...]
 ) -> tuple[MatchedTargets | None, MatchedTargets | None]:
@@ -467,7 +478,9 @@ def track(
     region: RegionModel | None = None
     for t, frame in enumerate(frames):
         frame_start = time.perf_counter()
-        image = np.asarray(frame, dtype=np.float64)
+        image = np.asarray(frame)
+        if image.dtype.kind not in "biuf":
+            raise InputError(f"frame of type {image.dtype} must be real numbers")
         level_affine = np.asarray(affine, dtype=np.float64)
         if image.ndim != 3:
             raise InputError(f"frame of shape {image.shape} must be 3D (X, Y, Z)")
@@ -480,6 +493,7 @@ def track(
             box, level_affine = crop_box(image.shape, level_affine, current, s.margin)
             image = image[box]
             crop_valid = None if mask is None else mask[box]
+        image = np.ascontiguousarray(image, dtype=np.float64)  # the crop alone
         full = (image, level_affine)
         pyramid = [(image, level_affine, crop_valid)]
         for _ in range(s.levels - 1):
@@ -494,9 +508,17 @@ def track(
         smoothed = smooth_frame(full[0], PATCH_SIGMA)  # once for every patch term
         here = (smoothed, full[1], crop_valid, s)
         matcher = matched = anchored = None
+        watched = slice(None)  # the nodes whose patch correlation is the quality's
         if previous is not None:  # the match is also the quality's evidence
+            if s.appearance == 0:  # evidence only: the median of a sample
+                watched = _sample_of(len(previous[3][0]), QUALITY_NODES)
+            nodes, normals = previous[3]
             matcher = appearance_map(
-                **_patch_args(previous, *here, previous_valid=previous[2])
+                **_patch_args(
+                    (*previous[:3], (nodes[watched], normals[watched])),
+                    *here,
+                    previous_valid=previous[2],
+                )
             )
             matched, anchored = _block_matches(previous, first, here)
         for k, (level_image, lev_affine, lev_valid) in enumerate(reversed(pyramid)):
@@ -546,7 +568,7 @@ def track(
                 )
         ncc = None
         if matcher is not None:
-            ncc = float(np.median(matcher.ncc(current)))
+            ncc = float(np.median(matcher.ncc(current[watched])))
         quality = frame_quality(
             contrast=contrast,
             contrast_first=contrast_first,
