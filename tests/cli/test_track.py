@@ -287,3 +287,38 @@ def test_a_frame_that_cannot_be_read_keeps_the_frames_before_it(capsys, tmp_path
     assert "frames before it were saved" in err
     summary = json.loads((tmp_path / "run" / "summary.json").read_text())
     assert summary["frames_tracked"] == 2
+
+
+def test_a_3d_mask_carries_its_valve_plane_unless_told_not_to(
+    tracked, phantom, tmp_path
+):
+    """The sphere's flat base cap (the mask cut at the valve) has no image force."""
+    _, _, out = tracked
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["topology"] == "sphere"
+    assert summary["valve_plane_carried"] is True
+    plain = tmp_path / "plain"
+    code = main(
+        [
+            "track",
+            str(phantom / "seq.nii.gz"),
+            "--mask",
+            str(phantom / "seq_mask0.nii.gz"),
+            "--grid",
+            "12x24",
+            "--modes",
+            "30",
+            "--no-valve-plane",
+            "--out",
+            str(plain),
+            "--quiet",
+        ]
+    )
+    assert code == 0
+    other = json.loads((plain / "summary.json").read_text())
+    assert other["valve_plane_carried"] is False
+    # both follow the same ventricle (the phantom's base is dark: an edge)
+    assert other["edv_ml"] == pytest.approx(summary["edv_ml"], rel=0.03)
+    assert other["ejection_fraction_percent"] == pytest.approx(
+        summary["ejection_fraction_percent"], abs=2.0
+    )

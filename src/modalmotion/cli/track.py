@@ -70,7 +70,7 @@ def _start(args: argparse.Namespace, seq: Any, first: np.ndarray) -> tuple[Any, 
             )
         polygon_mask(points, seq.shape, seq.affine)  # refuses polygons off the image
         start = contour_from_polygon(
-            points, seq.affine, n_nodes=grid[0], valve_plane=args.valve_plane
+            points, seq.affine, n_nodes=grid[0], valve_plane=bool(args.valve_plane)
         )
         return start, grid
     if getattr(args, "surface", None) is not None:
@@ -89,7 +89,7 @@ def _start(args: argparse.Namespace, seq: Any, first: np.ndarray) -> tuple[Any, 
         embedded = embedded_from_mask(region, seq.affine)
         return embedded, embedded.shape
     if planar or args.topology != "sphere":
-        if args.valve_plane:
+        if args.valve_plane:  # asked for (None: the default, off here)
             raise InputError(
                 "--valve-plane needs --contour (2D: the polygon's closing side) or a "
                 "3D mask with --topology sphere (its flat end)"
@@ -97,8 +97,11 @@ def _start(args: argparse.Namespace, seq: Any, first: np.ndarray) -> tuple[Any, 
         if planar:
             return contour_from_mask(region, seq.affine, n_nodes=grid[0]), grid
         return cylinder_from_mask(region, seq.affine, grid=(grid[0], grid[1])), grid
+    # a ventricle's mask cut at its valve plane: carried by default (the atrium's
+    # blood continues the cavity's, so the cap has no edge to follow)
+    carried = True if args.valve_plane is None else bool(args.valve_plane)
     surface = sphere_from_mask(
-        region, seq.affine, grid=(grid[0], grid[1]), valve_plane=args.valve_plane
+        region, seq.affine, grid=(grid[0], grid[1]), valve_plane=carried
     )
     return surface, grid
 
@@ -245,6 +248,7 @@ def run_track(args: argparse.Namespace) -> int:
         else args.topology,
         "grid": list(grid),
         "modes": settings.n_modes,
+        "valve_plane_carried": bool(np.any(getattr(start, "support", None) == 0)),
         "preset": args.preset,
         "source": seq.info,
     } | record.summary()
@@ -450,10 +454,11 @@ def add_model_options(p: Any, *, suppress: bool = False) -> None:
     )
     p.add_argument(
         "--valve-plane",
-        action="store_true",
+        action=argparse.BooleanOptionalAction,
+        default=argparse.SUPPRESS if suppress else None,
         help="the valve plane carried by the model, without image force: with "
         "--contour the polygon's closing side (last point to first, between the "
-        "mitral hinges); with a 3D mask and --topology sphere the mask's flat end "
-        "(for an atrium continuous with the cavity)",
-        **d,
+        "mitral hinges; off unless given); with a 3D mask and --topology sphere "
+        "the mask's flat end (on unless --no-valve-plane: an atrium continuous "
+        "with the cavity gives the cap no edge)",
     )
