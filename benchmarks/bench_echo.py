@@ -57,10 +57,12 @@ def _ours(seq, frames, settings, valve_plane):
     return np.array(nodes), statistics.median(seconds[1:])
 
 
-def _demons(seq, frames):
+def _demons(seq, frames, start_points=None):
     import SimpleITK as sitk
 
-    start = contour_from_polygon(manual_contours()[0]["points_mm"], seq.affine)
+    if start_points is None:
+        start_points = manual_contours()[0]["points_mm"]
+    start = contour_from_polygon(start_points, seq.affine)
     px = float(seq.spacing[0])
 
     def image(t):
@@ -148,6 +150,118 @@ def rows(*, quick: bool = False):
     nodes, seconds = _demons(seq, frames)
     out.append(_score(seq, "SimpleITK demons, frame to frame", nodes, seconds))
     return out
+
+
+class _Frames:
+    """The echo phantom's frames as the few attributes the methods read."""
+
+    def __init__(self, phantom):
+        self.images = phantom.images
+        self.affine = phantom.affine
+        self.valid = phantom.valid
+        self.spacing = np.linalg.norm(phantom.affine[:3, :3], axis=0)
+
+    def frame(self, t):
+        return np.asarray(self.images[..., t], dtype=np.float64)
+
+
+PHANTOM_CASES = (
+    ("plain: speckle 0.8, noise 0.03", {}),
+    ("near-field clutter 0.3", {"clutter": 0.3}),
+    ("clutter 0.8, noise 0.1", {"clutter": 0.8, "noise": 0.1}),
+    (
+        "from mid-systole, papillary muscles, apex recedes 6 mm, clutter 0.8",
+        {"clutter": 0.8, "noise": 0.1, "first_phase": 0.25, "papillary": True},
+    ),
+    ("weak speckle 0.3, seed 5", {"speckle": 0.3, "seed": 5}),
+)
+
+
+def phantom_rows(*, quick: bool = False):
+    """The 2D echo phantom (truth known at every frame), the same methods.
+
+    Two beats of 30 frames (20 with ``quick``); Dice and area error against
+    the true cavity at every frame, the drift (mean node distance between
+    the same phase of the two beats), frames flagged; demons in the first
+    case only (its speed ratio).
+    """
+    from modalmotion.imaging import HeartPhantom, echo_phantom
+
+    per_beat = 20 if quick else 30
+    out = []
+    for k, (name, case) in enumerate(PHANTOM_CASES):
+        c = dict(case)
+        seed = c.pop("seed", 0)
+        papillary = c.pop("papillary", False)
+        heart = HeartPhantom(
+            atrium=True, papillary=papillary, apex_recession=6.0 * papillary
+        )
+        e = echo_phantom(frames=per_beat, beats=2, params=heart, rng=seed, **c)
+        seq = _Frames(e)
+        frames = e.images.shape[-1]
+        methods = [
+            ("modalmotion, echo preset", TrackingSettings.preset("echo")),
+            ("modalmotion, defaults (edges)", TrackingSettings()),
+        ]
+        results = []
+        for method, settings in methods:
+            start = contour_from_polygon(e.start.tolist(), e.affine, valve_plane=True)
+            nodes, seconds, flagged = [], [], 0
+            t0 = time.perf_counter()
+            for done in track(
+                (seq.frame(t) for t in range(frames)),
+                e.affine,
+                start,
+                settings,
+                valid=e.valid,
+            ):
+                nodes.append(done.fit.surface.nodes[:, :2].copy())
+                flagged += done.quality.flagged
+                t1 = time.perf_counter()
+                seconds.append(t1 - t0)
+                t0 = t1
+            results.append(
+                (method, np.array(nodes), statistics.median(seconds[1:]), flagged)
+            )
+        if k == 0:
+            nodes, seconds = _demons(seq, frames, e.start.tolist())
+            results.append(("SimpleITK demons, frame to frame", nodes, seconds, None))
+        for method, nodes, seconds, flagged in results:
+            scores, errors = [], []
+            for t in range(frames):
+                mask = polygon_mask(nodes[t].tolist(), e.images.shape[:3], e.affine)
+                scores.append(dice(mask, e.cavity[..., t]))
+                errors.append(100 * (_area(nodes[t]) / e.areas_mm2[t] - 1))
+            drift = float(np.linalg.norm(nodes[per_beat] - nodes[0], axis=1).mean())
+            out.append(
+                {
+                    "case": name,
+                    "method": method,
+                    "min_dice": min(scores),
+                    "median_dice": float(np.median(scores)),
+                    "max_abs_area_error_percent": float(np.max(np.abs(errors))),
+                    "drift_mm": drift,
+                    "flagged": flagged,
+                    "seconds_per_frame": seconds,
+                }
+            )
+    return out
+
+
+def phantom_table(results):
+    lines = [
+        "| echo phantom (2 beats) | method | min / median Dice | max area error % "
+        "| drift mm (one beat) | flagged | s / frame |",
+        "|---|---|---:|---:|---:|---:|---:|",
+    ]
+    for r in results:
+        flagged = "n/a" if r["flagged"] is None else str(r["flagged"])
+        lines.append(
+            f"| {r['case']} | {r['method']} | {r['min_dice']:.3f} / "
+            f"{r['median_dice']:.3f} | {r['max_abs_area_error_percent']:.1f} "
+            f"| {r['drift_mm']:.2f} | {flagged} | {r['seconds_per_frame']:.3f} |"
+        )
+    return "\n".join(lines)
 
 
 def table(results):

@@ -7,6 +7,7 @@ returns arrays (never paths): reading and writing files is :mod:`modalmotion.io`
 from __future__ import annotations
 
 from modalmotion.imaging.contour import LatticeContour, contour_from_mask
+from modalmotion.imaging.echo_phantom import EchoPhantom, echo_phantom
 from modalmotion.imaging.edges import EdgeMap, canny_edges, edge_map, mask_boundary
 from modalmotion.imaging.fit import (
     FitResult,
@@ -34,6 +35,7 @@ from modalmotion.imaging.surface import (
 
 __all__ = [
     "CohortSubject",
+    "EchoPhantom",
     "EdgeMap",
     "FitResult",
     "HeartPhantom",
@@ -47,6 +49,7 @@ __all__ = [
     "cylinder_faces",
     "cylinder_from_mask",
     "draw_cohort",
+    "echo_phantom",
     "edge_map",
     "fit_surface",
     "heart_phantom",

@@ -1,0 +1,76 @@
+"""The 2D+time echo phantom: its truth, and the echo preset tracked against it."""
+
+import numpy as np
+import pytest
+
+from modalmotion import InputError
+from modalmotion.imaging import HeartPhantom, echo_phantom
+from modalmotion.imaging.contour import contour_from_polygon, polygon_mask
+from modalmotion.imaging.cycles import dice
+from modalmotion.imaging.pipeline import TrackingSettings, track
+
+
+def _area(points):
+    p = np.asarray(points)
+    return 0.5 * abs(
+        np.dot(p[:, 0], np.roll(p[:, 1], -1)) - np.dot(p[:, 1], np.roll(p[:, 0], -1))
+    )
+
+
+def test_the_truth_is_the_cavity_closed_at_the_valve_plane():
+    e = echo_phantom(frames=8, beats=1, pixel=0.8, params=HeartPhantom(atrium=True))
+    x, y, _, t = e.images.shape
+    assert e.cavity.shape == (x, y, 1, t)
+    assert e.valid.shape == (x, y, 1)
+    # the starting polygon (hinge, apex, hinge) outlines the first frame's cavity
+    start = polygon_mask(e.start, (x, y, 1), e.affine)
+    assert dice(start, e.cavity[..., 0]) > 0.99
+    assert _area(e.start) == pytest.approx(e.areas_mm2[0], rel=0.02)
+    # dark blood inside, bright wall and the sector's outside empty
+    img = e.images[..., 0]
+    assert img[e.cavity[..., 0]].mean() < 0.5 * img[e.valid & ~e.cavity[..., 0]].mean()
+    assert np.all(img[~e.valid] == 0)
+    # the cavity shrinks in systole: ES area about (1 - EF)^(2/3) of ED
+    assert e.areas_mm2.min() < 0.7 * e.areas_mm2[0]
+
+
+def test_bad_echo_phantom_requests():
+    with pytest.raises(InputError, match="pixel"):
+        echo_phantom(pixel=0)
+    with pytest.raises(InputError, match="frames"):
+        echo_phantom(frames=2)
+    with pytest.raises(InputError, match="clutter"):
+        echo_phantom(clutter=-1)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "variant",
+    [
+        {},
+        # a hazier, noisier clip recorded from mid-systole, papillary muscles
+        # and a receding apex: none of these chose a parameter of the preset
+        {"clutter": 0.8, "noise": 0.1, "first_phase": 0.25, "seed": 3},
+    ],
+)
+def test_the_echo_preset_follows_the_phantom_without_drift(variant):
+    v = dict(variant)
+    seed = v.pop("seed", 0)
+    heart = HeartPhantom(atrium=True, papillary=bool(v), apex_recession=6.0 * bool(v))
+    e = echo_phantom(frames=20, beats=2, pixel=0.6, params=heart, rng=seed, **v)
+    start = contour_from_polygon(e.start.tolist(), e.affine, valve_plane=True)
+    settings = TrackingSettings.preset("echo")
+    frames = (e.images[..., t] for t in range(e.images.shape[-1]))
+    out = list(track(frames, e.affine, start, settings, valid=e.valid))
+    shape = e.images.shape[:3]
+    scores = [
+        dice(
+            polygon_mask(f.fit.surface.nodes[:, :2], shape, e.affine), e.cavity[..., t]
+        )
+        for t, f in enumerate(out)
+    ]
+    assert min(scores) > 0.95, np.round(scores, 3)
+    # the same phase one beat later: back within 1 mm (bounded drift)
+    x0, x1 = out[0].fit.surface.nodes, out[20].fit.surface.nodes
+    assert np.linalg.norm(x1 - x0, axis=1).mean() < 1.0
+    assert not any(f.quality.flagged for f in out)
