@@ -24,3 +24,46 @@ def test_core_does_not_import_heavy_dependencies(module):
         [sys.executable, "-c", code], capture_output=True, text=True, check=True
     )
     assert out.stdout.strip() == "[]"
+
+
+# Functions of the CLI over 60 lines when this check was written (issue #12:
+# none may be): they may only shrink, and no other may grow past 60.
+_LONG_CLI_FUNCTIONS = {
+    "analyze.py:run_analyze": 112,
+    "animate.py:run_animate": 79,
+    "batch.py:_run_tasks": 68,
+    "batch.py:run_batch": 78,
+    "cohort.py:analyse_cohort": 106,
+    "commands.py:run_dispersion": 61,
+    "commands.py:register": 84,
+    "demo.py:_heart": 65,
+    "demo.py:_echo": 69,
+    "demo_media.py:write_report": 93,
+    "head.py:run_head": 71,
+    "manifest.py:read_manifest": 118,
+    "mesh.py:write_mesh_media": 112,
+    "phantom.py:run_cohort": 90,
+    "phantom.py:register": 85,
+    "phonons.py:run_phonon_dispersion": 69,
+    "simulate.py:run_simulate": 73,
+    "track.py:run_track": 77,
+    "track.py:add_model_options": 127,
+}
+
+
+def test_cli_functions_are_short_or_shrinking():
+    import ast
+    from pathlib import Path
+
+    import modalmotion.cli
+
+    grown = []
+    for path in sorted(Path(modalmotion.cli.__file__).parent.glob("*.py")):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
+                length = node.end_lineno - node.lineno + 1
+                allowed = _LONG_CLI_FUNCTIONS.get(f"{path.name}:{node.name}", 60)
+                if length > allowed:
+                    grown.append(f"{path.name}:{node.name} {length} > {allowed}")
+    assert grown == []

@@ -384,14 +384,9 @@ _SC = [
 ]
 
 
-def run(out: Path, *, console: Console, quick: bool = False) -> int:
-    """Write the tour to ``out`` and print a summary; return the exit status."""
-    if out.exists() and not out.is_dir():
-        raise InputError(f"--out {str(out)!r} is a file; give a folder")
-    out.mkdir(parents=True, exist_ok=True)
-    rng = np.random.default_rng(2026)
-    summary: dict[str, Any] = {"files": []}
-    lattices = {
+def _lattices() -> dict[str, Lattice]:
+    """One lattice of each topology of the report (and a mixed volume)."""
+    return {
         "open-chain": Lattice.chain(6, closed=False),
         "closed-chain": Lattice.chain(6, closed=True),
         "plane": Lattice.plane(20, 20),
@@ -399,148 +394,173 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
         "torus": Lattice.torus(32, 32),
         "volume": Lattice.volume(8, 8, 8, closed=(False, False, True)),
     }
-    fast_shape = (128, 128) if quick else (512, 512)
-    with Progress(console=console, transient=True) as progress:
-        task = progress.add_task("demo", total=12)
 
-        progress.update(task, description="lowest modes, checked against eigsh/eigh")
-        modes_summary = {}
-        for name, lat in lattices.items():
-            p = min(12, lat.n_nodes)
-            modes = lat.lowest_modes(p)
-            ref = numeric_modes(lat.stiffness_matrix(), lat.mass_matrix(), p, rng=0)
-            modes_summary[name] = {
-                "shape": list(lat.shape),
-                "closed": list(lat.closed),
-                "omega2": modes.omega2.tolist(),
-                "multiplicity": modes.multiplicity.tolist(),
-                "max_abs_error_vs_numeric": float(
-                    np.abs(ref.omega2 - modes.omega2).max()
-                ),
-            }
-        summary["modes"] = modes_summary
-        progress.advance(task)
 
-        progress.update(task, description="dispersion curves")
-        for name, lat in (
-            ("closed-chain", lattices["closed-chain"]),
-            ("open-chain", lattices["open-chain"]),
-        ):
-            path = out / f"dispersion_{name}.png"
-            plot_dispersion(
-                [dispersion_along_axis(lat, 0)],
-                path,
-                title=f"dispersion curve of an {name.replace('-', ' ')} (N=6)",
-                labels=[name],
-            )
-            summary["files"].append(path.name)
-        aniso = Lattice.cylinder(12, 24, stiffness=(1.0, 2.5))
-        path = out / "dispersion_cylinder_anisotropic.png"
+def _modes_step(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
+    """The lowest modes of each topology, against eigsh / eigh."""
+    del out, files, quick
+    summary = {}
+    for name, lat in _lattices().items():
+        p = min(12, lat.n_nodes)
+        modes = lat.lowest_modes(p)
+        ref = numeric_modes(lat.stiffness_matrix(), lat.mass_matrix(), p, rng=0)
+        summary[name] = {
+            "shape": list(lat.shape),
+            "closed": list(lat.closed),
+            "omega2": modes.omega2.tolist(),
+            "multiplicity": modes.multiplicity.tolist(),
+            "max_abs_error_vs_numeric": float(np.abs(ref.omega2 - modes.omega2).max()),
+        }
+    return summary
+
+
+def _dispersion_step(out: Path, files: list[str], *, quick: bool) -> None:
+    """Dispersion curves of the chains and of an anisotropic cylinder."""
+    del quick
+    for name in ("closed-chain", "open-chain"):
+        lat = Lattice.chain(6, closed=name == "closed-chain")
+        path = out / f"dispersion_{name}.png"
         plot_dispersion(
-            [dispersion_along_axis(aniso, a) for a in range(2)],
+            [dispersion_along_axis(lat, 0)],
             path,
-            title="cylinder 12x24, stiffness (1, 2.5)",
-            labels=["axis 0 open, K=1", "axis 1 closed, K=2.5"],
+            title=f"dispersion curve of an {name.replace('-', ' ')} (N=6)",
+            labels=[name],
         )
-        summary["files"].append(path.name)
-        progress.advance(task)
+        files.append(path.name)
+    aniso = Lattice.cylinder(12, 24, stiffness=(1.0, 2.5))
+    path = out / "dispersion_cylinder_anisotropic.png"
+    plot_dispersion(
+        [dispersion_along_axis(aniso, a) for a in range(2)],
+        path,
+        title="cylinder 12x24, stiffness (1, 2.5)",
+        labels=["axis 0 open, K=1", "axis 1 closed, K=2.5"],
+    )
+    files.append(path.name)
 
-        progress.update(task, description="mode shapes")
-        for name, lat in (
-            ("plane", Lattice.plane(24, 24)),
-            ("cylinder", Lattice.cylinder(24, 48)),
-            ("torus", Lattice.torus(32, 32)),
-        ):
-            path = out / f"modes_{name}.png"
-            shape = "x".join(map(str, lat.shape))
-            plot_mode_shapes(
-                lat,
-                lat.lowest_modes(12),
-                path,
-                title=f"lowest 12 modes of the {name} {shape}",
-            )
-            summary["files"].append(path.name)
-        progress.advance(task)
 
-        progress.update(task, description=f"fast transform on {fast_shape}")
-        timings = {}
-        errors = {}
-        for name in ("plane", "cylinder", "torus"):
-            lat = Lattice.from_topology(name, fast_shape)
-            field = _smooth_field(fast_shape, rng).reshape(lat.n_nodes, 3)
-            modes = lat.lowest_modes(50)
-            basis = modes.vectors
-            t_fast = _median_time(lambda lat=lat, f=field: lat.transform(f), 5)
-            t_inv = _median_time(lambda lat=lat, f=field: lat.inverse_transform(f), 5)
-            t_dct = _median_time(
-                lambda f=field: scipy.fft.dctn(
-                    f.reshape(*fast_shape, 3), axes=(0, 1), norm="ortho"
-                ),
-                5,
-            )
-            t_dense = _median_time(lambda b=basis, f=field: b.T @ f, 5)
-            err = truncation_error(lat, field)
-            errors[name] = err
-            timings[name] = {
-                "forward_over_bare_dctn": t_fast / t_dct,
-                "inverse_over_bare_dctn": t_inv / t_dct,
-                "dense_projection_50_modes_over_forward_all_modes": t_dense / t_fast,
-                "relative_error_at_p": {
-                    str(p): float(err[p]) for p in (10, 50, 200, 1000)
-                },
-                "p_for_5_percent_error": int(np.argmax(err <= 0.05)),
-                "p_for_1_percent_error": int(np.argmax(err <= 0.01)),
-            }
-        summary["transform"] = {"shape": list(fast_shape), "timings": timings}
-        path = out / "truncation_error.png"
-        plot_truncation_error(
-            errors, path, title=f"smooth field on {fast_shape}: error vs p"
+def _mode_shapes_step(out: Path, files: list[str], *, quick: bool) -> None:
+    """The lowest 12 mode shapes of a plane, a cylinder and a torus."""
+    del quick
+    for name, lat in (
+        ("plane", Lattice.plane(24, 24)),
+        ("cylinder", Lattice.cylinder(24, 48)),
+        ("torus", Lattice.torus(32, 32)),
+    ):
+        path = out / f"modes_{name}.png"
+        shape = "x".join(map(str, lat.shape))
+        plot_mode_shapes(
+            lat,
+            lat.lowest_modes(12),
+            path,
+            title=f"lowest 12 modes of the {name} {shape}",
         )
-        summary["files"].append(path.name)
-        progress.advance(task)
+        files.append(path.name)
 
-        progress.update(task, description="modal dynamics: a tap on a membrane")
-        summary["dynamics"] = _dynamics(out, summary["files"])
-        progress.advance(task)
 
-        progress.update(task, description="phonon branches of 3x3 couplings")
-        _phonons(out, summary["files"])
-        progress.advance(task)
+def _fast_shape(quick: bool) -> tuple[int, int]:
+    return (128, 128) if quick else (512, 512)
 
-        progress.update(task, description="heart phantom: track and modal analysis")
-        summary["heart"] = _heart(out, summary["files"], quick=quick)
-        progress.advance(task)
 
-        progress.update(task, description="real echo clip: LV tracked from its DICOM")
-        summary["echo"] = _echo(out, summary["files"], quick=quick)
-        progress.advance(task)
+def _transform_step(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
+    """The fast transform against a bare DCT and a dense projection; errors vs p."""
+    fast_shape = _fast_shape(quick)
+    rng = np.random.default_rng(2026)
+    timings, errors = {}, {}
+    for name in ("plane", "cylinder", "torus"):
+        lat = Lattice.from_topology(name, fast_shape)
+        field = _smooth_field(fast_shape, rng).reshape(lat.n_nodes, 3)
+        basis = lat.lowest_modes(50).vectors
+        t_fast = _median_time(lambda lat=lat, f=field: lat.transform(f), 5)
+        t_inv = _median_time(lambda lat=lat, f=field: lat.inverse_transform(f), 5)
+        t_dct = _median_time(
+            lambda f=field: scipy.fft.dctn(
+                f.reshape(*fast_shape, 3), axes=(0, 1), norm="ortho"
+            ),
+            5,
+        )
+        t_dense = _median_time(lambda b=basis, f=field: b.T @ f, 5)
+        err = truncation_error(lat, field)
+        errors[name] = err
+        timings[name] = {
+            "forward_over_bare_dctn": t_fast / t_dct,
+            "inverse_over_bare_dctn": t_inv / t_dct,
+            "dense_projection_50_modes_over_forward_all_modes": t_dense / t_fast,
+            "relative_error_at_p": {str(p): float(err[p]) for p in (10, 50, 200, 1000)},
+            "p_for_5_percent_error": int(np.argmax(err <= 0.05)),
+            "p_for_1_percent_error": int(np.argmax(err <= 0.01)),
+        }
+    path = out / "truncation_error.png"
+    plot_truncation_error(
+        errors, path, title=f"smooth field on {fast_shape}: error vs p"
+    )
+    files.append(path.name)
+    return {"shape": list(fast_shape), "timings": timings}
 
-        progress.update(task, description="a phantom cohort on a local Dask cluster")
-        summary["cohort"] = _cohort(out, summary["files"], quick=quick)
-        progress.advance(task)
 
-        progress.update(task, description="MR head: face lattice, a push, viewer")
-        from modalmotion.cli.demo_media import head_media, write_report
+def _head_step(out: Path, files: list[str], *, quick: bool) -> Any:
+    from modalmotion.cli.demo_media import head_media
 
-        summary["head"] = head_media(out, summary["files"], quick=quick)
-        progress.advance(task)
+    return head_media(out, files, quick=quick)
 
-        progress.update(task, description="the whole MR head: embedded modes")
-        summary["head_whole"] = _whole_head(out, summary["files"], quick=quick)
-        progress.advance(task)
 
+def _quiet(step: Any) -> Any:
+    """A step of the signature ``(out, files)`` as one of ``(out, files, quick=)``."""
+
+    def run_step(out: Path, files: list[str], *, quick: bool) -> Any:
+        del quick
+        return step(out, files)
+
+    return run_step
+
+
+#: The demo's steps: summary key (None: nothing to keep), progress line, function.
+_STEPS: tuple[tuple[str | None, str, Any], ...] = (
+    ("modes", "lowest modes, checked against eigsh/eigh", _modes_step),
+    (None, "dispersion curves", _dispersion_step),
+    (None, "mode shapes", _mode_shapes_step),
+    ("transform", "fast transform", _transform_step),
+    ("dynamics", "modal dynamics: a tap on a membrane", _quiet(_dynamics)),
+    (None, "phonon branches of 3x3 couplings", _quiet(_phonons)),
+    ("heart", "heart phantom: track and modal analysis", _heart),
+    ("echo", "real echo clip: LV tracked from its DICOM", _echo),
+    ("cohort", "a phantom cohort on a local Dask cluster", _cohort),
+    ("head", "MR head: face lattice, a push, viewer", _head_step),
+    ("head_whole", "the whole MR head: embedded modes", _whole_head),
+)
+
+
+def run(out: Path, *, console: Console, quick: bool = False) -> int:
+    """Write the tour to ``out`` and print a summary; return the exit status."""
+    from modalmotion.cli.demo_media import write_report
+
+    if out.exists() and not out.is_dir():
+        raise InputError(f"--out {str(out)!r} is a file; give a folder")
+    out.mkdir(parents=True, exist_ok=True)
+    summary: dict[str, Any] = {"files": []}
+    with Progress(console=console, transient=True) as progress:
+        task = progress.add_task("demo", total=len(_STEPS) + 1)
+        for key, description, step in _STEPS:
+            progress.update(task, description=description)
+            result = step(out, summary["files"], quick=quick)
+            if key is not None:
+                summary[key] = result
+            progress.advance(task)
         progress.update(task, description="summary and report page")
         summary["files"] += ["summary.json", "index.html"]
         save_json(out / "summary.json", summary)
         write_report(out, summary)
         progress.advance(task)
+    _print_tables(console, summary, out)
+    return 0
 
+
+def _print_tables(console: Console, summary: dict[str, Any], out: Path) -> None:
+    """The terminal's summary: the modes, the transform, the heart, the cohort."""
     table = Table(title="lowest modes (omega^2) of the report's topologies")
-    table.add_column("topology")
-    table.add_column("shape")
-    table.add_column("lowest omega^2 (multiplicity)")
+    for col in ("topology", "shape", "lowest omega^2 (multiplicity)"):
+        table.add_column(col)
     table.add_column("max |analytic - numeric|", justify="right")
-    for name, info in modes_summary.items():
+    for name, info in summary["modes"].items():
         firsts = ", ".join(
             f"{w:.4g}({m})"
             for w, m in list(zip(info["omega2"], info["multiplicity"], strict=True))[:6]
@@ -552,9 +572,8 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
             f"{info['max_abs_error_vs_numeric']:.1e}",
         )
     console.print(table)
-    t = Table(
-        title=f"fast modal transform of a (N, 3) field on {fast_shape} (median of 5)"
-    )
+    shape = tuple(summary["transform"]["shape"])
+    t = Table(title=f"fast modal transform of a (N, 3) field on {shape} (median of 5)")
     for col in (
         "topology",
         "forward / bare dctn",
@@ -564,7 +583,7 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
         "p for 1 % error",
     ):
         t.add_column(col, justify="right")
-    for name, info in timings.items():
+    for name, info in summary["transform"]["timings"].items():
         t.add_row(
             name,
             f"{info['forward_over_bare_dctn']:.2f}",
@@ -592,4 +611,3 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
     console.print(
         f"wrote {len(summary['files'])} files to {out}/ (open {out / 'index.html'})"
     )
-    return 0
