@@ -120,7 +120,14 @@ def _score(seq, name, nodes, seconds):
             )
             fac.append((manual, 100 * (1 - _area(nodes[es]) / _area(nodes[ed]))))
     eds = [_area(nodes[ed]) for ed, _ in BEATS if ed < len(nodes)]
+    first, last = BEATS[0][0], BEATS[-1][0]
+    drift = (
+        float(np.linalg.norm(nodes[last] - nodes[first], axis=1).mean())
+        if last < len(nodes)
+        else float("nan")
+    )
     return {
+        "ed_drift_mm": drift,
         "method": name,
         "frames": per_frame,
         "min_dice": min(r["dice"] for r in per_frame),
@@ -133,6 +140,29 @@ def _score(seq, name, nodes, seconds):
         else 0.0,
         "seconds_per_frame": seconds,
     }
+
+
+def manual_ed_distance_mm():
+    """Mean symmetric distance (mm) between the manual ED contours of beats 1 and 3.
+
+    What the ventricle itself changes between the two beats (and our tracing
+    differs): the scale against which a tracked ED-to-ED node distance is drift.
+    """
+    from scipy.spatial import cKDTree
+
+    contours = {
+        c["frame"]: np.asarray(c["points_mm"])[:, :2] for c in manual_contours()
+    }
+
+    def dense(p):
+        closed = np.vstack((p, p[:1]))
+        f = np.linspace(0, 1, 20, endpoint=False)[None, :, None]
+        return (closed[:-1, None] + (closed[1:, None] - closed[:-1, None]) * f).reshape(
+            -1, 2
+        )
+
+    a, b = dense(contours[BEATS[0][0]]), dense(contours[BEATS[-1][0]])
+    return float(0.5 * (cKDTree(b).query(a)[0].mean() + cKDTree(a).query(b)[0].mean()))
 
 
 def rows(*, quick: bool = False):
@@ -267,9 +297,9 @@ def phantom_table(results):
 def table(results):
     lines = [
         "| method | Dice at ED / ES (beats 1-3) | min Dice | max area error % "
-        "| FAC % manual / tracked per beat | ED area spread % | s / frame "
-        "| demons time / ours |",
-        "|---|---|---:|---:|---|---:|---:|---:|",
+        "| FAC % manual / tracked per beat | ED area spread % "
+        "| ED beat 1 -> 3 node distance mm | s / frame | demons time / ours |",
+        "|---|---|---:|---:|---|---:|---:|---:|---:|",
     ]
     demons = results[-1]["seconds_per_frame"]
     for r in results:
@@ -278,9 +308,14 @@ def table(results):
         lines.append(
             f"| {r['method']} | {dices} | {r['min_dice']:.3f} "
             f"| {r['max_abs_area_error_percent']:.0f} | {fac} "
-            f"| {r['ed_area_spread_percent']:.0f} | {r['seconds_per_frame']:.3f} "
+            f"| {r['ed_area_spread_percent']:.0f} | {r['ed_drift_mm']:.1f} "
+            f"| {r['seconds_per_frame']:.3f} "
             f"| {demons / r['seconds_per_frame']:.1f} |"
         )
+    lines.append(
+        "\nThe manual ED contours of beats 1 and 3 are "
+        f"{manual_ed_distance_mm():.1f} mm apart (mean symmetric distance)."
+    )
     return "\n".join(lines)
 
 

@@ -40,7 +40,6 @@ _LONG_CLI_FUNCTIONS = {
     "demo.py:_echo": 69,
     "demo_media.py:write_report": 93,
     "head.py:run_head": 71,
-    "manifest.py:read_manifest": 118,
     "mesh.py:write_mesh_media": 112,
     "phantom.py:run_cohort": 90,
     "phantom.py:register": 85,

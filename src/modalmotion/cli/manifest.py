@@ -109,25 +109,7 @@ def read_manifest(
     header, rows = read_csv(manifest)
     parser = _row_parser()
     known = {a.dest: a for a in parser._actions}
-    columns = {h: h.replace("-", "_") for h in header}
-    for needed in ("id", "sequence"):
-        if needed not in columns.values():
-            raise InputError(
-                f"manifest {str(path)!r} has no {needed!r} column (its columns: "
-                f"{', '.join(header)}); the header needs id, sequence and one of "
-                "mask, seed or contour"
-            )
-    if not any(c in columns.values() for c in _REGION):
-        raise InputError(
-            f"manifest {str(path)!r} has none of the columns mask, seed, contour or "
-            "surface; each subject needs its first-frame region"
-        )
-    for h, c in columns.items():
-        if c not in ("id", "sequence") and c not in known:
-            raise InputError(
-                f"manifest {str(path)!r} has an unknown column {h!r}; columns are id, "
-                f"sequence and track's options: {', '.join(sorted(known))}"
-            )
+    columns = _check_columns(manifest, header, known)
     if not rows:
         raise InputError(f"manifest {str(path)!r} has no subject rows")
     folder = manifest.resolve().parent
@@ -136,61 +118,111 @@ def read_manifest(
     for row in rows:
         line = int(row["__line__"])
         cells = {columns[h]: row[h] for h in header if row[h] != ""}
-        sid = cells.get("id", "")
-        if not _ID.fullmatch(sid):
-            raise InputError(
-                f"{_where(manifest, line, sid, 'id')}: {sid!r} is not a usable folder "
-                "name (letters, digits, '.', '_', '-'; 1-100 characters, starting "
-                "with a letter or digit)"
-            )
-        if sid in seen:
-            raise InputError(
-                f"{_where(manifest, line, sid, 'id')}: the id repeats line "
-                f"{seen[sid]}; ids name the output folders and must be unique"
-            )
-        seen[sid] = line
-        given = [c for c in _REGION if c in cells]
-        if len(given) != 1:
-            what = " and ".join(given) if given else "none"
-            raise InputError(
-                f"{_where(manifest, line, sid)}: {what} of mask / seed / contour / "
-                "surface given; give exactly one"
-            )
-        inputs = []
-        for c in _PATHS:
-            if c in cells:
-                p = Path(cells[c])
-                p = p if p.is_absolute() else folder / p
-                if "*" not in cells[c] and not p.exists():
-                    raise InputError(
-                        f"{_where(manifest, line, sid, c)}: {str(p)!r} does not exist"
-                    )
-                cells[c] = str(p)
-                inputs.append(p)
+        sid = _check_id(manifest, line, cells.get("id", ""), seen)
+        inputs = _resolve_paths(manifest, line, sid, cells, folder)
         options = dict(defaults) | dict(base)
         options["sequence"] = cells.pop("sequence")
         cells.pop("id")
         for c in _REGION:
             options.pop(c, None)
         for c, value in cells.items():
-            action = known[c]
-            if action.nargs == 0:  # a flag: true / false
-                v = value.lower()
-                if v not in _TRUE | _FALSE:
-                    raise InputError(
-                        f"{_where(manifest, line, sid, c)}: {value!r} is not true or "
-                        "false"
-                    )
-                options[c] = v in _TRUE
-                continue
-            try:
-                parsed = parser.parse_args([action.option_strings[0], value])
-            except (InputError, argparse.ArgumentError) as exc:
-                raise InputError(f"{_where(manifest, line, sid, c)}: {exc}") from None
-            options[c] = getattr(parsed, c)
+            options[c] = _cell_value(manifest, line, sid, c, value, parser, known[c])
         for c in _REGION:
             options.setdefault(c, None)
-        subjects.append(
-            Subject(id=sid, line=line, options=options, inputs=tuple(inputs))
-        )
+        subjects.append(Subject(sid, line, options, tuple(inputs)))
     return subjects
+
+
+def _check_columns(
+    manifest: Path, header: list[str], known: dict[str, Any]
+) -> dict[str, str]:
+    """The header's columns as option names; refuse missing and unknown ones."""
+    columns = {h: h.replace("-", "_") for h in header}
+    for needed in ("id", "sequence"):
+        if needed not in columns.values():
+            raise InputError(
+                f"manifest {str(manifest)!r} has no {needed!r} column (its columns: "
+                f"{', '.join(header)}); the header needs id, sequence and one of "
+                "mask, seed or contour"
+            )
+    if not any(c in columns.values() for c in _REGION):
+        raise InputError(
+            f"manifest {str(manifest)!r} has none of the columns mask, seed, contour "
+            "or surface; each subject needs its first-frame region"
+        )
+    for h, c in columns.items():
+        if c not in ("id", "sequence") and c not in known:
+            raise InputError(
+                f"manifest {str(manifest)!r} has an unknown column {h!r}; columns are "
+                f"id, sequence and track's options: {', '.join(sorted(known))}"
+            )
+    return columns
+
+
+def _check_id(manifest: Path, line: int, sid: str, seen: dict[str, int]) -> str:
+    """A usable, unique subject id (``seen``: the ids so far and their lines)."""
+    if not _ID.fullmatch(sid):
+        raise InputError(
+            f"{_where(manifest, line, sid, 'id')}: {sid!r} is not a usable folder "
+            "name (letters, digits, '.', '_', '-'; 1-100 characters, starting "
+            "with a letter or digit)"
+        )
+    if sid in seen:
+        raise InputError(
+            f"{_where(manifest, line, sid, 'id')}: the id repeats line "
+            f"{seen[sid]}; ids name the output folders and must be unique"
+        )
+    seen[sid] = line
+    return sid
+
+
+def _resolve_paths(
+    manifest: Path, line: int, sid: str, cells: dict[str, str], folder: Path
+) -> list[Path]:
+    """The row's paths, relative to the manifest's folder, that must exist.
+
+    Also refuses a row with none or several of its first-frame regions.
+    """
+    given = [c for c in _REGION if c in cells]
+    if len(given) != 1:
+        what = " and ".join(given) if given else "none"
+        raise InputError(
+            f"{_where(manifest, line, sid)}: {what} of mask / seed / contour / "
+            "surface given; give exactly one"
+        )
+    inputs = []
+    for c in _PATHS:
+        if c in cells:
+            p = Path(cells[c])
+            p = p if p.is_absolute() else folder / p
+            if "*" not in cells[c] and not p.exists():
+                raise InputError(
+                    f"{_where(manifest, line, sid, c)}: {str(p)!r} does not exist"
+                )
+            cells[c] = str(p)
+            inputs.append(p)
+    return inputs
+
+
+def _cell_value(
+    manifest: Path,
+    line: int,
+    sid: str,
+    column: str,
+    value: str,
+    parser: argparse.ArgumentParser,
+    action: Any,
+) -> Any:
+    """One cell as ``track`` would parse its option (a flag: true / false)."""
+    if action.nargs == 0:
+        v = value.lower()
+        if v not in _TRUE | _FALSE:
+            raise InputError(
+                f"{_where(manifest, line, sid, column)}: {value!r} is not true or false"
+            )
+        return v in _TRUE
+    try:
+        parsed = parser.parse_args([action.option_strings[0], value])
+    except (InputError, argparse.ArgumentError) as exc:
+        raise InputError(f"{_where(manifest, line, sid, column)}: {exc}") from None
+    return getattr(parsed, column)
