@@ -12,6 +12,7 @@ import numpy as np
 from rich.console import Console
 from rich.table import Table
 
+from modalmotion._typing import FloatArray
 from modalmotion.core import Lattice
 from modalmotion.errors import InputError
 from modalmotion.imaging.analysis import motion_spectrum
@@ -54,19 +55,15 @@ def _load_track(folder: Path) -> dict[str, Any]:
     return data
 
 
-def run_analyze(args: argparse.Namespace) -> int:
-    """Energy spectrum, modes for 95/99 %, errors against p, dominant amplitudes."""
-    from modalmotion.io.figures import plot_dominant_modes, plot_truncation_error
+def _modal_analysis(
+    data: Any, nodes: FloatArray, requested: int | None
+) -> tuple[Any, Any, FloatArray, int]:
+    """The spectrum, the fitted modes, their amplitudes ``(T, p, 3)`` and the total.
 
-    folder = Path(args.folder)
-    data = _load_track(folder)
-    nodes, grid, times = (
-        data["nodes"],
-        tuple(int(v) for v in data["grid"]),
-        data["times"],
-    )
-    if nodes.shape[0] < 2:
-        raise InputError("the track has a single frame; there is no motion to analyse")
+    A contour's modes are a closed chain's, a lattice surface's a cylinder's,
+    a surface embedded in a volume lattice the lowest 100 of that lattice.
+    """
+    grid = tuple(int(v) for v in data["grid"])
     u = nodes - nodes[:1]
     if len(grid) == 3:  # a surface embedded in a volume lattice
         from modalmotion.core import EmbeddedModes
@@ -74,33 +71,41 @@ def run_analyze(args: argparse.Namespace) -> int:
 
         lattice = Lattice.volume(*grid, closed=False)
         top = min(100, lattice.n_nodes, nodes.shape[1])
-        p = top if args.modes is None else args.modes
+        p = top if requested is None else requested
         if not 1 <= p <= top:
-            raise InputError(f"--modes {args.modes} is outside 1..{top}")
-        emb = EmbeddedModes(lattice.lowest_modes(top), data["box"][0], data["box"][1])
+            raise InputError(f"--modes {requested} is outside 1..{top}")
+        box = data["box"]
+        emb = EmbeddedModes(lattice.lowest_modes(top), box[0], box[1])
         spectrum = embedded_spectrum(emb, nodes[0], nodes)
         fit = (
-            emb
-            if p == top
-            else EmbeddedModes(lattice.lowest_modes(p), data["box"][0], data["box"][1])
+            emb if p == top else EmbeddedModes(lattice.lowest_modes(p), box[0], box[1])
         )
-        modes = fit.modes
-        amplitudes = np.stack([fit.project(nodes[0], ut) for ut in u])  # (T, p, 3)
-        n_modes_total = top
-    else:
-        # a contour (one size) is a closed chain, a surface a cylinder lattice
-        lattice = (
-            Lattice.chain(grid[0], closed=True)
-            if len(grid) == 1
-            else Lattice.cylinder(*grid)
-        )
-        spectrum = motion_spectrum(lattice, nodes)
-        p = lattice.n_nodes if args.modes is None else args.modes
-        if not 1 <= p <= lattice.n_nodes:
-            raise InputError(f"--modes {args.modes} is outside 1..{lattice.n_nodes}")
-        modes = lattice.lowest_modes(min(p, lattice.n_nodes))
-        amplitudes = np.stack([modes.project(ut) for ut in u])  # (T, p, 3)
-        n_modes_total = lattice.n_nodes
+        amplitudes = np.stack([fit.project(nodes[0], ut) for ut in u])
+        return spectrum, fit.modes, amplitudes, top
+    lattice = (
+        Lattice.chain(grid[0], closed=True)
+        if len(grid) == 1
+        else Lattice.cylinder(*grid)
+    )
+    spectrum = motion_spectrum(lattice, nodes)
+    p = lattice.n_nodes if requested is None else requested
+    if not 1 <= p <= lattice.n_nodes:
+        raise InputError(f"--modes {requested} is outside 1..{lattice.n_nodes}")
+    modes = lattice.lowest_modes(p)
+    amplitudes = np.stack([modes.project(ut) for ut in u])
+    return spectrum, modes, amplitudes, lattice.n_nodes
+
+
+def run_analyze(args: argparse.Namespace) -> int:
+    """Energy spectrum, modes for 95/99 %, errors against p, dominant amplitudes."""
+    from modalmotion.io.figures import plot_dominant_modes, plot_truncation_error
+
+    folder = Path(args.folder)
+    data = _load_track(folder)
+    nodes, times = data["nodes"], data["times"]
+    if nodes.shape[0] < 2:
+        raise InputError("the track has a single frame; there is no motion to analyse")
+    spectrum, modes, amplitudes, n_total = _modal_analysis(data, nodes, args.modes)
     plot_dominant_modes(
         times,
         amplitudes,
@@ -114,7 +119,7 @@ def run_analyze(args: argparse.Namespace) -> int:
         folder / "error_vs_modes.png",
         title="RMS reconstruction error / RMS displacement",
     )
-    displacement = np.linalg.norm(u, axis=-1)  # (T, N)
+    displacement = np.linalg.norm(nodes - nodes[:1], axis=-1)  # (T, N)
     save_npz(
         folder / "analysis.npz",
         energy=spectrum.energy,
@@ -124,6 +129,20 @@ def run_analyze(args: argparse.Namespace) -> int:
         amplitudes=amplitudes,
         node_displacement_mm=displacement,
     )
+    checkpoints = [m for m in (1, 5, 10, 20, 60, 100) if m <= n_total]
+    summary = _updated_summary(folder, spectrum, rel, checkpoints, displacement)
+    _print_analysis(folder, spectrum, rel, checkpoints, summary, quiet=args.quiet)
+    return 0
+
+
+def _updated_summary(
+    folder: Path,
+    spectrum: Any,
+    rel: FloatArray,
+    checkpoints: list[int],
+    displacement: FloatArray,
+) -> dict[str, Any]:
+    """``summary.json`` with the analysis's figures added (a damaged one replaced)."""
     summary_path = folder / "summary.json"
     summary: dict[str, Any] = {}
     if summary_path.is_file():
@@ -131,7 +150,6 @@ def run_analyze(args: argparse.Namespace) -> int:
             summary = json.loads(summary_path.read_text(encoding="utf-8"))
         except json.JSONDecodeError:
             summary = {}
-    checkpoints = [m for m in (1, 5, 10, 20, 60, 100) if m <= n_modes_total]
     summary.update(
         {
             "modes_for_95_percent": spectrum.modes_for(0.95),
@@ -147,7 +165,19 @@ def run_analyze(args: argparse.Namespace) -> int:
         }
     )
     save_json(summary_path, summary)
-    console = Console(highlight=False, quiet=args.quiet)
+    return summary
+
+
+def _print_analysis(
+    folder: Path,
+    spectrum: Any,
+    rel: FloatArray,
+    checkpoints: list[int],
+    summary: dict[str, Any],
+    *,
+    quiet: bool,
+) -> None:
+    console = Console(highlight=False, quiet=quiet)
     table = Table(title=f"modal analysis of {folder / 'track.npz'}")
     table.add_column("modes p", justify="right")
     table.add_column("energy", justify="right")
@@ -165,7 +195,6 @@ def run_analyze(args: argparse.Namespace) -> int:
         f"95 % of the energy: {summary['modes_for_95_percent']} modes; "
         f"99 %: {summary['modes_for_99_percent']} modes"
     )
-    return 0
 
 
 def register(sub: Any) -> None:
