@@ -45,7 +45,6 @@ _LONG_CLI_FUNCTIONS = {
     "phonons.py:run_phonon_dispersion": 69,
     "simulate.py:run_simulate": 73,
     "track.py:run_track": 77,
-    "track.py:add_model_options": 127,
 }
 
 

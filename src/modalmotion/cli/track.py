@@ -342,6 +342,13 @@ def add_model_options(p: Any, *, suppress: bool = False) -> None:
     namespace unless given): ``batch`` applies only those given.
     """
     d: dict[str, Any] = {"default": argparse.SUPPRESS} if suppress else {}
+    _add_shape_options(p, d, suppress=suppress)
+    _add_fit_options(p, d, suppress=suppress)
+    _add_force_options(p, d, suppress=suppress)
+
+
+def _add_shape_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
+    """The first frame's shape: threshold, topology, grid, valve plane, as drawn."""
     p.add_argument(
         "--threshold",
         type=float,
@@ -363,6 +370,27 @@ def add_model_options(p: Any, *, suppress: bool = False) -> None:
         "contour's nodes (default 64)",
         **d,
     )
+    p.add_argument(
+        "--valve-plane",
+        action=argparse.BooleanOptionalAction,
+        default=argparse.SUPPRESS if suppress else None,
+        help="the valve plane carried by the model, without image force: with "
+        "--contour the polygon's closing side (last point to first, between the "
+        "mitral hinges; off unless given); with a 3D mask and --topology sphere "
+        "the mask's flat end (on unless --no-valve-plane: an atrium continuous "
+        "with the cavity gives the cap no edge)",
+    )
+    p.add_argument(
+        "--as-drawn",
+        action="store_true",
+        help="take the first frame's outline as drawn instead of fitting it to "
+        "the edges (the echo preset does)",
+        **d,
+    )
+
+
+def _add_fit_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
+    """The model and its fit: preset, modes, stiffness, smoothing, crop, levels."""
     p.add_argument(
         "--preset",
         choices=sorted(PRESETS),
@@ -405,6 +433,11 @@ def add_model_options(p: Any, *, suppress: bool = False) -> None:
         "(large motion between frames; default 1)",
         **d,
     )
+
+
+def _add_force_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
+    """The image forces beyond edges: patches, block matching, anchor, region."""
+    del suppress
     p.add_argument(
         "--appearance",
         type=float,
@@ -444,21 +477,4 @@ def add_model_options(p: Any, *, suppress: bool = False) -> None:
         type=float,
         help="radius of the matched patches, mm (default 4)",
         **d,
-    )
-    p.add_argument(
-        "--as-drawn",
-        action="store_true",
-        help="take the first frame's outline as drawn instead of fitting it to "
-        "the edges (the echo preset does)",
-        **d,
-    )
-    p.add_argument(
-        "--valve-plane",
-        action=argparse.BooleanOptionalAction,
-        default=argparse.SUPPRESS if suppress else None,
-        help="the valve plane carried by the model, without image force: with "
-        "--contour the polygon's closing side (last point to first, between the "
-        "mitral hinges; off unless given); with a 3D mask and --topology sphere "
-        "the mask's flat end (on unless --no-valve-plane: an atrium continuous "
-        "with the cavity gives the cap no edge)",
     )
