@@ -39,7 +39,6 @@ _LONG_CLI_FUNCTIONS = {
     "demo.py:_echo": 69,
     "demo_media.py:write_report": 93,
     "head.py:run_head": 71,
-    "mesh.py:write_mesh_media": 112,
     "phantom.py:run_cohort": 90,
     "phantom.py:register": 85,
     "phonons.py:run_phonon_dispersion": 69,

@@ -21,6 +21,7 @@ import numpy as np
 from rich.console import Console
 from rich.progress import Progress
 
+from modalmotion._typing import FloatArray
 from modalmotion.animate import (
     cycle_amplitudes,
     frames_of,
@@ -102,15 +103,7 @@ def write_mesh_media(
     pushes: dict[str, int] | None = None,
 ) -> dict[str, Any]:
     """Embed, animate, render and write the mesh's files; return the figures."""
-    from modalmotion.io.gltf import save_glb
-    from modalmotion.io.render import (
-        camera_direction,
-        render_images,
-        save_gif,
-        save_mp4,
-    )
-    from modalmotion.viewer.page import write_html
-    from modalmotion.viewer.scene import encode_scene
+    from modalmotion.io.render import camera_direction
 
     x = np.asarray(points, dtype=np.float64)
     f = np.asarray(faces, dtype=np.int64)
@@ -120,11 +113,9 @@ def write_mesh_media(
     extent = float(np.ptp(x, axis=0).max())
     peak = options.amplitude if options.amplitude is not None else 0.04 * extent
     times = np.linspace(0.0, options.duration, options.frames)
-    period = options.duration / 2.5
-    normals = vertex_normals(x, f)
     toward = camera_direction(*options.view)
     where = pushes or {"push": facing_vertex(x, toward)}
-    written: list[Path] = []
+    media = _Media(out, name, emb, x, f, times, peak, options)
     figures: dict[str, Any] = {
         "vertices": len(x),
         "faces": len(f),
@@ -136,73 +127,128 @@ def write_mesh_media(
     with Progress(console=console, transient=True) as bar:
         task = bar.add_task("animating", total=len(where) + 2)
         for label, vertex in where.items():
-            q = push_amplitudes(
-                emb,
-                x[vertex],
-                -normals[vertex],
-                times,
-                peak_mm=peak,
-                points=x,
-                period=period,
-            )
-            t1 = time.perf_counter()
-            frames = frames_of(emb, x, q)
-            per_frame = (time.perf_counter() - t1) / len(q)
-            keep = _keys(len(times), options.keyframes)
-            save_glb(
-                out / f"{name}_{label}.glb",
-                frames[keep],
-                f,
-                times[keep],
-                name=f"{name}_{label}",
-            )
-            written.append(out / f"{name}_{label}.glb")
-            if options.render is None or label in options.render:
-                bar.update(task, description=f"rendering {label}")
-                images = render_images(
-                    frames,
-                    f,
-                    view=options.view,
-                    size=options.size,
-                    color=options.color,
-                    tint=options.color is not None,
-                )
-                fps = options.frames / options.duration
-                save_gif(out / f"{name}_{label}.gif", images, fps=fps)
-                save_mp4(out / f"{name}_{label}.mp4", images, fps=fps)
-                written += [out / f"{name}_{label}.{s}" for s in ("gif", "mp4")]
-            figures["pushes"][label] = {
-                "vertex": int(vertex),
-                "position_mm": [round(float(v), 3) for v in x[vertex]],
-                "peak_mm": peak,
-                "reconstruct_seconds_per_frame": per_frame,
-            }
+            figures["pushes"][label] = media.push(label, vertex, bar, task)
             bar.advance(task)
         bar.update(task, description="modal cycle")
-        q_cycle = cycle_amplitudes(emb, x, times, peak_mm=peak, period=options.duration)
-        keep = _keys(len(times), options.keyframes)
-        cycle = frames_of(emb, x, q_cycle[keep])
-        save_glb(out / f"{name}_cycle.glb", cycle, f, times[keep], name=f"{name}_cycle")
-        written.append(out / f"{name}_cycle.glb")
+        media.cycle()
         bar.advance(task)
         if options.scene:
-            first = next(iter(where))
-            scene = mesh_scene(
-                emb, x, f, times, normals, where[first], peak=peak, period=period,
-                title=f"{name}: {len(x):,} vertices in the modes of a "
-                f"{'x'.join(map(str, emb.lattice.shape))} lattice",
-                eye=options.eye or tuple(toward),
-            )  # fmt: skip
-            data = encode_scene(scene)
-            save_bytes(out / f"{name}.mmscene", data)
-            write_html(out / f"{name}.html", data, scene.title)
-            written += [out / f"{name}.mmscene", out / f"{name}.html"]
+            media.scene(where[next(iter(where))], tuple(toward))
         figures["scene"] = options.scene
         bar.advance(task)
     save_json(out / f"{name}.json", figures)
-    written.append(out / f"{name}.json")
-    figures["written"] = [p.name for p in written]
+    media.written.append(out / f"{name}.json")
+    figures["written"] = [p.name for p in media.written]
     return figures
+
+
+class _Media:
+    """The files of one embedded mesh: pushes, the modal cycle, the scene."""
+
+    def __init__(
+        self,
+        out: Path,
+        name: str,
+        emb: EmbeddedModes,
+        x: FloatArray,
+        faces: Any,
+        times: FloatArray,
+        peak: float,
+        options: MeshMedia,
+    ) -> None:
+        self.out, self.name, self.emb, self.x, self.faces = out, name, emb, x, faces
+        self.times, self.peak, self.options = times, peak, options
+        self.period = options.duration / 2.5
+        self.normals = vertex_normals(x, faces)
+        self.keep = _keys(len(times), options.keyframes)
+        self.written: list[Path] = []
+
+    def push(self, label: str, vertex: int, bar: Any, task: Any) -> dict[str, Any]:
+        """A push at one vertex: its glTF, and its GIF / MP4 when rendered."""
+        from modalmotion.io.gltf import save_glb
+        from modalmotion.io.render import render_images, save_gif, save_mp4
+
+        o, x = self.options, self.x
+        q = push_amplitudes(
+            self.emb,
+            x[vertex],
+            -self.normals[vertex],
+            self.times,
+            peak_mm=self.peak,
+            points=x,
+            period=self.period,
+        )
+        t1 = time.perf_counter()
+        frames = frames_of(self.emb, x, q)
+        per_frame = (time.perf_counter() - t1) / len(q)
+        stem = self.out / f"{self.name}_{label}"
+        save_glb(
+            stem.with_suffix(".glb"),
+            frames[self.keep],
+            self.faces,
+            self.times[self.keep],
+            name=f"{self.name}_{label}",
+        )
+        self.written.append(stem.with_suffix(".glb"))
+        if o.render is None or label in o.render:
+            bar.update(task, description=f"rendering {label}")
+            images = render_images(
+                frames,
+                self.faces,
+                view=o.view,
+                size=o.size,
+                color=o.color,
+                tint=o.color is not None,
+            )
+            fps = o.frames / o.duration
+            save_gif(stem.with_suffix(".gif"), images, fps=fps)
+            save_mp4(stem.with_suffix(".mp4"), images, fps=fps)
+            self.written += [stem.with_suffix(s) for s in (".gif", ".mp4")]
+        return {
+            "vertex": int(vertex),
+            "position_mm": [round(float(v), 3) for v in x[vertex]],
+            "peak_mm": self.peak,
+            "reconstruct_seconds_per_frame": per_frame,
+        }
+
+    def cycle(self) -> None:
+        """The modal cycle's glTF."""
+        from modalmotion.io.gltf import save_glb
+
+        q = cycle_amplitudes(
+            self.emb,
+            self.x,
+            self.times,
+            peak_mm=self.peak,
+            period=self.options.duration,
+        )
+        frames = frames_of(self.emb, self.x, q[self.keep])
+        path = self.out / f"{self.name}_cycle.glb"
+        save_glb(
+            path, frames, self.faces, self.times[self.keep], name=f"{self.name}_cycle"
+        )
+        self.written.append(path)
+
+    def scene(self, vertex: int, toward: Any) -> None:
+        """The viewer's scene (the first push) and its HTML page."""
+        from modalmotion.viewer.page import write_html
+        from modalmotion.viewer.scene import encode_scene
+
+        emb, x = self.emb, self.x
+        scene = mesh_scene(
+            emb, x, self.faces, self.times, self.normals, vertex, peak=self.peak,
+            period=self.period,
+            title=f"{self.name}: {len(x):,} vertices in the modes of a "
+            f"{'x'.join(map(str, emb.lattice.shape))} lattice",
+            eye=self.options.eye or toward,
+        )  # fmt: skip
+        data = encode_scene(scene)
+        save_bytes(self.out / f"{self.name}.mmscene", data)
+        write_html(self.out / f"{self.name}.html", data, scene.title)
+        self.written += [
+            self.out / f"{self.name}.mmscene",
+            self.out / f"{self.name}.html",
+        ]
 
 
 def mesh_scene(
