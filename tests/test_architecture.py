@@ -32,7 +32,6 @@ _LONG_CLI_FUNCTIONS = {
     "animate.py:run_animate": 79,
     "batch.py:_run_tasks": 68,
     "batch.py:run_batch": 78,
-    "cohort.py:analyse_cohort": 106,
     "commands.py:run_dispersion": 61,
     "commands.py:register": 84,
     "demo.py:_heart": 65,

@@ -96,14 +96,9 @@ def analyse_cohort(
     plus = model.motion({0: 2.0})
     minus = model.motion({0: -2.0})
     # size curves over the cycle of the mean and of mode 1 at -2 / +2 SD
-    curves = {
-        label: shape_sizes(m, grid)
-        for label, m in zip(
-            ("mean", "mode 1, -2 SD", "mode 1, +2 SD"),
-            (mean_shapes, minus, plus),
-            strict=True,
-        )
-    }
+    labels = ("mean", "mode 1, -2 SD", "mode 1, +2 SD")
+    shapes = (mean_shapes, minus, plus)
+    curves = {n: shape_sizes(m, grid) for n, m in zip(labels, shapes, strict=True)}
     mean_change, minus_change, plus_change = (_change(v) for v in curves.values())
     distance = model.distances_mm()
     maha, k_used = model.mahalanobis()
@@ -128,6 +123,28 @@ def analyse_cohort(
         "outliers": [i for i, o in zip(ids, outliers, strict=True) if o],
         "mean_period_s": float(model.periods_s.mean()),
     }
+    rows, columns = _score_rows(ids, model, metric, distance, maha, outliers, k)
+    with atomic_folder(out / "cohort", replace=True) as tmp:
+        save_json(tmp / "cohort.json", summary)
+        save_csv(tmp / "scores.csv", rows, columns)
+        _save_model(tmp / "model.npz", model)
+        _media(
+            tmp, model, metric, summary, (mean_shapes, minus, plus), curves, outliers
+        )
+    _print_cohort(console, out, grid, model, summary)
+    return summary
+
+
+def _score_rows(
+    ids: list[str],
+    model: CohortModel,
+    metric: Any,
+    distance: Any,
+    maha: Any,
+    outliers: Any,
+    k: int,
+) -> tuple[list[dict[str, Any]], list[str]]:
+    """``scores.csv``: each subject's metric, first ``k`` scores, distances, flag."""
     rows = [
         {
             "id": sid,
@@ -152,15 +169,23 @@ def analyse_cohort(
         "outlier",
         "scale",
     ]
-    with atomic_folder(out / "cohort", replace=True) as tmp:
-        save_json(tmp / "cohort.json", summary)
-        save_csv(tmp / "scores.csv", rows, columns)
-        _save_model(tmp / "model.npz", model)
-        _media(
-            tmp, model, metric, summary, (mean_shapes, minus, plus), curves, outliers
-        )
+    return rows, columns
+
+
+def _print_cohort(
+    console: Console,
+    out: Path,
+    grid: tuple[int, ...],
+    model: CohortModel,
+    summary: dict[str, Any],
+) -> None:
+    """The terminal's summary of the cohort model."""
+    planar = len(grid) == 1
+    mean_change = summary["mean_motion_metric"]
+    r1 = summary["mode1_correlation_with_metric"]
     console.print(
-        f"cohort of {len(ids)} subjects in the lowest {model.n_modes} modes of the "
+        f"cohort of {summary['subjects']} subjects in the lowest {model.n_modes} "
+        "modes of the "
         f"{'x'.join(map(str, grid))} lattice"
     )
     short = "FAC" if planar else "EF"
@@ -181,7 +206,6 @@ def analyse_cohort(
         ],
         [out / "cohort" / n for n in ("cohort.json", "scores.csv", "cohort.png")],
     )
-    return summary
 
 
 def _save_model(path: Path, model: CohortModel) -> None:
