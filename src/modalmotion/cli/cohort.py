@@ -128,9 +128,7 @@ def analyse_cohort(
         save_json(tmp / "cohort.json", summary)
         save_csv(tmp / "scores.csv", rows, columns)
         _save_model(tmp / "model.npz", model)
-        _media(
-            tmp, model, metric, summary, (mean_shapes, minus, plus), curves, outliers
-        )
+        _media(tmp, model, metric, summary, shapes, curves, outliers)
     _print_cohort(console, out, grid, model, summary)
     return summary
 
