@@ -33,7 +33,6 @@ _LONG_CLI_FUNCTIONS = {
     "batch.py:_run_tasks": 68,
     "batch.py:run_batch": 78,
     "commands.py:run_dispersion": 61,
-    "commands.py:register": 84,
     "demo.py:_heart": 65,
     "demo.py:_echo": 69,
     "demo_media.py:write_report": 93,

@@ -229,14 +229,18 @@ def run_transform(args: argparse.Namespace) -> int:
 
 
 def run_demo(args: argparse.Namespace) -> int:
-    """Run the tour of modes, dispersion curves and transform timings."""
+    """Run the main job on bundled data and write its report page."""
     from modalmotion.cli.demo import run
 
     return run(Path(args.out), console=_console(), quick=args.quick)
 
 
 def register(sub: Any) -> None:
-    """Add the subcommands to an argparse subparsers object."""
+    """Add the subcommands to an argparse subparsers object.
+
+    One way for all: each subcommand has a ``register(sub)`` function, called
+    in the order ``--help`` lists them.
+    """
     from modalmotion.cli import (
         analyze,
         animate,
@@ -250,16 +254,26 @@ def register(sub: Any) -> None:
         view,
     )
 
-    simulate.register(sub)
-    phantom.register(sub)
-    track.register(sub)
-    analyze.register(sub)
-    batch.register(sub)
-    mesh.register(sub)
-    head.register(sub)
-    cohort.register(sub)
-    view.register(sub)
-    animate.register(sub)
+    for registrar in (
+        simulate.register,
+        phantom.register,
+        track.register,
+        analyze.register,
+        batch.register,
+        mesh.register,
+        head.register,
+        cohort.register,
+        view.register,
+        animate.register,
+        _register_modes,
+        _register_dispersion,
+        _register_transform,
+        _register_demo,
+    ):
+        registrar(sub)
+
+
+def _register_modes(sub: Any) -> None:
     p = sub.add_parser(
         "modes",
         help="lowest analytic vibration modes of a lattice",
@@ -274,6 +288,8 @@ def register(sub: Any) -> None:
     )
     p.set_defaults(run=run_modes)
 
+
+def _register_dispersion(sub: Any) -> None:
     p = sub.add_parser(
         "dispersion",
         help="dispersion curves omega(k): spring lattices or 3x3 couplings",
@@ -297,6 +313,8 @@ def register(sub: Any) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=run_dispersion)
 
+
+def _register_transform(sub: Any) -> None:
     p = sub.add_parser(
         "transform",
         help="modal amplitudes of a displacement field",
@@ -310,11 +328,16 @@ def register(sub: Any) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=run_transform)
 
+
+def _register_demo(sub: Any) -> None:
     p = sub.add_parser(
         "demo",
-        help="tour of modes, dispersion curves and transform timings",
-        description="Write a tour of the analytic modes, dispersion curves and fast "
-        "transform timings to a folder.",
+        help="the main job on bundled data, with a report page",
+        description="Run the main job on bundled data and write a report page: the "
+        "analytic modes against eigsh, dispersion curves, the fast transform, modal "
+        "dynamics, phonons, the heart phantom tracked, the real echo clip from its "
+        "DICOM, a phantom cohort on Dask, the MR head (a face patch and the whole "
+        "skin).",
     )
     p.add_argument("--out", default="demo-out", help="output folder (default demo-out)")
     p.add_argument("--quick", action="store_true", help="smaller sizes, for tests")

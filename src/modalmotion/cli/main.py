@@ -30,8 +30,10 @@ def build_parser() -> argparse.ArgumentParser:
     """Return the parser of the ``modalmotion`` command and its subcommands."""
     parser = _Parser(
         prog="modalmotion",
-        description="Modal analysis of non-rigid motion: analytic lattice modes, "
-        "dispersion curves and fast modal transforms.",
+        description="Modal analysis of non-rigid motion in 3D images: analytic "
+        "lattice modes and fast modal transforms, tracking of hearts in 3D+time "
+        "images and echo clips, cohorts on Dask, animation of any mesh, a browser "
+        "viewer.",
     )
     parser.add_argument(
         "--version", action="version", version=f"modalmotion {__version__}"
