@@ -205,6 +205,12 @@ def register(sub: Any) -> None:
         description="Synthetic images with known motion.",
     )
     kinds = p.add_subparsers(dest="kind", required=True, parser_class=type(p))
+    _register_heart(kinds)
+    _register_cohort(kinds)
+
+
+def _register_heart(kinds: Any) -> None:
+    """``phantom heart``: one beating ventricle and its truth."""
     h = kinds.add_parser(
         "heart",
         help="a beating left ventricle over one cardiac cycle (4D NIfTI + truth)",
@@ -261,6 +267,10 @@ def register(sub: Any) -> None:
         "blood every frame (default 0)",
     )
     h.set_defaults(run=run_phantom)
+
+
+def _register_cohort(kinds: Any) -> None:
+    """``phantom cohort``: varied subjects, their truth and a batch manifest."""
     c = kinds.add_parser(
         "cohort",
         help="varied beating-heart subjects with their truth and a batch manifest",
