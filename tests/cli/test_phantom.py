@@ -31,3 +31,46 @@ def test_phantom_bad_output_name(capsys, tmp_path):
     code = main(["phantom", "heart", "--out", str(tmp_path / "seq.png")])
     assert code == 2
     assert "must end in .nii.gz or .nii" in capsys.readouterr().err
+
+
+def test_phantom_echo_tracked_from_the_command_line(tmp_path, capsys):
+    """The echo phantom, then track --contour START --valve-plane --preset echo."""
+    import json
+
+    import numpy as np
+
+    from modalmotion.cli.main import main
+
+    seq = tmp_path / "echo.nii.gz"
+    args = ["--frames", "12", "--beats", "1", "--pixel", "0.8", "--seed", "4"]
+    assert main(["phantom", "echo", "--out", str(seq), *args]) == 0
+    start = tmp_path / "echo_start.json"
+    truth = np.load(tmp_path / "echo_truth.npz")
+    assert "--contour" in capsys.readouterr().out
+    run = tmp_path / "run"
+    code = main(
+        [
+            *("track", str(seq), "--contour", str(start), "--valve-plane"),
+            *("--preset", "echo", "--out", str(run), "--quiet"),
+        ]
+    )
+    assert code == 0
+    summary = json.loads((run / "summary.json").read_text())
+    areas = np.array(summary["areas_mm2"])
+    np.testing.assert_allclose(areas, truth["areas_mm2"], rtol=0.06)
+    true_fac = 100 * (1 - truth["areas_mm2"].min() / truth["areas_mm2"].max())
+    assert summary["fractional_area_change_percent"] == pytest.approx(true_fac, abs=3)
+    assert summary["reliable"]
+
+
+def test_phantom_echo_bad_input_is_one_line(tmp_path, capsys):
+    from modalmotion.cli.main import main
+
+    code = main(
+        ["phantom", "echo", "--out", str(tmp_path / "e.nii.gz"), "--pixel", "0"]
+    )
+    assert code == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: ")
+    assert "pixel" in err
+    assert "Traceback" not in err

@@ -87,6 +87,67 @@ def run_phantom(args: argparse.Namespace) -> int:
     return 0
 
 
+def run_echo(args: argparse.Namespace) -> int:
+    """Generate the 2D+time echo phantom, its starting polygon and its truth."""
+    from modalmotion.imaging import echo_phantom
+
+    out = Path(args.out)
+    stem = _stem(out)
+    start_path = out.with_name(f"{stem}_start.json")
+    truth_path = out.with_name(f"{stem}_truth.npz")
+    if args.seed < 0:
+        raise InputError(f"--seed {args.seed} must be 0 or more")
+    e = echo_phantom(
+        frames=args.frames,
+        beats=args.beats,
+        pixel=args.pixel,
+        speckle=args.speckle,
+        clutter=args.clutter,
+        noise=args.noise,
+        first_phase=args.first_phase,
+        params=HeartPhantom(
+            atrium=True, papillary=args.papillary, apex_recession=args.apex_recession
+        ),
+        rng=args.seed,
+    )
+    duration = float(e.times[1] - e.times[0])
+    save_sequence(out, e.images, e.affine, frame_duration=duration)
+    save_json(
+        start_path,
+        {
+            "points": [[round(float(v), 4) for v in pt] for pt in e.start],
+            "units": "mm",
+            "valve_plane": "the closing side (last point to first) is the valve plane",
+        },
+    )
+    save_npz(
+        truth_path,
+        affine=e.affine,
+        cavity=e.cavity,
+        valid=e.valid,
+        areas_mm2=e.areas_mm2,
+        times=e.times,
+    )
+    a = e.areas_mm2[: args.frames]
+    console = Console(highlight=False)
+    print_summary(
+        console,
+        f"echo phantom {e.images.shape[:2]} pixels x {e.images.shape[3]} frames",
+        [
+            ("pixel (mm)", f"{args.pixel:g}"),
+            ("ED / ES area (mm^2)", f"{a.max():.0f} / {a.min():.0f}"),
+            ("fractional area change", f"{100 * (1 - a.min() / a.max()):.1f} %"),
+            (
+                "track it with",
+                f"modalmotion track {out} --contour {start_path} --valve-plane "
+                "--preset echo --out RUN",
+            ),
+        ],
+        (out, start_path, truth_path),
+    )
+    return 0
+
+
 _TRUTH_COLUMNS = (
     "id",
     "edv_ml",
@@ -206,7 +267,44 @@ def register(sub: Any) -> None:
     )
     kinds = p.add_subparsers(dest="kind", required=True, parser_class=type(p))
     _register_heart(kinds)
+    _register_echo(kinds)
     _register_cohort(kinds)
+
+
+def _register_echo(kinds: Any) -> None:
+    """``phantom echo``: the apical long-axis echo view, 2D+time."""
+    e = kinds.add_parser(
+        "echo",
+        help="a 2D+time apical echo clip of the phantom heart (NIfTI + start + truth)",
+        description="The heart phantom's apical long-axis view as an echo clip: a "
+        "40-degree sector, dark blood, bright speckled wall, the atrium continuous "
+        "with the cavity; writes SEQ.nii.gz (X, Y, 1, T), SEQ_start.json (the first "
+        "frame's outline from one mitral hinge round the apex to the other, world "
+        "mm) and SEQ_truth.npz (the cavity at every frame).",
+    )
+    e.add_argument("--out", required=True, metavar="SEQ.nii.gz", help="the clip")
+    e.add_argument("--frames", type=int, default=30, help="frames a beat (default 30)")
+    e.add_argument("--beats", type=int, default=2, help="beats (default 2)")
+    e.add_argument("--pixel", type=float, default=0.5, help="pixel, mm (default 0.5)")
+    e.add_argument(
+        "--speckle", type=float, default=0.8, help="speckle 0..1 (default 0.8)"
+    )
+    e.add_argument(
+        "--clutter", type=float, default=0.3, help="near-field haze (default 0.3)"
+    )
+    e.add_argument("--noise", type=float, default=0.03, help="noise (default 0.03)")
+    e.add_argument(
+        "--first-phase",
+        type=float,
+        default=0.0,
+        help="phase of the first frame, 0..1 (default 0: end-diastole)",
+    )
+    e.add_argument("--papillary", action="store_true", help="papillary muscles")
+    e.add_argument(
+        "--apex-recession", type=float, default=0.0, metavar="MM", help="apex motion"
+    )
+    e.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    e.set_defaults(run=run_echo)
 
 
 def _register_heart(kinds: Any) -> None:
