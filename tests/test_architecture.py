@@ -37,7 +37,6 @@ _LONG_CLI_FUNCTIONS = {
     "demo.py:_echo": 69,
     "demo_media.py:write_report": 93,
     "head.py:run_head": 71,
-    "phantom.py:run_cohort": 90,
     "phonons.py:run_phonon_dispersion": 69,
     "simulate.py:run_simulate": 73,
     "track.py:run_track": 77,

@@ -166,6 +166,40 @@ _TRUTH_COLUMNS = (
 )
 
 
+def _write_subject(tmp: Path, subject: Any, *, rng: int) -> dict[str, Any]:
+    """One cohort subject's sequence, mask and truth files; its truth.csv row."""
+    images, affine, mask0, truth = heart_phantom(
+        frames=subject.frames,
+        spacing=subject.spacing,
+        noise=subject.noise,
+        rng=rng,
+        params=subject.params,
+    )
+    name = subject.id
+    duration = float(truth.times[1] - truth.times[0])
+    save_sequence(tmp / f"{name}.nii.gz", images, affine, frame_duration=duration)
+    save_volume(tmp / f"{name}_mask0.nii.gz", mask0, affine)
+    save_npz(tmp / f"{name}_truth.npz", affine=affine, **truth.as_arrays())
+    v = truth.volumes_ml
+    p = subject.params
+    return {
+        "id": name,
+        "edv_ml": round(float(v.max()), 3),
+        "esv_ml": round(float(v.min()), 3),
+        "ejection_fraction_percent": round(float(100 * (1 - v.min() / v.max())), 3),
+        "ef_parameter_percent": round(100 * p.ef, 3),
+        "thickness_mm": round(p.thickness, 3),
+        "thickening_percent": round(100 * p.thickening, 2),
+        "shortening_percent": round(100 * p.shortening, 2),
+        "twist_deg": round(p.twist, 2),
+        "period_s": round(p.period_s, 4),
+        "frames": subject.frames,
+        "voxel_mm": "x".join(f"{h:.3g}" for h in subject.spacing),
+        "noise": round(subject.noise, 4),
+        "realistic": int(subject.valve_plane),
+    }
+
+
 def run_cohort(args: argparse.Namespace) -> int:
     """Write a varied phantom cohort, its truth and ``manifest.csv`` into a folder."""
     out = Path(args.out)
@@ -182,50 +216,15 @@ def run_cohort(args: argparse.Namespace) -> int:
     with atomic_folder(out) as tmp, Progress(console=console, transient=True) as bar:
         task = bar.add_task("phantom subjects", total=len(subjects))
         for k, subject in enumerate(subjects):
-            images, affine, mask0, truth = heart_phantom(
-                frames=subject.frames,
-                spacing=subject.spacing,
-                noise=subject.noise,
-                rng=args.seed * 1000 + k,
-                params=subject.params,
-            )
-            name = subject.id
-            duration = float(truth.times[1] - truth.times[0])
-            save_sequence(
-                tmp / f"{name}.nii.gz", images, affine, frame_duration=duration
-            )
-            save_volume(tmp / f"{name}_mask0.nii.gz", mask0, affine)
-            save_npz(tmp / f"{name}_truth.npz", affine=affine, **truth.as_arrays())
-            v = truth.volumes_ml
-            p = subject.params
-            truth_rows.append(
-                {
-                    "id": name,
-                    "edv_ml": round(float(v.max()), 3),
-                    "esv_ml": round(float(v.min()), 3),
-                    "ejection_fraction_percent": round(
-                        float(100 * (1 - v.min() / v.max())), 3
-                    ),
-                    "ef_parameter_percent": round(100 * p.ef, 3),
-                    "thickness_mm": round(p.thickness, 3),
-                    "thickening_percent": round(100 * p.thickening, 2),
-                    "shortening_percent": round(100 * p.shortening, 2),
-                    "twist_deg": round(p.twist, 2),
-                    "period_s": round(p.period_s, 4),
-                    "frames": subject.frames,
-                    "voxel_mm": "x".join(f"{h:.3g}" for h in subject.spacing),
-                    "noise": round(subject.noise, 4),
-                    "realistic": int(subject.valve_plane),
-                }
-            )
+            truth_rows.append(_write_subject(tmp, subject, rng=args.seed * 1000 + k))
+            # every subject's first-frame cavity ends in the flat base plane: one
+            # lattice parametrisation (valve plane carried) for all, so that node
+            # n is the same place in every heart
             manifest.append(
                 {
-                    "id": name,
-                    "sequence": f"{name}.nii.gz",
-                    "mask": f"{name}_mask0.nii.gz",
-                    # every subject's first-frame cavity ends in the flat base
-                    # plane: one lattice parametrisation (valve plane carried)
-                    # for all, so that node n is the same place in every heart
+                    "id": subject.id,
+                    "sequence": f"{subject.id}.nii.gz",
+                    "mask": f"{subject.id}_mask0.nii.gz",
                     "valve_plane": "true",
                 }
             )
