@@ -34,7 +34,6 @@ _LONG_CLI_FUNCTIONS = {
     "batch.py:run_batch": 78,
     "commands.py:run_dispersion": 61,
     "demo.py:_heart": 65,
-    "demo.py:_echo": 69,
     "demo_media.py:write_report": 93,
     "head.py:run_head": 71,
     "phonons.py:run_phonon_dispersion": 69,

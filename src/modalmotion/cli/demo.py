@@ -172,34 +172,18 @@ def _area(points: Any) -> float:
     return float(0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))))
 
 
-def _echo(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
-    """Track the real echo clip from its DICOM, against the shipped manual contours."""
-    from modalmotion.imaging.contour import contour_from_polygon, polygon_mask
-    from modalmotion.imaging.cycles import dice
-    from modalmotion.imaging.pipeline import TrackingSettings, track
-    from modalmotion.imaging.record import TrackRecord
-    from modalmotion.io.data import echo_clip_path, echo_manual_contours
+def _echo_figures(
+    out: Path,
+    seq: Any,
+    images: list[Any],
+    x: Any,
+    manual: dict[int, Any],
+    shown: list[int],
+    summary: dict[str, Any],
+) -> None:
+    """The echo clip's contours over its annotated frames, and its area curve."""
     from modalmotion.io.figures import plot_contours_over_frames, plot_size_curve
-    from modalmotion.io.images import open_sequence
 
-    seq = open_sequence(echo_clip_path())
-    manual = {c["frame"]: c for c in echo_manual_contours()["contours"]}
-    frames = 40 if quick else seq.n_frames
-    start = contour_from_polygon(manual[0]["points_mm"], seq.affine, valve_plane=True)
-    settings = TrackingSettings.preset("echo")
-    assert seq.times is not None
-    record = TrackRecord(start=start, times=seq.times, settings=settings)
-    images = [seq.frame(t) for t in range(frames)]
-    for done in track(iter(images), seq.affine, start, settings, valid=seq.valid):
-        record.add(done)
-    summary = record.summary()
-    x = record.positions()
-    annotated = [t for t in sorted(manual) if 0 < t < frames]
-    agreement = {}
-    for t in annotated:
-        truth = polygon_mask(manual[t]["points_mm"], seq.shape, seq.affine)
-        ours = polygon_mask(x[t, :, :2], seq.shape, seq.affine)
-        agreement[str(t)] = round(dice(truth, ours), 3)
     px = float(seq.spacing[0])
     extent = (
         -0.5 * px,
@@ -207,7 +191,6 @@ def _echo(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
         (seq.shape[1] - 0.5) * px,
         -0.5 * px,
     )
-    shown = [0, *annotated]
     plot_contours_over_frames(
         [images[t][:, :, 0] for t in shown],
         extent,
@@ -230,6 +213,37 @@ def _echo(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
         title="real echo clip (pydicom-data): LV cavity area, tracked with the "
         "echo preset",
     )
+
+
+def _echo(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
+    """Track the real echo clip from its DICOM, against the shipped manual contours."""
+    from modalmotion.imaging.contour import contour_from_polygon, polygon_mask
+    from modalmotion.imaging.cycles import dice
+    from modalmotion.imaging.pipeline import TrackingSettings, track
+    from modalmotion.imaging.record import TrackRecord
+    from modalmotion.io.data import echo_clip_path, echo_manual_contours
+    from modalmotion.io.images import open_sequence
+
+    seq = open_sequence(echo_clip_path())
+    manual = {c["frame"]: c for c in echo_manual_contours()["contours"]}
+    frames = 40 if quick else seq.n_frames
+    start = contour_from_polygon(manual[0]["points_mm"], seq.affine, valve_plane=True)
+    settings = TrackingSettings.preset("echo")
+    assert seq.times is not None
+    record = TrackRecord(start=start, times=seq.times, settings=settings)
+    images = [seq.frame(t) for t in range(frames)]
+    for done in track(iter(images), seq.affine, start, settings, valid=seq.valid):
+        record.add(done)
+    summary = record.summary()
+    x = record.positions()
+    annotated = [t for t in sorted(manual) if 0 < t < frames]
+    agreement = {}
+    for t in annotated:
+        truth = polygon_mask(manual[t]["points_mm"], seq.shape, seq.affine)
+        ours = polygon_mask(x[t, :, :2], seq.shape, seq.affine)
+        agreement[str(t)] = round(dice(truth, ours), 3)
+    px = float(seq.spacing[0])
+    _echo_figures(out, seq, images, x, manual, [0, *annotated], summary)
     files += ["echo_contours.png", "echo_area.png"]
     return {
         "frames_tracked": frames,
