@@ -38,7 +38,6 @@ _LONG_CLI_FUNCTIONS = {
     "head.py:run_head": 71,
     "phonons.py:run_phonon_dispersion": 69,
     "simulate.py:run_simulate": 73,
-    "track.py:run_track": 77,
 }
 
 

@@ -217,41 +217,9 @@ def run_track(args: argparse.Namespace) -> int:
             f"--sigma {settings.sigma:g} voxels exceeds the image ({seq.shape}); give "
             "a few voxels"
         )
-    assert seq.times is not None
-    record = TrackRecord(start=start, times=seq.times, settings=settings)
     console = Console(highlight=False, quiet=args.quiet)
-    status = 0
-    failure: InputError | None = None
-    frames = (first if t == 0 else seq.frame(t) for t in range(seq.n_frames))
-    with Progress(console=console, transient=True) as progress:
-        task = progress.add_task("tracking frames", total=seq.n_frames)
-        try:
-            for done in track(frames, seq.affine, start, settings, valid=seq.valid):
-                record.add(done)
-                progress.update(task, completed=done.index + 1)
-        except KeyboardInterrupt:
-            status = 130
-        except InputError as exc:  # a frame that cannot be read: keep those done
-            failure = exc
-    if not record.nodes:
-        raise failure or InputError(
-            "interrupted before the first frame was tracked; nothing written"
-        )
-    summary: dict[str, Any] = {
-        "sequence": str(args.sequence),
-        "frames_tracked": len(record.nodes),
-        "frames_total": seq.n_frames,
-        "topology": "contour"
-        if record.planar
-        else "any"
-        if len(grid) == 3
-        else args.topology,
-        "grid": list(grid),
-        "modes": settings.n_modes,
-        "valve_plane_carried": bool(np.any(getattr(start, "support", None) == 0)),
-        "preset": args.preset,
-        "source": seq.info,
-    } | record.summary()
+    record, status, failure = _track_frames(seq, first, start, settings, console)
+    summary = _run_summary(args, seq, record, settings, start, grid)
     out.mkdir(parents=True, exist_ok=True)
     _write(out, outputs, record, summary, grid)
     print_summary(
@@ -269,6 +237,62 @@ def run_track(args: argparse.Namespace) -> int:
             f"{failure} (the {len(record.nodes)} frames before it were saved)"
         )
     return status
+
+
+def _track_frames(
+    seq: Any, first: Any, start: Any, settings: TrackingSettings, console: Console
+) -> tuple[TrackRecord, int, InputError | None]:
+    """Track every frame with a progress bar; Ctrl-C or a bad frame keep those done.
+
+    Returns the record, the exit status (130 when interrupted) and the error
+    of a frame that could not be read (None if none).
+    """
+    assert seq.times is not None
+    record = TrackRecord(start=start, times=seq.times, settings=settings)
+    status = 0
+    failure: InputError | None = None
+    frames = (first if t == 0 else seq.frame(t) for t in range(seq.n_frames))
+    with Progress(console=console, transient=True) as progress:
+        task = progress.add_task("tracking frames", total=seq.n_frames)
+        try:
+            for done in track(frames, seq.affine, start, settings, valid=seq.valid):
+                record.add(done)
+                progress.update(task, completed=done.index + 1)
+        except KeyboardInterrupt:
+            status = 130
+        except InputError as exc:  # a frame that cannot be read: keep those done
+            failure = exc
+    if not record.nodes:
+        raise failure or InputError(
+            "interrupted before the first frame was tracked; nothing written"
+        )
+    return record, status, failure
+
+
+def _run_summary(
+    args: argparse.Namespace,
+    seq: Any,
+    record: TrackRecord,
+    settings: TrackingSettings,
+    start: Any,
+    grid: tuple[int, ...],
+) -> dict[str, Any]:
+    """``summary.json``: the run's inputs and shape, then the record's figures."""
+    if record.planar:
+        topology = "contour"
+    else:
+        topology = "any" if len(grid) == 3 else args.topology
+    return {
+        "sequence": str(args.sequence),
+        "frames_tracked": len(record.nodes),
+        "frames_total": seq.n_frames,
+        "topology": topology,
+        "grid": list(grid),
+        "modes": settings.n_modes,
+        "valve_plane_carried": bool(np.any(getattr(start, "support", None) == 0)),
+        "preset": args.preset,
+        "source": seq.info,
+    } | record.summary()
 
 
 def register(sub: Any) -> None:
