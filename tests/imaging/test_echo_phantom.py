@@ -41,6 +41,8 @@ def test_bad_echo_phantom_requests():
         echo_phantom(frames=2)
     with pytest.raises(InputError, match="clutter"):
         echo_phantom(clutter=-1)
+    with pytest.raises(InputError, match="speckle"):
+        echo_phantom(speckle=2.0)
 
 
 @pytest.mark.slow

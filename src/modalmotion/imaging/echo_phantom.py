@@ -32,6 +32,7 @@ from modalmotion.core._validate import (
     as_positive,
     check_fits_in_memory,
 )
+from modalmotion.errors import InputError
 from modalmotion.imaging.phantom import (
     _BETA,
     HeartPhantom,
@@ -126,12 +127,14 @@ def echo_phantom(
     n_beats = as_count("beats", beats)
     h = as_positive("pixel", pixel)
     amount = as_non_negative("speckle", speckle)
+    if amount > 1.0:
+        raise InputError(f"speckle={speckle!r} must lie in [0, 1]")
     haze = as_non_negative("clutter", clutter)
     noise_sd = as_non_negative("noise", noise)
     blur_px = as_non_negative("blur", blur)
     phase0 = as_non_negative("first_phase", first_phase) % 1.0
     base = params if params is not None else HeartPhantom()
-    p = HeartPhantom(**{**base.__dict__, "speckle": min(amount, 1.0)})
+    p = HeartPhantom(**{**base.__dict__, "speckle": amount})
     gen = np.random.default_rng(rng)
     g0 = p.shape_at(0.0)
     # the transducer 12 mm above the epicardial apex; the fan opens along +z
