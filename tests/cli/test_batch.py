@@ -351,4 +351,9 @@ def test_cohort_command_refuses_a_folder_it_cannot_read(tmp_path, capsys):
     (tmp_path / "cohort.csv").write_text("id,status\na,ok\n")
     code, _, err = run(capsys, "cohort", str(tmp_path))
     assert code == 2
-    assert "cannot read" in err
+    assert "a/track.npz' does not exist" in err
+    (tmp_path / "a").mkdir()
+    (tmp_path / "a" / "track.npz").write_bytes(b"PK\x03\x04 truncated")
+    code, _, err = run(capsys, "cohort", str(tmp_path))
+    assert code == 2
+    assert "is not a readable track file" in err

@@ -221,7 +221,16 @@ def test_transform_bad_files(capsys, tmp_path):
     (tmp_path / "junk.npy").write_bytes(b"not numpy")
     code, _, err = run(capsys, "transform", str(tmp_path / "junk.npy"), *base)
     assert code == 2
-    assert "is not a readable .npy array" in err
+    assert "has a damaged .npy header" in err
+    # a header that claims more than memory: refused before any allocation
+    huge = tmp_path / "huge.npy"
+    with huge.open("wb") as f:
+        np.lib.format.write_array_header_1_0(
+            f, {"descr": "<f8", "fortran_order": False, "shape": (300_000_000_000, 3)}
+        )
+    code, _, err = run(capsys, "transform", str(huge), *base)
+    assert code == 2
+    assert "would need" in err
 
 
 def test_dispersion(capsys, tmp_path):

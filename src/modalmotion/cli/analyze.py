@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 from pathlib import Path
 from typing import Any
 
@@ -17,6 +16,7 @@ from modalmotion.core import Lattice
 from modalmotion.errors import InputError
 from modalmotion.imaging.analysis import motion_spectrum
 from modalmotion.io import save_json, save_npz
+from modalmotion.io.tracks import load_track
 
 __all__ = ["register"]
 
@@ -27,32 +27,7 @@ def _load_track(folder: Path) -> dict[str, Any]:
         raise InputError(
             f"{str(folder)!r} has no track.npz; run 'modalmotion track' first"
         )
-    try:
-        with np.load(path, allow_pickle=False) as f:
-            data = {k: f[k] for k in f.files}
-    except (OSError, ValueError, EOFError) as exc:
-        raise InputError(
-            f"{str(path)!r} is not a readable track file ({exc})"
-        ) from None
-    for key in ("nodes", "grid", "times"):
-        if key not in data:
-            raise InputError(f"{str(path)!r} lacks {key!r}; it is not a track file")
-    nodes, grid = data["nodes"], tuple(int(v) for v in data["grid"])
-    if len(grid) == 3:
-        if "box" not in data or data["box"].shape != (2, 3) or nodes.ndim != 3:
-            raise InputError(f"{str(path)!r}: an embedded track without its box")
-        return data
-    if (
-        len(grid) not in (1, 2)
-        or nodes.ndim != 3
-        or nodes.shape[1:]
-        != (
-            math.prod(grid),
-            3,
-        )
-    ):
-        raise InputError(f"{str(path)!r}: nodes {nodes.shape} do not match grid {grid}")
-    return data
+    return load_track(path)
 
 
 def _modal_analysis(

@@ -13,6 +13,7 @@ from modalmotion.animate import ModalAnimation
 from modalmotion.cli._output import print_summary
 from modalmotion.core import Lattice
 from modalmotion.errors import InputError
+from modalmotion.io.tracks import load_track
 
 __all__ = ["register"]
 
@@ -38,9 +39,10 @@ def run_animate(args: argparse.Namespace) -> int:
             f"--format {args.format!r}: give some of {', '.join(_FORMATS)}, "
             "comma-separated"
         )
-    with np.load(track, allow_pickle=False) as f:
-        nodes, times, faces, grid = f["nodes"], f["times"], f["faces"], f["grid"]
-    if len(grid) != 2 or faces.shape[1] != 3:
+    data = load_track(track)
+    nodes, times, grid = data["nodes"], data["times"], data["grid"]
+    faces = data.get("faces", np.zeros((0, 3), dtype=np.int64))
+    if len(grid) != 2 or len(faces) == 0:
         raise InputError(f"{args.result!r} is a contour track; animate needs a surface")
     if len(nodes) < 2:
         raise InputError("the track has a single frame; there is nothing to animate")

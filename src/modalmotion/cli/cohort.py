@@ -26,6 +26,7 @@ from modalmotion.errors import InputError
 from modalmotion.imaging.cohort import CohortModel, cohort_model, shape_sizes
 from modalmotion.io.atomic import atomic_folder, save_json
 from modalmotion.io.tables import read_csv, save_csv
+from modalmotion.io.tracks import load_track
 
 __all__ = ["analyse_cohort", "register"]
 
@@ -47,13 +48,10 @@ def _load_subjects(
         if row.get("status") == "failed":
             continue
         path = out / row["id"] / "track.npz"
-        try:
-            with np.load(path, allow_pickle=False) as f:
-                nodes.append(f["nodes"])
-                times.append(f["times"])
-                grids[row["id"]] = tuple(int(v) for v in f["grid"])
-        except (OSError, KeyError, ValueError) as exc:
-            raise InputError(f"cannot read {str(path)!r}: {exc}") from None
+        data = load_track(path)
+        nodes.append(data["nodes"])
+        times.append(data["times"])
+        grids[row["id"]] = tuple(int(v) for v in data["grid"])
         ids.append(row["id"])
     if len(ids) < 3:
         raise InputError(

@@ -17,6 +17,7 @@ from modalmotion.core import Lattice
 from modalmotion.errors import InputError
 from modalmotion.io import refuse_overwrite
 from modalmotion.io.atomic import atomic_path
+from modalmotion.io.tracks import load_track
 from modalmotion.viewer.page import serve, write_html
 from modalmotion.viewer.scene import encode_scene, read_scene, scene_from_nodes
 
@@ -36,8 +37,7 @@ def scene_bytes(result: str, n_modes: int) -> tuple[bytes, str]:
             raise InputError(
                 f"{result!r} has no track.npz; give a track folder or a .mmscene file"
             )
-        with np.load(track, allow_pickle=False) as f:
-            data = {k: f[k] for k in f.files}
+        data = load_track(track)
         grid = tuple(int(v) for v in data["grid"])
         if len(grid) != 2:
             raise InputError(

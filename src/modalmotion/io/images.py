@@ -29,6 +29,7 @@ from typing import Any
 import numpy as np
 
 from modalmotion._typing import FloatArray
+from modalmotion.core._validate import check_fits_in_memory
 from modalmotion.errors import InputError
 from modalmotion.io.atomic import atomic_path
 from modalmotion.io.sequence import ImageSequence
@@ -120,6 +121,23 @@ def _read_itk(path: Path) -> tuple[Any, FloatArray]:
     return data, affine
 
 
+def _nifti_data(img: Any, path: Path) -> Any:
+    """A NIfTI image's voxels: its header's size checked first, damage one line."""
+    shape = tuple(int(n) for n in img.shape)
+    check_fits_in_memory(
+        8 * math.prod(shape),
+        f"image {str(path)!r} of shape {shape} (float64)",
+        "check the file: its header may be damaged",
+    )
+    try:
+        return np.asarray(img.dataobj)
+    except Exception as exc:  # truncated or damaged data: many unrelated types
+        raise InputError(
+            f"image {str(path)!r} cannot be read ({type(exc).__name__}: {exc}); "
+            "the file may be truncated or damaged"
+        ) from None
+
+
 def _read_volume(path: Path) -> tuple[FloatArray, FloatArray]:
     """Any supported 3D volume: data (X, Y, Z) float64 and affine."""
     if path.is_dir() or not _is_nifti(path):
@@ -133,7 +151,7 @@ def _read_volume(path: Path) -> tuple[FloatArray, FloatArray]:
         data, affine = _read_itk(path)
     else:
         img = _load(path)
-        data = np.asarray(img.dataobj)
+        data = _nifti_data(img, path)
         affine = np.asarray(img.affine, dtype=np.float64)
     if data.ndim == 2:
         data = data[:, :, None]  # a 2D image: one slice, (X, Y, 1)

@@ -420,11 +420,27 @@ def encode_scene(scene: Scene) -> bytes:
 
 
 def read_scene(path: str | os.PathLike[str]) -> Scene:
-    """Read and check a scene file; errors name what is wrong."""
+    """Read and check a scene file; errors name what is wrong.
+
+    Damage the checks do not name (a header field missing, of the wrong
+    type or out of range) is one :class:`InputError` too, never a traceback.
+    """
     p = Path(path)
     if not p.is_file():
         raise InputError(f"scene {str(p)!r} does not exist")
     data = p.read_bytes()
+    try:
+        return _decode_scene(p, data)
+    except InputError:
+        raise
+    except (KeyError, TypeError, ValueError, AttributeError, OverflowError) as exc:
+        raise InputError(
+            f"scene {str(p)!r} has a damaged header ({type(exc).__name__}: {exc}); "
+            "write it again"
+        ) from None
+
+
+def _decode_scene(p: Path, data: bytes) -> Scene:
     if data[:8] != MAGIC or len(data) < 12:
         raise InputError(f"{str(p)!r} is not a modalmotion scene (bad magic)")
     (length,) = struct.unpack("<I", data[8:12])

@@ -1,0 +1,184 @@
+"""Every loader, fed damaged bytes: a result or one InputError, never anything else.
+
+Each test builds one valid file, then lets hypothesis truncate it and flip
+bytes in it; the loader must either read something sane or raise
+:class:`~modalmotion.errors.InputError` (the CLI's one line, exit 2).
+"""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from modalmotion.errors import InputError
+
+FUZZ = settings(
+    max_examples=40,
+    deadline=None,
+    suppress_health_check=[HealthCheck.function_scoped_fixture],
+)
+
+
+def _damaged(raw: bytes, data: st.DataObject) -> bytes:
+    b = bytearray(raw)
+    cut = data.draw(st.integers(0, len(b)), label="cut")
+    flips = data.draw(st.lists(st.integers(0, max(len(b) - 1, 0)), max_size=8))
+    values = data.draw(
+        st.lists(st.integers(1, 255), min_size=len(flips), max_size=len(flips))
+    )
+    for i, v in zip(flips, values, strict=True):
+        if b:
+            b[i] ^= v
+    return bytes(b[:cut])
+
+
+def _valid_nifti() -> bytes:
+    import nibabel as nib
+
+    img = nib.Nifti1Image(
+        np.arange(4 * 5 * 6, dtype=np.float32).reshape(4, 5, 6), np.eye(4)
+    )
+    return img.to_bytes()
+
+
+def _valid_npy() -> bytes:
+    buf = io.BytesIO()
+    np.save(buf, np.arange(30, dtype=np.float64).reshape(10, 3))
+    return buf.getvalue()
+
+
+def _valid_obj() -> bytes:
+    return b"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n"
+
+
+@given(data=st.data())
+@FUZZ
+def test_damaged_nifti_volumes(tmp_path, data):
+    from modalmotion.io.images import load_volume
+
+    path = tmp_path / "v.nii"
+    path.write_bytes(_damaged(_valid_nifti(), data))
+    try:
+        volume, affine = load_volume(path)
+    except InputError:
+        return
+    assert volume.ndim == 3
+    assert np.all(np.isfinite(volume))
+    assert affine.shape == (4, 4)
+
+
+@given(data=st.data())
+@FUZZ
+def test_damaged_npy_fields(tmp_path, data):
+    from modalmotion.io.arrays import load_field
+
+    path = tmp_path / "f.npy"
+    path.write_bytes(_damaged(_valid_npy(), data))
+    try:
+        field = load_field(path)
+    except InputError:
+        return
+    assert np.all(np.isfinite(field))
+
+
+@given(text=st.text(max_size=200))
+@FUZZ
+def test_any_text_as_a_polygon(tmp_path, text):
+    from modalmotion.io.polygons import load_polygon
+
+    path = tmp_path / "p.json"
+    path.write_text(text, encoding="utf-8")
+    try:
+        points = load_polygon(path)
+    except InputError:
+        return
+    assert points.shape[0] >= 3
+    assert np.all(np.isfinite(points))
+
+
+@given(data=st.data())
+@FUZZ
+def test_damaged_obj_meshes(tmp_path, data):
+    from modalmotion.io.mesh_input import load_mesh
+
+    path = tmp_path / "m.obj"
+    path.write_bytes(_damaged(_valid_obj(), data))
+    try:
+        mesh = load_mesh(path)
+    except InputError:
+        return
+    assert np.all(np.isfinite(mesh.points))
+    assert mesh.faces.max() < len(mesh.points)
+
+
+@pytest.fixture(scope="module")
+def scene_bytes() -> bytes:
+    from modalmotion.core import Lattice
+    from modalmotion.imaging.surface import cylinder_faces
+    from modalmotion.viewer.scene import Scene, encode_scene
+
+    lat = Lattice.cylinder(4, 6)
+    modes = lat.lowest_modes(3)
+    i, j = np.meshgrid(np.arange(4), np.arange(6), indexing="ij")
+    angle = 2 * np.pi * j / 6
+    reference = np.stack((np.cos(angle), np.sin(angle), i), axis=-1).reshape(-1, 3)
+    times = np.arange(3) * 0.1
+    amplitudes = np.random.default_rng(0).standard_normal((3, 3, 3)) * 0.01
+    scene = Scene.from_modes(modes, reference, cylinder_faces(4, 6), times, amplitudes)
+    return encode_scene(scene)
+
+
+@given(data=st.data())
+@FUZZ
+def test_damaged_scene_files(tmp_path, data, scene_bytes):
+    from modalmotion.viewer.scene import read_scene
+
+    path = tmp_path / "s.mmscene"
+    path.write_bytes(_damaged(scene_bytes, data))
+    try:
+        read_scene(path)
+    except InputError:
+        return
+
+
+def test_the_fuzzers_start_from_files_that_load(tmp_path):
+    """Undamaged, each file reads (the tests above start from valid bytes)."""
+    from modalmotion.io.arrays import load_field
+    from modalmotion.io.images import load_volume
+    from modalmotion.io.mesh_input import load_mesh
+
+    for name, raw in (
+        ("v.nii", _valid_nifti()),
+        ("f.npy", _valid_npy()),
+        ("m.obj", _valid_obj()),
+    ):
+        (tmp_path / name).write_bytes(raw)
+    assert load_volume(tmp_path / "v.nii")[0].shape == (4, 5, 6)
+    assert load_field(tmp_path / "f.npy").shape == (10, 3)
+    assert len(load_mesh(tmp_path / "m.obj").faces) == 4
+    assert Path(tmp_path / "m.obj").is_file()
+
+
+def _valid_track() -> bytes:
+    nodes = np.random.default_rng(0).standard_normal((3, 4 * 6, 3))
+    buf = io.BytesIO()
+    np.savez(buf, nodes=nodes, grid=np.array([4, 6]), times=np.arange(3) * 0.1)
+    return buf.getvalue()
+
+
+@given(data=st.data())
+@FUZZ
+def test_damaged_track_archives(tmp_path, data):
+    from modalmotion.io.tracks import load_track
+
+    (tmp_path / "track.npz").write_bytes(_damaged(_valid_track(), data))
+    try:
+        track = load_track(tmp_path / "track.npz")
+    except InputError:
+        return
+    assert track["nodes"].ndim == 3
