@@ -29,14 +29,18 @@ def _stem(out: Path) -> str:
     raise InputError(f"--out {str(out)!r} must end in .nii.gz or .nii")
 
 
-def run_phantom(args: argparse.Namespace) -> int:
-    """Generate the phantom sequence, the first-frame mask and the truth."""
-    out = Path(args.out)
-    stem = _stem(out)
-    mask_path = out.with_name(f"{stem}_mask0.nii.gz")
-    truth_path = out.with_name(f"{stem}_truth.npz")
+def _outputs(args: argparse.Namespace, *suffixes: str) -> tuple[Path, list[Path]]:
+    """``--out`` and its sibling files ``STEM_suffix``; ``--seed`` checked."""
     if args.seed < 0:
         raise InputError(f"--seed {args.seed} must be 0 or more")
+    out = Path(args.out)
+    stem = _stem(out)
+    return out, [out.with_name(f"{stem}_{suffix}") for suffix in suffixes]
+
+
+def run_phantom(args: argparse.Namespace) -> int:
+    """Generate the phantom sequence, the first-frame mask and the truth."""
+    out, (mask_path, truth_path) = _outputs(args, "mask0.nii.gz", "truth.npz")
     spacing = None
     if args.spacing is not None:
         try:
@@ -91,12 +95,7 @@ def run_echo(args: argparse.Namespace) -> int:
     """Generate the 2D+time echo phantom, its starting polygon and its truth."""
     from modalmotion.imaging import echo_phantom
 
-    out = Path(args.out)
-    stem = _stem(out)
-    start_path = out.with_name(f"{stem}_start.json")
-    truth_path = out.with_name(f"{stem}_truth.npz")
-    if args.seed < 0:
-        raise InputError(f"--seed {args.seed} must be 0 or more")
+    out, (start_path, truth_path) = _outputs(args, "start.json", "truth.npz")
     e = echo_phantom(
         frames=args.frames,
         beats=args.beats,
