@@ -29,7 +29,6 @@ def test_core_does_not_import_heavy_dependencies(module):
 # Functions of the CLI over 60 lines when this check was written (issue #12:
 # none may be): they may only shrink, and no other may grow past 60.
 _LONG_CLI_FUNCTIONS = {
-    "animate.py:run_animate": 79,
     "batch.py:_run_tasks": 68,
     "batch.py:run_batch": 78,
     "commands.py:run_dispersion": 61,

@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 from rich.console import Console
 
+from modalmotion._typing import FloatArray
 from modalmotion.animate import ModalAnimation
 from modalmotion.cli._output import print_summary
 from modalmotion.core import Lattice
@@ -20,12 +21,44 @@ __all__ = ["register"]
 _FORMATS = ("glb", "vtp", "obj", "ply", "gif", "mp4")
 
 
-def run_animate(args: argparse.Namespace) -> int:
-    """Interpolate the tracked frames' modal amplitudes and write the exports."""
+def _export(
+    out: Path,
+    formats: list[str],
+    frames: FloatArray,
+    faces: Any,
+    t: FloatArray,
+    *,
+    n_frames: int,
+) -> list[Path]:
+    """Write the animation in each format asked for; return the files."""
     from modalmotion.io.gltf import save_glb
     from modalmotion.io.meshes import save_mesh_series, save_vtp_series
-    from modalmotion.io.render import render_gif
+    from modalmotion.io.render import render_gif, render_images, save_mp4
 
+    fps = n_frames / max(t[-1], 1e-9) if t[-1] > 0 else 10
+    written: list[Path] = []
+    for fmt in formats:
+        if fmt == "glb":
+            written.append(save_glb(out / "animation.glb", frames, faces, t))
+        elif fmt == "vtp":
+            u = frames - frames[0]
+            written.append(
+                save_vtp_series(
+                    out, "animation", frames, faces, t, point_data={"displacement": u}
+                )
+            )
+        elif fmt in ("obj", "ply"):
+            written += save_mesh_series(out, "animation", frames, faces, fmt=fmt)[:1]
+        elif fmt == "mp4":
+            images = render_images(frames, faces, size=(480, 480))
+            written.append(save_mp4(out / "animation.mp4", images, fps=fps))
+        else:
+            written.append(render_gif(out / "animation.gif", frames, faces, fps=fps))
+    return written
+
+
+def run_animate(args: argparse.Namespace) -> int:
+    """Interpolate the tracked frames' modal amplitudes and write the exports."""
     folder = Path(args.result)
     track = folder / "track.npz"
     if not track.is_file():
@@ -62,34 +95,7 @@ def run_animate(args: argparse.Namespace) -> int:
         t = np.linspace(times[0], times[-1], args.frames)
     frames = anim.frames(t, easing=args.easing, p=p)
     t = t - t[0]
-    written: list[Path] = []
-    for fmt in formats:
-        if fmt == "glb":
-            written.append(save_glb(out / "animation.glb", frames, faces, t))
-        elif fmt == "vtp":
-            u = frames - frames[0]
-            written.append(
-                save_vtp_series(
-                    out, "animation", frames, faces, t, point_data={"displacement": u}
-                )
-            )
-        elif fmt in ("obj", "ply"):
-            written += save_mesh_series(out, "animation", frames, faces, fmt=fmt)[:1]
-        elif fmt == "mp4":
-            from modalmotion.io.render import render_images, save_mp4
-
-            images = render_images(frames, faces, size=(480, 480))
-            fps = args.frames / max(t[-1], 1e-9) if t[-1] > 0 else 10
-            written.append(save_mp4(out / "animation.mp4", images, fps=fps))
-        else:
-            written.append(
-                render_gif(
-                    out / "animation.gif",
-                    frames,
-                    faces,
-                    fps=args.frames / max(t[-1], 1e-9) if t[-1] > 0 else 10,
-                )
-            )
+    written = _export(out, formats, frames, faces, t, n_frames=args.frames)
     console = Console(highlight=False)
     rms = float(np.sqrt(np.mean((anim.frames(times, p=p) - nodes) ** 2)))
     print_summary(
