@@ -14,6 +14,8 @@ problem. Triangles that repeat a vertex are dropped (counted).
 
 from __future__ import annotations
 
+import contextlib
+import io
 import os
 import re
 import struct
@@ -145,10 +147,21 @@ def _triangles(blocks: list[tuple[str, Any]]) -> tuple[IntArray, list[str]]:
 def _read_meshio(path: Path) -> tuple[FloatArray, IntArray, list[str]]:
     import meshio
 
-    try:
-        m = meshio.read(path)
-    except Exception as exc:  # meshio raises many kinds on damaged files
-        raise InputError(f"cannot read mesh {str(path)!r}: {exc}") from None
+    failure = None
+    with (
+        contextlib.redirect_stdout(io.StringIO()),
+        contextlib.redirect_stderr(io.StringIO()),
+    ):  # meshio prints its own messages before it gives up
+        try:
+            m = meshio.read(path)
+        except Exception as exc:  # meshio raises many kinds on damaged files
+            failure = str(exc)
+        except SystemExit:  # meshio calls sys.exit on a file no reader takes
+            failure = "no reader of its format could parse it"
+    if failure is not None:
+        raise InputError(
+            f"cannot read mesh {str(path)!r}: {failure}; it may be truncated or damaged"
+        )
     faces, other = _triangles([(c.type, c.data) for c in m.cells])
     return np.asarray(m.points, dtype=np.float64), faces, other
 
