@@ -22,26 +22,22 @@ def phantom(tmp_path_factory):
     return folder
 
 
+def _track_args(phantom, out, *extra):
+    """``track`` of the module's phantom on a 12x24 surface, 30 modes."""
+    return [
+        *("track", str(phantom / "seq.nii.gz")),
+        *("--mask", str(phantom / "seq_mask0.nii.gz")),
+        *("--grid", "12x24", "--modes", "30", *extra, "--out", str(out)),
+    ]
+
+
 @pytest.fixture(scope="module")
 def tracked(phantom, tmp_path_factory):
     """A 12x24 surface tracked through the phantom: (exit code, stdout, folder)."""
     out = tmp_path_factory.mktemp("tracked") / "run"
     stdout = io.StringIO()
     with contextlib.redirect_stdout(stdout):
-        code = main(
-            [
-                "track",
-                str(phantom / "seq.nii.gz"),
-                "--mask",
-                str(phantom / "seq_mask0.nii.gz"),
-                "--grid",
-                "12x24",
-                "--modes",
-                "30",
-                "--out",
-                str(out),
-            ]
-        )
+        code = main(_track_args(phantom, out))
     return code, stdout.getvalue(), out
 
 
@@ -298,22 +294,7 @@ def test_a_3d_mask_carries_its_valve_plane_unless_told_not_to(
     assert summary["topology"] == "sphere"
     assert summary["valve_plane_carried"] is True
     plain = tmp_path / "plain"
-    code = main(
-        [
-            "track",
-            str(phantom / "seq.nii.gz"),
-            "--mask",
-            str(phantom / "seq_mask0.nii.gz"),
-            "--grid",
-            "12x24",
-            "--modes",
-            "30",
-            "--no-valve-plane",
-            "--out",
-            str(plain),
-            "--quiet",
-        ]
-    )
+    code = main([*_track_args(phantom, plain, "--no-valve-plane"), "--quiet"])
     assert code == 0
     other = json.loads((plain / "summary.json").read_text())
     assert other["valve_plane_carried"] is False

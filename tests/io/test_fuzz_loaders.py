@@ -101,21 +101,6 @@ def test_any_text_as_a_polygon(tmp_path, text):
     assert np.all(np.isfinite(points))
 
 
-@given(data=st.data())
-@FUZZ
-def test_damaged_obj_meshes(tmp_path, data):
-    from modalmotion.io.mesh_input import load_mesh
-
-    path = tmp_path / "m.obj"
-    path.write_bytes(_damaged(_valid_obj(), data))
-    try:
-        mesh = load_mesh(path)
-    except InputError:
-        return
-    assert np.all(np.isfinite(mesh.points))
-    assert mesh.faces.max() < len(mesh.points)
-
-
 @pytest.fixture(scope="module")
 def scene_bytes() -> bytes:
     from modalmotion.core import Lattice
@@ -202,24 +187,15 @@ def _valid_binary_stl() -> bytes:
     return bytes(out)
 
 
-def _valid_ply() -> bytes:
-    return (
-        b"ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
-        b"property float z\nelement face 4\nproperty list uchar int vertex_indices\n"
-        b"end_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n3 0 2 3\n3 1 2 3\n"
-    )
-
-
 @pytest.mark.parametrize(
     ("suffix", "make"),
     # PLY is left out: a damaged ASCII PLY header can make meshio loop for
-    # minutes (found by this fuzzer, open: issue #12's note); _valid_ply is
-    # kept for the day the loader bounds it
-    [(".stl", _valid_binary_stl)],
+    # minutes (found by this fuzzer, open: issue #12's note)
+    [(".obj", _valid_obj), (".stl", _valid_binary_stl)],
 )
 @given(data=st.data())
 @FUZZ
-def test_damaged_stl_and_ply_meshes(tmp_path, suffix, make, data):
+def test_damaged_meshes(tmp_path, suffix, make, data):
     from modalmotion.io.mesh_input import load_mesh
 
     path = tmp_path / f"m{suffix}"
