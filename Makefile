@@ -53,6 +53,9 @@ bench: $(STAMP)  ## tables: median times, ratio to baselines, peak memory
 
 bench-viewer: $(STAMP) $(NPM_STAMP) browser demo  ## in-page modal update and frame rates (headless Chromium)
 	cd viewer && CHROMIUM=$(CHROMIUM) node bench.mjs ../demo-out/head.mmscene
+	$(BIN)/modalmotion head "$$($(BIN)/python -c 'from modalmotion.io.data import mr_head_path; print(mr_head_path())')" \
+	  --out bench-out/head100 --modes 100 --pushes nose --frames 4
+	cd viewer && CHROMIUM=$(CHROMIUM) node bench.mjs ../bench-out/head100/head.mmscene 30 100
 
 clean:       ## remove the virtual environment and outputs
 	rm -rf $(VENV) demo-out .pytest_cache .mypy_cache .ruff_cache viewer/node_modules viewer/test/artifacts

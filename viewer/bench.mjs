@@ -2,8 +2,9 @@
 // for p modes, the median per-frame modal update (amplitudes + the p x n1
 // factor sums + texture upload, timed in the page) and the frame rate of the
 // animated mesh beside the same mesh held static (the same shader with no
-// modal terms), alternated in the same page and run; for the default grid pass
-// (the sum once per node into a float texture) and the sum in the vertex shader.
+// modal terms), alternated in the same page and run, the median of three
+// pairs; for a lattice, the default grid pass (the sum once per node into a
+// float texture) and the sum in the vertex shader; a mesh has the grid pass only.
 // Usage: node bench.mjs SCENE.mmscene [p ...]   (a markdown table, then JSON)
 import { execFileSync } from "node:child_process";
 import { mkdirSync } from "node:fs";
@@ -32,13 +33,17 @@ async function run(seconds) {
 }
 
 const rows = [];
-for (const mode of ["grid", "vertex"]) {
+const median = (x) => [...x].sort((a, b) => a - b)[Math.floor(x.length / 2)];
+let modes = ["grid", "vertex"];
+for (let i = 0; i < modes.length; i++) {
+const mode = modes[i];
 await page.goto(`file://${process.cwd()}/test/artifacts/bench.html?superposition=${mode}`);
 await page.waitForFunction(() => window.modalViewer?.state.frames > 3, null, { timeout: 60000 });
+if (!(await page.evaluate(() => !!window.modalViewer.header.lattice))) modes = ["grid"];
 for (const p of counts) {
   await page.evaluate((n) => { window.modalViewer.setModes(n); window.modalViewer.state.playing = true; }, p);
   const stat = [], anim = [], upd = [];
-  for (let k = 0; k < 2; k++) {
+  for (let k = 0; k < 3; k++) {
     await page.evaluate(() => window.modalViewer.setAnimated(false));
     stat.push((await run(4)).fps);
     await page.evaluate(() => window.modalViewer.setAnimated(true));
@@ -46,9 +51,8 @@ for (const p of counts) {
     anim.push(a.fps);
     upd.push(a.update);
   }
-  const mean = (x) => x.reduce((s, v) => s + v, 0) / x.length;
-  const r = { p, static_fps: mean(stat), animated_fps: mean(anim), update_ms: mean(upd) };
-  r.ratio = r.animated_fps / r.static_fps;
+  const r = { p, static_fps: median(stat), animated_fps: median(anim), update_ms: median(upd) };
+  r.ratio = median(anim.map((a, k) => a / stat[k]));
   r.mode = mode;
   rows.push(r);
 }

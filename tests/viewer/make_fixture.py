@@ -7,9 +7,11 @@ sys.path.insert(0, str(Path(__file__).parent))
 
 from test_scene import (
     EMBEDDED_FIXTURE,
+    EMBEDDED_SHAPES_FIXTURE,
     FIXTURE,
     MESH_FIXTURE,
     embedded_scene,
+    embedded_shapes_scene,
     mesh_scene,
     tiny_scene,
 )
@@ -21,6 +23,7 @@ if __name__ == "__main__":
         (FIXTURE, tiny_scene()),
         (MESH_FIXTURE, mesh_scene()),
         (EMBEDDED_FIXTURE, embedded_scene()),
+        (EMBEDDED_SHAPES_FIXTURE, embedded_shapes_scene()),
     ):
         write_scene(path, scene)
         sys.stdout.write(f"wrote {path}\n")

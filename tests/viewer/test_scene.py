@@ -25,6 +25,7 @@ FIXTURES = Path(__file__).parents[2] / "viewer" / "test" / "fixtures"
 FIXTURE = FIXTURES / "tiny.mmscene"
 MESH_FIXTURE = FIXTURES / "mesh.mmscene"
 EMBEDDED_FIXTURE = FIXTURES / "embedded.mmscene"
+EMBEDDED_SHAPES_FIXTURE = FIXTURES / "embedded_shapes.mmscene"
 
 
 def tiny_scene():
@@ -59,10 +60,13 @@ def mesh_scene():
 
 
 def embedded_scene():
-    """An embedded scene: an ellipsoid's mesh in a 5x4x6 lattice (axis 1 closed)."""
+    """An embedded scene: an ellipsoid's mesh in a 5x4x6 lattice (axis 1 closed).
+
+    91 vertices: not a multiple of the viewer's four nodes a texel.
+    """
     from modalmotion.core import EmbeddedModes
 
-    rings, around = 8, 12
+    rings, around = 7, 13
     th = np.pi * (np.arange(rings) + 0.5) / rings
     ps = 2 * np.pi * np.arange(around) / around
     t, p = np.meshgrid(th, ps, indexing="ij")
@@ -78,6 +82,23 @@ def embedded_scene():
         q[k, :, 2] = np.cos(0.3 * np.arange(18) - k) * 3.0
     return Scene.from_embedded(
         emb, x0, cylinder_faces(rings, around), times, q, title="embedded"
+    )
+
+
+def embedded_shapes_scene():
+    """The embedded scene with its mode values uploaded (a mesh scene of shapes).
+
+    The browser test renders both: the same picture from two code paths.
+    """
+    scene = embedded_scene()
+    return Scene.from_shapes(
+        scene.mode_shapes(),
+        scene.omega2,
+        scene.reference,
+        scene.faces,
+        scene.times,
+        scene.amplitudes,
+        title="embedded (shapes)",
     )
 
 
@@ -163,6 +184,7 @@ def test_the_shared_fixtures_are_current():
         (FIXTURE, tiny_scene()),
         (MESH_FIXTURE, mesh_scene()),
         (EMBEDDED_FIXTURE, embedded_scene()),
+        (EMBEDDED_SHAPES_FIXTURE, embedded_shapes_scene()),
     ):
         stored = read_scene(path)
         hint = f"{path.name} is stale: run 'python tests/viewer/make_fixture.py'"

@@ -43,13 +43,19 @@ vec3 superpose(vec2 lattice) {
 // "vertex": every vertex evaluates the sum. "grid": one GPU pass evaluates it
 // once per lattice node into a float texture (a fragment per node), and each
 // vertex fetches its node's displacement: the same sum, no repeated work when
-// the renderer shades a vertex more than once.
+// the renderer shades a vertex more than once. An embedded scene's grid pass
+// evaluates LANES nodes a fragment, one render target each (every amplitude
+// read once for LANES nodes: on software GL the uniform reads, not the
+// arithmetic, are the cost); node (row, col) is target col % LANES, texel
+// (col / LANES, row).
+const LANES = 4;
 const VERTEX_HEAD = `
 precision highp float;
 precision highp sampler2D;
 in vec2 lattice;
 uniform sampler2D uDisplacement;  // (n1 x n0) RGBA32F, grid mode
-uniform int uMode;                // 0: static, 1: vertex sum, 2: grid fetch
+${Array.from({ length: LANES - 1 }, (_, j) => `uniform sampler2D uDisplacement${j + 1};`).join("\n")}  // embedded: lanes 1..
+uniform int uMode;                // 0: static, 1: vertex sum, 2: grid fetch, 3: embedded fetch
 uniform float uColorScale;
 out vec3 vWorld;
 out float vMagnitude;
@@ -59,6 +65,12 @@ void main() {
   vec3 u = vec3(0.0);
   if (uMode == 1) u = superpose(lattice);
   else if (uMode == 2) u = texelFetch(uDisplacement, ivec2(int(lattice.y), int(lattice.x)), 0).xyz;
+  else if (uMode == 3) {
+    int col = int(lattice.y), lane = col % ${LANES};
+    ivec2 at = ivec2(col / ${LANES}, int(lattice.x));
+    u = texelFetch(uDisplacement, at, 0).xyz;
+${Array.from({ length: LANES - 1 }, (_, j) => `    if (lane == ${j + 1}) u = texelFetch(uDisplacement${j + 1}, at, 0).xyz;`).join("\n")}
+  }
   vMagnitude = length(u) * uColorScale;
   vec4 world = modelMatrix * vec4(position + u, 1.0);
   vWorld = world.xyz;
@@ -93,49 +105,67 @@ void main() {
 // here from their wave numbers. Per axis one base angle of the vertex's box
 // coordinate s (open: pi s / n; closed: 2 pi (s - 1/2) / n), whose cosine and
 // sine are computed once in JS (the reference does not move); its harmonics by
-// angle addition; each mode a product of three looked-up factors. No
-// trigonometry per frame, nothing of size N x p.
-const EMBEDDED_FRAGMENT = `
+// angle addition. The shader is generated for the modes in use (`codes`, sorted
+// by harmonic: x, then y, then z): harmonics as named locals, the sum nested
+// as sum_x X (sum_y Y (sum_z Z q)), so a mode costs one multiply-add. No loop,
+// no indexed arrays (both slow on software GL), no trigonometry per frame,
+// nothing of size N x p.
+//
+// embeddedSum: the embedded modes' sum for nodes 0..lanes-1 of a fragment (GLSL lines):
+// per node its harmonics from the base angles c1_j, s1_j, then the nested sum
+// with each statement written for every node in turn, so that each
+// amplitude's uniform is read once and used at once for all of them.
+function embeddedSum(codes, lanes) {
+  const top = [0, 1, 2].map((a) => Math.max(0, ...codes.map((c) => c[a] >> 1)));
+  const lines = [];
+  for (let j = 0; j < lanes; j++) {
+    ["x", "y", "z"].forEach((axis, a) => {
+      const c = (h) => `c${axis}${h}_${j}`, sn = (h) => `s${axis}${h}_${j}`;
+      lines.push(`  float ${c(0)} = 1.0, ${sn(0)} = 0.0;`);
+      for (let h = 1; h <= top[a]; h++) {
+        lines.push(`  float ${c(h)} = ${c(h - 1)} * c1_${j}.${axis} - ${sn(h - 1)} * s1_${j}.${axis};`);
+        lines.push(`  float ${sn(h)} = ${sn(h - 1)} * c1_${j}.${axis} + ${c(h - 1)} * s1_${j}.${axis};`);
+      }
+    });
+  }
+  const factor = (axis, code, j) => `${code & 1 ? "s" : "c"}${axis}${code >> 1}_${j}`;
+  const each = (f) => { for (let j = 0; j < lanes; j++) lines.push(f(j)); };
+  let m = 0;
+  while (m < codes.length) {
+    const cx = codes[m][0];
+    lines.push("  {");
+    each((j) => `    vec3 ux_${j} = vec3(0.0);`);
+    while (m < codes.length && codes[m][0] === cx) {
+      const cy = codes[m][1], first = m;
+      while (m < codes.length && codes[m][0] === cx && codes[m][1] === cy) m++;
+      const group = codes.slice(first, m).map((c, i) => [c[2], first + i]);
+      each((j) => `    ux_${j} += ${factor("y", cy, j)} * (${group.map(([cz, i]) => `${factor("z", cz, j)} * uQ${i}`).join(" + ")});`);
+    }
+    each((j) => `    u${j} += ${factor("x", cx, j)} * ux_${j};`);
+    lines.push("  }");
+  }
+  return lines.join("\n");
+}
+
+// the grid pass of an embedded scene for these (sorted) mode codes, LANES nodes a fragment
+function embeddedFragment(codes) {
+  const lanes = Array.from({ length: LANES }, (_, j) => j);
+  return `
 precision highp float;
 precision highp sampler2D;
 uniform sampler2D uCos;      // (width x rows) RGBA32F: cos of each axis's base angle
 uniform sampler2D uSin;      // (width x rows) RGBA32F: its sine (both computed once, in JS)
-uniform vec4 uModeCode[MODES];  // per mode: 2 h + sine on each axis, and the scale
-uniform vec4 uModeQ[MODES];     // per mode: the amplitudes (xyz)
-uniform int uCount;
-uniform int uNodes;
-uniform int uWidth;
-uniform ivec3 uHarmonics;    // the highest harmonic used on each axis (< 24)
-out vec4 outValue;
-const int H = 24;
+${codes.map((_, m) => `uniform vec3 uQ${m};`).join("\n")}  // per sorted mode: amplitudes (xyz) times its scale
+${lanes.map((j) => `layout(location = ${j}) out vec4 out${j};`).join("\n")}
 void main() {
   ivec2 at = ivec2(gl_FragCoord.xy);
-  vec3 u = vec3(0.0);
-  if (at.y * uWidth + at.x < uNodes) {
-    vec3 c1 = texelFetch(uCos, at, 0).xyz, s1 = texelFetch(uSin, at, 0).xyz;
-    // per axis, cos and sin of the harmonics interleaved: [c0, s0, c1, s1, ...]
-    float tx[2 * H], ty[2 * H], tz[2 * H];
-    tx[0] = 1.0; tx[1] = 0.0; ty[0] = 1.0; ty[1] = 0.0; tz[0] = 1.0; tz[1] = 0.0;
-    for (int m = 1; m <= uHarmonics.x; m++) {
-      tx[2 * m] = tx[2 * m - 2] * c1.x - tx[2 * m - 1] * s1.x;
-      tx[2 * m + 1] = tx[2 * m - 1] * c1.x + tx[2 * m - 2] * s1.x;
-    }
-    for (int m = 1; m <= uHarmonics.y; m++) {
-      ty[2 * m] = ty[2 * m - 2] * c1.y - ty[2 * m - 1] * s1.y;
-      ty[2 * m + 1] = ty[2 * m - 1] * c1.y + ty[2 * m - 2] * s1.y;
-    }
-    for (int m = 1; m <= uHarmonics.z; m++) {
-      tz[2 * m] = tz[2 * m - 2] * c1.z - tz[2 * m - 1] * s1.z;
-      tz[2 * m + 1] = tz[2 * m - 1] * c1.z + tz[2 * m - 2] * s1.z;
-    }
-    for (int m = 0; m < uCount; m++) {
-      vec4 code = uModeCode[m];
-      ivec3 k = ivec3(code.xyz + 0.5);
-      u += (code.w * tx[k.x] * ty[k.y] * tz[k.z]) * uModeQ[m].xyz;
-    }
-  }
-  outValue = vec4(u, 0.0);
+${lanes.map((j) => `  ivec2 node_${j} = ivec2(${LANES} * at.x + ${j}, at.y);
+  vec3 c1_${j} = texelFetch(uCos, node_${j}, 0).xyz, s1_${j} = texelFetch(uSin, node_${j}, 0).xyz;
+  vec3 u${j} = vec3(0.0);`).join("\n")}
+${embeddedSum(codes, LANES)}
+${lanes.map((j) => `  out${j} = vec4(u${j}, 0.0);`).join("\n")}
 }`;
+}
 
 const GRID_FRAGMENT = `
 precision highp float;
@@ -181,7 +211,7 @@ export async function start(source, options = {}) {
   const meshMode = !header.lattice;
   const embeddedMode = meshMode && !!header.embedded;
   // a lattice: the (n0 x n1) grid; a mesh: nodes laid out in rows of `width`
-  const width = meshMode ? Math.min(N, 2048) : header.lattice.shape[1];
+  const width = embeddedMode ? LANES * Math.ceil(Math.min(N, 2048) / LANES) : meshMode ? Math.min(N, 2048) : header.lattice.shape[1];
   const rows = meshMode ? Math.ceil(N / width) : header.lattice.shape[0];
   const [n0, n1] = [rows, width];
   const sup = embeddedMode ? new EmbeddedSuperposition(scene)
@@ -224,20 +254,37 @@ export async function start(source, options = {}) {
   const mesh = new THREE.Mesh(geometry, material);
   world.add(mesh);
   // the grid pass: a full-screen triangle pair into an n1 x n0 float target
-  const grid = new THREE.WebGLRenderTarget(n1, n0, {
+  const lanes = embeddedMode ? LANES : 1;  // nodes a texel of the grid pass (one target each)
+  const grid = new THREE.WebGLRenderTarget(n1 / lanes, n0, {
+    count: lanes,
     type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: false,
     minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter,
   });
-  uniforms.uDisplacement.value = grid.texture;
+  uniforms.uDisplacement.value = grid.textures[0];
+  if (embeddedMode) {
+    for (let j = 1; j < LANES; j++) uniforms[`uDisplacement${j}`] = { value: grid.textures[j] };
+  }
+  const fetchMode = embeddedMode ? 3 : 2;
   const gridScene = new THREE.Scene();
-  gridScene.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), new THREE.ShaderMaterial({
+  const gridMaterial = new THREE.ShaderMaterial({
     vertexShader: GRID_VERTEX,
-    fragmentShader: embeddedMode ? EMBEDDED_FRAGMENT.replace(/MODES/g, String(Math.max(1, P)))
-      : meshMode ? SHAPES_FRAGMENT : GRID_FRAGMENT,
+    fragmentShader: embeddedMode ? embeddedFragment([]) : meshMode ? SHAPES_FRAGMENT : GRID_FRAGMENT,
     uniforms, glslVersion: THREE.GLSL3,
-  })));
+  });
+  gridScene.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), gridMaterial));
   const qData = new Float32Array(4 * P);
-  let embeddedAmplitudes = null;  // uniform vec4s of an embedded scene
+  let embedded = null;  // an embedded scene's mode codes, their order and the uniforms
+  // the first `count` modes sorted by their harmonic codes (x, then y, then z)
+  function sortEmbedded(count) {
+    const { codes } = embedded;
+    embedded.order = Array.from({ length: count }, (_, m) => m).sort((i, j) =>
+      codes[i][0] - codes[j][0] || codes[i][1] - codes[j][1] || codes[i][2] - codes[j][2] || i - j);
+    embedded.q = Array.from({ length: count }, () => new THREE.Vector3());
+    embedded.q.forEach((value, m) => { uniforms[`uQ${m}`] = { value }; });
+    const sorted = embedded.order.map((m) => codes[m]);
+    gridMaterial.fragmentShader = embeddedFragment(sorted);
+    gridMaterial.needsUpdate = true;
+  }
   if (embeddedMode) {
     // each vertex's base angles (cos, sin), one texel per node
     const e = header.embedded;
@@ -251,32 +298,27 @@ export async function start(source, options = {}) {
       }
     }
     // per mode: 2 h + sine on each axis (open: h = k; closed: h = (k + 1) / 2),
-    // and the product of the three scales, as uniform arrays (no texture reads)
-    const codes = [], amps = [];
-    const top = [0, 0, 0];
+    // and the product of the three scales; the shader takes them as uniform
+    // arrays, sorted by these codes (`sortEmbedded`, at every change of count)
+    const codes = [], scales = new Float64Array(P);
     for (let m = 0; m < P; m++) {
       let scale = 1;
-      const code = new THREE.Vector4();
+      const code = [0, 0, 0];
       for (let a = 0; a < 3; a++) {
         const k = scene.mode_index[3 * m + a], n = e.shape[a];
         const closed = e.closed[a];
         const h = closed ? Math.floor((k + 1) / 2) : k;
         const sine = closed && k % 2 === 0 && k > 0 && !(n % 2 === 0 && k === n - 1);
         scale *= sup.terms[9 * m + 3 * a + 2];
-        code.setComponent(a, 2 * h + (sine ? 1 : 0));
-        top[a] = Math.max(top[a], h);
+        code[a] = 2 * h + (sine ? 1 : 0);
       }
-      code.w = scale;
       codes.push(code);
-      amps.push(new THREE.Vector4());
+      scales[m] = scale;
     }
-    if (Math.max(...top) >= 24) throw new Error(`embedded modes up to harmonic ${Math.max(...top)}; the viewer takes < 24`);
-    embeddedAmplitudes = amps;
+    embedded = { codes, scales, order: [], q: [] };
     Object.assign(uniforms, {
       uCos: { value: makeTexture(cosines, width, rows) }, uSin: { value: makeTexture(sines, width, rows) },
-      uModeCode: { value: codes }, uModeQ: { value: amps },
-      uCount: { value: P }, uRows: { value: rows }, uNodes: { value: N }, uWidth: { value: width },
-      uHarmonics: { value: new Int32Array(top) },
+      uCount: { value: P },
     });
   } else if (meshMode) {
     // shapes (N x p, node-major) into a (width x rows*p) single-channel texture
@@ -323,8 +365,9 @@ export async function start(source, options = {}) {
     sup.setModes(count);
     state.modes = sup.count;
     if (meshMode) {
+      if (embedded) sortEmbedded(sup.count);
       uniforms.uCount.value = sup.count;
-      uniforms.uMode.value = state.animate ? 2 : 0;
+      uniforms.uMode.value = state.animate ? fetchMode : 0;
       return;
     }
     const terms = new Float32Array(4 * sup.groups.length);
@@ -354,8 +397,11 @@ export async function start(source, options = {}) {
   function update() {
     const t0 = performance.now();
     const q = amplitudes();
-    if (embeddedAmplitudes) {
-      for (let m = 0; m < P; m++) embeddedAmplitudes[m].set(q[3 * m], q[3 * m + 1], q[3 * m + 2], 0);
+    if (embedded) {
+      embedded.order.forEach((m, s) => {
+        const w = embedded.scales[m];
+        embedded.q[s].set(w * q[3 * m], w * q[3 * m + 1], w * q[3 * m + 2]);
+      });
     } else if (meshMode) {
       for (let m = 0; m < P; m++) qData.set([q[3 * m], q[3 * m + 1], q[3 * m + 2], 0], 4 * m);
       uniforms.uQ.value.needsUpdate = true;
@@ -430,7 +476,7 @@ export async function start(source, options = {}) {
   });
 
   function draw() {
-    if (uniforms.uMode.value === 2) {
+    if (uniforms.uMode.value >= 2) {
       renderer.setRenderTarget(grid);
       renderer.render(gridScene, gridCamera);
       renderer.setRenderTarget(null);
@@ -470,7 +516,7 @@ export async function start(source, options = {}) {
     setTime(t) { state.time = t; state.playing = false; play.textContent = "play"; },
     setAnimated(on) {
       state.animate = on;
-      uniforms.uMode.value = on ? (superposition === "vertex" ? 1 : 2) : 0;
+      uniforms.uMode.value = on ? (superposition === "vertex" ? 1 : fetchMode) : 0;
     },
     superposition,
     // the GPU's superposition (grid pass) read back: (N x 3), node order
@@ -478,11 +524,20 @@ export async function start(source, options = {}) {
       update();
       renderer.setRenderTarget(grid);
       renderer.render(gridScene, gridCamera);
-      const px = new Float32Array(4 * N);
-      renderer.readRenderTargetPixels(grid, 0, 0, n1, n0, px);
+      // node (row, col) is lane col % lanes of texel (col / lanes, row)
+      const texels = (n1 / lanes) * n0;
+      const px = Array.from({ length: lanes }, (_, j) => {
+        const buffer = new Float32Array(4 * texels);
+        renderer.readRenderTargetPixels(grid, 0, 0, n1 / lanes, n0, buffer, undefined, j);
+        return buffer;
+      });
       renderer.setRenderTarget(null);
       const out = new Array(3 * N);
-      for (let k = 0; k < N; k++) for (let c = 0; c < 3; c++) out[3 * k + c] = px[4 * k + c];
+      for (let k = 0; k < N; k++) {
+        const row = Math.floor(k / n1), col = k % n1;
+        const at = 4 * (row * (n1 / lanes) + Math.floor(col / lanes));
+        for (let c = 0; c < 3; c++) out[3 * k + c] = px[col % lanes][at + c];
+      }
       return out;
     },
     push,

@@ -180,10 +180,13 @@ test("embedded modes: the shader's evaluation equals the CPU's and Python's", as
   await other.goto(`file://${artifacts}/embedded.html`);
   await other.waitForFunction(() => window.modalViewer?.state.frames > 3, null, { timeout: 30000 });
   // the last recorded frame: Python wrote its displacement in the check buffer
-  const [gpu, cpu, check] = await other.evaluate(() => {
+  const [gpu, cpu, check, fewer] = await other.evaluate(() => {
     const v = window.modalViewer;
     v.setTime(0.4);
-    return [v.gpuDisplacement(), v.displacementAt([...Array(v.header.nodes).keys()]), v.check()];
+    const all = [...Array(v.header.nodes).keys()];
+    const full = [v.gpuDisplacement(), v.displacementAt(all), v.check()];
+    v.setModes(7);  // the shader is generated again for the first 7 modes
+    return [...full, [v.gpuDisplacement(), v.displacementAt(all)]];
   });
   let worst = 0, worstPython = 0, scale = 0;
   for (let i = 0; i < cpu.length; i++) {
@@ -199,6 +202,48 @@ test("embedded modes: the shader's evaluation equals the CPU's and Python's", as
   // cos is good to about 1e-4 only): measured 2.5e-7 of 1.98 mm
   assert.ok(worst < 1e-5 * scale, `GPU vs CPU: ${worst} of ${scale}`);
   assert.ok(worstPython < 1e-5 * scale, `GPU vs Python: ${worstPython} of ${scale}`);
+  const [gpu7, cpu7] = fewer;
+  let worst7 = 0, change = 0;
+  for (let i = 0; i < cpu7.length; i++) {
+    worst7 = Math.max(worst7, Math.abs(gpu7[i] - cpu7[i]));
+    change = Math.max(change, Math.abs(cpu7[i] - cpu[i]));
+  }
+  assert.ok(change > 0.01 * scale, "7 modes of 18 move the mesh otherwise");
+  assert.ok(worst7 < 1e-5 * scale, `GPU vs CPU with 7 modes: ${worst7} of ${scale}`);
+});
+
+test("embedded modes: the rendered mesh equals the same modes uploaded as shapes", async () => {
+  // two code paths to one picture: the generated four-nodes-a-texel pass and
+  // its per-vertex fetch, against the uploaded-shapes pass (checked above)
+  const pictures = [];
+  for (const name of ["embedded", "embedded_shapes"]) {
+    execFileSync(cli, ["view", `${here}fixtures/${name}.mmscene`, "--html", `${artifacts}/${name}.html`]);
+    const other = await browser.newPage({ viewport: { width: 1000, height: 520 } });
+    await other.goto(`file://${artifacts}/${name}.html`);
+    await other.waitForFunction(() => window.modalViewer?.state.frames > 3, null, { timeout: 30000 });
+    pictures.push(await other.evaluate(async () => {
+      window.modalViewer.setTime(0.3);
+      await new Promise((r) => setTimeout(r, 300));
+      const view = document.getElementById("view");
+      const copy = document.createElement("canvas");
+      copy.width = view.width; copy.height = view.height;
+      const ctx = copy.getContext("2d");
+      ctx.drawImage(view, 0, 0);
+      return Array.from(ctx.getImageData(0, 0, copy.width, copy.height).data);
+    }));
+    await other.close();
+  }
+  const [a, b] = pictures;
+  assert.equal(a.length, b.length);
+  let differ = 0, background = 0;
+  for (let i = 0; i < a.length; i += 4) {
+    const d = Math.abs(a[i] - b[i]) + Math.abs(a[i + 1] - b[i + 1]) + Math.abs(a[i + 2] - b[i + 2]);
+    if (d > 12) differ++;
+    if (a[i] === a[0] && a[i + 1] === a[1] && a[i + 2] === a[2]) background++;
+  }
+  const pixels = a.length / 4;
+  assert.ok(background < 0.97 * pixels, "the mesh covers part of the picture");
+  assert.ok(differ < 0.002 * pixels, `${differ} of ${pixels} pixels differ`);
 });
 
 test("the served viewer (modalmotion view, 127.0.0.1) loads its scene", async () => {
