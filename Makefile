@@ -5,9 +5,10 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
 NPM_STAMP := viewer/node_modules/.installed
+DOCS_STAMP := $(VENV)/.docs-installed
 CHROMIUM ?= /usr/bin/chromium
 
-.PHONY: help demo test test-fast test-browser lint bench bench-viewer viewer browser clean
+.PHONY: help demo test test-fast test-browser lint docs bench bench-viewer viewer browser clean
 
 help:        ## list targets
 	@grep -E '^[a-z-]+:.*##' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "%-12s %s\n",$$1,$$2}'
@@ -48,6 +49,14 @@ lint: $(STAMP)   ## style, format, types, architecture (import layers)
 	$(BIN)/mypy
 	$(BIN)/lint-imports
 
+$(DOCS_STAMP): pyproject.toml $(STAMP)
+	$(BIN)/python -m pip install --quiet -e '.[docs]'
+	@touch $(DOCS_STAMP)
+
+docs: $(STAMP) $(DOCS_STAMP)  ## the documentation site (API reference, gallery) into docs/_build/html, warnings are errors
+	$(BIN)/sphinx-build -W --keep-going -q -b html docs docs/_build/html
+	@echo "open docs/_build/html/index.html"
+
 bench: $(STAMP)  ## tables: median times, ratio to baselines, peak memory
 	$(BIN)/python benchmarks/run.py
 
@@ -58,4 +67,4 @@ bench-viewer: $(STAMP) $(NPM_STAMP) browser demo  ## in-page modal update and fr
 	cd viewer && CHROMIUM=$(CHROMIUM) node bench.mjs ../bench-out/head100/head.mmscene 30 100
 
 clean:       ## remove the virtual environment and outputs
-	rm -rf $(VENV) demo-out .pytest_cache .mypy_cache .ruff_cache viewer/node_modules viewer/test/artifacts
+	rm -rf $(VENV) demo-out docs/_build docs/auto_examples .pytest_cache .mypy_cache .ruff_cache viewer/node_modules viewer/test/artifacts

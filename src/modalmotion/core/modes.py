@@ -149,7 +149,7 @@ class ModeSet:
 
         Parameters
         ----------
-        field : array_like, shape (N, C) or (*lattice.shape, C)
+        field : array_like, shape (N, C) or lattice.shape + (C,)
             Nodal field, usually displacements ``(N, 3)`` in mm.
 
         Returns
@@ -164,7 +164,7 @@ class ModeSet:
 
         Parameters
         ----------
-        force : array_like, shape (N, C) or (*lattice.shape, C)
+        force : array_like, shape (N, C) or lattice.shape + (C,)
             Nodal forces (force units per node).
 
         Returns

@@ -106,7 +106,7 @@ def forward(lattice: Lattice, field: Any) -> FloatArray:
     ----------
     lattice : Lattice
         The lattice whose analytic modes are used.
-    field : array_like, shape (N, C) or (*lattice.shape, C)
+    field : array_like, shape (N, C) or lattice.shape + (C,)
         Nodal field, usually displacements ``(N, 3)`` in mm. Not modified.
 
     Returns
@@ -142,7 +142,7 @@ def inverse(lattice: Lattice, coefficients: Any) -> FloatArray:
     ----------
     lattice : Lattice
         The lattice whose analytic modes are used.
-    coefficients : array_like, shape (N, C) or (*lattice.shape, C)
+    coefficients : array_like, shape (N, C) or lattice.shape + (C,)
         Coefficients in the layout of the module notes. Not modified.
 
     Returns
@@ -192,7 +192,7 @@ def project(lattice: Lattice, field: Any, wavenumbers: Any) -> FloatArray:
     ----------
     lattice : Lattice
         The lattice.
-    field : array_like, shape (N, C) or (*lattice.shape, C)
+    field : array_like, shape (N, C) or lattice.shape + (C,)
         Nodal field.
     wavenumbers : array_like of int, shape (p, d)
         Per-axis indices of the modes (as in ``ModeSet.wavenumbers``).
@@ -322,7 +322,7 @@ def mode_energy(lattice: Lattice, field: Any) -> FloatArray:
     ----------
     lattice : Lattice
         The lattice.
-    field : array_like, shape (N, C) or (*lattice.shape, C)
+    field : array_like, shape (N, C) or lattice.shape + (C,)
         Nodal field.
 
     Returns
@@ -343,7 +343,7 @@ def truncation_error(lattice: Lattice, field: Any) -> FloatArray:
     ----------
     lattice : Lattice
         The lattice.
-    field : array_like, shape (N, C) or (*lattice.shape, C)
+    field : array_like, shape (N, C) or lattice.shape + (C,)
         Nodal field, not all zero.
 
     Returns
