@@ -26,21 +26,12 @@ def test_core_does_not_import_heavy_dependencies(module):
     assert out.stdout.strip() == "[]"
 
 
-# Functions of the CLI over 60 lines when this check was written (issue #12:
-# none may be): they may only shrink, and no other may grow past 60.
-_LONG_CLI_FUNCTIONS = {
-    "batch.py:_run_tasks": 68,
-    "batch.py:run_batch": 78,
-    "commands.py:run_dispersion": 61,
-    "demo.py:_heart": 65,
-    "demo_media.py:write_report": 93,
-    "head.py:run_head": 71,
-    "phonons.py:run_phonon_dispersion": 69,
-    "simulate.py:run_simulate": 73,
-}
+# No function of the CLI over 60 lines (issue #12): a subcommand parses, calls
+# the library and writes; anything longer is logic that belongs elsewhere.
+_CLI_FUNCTION_LINES = 60
 
 
-def test_cli_functions_are_short_or_shrinking():
+def test_cli_functions_are_short():
     import ast
     from pathlib import Path
 
@@ -52,7 +43,6 @@ def test_cli_functions_are_short_or_shrinking():
         for node in ast.walk(tree):
             if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
                 length = node.end_lineno - node.lineno + 1
-                allowed = _LONG_CLI_FUNCTIONS.get(f"{path.name}:{node.name}", 60)
-                if length > allowed:
-                    grown.append(f"{path.name}:{node.name} {length} > {allowed}")
+                if length > _CLI_FUNCTION_LINES:
+                    grown.append(f"{path.name}:{node.name} {length} lines")
     assert grown == []

@@ -273,6 +273,23 @@ def local_cluster(workers: int, *, dashboard: bool = True) -> Any:
         )
 
 
+def _row_of(fut: Any, sid: str) -> dict[str, Any]:
+    """A finished task's row, or a failed row with the task's error."""
+    if fut.status == "finished":
+        return dict(fut.result())
+    exc = fut.exception()  # raised after its retries, or a worker died too often
+    return {"id": sid, "status": "failed", "error": f"{type(exc).__name__}: {exc}"}
+
+
+def _detail(counts: dict[str, int], running: int, seconds: float) -> str:
+    """The progress bar's counts, tasks running and subjects a minute."""
+    rate = (counts["ok"] + counts["failed"]) / max(seconds / 60.0, 1e-9)
+    return (
+        f"ok {counts['ok']}  failed {counts['failed']}  "
+        f"running {running}  {rate:.1f} subjects/min"
+    )
+
+
 def _run_tasks(
     client: Any,
     tasks: list[dict[str, Any]],
@@ -313,29 +330,17 @@ def _run_tasks(
                 except TimeoutError:
                     done = set()
                 for fut in done:
-                    sid = futures[fut]
-                    if fut.status == "finished":
-                        row = fut.result()
-                    else:  # raised after its retries, or a worker died too often
-                        exc = fut.exception()
-                        row = {
-                            "id": sid,
-                            "status": "failed",
-                            "error": f"{type(exc).__name__}: {exc}",
-                        }
-                    rows[sid] = row
+                    row = _row_of(fut, futures[fut])
+                    rows[row["id"]] = row
                     counts["failed" if row["status"] == "failed" else "ok"] += 1
                 running = min(
                     len(pending),
                     sum(len(v) for v in client.processing().values()),
                 )
-                minutes = (time.perf_counter() - started) / 60.0
-                rate = (counts["ok"] + counts["failed"]) / max(minutes, 1e-9)
                 bar.update(
                     task,
                     completed=len(futures) - len(pending),
-                    detail=f"ok {counts['ok']}  failed {counts['failed']}  "
-                    f"running {running}  {rate:.1f} subjects/min",
+                    detail=_detail(counts, running, time.perf_counter() - started),
                 )
     except KeyboardInterrupt:
         client.cancel(list(pending))
@@ -376,12 +381,7 @@ def _close(client: Any, cluster: Any) -> None:
 def run_batch(args: argparse.Namespace) -> int:
     """Track every subject of the manifest; write the cohort table and analysis."""
     out = Path(args.out)
-    if args.workers is not None and args.workers < 1:
-        raise InputError(f"--workers {args.workers} must be 1 or more")
-    if args.retries < 0:
-        raise InputError(f"--retries {args.retries} must be 0 or more")
-    if args.cohort_modes < 1:
-        raise InputError(f"--cohort-modes {args.cohort_modes} must be 1 or more")
+    _check_counts(args)
     base = {
         k: getattr(args, k)
         for k in [*model_dests(), "frame_duration"]
@@ -424,12 +424,7 @@ def run_batch(args: argparse.Namespace) -> int:
             finished = _run_tasks(client, tasks, args.retries, console, rows)
         if client is not None:
             closing.close()  # stop the cluster before the tables are written
-        for s in subjects:  # a task that finished while we stopped still counts
-            if s.id not in rows:
-                late = _done_row(out / s.id, _fingerprint(s))
-                if late is not None:
-                    rows[s.id] = late
-        ordered = [rows[s.id] for s in subjects if s.id in rows]
+        ordered = _in_order(rows, subjects, out)
         columns = cohort_columns(ordered)
         save_csv(tables[0], ordered, columns)
         save_parquet(tables[1], ordered, columns)
@@ -440,17 +435,50 @@ def run_batch(args: argparse.Namespace) -> int:
                 "kept; run the same command again to do the rest"
             )
             return 130
-        ok = [r for r in ordered if r["status"] != "failed"]
-        if not args.no_cohort and len(ok) >= 3:
-            from modalmotion.cli.cohort import analyse_cohort
+        return _conclude(args, out, ordered, tables[0], console)
 
-            analyse_cohort(out, console=console, modes=args.cohort_modes)
-        failed = len(ordered) - len(ok)
-        console.print(
-            f"{len(ok)} of {len(ordered)} subjects tracked"
-            + (f", {failed} failed (see {tables[0]})" if failed else "")
-        )
-        return 1 if failed else 0
+
+def _in_order(
+    rows: dict[str, dict[str, Any]], subjects: list[Any], out: Path
+) -> list[dict[str, Any]]:
+    """The rows in manifest order, with tasks that finished while we stopped."""
+    for s in subjects:
+        if s.id not in rows:
+            late = _done_row(out / s.id, _fingerprint(s))
+            if late is not None:
+                rows[s.id] = late
+    return [rows[s.id] for s in subjects if s.id in rows]
+
+
+def _check_counts(args: argparse.Namespace) -> None:
+    """``--workers``, ``--retries`` and ``--cohort-modes`` in range."""
+    if args.workers is not None and args.workers < 1:
+        raise InputError(f"--workers {args.workers} must be 1 or more")
+    if args.retries < 0:
+        raise InputError(f"--retries {args.retries} must be 0 or more")
+    if args.cohort_modes < 1:
+        raise InputError(f"--cohort-modes {args.cohort_modes} must be 1 or more")
+
+
+def _conclude(
+    args: argparse.Namespace,
+    out: Path,
+    ordered: list[dict[str, Any]],
+    table: Path,
+    console: Console,
+) -> int:
+    """The cohort analysis (3 subjects or more), the last line and the exit code."""
+    ok = [r for r in ordered if r["status"] != "failed"]
+    if not args.no_cohort and len(ok) >= 3:
+        from modalmotion.cli.cohort import analyse_cohort
+
+        analyse_cohort(out, console=console, modes=args.cohort_modes)
+    failed = len(ordered) - len(ok)
+    console.print(
+        f"{len(ok)} of {len(ordered)} subjects tracked"
+        + (f", {failed} failed (see {table})" if failed else "")
+    )
+    return 1 if failed else 0
 
 
 def _print_table(

@@ -143,23 +143,30 @@ def run_dispersion(args: argparse.Namespace) -> int:
             labels=labels,
         )
     if args.json:
-        print(
-            json.dumps(
-                {
-                    **_lattice_json(lattice),
-                    "axes": [
-                        {
-                            "axis": c.axis,
-                            "closed": c.closed,
-                            "k_modes": c.k_modes.tolist(),
-                            "omega_modes": c.omega_modes.tolist(),
-                        }
-                        for c in curves
-                    ],
-                }
-            )
-        )
+        print(json.dumps(_dispersion_json(lattice, curves)))
         return 0
+    _print_dispersion(curves, labels, args.out)
+    return 0
+
+
+def _dispersion_json(lattice: Lattice, curves: list[Any]) -> dict[str, Any]:
+    """The ``--json`` record of the dispersion curves along each axis."""
+    return {
+        **_lattice_json(lattice),
+        "axes": [
+            {
+                "axis": c.axis,
+                "closed": c.closed,
+                "k_modes": c.k_modes.tolist(),
+                "omega_modes": c.omega_modes.tolist(),
+            }
+            for c in curves
+        ],
+    }
+
+
+def _print_dispersion(curves: list[Any], labels: list[str], out: Any) -> None:
+    """One table of (k, omega) per axis, then the figure written."""
     console = _console()
     for c, label in zip(curves, labels, strict=True):
         table = Table(title=label)
@@ -168,9 +175,8 @@ def run_dispersion(args: argparse.Namespace) -> int:
         for k, w in zip(c.k_modes[:_MAX_ROWS], c.omega_modes[:_MAX_ROWS], strict=True):
             table.add_row(f"{k:.6g}", f"{w:.6g}")
         console.print(table)
-    if args.out is not None:
-        console.print(f"wrote {args.out}")
-    return 0
+    if out is not None:
+        console.print(f"wrote {out}")
 
 
 def run_transform(args: argparse.Namespace) -> int:

@@ -101,9 +101,7 @@ def _dynamics(out: Path, files: list[str]) -> dict[str, Any]:
 def _heart(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     """Track the phantom's endocardium and analyse its motion in modal space."""
     from modalmotion.imaging import heart_phantom, sphere_from_mask
-    from modalmotion.imaging.analysis import motion_spectrum
     from modalmotion.imaging.pipeline import track
-    from modalmotion.io.figures import plot_truncation_error
     from modalmotion.io.meshes import save_vtp_series
 
     frames, size = (6, 40) if quick else (10, 64)
@@ -126,19 +124,32 @@ def _heart(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     files.append("heart.pvd")
     from modalmotion.cli.demo_media import heart_media
 
-    media = heart_media(
-        out,
-        files,
-        nodes,
-        start.faces(),
-        truth.times,
-        np.array([f.surface.volume() / 1e3 for f in fits]),
-    )
     volumes = np.array([f.surface.volume() / 1e3 for f in fits])
+    media = heart_media(out, files, nodes, start.faces(), truth.times, volumes)
+    true_ef = 1 - truth.volumes_ml.min() / truth.volumes_ml.max()
+    return {
+        **media,
+        **_heart_spectra(out, files, start, nodes, truth),
+        "frames": frames,
+        "voxel_mm": voxel,
+        "volumes_ml": volumes.tolist(),
+        "true_volumes_ml": truth.volumes_ml.tolist(),
+        "ejection_fraction_percent": float(100 * (1 - volumes.min() / volumes.max())),
+        "true_ejection_fraction_percent": float(100 * true_ef),
+    }
+
+
+def _heart_spectra(
+    out: Path, files: list[str], start: Any, nodes: Any, truth: Any
+) -> dict[str, Any]:
+    """The modal analysis of the tracked and the true motion, with its figure."""
+    from modalmotion.imaging.analysis import motion_spectrum
+    from modalmotion.io.figures import plot_truncation_error
+
     lattice = Lattice.cylinder(*start.grid)
     tracked = motion_spectrum(lattice, nodes)
     # the truth's endocardial material points on the same 24x48 lattice
-    true = motion_spectrum(lattice, truth.endocardium.reshape(frames, -1, 3))
+    true = motion_spectrum(lattice, truth.endocardium.reshape(len(nodes), -1, 3))
     plot_truncation_error(
         {
             "true material motion": true.rms_error_mm / true.rms_displacement_mm,
@@ -148,15 +159,7 @@ def _heart(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
         title="heart phantom: relative RMS error against the number of modes",
     )
     files.append("heart_error_vs_modes.png")
-    true_ef = 1 - truth.volumes_ml.min() / truth.volumes_ml.max()
     return {
-        **media,
-        "frames": frames,
-        "voxel_mm": voxel,
-        "volumes_ml": volumes.tolist(),
-        "true_volumes_ml": truth.volumes_ml.tolist(),
-        "ejection_fraction_percent": float(100 * (1 - volumes.min() / volumes.max())),
-        "true_ejection_fraction_percent": float(100 * true_ef),
         "true_motion_modes_for_95_99": [true.modes_for(0.95), true.modes_for(0.99)],
         "tracked_motion_modes_for_95_99": [
             tracked.modes_for(0.95),
@@ -428,6 +431,9 @@ def _modes_step(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     return summary
 
 
+_ARTICLE = {"closed-chain": "a closed chain", "open-chain": "an open chain"}
+
+
 def _dispersion_step(out: Path, files: list[str], *, quick: bool) -> None:
     """Dispersion curves of the chains and of an anisotropic cylinder."""
     del quick
@@ -437,7 +443,7 @@ def _dispersion_step(out: Path, files: list[str], *, quick: bool) -> None:
         plot_dispersion(
             [dispersion_along_axis(lat, 0)],
             path,
-            title=f"dispersion curve of an {name.replace('-', ' ')} (N=6)",
+            title=f"dispersion curve of {_ARTICLE[name]} (N=6)",
             labels=[name],
         )
         files.append(path.name)

@@ -217,23 +217,59 @@ and the first mode at +-2 SD as animations:
 """
 
 
-def write_report(out: Path, summary: dict[str, Any]) -> Path:
-    """``index.html``: the numbers, the plots and the two viewers."""
-    heart = summary.get("heart", {})
-    images = [f for f in summary.get("files", []) if f.endswith((".png", ".gif"))]
-    rows = "".join(
-        f"<tr><td>{html.escape(label)}</td><td>{html.escape(value)}</td></tr>"
-        for label, value in _heart_rows(heart)
+# what each of the demo's figures shows and what to look for (the report's captions)
+_CAPTIONS = {
+    "modes_plane.png": "The lowest 12 modes of a free 24x24 plane patch: each a "
+    "product of one cosine per axis, the smooth bends first.",
+    "modes_cylinder.png": "The lowest 12 modes of a 24x48 cylinder (open along "
+    "axis 0, closed around axis 1): cosines along, Fourier pairs around.",
+    "modes_torus.png": "The lowest 12 modes of a 32x32 torus (both axes closed): "
+    "Fourier terms on both axes, frequencies in degenerate pairs and fours.",
+    "dispersion_open-chain.png": "An open chain of 6 nodes: its 6 frequencies on "
+    "the curve omega(k) = 2 sin(k / 2), at k = pi n / 6.",
+    "dispersion_closed-chain.png": "A closed chain of 6 nodes: the same curve at "
+    "k = 2 pi n / 6, the inner frequencies twice (waves running both ways).",
+    "dispersion_cylinder_anisotropic.png": "A 12x24 cylinder with stiffness 1 "
+    "along and 2.5 around: one curve per axis, the stiffer axis higher.",
+    "phonons_simple_cubic.png": "Phonon branches of a simple cubic crystal (first "
+    "and second neighbours) along G-X-M-G-R, from its 3x3 dynamical matrix: "
+    "degenerate transverse branches along G-X, split along X-M.",
+    "truncation_error.png": "A smooth random field on a 512x512 plane, cylinder "
+    "and torus kept to its lowest p modes: the relative error falls fast, which "
+    "is why a few modes describe a smooth motion.",
+    "dynamics_amplitudes.png": "A 32x32 membrane tapped at its centre for 2 s: "
+    "the dominant modal amplitudes, each ringing at its own frequency and "
+    "decaying with its Rayleigh damping.",
+    "dynamics_energy.png": "The membrane's energy: fed during the tap, then "
+    "decaying with the damping (no numerical loss: the step is exact).",
+    "heart_error_vs_modes.png": "Heart phantom: the motion's relative RMS error "
+    "against the number of modes kept, for the true material motion and the "
+    "tracked nodes; both fall below 5 % within a handful of modes.",
+    "heart_ed_es.gif": "The tracked endocardium between diastole and systole.",
+    "head_push.gif": "The MR head's face lattice pushed at the nose, shaded.",
+}
+
+
+def _figures_html(images: list[str]) -> str:
+    """The remaining figures, each with its caption (the file name when unknown)."""
+    return "".join(
+        f'<figure><img src="{html.escape(f)}" alt="{html.escape(f)}">'
+        f"<figcaption>{html.escape(_CAPTIONS.get(Path(f).name, f))}</figcaption>"
+        "</figure>"
+        for f in images
     )
-    echo = summary.get("echo")
-    echo_html = ""
-    if echo:
-        dices = ", ".join(
-            f"frame {t}: {d:.2f}" for t, d in echo["dice_against_manual"].items()
-        )
-        fac = ", ".join(f"{v:.0f} %" for v in echo["per_beat_fac_percent"])
-        flagged = ", ".join(str(t) for t in echo["flagged_frames"]) or "none"
-        echo_html = f"""<h2>Real echo clip</h2>
+
+
+def _echo_html(echo: dict[str, Any] | None) -> str:
+    """The real echo clip's section."""
+    if not echo:
+        return ""
+    dices = ", ".join(
+        f"frame {t}: {d:.2f}" for t, d in echo["dice_against_manual"].items()
+    )
+    fac = ", ".join(f"{v:.0f} %" for v in echo["per_beat_fac_percent"])
+    flagged = ", ".join(str(t) for t in echo["flagged_frames"]) or "none"
+    return f"""<h2>Real echo clip</h2>
 <p>The apical 4-chamber clip of pydicom-data, read straight from its DICOM
 ({echo["frames_tracked"]} frames after dropping the repeated frames
 {", ".join(str(t) for t in echo["dropped_repeated_frames"])};
@@ -256,11 +292,13 @@ stays below the manual one at ED.</figcaption></figure>
 (blue) frames, frames flagged by the confidence checks (orange) and the
 manual areas (circles).</figcaption></figure>
 """
-    cohort_html = _cohort_html(summary.get("cohort"))
-    whole = summary.get("head_whole")
-    whole_html = ""
-    if whole:
-        whole_html = f"""<h2>The whole MR head, any mesh</h2>
+
+
+def _whole_head_html(whole: dict[str, Any] | None) -> str:
+    """The whole MR head's section."""
+    if not whole:
+        return ""
+    return f"""<h2>The whole MR head, any mesh</h2>
 <p>The pydeface head through <code>modalmotion head</code>: the skin of the whole
 head at the volume's native resolution ({whole["vertices"]:,} vertices,
 {whole["faces"]:,} triangles), embedded in a {"x".join(map(str, whole["lattice"]))}
@@ -272,12 +310,21 @@ reconstructed in {1e3 * whole["reconstruct_seconds_per_frame"]:.0f} ms a frame.
  style="max-width:384px"><figcaption>Shaded software rendering, three-quarter
 view.</figcaption></figure>
 """
-    images = [i for i in images if not i.startswith(("echo_", "cohort_", "head_whole"))]
-    figures = "".join(
-        f'<figure><img src="{html.escape(f)}" alt="{html.escape(f)}">'
-        f"<figcaption>{html.escape(f)}</figcaption></figure>"
-        for f in images
+
+
+def write_report(out: Path, summary: dict[str, Any]) -> Path:
+    """``index.html``: the numbers, the plots and the two viewers."""
+    heart = summary.get("heart", {})
+    images = [f for f in summary.get("files", []) if f.endswith((".png", ".gif"))]
+    rows = "".join(
+        f"<tr><td>{html.escape(label)}</td><td>{html.escape(value)}</td></tr>"
+        for label, value in _heart_rows(heart)
     )
+    echo_html = _echo_html(summary.get("echo"))
+    cohort_html = _cohort_html(summary.get("cohort"))
+    whole_html = _whole_head_html(summary.get("head_whole"))
+    images = [i for i in images if not i.startswith(("echo_", "cohort_", "head_whole"))]
+    figures = _figures_html(images)
     viewers = "".join(
         f'<h2>{title}</h2><iframe src="{name}" width="960" height="520"></iframe>'
         for name, title in (

@@ -48,21 +48,39 @@ _OUTPUTS = (
 )
 
 
+def _pushes(text: str) -> list[str]:
+    """``--pushes``: a comma-separated choice among nose, chin and cheek."""
+    chosen = [v.strip() for v in text.split(",") if v.strip()]
+    unknown = sorted(set(chosen) - {"nose", "chin", "cheek"})
+    if unknown or not chosen:
+        raise InputError(
+            f"--pushes {text!r}: choose among nose, chin and cheek, comma-separated"
+        )
+    return chosen
+
+
+def _head_volume(path: str) -> tuple[Any, Any]:
+    """One 3D volume (a 4D file with one volume too) and its affine."""
+    from modalmotion.io.images import load_volume
+
+    volume, affine = load_volume(path)
+    if volume.ndim == 4 and volume.shape[3] == 1:
+        volume = volume[..., 0]
+    if volume.ndim != 3:
+        raise InputError(
+            f"{path!r} is {volume.ndim}D {volume.shape}; give one 3D head volume"
+        )
+    return volume, affine
+
+
 def run_head(args: argparse.Namespace) -> int:
     """Extract the skin, embed it, push it, write the files."""
     from modalmotion.imaging.head import face_landmarks, skin_surface
-    from modalmotion.io.images import load_volume
     from modalmotion.io.meshes import save_ply
 
     out = Path(args.out)
     refuse_overwrite([out / n for n in _OUTPUTS], [args.volume])
-    chosen = [v.strip() for v in args.pushes.split(",") if v.strip()]
-    unknown = sorted(set(chosen) - {"nose", "chin", "cheek"})
-    if unknown or not chosen:
-        raise InputError(
-            f"--pushes {args.pushes!r}: choose among nose, chin and cheek, "
-            "comma-separated"
-        )
+    chosen = _pushes(args.pushes)
     options = MeshMedia(
         modes=args.modes,
         nodes=args.nodes,
@@ -77,13 +95,7 @@ def run_head(args: argparse.Namespace) -> int:
     )
     if not args.smoothing > 0:
         raise InputError(f"--smoothing {args.smoothing} must be positive (mm)")
-    volume, affine = load_volume(args.volume)
-    if volume.ndim == 4 and volume.shape[3] == 1:
-        volume = volume[..., 0]
-    if volume.ndim != 3:
-        raise InputError(
-            f"{args.volume!r} is {volume.ndim}D {volume.shape}; give one 3D head volume"
-        )
+    volume, affine = _head_volume(args.volume)
     console = Console(highlight=False)
     t0 = time.perf_counter()
     with console.status("extracting the skin"):

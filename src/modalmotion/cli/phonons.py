@@ -10,7 +10,7 @@ from rich.console import Console
 from rich.table import Table
 
 from modalmotion.cli.options import parse_shape
-from modalmotion.core.dynmat import allowed_kpoints, bands, kpath
+from modalmotion.core.dynmat import Couplings, allowed_kpoints, bands, kpath
 from modalmotion.errors import InputError
 from modalmotion.io.couplings import load_couplings
 
@@ -25,28 +25,7 @@ def run_phonon_dispersion(args: argparse.Namespace) -> int:
     if (args.path is None) == (not args.all_k):
         raise InputError("give exactly one of --path (as G-X-M-G) or --all-k")
     if args.all_k:
-        if args.cells is None:
-            raise InputError("--all-k needs --cells, one count per axis, as 8x8x8")
-        cells = parse_shape(args.cells)
-        if len(cells) != couplings.ndim:
-            raise InputError(
-                f"--cells {args.cells!r} has {len(cells)} counts for a lattice with "
-                f"{couplings.ndim} primitive vectors"
-            )
-        result = bands(couplings, allowed_kpoints(cells))
-        payload = {"kpoints": result.kpoints.tolist(), "omega2": result.omega2.tolist()}
-        if args.json:
-            print(json.dumps(payload))
-            return 0
-        w = result.omega
-        console = Console(highlight=False)
-        table = Table(title=f"{len(w)} allowed wave vectors of {args.couplings}")
-        for name in ("branch", "min omega", "max omega"):
-            table.add_column(name, justify="right")
-        for s in range(3):
-            table.add_row(str(s), f"{w[:, s].min():.6g}", f"{w[:, s].max():.6g}")
-        console.print(table)
-        return 0
+        return _all_wave_vectors(args, couplings)
     kpoints, distance, ticks = kpath(couplings, args.path)
     result = bands(couplings, kpoints)
     if args.out is not None:
@@ -85,4 +64,33 @@ def run_phonon_dispersion(args: argparse.Namespace) -> int:
     console.print(table)
     if args.out is not None:
         console.print(f"wrote {args.out}")
+    return 0
+
+
+def _all_wave_vectors(args: argparse.Namespace, couplings: Couplings) -> int:
+    """``--all-k``: each branch's range over the wave vectors of ``--cells``."""
+    if args.cells is None:
+        raise InputError("--all-k needs --cells, one count per axis, as 8x8x8")
+    cells = parse_shape(args.cells)
+    if len(cells) != couplings.ndim:
+        raise InputError(
+            f"--cells {args.cells!r} has {len(cells)} counts for a lattice with "
+            f"{couplings.ndim} primitive vectors"
+        )
+    result = bands(couplings, allowed_kpoints(cells))
+    if args.json:
+        print(
+            json.dumps(
+                {"kpoints": result.kpoints.tolist(), "omega2": result.omega2.tolist()}
+            )
+        )
+        return 0
+    w = result.omega
+    console = Console(highlight=False)
+    table = Table(title=f"{len(w)} allowed wave vectors of {args.couplings}")
+    for name in ("branch", "min omega", "max omega"):
+        table.add_column(name, justify="right")
+    for s in range(3):
+        table.add_row(str(s), f"{w[:, s].min():.6g}", f"{w[:, s].max():.6g}")
+    console.print(table)
     return 0

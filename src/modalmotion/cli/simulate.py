@@ -126,31 +126,40 @@ def _plots(out: Path, traj: ModalTrajectory) -> list[Path]:
     ]
 
 
+def _time_step(text: str) -> float:
+    """``--dt``: a finite number > 0."""
+    try:
+        dt = float(text)
+    except ValueError:
+        raise InputError(f"--dt {text!r} is not a number") from None
+    if not (math.isfinite(dt) and dt > 0):
+        raise InputError(f"--dt {text!r} must be a finite number > 0")
+    return dt
+
+
+def _rayleigh(text: str | None) -> tuple[float, float]:
+    """``--damping ALPHA[,BETA]``: the Rayleigh coefficients (0, 0 when absent)."""
+    if text is None:
+        return 0.0, 0.0
+    parts = text.split(",")
+    if len(parts) > 2:
+        raise InputError(f"--damping {text!r}: give ALPHA,BETA (two numbers)")
+    try:
+        return float(parts[0]), float(parts[1]) if len(parts) > 1 else 0.0
+    except ValueError:
+        raise InputError(f"--damping {text!r} is not ALPHA,BETA") from None
+
+
 def run_simulate(args: argparse.Namespace) -> int:
     """Simulate the response of a lattice to nodal forces."""
     refuse_overwrite([args.out], [])
     lattice = lattice_from_args(args)
     p = check_count(args.modes, lattice)
     forces = [parse_force(text, lattice) for text in args.force]
-    try:
-        dt = float(args.dt)
-    except ValueError:
-        raise InputError(f"--dt {args.dt!r} is not a number") from None
-    if not (math.isfinite(dt) and dt > 0):
-        raise InputError(f"--dt {args.dt!r} must be a finite number > 0")
+    dt = _time_step(args.dt)
     if args.steps < 1:
         raise InputError(f"--steps {args.steps} must be an integer >= 1")
-    alpha, beta = 0.0, 0.0
-    if args.damping is not None:
-        parts = args.damping.split(",")
-        try:
-            alpha, beta = (float(parts[0]), float(parts[1]) if len(parts) > 1 else 0.0)
-        except ValueError:
-            raise InputError(f"--damping {args.damping!r} is not ALPHA,BETA") from None
-        if len(parts) > 2:
-            raise InputError(
-                f"--damping {args.damping!r}: give ALPHA,BETA (two numbers)"
-            )
+    alpha, beta = _rayleigh(args.damping)
     bytes_needed = 8 * (args.steps + 1) * lattice.n_nodes * 3
     from modalmotion.core._validate import check_fits_in_memory
 
