@@ -187,11 +187,40 @@ def _valid_binary_stl() -> bytes:
     return bytes(out)
 
 
+_PLY_HEADER = (
+    "ply\nformat {fmt} 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+    "property float z\nelement face 4\nproperty list uchar int vertex_indices\n"
+    "end_header\n"
+)
+_TETRA = [(0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)]
+
+
+def _valid_ascii_ply() -> bytes:
+    body = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n" + "".join(
+        f"3 {a} {b} {c}\n" for a, b, c in _TETRA
+    )
+    return (_PLY_HEADER.format(fmt="ascii") + body).encode()
+
+
+def _valid_binary_ply() -> bytes:
+    import struct
+
+    corners = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
+    body = b"".join(struct.pack("<3f", *v) for v in corners)
+    body += b"".join(struct.pack("<B3i", 3, *f) for f in _TETRA)
+    return _PLY_HEADER.format(fmt="binary_little_endian").encode() + body
+
+
 @pytest.mark.parametrize(
     ("suffix", "make"),
-    # PLY is left out: a damaged ASCII PLY header can make meshio loop for
-    # minutes (found by this fuzzer, open: issue #12's note)
-    [(".obj", _valid_obj), (".stl", _valid_binary_stl)],
+    # ASCII PLY: a header cut before end_header made meshio read empty lines
+    # forever (found by this fuzzer; now refused before meshio reads it)
+    [
+        (".obj", _valid_obj),
+        (".stl", _valid_binary_stl),
+        (".ply", _valid_ascii_ply),
+        (".ply", _valid_binary_ply),
+    ],
 )
 @given(data=st.data())
 @FUZZ

@@ -72,6 +72,13 @@ def _declared_counts(path: Path) -> tuple[int, int] | None:
     with open(path, "rb") as f:
         head = f.read(65536)
     if suffix == ".ply":
+        # meshio reads header lines until end_header: past the end of a
+        # truncated header it would read empty lines forever
+        if not head.startswith(b"ply") or b"end_header" not in head:
+            raise InputError(
+                f"mesh {str(path)!r} is not a complete PLY file: it must begin with "
+                "'ply' and its header end with 'end_header' (in the first 64 KiB)"
+            )
         text = head.split(b"end_header", 1)[0].decode("ascii", "replace")
         v = re.search(r"element\s+vertex\s+(\d+)", text)
         fc = re.search(r"element\s+face\s+(\d+)", text)
@@ -135,6 +142,8 @@ def _triangles(blocks: list[tuple[str, Any]]) -> tuple[IntArray, list[str]]:
             q = np.asarray(data, dtype=np.int64).reshape(-1, 4)
             tri += [q[:, [0, 1, 2]], q[:, [0, 2, 3]]]
         elif kind == "polygon" or kind.startswith("polygon"):
+            if len(data) == 0:
+                continue
             p = np.asarray(data, dtype=np.int64)
             p = p.reshape(len(p), -1)
             tri += [p[:, [0, k, k + 1]] for k in range(1, p.shape[1] - 1)]
@@ -162,7 +171,12 @@ def _read_meshio(path: Path) -> tuple[FloatArray, IntArray, list[str]]:
         raise InputError(
             f"cannot read mesh {str(path)!r}: {failure}; it may be truncated or damaged"
         )
-    faces, other = _triangles([(c.type, c.data) for c in m.cells])
+    try:
+        faces, other = _triangles([(c.type, c.data) for c in m.cells])
+    except (ValueError, TypeError) as exc:  # ragged or non-integer cells
+        raise InputError(
+            f"cannot read the faces of mesh {str(path)!r} ({exc}); it may be damaged"
+        ) from None
     return np.asarray(m.points, dtype=np.float64), faces, other
 
 
