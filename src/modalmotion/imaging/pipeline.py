@@ -362,13 +362,38 @@ def _sample_of(n: int, most: int) -> Any:
     return np.unique(np.linspace(0, n - 1, most).round().astype(np.int64))
 
 
+MATCHED_NODES = 384
+"""Nodes (evenly spread) whose patches block matching searches.
+
+A surface of more nodes is matched at this many, each match's weight scaled
+by ``N / 384`` so that the term pulls as hard as with every node: the modal
+model has far fewer unknowns (60 modes: 180) than 384 matches give equations,
+and the search is the cost (a 128^3 frame's 1,152 windows: 0.36 s of 0.66).
+"""
+
+
+def _at(matches: MatchedTargets, pick: Any, nodes: Any) -> MatchedTargets:
+    """Matches at the nodes ``pick`` of ``nodes (N, 3)`` as a term of every node."""
+    n = len(nodes)
+    if isinstance(pick, slice):
+        return matches
+    targets = np.array(nodes, dtype=np.float64)
+    targets[pick] = matches.targets
+    scores = np.zeros(n)
+    scores[pick] = matches.scores
+    weights = np.zeros(n)
+    weights[pick] = matches.weights * (n / len(pick))
+    return MatchedTargets(targets=targets, scores=scores, weights=weights)
+
+
 def _block_matches(
     previous: Any, first: Any, here: tuple[Any, ...]
 ) -> tuple[MatchedTargets | None, MatchedTargets | None]:
     """Block matching against the previous frame and against the first (the anchor).
 
-    Both search around the previous frame's nodes: with patches centred on
-    the nodes (``patch_offset = 0``) one set of this frame's windows
+    Both search around the previous frame's nodes (at most
+    :data:`MATCHED_NODES` of them): with patches centred on the nodes
+    (``patch_offset = 0``) one set of this frame's windows
     (:func:`~modalmotion.imaging.appearance.search_windows`, transformed
     once) serves both.
     """
@@ -376,20 +401,23 @@ def _block_matches(
     if s.matching == 0 and s.anchor == 0:
         return None, None
     nodes, normals = previous[3]
-    offset = None if s.patch_offset == 0 else s.patch_offset * normals
+    pick = _sample_of(len(nodes), MATCHED_NODES)
+    offset = None if s.patch_offset == 0 else s.patch_offset * normals[pick]
     windows = search_windows(
         image,
         affine,
-        nodes if offset is None else nodes + offset,
+        nodes[pick] if offset is None else nodes[pick] + offset,
         radius=s.patch_radius,
         search=s.search,
         valid=valid,
     )
     matched = anchored = None
     if s.matching > 0:
-        matched = windows.match(previous[0], previous[1], nodes, shift=offset)
+        found = windows.match(previous[0], previous[1], nodes[pick], shift=offset)
+        matched = _at(found, pick, nodes)
     if s.anchor > 0 and s.patch_offset == 0:
-        anchored = windows.match(first[0], first[1], first[3][0], floor=0.6)
+        found = windows.match(first[0], first[1], first[3][0][pick], floor=0.6)
+        anchored = _at(found, pick, nodes)
     elif s.anchor > 0:  # the first frame's patches sit along its own normals
         anchored = block_match(
             **_patch_args(first, *here, search=s.search, around=nodes, floor=0.6)
