@@ -263,3 +263,20 @@ def test_dominant_modes_do_not_depend_on_rounding_noise(seed):
     q[:, 1] += wave
     q[:, 4] += wave * (1 + 1e-14 * rng.standard_normal())
     assert _dominant(q, 4) == (6, 1, 4, 0)
+
+
+def test_frequency_scale_travels_in_the_header_and_bad_values_are_refused(tmp_path):
+    from dataclasses import replace
+
+    scene = replace(tiny_scene(), frequency_scale=2.5, damping_ratio=1.5)
+    write_scene(tmp_path / "s.mmscene", scene)
+    back = read_scene(tmp_path / "s.mmscene")
+    assert back.frequency_scale == 2.5
+    assert back.damping_ratio == 1.5  # over-damped is a valid choice
+    data = (tmp_path / "s.mmscene").read_bytes()
+    for bad in (b'"frequency_scale": 0.0', b'"frequency_scale": -25'):
+        damaged = data.replace(b'"frequency_scale": 2.5', bad)
+        assert damaged != data
+        (tmp_path / "bad.mmscene").write_bytes(damaged)
+        with pytest.raises(InputError, match="frequency_scale"):
+            read_scene(tmp_path / "bad.mmscene")

@@ -216,7 +216,8 @@ export async function start(source, options = {}) {
   const [n0, n1] = [rows, width];
   const sup = embeddedMode ? new EmbeddedSuperposition(scene)
     : meshMode ? new ShapeSuperposition(scene) : new Superposition(scene);
-  const osc = new Oscillators(scene.omega2, header.damping_ratio, options.frequencyScale ?? 3);
+  // the in-page oscillators: the scene's own damping and frequency scale (Python's)
+  const osc = new Oscillators(scene.omega2, header.damping_ratio, options.frequencyScale ?? header.frequency_scale ?? 1);
 
   // --- three.js scene ------------------------------------------------------
   const canvas = document.getElementById("view") ?? el("canvas", { id: "view" });

@@ -41,6 +41,13 @@ export function parseScene(buffer) {
   if (arrays.amplitudes.length !== header.frames * header.modes * 3) {
     throw new Error("scene sizes disagree: amplitudes, frames and modes");
   }
+  const checks = { damping_ratio: [(v) => v >= 0, ">= 0"], frequency_scale: [(v) => v > 0, "> 0"] };
+  for (const [key, [ok, words]] of Object.entries(checks)) {
+    const value = header[key];
+    if (value !== undefined && !(Number.isFinite(value) && ok(value))) {
+      throw new Error(`scene header: ${key} ${value} must be a finite number ${words}`);
+    }
+  }
   return { header, ...arrays };
 }
 
@@ -253,14 +260,17 @@ export function recordedAt(scene, t, out) {
 }
 
 // Damped modal oscillators integrated in closed form (free response after kicks):
-// q'' + 2 zeta w q' + w^2 q = 0 per mode and component, state advanced exactly.
+// q'' + 2 zeta w q' + w^2 q = 0 per mode and component, state advanced exactly
+// in every regime (under-, critically and over-damped), as Python's
+// modalmotion.animate.ring_down (the same model: rigid modes get the slowest
+// spring, w = frequencyScale sqrt(omega2)).
 export class Oscillators {
   constructor(omega2, zeta, frequencyScale = 1) {
     this.w = Float64Array.from(omega2, (v) => Math.sqrt(Math.max(v, 0)) * frequencyScale);
     const positive = this.w.filter((v) => v > 0);
     const floor = positive.length ? Math.min(...positive) : 1;
     this.w = this.w.map((v) => (v > 0 ? v : floor)); // rigid modes: the slowest spring
-    this.zeta = zeta;
+    this.zeta = Math.max(0, zeta);
     this.q = new Float64Array(3 * omega2.length);
     this.v = new Float64Array(3 * omega2.length);
   }
@@ -273,14 +283,29 @@ export class Oscillators {
   }
 
   step(dt) {
-    const z = Math.min(this.zeta, 0.999);
     for (let m = 0; m < this.w.length; m++) {
-      const w = this.w[m], wd = w * Math.sqrt(1 - z * z), e = Math.exp(-z * w * dt);
-      const c = Math.cos(wd * dt), s = Math.sin(wd * dt);
+      // q(t) = (C + mu S) q0 + S v0, v(t) = -w^2 S q0 + (C - mu S) v0, with
+      // mu = zeta w and C, S the homogeneous solutions of the regime
+      const w = this.w[m], mu = this.zeta * w, d = w * w - mu * mu;
+      let big, small;
+      if (d > 1e-12 * w * w) {
+        const wd = Math.sqrt(d), e = Math.exp(-mu * dt);
+        big = e * Math.cos(wd * dt);
+        small = (e * Math.sin(wd * dt)) / wd;
+      } else if (d < -1e-12 * w * w) {
+        // over-damped: cosh / sinh written with decaying exponentials only
+        const g = Math.sqrt(-d), slow = Math.exp((g - mu) * dt), fast = Math.exp(-(g + mu) * dt);
+        big = 0.5 * (slow + fast);
+        small = (0.5 * (slow - fast)) / g;
+      } else {
+        const e = Math.exp(-mu * dt);
+        big = e;
+        small = dt * e;
+      }
       for (let k = 3 * m; k < 3 * m + 3; k++) {
         const q0 = this.q[k], v0 = this.v[k];
-        this.q[k] = e * (q0 * c + ((v0 + z * w * q0) / wd) * s);
-        this.v[k] = e * (v0 * c - ((w * q0 + z * v0) / Math.sqrt(1 - z * z)) * s);
+        this.q[k] = (big + mu * small) * q0 + small * v0;
+        this.v[k] = -w * w * small * q0 + (big - mu * small) * v0;
       }
     }
   }

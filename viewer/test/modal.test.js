@@ -1,8 +1,10 @@
 // The viewer's modal math against the shared fixture written by Python
 // (tests/viewer/test_scene.py): the same scene, the same displacement.
 import assert from "node:assert/strict";
+import { execFileSync } from "node:child_process";
 import { readFileSync } from "node:fs";
 import { test } from "node:test";
+import { fileURLToPath } from "node:url";
 import { EmbeddedSuperposition, Oscillators, ShapeSuperposition, Superposition, axisTerms, axisValue, parseScene, recordedAt } from "../src/modal.js";
 
 const buffer = readFileSync(new URL("./fixtures/tiny.mmscene", import.meta.url));
@@ -76,6 +78,36 @@ test("oscillators: closed-form step equals many small steps, energy decays", () 
   for (let i = 0; i < 1000; i++) b.step(0.001);
   for (let i = 0; i < a.q.length; i++) assert.ok(Math.abs(a.q[i] - b.q[i]) < 1e-9);
   assert.ok(a.energy() < e0);
+});
+
+test("oscillators equal Python's ring_down in every regime (under-, critically, over-damped)", () => {
+  // the same model: w = scale sqrt(omega2), rigid modes at the slowest spring
+  const python = process.env.MODALMOTION_PYTHON
+    ?? `${fileURLToPath(new URL(".", import.meta.url))}../../.venv/bin/python`;
+  const omega2 = [0.0, 0.5, 2.0, 7.0], values = [0.3, 1.0, 0.5, -0.2], impulse = [0.2, -1.0, 0.5];
+  const times = [0.0, 0.37, 1.0, 2.5, 6.0];
+  for (const zeta of [0.0, 0.1, 1.0, 2.5]) {
+    const script = `
+import json, numpy as np
+from modalmotion.animate import ring_down
+q = ring_down(${JSON.stringify(omega2)}, ${JSON.stringify(values)}, ${JSON.stringify(impulse)},
+              ${JSON.stringify(times)}, damping_ratio=${zeta}, frequency_scale=1.5)
+print(json.dumps(q.tolist()))`;
+    const expected = JSON.parse(execFileSync(python, ["-c", script], { encoding: "utf8" }));
+    const osc = new Oscillators(omega2, zeta, 1.5);
+    osc.kick(values, impulse);
+    let now = 0, worst = 0, scale = 0;
+    times.forEach((t, i) => {
+      osc.step(t - now);
+      now = t;
+      expected[i].flat().forEach((v, k) => {
+        worst = Math.max(worst, Math.abs(osc.q[k] - v));
+        scale = Math.max(scale, Math.abs(v));
+      });
+    });
+    assert.ok(scale > 0.05, `zeta ${zeta}: the oscillators move`);
+    assert.ok(worst < 1e-9 * scale, `zeta ${zeta}: JS vs Python ${worst} of ${scale}`);
+  }
 });
 
 test("bad scenes are refused with a reason", () => {

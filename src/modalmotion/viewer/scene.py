@@ -12,6 +12,7 @@ The header::
      "lattice": {"shape": [n0, n1], "closed": [bool, bool], "stiffness": [k0, k1],
                  "mass": m},
      "nodes": N, "modes": p, "frames": T, "damping_ratio": zeta,
+     "frequency_scale": s (the in-page oscillators' omega = s sqrt(omega2)),
      "dominant": [mode numbers for the sliders], "eye": [x, y, z] (camera
      direction from the centre), "color_scale": mm at the top of the colour ramp,
      "buffers": {name: {"offset": bytes from the body start, "length": bytes,
@@ -44,6 +45,7 @@ sine members (even ``k > 0`` except the Nyquist mode) and 0 otherwise,
 from __future__ import annotations
 
 import json
+import math
 import os
 import struct
 from collections.abc import Callable
@@ -95,6 +97,10 @@ class Scene:
     title : str
     damping_ratio : float
         Damping of the in-page oscillators (pushes, free vibration).
+    frequency_scale : float
+        Their angular frequencies ``frequency_scale * sqrt(omega2)`` (rad/s),
+        as :func:`modalmotion.animate.ring_down` (default 1: the lattice's
+        own; the viewer takes it from the header, one source of defaults).
     dominant : list of int
         Modes offered as sliders (largest amplitude range first).
     eye : (float, float, float)
@@ -112,6 +118,7 @@ class Scene:
     amplitudes: FloatArray
     title: str = ""
     damping_ratio: float = 0.05
+    frequency_scale: float = 1.0
     dominant: tuple[int, ...] = ()
     eye: tuple[float, float, float] = (0.4, -1.0, 0.5)
     color_scale: float = 0.0
@@ -409,6 +416,7 @@ def encode_scene(scene: Scene) -> bytes:
         "modes": len(scene.omega2),
         "frames": len(scene.times),
         "damping_ratio": scene.damping_ratio,
+        "frequency_scale": scene.frequency_scale,
         "dominant": list(scene.dominant),
         "eye": list(scene.eye),
         "color_scale": scene.color_scale,
@@ -440,6 +448,20 @@ def read_scene(path: str | os.PathLike[str]) -> Scene:
         ) from None
 
 
+def _header_number(
+    p: Path, header: dict[str, Any], key: str, default: float, *, positive: bool = True
+) -> float:
+    """A finite header number, > 0 (or >= 0 when not ``positive``)."""
+    value = header.get(key, default)
+    ok = isinstance(value, int | float) and math.isfinite(value)
+    if not ok or value < 0 or (positive and value == 0):
+        raise InputError(
+            f"scene {str(p)!r}: header {key} {value!r} must be a finite number "
+            f"{'> 0' if positive else '>= 0'}; write the scene again"
+        )
+    return float(value)
+
+
 def _decode_scene(p: Path, data: bytes) -> Scene:
     if data[:8] != MAGIC or len(data) < 12:
         raise InputError(f"{str(p)!r} is not a modalmotion scene (bad magic)")
@@ -466,6 +488,11 @@ def _decode_scene(p: Path, data: bytes) -> Scene:
         arrays[name] = np.frombuffer(raw, dtype=_DTYPES[spec["dtype"]]).reshape(
             spec["shape"]
         )
+        if arrays[name].dtype.kind == "f" and not np.all(np.isfinite(arrays[name])):
+            raise InputError(
+                f"scene {str(p)!r}: buffer {name!r} holds non-finite values; the "
+                "file is damaged"
+            )
     lat = header.get("lattice")
     lattice = (
         None
@@ -528,7 +555,8 @@ def _decode_scene(p: Path, data: bytes) -> Scene:
         times=arrays["times"].astype(np.float64),
         amplitudes=arrays["amplitudes"].astype(np.float64),
         title=str(header.get("title", "")),
-        damping_ratio=float(header.get("damping_ratio", 0.05)),
+        damping_ratio=_header_number(p, header, "damping_ratio", 0.05, positive=False),
+        frequency_scale=_header_number(p, header, "frequency_scale", 1.0),
         dominant=tuple(int(i) for i in header.get("dominant", [])),
         eye=tuple(float(v) for v in header.get("eye", (0.4, -1.0, 0.5))),  # type: ignore[arg-type]
         color_scale=float(header.get("color_scale", 0.0)),
