@@ -87,6 +87,31 @@ test("the GPU superposition equals the CPU sum of the same modes", async () => {
   assert.ok(worst < 1e-4 * scale, `GPU vs CPU: ${worst} of ${scale}`);
 });
 
+test("renderAt: a fixed clock draws the same picture for the same time", async () => {
+  const [a, b, c] = await page.evaluate(() => {
+    const v = window.modalViewer;
+    const view = document.getElementById("view");
+    const grab = () => {
+      const g = document.createElement("canvas");
+      g.width = view.width; g.height = view.height;
+      const ctx = g.getContext("2d");
+      ctx.drawImage(view, 0, 0);
+      return Array.from(ctx.getImageData(0, 0, g.width, g.height).data);
+    };
+    v.renderAt(0.2);
+    const first = grab();
+    v.renderAt(0.1);
+    const other = grab();
+    v.renderAt(0.2);
+    return [first, grab(), other];
+  });
+  const differ = (x, y) => x.reduce((n, value, i) => n + (value !== y[i] ? 1 : 0), 0);
+  assert.equal(differ(a, b), 0, "the same time, the same pixels");
+  assert.ok(differ(a, c) > 100, "another time, another picture");
+  assert.equal(await page.evaluate(() => window.modalViewer.state.playing), false);
+  await page.evaluate(() => { window.modalViewer.state.playing = true; });
+});
+
 test("the mesh moves between two times", async () => {
   await page.evaluate(() => window.modalViewer.setTime(0.0));
   await rendered();
