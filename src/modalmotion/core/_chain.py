@@ -14,6 +14,7 @@ import numpy as np
 
 from modalmotion._typing import FloatArray
 from modalmotion.core._validate import as_count, as_positive
+from modalmotion.errors import InputError
 
 __all__ = ["axis_omega2", "axis_vectors"]
 
@@ -53,6 +54,11 @@ def axis_omega2(
     """
     n = as_count("n", n)
     scale = as_positive("stiffness", stiffness) / as_positive("mass", mass)
+    if not 1e-150 <= scale <= 1e150:  # omega^2, its square and products stay finite
+        raise InputError(
+            f"stiffness / mass = {scale:.3g} lies outside 1e-150..1e150; rescale "
+            "the units"
+        )
     size = n if n_values is None else min(n, as_count("n_values", n_values))
     k = np.arange(size, dtype=np.int64)
     if closed:

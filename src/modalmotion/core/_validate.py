@@ -31,7 +31,14 @@ def _show(value: Any) -> str:
     """``repr`` of a value, with numpy scalars shown as plain Python numbers."""
     if isinstance(value, np.generic):
         value = value.item()
-    return repr(value)
+    if isinstance(value, int) and value.bit_length() > 200:  # repr would be slow
+        return f"an integer of {value.bit_length()} bits"
+    text = repr(value)
+    return text if len(text) <= 60 else f"{text[:40]}... ({len(text)} characters)"
+
+
+MAX_COUNT = 2**53
+"""The largest count accepted (an int beyond it is not exact as a float)."""
 
 
 def as_count(name: str, value: Any, *, low: int = 1, high: int | None = None) -> int:
@@ -44,7 +51,11 @@ def as_count(name: str, value: Any, *, low: int = 1, high: int | None = None) ->
         raise InputError(f"{name}={_show(value)} must be an integer >= {low}") from None
     if n < low or (high is not None and n > high):
         allowed = f">= {low}" if high is None else f"in {low}..{high}"
-        raise InputError(f"{name}={n} is out of range; it must be an integer {allowed}")
+        raise InputError(
+            f"{name}={_show(n)} is out of range; it must be an integer {allowed}"
+        )
+    if n > MAX_COUNT:  # no count of anything here is larger (nor exact as a float)
+        raise InputError(f"{name}={_show(n)} is too large; counts go up to 2**53")
     return n
 
 
@@ -121,6 +132,8 @@ def as_field(
 
 def format_bytes(n: float) -> str:
     """Format a byte count with a binary unit (``'1.5 GiB'``)."""
+    if abs(n) >= 1024.0**5:  # beyond any machine: no float overflow on huge ints
+        return f"more than {1024**5 // 2**50} PiB"
     for unit in ("B", "KiB", "MiB", "GiB", "TiB"):
         if abs(n) < 1024.0 or unit == "TiB":
             return f"{n:.1f} {unit}" if unit != "B" else f"{int(n)} B"

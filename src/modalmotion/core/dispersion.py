@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from modalmotion._typing import FloatArray, IntArray
-from modalmotion.core._validate import as_count, as_positive
+from modalmotion.core._validate import as_count, as_positive, check_fits_in_memory
 
 if TYPE_CHECKING:
     from modalmotion.core.lattice import Lattice
@@ -80,6 +80,9 @@ def allowed_wavenumbers(
     """
     n = as_count("n", n)
     a = as_positive("spacing", spacing)
+    check_fits_in_memory(
+        8 * 6 * n, f"the {n:,} wave numbers of a chain", "use fewer nodes"
+    )
     if closed:
         p = np.arange(-((n - 1) // 2), n // 2 + 1, dtype=np.int64)
         return p, np.asarray(2.0 * np.pi * p / (n * a), dtype=np.float64)

@@ -354,10 +354,17 @@ def truncation_error(lattice: Lattice, field: Any) -> FloatArray:
         kept, in the order of :func:`~modalmotion.core.modes.mode_order`;
         entry 0 is 1 and entry N is 0.
     """
-    energy = mode_energy(lattice, field).ravel()
+    # M = m I: the relative error does not depend on m (taken out: no overflow)
+    u = np.asarray(field, dtype=np.float64) / math.sqrt(lattice.mass)
+    energy = mode_energy(lattice, u).ravel()
     total = float(energy.sum())
     if total == 0.0:
         raise InputError("field is zero everywhere; its relative error is undefined")
+    if not math.isfinite(total):
+        raise InputError(
+            "field's squared norm is not finite in float64 (values too large or "
+            "not finite); rescale it"
+        )
     order, _ = mode_order(lattice)
     tail = np.concatenate((np.cumsum(energy[order][::-1])[::-1], [0.0]))
     return np.sqrt(np.maximum(tail / total, 0.0))

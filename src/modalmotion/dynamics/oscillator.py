@@ -102,7 +102,17 @@ def _check(omega2: Any, damping: Any, dt: Any) -> tuple[FloatArray, FloatArray, 
         raise InputError("omega2 must be finite and >= 0")
     if not np.all(np.isfinite(c)) or np.any(c < 0):
         raise InputError("damping must be finite and >= 0 for every mode")
-    return np.maximum(w2, 0.0), c, as_positive("dt", dt)
+    h = as_positive("dt", dt)
+    # the map squares omega h and c h: beyond 1e150 they overflow float64
+    w = float(np.sqrt(np.maximum(w2, 0.0)).max(initial=0.0))
+    big = max(w, float(c.max(initial=0.0)), 1.0) * max(h, 1.0)
+    if big > 1e150:
+        raise InputError(
+            f"dt={h:g} with frequencies up to {w:.3g} rad/s and damping up to "
+            f"{float(c.max(initial=0.0)):.3g}: their products exceed 1e150 (float64 "
+            "overflow); rescale the time unit"
+        )
+    return np.maximum(w2, 0.0), c, h
 
 
 def _sinhc(x: FloatArray) -> FloatArray:

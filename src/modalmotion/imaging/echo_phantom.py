@@ -131,6 +131,8 @@ def echo_phantom(
         raise InputError(f"speckle={speckle!r} must lie in [0, 1]")
     haze = as_non_negative("clutter", clutter)
     noise_sd = as_non_negative("noise", noise)
+    if noise_sd > 1e6:  # relative to intensities of order 1; beyond: float overflow
+        raise InputError(f"noise={noise!r} must be at most 1e6 (intensities are ~1)")
     blur_px = as_non_negative("blur", blur)
     phase0 = as_non_negative("first_phase", first_phase) % 1.0
     base = params if params is not None else HeartPhantom()

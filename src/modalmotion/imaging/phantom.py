@@ -525,7 +525,7 @@ def heart_phantom(
         if h.shape != (3,):
             raise InputError(f"spacing={spacing!r} must have 3 values (mm)")
     dims = np.maximum(8, np.rint(fov / h).astype(int))
-    voxels = int(np.prod(dims.astype(np.int64)))
+    voxels = math.prod(int(d) for d in dims)  # Python ints: no overflow
     # the sequence (float32 per frame), the voxel centres and two float64 buffers
     check_fits_in_memory(
         voxels * (4 * t_count + 24 + 16 + 16),
@@ -533,6 +533,8 @@ def heart_phantom(
         "use a smaller --size, larger --spacing or fewer --frames",
     )
     noise_sd = as_non_negative("noise", noise)
+    if noise_sd > 1e6:  # relative to intensities of order 1; beyond: float overflow
+        raise InputError(f"noise={noise!r} must be at most 1e6 (intensities are ~1)")
     blur_sd = as_non_negative("blur", blur)
     ss = as_count("supersample", supersample)
     gen = np.random.default_rng(rng)

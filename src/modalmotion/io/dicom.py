@@ -31,6 +31,7 @@ clip is never held whole.
 from __future__ import annotations
 
 import hashlib
+import math
 import os
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -121,7 +122,7 @@ def _ultrasound_calibration(ds: Any) -> tuple[tuple[float, float], Any] | None:
 
 def _check_frame_size(path: Path, shape: tuple[int, ...]) -> None:
     """Refuse, before any frame is decoded, frames a damaged header makes huge."""
-    voxels = int(np.prod(np.asarray(shape, dtype=np.int64)))
+    voxels = math.prod(int(d) for d in shape)  # Python ints: no overflow
     if voxels > _MAX_FRAME_VOXELS:
         raise InputError(
             f"DICOM {str(path)!r} claims frames of {shape} voxels "
