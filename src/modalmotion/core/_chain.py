@@ -19,6 +19,21 @@ from modalmotion.errors import InputError
 __all__ = ["axis_omega2", "axis_vectors"]
 
 
+def spring_scale(stiffness: float, mass: float) -> float:
+    """``K / M``, checked: both finite and > 0, the ratio at most 1e150.
+
+    Frequencies, their squares and their products with time steps must stay
+    finite in float64.
+    """
+    k, m = as_positive("stiffness", stiffness), as_positive("mass", mass)
+    if k > 1e150 * m:
+        raise InputError(
+            f"stiffness / mass = {k:.3g} / {m:.3g} is over 1e150 (float64 "
+            "overflow); rescale the units"
+        )
+    return k / m
+
+
 def axis_omega2(
     n: int,
     *,
@@ -53,12 +68,7 @@ def axis_omega2(
     [0.0, 1.0, 3.0]
     """
     n = as_count("n", n)
-    scale = as_positive("stiffness", stiffness) / as_positive("mass", mass)
-    if not 1e-150 <= scale <= 1e150:  # omega^2, its square and products stay finite
-        raise InputError(
-            f"stiffness / mass = {scale:.3g} lies outside 1e-150..1e150; rescale "
-            "the units"
-        )
+    scale = spring_scale(stiffness, mass)
     size = n if n_values is None else min(n, as_count("n_values", n_values))
     k = np.arange(size, dtype=np.int64)
     if closed:

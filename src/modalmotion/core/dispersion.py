@@ -12,12 +12,14 @@ that axis' stiffness.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from modalmotion._typing import FloatArray, IntArray
+from modalmotion.core._chain import spring_scale
 from modalmotion.core._validate import as_count, as_positive, check_fits_in_memory
 
 if TYPE_CHECKING:
@@ -56,7 +58,7 @@ def chain_omega(
     2.0
     """
     k = np.asarray(wavenumber, dtype=np.float64)
-    c = 2.0 * np.sqrt(as_positive("stiffness", stiffness) / as_positive("mass", mass))
+    c = 2.0 * math.sqrt(spring_scale(stiffness, mass))
     return np.asarray(c * np.abs(np.sin(0.5 * k * as_positive("spacing", spacing))))
 
 

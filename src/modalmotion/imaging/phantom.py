@@ -137,7 +137,8 @@ class HeartPhantom:
             "apex_recession",
             "breathing",
         ):
-            as_non_negative(name, getattr(self, name))
+            if as_non_negative(name, getattr(self, name)) > 1e6:  # float overflow
+                raise InputError(f"{name}={getattr(self, name)!r} must be at most 1e6")
         as_positive("breathing_period_s", self.breathing_period_s)
         if not 0.0 <= self.speckle <= 1.0:
             raise InputError(f"speckle={self.speckle!r} must lie in [0, 1]")
