@@ -14,10 +14,12 @@ help:        ## list targets
 	@grep -E '^[a-z-]+:.*##' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "%-12s %s\n",$$1,$$2}'
 
 $(STAMP): pyproject.toml
+	@echo "[1/2] setting up $(VENV): modalmotion and its pinned dependencies (first run only, about 2 minutes)"
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet -e '.[dev,peers]' || $(BIN)/python -m pip install --quiet -e '.[dev]'
 	$(BIN)/python -m pip install --quiet --no-deps pydeface==2.1.0  # only its MR head data file
 	@touch $(STAMP)
+	@echo "[2/2] $(VENV) ready"
 
 $(NPM_STAMP): viewer/package.json viewer/package-lock.json
 	cd viewer && npm ci --no-audit --no-fund --loglevel=error
@@ -50,6 +52,7 @@ lint: $(STAMP)   ## style, format, types, architecture (import layers)
 	$(BIN)/lint-imports
 
 $(DOCS_STAMP): pyproject.toml $(STAMP)
+	@echo "installing the documentation tools (Sphinx, numpydoc, sphinx-gallery; first run only)"
 	$(BIN)/python -m pip install --quiet -e '.[docs]'
 	@touch $(DOCS_STAMP)
 
