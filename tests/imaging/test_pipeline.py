@@ -135,7 +135,9 @@ def test_track_surface_on_precomputed_maps_equals_the_pipeline():
     reference = sphere_from_mask(mask0, affine, grid=(12, 24))
     settings = TrackingSettings(n_modes=20, margin=None)
     maps = [image_forces(images[..., t], affine, settings) for t in range(frames)]
-    fits = track_surface(reference, maps, n_modes=20, stiffness=settings.stiffness)
+    fits = track_surface(
+        reference, maps, n_modes=20, stiffness=settings.stiffness, tol=settings.tol
+    )
     out = list(
         track((images[..., t] for t in range(frames)), affine, reference, settings)
     )

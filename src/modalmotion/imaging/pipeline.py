@@ -127,7 +127,15 @@ class TrackingSettings:
         a later beat the tissue looks as it did, and the anchor pulls the
         nodes back where they were, against the drift of frame-to-frame
         tracking; 0 leaves it out.
-    relaxation, model, max_iterations, tol
+    tol : float
+        Stop a frame's Gauss-Newton steps when the RMS nodal change is below
+        this (mm): 0.01 (the library's :func:`~modalmotion.imaging.fit.fit_surface`
+        takes 1e-3). Measured side by side against 1e-3 on the phantoms
+        (96^3 defaults, 2x noise, 1.5 x 1.5 x 3 mm, the realistic-anatomy
+        rows): every worst-frame distance within 0.004 voxel and EF within
+        0.01 point, at 25-35 % less time a frame (128^3 with all four terms:
+        23 steps a frame -> 4).
+    relaxation, model, max_iterations
         See :func:`~modalmotion.imaging.fit.fit_surface` (``model="nodal"``:
         the nodal model, every node free, for comparison).
     """
@@ -153,7 +161,7 @@ class TrackingSettings:
     search: float = 6.0
     anchor: float = 0.0
     max_iterations: int = 200
-    tol: float = 1e-3
+    tol: float = 0.01
 
     def __post_init__(self) -> None:
         """Validate."""
@@ -180,8 +188,7 @@ class TrackingSettings:
         everywhere and the valve opens: block matching against the previous
         frame and the first frame (the anchor against drift), the region term
         learned on the first frame, a smoother model (12 modes, stiffness 3),
-        the first frame taken as drawn, and a tolerance of 0.01 mm (0.02 of
-        an echo pixel). Measured on the real clip in
+        the first frame taken as drawn. Measured on the real clip in
         ``benchmarks/bench_echo.py`` (the README's table).
         """
         if name not in PRESETS:
@@ -207,7 +214,6 @@ PRESETS: dict[str, dict[str, Any]] = {
         "anchor": 1.0,
         "region": 1.0,
         "fit_first": False,
-        "tol": 0.01,
     },
 }
 
