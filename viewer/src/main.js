@@ -20,7 +20,7 @@ export async function start(source, options = {}) {
   const view = createRenderer(scene, sup, {
     ...options,
     superposition: options.superposition
-      ?? new URLSearchParams(globalThis.location?.search ?? "").get("superposition") ?? undefined,
+      ?? new URLSearchParams(globalThis.location?.search ?? "").get("superposition"),
   });
 
   // --- state -----------------------------------------------------------------

@@ -123,7 +123,6 @@ export function createRenderer(scene, sup, options = {}) {
     embedded = { codes, scales, order: [], q: [] };
     Object.assign(uniforms, {
       uCos: { value: makeTexture(cosines, width, rows) }, uSin: { value: makeTexture(sines, width, rows) },
-      uCount: { value: P },
     });
   } else if (meshMode) {
     // shapes (N x p, node-major) into a (width x rows*p) single-channel texture
@@ -152,8 +151,9 @@ export function createRenderer(scene, sup, options = {}) {
   function setModes(count, animate) {
     sup.setModes(count);
     if (meshMode) {
+      // embedded: the shader is generated for the count; shapes: a loop bound
       if (embedded) sortEmbedded(sup.count);
-      uniforms.uCount.value = sup.count;
+      else uniforms.uCount.value = sup.count;
       uniforms.uMode.value = animate ? fetchMode : 0;
       return;
     }

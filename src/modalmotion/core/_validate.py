@@ -133,7 +133,7 @@ def as_field(
 def format_bytes(n: float) -> str:
     """Format a byte count with a binary unit (``'1.5 GiB'``)."""
     if abs(n) >= 1024.0**5:  # beyond any machine: no float overflow on huge ints
-        return f"more than {1024**5 // 2**50} PiB"
+        return "more than 1 PiB"
     for unit in ("B", "KiB", "MiB", "GiB", "TiB"):
         if abs(n) < 1024.0 or unit == "TiB":
             return f"{n:.1f} {unit}" if unit != "B" else f"{int(n)} B"
