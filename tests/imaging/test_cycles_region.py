@@ -187,3 +187,40 @@ def test_block_match_equals_match_template_node_by_node_near_the_borders(dims):
         window = padded_cur[tuple(slice(c, c + 2 * (half + room) + 1) for c in v)]
         # (block matching transforms in float32: equal to about 1e-7)
         assert score == pytest.approx(match_template(window, template).max(), abs=1e-6)
+
+
+def _box_by_clipping(volume, origin, axes):
+    """Every voxel index clipped to the volume (beyond it False for masks)."""
+    out = np.empty((len(origin), *[len(a) for a in axes]), dtype=volume.dtype)
+    for n, o in enumerate(origin):
+        for i, di in enumerate(axes[0]):
+            for j, dj in enumerate(axes[1]):
+                for k, dk in enumerate(axes[2]):
+                    want = np.array([o[0] + di, o[1] + dj, o[2] + dk])
+                    got = np.clip(want, 0, np.array(volume.shape) - 1)
+                    value = volume[tuple(got)]
+                    if volume.dtype == bool and (got != want).any():
+                        value = False
+                    out[n, i, j, k] = value
+    return out
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    shape=st.tuples(*[st.integers(1, 7)] * 3),
+    reach=st.tuples(*[st.tuples(st.integers(0, 4), st.integers(0, 4))] * 3),
+    mask=st.booleans(),
+    seed=st.integers(0, 2**16),
+)
+def test_voxel_boxes_equal_clipped_indexing_anywhere(shape, reach, mask, seed):
+    """The boxes gathered from a padded view, origins inside and far outside."""
+    from modalmotion.imaging.appearance import _voxel_box
+
+    rng = np.random.default_rng(seed)
+    volume = rng.random(shape) > 0.5 if mask else rng.random(shape)
+    origin = np.stack([rng.integers(-20, n + 20, 9) for n in shape], axis=1)
+    axes = [np.arange(-a, b + 1) for a, b in reach]
+    expected = _box_by_clipping(volume, origin, axes)
+    got = _voxel_box(volume, origin, axes)
+    assert got.dtype == volume.dtype
+    np.testing.assert_array_equal(got, expected)

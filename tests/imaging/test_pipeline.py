@@ -262,3 +262,33 @@ def test_a_carried_valve_plane_tracks_an_atrium_without_a_base_edge():
         d, _ = cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)
         assert d.mean() <= 0.4 * voxel
         assert np.percentile(d, 95) <= 1.0 * voxel  # the base no longer lags
+
+
+def test_threads_change_no_tracked_node_and_stopping_early_releases_them():
+    """Block matching beside the edge maps, FFTs on two workers: the same nodes."""
+    import threading
+
+    images, affine, mask0, _ = heart_phantom(
+        frames=10, size=48, rng=3, params=HeartPhantom(speckle=0.8)
+    )
+    reference = sphere_from_mask(mask0, affine, grid=(12, 24))
+    nodes = {}
+    for threads in (1, 2):
+        s = TrackingSettings(matching=1.0, anchor=1.0, region=1.0, threads=threads)
+        out = list(track((images[..., t] for t in range(4)), affine, reference, s))
+        nodes[threads] = np.stack([f.fit.surface.nodes for f in out])
+    np.testing.assert_array_equal(nodes[1], nodes[2])
+    s = TrackingSettings(matching=1.0, threads=2)
+    frames = track((images[..., t] for t in range(10)), affine, reference, s)
+    for _ in zip(range(3), frames, strict=False):
+        pass
+    frames.close()  # a caller that stops early: the matching thread is gone
+    names = [t.name for t in threading.enumerate()]
+    assert not [n for n in names if n.startswith("modalmotion-match")]
+
+
+def test_threads_out_of_range_are_refused():
+    from modalmotion import InputError
+
+    with pytest.raises(InputError, match="threads=0"):
+        TrackingSettings(threads=0)

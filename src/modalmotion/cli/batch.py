@@ -138,7 +138,9 @@ def track_subject(task: dict[str, Any]) -> dict[str, Any]:
                 final, replace=final.is_dir(), staging=final.parent / _PARTIAL
             ) as tmp,
         ):
-            ns = argparse.Namespace(**task["options"], out=str(tmp), quiet=True)
+            # one thread a worker: the cluster runs the subjects side by side
+            options = task["options"] | {"threads": 1}
+            ns = argparse.Namespace(**options, out=str(tmp), quiet=True)
             if run_track(ns) != 0:
                 raise KeyboardInterrupt
             run_analyze(argparse.Namespace(folder=str(tmp), modes=None, quiet=True))

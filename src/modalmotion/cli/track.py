@@ -117,6 +117,7 @@ _OPTIONS = {
     "region": "region",
     "search": "search",
     "patch_radius": "patch_radius",
+    "threads": "threads",
 }
 
 
@@ -500,5 +501,12 @@ def _add_force_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
         "--patch-radius",
         type=float,
         help="radius of the matched patches, mm (default 4)",
+        **d,
+    )
+    p.add_argument(
+        "--threads",
+        type=int,
+        help="threads a frame may use: block matching beside the edges, its "
+        "transforms on several cores (default: the cores; the results are the same)",
         **d,
     )

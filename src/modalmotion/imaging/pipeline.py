@@ -11,12 +11,15 @@ Hysteresis thresholds are fractions of the largest gradient in that box.
 
 from __future__ import annotations
 
+import os
 import time
 from collections.abc import Iterable, Iterator
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, replace
 from typing import Any, Literal
 
 import numpy as np
+import scipy.fft
 import scipy.ndimage
 
 from modalmotion._typing import FloatArray
@@ -135,6 +138,12 @@ class TrackingSettings:
         rows): every worst-frame distance within 0.004 voxel and EF within
         0.01 point, at 25-35 % less time a frame (128^3 with all four terms:
         23 steps a frame -> 4).
+    threads : int or None
+        Threads a frame may use: the block matching runs beside the edge map
+        (they are independent) and its transforms use ``scipy.fft``'s
+        workers. None (the default): the cores this process may run on; 1:
+        everything in the calling thread (``batch`` gives each Dask worker
+        one). The tracked nodes do not depend on it (a test).
     relaxation, model, max_iterations
         See :func:`~modalmotion.imaging.fit.fit_surface` (``model="nodal"``:
         the nodal model, every node free, for comparison).
@@ -162,6 +171,7 @@ class TrackingSettings:
     anchor: float = 0.0
     max_iterations: int = 200
     tol: float = 0.01
+    threads: int | None = None
 
     def __post_init__(self) -> None:
         """Validate."""
@@ -178,6 +188,8 @@ class TrackingSettings:
         as_non_negative("anchor", self.anchor)
         if self.margin is not None:
             as_positive("margin", self.margin)
+        if self.threads is not None:
+            as_count("threads", self.threads, high=1024)
 
     @classmethod
     def preset(cls, name: str, **changes: Any) -> TrackingSettings:
@@ -392,7 +404,23 @@ def _at(matches: MatchedTargets, pick: Any, nodes: Any) -> MatchedTargets:
     return MatchedTargets(targets=targets, scores=scores, weights=weights)
 
 
+def available_cores() -> int:
+    """The cores this process may run on (its CPU affinity where the OS has one)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # macOS, Windows
+        return max(1, os.cpu_count() or 1)
+
+
 def _block_matches(
+    previous: Any, first: Any, here: tuple[Any, ...], workers: int = 1
+) -> tuple[MatchedTargets | None, MatchedTargets | None]:
+    """:func:`_match_both` with ``workers`` threads for its transforms."""
+    with scipy.fft.set_workers(workers):  # thread-local: this call alone
+        return _match_both(previous, first, here)
+
+
+def _match_both(
     previous: Any, first: Any, here: tuple[Any, ...]
 ) -> tuple[MatchedTargets | None, MatchedTargets | None]:
     """Block matching against the previous frame and against the first (the anchor).
@@ -500,6 +528,28 @@ def track(
         "metric": s.metric,
         "model": s.model,
     }
+    threads = min(available_cores(), s.threads or available_cores())
+    pool = None
+    if threads > 1 and (s.matching > 0 or s.anchor > 0):
+        pool = ThreadPoolExecutor(1, thread_name_prefix="modalmotion-match")
+    try:
+        yield from _frames(frames, affine, reference, s, options, valid, pool, threads)
+    finally:  # also when the caller stops early (the generator closed)
+        if pool is not None:
+            pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _frames(
+    frames: Iterable[Any],
+    affine: Any,
+    reference: DeformableShape,
+    s: TrackingSettings,
+    options: dict[str, Any],
+    valid: Any,
+    pool: ThreadPoolExecutor | None,
+    threads: int,
+) -> Iterator[TrackedFrame]:
+    """The loop of :func:`track` (``pool``: where the block matching runs)."""
     q = None
     current = reference.nodes
     mask = None if valid is None else np.asarray(valid, dtype=bool)
@@ -542,6 +592,7 @@ def track(
         smoothed = smooth_frame(full[0], PATCH_SIGMA)  # once for every patch term
         here = (smoothed, full[1], crop_valid, s)
         matcher = matched = anchored = None
+        pending: Future[Any] | None = None
         watched = slice(None)  # the nodes whose patch correlation is the quality's
         if previous is not None:  # the match is also the quality's evidence
             if s.appearance == 0:  # evidence only: the median of a sample
@@ -554,11 +605,17 @@ def track(
                     previous_valid=previous[2],
                 )
             )
-            matched, anchored = _block_matches(previous, first, here)
+            if pool is None:
+                matched, anchored = _block_matches(previous, first, here)
+            else:  # beside the edge maps below, which do not need it
+                pending = pool.submit(_block_matches, previous, first, here, threads)
         for k, (level_image, lev_affine, lev_valid) in enumerate(reversed(pyramid)):
             forces = image_forces(level_image, lev_affine, s, valid=lev_valid)
-            t1 = time.perf_counter()
             finest = k == len(pyramid) - 1
+            if finest and pending is not None:
+                matched, anchored = pending.result()
+                pending = None
+            t1 = time.perf_counter()
             terms: list[tuple[float, ForceTerm]] = []
             if finest and matcher is not None and s.appearance > 0:
                 terms.append((s.appearance, matcher))
@@ -578,7 +635,7 @@ def track(
                     forces,
                     q0=q,
                     terms=terms,
-                    **options,  # type: ignore[arg-type]
+                    **options,
                 )
             t2 = time.perf_counter()
             t_fit += t2 - t1
