@@ -228,6 +228,90 @@ def _ring_rotation(a, b):
     return np.degrees(np.arctan2(cross, dot)).mean(axis=-1)
 
 
+def _twist(nodes, reference, truth):
+    """Apex-to-base twist (degrees) from frame 0 to ES: tracked and true.
+
+    Between the tracked rings 3 and 15 (on the wall, below the base cap),
+    and between the true material rings at the same heights.
+    """
+    frames = len(nodes)
+    es = int(np.argmin(truth.volumes_ml))
+    x = np.asarray(nodes).reshape(frames, *reference.grid, 3)
+    rot = _ring_rotation(x[0], x[es])
+    true_rot = _ring_rotation(truth.endocardium[0], truth.endocardium[es])
+    z_rings = x[0, :, :, 2].mean(axis=1)
+    z_true = truth.endocardium[0, :, :, 2].mean(axis=1)
+    near = [int(np.argmin(np.abs(z_true - z_rings[r]))) for r in (3, 15)]
+    return float(rot[3] - rot[15]), float(true_rot[near[0]] - true_rot[near[1]])
+
+
+def twist_rows(*, quick: bool = False):
+    """The twist of a speckled wall at 1.1 mm voxels, two speckle seeds.
+
+    The phantom with Rayleigh speckle 0.8 attached to the myocardium, 128^3
+    (1.125 mm; 64^3 with ``quick``), 10 frames a cycle: the defaults (edges),
+    the defaults with two levels (the motion between frames is up to 4
+    voxels), and the ``texture`` preset (the patch term on patches in the
+    wall). At 2.25 mm (the anatomy rows) the speckle's grain (about 1.6 mm
+    round the wall) is below the voxel: no method sees the twist there.
+    """
+    from modalmotion.imaging import HeartPhantom
+
+    size, frames = (64 if quick else 128), 10
+    methods = [
+        ("defaults (edges)", TrackingSettings()),
+        ("defaults, 2 levels", TrackingSettings(levels=2)),
+        ("texture preset", TrackingSettings.preset("texture")),
+    ]
+    rows = []
+    p = HeartPhantom(speckle=0.8)
+    for seed in (0, 1):
+        images, affine, mask0, truth = heart_phantom(
+            frames=frames, size=size, rng=seed, params=p
+        )
+        reference = sphere_from_mask(mask0, affine)
+        voxel = float(np.diag(affine)[:3].min())
+        for name, settings in methods:
+            out = _run(images, affine, reference, settings)
+            dist = [
+                cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)[0]
+                / voxel
+                for t, f in enumerate(out)
+            ]
+            twist, true_twist = _twist(
+                [f.fit.surface.nodes for f in out], reference, truth
+            )
+            rows.append(
+                {
+                    "case": f"{size}^3, speckle seed {seed}, {name}",
+                    "worst_mean_voxels": float(max(d.mean() for d in dist)),
+                    "worst_p95_voxels": float(max(np.percentile(d, 95) for d in dist)),
+                    "twist_deg": twist,
+                    "true_twist_deg": true_twist,
+                    "seconds_per_frame": statistics.median(
+                        f.seconds_forces + f.seconds_fit for f in out[1:]
+                    ),
+                }
+            )
+    return rows
+
+
+def twist_table(rows):
+    lines = [
+        "| speckled phantom, 10 frames | worst frame: mean / p95 distance (voxels) "
+        "| twist deg tracked / true | error deg | s / frame |",
+        "|---|---:|---:|---:|---:|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['case']} | {r['worst_mean_voxels']:.3f} / {r['worst_p95_voxels']:.2f} "
+            f"| {r['twist_deg']:.1f} / {r['true_twist_deg']:.1f} "
+            f"| {r['twist_deg'] - r['true_twist_deg']:+.1f} "
+            f"| {r['seconds_per_frame']:.2f} |"
+        )
+    return "\n".join(lines)
+
+
 def anatomy_rows(*, quick: bool = False):
     """Realistic-anatomy phantoms (defaults of the tracker, none tuned per case).
 
@@ -299,13 +383,7 @@ def anatomy_rows(*, quick: bool = False):
         volumes = np.array([f.fit.surface.volume() / 1e3 for f in out])
         nodes = np.array([f.fit.surface.nodes for f in out])
         spec = motion_spectrum(Lattice.cylinder(*reference.grid), nodes)
-        es = int(np.argmin(truth.volumes_ml))
-        x = nodes.reshape(frames, *reference.grid, 3)
-        rot = _ring_rotation(x[0], x[es])
-        true_rot = _ring_rotation(truth.endocardium[0], truth.endocardium[es])
-        z_rings = x[0, :, :, 2].mean(axis=1)
-        z_true = truth.endocardium[0, :, :, 2].mean(axis=1)
-        near = [int(np.argmin(np.abs(z_true - z_rings[r]))) for r in (3, 15)]
+        twist, true_twist = _twist(nodes, reference, truth)
         rows.append(
             {
                 "case": name,
@@ -318,8 +396,8 @@ def anatomy_rows(*, quick: bool = False):
                     100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max())
                 ),
                 "modes_95_99": [spec.modes_for(0.95), spec.modes_for(0.99)],
-                "twist_deg": float(rot[3] - rot[15]),
-                "true_twist_deg": float(true_rot[near[0]] - true_rot[near[1]]),
+                "twist_deg": twist,
+                "true_twist_deg": true_twist,
                 "flagged": sum(f.quality.flagged for f in out),
                 "seconds_per_frame": statistics.median(
                     f.seconds_forces + f.seconds_fit for f in out

@@ -292,3 +292,71 @@ def test_threads_out_of_range_are_refused():
 
     with pytest.raises(InputError, match="threads=0"):
         TrackingSettings(threads=0)
+
+
+@pytest.mark.slow
+def test_the_texture_preset_recovers_the_twist_of_a_speckled_wall():
+    """The patch term in the wall recovers the twist that edges do not see.
+
+    Speckle moving with the myocardium at 1.1 mm voxels, a seed the
+    benchmark does not use: within 2 degrees of the apex-to-base twist.
+    """
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parents[2] / "benchmarks"))
+    from bench_tracking import _twist
+
+    p = HeartPhantom(speckle=0.8)
+    images, affine, mask0, truth = heart_phantom(frames=10, size=128, rng=2, params=p)
+    reference = sphere_from_mask(mask0, affine)
+    twists = {}
+    for name in ("phantom", "texture"):
+        s = TrackingSettings.preset(name, levels=2 if name == "phantom" else 1)
+        out = list(track((images[..., t] for t in range(10)), affine, reference, s))
+        nodes = [f.fit.surface.nodes for f in out]
+        twists[name], true_twist = _twist(nodes, reference, truth)
+        if name == "texture":
+            for t, f in enumerate(out):
+                d = cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)[0]
+                assert d.mean() <= 0.4 * affine[0, 0], (t, d.mean())
+    assert true_twist > 4.0  # the phantom twists
+    assert abs(twists["texture"] - true_twist) <= 2.0, (twists, true_twist)
+    assert abs(twists["phantom"] - true_twist) > 2.0, (twists, true_twist)  # edges
+
+
+def test_a_term_on_some_nodes_pulls_as_hard_and_only_there():
+    from modalmotion.imaging.appearance import MatchedTargets
+    from modalmotion.imaging.pipeline import _on_nodes
+
+    rng = np.random.default_rng(0)
+    n, pick = 10, np.array([1, 4, 7])
+    term = MatchedTargets(
+        targets=rng.random((3, 3)), scores=np.ones(3), weights=rng.random(3)
+    )
+    whole = _on_nodes(term, pick, n)
+    x = rng.random((n, 3))
+    a, b = whole.linear_force(x)
+    a_some, b_some = term.linear_force(x[pick])
+    assert_allclose(a[pick], a_some * n / 3)
+    assert_allclose(b[pick], b_some * n / 3)
+    rest = np.setdiff1d(np.arange(n), pick)
+    assert not a[rest].any()
+    assert not b[rest].any()
+    assert _on_nodes(term, slice(None), n) is term
+
+
+@pytest.mark.parametrize(
+    ("field", "value", "message"),
+    [
+        ("patch_offset", float("nan"), "patch_offset=nan must be a finite"),
+        ("patch_offset", -2e3, "over a metre"),
+        ("search", 1e308, "search=1e[+]308 mm is over a metre"),
+        ("patch_radius", 0.0, "patch_radius=0"),
+    ],
+)
+def test_lengths_no_image_holds_are_refused(field, value, message):
+    from modalmotion import InputError
+
+    with pytest.raises(InputError, match=message):
+        TrackingSettings(**{field: value})

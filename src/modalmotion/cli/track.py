@@ -117,6 +117,7 @@ _OPTIONS = {
     "region": "region",
     "search": "search",
     "patch_radius": "patch_radius",
+    "patch_offset": "patch_offset",
     "threads": "threads",
 }
 
@@ -421,8 +422,10 @@ def _add_fit_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
         choices=sorted(PRESETS),
         **({} if suppress else {"default": "phantom"}),
         help="settings for a kind of image (default phantom: edges of 3D volumes; "
-        "echo: block matching, region term and a smoother model for 2D echo); the "
-        "options below change single fields",
+        "echo: block matching, region term and a smoother model for 2D echo; "
+        "texture: the patch term in the wall for 3D images whose wall carries "
+        "speckle or tags, which follows its twist); the options below change "
+        "single fields",
         **d,
     )
     p.add_argument(
@@ -501,6 +504,13 @@ def _add_force_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
         "--patch-radius",
         type=float,
         help="radius of the matched patches, mm (default 4)",
+        **d,
+    )
+    p.add_argument(
+        "--patch-offset",
+        type=float,
+        help="patch centres this far along the outward normals, into the wall, mm "
+        "(default 0; texture preset 4)",
         **d,
     )
     p.add_argument(

@@ -180,12 +180,15 @@ class TrackingSettings:
         as_positive("sigma", self.sigma)
         as_count("levels", self.levels, high=4)
         as_non_negative("appearance", self.appearance)
-        as_positive("patch_radius", self.patch_radius)
         as_non_negative("region", self.region)
-        as_positive("region_reach", self.region_reach)
         as_non_negative("matching", self.matching)
-        as_positive("search", self.search)
         as_non_negative("anchor", self.anchor)
+        for name in ("patch_radius", "region_reach", "search"):
+            _within_a_metre(name, as_positive(name, getattr(self, name)))
+        offset = float(self.patch_offset)
+        if not np.isfinite(offset):
+            raise InputError(f"patch_offset={offset} must be a finite number (mm)")
+        _within_a_metre("patch_offset", offset)
         if self.margin is not None:
             as_positive("margin", self.margin)
         if self.threads is not None:
@@ -201,7 +204,14 @@ class TrackingSettings:
         frame and the first frame (the anchor against drift), the region term
         learned on the first frame, a smoother model (12 modes, stiffness 3),
         the first frame taken as drawn. Measured on the real clip in
-        ``benchmarks/bench_echo.py`` (the README's table).
+        ``benchmarks/bench_echo.py`` (the README's table). ``"texture"``: 3D
+        images whose wall carries a texture that moves with it (the speckle
+        of 3D echo, myocardial tags): the patch term (Lucas-Kanade against
+        the previous frame) with the edges, on patches of the default 4 mm
+        radius centred 4 mm along the outward normals, so that each lies
+        wholly in the wall (the blood's speckle is new in every frame): it
+        follows the material, the twist that edges cannot see included
+        (``benchmarks/bench_tracking.twist_rows``).
         """
         if name not in PRESETS:
             raise InputError(
@@ -214,11 +224,18 @@ class TrackingSettings:
         return replace(self, **changes)
 
 
+def _within_a_metre(name: str, mm: float) -> None:
+    """Refuse a length (mm) that no image holds: its voxel counts would overflow."""
+    if abs(mm) > 1000.0:
+        raise InputError(f"{name}={mm:g} mm is over a metre; give it in mm")
+
+
 PATCH_SIGMA = 1.0
 """Smoothing (voxels) of the frames before the patch terms, against speckle."""
 
 PRESETS: dict[str, dict[str, Any]] = {
     "phantom": {},
+    "texture": {"appearance": 1.0, "patch_offset": 4.0},
     "echo": {
         "n_modes": 12,
         "stiffness": 3.0,
@@ -381,13 +398,47 @@ def _sample_of(n: int, most: int) -> Any:
 
 
 MATCHED_NODES = 384
-"""Nodes (evenly spread) whose patches block matching searches.
+"""Nodes (evenly spread) whose patches block matching and the patch term use.
 
 A surface of more nodes is matched at this many, each match's weight scaled
 by ``N / 384`` so that the term pulls as hard as with every node: the modal
 model has far fewer unknowns (60 modes: 180) than 384 matches give equations,
-and the search is the cost (a 128^3 frame's 1,152 windows: 0.36 s of 0.66).
+and the patches are the cost (a 128^3 frame's 1,152 windows: 0.36 s of 0.66;
+the patch term, resampled at every Gauss-Newton step: 1.1 -> 0.6 s a frame at
+128^3, the recovered twist unchanged within 0.2 degree).
 """
+
+
+@dataclass(frozen=True, eq=False)
+class _Subset:
+    """A force term evaluated at the nodes ``pick`` alone, as a term of every node.
+
+    Scaled by ``N / len(pick)`` so that it pulls as hard as on every node
+    (the others get no force from it).
+    """
+
+    term: ForceTerm
+    pick: Any
+    n: int
+
+    def linear_force(
+        self, points: Any, normals: Any = None
+    ) -> tuple[FloatArray, FloatArray]:
+        """``A (N, 3, 3)`` and ``b (N, 3)``, zero off the picked nodes."""
+        x = np.asarray(points, dtype=np.float64)
+        some = None if normals is None else np.asarray(normals)[self.pick]
+        a_some, b_some = self.term.linear_force(x[self.pick], some)
+        weight = self.n / len(self.pick)
+        a = np.zeros((len(x), 3, 3))
+        b = np.zeros((len(x), 3))
+        a[self.pick] = weight * a_some
+        b[self.pick] = weight * b_some
+        return a, b
+
+
+def _on_nodes(term: ForceTerm, pick: Any, n: int) -> ForceTerm:
+    """``term`` (built on the nodes ``pick`` of ``n``) as a term of every node."""
+    return term if isinstance(pick, slice) else _Subset(term, pick, n)
 
 
 def _at(matches: MatchedTargets, pick: Any, nodes: Any) -> MatchedTargets:
@@ -595,8 +646,10 @@ def _frames(
         pending: Future[Any] | None = None
         watched = slice(None)  # the nodes whose patch correlation is the quality's
         if previous is not None:  # the match is also the quality's evidence
-            if s.appearance == 0:  # evidence only: the median of a sample
-                watched = _sample_of(len(previous[3][0]), QUALITY_NODES)
+            # the patch term on at most MATCHED_NODES nodes; as evidence only,
+            # the median of a smaller sample
+            most = MATCHED_NODES if s.appearance > 0 else QUALITY_NODES
+            watched = _sample_of(len(previous[3][0]), most)
             nodes, normals = previous[3]
             matcher = appearance_map(
                 **_patch_args(
@@ -618,7 +671,7 @@ def _frames(
             t1 = time.perf_counter()
             terms: list[tuple[float, ForceTerm]] = []
             if finest and matcher is not None and s.appearance > 0:
-                terms.append((s.appearance, matcher))
+                terms.append((s.appearance, _on_nodes(matcher, watched, len(current))))
             if finest and matched is not None:
                 terms.append((s.matching, matched))
             if finest and anchored is not None:
