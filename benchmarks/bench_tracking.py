@@ -4,7 +4,9 @@
   24x48 mesh, 60 modes. Per frame: edges
   (3D Canny) + distance map + fit, median over the frames, for the modal
   model on the cropped box (the default), the modal model on the whole frame,
-  and the nodal model (every node free, sparse solves) on the same box; mean
+  the nodal model (every node free, sparse solves) on the same box, the
+  forces beyond edges in one thread and with the block matching beside the
+  edge maps (``threads``), and the ``texture`` preset; mean
   distance to the true cavity boundary beside each (in voxels). Peak memory
   of one frame by tracemalloc.
 - ``accuracy_rows``: the phantom at its defaults (96^3, 20 frames), with 2x
@@ -56,10 +58,14 @@ def timing_rows(*, quick: bool = False):
     voxel = float(affine[0, 0])
     reference = sphere_from_mask(mask0, affine)
     base = TrackingSettings()
+    forces = base.with_(matching=1.0, anchor=1.0, region=1.0)
     cases = [
         ("modal, cropped box (default)", base),
         ("modal, whole frame", base.with_(margin=None)),
         ("nodal model, cropped box", base.with_(model="nodal")),
+        ("+ block matching, anchor, region, 1 thread", forces.with_(threads=1)),
+        ("+ block matching, anchor, region, matching beside the edges", forces),
+        ("texture preset (patch term in the wall)", TrackingSettings.preset("texture")),
     ]
     rows = []
     for name, settings in cases:
