@@ -252,9 +252,10 @@ def _twist(nodes, reference, truth):
 
 
 def twist_rows(*, quick: bool = False):
-    """The twist of a speckled wall at 1.1 mm voxels, two speckle seeds.
+    """The twist of a textured wall at 1.1 mm voxels: speckle (two seeds), tags.
 
-    The phantom with Rayleigh speckle 0.8 attached to the myocardium, 128^3
+    The phantom with Rayleigh speckle 0.8 attached to the myocardium, or
+    with SPAMM tags 8 mm apart (tagged MR), 128^3
     (1.125 mm; 64^3 with ``quick``), 10 frames a cycle: the defaults (edges),
     the defaults with two levels (the motion between frames is up to 4
     voxels), and the ``texture`` preset (the patch term on patches in the
@@ -270,8 +271,12 @@ def twist_rows(*, quick: bool = False):
         ("texture preset", TrackingSettings.preset("texture")),
     ]
     rows = []
-    p = HeartPhantom(speckle=0.8)
-    for seed in (0, 1):
+    walls = [
+        ("speckle seed 0", HeartPhantom(speckle=0.8), 0),
+        ("speckle seed 1", HeartPhantom(speckle=0.8), 1),
+        ("SPAMM tags 8 mm", HeartPhantom(tags=8.0), 0),
+    ]
+    for wall, p, seed in walls:
         images, affine, mask0, truth = heart_phantom(
             frames=frames, size=size, rng=seed, params=p
         )
@@ -289,7 +294,7 @@ def twist_rows(*, quick: bool = False):
             )
             rows.append(
                 {
-                    "case": f"{size}^3, speckle seed {seed}, {name}",
+                    "case": f"{size}^3, {wall}, {name}",
                     "worst_mean_voxels": float(max(d.mean() for d in dist)),
                     "worst_p95_voxels": float(max(np.percentile(d, 95) for d in dist)),
                     "twist_deg": twist,
@@ -304,7 +309,7 @@ def twist_rows(*, quick: bool = False):
 
 def twist_table(rows):
     lines = [
-        "| speckled phantom, 10 frames | worst frame: mean / p95 distance (voxels) "
+        "| textured phantom, 10 frames | worst frame: mean / p95 distance (voxels) "
         "| twist deg tracked / true | error deg | s / frame |",
         "|---|---:|---:|---:|---:|",
     ]

@@ -203,3 +203,36 @@ def test_papillary_muscles_lie_inside_the_cavity():
     xyz = np.stack(np.meshgrid(*axes, indexing="ij"), -1)
     muscle = np.isclose(p.labels(xyz, 0.2), 0.35) & p.cavity_mask(xyz, 0.2)
     assert 200 < muscle.sum() < 5000  # two muscles of a few cm^3, within the cavity
+
+
+def test_tags_are_dark_lines_at_the_end_diastolic_grid_and_fade():
+    """SPAMM tags: dark lines at the end-diastolic grid, fading as T1.
+
+    Dark where a material point's ED x or y is half a spacing off the grid,
+    unmodulated where both are on it.
+    """
+    from modalmotion.imaging.phantom import TAG_T1_S, _tag_texture
+
+    p = HeartPhantom(tags=8.0)
+    rng = np.random.default_rng(4)
+    lam, h, psi = (
+        rng.uniform(0.1, 0.9, 400),
+        rng.uniform(0.1, 0.9, 400),
+        rng.uniform(0, 6.28, 400),
+    )
+    x0 = p.material_points(lam, h, psi, 0.0)
+    grid = np.cos(np.pi * x0[:, 0] / 8.0) ** 2 * np.cos(np.pi * x0[:, 1] / 8.0) ** 2
+    for t in (0.0, 0.3):
+        fade = np.exp(-t / TAG_T1_S)
+        value = _tag_texture(p, t)(lam, h, psi)
+        assert_allclose(value, 1 - fade * (1 - grid), atol=1e-12)
+    # the same material points keep their tag value as the wall moves
+    texture = _tag_texture(p, 0.0)
+    values = [
+        p.labels(p.material_points(lam, h, psi, phase), phase, texture=texture)
+        for phase in (0.0, 0.35)
+    ]
+    assert_allclose(values[0], values[1], rtol=1e-6)
+    assert values[0].min() < 0.2 * values[0].max()  # the lines are dark
+    with pytest.raises(InputError, match=r"tags=1\.0 mm must be 0"):
+        HeartPhantom(tags=1.0)

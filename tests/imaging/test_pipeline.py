@@ -298,8 +298,9 @@ def test_threads_out_of_range_are_refused():
 def test_the_texture_preset_recovers_the_twist_of_a_speckled_wall():
     """The patch term in the wall recovers the twist that edges do not see.
 
-    Speckle moving with the myocardium at 1.1 mm voxels, a seed the
-    benchmark does not use: within 2 degrees of the apex-to-base twist.
+    Speckle moving with the myocardium at 1.1 mm voxels (a seed the
+    benchmark does not use), and SPAMM tags (7 mm apart; the benchmark's are
+    8): within 2 degrees of the apex-to-base twist.
     """
     import sys
     from pathlib import Path
@@ -307,7 +308,11 @@ def test_the_texture_preset_recovers_the_twist_of_a_speckled_wall():
     sys.path.insert(0, str(Path(__file__).parents[2] / "benchmarks"))
     from bench_tracking import _twist
 
-    p = HeartPhantom(speckle=0.8)
+    for p in (HeartPhantom(speckle=0.8), HeartPhantom(tags=7.0)):
+        _check_twist(p, _twist)
+
+
+def _check_twist(p, _twist):
     images, affine, mask0, truth = heart_phantom(frames=10, size=128, rng=2, params=p)
     reference = sphere_from_mask(mask0, affine)
     twists = {}

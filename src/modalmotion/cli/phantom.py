@@ -64,6 +64,7 @@ def run_phantom(args: argparse.Namespace) -> int:
                 apex_recession=args.apex_recession,
                 breathing=args.breathing,
                 speckle=args.speckle,
+                tags=args.tags,
             ),
             on_frame=lambda t, _img: progress.update(task, completed=t + 1),
         )
@@ -361,6 +362,14 @@ def _register_heart(kinds: Any) -> None:
         default=0.0,
         help="speckle in [0, 1]: a texture attached to the myocardium, fresh in the "
         "blood every frame (default 0)",
+    )
+    h.add_argument(
+        "--tags",
+        type=float,
+        default=0.0,
+        metavar="MM",
+        help="SPAMM tag spacing as in tagged MR: a grid of dark lines in the "
+        "myocardium that deforms with it and fades over the cycle (0: none)",
     )
     h.set_defaults(run=run_phantom)
 

@@ -109,6 +109,13 @@ class HeartPhantom:
         the wall, so block matching can follow it, twist included), the
         blood's by one drawn anew every frame (blood decorrelates), mixed as
         ``(1 - speckle) + speckle * R``.
+    tags : float
+        SPAMM tag spacing (mm; 0: no tags), as in tagged MR: the myocardium's
+        intensity modulated by a grid of dark lines in the short-axis plane,
+        ``cos^2`` along x and along y of each material point's end-diastolic
+        position (so the grid deforms and twists with the wall), its contrast
+        fading over the cycle as T1 relaxation does (``exp(-t / 0.8 s)``);
+        the blood carries none (flow washes its tags out). 6-10 mm is usual.
     """
 
     edv_ml: float = 120.0
@@ -125,6 +132,7 @@ class HeartPhantom:
     breathing: float = 0.0
     breathing_period_s: float = 4.0
     speckle: float = 0.0
+    tags: float = 0.0
 
     def __post_init__(self) -> None:
         """Validate the parameters."""
@@ -142,6 +150,10 @@ class HeartPhantom:
         as_positive("breathing_period_s", self.breathing_period_s)
         if not 0.0 <= self.speckle <= 1.0:
             raise InputError(f"speckle={self.speckle!r} must lie in [0, 1]")
+        if as_non_negative("tags", self.tags) and not 2.0 <= self.tags <= 50.0:
+            raise InputError(
+                f"tags={self.tags!r} mm must be 0 (none) or a spacing in 2..50 mm"
+            )
         if self.apex_recession >= 0.5 * self.long_axis:
             raise InputError(
                 f"apex_recession={self.apex_recession!r} mm must be below half the "
@@ -434,6 +446,45 @@ def _rayleigh(shape: tuple[int, ...], amount: float, gen: np.random.Generator) -
     return (1.0 - amount) + amount * r
 
 
+TAG_T1_S = 0.8
+"""T1 (s) with which the tags' contrast fades over the cycle."""
+
+
+def _tag_texture(
+    heart: HeartPhantom, time_s: float
+) -> Callable[[FloatArray, FloatArray, FloatArray], FloatArray]:
+    """SPAMM tags: ``cos^2`` lines along x and y at the end-diastolic positions.
+
+    Multiplies the myocardium by ``1 - f (1 - m)`` with ``m`` the grid
+    (``cos^2(pi x0 / s) cos^2(pi y0 / s)``, dark lines where either is 0)
+    and ``f = exp(-t / T1)`` the tags' fading contrast.
+    """
+    fade = math.exp(-time_s / TAG_T1_S)
+    spacing = heart.tags
+
+    def texture(lam: FloatArray, height: FloatArray, psi: FloatArray) -> FloatArray:
+        x0 = heart.material_points(lam, height, psi, 0.0)
+        grid = (np.cos(np.pi * x0[..., 0] / spacing) ** 2) * (
+            np.cos(np.pi * x0[..., 1] / spacing) ** 2
+        )
+        return np.asarray(1.0 - fade * (1.0 - grid))
+
+    return texture
+
+
+def _both(
+    first: Callable[..., FloatArray] | None, second: Callable[..., FloatArray] | None
+) -> Callable[..., FloatArray] | None:
+    """The product of two wall textures (either may be None)."""
+    if first is None or second is None:
+        return first or second
+
+    def texture(*coords: FloatArray) -> FloatArray:
+        return np.asarray(first(*coords) * second(*coords))
+
+    return texture
+
+
 def _material_texture(
     amount: float, gen: np.random.Generator
 ) -> Callable[[FloatArray, FloatArray, FloatArray], FloatArray]:
@@ -556,11 +607,12 @@ def heart_phantom(
     for t, phase in enumerate(phases):
         acc = np.zeros(tuple(dims))
         blood = _rayleigh(tuple(dims), p.speckle, gen) if p.speckle > 0 else None
+        tags = _tag_texture(p, float(times[t])) if p.tags > 0 else None
         for off in offsets:
             acc += p.labels(
                 centres + off * h - shifts[t],
                 phase,
-                texture=texture,
+                texture=_both(texture, tags),
                 blood_texture=blood,
             )
         img = acc / len(offsets)
