@@ -365,3 +365,24 @@ def test_lengths_no_image_holds_are_refused(field, value, message):
 
     with pytest.raises(InputError, match=message):
         TrackingSettings(**{field: value})
+
+
+def test_a_frame_lost_at_one_level_is_fitted_again_from_half_resolution():
+    """The frame whose edge distance jumps is refitted coarse to fine.
+
+    A speckled wall (edges inside it) and 4 voxels of motion a frame at
+    1.5 mm: every frame stays on the wall (edges alone at one level lose it,
+    0.88 voxel at frame 5).
+    """
+    p = HeartPhantom(speckle=0.8)
+    images, affine, mask0, truth = heart_phantom(frames=10, size=96, rng=5, params=p)
+    reference = sphere_from_mask(mask0, affine)
+    out = list(track((images[..., t] for t in range(10)), affine, reference))
+    assert any(f.refitted for f in out)
+    for t, f in enumerate(out):
+        d = cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)[0]
+        assert d.mean() <= 0.4 * affine[0, 0], (t, d.mean() / affine[0, 0])
+    # block matching reaches 6 mm: no refit there
+    s = TrackingSettings(matching=1.0)
+    matched = list(track((images[..., t] for t in range(4)), affine, reference, s))
+    assert not any(f.refitted for f in matched)

@@ -11,11 +11,12 @@ Hysteresis thresholds are fractions of the largest gradient in that box.
 
 from __future__ import annotations
 
+import math
 import os
 import time
 from collections.abc import Iterable, Iterator
 from concurrent.futures import Future, ThreadPoolExecutor
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Any, Literal
 
 import numpy as np
@@ -349,6 +350,10 @@ class TrackedFrame:
         patches, block matching, quality).
     quality : FrameQuality
         The frame's confidence (:mod:`~modalmotion.imaging.quality`).
+    refitted : bool
+        Whether the frame was fitted again from its half-resolution image
+        first (a one-level fit that was flagged or whose mean edge distance
+        jumped, :data:`REFIT_DISTANCE`), and that fit kept.
     """
 
     index: int
@@ -356,6 +361,7 @@ class TrackedFrame:
     seconds_forces: float
     seconds_fit: float
     quality: FrameQuality
+    refitted: bool = False
 
 
 def _patch_args(
@@ -590,6 +596,104 @@ def track(
             pool.shutdown(wait=True, cancel_futures=True)
 
 
+def _pyramid(image: Any, affine: Any, valid: Any, levels: int) -> list[Any]:
+    """``[(image, affine, valid)]`` from the finest level to the coarsest."""
+    pyramid = [(image, affine, valid)]
+    for _ in range(levels - 1):
+        coarse, coarse_affine = halve(*pyramid[-1][:2])
+        coarse_valid = pyramid[-1][2]
+        if coarse_valid is not None:
+            coarse_valid = halve(coarse_valid.astype(float), pyramid[-1][1])[0]
+            coarse_valid = coarse_valid > 0.99
+        pyramid.append((coarse, coarse_affine, coarse_valid))
+    return pyramid
+
+
+REFIT_DISTANCE = 1.5
+"""A one-level frame whose mean edge distance exceeds this multiple of the
+median over the frames before (or that is flagged) is fitted again from the
+half-resolution image first (:func:`track`), unless block matching (whose
+search reaches 6 mm) is on: edges and patches capture a few voxels of
+motion, and a speckled wall has edges inside it to lock onto."""
+
+
+@dataclass
+class _Run:
+    """What the frames of one :func:`track` carry from frame to frame."""
+
+    q: Any = None
+    history: list[float] = field(default_factory=list)
+    distances: list[float] = field(default_factory=list)
+    contrast_first: float = 0.0
+    size_before: float | None = None
+    largest: float = 0.0
+    region: RegionModel | None = None
+
+
+@dataclass
+class _FinestTerms:
+    """The finest level's terms beyond edges, built once (waiting on the match)."""
+
+    s: TrackingSettings
+    matcher: Any
+    watched: Any
+    n: int
+    found: list[Any]
+    pending: Future[Any] | None
+    region: RegionModel | None
+    frame: tuple[Any, Any, Any]  # the crop, its affine and valid region
+    terms: list[tuple[float, ForceTerm]] | None = None
+
+    def __call__(self) -> list[tuple[float, ForceTerm]]:
+        """The terms with their weights (the block matching's result awaited)."""
+        if self.terms is not None:
+            return self.terms
+        if self.pending is not None:
+            self.found[:] = self.pending.result()
+            self.pending = None
+        s = self.s
+        terms: list[tuple[float, ForceTerm]] = []
+        if self.matcher is not None and s.appearance > 0:
+            terms.append((s.appearance, _on_nodes(self.matcher, self.watched, self.n)))
+        for weight, term in zip((s.matching, s.anchor), self.found, strict=True):
+            if term is not None:
+                terms.append((weight, term))
+        if self.region is not None:
+            image, affine, valid = self.frame
+            terms.append((s.region, self.region.bind(image, affine, valid=valid)))
+        self.terms = terms
+        return terms
+
+
+def _fit_levels(
+    pyramid: list[Any],
+    reference: DeformableShape,
+    s: TrackingSettings,
+    options: dict[str, Any],
+    q: Any,
+    finest_terms: Any,
+    as_given: bool,
+) -> tuple[FitResult, float]:
+    """Fit the levels coarse to fine; ``finest_terms()`` gives the finest's terms.
+
+    Returns the fit and the seconds spent fitting (the forces excluded).
+    """
+    t_fit = 0.0
+    fit = None
+    for k, (level_image, lev_affine, lev_valid) in enumerate(reversed(pyramid)):
+        forces = image_forces(level_image, lev_affine, s, valid=lev_valid)
+        terms = finest_terms() if k == len(pyramid) - 1 else []
+        t1 = time.perf_counter()
+        if as_given:
+            fit = _as_given(reference, forces, q, s)
+        else:
+            fit = fit_surface(reference, forces, q0=q, terms=terms, **options)
+        t_fit += time.perf_counter() - t1
+        q = fit.amplitudes
+    assert fit is not None
+    return fit, t_fit
+
+
 def _frames(
     frames: Iterable[Any],
     affine: Any,
@@ -601,16 +705,11 @@ def _frames(
     threads: int,
 ) -> Iterator[TrackedFrame]:
     """The loop of :func:`track` (``pool``: where the block matching runs)."""
-    q = None
+    run = _Run()
     current = reference.nodes
     mask = None if valid is None else np.asarray(valid, dtype=bool)
     previous: tuple[FloatArray, FloatArray, Any, tuple[Any, Any]] | None = None
-    history: list[float] = []
-    contrast_first = 0.0
-    size_before = None
-    largest = 0.0
     first: tuple[FloatArray, FloatArray, Any, tuple[Any, Any]] | None = None
-    region: RegionModel | None = None
     for t, frame in enumerate(frames):
         frame_start = time.perf_counter()
         image = np.asarray(frame)
@@ -630,20 +729,12 @@ def _frames(
             crop_valid = None if mask is None else mask[box]
         image = np.ascontiguousarray(image, dtype=np.float64)  # the crop alone
         full = (image, level_affine)
-        pyramid = [(image, level_affine, crop_valid)]
-        for _ in range(s.levels - 1):
-            coarse, coarse_affine = halve(*pyramid[-1][:2])
-            coarse_valid = pyramid[-1][2]
-            if coarse_valid is not None:
-                coarse_valid = halve(coarse_valid.astype(float), pyramid[-1][1])[0]
-                coarse_valid = coarse_valid > 0.99
-            pyramid.append((coarse, coarse_affine, coarse_valid))
-        t_fit = 0.0
 
         smoothed = smooth_frame(full[0], PATCH_SIGMA)  # once for every patch term
         here = (smoothed, full[1], crop_valid, s)
-        matcher = matched = anchored = None
+        matcher = None
         pending: Future[Any] | None = None
+        found: list[Any] = [None, None]
         watched = slice(None)  # the nodes whose patch correlation is the quality's
         if previous is not None:  # the match is also the quality's evidence
             # the patch term on at most MATCHED_NODES nodes; as evidence only,
@@ -659,74 +750,60 @@ def _frames(
                 )
             )
             if pool is None:
-                matched, anchored = _block_matches(previous, first, here)
+                found = list(_block_matches(previous, first, here))
             else:  # beside the edge maps below, which do not need it
                 pending = pool.submit(_block_matches, previous, first, here, threads)
-        for k, (level_image, lev_affine, lev_valid) in enumerate(reversed(pyramid)):
-            forces = image_forces(level_image, lev_affine, s, valid=lev_valid)
-            finest = k == len(pyramid) - 1
-            if finest and pending is not None:
-                matched, anchored = pending.result()
-                pending = None
-            t1 = time.perf_counter()
-            terms: list[tuple[float, ForceTerm]] = []
-            if finest and matcher is not None and s.appearance > 0:
-                terms.append((s.appearance, _on_nodes(matcher, watched, len(current))))
-            if finest and matched is not None:
-                terms.append((s.matching, matched))
-            if finest and anchored is not None:
-                terms.append((s.anchor, anchored))
-            if finest and region is not None:
-                terms.append(
-                    (s.region, region.bind(image, level_affine, valid=crop_valid))
-                )
-            if t == 0 and not s.fit_first:
-                fit = _as_given(reference, forces, q, s)
-            else:
-                fit = fit_surface(
-                    reference,
-                    forces,
-                    q0=q,
-                    terms=terms,
-                    **options,
-                )
-            t2 = time.perf_counter()
-            t_fit += t2 - t1
-            q = fit.amplitudes
-            current = fit.surface.nodes
+
+        finest_terms = _FinestTerms(
+            s,
+            matcher,
+            watched,
+            len(current),
+            found,
+            pending,
+            run.region,
+            (image, level_affine, crop_valid),
+        )
+        as_given = t == 0 and not s.fit_first
+        pyramid = _pyramid(image, level_affine, crop_valid, s.levels)
+        fit, t_fit = _fit_levels(
+            pyramid, reference, s, options, run.q, finest_terms, as_given
+        )
+        quality = _judge(fit, full, crop_valid, matcher, watched, reference, run, t, s)
+        refitted = False
+        typical = float(np.median(run.distances)) if run.distances else math.inf
+        if (
+            s.levels == 1
+            and s.matching == 0  # block matching searches +-6 mm already
+            and s.anchor == 0
+            and t > 0
+            and (quality.flagged or fit.mean_distance > REFIT_DISTANCE * typical)
+        ):
+            # lost at one level (the motion beyond the edges' reach): again from
+            # the half-resolution image first, kept if it is better on both counts
+            again, t_again = _fit_levels(
+                _pyramid(image, level_affine, crop_valid, 2),
+                reference,
+                s,
+                options,
+                run.q,
+                finest_terms,
+                as_given,
+            )
+            t_fit += t_again
+            second = _judge(
+                again, full, crop_valid, matcher, watched, reference, run, t, s
+            )
+            if (
+                second.confidence >= quality.confidence
+                and again.mean_distance < fit.mean_distance
+                and (second.flagged <= quality.flagged)
+            ):
+                fit, quality, refitted = again, second, True
+        run.q = fit.amplitudes
+        current = fit.surface.nodes
         shape = fit.surface
-        size = float(shape.area() if hasattr(shape, "area") else shape.volume())
-        contrast = band_contrast(
-            full[0], full[1], current, shape.normals(), valid=crop_valid
-        )
-        if t == 0:
-            contrast_first = contrast
-            if s.region > 0:
-                region = learn_region(
-                    full[0],
-                    full[1],
-                    current,
-                    shape.normals(),
-                    reach=s.region_reach,
-                    valid=crop_valid,
-                )
-        ncc = None
-        if matcher is not None:
-            ncc = float(np.median(matcher.ncc(current[watched])))
-        quality = frame_quality(
-            contrast=contrast,
-            contrast_first=contrast_first,
-            ncc=ncc,
-            ncc_history=history,
-            intersecting=self_intersects(shape, reference),
-            size=size,
-            size_before=size_before,
-            largest=max(largest, size),
-        )
-        largest = max(largest, size)
-        if ncc is not None and not quality.flagged:
-            history.append(ncc)
-        size_before = size
+        _remember(run, fit, quality, matcher, watched, t, s, full, crop_valid)
         previous = (smoothed, full[1], crop_valid, (current, shape.normals()))
         if t == 0:
             first = previous
@@ -736,4 +813,71 @@ def _frames(
             seconds_forces=time.perf_counter() - frame_start - t_fit,
             seconds_fit=t_fit,
             quality=quality,
+            refitted=refitted,
         )
+
+
+def _judge(
+    fit: FitResult,
+    full: tuple[Any, Any],
+    crop_valid: Any,
+    matcher: Any,
+    watched: Any,
+    reference: DeformableShape,
+    run: _Run,
+    t: int,
+    s: TrackingSettings,
+) -> FrameQuality:
+    """The frame's confidence (nothing of ``run`` changed)."""
+    shape = fit.surface
+    nodes = shape.nodes
+    size = float(shape.area() if hasattr(shape, "area") else shape.volume())
+    contrast = band_contrast(full[0], full[1], nodes, shape.normals(), valid=crop_valid)
+    ncc = None
+    if matcher is not None:
+        ncc = float(np.median(matcher.ncc(nodes[watched])))
+    return frame_quality(
+        contrast=contrast,
+        contrast_first=contrast if t == 0 else run.contrast_first,
+        ncc=ncc,
+        ncc_history=run.history,
+        intersecting=self_intersects(shape, reference),
+        size=size,
+        size_before=run.size_before,
+        largest=max(run.largest, size),
+    )
+
+
+def _remember(
+    run: _Run,
+    fit: FitResult,
+    quality: FrameQuality,
+    matcher: Any,
+    watched: Any,
+    t: int,
+    s: TrackingSettings,
+    full: tuple[Any, Any],
+    crop_valid: Any,
+) -> None:
+    """Carry the kept frame's measures on (the first frame's: the region too)."""
+    shape = fit.surface
+    size = float(shape.area() if hasattr(shape, "area") else shape.volume())
+    if t == 0:
+        run.contrast_first = band_contrast(
+            full[0], full[1], shape.nodes, shape.normals(), valid=crop_valid
+        )
+        if s.region > 0:
+            run.region = learn_region(
+                full[0],
+                full[1],
+                shape.nodes,
+                shape.normals(),
+                reach=s.region_reach,
+                valid=crop_valid,
+            )
+    if matcher is not None and not quality.flagged:
+        run.history.append(quality.ncc)
+    if not quality.flagged:
+        run.distances.append(fit.mean_distance)
+    run.largest = max(run.largest, size)
+    run.size_before = size

@@ -75,9 +75,12 @@ class TrackRecord:
     quality: list[dict[str, Any]] = field(default_factory=list)
     distances: list[float] = field(default_factory=list)
     seconds: list[float] = field(default_factory=list)
+    refitted: list[int] = field(default_factory=list)
 
     def add(self, frame: TrackedFrame) -> None:
         """Keep one tracked frame."""
+        if frame.refitted:
+            self.refitted.append(len(self.nodes))
         self.nodes.append(np.array(frame.fit.surface.nodes, copy=True))
         self.quality.append(frame.quality.as_dict())
         self.distances.append(float(frame.fit.mean_distance))
@@ -158,6 +161,7 @@ class TrackRecord:
                 else "every frame passed the confidence checks"
             ),
             "mean_edge_distance_mm": self.distances,
+            "refitted_frames": self.refitted,
             "seconds_per_frame": float(np.median(self.seconds)),
             "settings": {  # the keys of earlier releases, then every field
                 "stiffness": self.settings.stiffness,
