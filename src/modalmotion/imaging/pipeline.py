@@ -544,9 +544,12 @@ def track(
     """Track a lattice surface through frames, one frame at a time.
 
     Each frame starts from the previous one's amplitudes and its forces are
-    computed around the previous frame's surface. A generator: frames are
-    read lazily and a caller can stop (or be interrupted) at any frame,
-    keeping the frames done.
+    computed around the previous frame's surface. A one-level frame that is
+    flagged, or whose mean edge distance jumps past :data:`REFIT_DISTANCE`
+    times the median before it, is fitted again from its half-resolution
+    image first (kept if better; :attr:`TrackedFrame.refitted`). A
+    generator: frames are read lazily and a caller can stop (or be
+    interrupted) at any frame, keeping the frames done.
 
     Parameters
     ----------
