@@ -118,6 +118,16 @@ def test_bad_input(kwargs, message):
         heart_phantom(**kwargs)
 
 
+def _material_sample(seed, n, *, depth, height):
+    """Random material coordinates ``(lam, height, psi)`` in the given ranges."""
+    rng = np.random.default_rng(seed)
+    return (
+        rng.uniform(*depth, n),
+        rng.uniform(*height, n),
+        rng.uniform(0, 6.28, n),
+    )
+
+
 def test_bad_parameters():
     with pytest.raises(InputError, match=r"ef=1\.2 must lie strictly between 0 and 1"):
         HeartPhantom(ef=1.2)
@@ -125,12 +135,7 @@ def test_bad_parameters():
 
 def test_material_coordinates_invert_material_points():
     p = HeartPhantom(twist=20.0)
-    rng = np.random.default_rng(0)
-    lam, h, psi = (
-        rng.uniform(0.05, 0.95, 200),
-        rng.uniform(0.1, 0.95, 200),
-        rng.uniform(0, 6.28, 200),
-    )
+    lam, h, psi = _material_sample(0, 200, depth=(0.05, 0.95), height=(0.1, 0.95))
     for phase in (0.0, 0.2, 0.35):
         xyz = p.material_points(lam, h, psi, phase)
         back = p.material_coordinates(xyz, phase)
@@ -182,12 +187,7 @@ def test_speckle_moves_with_the_wall():
     from modalmotion.imaging.phantom import _material_texture
 
     texture = _material_texture(1.0, np.random.default_rng(3))
-    rng = np.random.default_rng(1)
-    lam, h, psi = (
-        rng.uniform(0.2, 0.8, 50),
-        rng.uniform(0.2, 0.8, 50),
-        rng.uniform(0, 6.28, 50),
-    )
+    lam, h, psi = _material_sample(1, 50, depth=(0.2, 0.8), height=(0.2, 0.8))
     values = []
     for phase in (0.0, 0.2, 0.35):
         xyz = p.material_points(lam, h, psi, phase)
@@ -214,12 +214,7 @@ def test_tags_are_dark_lines_at_the_end_diastolic_grid_and_fade():
     from modalmotion.imaging.phantom import TAG_T1_S, _tag_texture
 
     p = HeartPhantom(tags=8.0)
-    rng = np.random.default_rng(4)
-    lam, h, psi = (
-        rng.uniform(0.1, 0.9, 400),
-        rng.uniform(0.1, 0.9, 400),
-        rng.uniform(0, 6.28, 400),
-    )
+    lam, h, psi = _material_sample(4, 400, depth=(0.1, 0.9), height=(0.1, 0.9))
     x0 = p.material_points(lam, h, psi, 0.0)
     grid = np.cos(np.pi * x0[:, 0] / 8.0) ** 2 * np.cos(np.pi * x0[:, 1] / 8.0) ** 2
     for t in (0.0, 0.3):
