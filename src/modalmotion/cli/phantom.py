@@ -330,6 +330,12 @@ def _register_heart(kinds: Any) -> None:
     h.add_argument(
         "--seed", type=int, default=0, help="random seed, 0 or more (default 0)"
     )
+    _add_anatomy_options(h)
+    h.set_defaults(run=run_phantom)
+
+
+def _add_anatomy_options(h: Any) -> None:
+    """``phantom heart``'s realistic anatomy and wall textures."""
     h.add_argument(
         "--atrium",
         action="store_true",
@@ -371,7 +377,6 @@ def _register_heart(kinds: Any) -> None:
         help="SPAMM tag spacing as in tagged MR: a grid of dark lines in the "
         "myocardium that deforms with it and fades over the cycle (0: none)",
     )
-    h.set_defaults(run=run_phantom)
 
 
 def _register_cohort(kinds: Any) -> None:
