@@ -11,6 +11,7 @@ Hysteresis thresholds are fractions of the largest gradient in that box.
 
 from __future__ import annotations
 
+import functools
 import math
 import os
 import time
@@ -767,40 +768,29 @@ def _frames(
             run.region,
             (image, level_affine, crop_valid),
         )
-        as_given = t == 0 and not s.fit_first
-        pyramid = _pyramid(image, level_affine, crop_valid, s.levels)
-        fit, t_fit = _fit_levels(
-            pyramid, reference, s, options, run.q, finest_terms, as_given
+        fit_at = functools.partial(
+            _fit_and_judge,
+            frame=(image, level_affine, crop_valid),
+            full=full,
+            reference=reference,
+            s=s,
+            options=options,
+            run=run,
+            finest_terms=finest_terms,
+            evidence=(matcher, watched),
+            t=t,
         )
-        quality = _judge(fit, full, crop_valid, matcher, watched, reference, run, t, s)
+        fit, quality, t_fit = fit_at(s.levels)
         refitted = False
-        typical = float(np.median(run.distances)) if run.distances else math.inf
-        if (
-            s.levels == 1
-            and s.matching == 0  # block matching searches +-6 mm already
-            and s.anchor == 0
-            and t > 0
-            and (quality.flagged or fit.mean_distance > REFIT_DISTANCE * typical)
-        ):
+        if _needs_refit(s, t, fit, quality, run):
             # lost at one level (the motion beyond the edges' reach): again from
             # the half-resolution image first, kept if it is better on both counts
-            again, t_again = _fit_levels(
-                _pyramid(image, level_affine, crop_valid, 2),
-                reference,
-                s,
-                options,
-                run.q,
-                finest_terms,
-                as_given,
-            )
+            again, second, t_again = fit_at(2)
             t_fit += t_again
-            second = _judge(
-                again, full, crop_valid, matcher, watched, reference, run, t, s
-            )
             if (
                 second.confidence >= quality.confidence
                 and again.mean_distance < fit.mean_distance
-                and (second.flagged <= quality.flagged)
+                and second.flagged <= quality.flagged
             ):
                 fit, quality, refitted = again, second, True
         run.q = fit.amplitudes
@@ -818,6 +808,48 @@ def _frames(
             quality=quality,
             refitted=refitted,
         )
+
+
+def _fit_and_judge(
+    levels: int,
+    *,
+    frame: tuple[Any, Any, Any],
+    full: tuple[Any, Any],
+    reference: DeformableShape,
+    s: TrackingSettings,
+    options: dict[str, Any],
+    run: _Run,
+    finest_terms: Any,
+    evidence: tuple[Any, Any],
+    t: int,
+) -> tuple[FitResult, FrameQuality, float]:
+    """One frame fitted on ``levels`` levels and judged: fit, quality, seconds."""
+    image, affine, valid = frame
+    fit, seconds = _fit_levels(
+        _pyramid(image, affine, valid, levels),
+        reference,
+        s,
+        options,
+        run.q,
+        finest_terms,
+        t == 0 and not s.fit_first,
+    )
+    quality = _judge(fit, full, valid, *evidence, reference, run, t, s)
+    return fit, quality, seconds
+
+
+def _needs_refit(
+    s: TrackingSettings, t: int, fit: FitResult, quality: FrameQuality, run: _Run
+) -> bool:
+    """A one-level frame (without block matching) flagged or far from its edges."""
+    typical = float(np.median(run.distances)) if run.distances else math.inf
+    return (
+        s.levels == 1
+        and s.matching == 0  # block matching searches +-6 mm already
+        and s.anchor == 0
+        and t > 0
+        and (quality.flagged or fit.mean_distance > REFIT_DISTANCE * typical)
+    )
 
 
 def _judge(
