@@ -30,7 +30,6 @@ from modalmotion.core._validate import as_count, as_non_negative, as_positive
 from modalmotion.errors import InputError
 from modalmotion.imaging._sampling import smooth_frame, to_voxels
 from modalmotion.imaging.appearance import (
-    MatchedTargets,
     appearance_map,
     block_match,
     search_windows,
@@ -448,20 +447,6 @@ def _on_nodes(term: ForceTerm, pick: Any, n: int) -> ForceTerm:
     return term if isinstance(pick, slice) else _Subset(term, pick, n)
 
 
-def _at(matches: MatchedTargets, pick: Any, nodes: Any) -> MatchedTargets:
-    """Matches at the nodes ``pick`` of ``nodes (N, 3)`` as a term of every node."""
-    n = len(nodes)
-    if isinstance(pick, slice):
-        return matches
-    targets = np.array(nodes, dtype=np.float64)
-    targets[pick] = matches.targets
-    scores = np.zeros(n)
-    scores[pick] = matches.scores
-    weights = np.zeros(n)
-    weights[pick] = matches.weights * (n / len(pick))
-    return MatchedTargets(targets=targets, scores=scores, weights=weights)
-
-
 def available_cores() -> int:
     """The cores this process may run on (its CPU affinity where the OS has one)."""
     try:
@@ -472,7 +457,7 @@ def available_cores() -> int:
 
 def _block_matches(
     previous: Any, first: Any, here: tuple[Any, ...], workers: int = 1
-) -> tuple[MatchedTargets | None, MatchedTargets | None]:
+) -> tuple[ForceTerm | None, ForceTerm | None]:
     """:func:`_match_both` with ``workers`` threads for its transforms."""
     with scipy.fft.set_workers(workers):  # thread-local: this call alone
         return _match_both(previous, first, here)
@@ -480,7 +465,7 @@ def _block_matches(
 
 def _match_both(
     previous: Any, first: Any, here: tuple[Any, ...]
-) -> tuple[MatchedTargets | None, MatchedTargets | None]:
+) -> tuple[ForceTerm | None, ForceTerm | None]:
     """Block matching against the previous frame and against the first (the anchor).
 
     Both search around the previous frame's nodes (at most
@@ -506,10 +491,10 @@ def _match_both(
     matched = anchored = None
     if s.matching > 0:
         found = windows.match(previous[0], previous[1], nodes[pick], shift=offset)
-        matched = _at(found, pick, nodes)
+        matched = _on_nodes(found, pick, len(nodes))
     if s.anchor > 0 and s.patch_offset == 0:
         found = windows.match(first[0], first[1], first[3][0][pick], floor=0.6)
-        anchored = _at(found, pick, nodes)
+        anchored = _on_nodes(found, pick, len(nodes))
     elif s.anchor > 0:  # the first frame's patches sit along its own normals
         anchored = block_match(
             **_patch_args(first, *here, search=s.search, around=nodes, floor=0.6)
@@ -589,7 +574,8 @@ def track(
         "metric": s.metric,
         "model": s.model,
     }
-    threads = min(available_cores(), s.threads or available_cores())
+    cores = available_cores()
+    threads = min(cores, s.threads or cores)
     pool = None
     if threads > 1 and (s.matching > 0 or s.anchor > 0):
         pool = ThreadPoolExecutor(1, thread_name_prefix="modalmotion-match")
@@ -780,23 +766,24 @@ def _frames(
             evidence=(matcher, watched),
             t=t,
         )
-        fit, quality, t_fit = fit_at(s.levels)
+        fit, judged, t_fit = fit_at(s.levels)
         refitted = False
-        if _needs_refit(s, t, fit, quality, run):
+        if _needs_refit(s, t, fit, judged[0], run):
             # lost at one level (the motion beyond the edges' reach): again from
             # the half-resolution image first, kept if it is better on both counts
             again, second, t_again = fit_at(2)
             t_fit += t_again
             if (
-                second.confidence >= quality.confidence
+                second[0].confidence >= judged[0].confidence
                 and again.mean_distance < fit.mean_distance
-                and second.flagged <= quality.flagged
+                and second[0].flagged <= judged[0].flagged
             ):
-                fit, quality, refitted = again, second, True
+                fit, judged, refitted = again, second, True
+        quality = judged[0]
         run.q = fit.amplitudes
         current = fit.surface.nodes
         shape = fit.surface
-        _remember(run, fit, quality, matcher, watched, t, s, full, crop_valid)
+        _remember(run, fit, judged, matcher is not None, t, s, full, crop_valid)
         previous = (smoothed, full[1], crop_valid, (current, shape.normals()))
         if t == 0:
             first = previous
@@ -822,8 +809,8 @@ def _fit_and_judge(
     finest_terms: Any,
     evidence: tuple[Any, Any],
     t: int,
-) -> tuple[FitResult, FrameQuality, float]:
-    """One frame fitted on ``levels`` levels and judged: fit, quality, seconds."""
+) -> tuple[FitResult, tuple[FrameQuality, float, float], float]:
+    """A frame fitted on ``levels`` levels: the fit, :func:`_judge`'s, seconds."""
     image, affine, valid = frame
     fit, seconds = _fit_levels(
         _pyramid(image, affine, valid, levels),
@@ -834,8 +821,7 @@ def _fit_and_judge(
         finest_terms,
         t == 0 and not s.fit_first,
     )
-    quality = _judge(fit, full, valid, *evidence, reference, run, t, s)
-    return fit, quality, seconds
+    return fit, _judge(fit, full, valid, *evidence, reference, run, t, s), seconds
 
 
 def _needs_refit(
@@ -862,8 +848,8 @@ def _judge(
     run: _Run,
     t: int,
     s: TrackingSettings,
-) -> FrameQuality:
-    """The frame's confidence (nothing of ``run`` changed)."""
+) -> tuple[FrameQuality, float, float]:
+    """The frame's confidence, its raw contrast and its size (``run`` unchanged)."""
     shape = fit.surface
     nodes = shape.nodes
     size = float(shape.area() if hasattr(shape, "area") else shape.volume())
@@ -871,7 +857,7 @@ def _judge(
     ncc = None
     if matcher is not None:
         ncc = float(np.median(matcher.ncc(nodes[watched])))
-    return frame_quality(
+    quality = frame_quality(
         contrast=contrast,
         contrast_first=contrast if t == 0 else run.contrast_first,
         ncc=ncc,
@@ -881,27 +867,29 @@ def _judge(
         size_before=run.size_before,
         largest=max(run.largest, size),
     )
+    return quality, contrast, size
 
 
 def _remember(
     run: _Run,
     fit: FitResult,
-    quality: FrameQuality,
-    matcher: Any,
-    watched: Any,
+    judged: tuple[FrameQuality, float, float],
+    matched: bool,
     t: int,
     s: TrackingSettings,
     full: tuple[Any, Any],
     crop_valid: Any,
 ) -> None:
-    """Carry the kept frame's measures on (the first frame's: the region too)."""
-    shape = fit.surface
-    size = float(shape.area() if hasattr(shape, "area") else shape.volume())
+    """Carry the kept frame's measures on (the first frame's: the region too).
+
+    ``judged`` is :func:`_judge`'s result; ``matched``: the frame had a patch
+    correlation (every frame after the first).
+    """
+    quality, contrast, size = judged
     if t == 0:
-        run.contrast_first = band_contrast(
-            full[0], full[1], shape.nodes, shape.normals(), valid=crop_valid
-        )
+        run.contrast_first = contrast
         if s.region > 0:
+            shape = fit.surface
             run.region = learn_region(
                 full[0],
                 full[1],
@@ -910,7 +898,7 @@ def _remember(
                 reach=s.region_reach,
                 valid=crop_valid,
             )
-    if matcher is not None and not quality.flagged:
+    if matched and not quality.flagged:
         run.history.append(quality.ncc)
     if not quality.flagged:
         run.distances.append(fit.mean_distance)
