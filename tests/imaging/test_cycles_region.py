@@ -224,3 +224,52 @@ def test_voxel_boxes_equal_clipped_indexing_anywhere(shape, reach, mask, seed):
     got = _voxel_box(volume, origin, axes)
     assert got.dtype == volume.dtype
     np.testing.assert_array_equal(got, expected)
+
+
+@given(
+    dims=st.integers(1, 3),
+    sizes=st.lists(st.integers(1, 12), min_size=3, max_size=3),
+    cut=st.lists(st.floats(0.0, 1.0), min_size=3, max_size=3),
+    seed=st.integers(0, 1000),
+)
+@settings(max_examples=40, deadline=None)
+def test_the_pruned_inverse_equals_the_whole_inverse_sliced(dims, sizes, cut, seed):
+    import scipy.fft
+
+    from modalmotion.imaging.appearance import _valid_inverse
+
+    rng = np.random.default_rng(seed)
+    size = sizes[:dims]
+    n_valid = [max(1, round(c * s)) for c, s in zip(cut, size, strict=False)]
+    values = rng.standard_normal((3, *size))
+    product = scipy.fft.rfftn(values, size, axes=tuple(range(1, dims + 1)))
+    whole = scipy.fft.irfftn(product, size, axes=tuple(range(1, dims + 1)))
+    want = whole[(slice(None), *[slice(0, n) for n in n_valid])]
+    got = _valid_inverse(product, size, n_valid)
+    assert got.shape == want.shape
+    assert_allclose(got, want, atol=1e-12)
+
+
+def test_patches_transformed_once_match_as_the_frame_itself():
+    """What the pipeline keeps of the first frame finds what matching it again does."""
+    from modalmotion.imaging.appearance import search_windows
+
+    rng = np.random.default_rng(3)
+    previous = ndi.gaussian_filter(rng.standard_normal((30, 28, 26)), 1.0)
+    current = ndi.shift(previous, (1.6, -0.9, 0.5))
+    affine = np.diag([0.8, 0.8, 0.8, 1.0])
+    nodes = rng.uniform(6, 14, (20, 3))
+    windows = search_windows(current, affine, nodes, radius=2.0, search=3.0)
+    patches = windows.patches(previous, affine, nodes)
+    direct = windows.match(previous, affine, nodes, floor=0.6)
+    again = windows.find(patches, floor=0.6)
+    assert_allclose(again.targets, direct.targets, atol=1e-12)
+    assert_allclose(again.scores, direct.scores, atol=1e-12)
+    # the shift recovered (mm): the patch of the previous frame moved by it
+    good = direct.scores > 0.85
+    assert good.sum() >= 18
+    shift = np.array([1.6, -0.9, 0.5]) * 0.8
+    assert_allclose(np.median(direct.targets[good] - nodes[good], 0), shift, atol=0.15)
+    other = search_windows(current, affine, nodes[:10], radius=2.0, search=3.0)
+    with pytest.raises(InputError, match="do not fit"):
+        other.find(patches)

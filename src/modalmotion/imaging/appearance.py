@@ -46,6 +46,7 @@ from modalmotion.imaging._sampling import frame_pair, sample, to_voxels
 __all__ = [
     "AppearanceMap",
     "MatchedTargets",
+    "Patches",
     "SearchWindows",
     "appearance_map",
     "block_match",
@@ -331,6 +332,59 @@ def _rfftn_padded(values: Any, size: list[int]) -> Any:
     return out
 
 
+def _valid_inverse(product: Any, size: list[int], n_valid: list[int]) -> Any:
+    """``irfftn(product, size)`` at its first ``n_valid`` positions per axis.
+
+    Axis by axis, each later transform only over the rows kept by the one
+    before (the valid positions of a correlation are ``W - T + 1`` of ``W``
+    per axis: about 30 % fewer operations than the whole inverse then sliced).
+    """
+    axes = list(range(1, product.ndim))
+    out = product
+    for axis in reversed(axes[:-1]):
+        out = scipy.fft.ifft(out, size[axis - 1], axis=axis)
+        out = out[(slice(None),) * axis + (slice(0, n_valid[axis - 1]),)]
+    out = scipy.fft.irfft(out, size[-1], axis=axes[-1])
+    return out[..., : n_valid[-1]]
+
+
+@dataclass(frozen=True, eq=False)
+class Patches:
+    """One frame's node patches, transformed for search windows of ``size``.
+
+    Built by :meth:`SearchWindows.patches`, searched by
+    :meth:`SearchWindows.find`.
+
+    Attributes
+    ----------
+    spectrum : ndarray of complex
+        The conjugate ``rfftn`` of the zero-mean patches, zero-padded to
+        ``size``.
+    norm : ndarray, shape (N,)
+        The zero-mean patches' norms.
+    offset : ndarray, shape (N, 3)
+        Each node less its patch's centre (mm): a found centre plus this is
+        the node's target.
+    size : tuple of int
+        The windows' transform lengths.
+    """
+
+    spectrum: Any = field(repr=False)
+    norm: FloatArray
+    offset: FloatArray
+    size: tuple[int, ...]
+
+
+def _templates(templates: Any, size: list[int], dtype: Any) -> tuple[Any, FloatArray]:
+    """The conjugate spectrum of zero-mean ``templates (N, *T)`` and their norms."""
+    axes = tuple(range(1, templates.ndim))
+    t = templates - templates.reshape(len(templates), -1).mean(1).reshape(
+        -1, *[1] * len(axes)
+    )
+    t_norm = np.sqrt((t * t).reshape(len(t), -1).sum(1))
+    return np.conj(_rfftn_padded(t.astype(dtype), size)), np.asarray(t_norm)
+
+
 def _correlate(
     spectrum: Any, size: list[int], templates: Any, n_valid: list[int]
 ) -> tuple[FloatArray, FloatArray]:
@@ -340,15 +394,9 @@ def _correlate(
     correlation on transforms of the window's own length, whose valid
     positions (``W - T + 1`` per axis) do not wrap.
     """
-    axes = tuple(range(1, templates.ndim))
-    t = templates - templates.reshape(len(templates), -1).mean(1).reshape(
-        -1, *[1] * len(axes)
-    )
-    t_norm = np.sqrt((t * t).reshape(len(t), -1).sum(1))
-    product = spectrum * np.conj(_rfftn_padded(t.astype(spectrum.real.dtype), size))
-    full = scipy.fft.irfftn(product, size, axes=axes)
-    num = full[(slice(None), *[slice(0, n) for n in n_valid])]
-    return np.asarray(num, dtype=np.float64), np.asarray(t_norm)
+    conj, t_norm = _templates(templates, size, spectrum.real.dtype)
+    num = _valid_inverse(spectrum * conj, size, n_valid)
+    return np.asarray(num, dtype=np.float64), t_norm
 
 
 def _window_spread(
@@ -511,6 +559,48 @@ class SearchWindows:
     def _keep(self) -> list[int]:
         return [i for i in range(3) if self.half[i] > 0]
 
+    def patches(
+        self,
+        previous: Any,
+        previous_affine: Any,
+        previous_nodes: Any,
+        *,
+        shift: Any = None,
+    ) -> Patches:
+        """The patches of an earlier (smoothed) frame, transformed for these windows.
+
+        What :meth:`match` searches for; a frame's patches kept (the first
+        frame's, matched against every later frame) are transformed once.
+        Parameters as :meth:`match`'s.
+        """
+        prev = np.asarray(previous, dtype=np.float64)
+        a_prev = np.asarray(previous_affine, dtype=np.float64)
+        nodes = np.asarray(previous_nodes, dtype=np.float64)
+        if nodes.shape != (len(self.origin), 3):
+            raise InputError(
+                f"nodes of shape {nodes.shape} must be one per window "
+                f"({len(self.origin)}, 3)"
+            )
+        centres = nodes if shift is None else nodes + np.asarray(shift, np.float64)
+        axes_t = [np.arange(-h, h + 1) for h in self.half]
+        steps = self.affine[:3, :3]
+        if np.allclose(a_prev[:3, :3], steps):
+            # the template on the earlier frame's own voxels, around the
+            # voxel nearest each patch centre (no interpolation, as the windows)
+            t_origin = np.rint(to_voxels(a_prev, centres)).astype(np.int64)
+            templates = _voxel_box(prev, t_origin, axes_t)
+            anchor = t_origin @ a_prev[:3, :3].T + a_prev[:3, 3]  # the template centre
+        else:
+            grid = np.stack(np.meshgrid(*axes_t, indexing="ij"), -1).reshape(-1, 3)
+            templates = sample(prev, a_prev, centres[:, None, :] + grid @ steps.T)
+            anchor = centres
+        t_shape = [2 * int(self.half[k]) + 1 for k in self._keep]
+        spectrum, norm = _templates(
+            templates.reshape(len(nodes), *t_shape), self.size, self.spectrum.real.dtype
+        )
+        # the node keeps its offset from its template's centre (a local translation)
+        return Patches(spectrum, norm, nodes - anchor, tuple(self.size))
+
     def match(
         self,
         previous: Any,
@@ -536,40 +626,30 @@ class SearchWindows:
         floor : float, default 0.3
             Correlation below which a match does not pull.
         """
-        prev = np.asarray(previous, dtype=np.float64)
-        a_prev = np.asarray(previous_affine, dtype=np.float64)
-        nodes = np.asarray(previous_nodes, dtype=np.float64)
-        if nodes.shape != (len(self.origin), 3):
+        found = self.patches(previous, previous_affine, previous_nodes, shift=shift)
+        return self.find(found, floor=floor)
+
+    def find(self, patches: Patches, *, floor: float = 0.3) -> MatchedTargets:
+        """:meth:`match` for patches already transformed (:meth:`patches`)."""
+        if patches.size != tuple(self.size) or len(patches.norm) != len(self.origin):
             raise InputError(
-                f"nodes of shape {nodes.shape} must be one per window "
-                f"({len(self.origin)}, 3)"
+                f"patches for {len(patches.norm)} windows of {patches.size} "
+                f"voxels do not fit these {len(self.origin)} of {tuple(self.size)}"
             )
-        centres = nodes if shift is None else nodes + np.asarray(shift, np.float64)
-        axes_t = [np.arange(-h, h + 1) for h in self.half]
-        steps = self.affine[:3, :3]
-        if np.allclose(a_prev[:3, :3], steps):
-            # the template on the earlier frame's own voxels, around the
-            # voxel nearest each patch centre (no interpolation, as the windows)
-            t_origin = np.rint(to_voxels(a_prev, centres)).astype(np.int64)
-            templates = _voxel_box(prev, t_origin, axes_t)
-            anchor = t_origin @ a_prev[:3, :3].T + a_prev[:3, 3]  # the template centre
-        else:
-            grid = np.stack(np.meshgrid(*axes_t, indexing="ij"), -1).reshape(-1, 3)
-            templates = sample(prev, a_prev, centres[:, None, :] + grid @ steps.T)
-            anchor = centres
         keep = self._keep
-        t_shape = [2 * int(self.half[k]) + 1 for k in keep]
+        n = len(self.origin)
         n_valid = [2 * int(self.room[k]) + 1 for k in keep]
-        num, t_norm = _correlate(
-            self.spectrum, self.size, templates.reshape(len(nodes), *t_shape), n_valid
+        num = np.asarray(
+            _valid_inverse(self.spectrum * patches.spectrum, self.size, n_valid),
+            dtype=np.float64,
         )
-        score = _ncc(num, t_norm, self.spread.reshape(num.shape))
-        flat = score.reshape(len(nodes), -1)
+        score = _ncc(num, patches.norm, self.spread.reshape(num.shape))
+        flat = score.reshape(n, -1)
         best = np.argmax(flat, axis=1)
         peak = np.stack(np.unravel_index(best, score.shape[1:]), axis=1)  # (N, d)
-        scores = flat[np.arange(len(nodes)), best]
-        offset = np.zeros((len(nodes), 3))
-        rows = np.arange(len(nodes))
+        scores = flat[np.arange(n), best]
+        offset = np.zeros((n, 3))
+        rows = np.arange(n)
         for axis, k in enumerate(keep):
             j = peak[:, axis]
             inner = (j > 0) & (j < score.shape[1 + axis] - 1)
@@ -579,17 +659,15 @@ class SearchWindows:
             f0 = score[(rows, *lo.T)]
             f2 = score[(rows, *hi.T)]
             curve = f0 - 2 * scores + f2
-            sub = np.divide(
-                0.5 * (f0 - f2), curve, out=np.zeros(len(nodes)), where=curve < 0
-            )
+            sub = np.divide(0.5 * (f0 - f2), curve, out=np.zeros(n), where=curve < 0)
             sub = np.where(inner, np.clip(sub, -0.5, 0.5), 0.0)
             offset[:, k] = j - self.room[k] + sub
-        # the template's centre found at voxel origin + offset; the node keeps
-        # its offset from that centre (a local translation)
-        found = (self.origin + offset) @ steps.T + self.affine[:3, 3]
-        targets = found + (nodes - anchor)
+        # the template's centre found at voxel origin + offset
+        found = (self.origin + offset) @ self.affine[:3, :3].T + self.affine[:3, 3]
         weights = np.clip((scores - floor) / (1.0 - floor), 0.0, 1.0)
-        return MatchedTargets(targets=targets, scores=scores, weights=weights)
+        return MatchedTargets(
+            targets=found + patches.offset, scores=scores, weights=weights
+        )
 
 
 def search_windows(

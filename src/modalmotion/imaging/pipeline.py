@@ -456,15 +456,19 @@ def available_cores() -> int:
 
 
 def _block_matches(
-    previous: Any, first: Any, here: tuple[Any, ...], workers: int = 1
+    previous: Any,
+    first: Any,
+    here: tuple[Any, ...],
+    kept: dict[str, Any],
+    workers: int = 1,
 ) -> tuple[ForceTerm | None, ForceTerm | None]:
     """:func:`_match_both` with ``workers`` threads for its transforms."""
     with scipy.fft.set_workers(workers):  # thread-local: this call alone
-        return _match_both(previous, first, here)
+        return _match_both(previous, first, here, kept)
 
 
 def _match_both(
-    previous: Any, first: Any, here: tuple[Any, ...]
+    previous: Any, first: Any, here: tuple[Any, ...], kept: dict[str, Any]
 ) -> tuple[ForceTerm | None, ForceTerm | None]:
     """Block matching against the previous frame and against the first (the anchor).
 
@@ -472,7 +476,8 @@ def _match_both(
     :data:`MATCHED_NODES` of them): with patches centred on the nodes
     (``patch_offset = 0``) one set of this frame's windows
     (:func:`~modalmotion.imaging.appearance.search_windows`, transformed
-    once) serves both.
+    once) serves both, and the first frame's patches, the same at every
+    frame, are transformed once (kept in ``kept["anchor"]``).
     """
     image, affine, valid, s = here
     if s.matching == 0 and s.anchor == 0:
@@ -493,8 +498,11 @@ def _match_both(
         found = windows.match(previous[0], previous[1], nodes[pick], shift=offset)
         matched = _on_nodes(found, pick, len(nodes))
     if s.anchor > 0 and s.patch_offset == 0:
-        found = windows.match(first[0], first[1], first[3][0][pick], floor=0.6)
-        anchored = _on_nodes(found, pick, len(nodes))
+        patches = kept.get("anchor")
+        if patches is None or patches.size != tuple(windows.size):
+            patches = windows.patches(first[0], first[1], first[3][0][pick])
+            kept["anchor"] = patches
+        anchored = _on_nodes(windows.find(patches, floor=0.6), pick, len(nodes))
     elif s.anchor > 0:  # the first frame's patches sit along its own normals
         anchored = block_match(
             **_patch_args(first, *here, search=s.search, around=nodes, floor=0.6)
@@ -618,6 +626,7 @@ class _Run:
     size_before: float | None = None
     largest: float = 0.0
     region: RegionModel | None = None
+    kept: dict[str, Any] = field(default_factory=dict)  # the anchor's patches
 
 
 @dataclass
@@ -740,9 +749,11 @@ def _frames(
                 )
             )
             if pool is None:
-                found = list(_block_matches(previous, first, here))
+                found = list(_block_matches(previous, first, here, run.kept))
             else:  # beside the edge maps below, which do not need it
-                pending = pool.submit(_block_matches, previous, first, here, threads)
+                pending = pool.submit(
+                    _block_matches, previous, first, here, run.kept, threads
+                )
 
         finest_terms = _FinestTerms(
             s,
