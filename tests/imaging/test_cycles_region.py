@@ -273,3 +273,30 @@ def test_patches_transformed_once_match_as_the_frame_itself():
     other = search_windows(current, affine, nodes[:10], radius=2.0, search=3.0)
     with pytest.raises(InputError, match="do not fit"):
         other.find(patches)
+
+
+@given(
+    shape=st.tuples(st.integers(1, 9), st.integers(1, 9), st.integers(1, 9)),
+    half=st.tuples(st.integers(0, 3), st.integers(0, 3), st.integers(0, 3)),
+    room=st.tuples(st.integers(0, 3), st.integers(0, 3), st.integers(0, 3)),
+    seed=st.integers(0, 1000),
+)
+@settings(max_examples=40, deadline=None)
+def test_frame_box_sums_equal_explicit_sums_of_the_edge_extended_frame(
+    shape, half, room, seed
+):
+    from modalmotion.imaging.appearance import _frame_box_sums
+
+    rng = np.random.default_rng(seed)
+    frame = rng.random(shape)
+    # origins inside, on the border and far beyond it
+    origin = rng.integers(-12, 21, (5, 3))
+    s1, s2 = _frame_box_sums(frame, origin, np.array(half), np.array(room))
+    far = 30  # an edge extension past every box
+    extended = np.pad(frame, far, mode="edge")
+    for n, o in enumerate(origin):
+        for j in np.ndindex(*[2 * m + 1 for m in room]):
+            c = o + np.array(j) - np.array(room) + far
+            box = extended[tuple(slice(ci - h, ci + h + 1) for ci, h in zip(c, half))]
+            assert s1[(n, *j)] == pytest.approx(box.sum(), abs=1e-9)
+            assert s2[(n, *j)] == pytest.approx((box * box).sum(), abs=1e-9)

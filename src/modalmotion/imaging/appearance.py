@@ -459,9 +459,11 @@ def _frame_box_sums(
     of every search window at every displacement (what :func:`_box_sums`
     finds window by window), by one running-sum filter of the frame,
     edge-extended as the windows are (:func:`_voxel_box`). Returns two
-    ``(N, *(2 room + 1))`` arrays.
+    ``(N, *(2 room + 1))`` arrays. The frame is padded by ``half`` alone: a
+    box centred further out holds edge values only, the same sums as the box
+    ``half`` out, which is what :func:`_voxel_box` gives beyond the padding.
     """
-    pad = [int(h + m) for h, m in zip(half, room, strict=True)]
+    pad = [int(h) for h in half]
     extended = np.pad(frame, [(k, k) for k in pad], mode="edge")
     size = tuple(int(2 * h + 1) for h in half)
     count = float(np.prod(size))
