@@ -297,6 +297,8 @@ def test_frame_box_sums_equal_explicit_sums_of_the_edge_extended_frame(
     for n, o in enumerate(origin):
         for j in np.ndindex(*[2 * m + 1 for m in room]):
             c = o + np.array(j) - np.array(room) + far
-            box = extended[tuple(slice(ci - h, ci + h + 1) for ci, h in zip(c, half))]
+            box = extended[
+                tuple(slice(ci - h, ci + h + 1) for ci, h in zip(c, half, strict=True))
+            ]
             assert s1[(n, *j)] == pytest.approx(box.sum(), abs=1e-9)
             assert s2[(n, *j)] == pytest.approx((box * box).sum(), abs=1e-9)

@@ -716,14 +716,15 @@ def search_windows(
     frame = cur if valid is None else _filled(cur, valid, half)
     axes_s = [np.arange(-h - m, h + m + 1) for h, m in zip(half, room, strict=True)]
     keep = [i for i in range(3) if half[i] > 0]
-    windows = _voxel_box(frame, origin, axes_s).reshape(
+    # gathered from the frame in the transforms' precision (half the bytes
+    # of float64 windows; the same values as converting them after)
+    centred = _voxel_box(frame.astype(_FFT_DTYPE), origin, axes_s).reshape(
         len(origin), *[len(axes_s[k]) for k in keep]
     )
     # transforms of the windows' own length: padding to a "fast" length (21
     # to 24) cost 2.5x more than pocketfft's radix-7 pass saves
-    size = list(windows.shape[1:])
-    axes = tuple(range(1, windows.ndim))
-    centred = windows.astype(_FFT_DTYPE)
+    size = list(centred.shape[1:])
+    axes = tuple(range(1, centred.ndim))
     mean = centred.reshape(len(centred), -1).mean(1, dtype=np.float64)
     centred -= mean.astype(_FFT_DTYPE).reshape(-1, *[1] * len(axes))
     spectrum = scipy.fft.rfftn(centred, size, axes=axes)
