@@ -76,3 +76,27 @@ def test_the_echo_preset_follows_the_phantom_without_drift(variant):
     x0, x1 = out[0].fit.surface.nodes, out[20].fit.surface.nodes
     assert np.linalg.norm(x1 - x0, axis=1).mean() < 1.0
     assert not any(f.quality.flagged for f in out)
+
+
+def test_the_region_is_learned_from_the_wall_not_beyond_the_valve_plane():
+    """Edges + region alone, the valve plane carried: the base stays at the valve.
+
+    Beyond a carried valve plane is the atrium's blood; learned from every
+    node, the "outside" statistics took that blood for wall and the region
+    term pulled the hinges up the walls until the base cut the cavity in
+    two (Dice 0.59 by frame 10).
+    """
+    e = echo_phantom(frames=20, beats=1, params=HeartPhantom(atrium=True), rng=0)
+    start = contour_from_polygon(e.start.tolist(), e.affine, valve_plane=True)
+    frames = (e.images[..., t] for t in range(20))
+    out = list(
+        track(frames, e.affine, start, TrackingSettings(region=1.0), valid=e.valid)
+    )
+    scores = [
+        dice(
+            polygon_mask(f.fit.surface.nodes[:, :2], e.images.shape[:3], e.affine),
+            e.cavity[..., t],
+        )
+        for t, f in enumerate(out)
+    ]
+    assert min(scores) > 0.8, np.round(scores, 2)

@@ -901,11 +901,14 @@ def _remember(
         run.contrast_first = contrast
         if s.region > 0:
             shape = fit.surface
+            # from the nodes on the wall: beyond a carried valve plane is blood
+            support = getattr(shape, "support", None)
+            on_wall = slice(None) if support is None else np.asarray(support) > 0
             run.region = learn_region(
                 full[0],
                 full[1],
-                shape.nodes,
-                shape.normals(),
+                shape.nodes[on_wall],
+                shape.normals()[on_wall],
                 reach=s.region_reach,
                 valid=crop_valid,
             )
