@@ -571,9 +571,24 @@ class SearchWindows:
     ) -> Patches:
         """The patches of an earlier (smoothed) frame, transformed for these windows.
 
-        What :meth:`match` searches for; a frame's patches kept (the first
-        frame's, matched against every later frame) are transformed once.
-        Parameters as :meth:`match`'s.
+        What :meth:`match` searches for; patches kept (the first frame's,
+        matched against every later frame by the anchor) are transformed once
+        and searched with :meth:`find`.
+
+        Parameters
+        ----------
+        previous : array_like, shape (X, Y, Z)
+            The earlier frame, smoothed as :attr:`frame` was.
+        previous_affine : array_like, shape (4, 4)
+            Its voxel to world (mm).
+        previous_nodes : array_like, shape (N, 3)
+            The nodes there (mm), one per window.
+        shift : array_like, shape (N, 3), optional
+            Patch centres relative to the nodes (mm).
+
+        Returns
+        -------
+        Patches
         """
         prev = np.asarray(previous, dtype=np.float64)
         a_prev = np.asarray(previous_affine, dtype=np.float64)
@@ -632,7 +647,20 @@ class SearchWindows:
         return self.find(found, floor=floor)
 
     def find(self, patches: Patches, *, floor: float = 0.3) -> MatchedTargets:
-        """:meth:`match` for patches already transformed (:meth:`patches`)."""
+        """:meth:`match` for patches already transformed (:meth:`patches`).
+
+        Parameters
+        ----------
+        patches : Patches
+            From :meth:`patches` of windows of the same size and number
+            (refused otherwise).
+        floor : float, default 0.3
+            Correlation below which a match does not pull.
+
+        Returns
+        -------
+        MatchedTargets
+        """
         if patches.size != tuple(self.size) or len(patches.norm) != len(self.origin):
             raise InputError(
                 f"patches for {len(patches.norm)} windows of {patches.size} "

@@ -116,7 +116,9 @@ class TrackingSettings:
     region : float
         Weight of the region term (where the inside's intensity, learned on
         the first frame, turns into the wall's along each normal,
-        :mod:`~modalmotion.imaging.region`); 0 (the default) leaves it out.
+        :mod:`~modalmotion.imaging.region`; learned at the nodes the image
+        supports, not beyond a carried valve plane); 0 (the default) leaves
+        it out.
     region_reach : float
         Half-length (mm) of the profiles it searches.
     matching : float
@@ -903,7 +905,9 @@ def _remember(
             shape = fit.surface
             # from the nodes on the wall: beyond a carried valve plane is blood
             support = getattr(shape, "support", None)
-            on_wall = slice(None) if support is None else np.asarray(support) > 0
+            on_wall: Any = slice(None)
+            if support is not None and np.any(np.asarray(support) > 0):
+                on_wall = np.asarray(support) > 0
             run.region = learn_region(
                 full[0],
                 full[1],
