@@ -866,7 +866,10 @@ def _judge(
     shape = fit.surface
     nodes = shape.nodes
     size = float(shape.area() if hasattr(shape, "area") else shape.volume())
-    contrast = band_contrast(full[0], full[1], nodes, shape.normals(), valid=crop_valid)
+    wall = _on_wall(shape)  # a carried valve plane has blood on both sides
+    contrast = band_contrast(
+        full[0], full[1], nodes[wall], shape.normals()[wall], valid=crop_valid
+    )
     ncc = None
     if matcher is not None:
         ncc = float(np.median(matcher.ncc(nodes[watched])))
@@ -881,6 +884,14 @@ def _judge(
         largest=max(run.largest, size),
     )
     return quality, contrast, size
+
+
+def _on_wall(shape: DeformableShape) -> Any:
+    """The nodes the image supports (all but a carried valve plane's), an index."""
+    support = getattr(shape, "support", None)
+    if support is None or not np.any(np.asarray(support) > 0):
+        return slice(None)
+    return np.asarray(support) > 0
 
 
 def _remember(
@@ -903,11 +914,7 @@ def _remember(
         run.contrast_first = contrast
         if s.region > 0:
             shape = fit.surface
-            # from the nodes on the wall: beyond a carried valve plane is blood
-            support = getattr(shape, "support", None)
-            on_wall: Any = slice(None)
-            if support is not None and np.any(np.asarray(support) > 0):
-                on_wall = np.asarray(support) > 0
+            on_wall = _on_wall(shape)  # beyond a carried valve plane is blood
             run.region = learn_region(
                 full[0],
                 full[1],
