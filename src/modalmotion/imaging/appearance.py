@@ -629,19 +629,12 @@ class SearchWindows:
     ) -> MatchedTargets:
         """Find each node's patch of an earlier (smoothed) frame in its window.
 
-        Parameters
-        ----------
-        previous : array_like, shape (X, Y, Z)
-            The earlier frame, smoothed as :attr:`frame` was.
-        previous_affine : array_like, shape (4, 4)
-            Its voxel to world (mm).
-        previous_nodes : array_like, shape (N, 3)
-            The nodes there (mm); node ``n``'s patch is searched in window
-            ``n``.
-        shift : array_like, shape (N, 3), optional
-            Patch centres relative to the nodes (mm).
-        floor : float, default 0.3
-            Correlation below which a match does not pull.
+        Node ``n``'s patch is searched in window ``n``: :meth:`patches` then
+        :meth:`find`, whose parameters these are.
+
+        Returns
+        -------
+        MatchedTargets
         """
         found = self.patches(previous, previous_affine, previous_nodes, shift=shift)
         return self.find(found, floor=floor)
