@@ -386,3 +386,31 @@ def test_a_frame_lost_at_one_level_is_fitted_again_from_half_resolution():
     s = TrackingSettings(matching=1.0)
     matched = list(track((images[..., t] for t in range(4)), affine, reference, s))
     assert not any(f.refitted for f in matched)
+
+
+@pytest.mark.slow
+def test_a_cut_through_the_valve_neither_loses_the_cavity_nor_raises_a_flag():
+    """Frames 4-6 with the valve cut open: the atrium's and outflow's blood join the cavity.
+
+    The edge the surface held at the base is gone for three frames (the
+    realistic phantom's frames, the same motion); the surface stays on the
+    cavity (it starts from the frame before, and the base cap is a low
+    mode) and the confidence, which flags a lost frame, flags none.
+    """
+    frames, size = 10, 64
+    images, affine, mask0, truth = heart_phantom(frames=frames, size=size, rng=0)
+    opened, _, _, _ = heart_phantom(
+        frames=frames, size=size, rng=0, params=HeartPhantom(atrium=True)
+    )
+    images = images.copy()
+    images[..., 4:7] = opened[..., 4:7]
+    reference = sphere_from_mask(mask0, affine)
+    out = list(track((images[..., t] for t in range(frames)), affine, reference))
+    voxel = float(affine[0, 0])
+    p = HeartPhantom()
+    for t, frame in enumerate(out):
+        distance, _ = cKDTree(p.cavity_boundary(t / frames)).query(
+            frame.fit.surface.nodes
+        )
+        assert distance.mean() <= 0.4 * voxel, (t, distance.mean() / voxel)
+    assert not [f.index for f in out if f.quality.flagged]
