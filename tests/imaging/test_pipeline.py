@@ -390,7 +390,7 @@ def test_a_frame_lost_at_one_level_is_fitted_again_from_half_resolution():
 
 @pytest.mark.slow
 def test_a_cut_through_the_valve_neither_loses_the_cavity_nor_raises_a_flag():
-    """Frames 4-6 with the valve cut open: the atrium's and outflow's blood join the cavity.
+    """Frames 4-6 with the valve cut open: the atrial blood joins the cavity.
 
     The edge the surface held at the base is gone for three frames (the
     realistic phantom's frames, the same motion); the surface stays on the
@@ -398,7 +398,7 @@ def test_a_cut_through_the_valve_neither_loses_the_cavity_nor_raises_a_flag():
     mode) and the confidence, which flags a lost frame, flags none.
     """
     frames, size = 10, 64
-    images, affine, mask0, truth = heart_phantom(frames=frames, size=size, rng=0)
+    images, affine, mask0, _ = heart_phantom(frames=frames, size=size, rng=0)
     opened, _, _, _ = heart_phantom(
         frames=frames, size=size, rng=0, params=HeartPhantom(atrium=True)
     )
