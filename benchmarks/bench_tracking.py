@@ -13,6 +13,9 @@
   noise, and with 1.5 x 1.5 x 3 mm voxels: the worst frame's mean distance to
   the true endocardium (voxels, the in-plane voxel for anisotropic ones) and
   the ejection fraction against the truth.
+- ``search_rows``: one frame's block-matching search, the pipeline's way
+  (one set of windows, the first frame's patches kept) against a search per
+  reference frame.
 - ``spectrum``: the modal analysis of the true material motion of the
   endocardium and of the tracked motion (modes for 95 / 99 %), with its plot.
 """
@@ -249,6 +252,96 @@ def _twist(nodes, reference, truth):
     z_true = truth.endocardium[0, :, :, 2].mean(axis=1)
     near = [int(np.argmin(np.abs(z_true - z_rings[r]))) for r in (3, 15)]
     return float(rot[3] - rot[15]), float(true_rot[near[0]] - true_rot[near[1]])
+
+
+def search_rows(*, quick: bool = False):
+    """One frame's block-matching search, the pipeline's way against two searches.
+
+    At the phantom's 1.125 mm voxels (96^3 with ``quick``) on the cropped
+    frame, 384 nodes, 4 mm patches, +-6 mm: the baseline runs
+    :func:`~modalmotion.imaging.appearance.block_match` for the previous
+    frame's patches and again for the first frame's (windows built and
+    patches transformed for each); the pipeline builds the windows once,
+    transforms the previous frame's patches and reuses the first frame's,
+    transformed once (``SearchWindows.patches`` / ``find``). Alternating
+    calls, medians; peak traced memory of one call each; the matched
+    targets of both ways compared.
+    """
+    from modalmotion.imaging._sampling import smooth_frame
+    from modalmotion.imaging.appearance import block_match, search_windows
+    from modalmotion.imaging.pipeline import (
+        MATCHED_NODES,
+        PATCH_SIGMA,
+        _sample_of,
+        crop_box,
+    )
+
+    size = 96 if quick else 128
+    images, affine, mask0, _ = heart_phantom(frames=20, size=size, rng=0)
+    nodes = sphere_from_mask(mask0, affine).nodes
+    x = nodes[_sample_of(len(nodes), MATCHED_NODES)]
+    box, a = crop_box(images.shape[:3], affine, nodes, 10.0)
+    first, previous, current = (
+        smooth_frame(np.ascontiguousarray(images[..., t][box], float), PATCH_SIGMA)
+        for t in (0, 1, 2)
+    )
+    kept = search_windows(current, a, x).patches(first, a, x)
+
+    def twice():
+        return (
+            block_match(previous, a, x, current, a, sigma=0.0),
+            block_match(first, a, x, current, a, sigma=0.0, floor=0.6),
+        )
+
+    def once():
+        windows = search_windows(current, a, x)
+        return windows.match(previous, a, x), windows.find(kept, floor=0.6)
+
+    cases = [("two searches (block_match per reference)", twice)]
+    cases.append(("one set of windows, the first frame's patches kept", once))
+    times: dict[str, list[float]] = {name: [] for name, _ in cases}
+    for _ in range(5 if quick else 15):
+        for name, fn in cases:
+            t0 = time.perf_counter()
+            fn()
+            times[name].append(time.perf_counter() - t0)
+    rows = []
+    results = {}
+    for name, fn in cases:
+        tracemalloc.start()
+        results[name] = fn()
+        _, peak = tracemalloc.get_traced_memory()
+        tracemalloc.stop()
+        rows.append(
+            {
+                "case": f"{size}^3, {len(x)} nodes, {name}",
+                "seconds": statistics.median(times[name]),
+                "peak_mib": peak / 2**20,
+            }
+        )
+    base = rows[0]["seconds"]
+    (a1, b1), (a2, b2) = results.values()
+    differ = max(
+        float(np.abs(a1.targets - a2.targets).max()),
+        float(np.abs(b1.targets - b2.targets).max()),
+    )
+    for r in rows:
+        r["speedup"] = base / r["seconds"]
+        r["max_target_difference_mm"] = differ
+    return rows
+
+
+def search_table(rows):
+    lines = [
+        "| block-matching search, one frame | ms | speed-up | MiB | targets differ (mm) |",
+        "|---|---:|---:|---:|---:|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['case']} | {1e3 * r['seconds']:.0f} | {r['speedup']:.2f} | "
+            f"{r['peak_mib']:.0f} | {r['max_target_difference_mm']:.1e} |"
+        )
+    return "\n".join(lines)
 
 
 def twist_rows(*, quick: bool = False):
