@@ -100,3 +100,33 @@ def test_the_region_is_learned_from_the_wall_not_beyond_the_valve_plane():
         for t, f in enumerate(out)
     ]
     assert min(scores) > 0.8, np.round(scores, 2)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("layout", ["flipped", "transposed"])
+def test_the_echo_preset_does_not_depend_on_the_pixel_layout(layout):
+    """Block matching, anchor and region too: the same world clip, the same nodes."""
+    e = echo_phantom(frames=12, beats=1, params=HeartPhantom(atrium=True), rng=0)
+    if layout == "flipped":
+        change = np.diag([-1.0, 1.0, 1.0, 1.0])
+        change[0, 3] = e.images.shape[0] - 1
+        other, other_valid = e.images[::-1], e.valid[::-1]
+    else:
+        change = np.eye(4)[[1, 0, 2, 3]]
+        other, other_valid = e.images.transpose(1, 0, 2, 3), e.valid.transpose(1, 0, 2)
+    runs = []
+    for images, affine, valid in (
+        (e.images, e.affine, e.valid),
+        (np.ascontiguousarray(other), e.affine @ change, other_valid),
+    ):
+        start = contour_from_polygon(e.start.tolist(), affine, valve_plane=True)
+        out = track(
+            (images[..., t] for t in range(12)),
+            affine,
+            start,
+            TrackingSettings.preset("echo"),
+            valid=valid,
+        )
+        runs.append(np.array([f.fit.surface.nodes for f in out]))
+    pixel = float(np.linalg.norm(e.affine[:3, 0]))
+    assert np.abs(runs[0] - runs[1]).max() < 0.05 * pixel
