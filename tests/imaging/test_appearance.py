@@ -90,7 +90,7 @@ def test_surface_fold_is_detected():
 def test_frame_quality_combines_the_measures():
     ok = frame_quality(
         contrast=0.5,
-        contrast_first=0.5,
+        contrast_typical=0.5,
         ncc=0.8,
         ncc_history=[0.8, 0.82],
         intersecting=False,
@@ -101,7 +101,7 @@ def test_frame_quality_combines_the_measures():
     assert ok.confidence == pytest.approx(0.5 / 0.5 * min(1.0, 0.8 / 0.81))
     noise = frame_quality(
         contrast=0.45,
-        contrast_first=0.5,
+        contrast_typical=0.5,
         ncc=0.05,
         ncc_history=[0.8, 0.82],
         intersecting=False,
@@ -112,7 +112,7 @@ def test_frame_quality_combines_the_measures():
     assert noise.reasons == ("image mismatch",)
     jump = frame_quality(
         contrast=0.5,
-        contrast_first=0.5,
+        contrast_typical=0.5,
         ncc=None,
         ncc_history=[],
         intersecting=True,

@@ -46,3 +46,26 @@ def test_a_frame_of_noise_in_the_real_clip_is_flagged():
     assert 12 in record.flagged()
     assert record.quality[12]["confidence"] < 0.5
     assert "unreliable" in record.summary()["reliability"]
+
+
+@pytest.mark.slow
+def test_frames_whose_hinge_comes_off_the_annulus_are_flagged():
+    """The contrast is judged against the typical frame's, not the drawn first one's.
+
+    The frame-0 contour, drawn by hand, has a fraction of the contrast of the
+    frames fitted after it; against it alone no later frame looked low, and
+    frames 61-66 of the third beat, where the septal hinge comes off the
+    annulus in a cusp, passed as fine.
+    """
+    from modalmotion.io.data import echo_clip_path, echo_manual_contours
+    from modalmotion.io.images import open_sequence
+
+    seq = open_sequence(echo_clip_path())
+    manual = {c["frame"]: c for c in echo_manual_contours()["contours"]}
+    start = contour_from_polygon(manual[0]["points_mm"], seq.affine, valve_plane=True)
+    settings = TrackingSettings.preset("echo")
+    frames = (seq.frame(t) for t in range(68))
+    out = list(track(frames, seq.affine, start, settings, valid=seq.valid))
+    low = [f.index for f in out if "low contrast inside/outside" in f.quality.reasons]
+    assert set(range(61, 67)) <= set(low), low
+    assert not [t for t in low if t < 55], low

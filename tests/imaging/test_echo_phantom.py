@@ -130,3 +130,17 @@ def test_the_echo_preset_does_not_depend_on_the_pixel_layout(layout):
         runs.append(np.array([f.fit.surface.nodes for f in out]))
     pixel = float(np.linalg.norm(e.affine[:3, 0]))
     assert np.abs(runs[0] - runs[1]).max() < 0.05 * pixel
+
+
+def test_a_start_drawn_inside_the_cavity_raises_no_flag():
+    """The contrast's scale is the typical frame's, not a poorly drawn first one."""
+    e = echo_phantom(frames=12, beats=1, params=HeartPhantom(atrium=True), rng=0)
+    centre = e.start.mean(0)
+    drawn = centre + 0.9 * (e.start - centre)  # 10 % inside, low contrast
+    start = contour_from_polygon(drawn.tolist(), e.affine, valve_plane=True)
+    frames = (e.images[..., t] for t in range(12))
+    out = list(
+        track(frames, e.affine, start, TrackingSettings.preset("echo"), valid=e.valid)
+    )
+    assert out[1].quality.contrast > 2.0  # the fitted frame: far more than drawn
+    assert not [f.index for f in out if f.quality.flagged]

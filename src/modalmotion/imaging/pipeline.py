@@ -624,7 +624,7 @@ class _Run:
     q: Any = None
     history: list[float] = field(default_factory=list)
     distances: list[float] = field(default_factory=list)
-    contrast_first: float = 0.0
+    contrasts: list[float] = field(default_factory=list)  # the kept frames'
     size_before: float | None = None
     largest: float = 0.0
     region: RegionModel | None = None
@@ -875,7 +875,7 @@ def _judge(
         ncc = float(np.median(matcher.ncc(nodes[watched])))
     quality = frame_quality(
         contrast=contrast,
-        contrast_first=contrast if t == 0 else run.contrast_first,
+        contrast_typical=float(np.median(run.contrasts)) if t else contrast,
         ncc=ncc,
         ncc_history=run.history,
         intersecting=self_intersects(shape, reference),
@@ -911,7 +911,6 @@ def _remember(
     """
     quality, contrast, size = judged
     if t == 0:
-        run.contrast_first = contrast
         if s.region > 0:
             shape = fit.surface
             on_wall = _on_wall(shape)  # beyond a carried valve plane is blood
@@ -923,6 +922,8 @@ def _remember(
                 reach=s.region_reach,
                 valid=crop_valid,
             )
+    if t == 0 or not quality.flagged:
+        run.contrasts.append(contrast)
     if matched and not quality.flagged:
         run.history.append(quality.ncc)
     if not quality.flagged:

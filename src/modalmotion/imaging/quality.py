@@ -6,8 +6,11 @@ lost contour breaks:
 
 - **contrast**: the intensity just inside the shape against just outside
   (medians over bands 1-3 mm along the normals, over the robust spread of
-  the frame), as a fraction of the first frame's; a contour that leaks into
-  tissue or collapses into clutter loses it;
+  the frame), as a fraction of the typical one: the median over the frames
+  kept so far, the first included (a first contour drawn a little off its
+  boundary has a fraction of the contrast its fitted successors have, so
+  against it alone a later frame never looks low); a contour that leaks
+  into tissue or collapses into clutter loses it;
 - **match**: the median normalised cross-correlation of the nodes' patches
   with the previous frame (:class:`~modalmotion.imaging.appearance.AppearanceMap`),
   as a fraction of the median over the frames before; a frame of noise, a
@@ -46,7 +49,8 @@ class FrameQuality:
     confidence : float
         In [0, 1]; see the module notes.
     contrast : float
-        Inside/outside contrast as a fraction of the first frame's.
+        Inside/outside contrast as a fraction of the typical one (the median
+        over the frames kept before, the first included).
     match : float
         Patch correlation with the previous frame as a fraction of the
         typical one (1 for the first frame).
@@ -169,7 +173,7 @@ def self_intersects(
 def frame_quality(
     *,
     contrast: float,
-    contrast_first: float,
+    contrast_typical: float,
     ncc: float | None,
     ncc_history: Any,
     intersecting: bool,
@@ -180,7 +184,7 @@ def frame_quality(
     jump: float = 0.5,
 ) -> FrameQuality:
     """Combine the measures of one frame (see the module notes)."""
-    ratio_c = contrast / contrast_first if abs(contrast_first) > 1e-3 else 1.0
+    ratio_c = contrast / contrast_typical if abs(contrast_typical) > 1e-3 else 1.0
     history = np.asarray(ncc_history, dtype=np.float64)
     if ncc is None:
         ratio_m, raw = 1.0, 1.0
