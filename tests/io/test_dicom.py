@@ -325,3 +325,27 @@ def test_full_range_ybr_is_read_as_its_luminance_channel():
     # the same up to the RGB trip's rounding to 8 bits (and clipping)
     assert np.median(difference) < 0.5
     assert np.percentile(difference, 99.9) < 2.0
+
+
+def test_the_shipped_manual_contours_close_at_the_valve_plane():
+    """Each runs hinge to hinge round the apex: its closing side is the base.
+
+    What ``contour_from_polygon(..., valve_plane=True)`` takes as the valve
+    plane (the tracked start is frame 0's contour): the closing segment lies
+    deep, on the far side from the apex (the transducer is at the top of an
+    apical view), spans the mitral annulus (25-60 mm), and no other segment
+    is half as long.
+    """
+    from modalmotion.io.data import echo_manual_contours
+
+    contours = echo_manual_contours()["contours"]
+    assert {c["frame"] for c in contours} >= {0, 22, 30}
+    for c in contours:
+        p = np.asarray(c["points_mm"], dtype=float)
+        segments = np.roll(p, -1, axis=0) - p
+        lengths = np.linalg.norm(segments, axis=1)
+        depth = (p + 0.5 * segments)[:, 1]
+        assert depth[-1] > p[:, 1].mean() + 10.0, c["frame"]
+        assert 25.0 < lengths[-1] < 60.0, (c["frame"], lengths[-1])
+        assert lengths[:-1].max() < 0.5 * lengths[-1], c["frame"]
+        assert len(c["points_px"]) == len(p)
