@@ -500,8 +500,8 @@ def _match_both(
         found = windows.match(previous[0], previous[1], nodes[pick], shift=offset)
         matched = _on_nodes(found, pick, len(nodes))
     if s.anchor > 0 and s.patch_offset == 0:
-        patches = kept.get("anchor")
-        if patches is None or patches.size != tuple(windows.size):
+        patches = kept.get("anchor")  # the windows' size is a track's constant
+        if patches is None:
             patches = windows.patches(first[0], first[1], first[3][0][pick])
             kept["anchor"] = patches
         anchored = _on_nodes(windows.find(patches, floor=0.6), pick, len(nodes))
@@ -910,18 +910,17 @@ def _remember(
     correlation (every frame after the first).
     """
     quality, contrast, size = judged
-    if t == 0:
-        if s.region > 0:
-            shape = fit.surface
-            on_wall = _on_wall(shape)  # beyond a carried valve plane is blood
-            run.region = learn_region(
-                full[0],
-                full[1],
-                shape.nodes[on_wall],
-                shape.normals()[on_wall],
-                reach=s.region_reach,
-                valid=crop_valid,
-            )
+    if t == 0 and s.region > 0:
+        shape = fit.surface
+        on_wall = _on_wall(shape)  # beyond a carried valve plane is blood
+        run.region = learn_region(
+            full[0],
+            full[1],
+            shape.nodes[on_wall],
+            shape.normals()[on_wall],
+            reach=s.region_reach,
+            valid=crop_valid,
+        )
     if t == 0 or not quality.flagged:
         run.contrasts.append(contrast)
     if matched and not quality.flagged:
