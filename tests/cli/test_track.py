@@ -171,12 +171,16 @@ def test_track_2d_time_with_a_contour(tmp_path):
             str(tmp_path / "sax_mask.nii.gz"),
             "--modes",
             "12",
+            "--polarity",
+            "auto",
             "--out",
             str(out),
         ]
     )
     assert code == 0
     summary = json.loads((out / "summary.json").read_text())
+    assert summary["settings"]["polarity"] == "auto"
+    assert summary["edge_polarity"] == "against"  # the phantom's blood is bright
     assert summary["topology"] == "contour"
     assert len(summary["areas_mm2"]) == 4
     assert 10 < summary["fractional_area_change_percent"] < 90

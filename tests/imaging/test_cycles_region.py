@@ -97,6 +97,23 @@ def test_region_term_finds_the_boundary_along_the_normals(dark_inside):
     assert np.all(weight < 0.05)
 
 
+@pytest.mark.parametrize(
+    ("dark_inside", "expected"),
+    [(True, "along"), (False, "against")],
+    ids=["dark-blood", "bright-blood"],
+)
+def test_the_learned_polarity_is_the_side_that_is_darker(dark_inside, expected):
+    img, affine = _disc_image(12.0, dark_inside)
+    psi = np.linspace(0, 2 * np.pi, 32, endpoint=False)
+    normals = np.column_stack((np.cos(psi), np.sin(psi), np.zeros(32)))
+    assert learn_region(img, affine, 12.0 * normals, normals).polarity == expected
+    # the same image's intensities reversed: the other polarity
+    flipped = learn_region(-img, affine, 12.0 * normals, normals).polarity
+    assert flipped == {"along": "against", "against": "along"}[expected]
+    # a circle drawn where both sides are alike (inside the disc): no polarity
+    assert learn_region(img, affine, 6.0 * normals, normals).polarity == "any"
+
+
 def test_block_match_captures_a_shift_larger_than_the_patch():
     rng = np.random.default_rng(2)
     base = ndi.gaussian_filter(rng.standard_normal((80, 80, 1)), (1.5, 1.5, 0))

@@ -367,6 +367,61 @@ def test_lengths_no_image_holds_are_refused(field, value, message):
         TrackingSettings(**{field: value})
 
 
+def test_an_unknown_polarity_is_refused():
+    from modalmotion import InputError
+
+    with pytest.raises(InputError, match="polarity='inward' must be any, along"):
+        TrackingSettings(polarity="inward")  # type: ignore[arg-type]
+
+
+def _disc_with_flecks(dark_inside, *, spacing=0.5, n=120):
+    """A disc of radius 12 mm, with 16 bright flecks of 1 mm 1 mm inside its rim."""
+    xy = (np.mgrid[:n, :n] - n / 2) * spacing
+    img = np.where(np.hypot(*xy) < 12.0, 20.0, 100.0)
+    for angle in np.linspace(0, 2 * np.pi, 16, endpoint=False):
+        c = 10.0 * np.array([np.cos(angle), np.sin(angle)])
+        img[np.hypot(xy[0] - c[0], xy[1] - c[1]) < 1.0] = 100.0
+    img = img + 5 * np.random.default_rng(0).standard_normal((n, n))
+    if not dark_inside:
+        img = 120.0 - img
+    affine = np.diag([spacing, spacing, 1.0, 1.0])
+    affine[:2, 3] = -n / 2 * spacing
+    return img[:, :, None], affine
+
+
+@pytest.mark.parametrize(
+    ("dark_inside", "learned"),
+    [(True, "along"), (False, "against")],
+    ids=["dark-blood", "bright-blood"],
+)
+def test_the_learned_polarity_ignores_edges_that_face_the_wrong_way(
+    dark_inside, learned
+):
+    """Flecks inside the cavity (trabeculae, speckle) hold an "any" fit; "auto" not.
+
+    The start lies inside the flecks' outer rims: with every edge kept the
+    contour stays on them (1.5 mm short on average); with the polarity
+    learned on the first frame the flecks' outer rims face the wrong way
+    and the contour reaches the cavity's boundary.
+    """
+    from modalmotion.imaging.contour import contour_from_polygon
+
+    img, affine = _disc_with_flecks(dark_inside)
+    psi = np.linspace(0, 2 * np.pi, 48, endpoint=False)
+    start = contour_from_polygon(
+        10.5 * np.column_stack((np.cos(psi), np.sin(psi))), affine
+    )
+    errors = {}
+    for polarity in ("any", "auto"):
+        s = TrackingSettings(n_modes=12, polarity=polarity, margin=None)
+        (done,) = track([img], affine, start, s)
+        assert done.polarity == (learned if polarity == "auto" else "any")
+        x = done.fit.surface.nodes
+        errors[polarity] = np.abs(np.hypot(x[:, 0], x[:, 1]) - 12.0).mean()
+    assert errors["auto"] < 0.2
+    assert errors["any"] > 1.0
+
+
 def test_a_frame_lost_at_one_level_is_fitted_again_from_half_resolution():
     """The frame whose edge distance jumps is refitted coarse to fine.
 

@@ -118,6 +118,7 @@ _OPTIONS = {
     "search": "search",
     "patch_radius": "patch_radius",
     "patch_offset": "patch_offset",
+    "polarity": "polarity",
     "threads": "threads",
 }
 
@@ -451,6 +452,13 @@ def _add_fit_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
         type=float,
         help="image forces on the surface's box grown by this, mm (0: whole frame; "
         "default 15)",
+        **d,
+    )
+    p.add_argument(
+        "--polarity",
+        choices=["any", "along", "against", "auto"],
+        help="edges kept: any (default), along / against (the intensity rising "
+        "outward / inward), auto (learned on the first frame: the echo preset)",
         **d,
     )
     p.add_argument(

@@ -31,7 +31,6 @@ from modalmotion.errors import InputError
 from modalmotion.imaging._sampling import smooth_frame, to_voxels
 from modalmotion.imaging.appearance import (
     appearance_map,
-    block_match,
     search_windows,
 )
 from modalmotion.imaging.edges import EdgeMap, _spacing, canny_edges, edge_map
@@ -80,8 +79,17 @@ class TrackingSettings:
         Crop the image to the surface's box grown by this (mm); None: whole frame.
     metric : {"point", "plane"}
         Image force (see :meth:`~modalmotion.imaging.edges.EdgeMap.force`).
-    polarity : {"any", "along", "against"}
-        Edge polarity filter.
+    polarity : {"any", "along", "against", "auto"}
+        Edge polarity filter (see :meth:`~modalmotion.imaging.edges.EdgeMap.force`):
+        every edge, or only those whose gradient points along (or against)
+        the outward normal. ``"auto"`` learns it on the first frame from the
+        given shape (:attr:`~modalmotion.imaging.region.RegionModel.polarity`:
+        ``"along"`` for a darker inside, ``"against"`` for a brighter one,
+        ``"any"`` when the two sides do not differ);
+        :attr:`TrackedFrame.polarity` says which was used. A dark blood pool
+        in echo lies among speckle edges of both kinds: inside the cavity a
+        bright fleck's rim darkens outward where the endocardium brightens
+        (measured in ``docs/command-line.md``).
     levels : int
         Resolution levels. 1 (the default) fits the full image only. With 2
         each frame is first fitted on the image halved along every axis of 16
@@ -159,7 +167,7 @@ class TrackingSettings:
     high: float = 0.25
     margin: float | None = 15.0
     metric: Literal["point", "plane"] = "plane"
-    polarity: Literal["any", "along", "against"] = "any"
+    polarity: Literal["any", "along", "against", "auto"] = "any"
     relaxation: float = 0.01
     model: Literal["modal", "nodal"] = "modal"
     levels: int = 1
@@ -194,6 +202,10 @@ class TrackingSettings:
         _within_a_metre("patch_offset", offset)
         if self.margin is not None:
             as_positive("margin", self.margin)
+        if self.polarity not in ("any", "along", "against", "auto"):
+            raise InputError(
+                f"polarity={self.polarity!r} must be any, along, against or auto"
+            )
         if self.threads is not None:
             as_count("threads", self.threads, high=1024)
 
@@ -356,6 +368,9 @@ class TrackedFrame:
         Whether the frame was fitted again from its half-resolution image
         first (a one-level fit that was flagged or whose mean edge distance
         jumped, :data:`REFIT_DISTANCE`), and that fit kept.
+    polarity : {"any", "along", "against"}
+        The edge polarity the fit used (the one learned on the first frame
+        for ``TrackingSettings(polarity="auto")``).
     """
 
     index: int
@@ -364,6 +379,7 @@ class TrackedFrame:
     seconds_fit: float
     quality: FrameQuality
     refitted: bool = False
+    polarity: str = "any"
 
 
 def _patch_args(
@@ -475,11 +491,12 @@ def _match_both(
     """Block matching against the previous frame and against the first (the anchor).
 
     Both search around the previous frame's nodes (at most
-    :data:`MATCHED_NODES` of them): with patches centred on the nodes
-    (``patch_offset = 0``) one set of this frame's windows
+    :data:`MATCHED_NODES` of them; with ``patch_offset``, around the patch
+    centres along its normals): one set of this frame's windows
     (:func:`~modalmotion.imaging.appearance.search_windows`, transformed
-    once) serves both, and the first frame's patches, the same at every
-    frame, are transformed once (kept in ``kept["anchor"]``).
+    once) serves both, and the first frame's patches (along the first
+    frame's normals), the same at every frame, are transformed once (kept
+    in ``kept["anchor"]``).
     """
     image, affine, valid, s = here
     if s.matching == 0 and s.anchor == 0:
@@ -499,16 +516,16 @@ def _match_both(
     if s.matching > 0:
         found = windows.match(previous[0], previous[1], nodes[pick], shift=offset)
         matched = _on_nodes(found, pick, len(nodes))
-    if s.anchor > 0 and s.patch_offset == 0:
+    if s.anchor > 0:
         patches = kept.get("anchor")  # the windows' size is a track's constant
-        if patches is None:
-            patches = windows.patches(first[0], first[1], first[3][0][pick])
+        if patches is None:  # the first frame's patches along its own normals
+            first_nodes, first_normals = first[3]
+            shift = None if offset is None else s.patch_offset * first_normals[pick]
+            patches = windows.patches(
+                first[0], first[1], first_nodes[pick], shift=shift
+            )
             kept["anchor"] = patches
         anchored = _on_nodes(windows.find(patches, floor=0.6), pick, len(nodes))
-    elif s.anchor > 0:  # the first frame's patches sit along its own normals
-        anchored = block_match(
-            **_patch_args(first, *here, search=s.search, around=nodes, floor=0.6)
-        )
     return matched, anchored
 
 
@@ -730,6 +747,11 @@ def _frames(
             crop_valid = None if mask is None else mask[box]
         image = np.ascontiguousarray(image, dtype=np.float64)  # the crop alone
         full = (image, level_affine)
+        if t == 0 and s.polarity == "auto":
+            options = {
+                **options,
+                "polarity": _learned_polarity(reference, *full, crop_valid),
+            }
 
         smoothed = smooth_frame(full[0], PATCH_SIGMA)  # once for every patch term
         here = (smoothed, full[1], crop_valid, s)
@@ -807,6 +829,7 @@ def _frames(
             seconds_fit=t_fit,
             quality=quality,
             refitted=refitted,
+            polarity=options["polarity"],
         )
 
 
@@ -884,6 +907,24 @@ def _judge(
         largest=max(run.largest, size),
     )
     return quality, contrast, size
+
+
+def _learned_polarity(
+    shape: DeformableShape, image: Any, affine: Any, valid: Any
+) -> str:
+    """The edge polarity of the region ``shape`` outlines on the first frame.
+
+    From the intensity statistics just inside and outside it, at the nodes
+    the image supports; ``"any"`` where there are too few samples to learn.
+    """
+    wall = _on_wall(shape)
+    try:
+        model = learn_region(
+            image, affine, shape.nodes[wall], shape.normals()[wall], valid=valid
+        )
+    except InputError:  # the shape lies (almost) wholly outside the image
+        return "any"
+    return model.polarity
 
 
 def _on_wall(shape: DeformableShape) -> Any:

@@ -76,9 +76,11 @@ class TrackRecord:
     distances: list[float] = field(default_factory=list)
     seconds: list[float] = field(default_factory=list)
     refitted: list[int] = field(default_factory=list)
+    polarity: str | None = None
 
     def add(self, frame: TrackedFrame) -> None:
         """Keep one tracked frame."""
+        self.polarity = frame.polarity
         if frame.refitted:
             self.refitted.append(len(self.nodes))
         self.nodes.append(np.array(frame.fit.surface.nodes, copy=True))
@@ -163,6 +165,7 @@ class TrackRecord:
             "mean_edge_distance_mm": self.distances,
             "refitted_frames": self.refitted,
             "seconds_per_frame": float(np.median(self.seconds)),
+            "edge_polarity": self.polarity,  # the one used (settings: "auto")
             "settings": {  # the keys of earlier releases, then every field
                 "stiffness": self.settings.stiffness,
                 "sigma_voxels": self.settings.sigma,

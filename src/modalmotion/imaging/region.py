@@ -24,7 +24,7 @@ bright-blood MR and contrast CT).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 import scipy.ndimage as ndi
@@ -34,7 +34,14 @@ from modalmotion.core._validate import as_positive
 from modalmotion.errors import InputError
 from modalmotion.imaging._sampling import sample
 
-__all__ = ["RegionModel", "learn_region"]
+__all__ = ["POLARITY_SEPARATION", "RegionModel", "learn_region"]
+
+POLARITY_SEPARATION = 0.5
+"""Least :attr:`RegionModel.separation` for a learned edge polarity.
+
+The real echo clip's hand-drawn start separates by 1.19, the echo phantoms'
+by 5-10; below half a standard deviation the sides are not told apart.
+"""
 
 
 def _smooth(image: FloatArray, affine: FloatArray, sigma_mm: float) -> FloatArray:
@@ -67,6 +74,20 @@ class RegionModel:
         """``|mean_out - mean_in| / pooled std``: how well the two differ."""
         pooled = np.hypot(self.inside[1], self.outside[1]) / np.sqrt(2)
         return float(abs(self.outside[0] - self.inside[0]) / max(pooled, 1e-12))
+
+    @property
+    def polarity(self) -> Literal["any", "along", "against"]:
+        """The edge polarity of this boundary, for outward normals.
+
+        ``"along"`` where the inside is darker (the intensity gradient points
+        out of the region: blood in echo, black-blood MR), ``"against"``
+        where it is brighter (bright-blood MR, contrast CT), ``"any"`` where
+        the two differ by less than :data:`POLARITY_SEPARATION` pooled
+        standard deviations (no side to trust).
+        """
+        if self.separation < POLARITY_SEPARATION:
+            return "any"
+        return "along" if self.outside[0] > self.inside[0] else "against"
 
     def log_ratio(self, values: Any) -> FloatArray:
         """``log p_in - log p_out`` of smoothed intensities."""
