@@ -182,6 +182,95 @@ def rows(*, quick: bool = False):
     return out
 
 
+START_CASES = (
+    (
+        "echo preset of the last release (every edge)",
+        {"polarity": "any"},
+    ),
+    ("echo preset (edge polarity learned)", {}),
+    (
+        "echo preset + patches 3 mm into the wall (tried, left out)",
+        {"patch_offset": 3.0},
+    ),
+)
+
+
+def start_rows(*, quick: bool = False):
+    """Every annotated frame as the start, scored at the annotated frames after it.
+
+    The real-clip table starts from the frame-0 contour only; a user starts
+    from whichever frame they traced. Each of the manual contours of frames
+    0, 22, 30, 46 and 56 (two starts with ``quick``) is the start of a track
+    to frame 82, compared at every annotated frame after it (20 pairs):
+    Dice and area error, for each settings case of :data:`START_CASES`.
+    """
+    seq = open_sequence(echo_clip_path())
+    contours = {c["frame"]: c["points_mm"] for c in manual_contours()}
+    starts = (0, 22) if quick else (0, 22, 30, 46, 56)
+    last = BEATS[-1][1]
+    frames = [seq.frame(t) for t in range(last + 1)]
+
+    def mask(points):
+        return polygon_mask(points, seq.shape, seq.affine)[:, :, 0]
+
+    truth = {t: mask(p) for t, p in contours.items()}
+    out = []
+    for name, changes in START_CASES:
+        settings = TrackingSettings.preset("echo", **changes)
+        pairs = []
+        for first in starts:
+            start = contour_from_polygon(contours[first], seq.affine, valve_plane=True)
+            tracked = list(
+                track(frames[first:], seq.affine, start, settings, valid=seq.valid)
+            )
+            for t in sorted(contours):
+                if first < t <= last:
+                    x = tracked[t - first].fit.surface.nodes[:, :2]
+                    pairs.append(
+                        {
+                            "start": first,
+                            "frame": t,
+                            "dice": dice(mask(x.tolist()), truth[t]),
+                            "area_error_percent": 100
+                            * (_area(x) / _area(contours[t]) - 1),
+                        }
+                    )
+        d = np.array([p["dice"] for p in pairs])
+        e = np.abs([p["area_error_percent"] for p in pairs])
+        out.append(
+            {
+                "method": name,
+                "pairs": pairs,
+                "mean_dice": float(d.mean()),
+                "median_dice": float(np.median(d)),
+                "min_dice": float(d.min()),
+                "from_frame_0_min_dice": float(
+                    min(p["dice"] for p in pairs if p["start"] == 0)
+                ),
+                "mean_abs_area_error_percent": float(e.mean()),
+                "max_abs_area_error_percent": float(e.max()),
+            }
+        )
+    return out
+
+
+def start_table(results):
+    lines = [
+        "| settings (every annotated frame as the start) | pairs | mean / median "
+        "/ min Dice | min Dice from frame 0 | mean / max area error % |",
+        "|---|---:|---:|---:|---:|",
+    ]
+    for r in results:
+        lines.append(
+            f"| {r['method']} | {len(r['pairs'])} | {r['mean_dice']:.3f} / "
+            f"{r['median_dice']:.3f} / {r['min_dice']:.3f} "
+            f"| {r['from_frame_0_min_dice']:.3f} "
+            f"| {r['mean_abs_area_error_percent']:.1f} / "
+            f"{r['max_abs_area_error_percent']:.0f} |"
+        )
+    return "\n".join(lines)
+
+
 class _Frames:
     """The echo phantom's frames as the few attributes the methods read."""
 

@@ -236,6 +236,8 @@ def main():
     if args.only in (None, "echo"):
         results["echo"] = bench_echo.rows(quick=args.quick)
         tables.append(bench_echo.table(results["echo"]))
+        results["echo_starts"] = bench_echo.start_rows(quick=args.quick)
+        tables.append(bench_echo.start_table(results["echo_starts"]))
         results["echo_phantom"] = bench_echo.phantom_rows(quick=args.quick)
         tables.append(bench_echo.phantom_table(results["echo_phantom"]))
     if args.only in (None, "cohort"):

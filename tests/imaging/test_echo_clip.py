@@ -55,9 +55,9 @@ def test_frames_whose_hinge_comes_off_the_annulus_are_flagged():
     The frame-0 contour, drawn by hand, has a fraction of the contrast of the
     frames fitted after it; against it alone no later frame looked low, and
     frames 59-66 of the third beat, where the septal hinge comes off the
-    annulus in a cusp, passed as fine. The cusp is the echo preset's as it
-    was before the patches moved into the wall and the edge polarity was
-    learned (both undone here); the preset now keeps the hinge.
+    annulus in a cusp, passed as fine. The cusp is the last release's echo
+    preset's (every edge kept, as here); with the edge polarity learned the
+    hinge stays nearer the annulus, and frames 61-62 are flagged.
     """
     from modalmotion.io.data import echo_clip_path, echo_manual_contours
     from modalmotion.io.images import open_sequence
@@ -65,7 +65,7 @@ def test_frames_whose_hinge_comes_off_the_annulus_are_flagged():
     seq = open_sequence(echo_clip_path())
     manual = {c["frame"]: c for c in echo_manual_contours()["contours"]}
     start = contour_from_polygon(manual[0]["points_mm"], seq.affine, valve_plane=True)
-    settings = TrackingSettings.preset("echo", patch_offset=0.0, polarity="any")
+    settings = TrackingSettings.preset("echo", polarity="any")
     frames = (seq.frame(t) for t in range(68))
     out = list(track(frames, seq.affine, start, settings, valid=seq.valid))
     low = [f.index for f in out if "low contrast inside/outside" in f.quality.reasons]

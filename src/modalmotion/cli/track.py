@@ -518,7 +518,7 @@ def _add_force_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
         "--patch-offset",
         type=float,
         help="patch centres this far along the outward normals, into the wall, mm "
-        "(default 0; texture preset 4, echo 3)",
+        "(default 0; texture preset 4)",
         **d,
     )
     p.add_argument(

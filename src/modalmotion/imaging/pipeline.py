@@ -218,15 +218,9 @@ class TrackingSettings:
         everywhere and the valve opens: block matching against the previous
         frame and the first frame (the anchor against drift), the region term
         learned on the first frame, a smoother model (12 modes, stiffness 3),
-        the first frame taken as drawn, the edge polarity learned on it
+        the first frame taken as drawn, and the edge polarity learned on it
         (``polarity="auto"``: a dark cavity keeps only the edges that
-        brighten outward), and the patches centred 3 mm out along the
-        normals, in the wall (whose speckle moves with it; the blood's
-        decorrelates, and the mitral leaflets swing past the hinges): a
-        patch of 4 mm radius then spans 1 mm inside to 7 mm out, within a
-        wall of 8-10 mm (at 4 mm out, the echo phantom's 9 mm wall left
-        patches on its epicardium, which slid: 1.0 mm of drift a beat).
-        Measured on the real clip in
+        brighten outward). Measured on the real clip in
         ``benchmarks/bench_echo.py`` (the README's table). ``"texture"``: 3D
         images whose wall carries a texture that moves with it (the speckle
         of 3D echo, myocardial tags): the patch term (Lucas-Kanade against
@@ -267,7 +261,6 @@ PRESETS: dict[str, dict[str, Any]] = {
         "region": 1.0,
         "fit_first": False,
         "polarity": "auto",
-        "patch_offset": 3.0,
     },
 }
 
