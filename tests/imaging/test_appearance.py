@@ -9,7 +9,13 @@ from modalmotion.imaging import heart_phantom, sphere_from_mask
 from modalmotion.imaging.appearance import appearance_map, patch_ncc
 from modalmotion.imaging.contour import LatticeContour, polygon_mask
 from modalmotion.imaging.pipeline import TrackingSettings, track
-from modalmotion.imaging.quality import frame_quality, self_intersects
+from modalmotion.imaging.quality import (
+    band_contrast,
+    band_measures,
+    frame_quality,
+    self_intersects,
+    wrong_side_fraction,
+)
 
 
 def texture(shape, seed):
@@ -154,3 +160,66 @@ def test_polygon_mask_in_world_mm():
     ij = np.argwhere(mask[:, :, 0])
     assert ij.min(0).tolist() == [4, 4]
     assert ij.max(0).tolist() == [14, 14] or ij.max(0).tolist() == [13, 13]
+
+
+def _ring_image(spacing=0.5, n=120):
+    """Dark blood (r < 12 mm), a bright wall to r = 20 mm, dark surroundings."""
+    xy = (np.mgrid[:n, :n] - n / 2) * spacing
+    r = np.hypot(*xy)
+    img = np.where(r < 12.0, 10.0, np.where(r < 20.0, 100.0, 5.0))
+    affine = np.diag([spacing, spacing, 1.0, 1.0])
+    affine[:2, 3] = -n / 2 * spacing
+    return img[:, :, None], affine
+
+
+def _circle(radius, n=64):
+    psi = 2 * np.pi * np.arange(n) / n
+    unit = np.column_stack((np.cos(psi), np.sin(psi), np.zeros(n)))
+    return radius * unit, unit
+
+
+def test_the_nodes_on_the_wrong_side_of_the_wall_are_counted():
+    img, affine = _ring_image()
+    x, n = _circle(12.0)
+    pooled, per_node = band_measures(img, affine, x, n)
+    assert pooled == pytest.approx(band_contrast(img, affine, x, n))
+    assert pooled > 0.5
+    assert np.all(per_node > 0.5)
+    assert wrong_side_fraction(per_node, np.sign(pooled)) == 0.0
+    # the epicardium: myocardium inside, the dark surroundings outside
+    epi, _ = _circle(20.0)
+    _, turned = band_measures(img, affine, epi, n)
+    assert wrong_side_fraction(turned, 1.0) == 1.0
+    assert wrong_side_fraction(turned, -1.0) == 0.0  # a bright cavity's sign
+    # half of the outline slid onto the epicardium
+    half = np.where((np.arange(64) < 32)[:, None], x, epi)
+    _, mixed = band_measures(img, affine, half, n)
+    assert wrong_side_fraction(mixed, 1.0) == pytest.approx(0.5, abs=0.05)
+    # nodes whose bands leave the data are left out, not counted
+    valid = np.ones(img.shape, dtype=bool)
+    valid[:60] = False
+    _, some = band_measures(img, affine, half, n, valid=valid)
+    assert np.isnan(some).sum() > 20
+    assert wrong_side_fraction(some, 1.0) == pytest.approx(
+        np.mean(some[np.isfinite(some)] < -0.05)
+    )
+
+
+def test_a_wall_on_the_wrong_side_is_flagged_against_the_typical_fraction():
+    common = {
+        "contrast": 0.5,
+        "contrast_typical": 0.5,
+        "ncc": None,
+        "ncc_history": [],
+        "intersecting": False,
+        "size": 100.0,
+        "size_before": 100.0,
+    }
+    turned = frame_quality(**common, wrong_side=0.3, wrong_side_typical=0.05)
+    assert turned.flagged
+    assert turned.reasons == ("wall on the wrong side at 30 % of it",)
+    assert turned.as_dict()["wrong_side"] == pytest.approx(0.3)
+    # speckle turns as many nodes on every frame: not flagged
+    assert not frame_quality(**common, wrong_side=0.3, wrong_side_typical=0.2).flagged
+    # below the floor, however low the typical fraction
+    assert not frame_quality(**common, wrong_side=0.15, wrong_side_typical=0.0).flagged

@@ -144,3 +144,46 @@ def test_a_start_drawn_inside_the_cavity_raises_no_flag():
     )
     assert out[1].quality.contrast > 2.0  # the fitted frame: far more than drawn
     assert not [f.index for f in out if f.quality.flagged]
+
+
+@pytest.mark.slow
+def test_a_contour_that_slides_onto_the_epicardium_is_flagged():
+    """Edges alone, no valve plane, heavy clutter: the walls go to the epicardium.
+
+    The median contrast still looks fine (most of the outline is right), the
+    fraction of the wall turned round (myocardium inside, the dark
+    surroundings outside) does not; the echo preset on the same clip keeps
+    the cavity and flags nothing.
+    """
+    e = echo_phantom(
+        frames=20,
+        beats=1,
+        params=HeartPhantom(atrium=True),
+        rng=3,
+        clutter=0.8,
+        noise=0.1,
+    )
+    runs = {}
+    for name, settings, valve in (
+        ("edges", TrackingSettings(), False),
+        ("echo", TrackingSettings.preset("echo"), True),
+    ):
+        start = contour_from_polygon(e.start.tolist(), e.affine, valve_plane=valve)
+        frames = (e.images[..., t] for t in range(20))
+        runs[name] = list(track(frames, e.affine, start, settings, valid=e.valid))
+
+    def score(f):
+        mask = polygon_mask(f.fit.surface.nodes.tolist(), e.images.shape[:3], e.affine)
+        return dice(mask, e.cavity[..., f.index])
+
+    lost = {f.index for f in runs["edges"] if score(f) < 0.93}
+    turned = {
+        f.index
+        for f in runs["edges"]
+        if any(r.startswith("wall on the wrong side") for r in f.quality.reasons)
+    }
+    assert len(lost) >= 3, lost  # the failure this test is about happens
+    assert lost <= turned, (lost, turned)
+    assert all(score(runs["edges"][t]) < 0.97 for t in turned)  # no false alarm
+    assert min(score(f) for f in runs["echo"]) > 0.96
+    assert not [f.index for f in runs["echo"] if f.quality.flagged]

@@ -43,9 +43,10 @@ from modalmotion.imaging.fit import (
 )
 from modalmotion.imaging.quality import (
     FrameQuality,
-    band_contrast,
+    band_measures,
     frame_quality,
     self_intersects,
+    wrong_side_fraction,
 )
 from modalmotion.imaging.region import RegionModel, learn_region
 
@@ -104,8 +105,8 @@ class TrackingSettings:
         Weight of the appearance term (each node's patch matched against the
         previous frame, :mod:`~modalmotion.imaging.appearance`) relative to
         the edge force; 0 (the default, for now) tracks by edges alone. On
-        the real echo clip edges alone lose the ventricle in two beats (56 of
-        113 frames flagged) where ``appearance=1`` keeps it (8 flagged); on
+        the real echo clip edges alone lose the ventricle in two beats (41 of
+        113 frames flagged) where ``appearance=1`` keeps it (6 flagged); on
         the isotropic phantom both are within 0.18 voxel (at 1.5-3x the
         time), but on 2.25 x 2.25 x 4.5 mm voxels the term costs volume
         accuracy (one frame 6.05 % low against < 6 % with edges alone), so
@@ -645,6 +646,7 @@ class _Run:
     history: list[float] = field(default_factory=list)
     distances: list[float] = field(default_factory=list)
     contrasts: list[float] = field(default_factory=list)  # the kept frames'
+    wrong_sides: list[float] = field(default_factory=list)  # the kept frames'
     size_before: float | None = None
     largest: float = 0.0
     region: RegionModel | None = None
@@ -893,21 +895,25 @@ def _judge(
     nodes = shape.nodes
     size = float(shape.area() if hasattr(shape, "area") else shape.volume())
     wall = _on_wall(shape)  # a carried valve plane has blood on both sides
-    contrast = band_contrast(
+    contrast, per_node = band_measures(
         full[0], full[1], nodes[wall], shape.normals()[wall], valid=crop_valid
     )
+    typical = float(np.median(run.contrasts)) if t else contrast
+    turned = wrong_side_fraction(per_node, np.sign(typical))
     ncc = None
     if matcher is not None:
         ncc = float(np.median(matcher.ncc(nodes[watched])))
     quality = frame_quality(
         contrast=contrast,
-        contrast_typical=float(np.median(run.contrasts)) if t else contrast,
+        contrast_typical=typical,
         ncc=ncc,
         ncc_history=run.history,
         intersecting=self_intersects(shape, reference),
         size=size,
         size_before=run.size_before,
         largest=max(run.largest, size),
+        wrong_side=turned,
+        wrong_side_typical=float(np.median(run.wrong_sides)) if t else turned,
     )
     return quality, contrast, size
 
@@ -967,6 +973,7 @@ def _remember(
         )
     if t == 0 or not quality.flagged:
         run.contrasts.append(contrast)
+        run.wrong_sides.append(quality.wrong_side)
     if matched and not quality.flagged:
         run.history.append(quality.ncc)
     if not quality.flagged:

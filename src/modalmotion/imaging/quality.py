@@ -18,13 +18,23 @@ lost contour breaks:
 - **self-intersection**: a contour whose segments cross, or a surface with
   faces turned inside out against the reference over more than 0.5 % of
   its area; never reported as fine;
+- **wall on the wrong side**: the fraction of the nodes (those the image
+  supports) whose own inside is brighter than their outside where the
+  frame's is darker (or the reverse), by more than :data:`WRONG_SIDE_MARGIN`
+  of the spread; a contour that has slid onto the epicardium (myocardium
+  inside, the dark surroundings outside) or past a wall into the next
+  cavity turns part of its boundary round while the median contrast of the
+  rest still looks fine. Flagged above :data:`WRONG_SIDE_FLOOR` and twice
+  the typical fraction (the median over the frames kept, the first
+  included: speckle turns some nodes round on every frame);
 - **size jump**: the area or volume changing from one frame to the next by
   more than ``jump`` (50 %) of the largest size seen so far (a heart imaged
   at 10 frames a cycle changes by up to about 25 % of its ED size between
   frames, at 30 frames a second by under 10 %).
 
 ``confidence = clip(min(contrast, match), 0, 1)``; a frame is flagged when
-it is below ``threshold`` (0.5), self-intersects or jumps.
+it is below ``threshold`` (0.5), self-intersects, has its wall on the wrong
+side or jumps.
 """
 
 from __future__ import annotations
@@ -37,7 +47,27 @@ import numpy as np
 from modalmotion._typing import FloatArray
 from modalmotion.imaging._sampling import sample
 
-__all__ = ["FrameQuality", "band_contrast", "frame_quality", "self_intersects"]
+__all__ = [
+    "WRONG_SIDE_FLOOR",
+    "WRONG_SIDE_MARGIN",
+    "FrameQuality",
+    "band_contrast",
+    "band_measures",
+    "frame_quality",
+    "self_intersects",
+    "wrong_side_fraction",
+]
+
+WRONG_SIDE_MARGIN = 0.05
+"""A node's contrast (of the spread) against the frame's sign that counts as turned."""
+
+WRONG_SIDE_FLOOR = 0.2
+"""Least fraction of turned nodes that flags a frame (with twice the typical).
+
+On the real echo clip tracked with the echo preset the fraction is 0-0.12
+(0.05 typical); on the echo phantom whose contour slides onto the
+epicardium without a carried valve plane it rises from 0.06 to 0.33.
+"""
 
 
 @dataclass(frozen=True)
@@ -57,6 +87,9 @@ class FrameQuality:
     ncc : float
         The raw median patch correlation with the previous frame.
     self_intersecting : bool
+    wrong_side : float
+        Fraction of the supported nodes whose inside/outside contrast is
+        turned against the frame's typical sign (see the module notes).
     size_jump : float
         Change of area / volume since the previous frame, relative to the
         largest so far.
@@ -72,6 +105,7 @@ class FrameQuality:
     size_jump: float
     flagged: bool
     reasons: tuple[str, ...]
+    wrong_side: float = 0.0
 
     def as_dict(self) -> dict[str, Any]:
         """JSON-ready fields."""
@@ -81,18 +115,38 @@ class FrameQuality:
             "match": round(self.match, 4),
             "ncc": round(self.ncc, 4),
             "self_intersecting": self.self_intersecting,
+            "wrong_side": round(self.wrong_side, 4),
             "size_jump": round(self.size_jump, 4),
             "flagged": self.flagged,
             "reasons": list(self.reasons),
         }
 
 
-def band_contrast(
+def band_measures(
     image: Any, affine: Any, nodes: Any, normals: Any, *, valid: Any = None
-) -> float:
-    """``(outside - inside) / spread``: medians over bands 1-3 mm along the normals.
+) -> tuple[float, FloatArray]:
+    """The inside/outside contrast of a shape, pooled and node by node.
 
-    ``spread`` is the 5-95 percentile range of the image (of its valid part).
+    Parameters
+    ----------
+    image : array_like, shape (X, Y, Z)
+        The frame.
+    affine : array_like, shape (4, 4)
+        Voxel to world (mm).
+    nodes, normals : array_like, shape (N, 3)
+        The shape (mm) and its outward unit normals.
+    valid : array_like of bool, shape (X, Y, Z), optional
+        Where the image holds data; samples elsewhere are left out.
+
+    Returns
+    -------
+    contrast : float
+        ``(outside - inside) / spread``: medians over bands 1-3 mm along the
+        normals (every node's samples pooled), ``spread`` the 5-95 percentile
+        range of the image (of its valid part); 0 without samples.
+    per_node : ndarray, shape (N,)
+        Each node's ``(outside - inside) / spread`` (means over its three
+        depths); NaN where a sample falls outside ``valid``.
     """
     img = np.asarray(image, dtype=np.float64)
     a = np.asarray(affine, dtype=np.float64)
@@ -101,20 +155,50 @@ def band_contrast(
     depths = np.array([1.0, 2.0, 3.0])
     out_pts = x[:, None, :] + depths[None, :, None] * n[:, None, :]
     in_pts = x[:, None, :] - depths[None, :, None] * n[:, None, :]
-    outside = sample(img, a, out_pts).ravel()
-    inside = sample(img, a, in_pts).ravel()
+    outside = sample(img, a, out_pts).reshape(len(x), -1)
+    inside = sample(img, a, in_pts).reshape(len(x), -1)
     if valid is not None:
         v = np.asarray(valid, dtype=np.float64)
-        outside = outside[sample(v, a, out_pts).ravel() > 0.99]
-        inside = inside[sample(v, a, in_pts).ravel() > 0.99]
+        out_ok = sample(v, a, out_pts).reshape(outside.shape) > 0.99
+        in_ok = sample(v, a, in_pts).reshape(inside.shape) > 0.99
         values = img[np.asarray(valid, dtype=bool)]
     else:
+        out_ok = in_ok = np.ones(outside.shape, dtype=bool)
         values = img.ravel()
-    if outside.size == 0 or inside.size == 0 or values.size == 0:
-        return 0.0
+    if not out_ok.any() or not in_ok.any() or values.size == 0:
+        return 0.0, np.full(len(x), np.nan)
     lo, hi = np.percentile(values, [5, 95])
     spread = float(hi - lo) if hi > lo else 1.0
-    return float((np.median(outside) - np.median(inside)) / spread)
+    pooled = (np.median(outside[out_ok]) - np.median(inside[in_ok])) / spread
+    whole = out_ok.all(axis=1) & in_ok.all(axis=1)
+    per_node = np.where(
+        whole, (outside.mean(axis=1) - inside.mean(axis=1)) / spread, np.nan
+    )
+    return float(pooled), np.asarray(per_node)
+
+
+def band_contrast(
+    image: Any, affine: Any, nodes: Any, normals: Any, *, valid: Any = None
+) -> float:
+    """``(outside - inside) / spread``: medians over bands 1-3 mm along the normals.
+
+    ``spread`` is the 5-95 percentile range of the image (of its valid part);
+    :func:`band_measures`'s first result.
+    """
+    return band_measures(image, affine, nodes, normals, valid=valid)[0]
+
+
+def wrong_side_fraction(per_node: Any, sign: float) -> float:
+    """Fraction of nodes whose contrast is turned against ``sign`` (see the notes).
+
+    ``per_node`` from :func:`band_measures` (NaN nodes left out); ``sign``
+    the frame's typical contrast sign (0: nothing is turned).
+    """
+    c = np.asarray(per_node, dtype=np.float64)
+    c = c[np.isfinite(c)]
+    if c.size == 0 or sign == 0:
+        return 0.0
+    return float(np.mean(np.sign(sign) * c < -WRONG_SIDE_MARGIN))
 
 
 def _segments_cross(p: FloatArray) -> bool:
@@ -180,10 +264,17 @@ def frame_quality(
     size: float,
     size_before: float | None,
     largest: float | None = None,
+    wrong_side: float = 0.0,
+    wrong_side_typical: float = 0.0,
     threshold: float = 0.5,
     jump: float = 0.5,
 ) -> FrameQuality:
-    """Combine the measures of one frame (see the module notes)."""
+    """Combine the measures of one frame (see the module notes).
+
+    ``wrong_side`` is the frame's :func:`wrong_side_fraction`,
+    ``wrong_side_typical`` the median over the frames kept before (the
+    first included).
+    """
     ratio_c = contrast / contrast_typical if abs(contrast_typical) > 1e-3 else 1.0
     history = np.asarray(ncc_history, dtype=np.float64)
     if ncc is None:
@@ -201,6 +292,8 @@ def frame_quality(
         )
     if intersecting:
         reasons.append("self-intersecting")
+    if wrong_side > max(WRONG_SIDE_FLOOR, 2.0 * wrong_side_typical):
+        reasons.append(f"wall on the wrong side at {100 * wrong_side:.0f} % of it")
     if change > jump:
         reasons.append(f"size jump {100 * change:.0f} %")
     return FrameQuality(
@@ -212,4 +305,5 @@ def frame_quality(
         size_jump=float(change),
         flagged=bool(reasons),
         reasons=tuple(reasons),
+        wrong_side=float(wrong_side),
     )
