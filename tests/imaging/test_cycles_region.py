@@ -47,6 +47,21 @@ def test_cycle_finds_the_period_and_the_ed_es_frames(period, phase, rate, seed):
         assert truth > 40
 
 
+def test_a_ripple_at_the_start_of_a_clip_in_systole_is_no_beat():
+    """The real echo clip starts in mid-systole; a 1 % ripple there was an ED."""
+    t = np.arange(120) / 30.0
+    u = (t / 0.95 + 0.15) % 1.0  # the clip starts 0.15 of a beat after ED
+    size = np.where(
+        u < 0.35, 1 - 0.5 * np.sin(np.pi * u / 0.7), 0.5 + 0.5 * (u - 0.35) / 0.65
+    )
+    size = 100 * size
+    size[1] = size[0] + 1.0  # frame 1 a local maximum by 1 % of the size
+    beats = cardiac_cycle(size, t).beats
+    assert beats
+    assert all(min(u[b.ed], 1 - u[b.ed]) < 0.05 for b in beats), [b.ed for b in beats]
+    assert all(b.change_percent > 40 for b in beats)
+
+
 def test_cycle_bad_input():
     with pytest.raises(InputError, match="increase"):
         cardiac_cycle([1, 2, 3, 4], [0, 1, 1, 2])

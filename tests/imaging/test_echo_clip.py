@@ -71,3 +71,29 @@ def test_frames_whose_hinge_comes_off_the_annulus_are_flagged():
     low = [f.index for f in out if "low contrast inside/outside" in f.quality.reasons]
     assert len(set(range(59, 67)) & set(low)) >= 4, low
     assert not [t for t in low if t < 55], low
+
+
+@pytest.mark.slow
+def test_the_beats_of_the_whole_clip_are_its_beats():
+    """The clip starts in mid-systole: no beat from a ripple at its start.
+
+    The summary's cycle has one beat per heart beat, each ED within three
+    frames of a manual ED frame where there is one (22, 46, 74), each FAC
+    that of a beat (a 1 % ripple at frame 1 was once a "beat" of 14 %).
+    """
+    from modalmotion.io.data import echo_clip_path, echo_manual_contours
+    from modalmotion.io.images import open_sequence
+
+    seq = open_sequence(echo_clip_path())
+    manual = {c["frame"]: c for c in echo_manual_contours()["contours"]}
+    start = contour_from_polygon(manual[0]["points_mm"], seq.affine, valve_plane=True)
+    settings = TrackingSettings.preset("echo")
+    record = TrackRecord(start=start, times=seq.times, settings=settings)
+    frames = (seq.frame(t) for t in range(seq.n_frames))
+    for done in track(frames, seq.affine, start, settings, valid=seq.valid):
+        record.add(done)
+    beats = record.summary()["cycle"]["beats"]
+    assert len(beats) == 4, beats  # about four beats in 3.8 s
+    for beat, ed in zip(beats, (22, 46, 74), strict=False):
+        assert abs(beat["ed_frame"] - ed) <= 3, (beat, ed)
+    assert all(b["change_percent"] > 30 for b in beats), beats

@@ -75,6 +75,11 @@ def cardiac_cycle(
 ) -> CardiacCycle:
     """Find the period, the ED and the ES frames of a size curve.
 
+    The period is the autocorrelation's peak; the EDs are the largest sizes
+    at least 0.6 period apart that are local maxima rising at least
+    :data:`MIN_PROMINENCE` of the size range above the lower of their two
+    sides (within a period); each ES is the smallest size before the next ED.
+
     Parameters
     ----------
     sizes : array_like, shape (T,)
@@ -128,9 +133,12 @@ def cardiac_cycle(
             ed.append(int(i))
     ed.sort()
     beats = []
+    span_all = float(np.ptp(v[usable])) if usable.any() else 0.0
     for k, i in enumerate(ed):
         if i == 0 or v[i] < v[i - 1] or (i + 1 < len(v) and v[i] < v[i + 1]):
             continue  # no local maximum (a clip that starts after ED)
+        if _prominence(v, t, usable, i, period) < MIN_PROMINENCE * span_all:
+            continue  # a ripple (a clip that starts in systole), not a beat's ED
         end = ed[k + 1] if k + 1 < len(ed) else len(v)
         span = [j for j in range(i + 1, end) if usable[j]]
         if not span or t[span[-1]] - t[i] < 0.2 * period:
@@ -140,6 +148,29 @@ def cardiac_cycle(
             continue  # the clip ends before this beat's systole does
         beats.append(Beat(ed=i, es=int(j), ed_size=float(v[i]), es_size=float(v[j])))
     return CardiacCycle(period=period, beats=tuple(beats))
+
+
+MIN_PROMINENCE = 0.2
+"""Least rise of an ED over the lower of its two sides, as a fraction of the range.
+
+Each side is the smallest size within a period (cut at the clip's ends,
+as ``scipy.signal.peak_prominences`` cuts at the data's): a period, not
+half, since a real ED often sits on the plateau of diastasis, a little above
+it after the atrial kick, and rises far above the ES before it. The real
+echo clip starts in mid-systole; a 1 % ripple at its second frame was taken
+for an ED (a "beat" of 14 %, 0.02 of the range); its true EDs rise by
+0.51-0.87 of it.
+"""
+
+
+def _prominence(v: Any, t: Any, usable: Any, i: int, reach: float) -> float:
+    """How far ``v[i]`` rises above the lower side's minimum within ``reach`` s."""
+    near = usable & (np.abs(t - t[i]) <= reach)
+    left = near & (np.arange(len(v)) < i)
+    right = near & (np.arange(len(v)) > i)
+    if not left.any() or not right.any():
+        return 0.0
+    return float(v[i] - max(v[left].min(), v[right].min()))
 
 
 def dice(a: Any, b: Any) -> float:
