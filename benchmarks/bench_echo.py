@@ -42,6 +42,11 @@ def _area(points):
     )
 
 
+def _mask(seq, points):
+    """A 2D clip's pixels inside a polygon (mm), ``(X, Y)``."""
+    return polygon_mask(points, seq.shape, seq.affine)[:, :, 0]
+
+
 def _ours(seq, frames, settings, valve_plane):
     start = contour_from_polygon(
         manual_contours()[0]["points_mm"], seq.affine, valve_plane=valve_plane
@@ -95,14 +100,11 @@ def _score(seq, name, nodes, seconds):
     contours = {c["frame"]: c for c in manual_contours()}
     masks = {}
 
-    def mask(points):
-        return polygon_mask(points, seq.shape, seq.affine)[:, :, 0]
-
     frames = [t for t in contours if 0 < t < len(nodes)]
     per_frame = []
     for t in frames:
-        truth = masks.setdefault(t, mask(contours[t]["points_mm"]))
-        ours = mask(nodes[t].tolist())
+        truth = masks.setdefault(t, _mask(seq, contours[t]["points_mm"]))
+        ours = _mask(seq, nodes[t].tolist())
         per_frame.append(
             {
                 "frame": t,
@@ -210,10 +212,7 @@ def start_rows(*, quick: bool = False):
     last = BEATS[-1][1]
     frames = [seq.frame(t) for t in range(last + 1)]
 
-    def mask(points):
-        return polygon_mask(points, seq.shape, seq.affine)[:, :, 0]
-
-    truth = {t: mask(p) for t, p in contours.items()}
+    truth = {t: _mask(seq, p) for t, p in contours.items()}
     out = []
     for name, changes in START_CASES:
         settings = TrackingSettings.preset("echo", **changes)
@@ -230,7 +229,7 @@ def start_rows(*, quick: bool = False):
                         {
                             "start": first,
                             "frame": t,
-                            "dice": dice(mask(x.tolist()), truth[t]),
+                            "dice": dice(_mask(seq, x.tolist()), truth[t]),
                             "area_error_percent": 100
                             * (_area(x) / _area(contours[t]) - 1),
                         }

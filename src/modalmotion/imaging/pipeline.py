@@ -926,14 +926,26 @@ def _learned_polarity(
     From the intensity statistics just inside and outside it, at the nodes
     the image supports; ``"any"`` where there are too few samples to learn.
     """
-    wall = _on_wall(shape)
     try:
-        model = learn_region(
-            image, affine, shape.nodes[wall], shape.normals()[wall], valid=valid
-        )
+        model = _wall_region(shape, image, affine, valid)
     except InputError:  # the shape lies (almost) wholly outside the image
         return "any"
     return model.polarity
+
+
+def _wall_region(
+    shape: DeformableShape, image: Any, affine: Any, valid: Any, reach: float = 5.0
+) -> RegionModel:
+    """:func:`learn_region` at the nodes the image supports (:func:`_on_wall`)."""
+    wall = _on_wall(shape)  # beyond a carried valve plane is blood
+    return learn_region(
+        image,
+        affine,
+        shape.nodes[wall],
+        shape.normals()[wall],
+        reach=reach,
+        valid=valid,
+    )
 
 
 def _on_wall(shape: DeformableShape) -> Any:
@@ -961,16 +973,7 @@ def _remember(
     """
     quality, contrast, size = judged
     if t == 0 and s.region > 0:
-        shape = fit.surface
-        on_wall = _on_wall(shape)  # beyond a carried valve plane is blood
-        run.region = learn_region(
-            full[0],
-            full[1],
-            shape.nodes[on_wall],
-            shape.normals()[on_wall],
-            reach=s.region_reach,
-            valid=crop_valid,
-        )
+        run.region = _wall_region(fit.surface, *full, crop_valid, s.region_reach)
     if t == 0 or not quality.flagged:
         run.contrasts.append(contrast)
         run.wrong_sides.append(quality.wrong_side)
