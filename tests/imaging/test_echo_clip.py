@@ -97,3 +97,42 @@ def test_the_beats_of_the_whole_clip_are_its_beats():
     for beat, ed in zip(beats, (22, 46, 74), strict=False):
         assert abs(beat["ed_frame"] - ed) <= 3, (beat, ed)
     assert all(b["change_percent"] > 30 for b in beats), beats
+
+
+@pytest.mark.slow
+def test_the_clip_at_half_resolution_tracks_as_the_full_one():
+    """The clip halved: pydicom's ``examples_ybr_color.dcm``, its first 30 frames.
+
+    Its ultrasound region was left at the full frame's pixels, so it needs
+    ``pixel_size`` (twice the full clip's; the halved pixel's centre lies a
+    quarter of it, half a full pixel, before the full pixels' it averages).
+    Every setting of the preset is in mm: from the same frame-0 contour the
+    first ED's Dice against the manual contour is within 0.03 of the full
+    clip's (measured 0.905 against 0.894), and nothing is flagged.
+    """
+    from pydicom.data import get_testdata_file
+
+    from modalmotion.io.data import echo_clip_path, echo_manual_contours
+    from modalmotion.io.images import open_sequence
+
+    full = open_sequence(echo_clip_path())
+    px = float(full.spacing[0])
+    half = open_sequence(get_testdata_file("examples_ybr_color.dcm"), pixel_size=2 * px)
+    manual = {
+        c["frame"]: np.asarray(c["points_mm"])
+        for c in echo_manual_contours()["contours"]
+    }
+    settings = TrackingSettings.preset("echo")
+    scores = {}
+    for name, seq, shift in (("full", full, 0.0), ("half", half, -0.5 * px)):
+        start = contour_from_polygon(
+            (manual[0] + shift).tolist(), seq.affine, valve_plane=True
+        )
+        frames = [seq.frame(t) for t in range(23)]
+        out = list(track(frames, seq.affine, start, settings, valid=seq.valid))
+        assert not [f.index for f in out if f.quality.flagged], name
+        truth = polygon_mask((manual[22] + shift).tolist(), seq.shape, seq.affine)
+        ours = polygon_mask(out[22].fit.surface.nodes[:, :2], seq.shape, seq.affine)
+        scores[name] = dice(truth, ours)
+    assert scores["half"] >= 0.86, scores
+    assert abs(scores["half"] - scores["full"]) <= 0.03, scores

@@ -119,6 +119,37 @@ def test_uncalibrated_clip_needs_an_explicit_pixel_size(tmp_path):
     assert seq.info["calibration"] == "--pixel-size"
 
 
+def test_a_region_that_does_not_fit_the_frames_is_not_a_calibration(tmp_path):
+    """A clip resized after calibration: the region's pixel size is not its own."""
+    frames, _ = fan_frames()
+    ds = us_clip(frames)
+    ds.SequenceOfUltrasoundRegions[0].RegionLocationMaxX1 = 2 * 50 - 5  # for 100 px
+    path = tmp_path / "clip.dcm"
+    ds.save_as(path, enforce_file_format=True)
+    with pytest.raises(
+        InputError,
+        match=r"region \(pixels 2-95 x 1-38\) does not fit its 50 x 40.*"
+        r"--pixel-size",
+    ):
+        open_sequence(path)
+    seq = open_sequence(path, pixel_size=0.8)
+    assert_allclose(seq.spacing, [0.8, 0.8, 1.0])
+    assert seq.info["calibration"] == "--pixel-size"
+    assert 0.3 < seq.valid.mean() < 0.7  # the fan, found without the region's box
+
+
+def test_pydicoms_resized_copy_of_the_real_clip_is_refused_without_a_pixel_size():
+    """The echo clip halved by pydicom (``examples_ybr_color.dcm``), its region not."""
+    from pydicom.data import get_testdata_file
+
+    path = get_testdata_file("examples_ybr_color.dcm")
+    with pytest.raises(InputError, match=r"84-595 x 31-414.*320 x 240.*--pixel-size"):
+        open_sequence(path)
+    seq = open_sequence(path, pixel_size=1.02)
+    assert seq.shape == (320, 240, 1)
+    assert seq.info["duplicate_frames_dropped"] == [11, 28]
+
+
 def test_missing_frame_times_need_an_explicit_duration(tmp_path):
     frames, _ = fan_frames()
     path = tmp_path / "clip.dcm"

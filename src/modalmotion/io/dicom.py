@@ -91,9 +91,22 @@ def _read(path: Path, *, stop_before_pixels: bool = False) -> Any:
         ) from None
 
 
-def _ultrasound_calibration(ds: Any) -> tuple[tuple[float, float], Any] | None:
-    """``((dx, dy) mm, region)`` of the largest 2D tissue region, or None."""
+def _ultrasound_calibration(
+    ds: Any, path: Path, *, trust_region: bool = True
+) -> tuple[tuple[float, float], Any] | None:
+    """``((dx, dy) mm, region)`` of the largest 2D tissue region, or None.
+
+    A region is a box of the frame's pixels (``RegionLocation``), so its
+    physical deltas hold only for frames of the size it was written for. A
+    region reaching past the frames (a clip resized after the scanner
+    calibrated it: pydicom's ``examples_ybr_color.dcm`` is the real clip
+    halved, its region left at 84-595 x 31-414 for 320 x 240 frames, so its
+    0.51 mm would be 1.02) is refused, unless ``trust_region`` is False (an
+    explicit ``--pixel-size``), where None is returned.
+    """
+    cols, rows = int(ds.get("Columns", 0) or 0), int(ds.get("Rows", 0) or 0)
     best = None
+    outside = None
     for region in ds.get("SequenceOfUltrasoundRegions", []):
         if int(region.get("RegionSpatialFormat", 0)) != 1:  # 1: 2D
             continue
@@ -114,9 +127,20 @@ def _ultrasound_calibration(ds: Any) -> tuple[tuple[float, float], Any] | None:
                 "RegionLocationMaxY1",
             )
         ]
+        if not (0 <= box[0] <= box[2] < cols and 0 <= box[1] <= box[3] < rows):
+            outside = box
+            continue
         area = (box[2] - box[0]) * (box[3] - box[1])
         if best is None or area > best[0]:
             best = (area, (10.0 * abs(dx), 10.0 * abs(dy)), box)
+    if best is None and outside is not None and trust_region:
+        x0, y0, x1, y1 = outside
+        raise InputError(
+            f"DICOM file {str(path)!r}: its ultrasound region (pixels {x0}-{x1} x "
+            f"{y0}-{y1}) does not fit its {cols} x {rows} frames, so its pixel size "
+            "is not theirs (resized after calibration?); give --pixel-size MM if "
+            "you know it"
+        )
     return None if best is None else (best[1], best[2])
 
 
@@ -247,7 +271,11 @@ def _open_multiframe(
             f"DICOM file {str(path)!r} has one frame; a sequence needs two or more "
             "(a multi-frame clip, or a folder of cine frames)"
         )
-    calibration = _ultrasound_calibration(ds)
+    calibration = (
+        None
+        if "PixelSpacing" in ds
+        else _ultrasound_calibration(ds, path, trust_region=pixel_size is None)
+    )
     box = None
     if "PixelSpacing" in ds:
         row, col = (float(v) for v in ds.PixelSpacing)
