@@ -511,6 +511,119 @@ def anatomy_rows(*, quick: bool = False):
     return rows
 
 
+UNSEEN = (
+    ("small ventricle: EDV 70 ml, EF 0.5", {"edv_ml": 70.0, "ef": 0.5}, 3, {}),
+    ("dilated: EDV 200 ml, EF 0.3", {"edv_ml": 200.0, "ef": 0.3}, 4, {}),
+    ("hyperdynamic: EF 0.72, twist 20 deg", {"ef": 0.72, "twist": 20.0}, 5, {}),
+    (
+        "thick wall 13 mm, shortening 0.25",
+        {"thickness": 13.0, "shortening": 0.25},
+        6,
+        {},
+    ),
+    ("thin wall 6 mm, long axis 55 mm", {"thickness": 6.0, "long_axis": 55.0}, 7, {}),
+    (
+        "atrium + papillary, apex recedes 12 mm, breathing 6 mm, carried",
+        {"atrium": True, "papillary": True, "apex_recession": 12.0, "breathing": 6.0},
+        8,
+        {"valve_plane": True},
+    ),
+    (
+        "atrium + papillary, apex recedes 12 mm, carried",
+        {"atrium": True, "papillary": True, "apex_recession": 12.0},
+        8,
+        {"valve_plane": True},
+    ),
+    (
+        "atrium, EDV 160 ml, EF 0.4, carried",
+        {"atrium": True, "edv_ml": 160.0, "ef": 0.4},
+        9,
+        {"valve_plane": True},
+    ),
+    (
+        "atrium, speckle 0.5, carried",
+        {"atrium": True, "speckle": 0.5},
+        10,
+        {"valve_plane": True},
+    ),
+    ("noise 0.12", {}, 11, {"noise": 0.12}),
+    (
+        "1.5 x 1.5 x 3 mm voxels, atrium + papillary, carried",
+        {"atrium": True, "papillary": True},
+        12,
+        {"valve_plane": True, "spacing": (1.5, 1.5, 3.0)},
+    ),
+)
+"""Phantom variants never used to choose a setting (other seeds, sizes, walls,
+motions), for :func:`unseen_rows`."""
+
+
+def unseen_rows(*, quick: bool = False):
+    """The defaults on :data:`UNSEEN`: 64^3 (or the given voxels), 10 frames.
+
+    Worst frame's mean and 95th-percentile node distance to the true cavity
+    boundary (voxels), EF tracked and true, frames refitted and flagged.
+    """
+    from modalmotion.imaging import HeartPhantom
+
+    rows = []
+    for name, params, seed, extra in UNSEEN[:3] if quick else UNSEEN:
+        p = HeartPhantom(**params)
+        kw = {"noise": extra["noise"]} if "noise" in extra else {}
+        if "spacing" in extra:
+            kw["spacing"] = extra["spacing"]
+        else:
+            kw["size"] = 48 if quick else 64
+        images, affine, mask0, truth = heart_phantom(
+            frames=10, rng=seed, params=p, **kw
+        )
+        reference = sphere_from_mask(
+            mask0, affine, valve_plane=extra.get("valve_plane", False)
+        )
+        out = _run(images, affine, reference, TrackingSettings())
+        voxel = float(np.diag(affine)[:3].min())
+        dist = [
+            cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)[0] / voxel
+            for t, f in enumerate(out)
+        ]
+        volumes = np.array([f.fit.surface.volume() / 1e3 for f in out])
+        rows.append(
+            {
+                "case": f"{name}, seed {seed}",
+                "worst_mean_voxels": float(max(d.mean() for d in dist)),
+                "worst_p95_voxels": float(max(np.percentile(d, 95) for d in dist)),
+                "ef_percent": float(100 * (1 - volumes.min() / volumes.max())),
+                "true_ef_percent": float(
+                    100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max())
+                ),
+                "refitted": sum(f.refitted for f in out),
+                "flagged": sum(f.quality.flagged for f in out),
+            }
+        )
+    return rows
+
+
+def unseen_table(rows):
+    lines = [
+        "| unseen phantom variant (defaults, 10 frames) | worst frame: mean / p95 "
+        "distance (voxels) | EF % tracked / true | refitted | flagged | targets |",
+        "|---|---:|---:|---:|---:|---|",
+    ]
+    for r in rows:
+        ok = (
+            r["worst_mean_voxels"] <= 0.4
+            and r["worst_p95_voxels"] <= 1.2
+            and abs(r["ef_percent"] - r["true_ef_percent"]) <= 2
+        )
+        lines.append(
+            f"| {r['case']} | {r['worst_mean_voxels']:.3f} / "
+            f"{r['worst_p95_voxels']:.2f} | {r['ef_percent']:.1f} / "
+            f"{r['true_ef_percent']:.1f} | {r['refitted']} | {r['flagged']} "
+            f"| {'met' if ok else 'not met'} |"
+        )
+    return "\n".join(lines)
+
+
 def anatomy_table(rows):
     size, frames = (rows[0]["size"], rows[0]["frames"]) if rows else (64, 10)
     lines = [

@@ -229,6 +229,8 @@ def main():
         tables.append(variant_table(results["tracking_variants"]))
         results["tracking_anatomy"] = bench_tracking.anatomy_rows(quick=args.quick)
         tables.append(bench_tracking.anatomy_table(results["tracking_anatomy"]))
+        results["tracking_unseen"] = bench_tracking.unseen_rows(quick=args.quick)
+        tables.append(bench_tracking.unseen_table(results["tracking_unseen"]))
         results["tracking_search"] = bench_tracking.search_rows(quick=args.quick)
         tables.append(bench_tracking.search_table(results["tracking_search"]))
         results["tracking_twist"] = bench_tracking.twist_rows(quick=args.quick)

@@ -264,6 +264,48 @@ def test_a_carried_valve_plane_tracks_an_atrium_without_a_base_edge():
         assert np.percentile(d, 95) <= 1.0 * voxel  # the base no longer lags
 
 
+@pytest.mark.slow
+def test_an_apex_receding_12_mm_with_breathing_is_refitted_with_a_carried_plane():
+    """A variant no setting was chosen on: apex 12 mm, breathing 6 mm, seed 8.
+
+    The apex lagged 5.8 voxels at frames 2-4 (worst mean 1.36 voxel, p95
+    5.6), nothing flagged: the one-level fit's mean edge distance, the
+    refit's trigger, was over every node, and the carried cap's nodes, which
+    no edge holds (1.0-1.6 mm where the wall's are 0.25), hid the lost apex.
+    Over the supported nodes alone it is refitted from half resolution.
+    """
+    from modalmotion.imaging import HeartPhantom
+
+    p = HeartPhantom(atrium=True, papillary=True, apex_recession=12.0, breathing=6.0)
+    frames = 10
+    images, affine, mask0, truth = heart_phantom(
+        frames=frames, size=64, rng=8, params=p
+    )
+    reference = sphere_from_mask(mask0, affine, valve_plane=True)
+    out = list(track((images[..., t] for t in range(frames)), affine, reference))
+    voxel = float(affine[0, 0])
+    for t, f in enumerate(out):
+        d, _ = cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)
+        assert d.mean() <= 0.4 * voxel, (t, d.mean() / voxel)
+        assert np.percentile(d, 95) <= 1.2 * voxel, (t, np.percentile(d, 95) / voxel)
+    assert sum(f.refitted for f in out) >= 2
+
+
+def test_the_mean_edge_distance_leaves_out_the_carried_cap():
+    """``FitResult.mean_distance``: the nodes the image supports alone."""
+    from modalmotion.imaging.edges import edge_map, mask_boundary
+    from modalmotion.imaging.fit import fit_surface, supported_nodes
+
+    _, affine, mask0, _ = heart_phantom(frames=2, size=48, rng=0)
+    carried = sphere_from_mask(mask0, affine, valve_plane=True)
+    edges = edge_map(mask_boundary(mask0), affine)
+    fit = fit_surface(carried, edges, n_modes=6, max_iterations=1)
+    cap = carried.support == 0
+    distance = np.linalg.norm(edges.force(fit.surface.nodes), axis=1)
+    assert_allclose(fit.mean_distance, distance[~cap].mean(), rtol=1e-12)
+    assert supported_nodes(sphere_from_mask(mask0, affine)) == slice(None)
+
+
 def test_threads_change_no_tracked_node_and_stopping_early_releases_them():
     """Block matching beside the edge maps, FFTs on two workers: the same nodes."""
     import threading

@@ -57,6 +57,7 @@ __all__ = [
     "ForceTerm",
     "fit_surface",
     "stiff_lattice",
+    "supported_nodes",
     "surface_normals",
     "track_surface",
 ]
@@ -133,7 +134,9 @@ class FitResult:
     converged : bool
         Whether the RMS nodal change fell below the tolerance.
     mean_distance : float
-        Mean distance (mm) from the fitted nodes to their nearest edge points.
+        Mean distance (mm) from the fitted nodes the image supports to their
+        nearest edge points (a carried valve plane's nodes, which no edge
+        holds, left out: see :func:`supported_nodes`).
     """
 
     surface: Any
@@ -267,7 +270,11 @@ def fit_surface(
             extra,
         )
     x = positions(c)
-    dist = float(np.linalg.norm(edges.force(x, metric=kind), axis=1).mean())
+    dist = float(
+        np.linalg.norm(edges.force(x, metric=kind), axis=1)[
+            supported_nodes(reference)
+        ].mean()
+    )
     return FitResult(
         surface=reference.with_nodes(x),
         amplitudes=c,
@@ -275,6 +282,19 @@ def fit_surface(
         converged=converged,
         mean_distance=dist,
     )
+
+
+def supported_nodes(shape: Any) -> Any:
+    """The nodes the image supports, an index into ``(N, ...)`` arrays.
+
+    All of them, unless ``shape.support`` (weights ``(N,)`` in [0, 1])
+    leaves some at zero: a carried valve plane's nodes, held by the model
+    alone, whose distance to an edge says nothing about the fit.
+    """
+    support = getattr(shape, "support", None)
+    if support is None or not np.any(np.asarray(support) > 0):
+        return slice(None)
+    return np.asarray(support) > 0
 
 
 def _iterate(

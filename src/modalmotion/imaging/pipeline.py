@@ -40,6 +40,7 @@ from modalmotion.imaging.fit import (
     ForceTerm,
     fit_surface,
     stiff_lattice,
+    supported_nodes,
 )
 from modalmotion.imaging.quality import (
     FrameQuality,
@@ -539,7 +540,9 @@ def _as_given(
     """The reference itself as the first frame's result (``fit_first=False``)."""
     shape = (reference.nodes.shape[0] if s.model == "nodal" else s.n_modes, 3)
     nodes = reference.nodes
-    distance = float(np.linalg.norm(forces.force(nodes), axis=1).mean())
+    distance = float(
+        np.linalg.norm(forces.force(nodes), axis=1)[supported_nodes(reference)].mean()
+    )
     return FitResult(
         surface=reference.with_nodes(nodes),
         amplitudes=np.zeros(shape) if q is None else np.asarray(q),
@@ -894,7 +897,7 @@ def _judge(
     shape = fit.surface
     nodes = shape.nodes
     size = float(shape.area() if hasattr(shape, "area") else shape.volume())
-    wall = _on_wall(shape)  # a carried valve plane has blood on both sides
+    wall = supported_nodes(shape)  # a carried valve plane has blood on both sides
     contrast, per_node = band_measures(
         full[0], full[1], nodes[wall], shape.normals()[wall], valid=crop_valid
     )
@@ -937,7 +940,7 @@ def _wall_region(
     shape: DeformableShape, image: Any, affine: Any, valid: Any, reach: float = 5.0
 ) -> RegionModel:
     """:func:`learn_region` at the nodes the image supports (:func:`_on_wall`)."""
-    wall = _on_wall(shape)  # beyond a carried valve plane is blood
+    wall = supported_nodes(shape)  # beyond a carried valve plane is blood
     return learn_region(
         image,
         affine,
@@ -946,14 +949,6 @@ def _wall_region(
         reach=reach,
         valid=valid,
     )
-
-
-def _on_wall(shape: DeformableShape) -> Any:
-    """The nodes the image supports (all but a carried valve plane's), an index."""
-    support = getattr(shape, "support", None)
-    if support is None or not np.any(np.asarray(support) > 0):
-        return slice(None)
-    return np.asarray(support) > 0
 
 
 def _remember(
