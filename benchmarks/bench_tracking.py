@@ -558,6 +558,32 @@ UNSEEN = (
 motions), for :func:`unseen_rows`."""
 
 
+def turned_area(shape, reference):
+    """Fraction of a surface's area whose faces turned against the reference's.
+
+    After the rotation that best aligns the nodes (Kabsch, about the
+    centroids): a region folded through itself as a whole (a pole's rings
+    passing through the axis), whose faces and vertex normals turn together,
+    which the confidence's local fold test does not see.
+    """
+    from scipy.spatial.transform import Rotation
+
+    faces = np.asarray(reference.faces())
+    x0, x = reference.nodes, shape.nodes
+    rotation, _ = Rotation.align_vectors(x - x.mean(0), x0 - x0.mean(0))
+
+    def normals(y):
+        v = y[faces]
+        return np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0])
+
+    before, after = rotation.apply(normals(x0)), normals(x)
+    size_before = np.linalg.norm(before, axis=1)
+    size = np.linalg.norm(after, axis=1)
+    solid = size_before > 1e-3 * np.median(size_before)  # not the pole slivers
+    turned = solid & (np.einsum("ij,ij->i", before, after) < 0)
+    return float(size[turned].sum() / size.sum())
+
+
 def unseen_rows(*, quick: bool = False):
     """The defaults on :data:`UNSEEN`: 64^3 (or the given voxels), 10 frames.
 
@@ -598,6 +624,8 @@ def unseen_rows(*, quick: bool = False):
                 ),
                 "refitted": sum(f.refitted for f in out),
                 "flagged": sum(f.quality.flagged for f in out),
+                "turned_percent": 100
+                * max(turned_area(f.fit.surface, reference) for f in out),
             }
         )
     return rows
@@ -606,8 +634,9 @@ def unseen_rows(*, quick: bool = False):
 def unseen_table(rows):
     lines = [
         "| unseen phantom variant (defaults, 10 frames) | worst frame: mean / p95 "
-        "distance (voxels) | EF % tracked / true | refitted | flagged | targets |",
-        "|---|---:|---:|---:|---:|---|",
+        "distance (voxels) | EF % tracked / true | refitted | flagged | targets "
+        "| area turned % |",
+        "|---|---:|---:|---:|---:|---|---:|",
     ]
     for r in rows:
         ok = (
@@ -619,7 +648,7 @@ def unseen_table(rows):
             f"| {r['case']} | {r['worst_mean_voxels']:.3f} / "
             f"{r['worst_p95_voxels']:.2f} | {r['ef_percent']:.1f} / "
             f"{r['true_ef_percent']:.1f} | {r['refitted']} | {r['flagged']} "
-            f"| {'met' if ok else 'not met'} |"
+            f"| {'met' if ok else 'not met'} | {r['turned_percent']:.2f} |"
         )
     return "\n".join(lines)
 
