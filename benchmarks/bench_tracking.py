@@ -33,6 +33,7 @@ from modalmotion.core import Lattice
 from modalmotion.imaging import HeartPhantom, heart_phantom, sphere_from_mask
 from modalmotion.imaging.analysis import motion_spectrum
 from modalmotion.imaging.pipeline import TrackingSettings, track
+from modalmotion.imaging.quality import turned_area_fraction
 
 
 def _distances(out, frames):
@@ -558,32 +559,6 @@ UNSEEN = (
 motions), for :func:`unseen_rows`."""
 
 
-def turned_area(shape, reference):
-    """Fraction of a surface's area whose faces turned against the reference's.
-
-    After the rotation that best aligns the nodes (Kabsch, about the
-    centroids): a region folded through itself as a whole (a pole's rings
-    passing through the axis), whose faces and vertex normals turn together,
-    which the confidence's local fold test does not see.
-    """
-    from scipy.spatial.transform import Rotation
-
-    faces = np.asarray(reference.faces())
-    x0, x = reference.nodes, shape.nodes
-    rotation, _ = Rotation.align_vectors(x - x.mean(0), x0 - x0.mean(0))
-
-    def normals(y):
-        v = y[faces]
-        return np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0])
-
-    before, after = rotation.apply(normals(x0)), normals(x)
-    size_before = np.linalg.norm(before, axis=1)
-    size = np.linalg.norm(after, axis=1)
-    solid = size_before > 1e-3 * np.median(size_before)  # not the pole slivers
-    turned = solid & (np.einsum("ij,ij->i", before, after) < 0)
-    return float(size[turned].sum() / size.sum())
-
-
 def unseen_rows(*, quick: bool = False):
     """The defaults on :data:`UNSEEN`: 64^3 (or the given voxels), 10 frames.
 
@@ -625,7 +600,7 @@ def unseen_rows(*, quick: bool = False):
                 "refitted": sum(f.refitted for f in out),
                 "flagged": sum(f.quality.flagged for f in out),
                 "turned_percent": 100
-                * max(turned_area(f.fit.surface, reference) for f in out),
+                * max(turned_area_fraction(f.fit.surface, reference) for f in out),
             }
         )
     return rows

@@ -14,6 +14,7 @@ from modalmotion.imaging.quality import (
     band_measures,
     frame_quality,
     self_intersects,
+    turned_area_fraction,
     wrong_side_fraction,
 )
 
@@ -91,6 +92,41 @@ def test_surface_fold_is_detected():
     rings[4:20, [10, 11]] = rings[4:20, [11, 10]]  # a strip folded over itself
     x = rings.reshape(-1, 3)
     assert self_intersects(surface.with_nodes(x), surface)
+
+
+def test_a_pole_turned_inside_out_is_a_self_intersection():
+    """The base's inner rings passed through the axis, faces and normals turned.
+
+    What the tracker did at end-systole before its pole term (0.5-1.9 % of
+    the area): the cap's rings all moved inward by about its rim's shrinking, so the
+    innermost cross the axis; each face turns with its vertices' normals, so
+    the local fold test passed it. Against the reference's faces (after the
+    best rotation, which a large rotation of the whole does not change)
+    it is turned.
+    """
+    from scipy.spatial.transform import Rotation
+
+    _, affine, mask0, _ = heart_phantom(size=48, frames=2, rng=0)
+    surface = sphere_from_mask(mask0, affine)
+    x = surface.nodes.reshape(24, 48, 3).copy()
+    axis = x[-1, 0] - x[0, 0]
+    axis /= np.linalg.norm(axis)
+    centre = x[-1, 0]
+    for ring in range(19, 24):  # the flat base cap, radii 17 mm to 0
+        radial = x[ring] - centre - np.outer((x[ring] - centre) @ axis, axis)
+        r = np.linalg.norm(radial, axis=1, keepdims=True)
+        unit = np.divide(radial, r, out=np.zeros_like(radial), where=r > 1e-9)
+        x[ring] -= 10.0 * unit  # inward by 10 mm, through the axis where r < 10
+    turned = surface.with_nodes(x.reshape(-1, 3))
+    assert turned_area_fraction(turned, surface) > 0.005
+    assert self_intersects(turned, surface)
+    spun = Rotation.from_euler("xyz", [80, -40, 120], degrees=True)
+    assert turned_area_fraction(
+        surface.with_nodes(spun.apply(np.array(surface.nodes)) + 5.0), surface
+    ) == pytest.approx(0.0)
+    assert not self_intersects(
+        surface.with_nodes(spun.apply(np.array(surface.nodes))), surface
+    )
 
 
 def test_frame_quality_combines_the_measures():

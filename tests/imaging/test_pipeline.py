@@ -168,7 +168,10 @@ def test_two_levels_follow_large_motion_between_frames():
         ]
         return max(d) / 2.25
 
-    assert worst(1) > 0.5  # one level is captured by the wrong edges
+    # one level is captured by the wrong edges at frame 1, its base turned
+    # inside out: flagged (a self-intersection), it is refitted from half
+    # resolution (before the turned-face test it passed, worst 0.5+ voxel)
+    assert worst(1) < 0.5
     assert worst(2) < 0.5
 
 
@@ -289,6 +292,36 @@ def test_an_apex_receding_12_mm_with_breathing_is_refitted_with_a_carried_plane(
         assert d.mean() <= 0.4 * voxel, (t, d.mean() / voxel)
         assert np.percentile(d, 95) <= 1.2 * voxel, (t, np.percentile(d, 95) / voxel)
     assert sum(f.refitted for f in out) >= 2
+
+
+@pytest.mark.slow
+def test_the_poles_stay_points_and_no_ring_passes_through_the_axis():
+    """A hyperdynamic ventricle (EF 72 %), 10 frames: its end-systole.
+
+    Before the pole term the modes moved the base cap's rings inward by
+    about the rim's 9 mm, smooth in the lattice's rows, and the inner rings
+    crossed the axis (1.85 % of the area inside out at ES, the pole ring
+    opened to 7.9 mm): the nodes stayed on the boundary, so only the
+    turned faces show it.
+    """
+    from modalmotion.imaging import HeartPhantom
+    from modalmotion.imaging.fit import pole_rings
+    from modalmotion.imaging.quality import turned_area_fraction
+
+    p = HeartPhantom(ef=0.72, twist=20.0)
+    images, affine, mask0, truth = heart_phantom(frames=10, size=64, rng=5, params=p)
+    reference = sphere_from_mask(mask0, affine)
+    assert [len(r) for r in pole_rings(reference)] == [48, 48]
+    out = list(track((images[..., t] for t in range(10)), affine, reference))
+    for f in out:
+        x = f.fit.surface.nodes
+        assert turned_area_fraction(f.fit.surface, reference) < 1e-3, f.index
+        assert not f.quality.self_intersecting
+        for ring in pole_rings(reference):
+            spread = np.linalg.norm(x[ring] - x[ring].mean(0), axis=1).max()
+            assert spread < affine[0, 0], (f.index, spread)  # 7.9 mm before
+    d = cKDTree(truth.cavity_boundary(p, 3)).query(out[3].fit.surface.nodes)[0]
+    assert d.mean() <= 0.4 * affine[0, 0]
 
 
 def test_the_mean_edge_distance_leaves_out_the_carried_cap():

@@ -284,6 +284,32 @@ def fit_surface(
     )
 
 
+POLE_WEIGHT = 0.3
+"""Weight of the pull that keeps a closed surface's pole a point (per node)."""
+
+
+def pole_rings(shape: Any) -> list[Any]:
+    """The end rings of a lattice surface that are single points (poles).
+
+    A :class:`~modalmotion.imaging.surface.LatticeSurface` from
+    :func:`~modalmotion.imaging.surface.sphere_from_mask` closes at both
+    ends: each end ring's ``n_around`` nodes sit at one point. Returns the
+    node indices of each such ring (none for other shapes).
+    """
+    if not isinstance(shape, LatticeSurface):
+        return []
+    n0, n1 = shape.grid
+    x = np.asarray(shape.nodes)
+    extent = float(np.ptp(x, axis=0).max()) or 1.0
+    rings = []
+    for ring in (0, n0 - 1):
+        index = np.arange(ring * n1, (ring + 1) * n1)
+        spread = np.linalg.norm(x[index] - x[index].mean(axis=0), axis=1).max()
+        if spread <= 1e-6 * extent:
+            rings.append(index)
+    return rings
+
+
 def supported_nodes(shape: Any) -> Any:
     """The nodes the image supports, an index into ``(N, ...)`` arrays.
 
@@ -318,6 +344,7 @@ def _iterate(
     """
     n = reference.nodes.shape[0]
     support = getattr(reference, "support", None)
+    poles = pole_rings(reference)
     damping = alpha
     previous = math.inf
     converged = False
@@ -335,6 +362,9 @@ def _iterate(
         if support is not None:  # nodes carried by the model alone
             a = a * support[:, None, None]
             b = b * support[:, None]
+        for ring in poles:  # a point stays a point (its ring would open)
+            a[ring] += POLE_WEIGHT * np.eye(3)
+            b[ring] += POLE_WEIGHT * x[ring].mean(axis=0)
         c_new = step(a, b, damping, c)
         change = float(np.linalg.norm(c_new - c)) / math.sqrt(n)
         c = c_new

@@ -55,6 +55,7 @@ __all__ = [
     "band_measures",
     "frame_quality",
     "self_intersects",
+    "turned_area_fraction",
     "wrong_side_fraction",
 ]
 
@@ -227,11 +228,13 @@ def self_intersects(
     ``shape`` and ``reference`` are the same kind of
     :class:`~modalmotion.imaging.fit.DeformableShape`. A contour is tested
     exactly (any two non-adjacent segments crossing). For a surface the
-    test is local: faces whose normal points against the mean normal of
-    their three vertices (a fold) cover more than ``fold_fraction`` of its
-    area (sliver faces at the poles of a closed lattice surface, of zero
-    area, are left out). ``reference`` is kept for the protocol (the test
-    needs no reference frame, so large rotations are no folds).
+    test is local and global: faces whose normal points against the mean
+    normal of their three vertices (a fold), or against the reference's
+    face after the rotation that best aligns the two
+    (:func:`turned_area_fraction`: a region turned inside out as a whole),
+    cover more than ``fold_fraction`` of its area (sliver faces at the
+    poles of a closed lattice surface, of zero area in the reference, are
+    left out; a large rotation is no fold).
     """
     if hasattr(shape, "segments"):  # a contour: project on its plane
         normal = np.asarray(shape.plane_normal, dtype=np.float64)
@@ -248,10 +251,61 @@ def self_intersects(
     face_normals = np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0])
     vertex_normals = np.asarray(shape.normals())[faces].sum(axis=1)
     size = np.linalg.norm(face_normals, axis=1)
-    # faces of (nearly) zero area at the poles have no orientation to lose
-    solid = size > 1e-3 * np.median(size)
+    # faces of (nearly) zero area in the reference, at its poles, have no
+    # orientation to lose (a pole held near a point jitters within a ring)
+    v0 = np.asarray(reference.nodes)[faces]
+    size_before = np.linalg.norm(
+        np.cross(v0[:, 1] - v0[:, 0], v0[:, 2] - v0[:, 0]), axis=1
+    )
+    solid = (size > 1e-3 * np.median(size)) & (
+        size_before > 1e-3 * np.median(size_before)
+    )
     folded = solid & (np.einsum("ij,ij->i", face_normals, vertex_normals) < 0)
-    return bool(size[folded].sum() > fold_fraction * size.sum())
+    if size[folded].sum() > fold_fraction * size.sum():
+        return True
+    return turned_area_fraction(shape, reference) > fold_fraction
+
+
+def turned_area_fraction(shape: Any, reference: Any) -> float:
+    """Fraction of a surface's area whose faces turned against the reference's.
+
+    After the rotation that best aligns the nodes about their centroids
+    (Kabsch): a region turned inside out as a whole, such as a pole's rings
+    passed through the axis, whose faces and vertex normals turn together
+    (the local fold test of :func:`self_intersects` does not see it). The
+    reference's faces of (nearly) zero area, at its poles, are left out.
+
+    Parameters
+    ----------
+    shape, reference : LatticeSurface (or any surface with ``faces()``)
+        The same lattice, ``nodes (N, 3)`` in mm.
+
+    Returns
+    -------
+    float
+        In [0, 1].
+    """
+    from scipy.spatial.transform import Rotation
+
+    faces = np.asarray(reference.faces())
+    x0 = np.asarray(reference.nodes, dtype=np.float64)
+    x = np.asarray(shape.nodes, dtype=np.float64)
+    if x.shape != x0.shape or len(x) < 3:
+        return 0.0
+    rotation, _ = Rotation.align_vectors(x - x.mean(0), x0 - x0.mean(0))
+
+    def normals(y: FloatArray) -> FloatArray:
+        v = y[faces]
+        return np.asarray(np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0]))
+
+    before, after = rotation.apply(normals(x0)), normals(x)
+    size_before = np.linalg.norm(before, axis=1)
+    size = np.linalg.norm(after, axis=1)
+    if size.sum() == 0:
+        return 0.0
+    solid = size_before > 1e-3 * np.median(size_before)
+    turned = solid & (np.einsum("ij,ij->i", before, after) < 0)
+    return float(size[turned].sum() / size.sum())
 
 
 def frame_quality(
