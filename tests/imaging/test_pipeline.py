@@ -249,22 +249,31 @@ def test_valve_plane_surface_has_an_unsupported_flat_base():
     assert carried.with_nodes(carried.nodes + 1.0).support is carried.support
 
 
-@pytest.mark.slow
-def test_a_carried_valve_plane_tracks_an_atrium_without_a_base_edge():
+def _carried_distances(rng, **params):
+    """A realistic phantom (64^3, 10 frames) tracked with its valve plane carried.
+
+    Returns the frames and each frame's node distances to the true cavity
+    boundary (voxels).
+    """
     from modalmotion.imaging import HeartPhantom
 
-    p = HeartPhantom(atrium=True, papillary=True, apex_recession=8.0)
-    frames = 10
-    images, affine, mask0, truth = heart_phantom(
-        frames=frames, size=64, rng=0, params=p
-    )
+    p = HeartPhantom(atrium=True, papillary=True, **params)
+    images, affine, mask0, truth = heart_phantom(frames=10, size=64, rng=rng, params=p)
     reference = sphere_from_mask(mask0, affine, valve_plane=True)
-    out = list(track((images[..., t] for t in range(frames)), affine, reference))
+    out = list(track((images[..., t] for t in range(10)), affine, reference))
     voxel = float(affine[0, 0])
-    for t, f in enumerate(out):
-        d, _ = cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)
-        assert d.mean() <= 0.4 * voxel
-        assert np.percentile(d, 95) <= 1.0 * voxel  # the base no longer lags
+    return out, [
+        cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)[0] / voxel
+        for t, f in enumerate(out)
+    ]
+
+
+@pytest.mark.slow
+def test_a_carried_valve_plane_tracks_an_atrium_without_a_base_edge():
+    _, distances = _carried_distances(0, apex_recession=8.0)
+    for d in distances:
+        assert d.mean() <= 0.4
+        assert np.percentile(d, 95) <= 1.0  # the base no longer lags
 
 
 @pytest.mark.slow
@@ -277,20 +286,10 @@ def test_an_apex_receding_12_mm_with_breathing_is_refitted_with_a_carried_plane(
     no edge holds (1.0-1.6 mm where the wall's are 0.25), hid the lost apex.
     Over the supported nodes alone it is refitted from half resolution.
     """
-    from modalmotion.imaging import HeartPhantom
-
-    p = HeartPhantom(atrium=True, papillary=True, apex_recession=12.0, breathing=6.0)
-    frames = 10
-    images, affine, mask0, truth = heart_phantom(
-        frames=frames, size=64, rng=8, params=p
-    )
-    reference = sphere_from_mask(mask0, affine, valve_plane=True)
-    out = list(track((images[..., t] for t in range(frames)), affine, reference))
-    voxel = float(affine[0, 0])
-    for t, f in enumerate(out):
-        d, _ = cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)
-        assert d.mean() <= 0.4 * voxel, (t, d.mean() / voxel)
-        assert np.percentile(d, 95) <= 1.2 * voxel, (t, np.percentile(d, 95) / voxel)
+    out, distances = _carried_distances(8, apex_recession=12.0, breathing=6.0)
+    for t, d in enumerate(distances):
+        assert d.mean() <= 0.4, (t, d.mean())
+        assert np.percentile(d, 95) <= 1.2, (t, np.percentile(d, 95))
     assert sum(f.refitted for f in out) >= 2
 
 
