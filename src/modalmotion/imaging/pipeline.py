@@ -939,7 +939,7 @@ def _learned_polarity(
 def _wall_region(
     shape: DeformableShape, image: Any, affine: Any, valid: Any, reach: float = 5.0
 ) -> RegionModel:
-    """:func:`learn_region` at the nodes the image supports (:func:`_on_wall`)."""
+    """:func:`learn_region` at the nodes the image supports (``supported_nodes``)."""
     wall = supported_nodes(shape)  # beyond a carried valve plane is blood
     return learn_region(
         image,
