@@ -417,6 +417,24 @@ def twist_table(rows):
     return "\n".join(lines)
 
 
+def _against_truth(out, affine, truth, params):
+    """Worst frame's mean and p95 node distance to the true cavity (voxels), EF."""
+    voxel = float(np.diag(affine)[:3].min())
+    dist = [
+        cKDTree(truth.cavity_boundary(params, t)).query(f.fit.surface.nodes)[0] / voxel
+        for t, f in enumerate(out)
+    ]
+    volumes = np.array([f.fit.surface.volume() / 1e3 for f in out])
+    return {
+        "worst_mean_voxels": float(max(d.mean() for d in dist)),
+        "worst_p95_voxels": float(max(np.percentile(d, 95) for d in dist)),
+        "ef_percent": float(100 * (1 - volumes.min() / volumes.max())),
+        "true_ef_percent": float(
+            100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max())
+        ),
+    }
+
+
 def anatomy_rows(*, quick: bool = False):
     """Realistic-anatomy phantoms (defaults of the tracker, none tuned per case).
 
@@ -480,12 +498,6 @@ def anatomy_rows(*, quick: bool = False):
         )
         reference = sphere_from_mask(mask0, affine, valve_plane="carried" in name)
         out = _run(images, affine, reference, TrackingSettings(**settings))
-        voxel = float(np.diag(affine)[:3].min())
-        dist = [
-            cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)[0] / voxel
-            for t, f in enumerate(out)
-        ]
-        volumes = np.array([f.fit.surface.volume() / 1e3 for f in out])
         nodes = np.array([f.fit.surface.nodes for f in out])
         spec = motion_spectrum(Lattice.cylinder(*reference.grid), nodes)
         twist, true_twist = _twist(nodes, reference, truth)
@@ -494,12 +506,7 @@ def anatomy_rows(*, quick: bool = False):
                 "case": name,
                 "size": size,
                 "frames": frames,
-                "worst_mean_voxels": float(max(d.mean() for d in dist)),
-                "worst_p95_voxels": float(max(np.percentile(d, 95) for d in dist)),
-                "ef_percent": float(100 * (1 - volumes.min() / volumes.max())),
-                "true_ef_percent": float(
-                    100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max())
-                ),
+                **_against_truth(out, affine, truth, p),
                 "modes_95_99": [spec.modes_for(0.95), spec.modes_for(0.99)],
                 "twist_deg": twist,
                 "true_twist_deg": true_twist,
@@ -565,8 +572,6 @@ def unseen_rows(*, quick: bool = False):
     Worst frame's mean and 95th-percentile node distance to the true cavity
     boundary (voxels), EF tracked and true, frames refitted and flagged.
     """
-    from modalmotion.imaging import HeartPhantom
-
     rows = []
     for name, params, seed, extra in UNSEEN[:3] if quick else UNSEEN:
         p = HeartPhantom(**params)
@@ -582,21 +587,10 @@ def unseen_rows(*, quick: bool = False):
             mask0, affine, valve_plane=extra.get("valve_plane", False)
         )
         out = _run(images, affine, reference, TrackingSettings())
-        voxel = float(np.diag(affine)[:3].min())
-        dist = [
-            cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)[0] / voxel
-            for t, f in enumerate(out)
-        ]
-        volumes = np.array([f.fit.surface.volume() / 1e3 for f in out])
         rows.append(
             {
                 "case": f"{name}, seed {seed}",
-                "worst_mean_voxels": float(max(d.mean() for d in dist)),
-                "worst_p95_voxels": float(max(np.percentile(d, 95) for d in dist)),
-                "ef_percent": float(100 * (1 - volumes.min() / volumes.max())),
-                "true_ef_percent": float(
-                    100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max())
-                ),
+                **_against_truth(out, affine, truth, p),
                 "refitted": sum(f.refitted for f in out),
                 "flagged": sum(f.quality.flagged for f in out),
                 "turned_percent": 100

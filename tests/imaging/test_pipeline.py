@@ -255,8 +255,6 @@ def _carried_distances(rng, **params):
     Returns the frames and each frame's node distances to the true cavity
     boundary (voxels).
     """
-    from modalmotion.imaging import HeartPhantom
-
     p = HeartPhantom(atrium=True, papillary=True, **params)
     images, affine, mask0, truth = heart_phantom(frames=10, size=64, rng=rng, params=p)
     reference = sphere_from_mask(mask0, affine, valve_plane=True)
@@ -303,7 +301,6 @@ def test_the_poles_stay_points_and_no_ring_passes_through_the_axis():
     opened to 7.9 mm): the nodes stayed on the boundary, so only the
     turned faces show it.
     """
-    from modalmotion.imaging import HeartPhantom
     from modalmotion.imaging.fit import pole_rings
     from modalmotion.imaging.quality import turned_area_fraction
 

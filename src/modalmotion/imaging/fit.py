@@ -270,11 +270,8 @@ def fit_surface(
             extra,
         )
     x = positions(c)
-    dist = float(
-        np.linalg.norm(edges.force(x, metric=kind), axis=1)[
-            supported_nodes(reference)
-        ].mean()
-    )
+    distance = np.linalg.norm(edges.force(x, metric=kind), axis=1)
+    dist = float(distance[supported_nodes(reference)].mean())
     return FitResult(
         surface=reference.with_nodes(x),
         amplitudes=c,

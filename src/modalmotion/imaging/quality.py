@@ -246,24 +246,44 @@ def self_intersects(
         x = np.asarray(shape.nodes)
         return _segments_cross(np.column_stack((x @ e1, x @ e2)))
     faces = np.asarray(shape.faces())
-    x = np.asarray(shape.nodes)
-    v = x[faces]
-    face_normals = np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0])
+    face_normals = _face_normals(shape.nodes, faces)
     vertex_normals = np.asarray(shape.normals())[faces].sum(axis=1)
     size = np.linalg.norm(face_normals, axis=1)
     # faces of (nearly) zero area in the reference, at its poles, have no
     # orientation to lose (a pole held near a point jitters within a ring)
-    v0 = np.asarray(reference.nodes)[faces]
-    size_before = np.linalg.norm(
-        np.cross(v0[:, 1] - v0[:, 0], v0[:, 2] - v0[:, 0]), axis=1
-    )
+    before = _face_normals(reference.nodes, faces)
+    size_before = np.linalg.norm(before, axis=1)
     solid = (size > 1e-3 * np.median(size)) & (
         size_before > 1e-3 * np.median(size_before)
     )
     folded = solid & (np.einsum("ij,ij->i", face_normals, vertex_normals) < 0)
     if size[folded].sum() > fold_fraction * size.sum():
         return True
-    return turned_area_fraction(shape, reference) > fold_fraction
+    turned = _turned(shape.nodes, reference.nodes, face_normals, before, size_before)
+    return turned > fold_fraction
+
+
+def _face_normals(nodes: Any, faces: Any) -> FloatArray:
+    """Each triangle's ``(b - a) x (c - a)`` (twice its area long), ``(F, 3)``."""
+    v = np.asarray(nodes, dtype=np.float64)[faces]
+    return np.asarray(np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0]))
+
+
+def _turned(
+    x: Any, x0: Any, after: FloatArray, before: FloatArray, size_before: FloatArray
+) -> float:
+    """:func:`turned_area_fraction` from both shapes' face normals."""
+    from scipy.spatial.transform import Rotation
+
+    x = np.asarray(x, dtype=np.float64)
+    x0 = np.asarray(x0, dtype=np.float64)
+    size = np.linalg.norm(after, axis=1)
+    if size.sum() == 0:
+        return 0.0
+    rotation, _ = Rotation.align_vectors(x - x.mean(0), x0 - x0.mean(0))
+    solid = size_before > 1e-3 * np.median(size_before)
+    turned = solid & (np.einsum("ij,ij->i", rotation.apply(before), after) < 0)
+    return float(size[turned].sum() / size.sum())
 
 
 def turned_area_fraction(shape: Any, reference: Any) -> float:
@@ -285,27 +305,15 @@ def turned_area_fraction(shape: Any, reference: Any) -> float:
     float
         In [0, 1].
     """
-    from scipy.spatial.transform import Rotation
-
     faces = np.asarray(reference.faces())
     x0 = np.asarray(reference.nodes, dtype=np.float64)
     x = np.asarray(shape.nodes, dtype=np.float64)
     if x.shape != x0.shape or len(x) < 3:
         return 0.0
-    rotation, _ = Rotation.align_vectors(x - x.mean(0), x0 - x0.mean(0))
-
-    def normals(y: FloatArray) -> FloatArray:
-        v = y[faces]
-        return np.asarray(np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0]))
-
-    before, after = rotation.apply(normals(x0)), normals(x)
-    size_before = np.linalg.norm(before, axis=1)
-    size = np.linalg.norm(after, axis=1)
-    if size.sum() == 0:
-        return 0.0
-    solid = size_before > 1e-3 * np.median(size_before)
-    turned = solid & (np.einsum("ij,ij->i", before, after) < 0)
-    return float(size[turned].sum() / size.sum())
+    before = _face_normals(x0, faces)
+    return _turned(
+        x, x0, _face_normals(x, faces), before, np.linalg.norm(before, axis=1)
+    )
 
 
 def frame_quality(
