@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 import scipy.ndimage as ndi
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
@@ -256,6 +256,31 @@ def test_voxel_boxes_equal_clipped_indexing_anywhere(shape, reach, mask, seed):
     got = _voxel_box(volume, origin, axes)
     assert got.dtype == volume.dtype
     np.testing.assert_array_equal(got, expected)
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    shape=st.tuples(*[st.integers(1, 9)] * 3),
+    reach=st.tuples(*[st.tuples(st.integers(0, 3), st.integers(0, 3))] * 3),
+    mask=st.booleans(),
+    seed=st.integers(0, 2**16),
+)
+def test_voxel_boxes_inside_the_volume_equal_clipped_indexing(shape, reach, mask, seed):
+    """Boxes wholly inside the volume (gathered without padding it)."""
+    from modalmotion.imaging.appearance import _voxel_box
+
+    rng = np.random.default_rng(seed)
+    volume = rng.random(shape) > 0.5 if mask else rng.random(shape)
+    axes = [np.arange(-a, b + 1) for a, b in reach]
+    low = np.array([a for a, _ in reach])
+    high = np.array(shape) - 1 - np.array([b for _, b in reach])
+    assume(np.all(high >= low))
+    origin = np.stack(
+        [rng.integers(lo, hi + 1, 9) for lo, hi in zip(low, high, strict=True)],
+        axis=1,
+    )
+    got = _voxel_box(volume, origin, axes)
+    np.testing.assert_array_equal(got, _box_by_clipping(volume, origin, axes))
 
 
 @given(

@@ -3,12 +3,18 @@
 import numpy as np
 import pytest
 import scipy.ndimage as ndi
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from modalmotion import InputError
-from modalmotion.imaging import canny_edges, edge_map, heart_phantom, mask_boundary
+from modalmotion.imaging import (
+    canny_edges,
+    edge_map,
+    heart_phantom,
+    mask_boundary,
+    smoothed_gradient,
+)
 
 
 def grid(shape, spacing):
@@ -105,10 +111,47 @@ def test_phantom_endocardium_is_found():
     assert np.median(dist) < 0.5 * float(np.diag(affine)[0])
 
 
+@settings(max_examples=25, deadline=None)
+@given(
+    shape=st.tuples(st.integers(1, 12), st.integers(1, 12), st.integers(1, 12)),
+    spacing=st.tuples(*[st.floats(0.3, 3.0)] * 3),
+    sigma=st.floats(0.3, 4.0),
+    seed=st.integers(0, 1000),
+)
+def test_smoothed_gradient_is_scipys_smoothing_and_derivatives(
+    shape, spacing, sigma, seed
+):
+    """The shared passes against ``gaussian_filter`` with ``order``, axis by axis."""
+    image = np.random.default_rng(seed).normal(size=shape)
+    affine = np.diag([*spacing, 1.0])
+    smoothed, gradient = smoothed_gradient(image, affine, sigma=sigma)
+    vox = sigma / np.asarray(spacing)
+    assert_allclose(smoothed, ndi.gaussian_filter(image, vox), rtol=0, atol=1e-12)
+    for axis in range(3):
+        order = tuple(int(axis == b) for b in range(3))
+        want = ndi.gaussian_filter(image, vox, order=order) / spacing[axis]
+        assert_allclose(gradient[..., axis], want, rtol=0, atol=1e-12)
+    # Canny given that gradient finds the edges it finds on its own (where it
+    # takes this sigma: not beyond the image's extent)
+    extent = np.array(shape) * np.array(spacing)
+    assume(np.all((sigma <= extent) | (np.array(shape) == 1)))
+    edges, grad = canny_edges(image, affine, sigma=sigma, gradient=gradient)
+    alone, grad_alone = canny_edges(image, affine, sigma=sigma)
+    np.testing.assert_array_equal(edges, alone)
+    assert_allclose(grad, grad_alone, rtol=0, atol=1e-12)
+
+
 @pytest.mark.parametrize(
     ("call", "message"),
     [
         (lambda: canny_edges(np.zeros((4, 4)), np.eye(4)), r"must be 3D"),
+        (
+            lambda: canny_edges(
+                np.zeros((4, 4, 4)), np.eye(4), gradient=np.zeros((4, 4, 4))
+            ),
+            r"gradient of shape \(4, 4, 4\) must be",
+        ),
+        (lambda: smoothed_gradient(np.zeros((4, 4, 4)), np.eye(4), sigma=0), r"sigma"),
         (lambda: canny_edges(np.full((4, 4, 4), np.nan), np.eye(4)), r"NaN"),
         (
             lambda: canny_edges(np.zeros((4, 4, 4)), np.eye(4), low=0.5, high=0.2),

@@ -8,7 +8,13 @@ from __future__ import annotations
 
 from modalmotion.imaging.contour import LatticeContour, contour_from_mask
 from modalmotion.imaging.echo_phantom import EchoPhantom, echo_phantom
-from modalmotion.imaging.edges import EdgeMap, canny_edges, edge_map, mask_boundary
+from modalmotion.imaging.edges import (
+    EdgeMap,
+    canny_edges,
+    edge_map,
+    mask_boundary,
+    smoothed_gradient,
+)
 from modalmotion.imaging.fit import (
     FitResult,
     fit_surface,
@@ -56,6 +62,7 @@ __all__ = [
     "mask_boundary",
     "plane_faces",
     "plane_from_mask",
+    "smoothed_gradient",
     "sphere_from_mask",
     "surface_normals",
     "track",

@@ -411,10 +411,22 @@ def _window_spread(
     ``1e-10`` of its energy about that mean holds rounding noise only (an
     edge-clamped region beyond the frame): spread 0, NCC 0.
     """
-    var = np.maximum(s2 - s1 * s1 / k, 0.0)
+    # in place, each operation as written out (a few large temporaries fewer):
+    # var = max(s2 - s1 s1 / k, 0), energy = max(s2 - 2 m s1 + k m m, 0)
+    var = s1 * s1
+    var /= k
+    np.subtract(s2, var, out=var)
+    np.maximum(var, 0.0, out=var)
     m = mean.reshape(-1, *[1] * (s1.ndim - 1))
-    energy = np.maximum(s2 - 2 * m * s1 + k * m * m, 0.0)
-    return np.asarray(np.where(var > 1e-10 * energy, np.sqrt(var), 0.0))
+    energy = (2 * m) * s1
+    np.subtract(s2, energy, out=energy)
+    energy += (k * m) * m
+    np.maximum(energy, 0.0, out=energy)
+    energy *= 1e-10
+    textured = var > energy
+    np.sqrt(var, out=var)
+    var[~textured] = 0.0
+    return var
 
 
 def _ncc(num: FloatArray, t_norm: FloatArray, spread: FloatArray) -> FloatArray:
@@ -422,7 +434,7 @@ def _ncc(num: FloatArray, t_norm: FloatArray, spread: FloatArray) -> FloatArray:
     den = spread * t_norm.reshape(-1, *[1] * (num.ndim - 1))
     floor = 1e-9 * max(float(den.max(initial=0.0)), 1e-300)
     out = np.divide(num, den, out=np.zeros_like(num), where=den > floor)
-    return np.asarray(np.clip(out, -1.0, 1.0))
+    return np.asarray(np.clip(out, -1.0, 1.0, out=out))
 
 
 def _batch_ncc(
@@ -504,7 +516,8 @@ def _voxel_box(volume: Any, origin: Any, axes: list[Any]) -> Any:
     one fancy index into a sliding-window view of the volume padded by a
     box's length (its rows copied whole: 3-7x faster than indexing every
     voxel), origins far outside clamped to where every offset is still
-    beyond the volume, which changes no value.
+    beyond the volume, which changes no value; the volume itself where
+    every box lies inside it.
     """
     vol = np.asarray(volume)
     org = np.asarray(origin, dtype=np.int64)
@@ -513,16 +526,21 @@ def _voxel_box(volume: Any, origin: Any, axes: list[Any]) -> Any:
     for a, first, last in zip(axes, lo, hi, strict=True):
         if not np.array_equal(a, np.arange(first, last + 1)):
             raise ValueError("box offsets must be consecutive integers")
+    size = np.array(vol.shape, dtype=np.int64)
+    box = tuple(int(k) for k in hi - lo + 1)
+    if len(org) and np.all(org + lo >= 0) and np.all(org + hi < size):
+        # every box inside the volume (the usual case in a crop around the
+        # surface): no padded copy of the volume
+        start = org + lo
+        view = np.lib.stride_tricks.sliding_window_view(vol, box)
+        return view[start[:, 0], start[:, 1], start[:, 2]]
     pad = hi - lo + 1
     if vol.dtype == bool:
         padded = np.pad(vol, [(int(k), int(k)) for k in pad], constant_values=False)
     else:
         padded = np.pad(vol, [(int(k), int(k)) for k in pad], mode="edge")
-    size = np.array(vol.shape, dtype=np.int64)
     start = np.clip(org, -hi - 1, size - lo) + lo + pad  # (N, 3), inside padded
-    view = np.lib.stride_tricks.sliding_window_view(
-        padded, tuple(int(k) for k in hi - lo + 1)
-    )
+    view = np.lib.stride_tricks.sliding_window_view(padded, box)
     return view[start[:, 0], start[:, 1], start[:, 2]]
 
 

@@ -3,6 +3,8 @@ r"""3D edges and the image forces of a deformable model (attraction to edges).
 - :func:`canny_edges`: Gaussian-smoothed gradient, non-maximum suppression
   along the gradient direction, and hysteresis thresholds, in 3D with
   anisotropic voxels honoured (smoothing and gradients in mm).
+- :func:`smoothed_gradient`: the smoothed image and its gradient from one
+  set of passes (what the edges and the patch terms both need).
 - :func:`mask_boundary`: the boundary voxels of a binary mask.
 - :class:`EdgeMap`: the nearest edge point of every voxel by the Euclidean
   distance transform with indices (``scipy.ndimage.distance_transform_edt``,
@@ -29,7 +31,13 @@ from modalmotion.errors import InputError
 from modalmotion.imaging._masks import as_region
 from modalmotion.imaging._sampling import to_voxels
 
-__all__ = ["EdgeMap", "canny_edges", "edge_map", "mask_boundary"]
+__all__ = [
+    "EdgeMap",
+    "canny_edges",
+    "edge_map",
+    "mask_boundary",
+    "smoothed_gradient",
+]
 
 
 def _volume(name: str, image: Any) -> FloatArray:
@@ -53,17 +61,79 @@ def _spacing(affine: Any) -> FloatArray:
 
 def _gradient(image: FloatArray, sigma_mm: Any, spacing: FloatArray) -> FloatArray:
     """Gradient (intensity per mm, voxel axes) of the Gaussian-smoothed image."""
-    sigma = sigma_mm / spacing
-    return np.stack(
-        [
-            ndi.gaussian_filter(
-                image, sigma, order=tuple(int(a == b) for b in range(3))
-            )
-            / spacing[a]
-            for a in range(3)
-        ],
-        axis=-1,
+    return _smoothed_and_gradient(image, sigma_mm / spacing, spacing)[1]
+
+
+def _smoothed_and_gradient(
+    image: FloatArray, sigma: FloatArray, spacing: FloatArray
+) -> tuple[FloatArray, FloatArray]:
+    """The image smoothed by ``sigma`` (voxels, each > 0) and its gradient per mm.
+
+    Nine one-dimensional passes give all four, sharing their first passes
+    (``ndi.gaussian_filter`` with ``order`` takes nine for the gradient
+    alone, three more for the smoothed image): each output is filtered along
+    axes 0, 1, 2 in that order by the kernels ``gaussian_filter`` uses, so
+    the values are its own.
+    """
+
+    def g(values: FloatArray, axis: int, order: int) -> FloatArray:
+        return np.asarray(
+            ndi.gaussian_filter1d(values, float(sigma[axis]), axis=axis, order=order)
+        )
+
+    along_0, across_0 = g(image, 0, 0), g(image, 0, 1)
+    smooth_01 = g(along_0, 1, 0)
+    smoothed = g(smooth_01, 2, 0)
+    d2 = g(smooth_01, 2, 1)
+    d1 = g(g(along_0, 1, 1), 2, 0)
+    d0 = g(g(across_0, 1, 0), 2, 0)
+    gradient = np.stack([d / spacing[a] for a, d in enumerate((d0, d1, d2))], axis=-1)
+    return smoothed, gradient
+
+
+def smoothed_gradient(
+    image: Any, affine: Any, *, sigma: float | tuple[float, float, float] = 1.5
+) -> tuple[FloatArray, FloatArray]:
+    """The Gaussian-smoothed image and its gradient, from one set of passes.
+
+    What :func:`canny_edges` smooths and differentiates, with the smoothed
+    image that block matching and the patch terms also need (nine passes
+    for both instead of twelve). Give the gradient to
+    :func:`canny_edges` (``gradient=``) to skip its own smoothing.
+
+    Parameters
+    ----------
+    image : array_like, shape (X, Y, Z)
+        The volume.
+    affine : array_like, shape (4, 4)
+        Voxel to world (mm).
+    sigma : float or sequence of 3 floats, default 1.5
+        Gaussian smoothing (mm), each > 0, one value or one per voxel axis.
+
+    Returns
+    -------
+    smoothed : ndarray of float64, shape (X, Y, Z)
+        ``scipy.ndimage.gaussian_filter(image, sigma / voxel size)``.
+    gradient : ndarray of float64, shape (X, Y, Z, 3)
+        Its gradient (intensity per mm) along the voxel axes, the one
+        :func:`canny_edges` returns for this ``sigma``.
+    """
+    img = _volume("image", image)
+    spacing = _spacing(affine)
+    s = _sigma_mm(sigma)
+    return _smoothed_and_gradient(img, s / spacing, spacing)
+
+
+def _sigma_mm(sigma: Any) -> FloatArray:
+    """``sigma`` (mm) as three positive values, one per voxel axis."""
+    sig = (
+        np.broadcast_to(np.asarray(sigma, dtype=np.float64), (3,))
+        if np.ndim(sigma) in (0, 1) and np.size(sigma) in (1, 3)
+        else None
     )
+    if sig is None:
+        raise InputError(f"sigma={sigma!r} must be one value or one per axis (mm)")
+    return np.array([as_positive(f"sigma[{i}]", v) for i, v in enumerate(sig)])
 
 
 def _along_gradient(
@@ -94,6 +164,7 @@ def canny_edges(
     low: float = 0.1,
     high: float = 0.2,
     valid: Any = None,
+    gradient: Any = None,
 ) -> tuple[BoolArray, FloatArray]:
     """3D Canny edges.
 
@@ -114,6 +185,9 @@ def canny_edges(
         Where the image holds data (an ultrasound sector): the gradient is
         ignored outside it and within ``3 sigma`` of its border (the border
         itself is no edge of the anatomy).
+    gradient : array_like, shape (X, Y, Z, 3), optional
+        The smoothed gradient if already computed (:func:`smoothed_gradient`
+        with this ``sigma``): the smoothing is skipped.
 
     Returns
     -------
@@ -125,14 +199,7 @@ def canny_edges(
     """
     img = _volume("image", image)
     spacing = _spacing(affine)
-    sig = (
-        np.broadcast_to(np.asarray(sigma, dtype=np.float64), (3,))
-        if np.ndim(sigma) in (0, 1) and np.size(sigma) in (1, 3)
-        else None
-    )
-    if sig is None:
-        raise InputError(f"sigma={sigma!r} must be one value or one per axis (mm)")
-    s = np.array([as_positive(f"sigma[{i}]", v) for i, v in enumerate(sig)])
+    s = _sigma_mm(sigma)
     extent = np.array(img.shape) * spacing
     if np.any((s > extent) & (np.array(img.shape) > 1)):
         raise InputError(
@@ -144,7 +211,15 @@ def canny_edges(
         raise InputError(
             f"thresholds low={lo} and high={hi} need 0 <= low <= high <= 1"
         )
-    grad = _gradient(img, s, spacing)
+    if gradient is None:
+        grad = _gradient(img, s, spacing)
+    else:
+        grad = np.asarray(gradient, dtype=np.float64)
+        if grad.shape != (*img.shape, 3):
+            raise InputError(
+                f"gradient of shape {grad.shape} must be the image's {img.shape} "
+                "by 3 (from smoothed_gradient)"
+            )
     mag = np.sqrt(np.einsum("...i,...i->...", grad, grad))
     if valid is not None:
         v = np.asarray(valid, dtype=bool)

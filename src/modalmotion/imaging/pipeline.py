@@ -33,7 +33,13 @@ from modalmotion.imaging.appearance import (
     appearance_map,
     search_windows,
 )
-from modalmotion.imaging.edges import EdgeMap, _spacing, canny_edges, edge_map
+from modalmotion.imaging.edges import (
+    EdgeMap,
+    _smoothed_and_gradient,
+    _spacing,
+    canny_edges,
+    edge_map,
+)
 from modalmotion.imaging.fit import (
     DeformableShape,
     FitResult,
@@ -310,6 +316,7 @@ def image_forces(
     *,
     around: Any = None,
     valid: Any = None,
+    gradient: Any = None,
 ) -> EdgeMap:
     """Canny edges and the nearest-edge map of one frame (cropped around points).
 
@@ -325,6 +332,9 @@ def image_forces(
         World points (the current surface) to crop around.
     valid : array_like of bool, shape (X, Y, Z), optional
         Where the image holds data (see :func:`canny_edges`).
+    gradient : array_like, shape (X, Y, Z, 3), optional
+        The image's smoothed gradient at ``settings.sigma`` if already
+        computed (:func:`~modalmotion.imaging.edges.smoothed_gradient`).
     """
     img = np.asarray(image)
     a = np.asarray(affine, dtype=np.float64)
@@ -334,11 +344,36 @@ def image_forces(
         box, a = crop_box(img.shape, a, around, settings.margin)
         img = img[box]
         valid = None if valid is None else np.asarray(valid)[box]
+        gradient = None if gradient is None else np.asarray(gradient)[box]
     sigma = settings.sigma * _spacing(a)
-    edges, gradient = canny_edges(
-        img, a, sigma=tuple(sigma), low=settings.low, high=settings.high, valid=valid
+    edges, grad = canny_edges(
+        img,
+        a,
+        sigma=tuple(sigma),
+        low=settings.low,
+        high=settings.high,
+        valid=valid,
+        gradient=gradient,
     )
-    return edge_map(edges, a, gradient=gradient)
+    return edge_map(edges, a, gradient=grad)
+
+
+def _patch_frame(
+    image: FloatArray, affine: FloatArray, s: TrackingSettings
+) -> tuple[FloatArray, FloatArray | None]:
+    """The frame smoothed for the patch terms, and the edges' gradient if shared.
+
+    Where the edges smooth a volume as the patches do (``sigma`` =
+    :data:`PATCH_SIGMA` voxels, the defaults), one set of passes gives both
+    (:func:`~modalmotion.imaging.edges.smoothed_gradient`, the same values);
+    otherwise the gradient is ``None`` (the edges smooth on their own).
+    """
+    spacing = _spacing(affine)
+    edge_sigma = s.sigma * spacing / spacing  # as image_forces and canny_edges do
+    if image.shape[2] > 1 and np.array_equal(edge_sigma, np.full(3, PATCH_SIGMA)):
+        smoothed, gradient = _smoothed_and_gradient(image, edge_sigma, spacing)
+        return smoothed, gradient
+    return smooth_frame(image, PATCH_SIGMA), None
 
 
 def halve(image: Any, affine: Any) -> tuple[FloatArray, FloatArray]:
@@ -668,7 +703,18 @@ class _FinestTerms:
     pending: Future[Any] | None
     region: RegionModel | None
     frame: tuple[Any, Any, Any]  # the crop, its affine and valid region
+    gradient: Any = None  # the crop's smoothed gradient, if shared with the patches
     terms: list[tuple[float, ForceTerm]] | None = None
+    forces: EdgeMap | None = None
+
+    def edge_map(self) -> EdgeMap:
+        """The finest level's edge map, built once (a refit uses it again)."""
+        if self.forces is None:
+            image, affine, valid = self.frame
+            self.forces = image_forces(
+                image, affine, self.s, valid=valid, gradient=self.gradient
+            )
+        return self.forces
 
     def __call__(self) -> list[tuple[float, ForceTerm]]:
         """The terms with their weights (the block matching's result awaited)."""
@@ -702,13 +748,21 @@ def _fit_levels(
 ) -> tuple[FitResult, float]:
     """Fit the levels coarse to fine; ``finest_terms()`` gives the finest's terms.
 
+    ``finest_terms.edge_map()`` its edges (built once a frame: a refit from
+    half resolution uses them again).
+
     Returns the fit and the seconds spent fitting (the forces excluded).
     """
     t_fit = 0.0
     fit = None
     for k, (level_image, lev_affine, lev_valid) in enumerate(reversed(pyramid)):
-        forces = image_forces(level_image, lev_affine, s, valid=lev_valid)
-        terms = finest_terms() if k == len(pyramid) - 1 else []
+        finest = k == len(pyramid) - 1
+        forces = (
+            finest_terms.edge_map()
+            if finest
+            else image_forces(level_image, lev_affine, s, valid=lev_valid)
+        )
+        terms = finest_terms() if finest else []
         t1 = time.perf_counter()
         if as_given:
             fit = _as_given(reference, forces, q, s)
@@ -761,7 +815,8 @@ def _frames(
                 "polarity": _learned_polarity(reference, *full, crop_valid),
             }
 
-        smoothed = smooth_frame(full[0], PATCH_SIGMA)  # once for every patch term
+        # once for every patch term (and, at the defaults, the edges' gradient)
+        smoothed, gradient = _patch_frame(*full, s)
         here = (smoothed, full[1], crop_valid, s)
         matcher = None
         pending: Future[Any] | None = None
@@ -796,6 +851,7 @@ def _frames(
             pending,
             run.region,
             (image, level_affine, crop_valid),
+            gradient,
         )
         fit_at = functools.partial(
             _fit_and_judge,
