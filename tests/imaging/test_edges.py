@@ -215,3 +215,24 @@ def test_linear_force_matches_force():
     )
     assert_allclose(a, a.transpose(0, 2, 1))
     assert np.all(np.linalg.eigvalsh(a) > -1e-12)  # positive semi-definite
+
+
+def test_prefetched_nearest_edges_give_the_same_forces():
+    """A map whose lookups were done beforehand pulls as a fresh one does."""
+    affine, xyz = grid((24, 24, 24), (1.0, 1.2, 0.9))
+    r = np.linalg.norm(xyz, axis=-1)
+    edges, grad = canny_edges(ndi.gaussian_filter((r < 7).astype(float), 0.7), affine)
+    rng = np.random.default_rng(4)
+    points = rng.normal(size=(50, 3)) * 5
+    fresh = edge_map(edges, affine, gradient=grad)
+    warm = edge_map(edges, affine, gradient=grad)
+    warm.prefetch(points[:30] + 0.2)  # some of the voxels, not all
+    for metric in ("point", "plane"):
+        for got, want in zip(
+            warm.linear_force(points, metric=metric),
+            fresh.linear_force(points, metric=metric),
+            strict=True,
+        ):
+            assert_allclose(got, want, rtol=0, atol=1e-12)
+    with pytest.raises(InputError, match=r"points of shape \(3,\)"):
+        warm.prefetch(np.zeros(3))

@@ -341,6 +341,41 @@ class EdgeMap:
             found = cache[flat]
         return np.asarray(found)
 
+    def _corners(self, p: FloatArray) -> tuple[IntArray, FloatArray]:
+        """The voxel corners ``(C, N, 3)`` around points and their weights ``(C, N)``.
+
+        Trilinear, all points at once; along an axis of one voxel (a 2D
+        image) only the first corner has weight.
+        """
+        shape = np.array(self.edges.shape)
+        vox = to_voxels(self.affine, p)
+        vox = np.clip(vox, 0.0, shape - 1.0)
+        low = np.minimum(np.floor(vox).astype(np.int64), np.maximum(shape - 2, 0))
+        frac = vox - low
+        corners = np.array(list(np.ndindex(*np.where(shape > 1, 2, 1))))  # (C, 3)
+        ijk = np.minimum(low[None] + corners[:, None, :], shape - 1)
+        weight = np.prod(
+            np.where(corners[:, None, :] == 1, frac[None], 1.0 - frac[None]), axis=2
+        )
+        return ijk, weight
+
+    def prefetch(self, points: Any) -> None:
+        """Find the nearest edges of the voxels around ``points`` now.
+
+        They are cached: the forces near these points then cost less (the
+        first search of a map is most of a force's cost), so a caller waiting
+        on other work can do it beforehand. The forces are the same either way.
+
+        Parameters
+        ----------
+        points : array_like, shape (N, 3)
+            World positions (mm), finite.
+        """
+        p = np.asarray(points, dtype=np.float64)
+        if p.ndim != 2 or p.shape[1] != 3 or not np.all(np.isfinite(p)):
+            raise InputError(f"points of shape {p.shape} must be finite (N, 3) mm")
+        self._nearest_at(self._corners(p)[0].reshape(-1, 3))
+
     def linear_force(
         self,
         points: Any,
@@ -386,19 +421,8 @@ class EdgeMap:
                 raise InputError(
                     f"normals of shape {nrm.shape} must match points {p.shape}"
                 )
-        shape = np.array(self.edges.shape)
-        vox = to_voxels(self.affine, p)
-        vox = np.clip(vox, 0.0, shape - 1.0)
-        low = np.minimum(np.floor(vox).astype(np.int64), np.maximum(shape - 2, 0))
-        frac = vox - low
+        ijk, weight = self._corners(p)
         h = float(np.linalg.norm(self.affine[:3, :3], axis=0).max())
-        # the voxel corners around each point, all at once: (C, N); along an
-        # axis of one voxel (a 2D image) only the first corner has weight
-        corners = np.array(list(np.ndindex(*np.where(shape > 1, 2, 1))))  # (C, 3)
-        ijk = np.minimum(low[None] + corners[:, None, :], shape - 1)
-        weight = np.prod(
-            np.where(corners[:, None, :] == 1, frac[None], 1.0 - frac[None]), axis=2
-        )
         edge = self._nearest_at(ijk.reshape(-1, 3)).reshape(weight.shape)
         e = self.points[edge]  # (C, N, 3)
         eye = np.eye(3)

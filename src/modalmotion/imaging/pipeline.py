@@ -15,7 +15,7 @@ import functools
 import math
 import os
 import time
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, field, replace
 from typing import Any, Literal
@@ -513,22 +513,9 @@ def available_cores() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-def _block_matches(
-    previous: Any,
-    first: Any,
-    here: tuple[Any, ...],
-    kept: dict[str, Any],
-    workers: int = 1,
-) -> tuple[ForceTerm | None, ForceTerm | None]:
-    """:func:`_match_both` with ``workers`` threads for its transforms."""
-    with scipy.fft.set_workers(workers):  # thread-local: this call alone
-        return _match_both(previous, first, here, kept)
-
-
-def _match_both(
-    previous: Any, first: Any, here: tuple[Any, ...], kept: dict[str, Any]
-) -> tuple[ForceTerm | None, ForceTerm | None]:
-    """Block matching against the previous frame and against the first (the anchor).
+@dataclass
+class _BlockMatching:
+    """Block matching of one frame against the previous frame and the first.
 
     Both search around the previous frame's nodes (at most
     :data:`MATCHED_NODES` of them; with ``patch_offset``, around the patch
@@ -537,36 +524,94 @@ def _match_both(
     once) serves both, and the first frame's patches (along the first
     frame's normals), the same at every frame, are transformed once (kept
     in ``kept["anchor"]``).
+
+    :meth:`start` puts the windows and the previous frame's match on a
+    pool's thread (beside the edge maps, which do not need them);
+    :meth:`result` then searches the anchor's patches in the caller's
+    thread while that match runs, and waits for it. Without :meth:`start`,
+    :meth:`result` does all of it in turn. The terms are the same either way.
     """
-    image, affine, valid, s = here
-    if s.matching == 0 and s.anchor == 0:
-        return None, None
-    nodes, normals = previous[3]
-    pick = _sample_of(len(nodes), MATCHED_NODES)
-    offset = None if s.patch_offset == 0 else s.patch_offset * normals[pick]
-    windows = search_windows(
-        image,
-        affine,
-        nodes[pick] if offset is None else nodes[pick] + offset,
-        radius=s.patch_radius,
-        search=s.search,
-        valid=valid,
-    )
-    matched = anchored = None
-    if s.matching > 0:
-        found = windows.match(previous[0], previous[1], nodes[pick], shift=offset)
-        matched = _on_nodes(found, pick, len(nodes))
-    if s.anchor > 0:
-        patches = kept.get("anchor")  # the windows' size is a track's constant
+
+    previous: Any
+    first: Any
+    here: tuple[Any, ...]
+    kept: dict[str, Any]
+    windows: Future[Any] | None = None
+    matched: Future[Any] | None = None
+    found: tuple[ForceTerm | None, ForceTerm | None] | None = None
+
+    def start(self, pool: ThreadPoolExecutor, workers: int) -> None:
+        """Search windows and the previous frame's match on ``pool``.
+
+        ``workers`` threads for their transforms (``scipy.fft``'s setting
+        is thread-local: these calls alone).
+        """
+        self.windows = pool.submit(_with_workers, workers, self._windows)
+        self.matched = pool.submit(_with_workers, workers, self._match_previous)
+
+    def result(self) -> tuple[ForceTerm | None, ForceTerm | None]:
+        """The matching and the anchor terms (``None`` where the weight is 0)."""
+        if self.found is None:
+            if self.matched is None:  # not started: all in this thread
+                self.found = (self._match_previous(), self._anchor(self._windows()))
+            else:
+                assert self.windows is not None
+                with scipy.fft.set_workers(1):  # the pool's thread is busy
+                    anchored = self._anchor(self.windows.result())
+                self.found = (self.matched.result(), anchored)
+                self.windows = self.matched = None
+        return self.found
+
+    def _windows(self) -> Any:
+        image, affine, valid, s = self.here
+        if s.matching == 0 and s.anchor == 0:
+            return None
+        nodes, normals = self.previous[3]
+        pick = _sample_of(len(nodes), MATCHED_NODES)
+        offset = None if s.patch_offset == 0 else s.patch_offset * normals[pick]
+        windows = search_windows(
+            image,
+            affine,
+            nodes[pick] if offset is None else nodes[pick] + offset,
+            radius=s.patch_radius,
+            search=s.search,
+            valid=valid,
+        )
+        return windows, pick, offset
+
+    def _match_previous(self) -> ForceTerm | None:
+        s = self.here[3]
+        found = self._windows() if self.windows is None else self.windows.result()
+        if found is None or s.matching == 0:
+            return None
+        windows, pick, offset = found
+        nodes = self.previous[3][0]
+        matched = windows.match(
+            self.previous[0], self.previous[1], nodes[pick], shift=offset
+        )
+        return _on_nodes(matched, pick, len(nodes))
+
+    def _anchor(self, found: Any) -> ForceTerm | None:
+        s = self.here[3]
+        if found is None or s.anchor == 0:
+            return None
+        windows, pick, offset = found
+        patches = self.kept.get("anchor")  # the windows' size is a track's constant
         if patches is None:  # the first frame's patches along its own normals
-            first_nodes, first_normals = first[3]
+            first_nodes, first_normals = self.first[3]
             shift = None if offset is None else s.patch_offset * first_normals[pick]
             patches = windows.patches(
-                first[0], first[1], first_nodes[pick], shift=shift
+                self.first[0], self.first[1], first_nodes[pick], shift=shift
             )
-            kept["anchor"] = patches
-        anchored = _on_nodes(windows.find(patches, floor=0.6), pick, len(nodes))
-    return matched, anchored
+            self.kept["anchor"] = patches
+        anchored = windows.find(patches, floor=0.6)
+        return _on_nodes(anchored, pick, len(self.previous[3][0]))
+
+
+def _with_workers(workers: int, call: Callable[[], Any]) -> Any:
+    """``call()`` with ``workers`` threads for its ``scipy.fft`` transforms."""
+    with scipy.fft.set_workers(workers):  # thread-local: this call alone
+        return call()
 
 
 def _as_given(
@@ -699,10 +744,10 @@ class _FinestTerms:
     matcher: Any
     watched: Any
     n: int
-    found: list[Any]
-    pending: Future[Any] | None
+    matching: _BlockMatching | None
     region: RegionModel | None
     frame: tuple[Any, Any, Any]  # the crop, its affine and valid region
+    nodes: Any  # the previous frame's, where the fit starts
     gradient: Any = None  # the crop's smoothed gradient, if shared with the patches
     terms: list[tuple[float, ForceTerm]] | None = None
     forces: EdgeMap | None = None
@@ -714,25 +759,28 @@ class _FinestTerms:
             self.forces = image_forces(
                 image, affine, self.s, valid=valid, gradient=self.gradient
             )
+            if self.matching is not None and self.matching.matched is not None:
+                self.forces.prefetch(self.nodes)  # while the block matching runs
         return self.forces
 
     def __call__(self) -> list[tuple[float, ForceTerm]]:
         """The terms with their weights (the block matching's result awaited)."""
         if self.terms is not None:
             return self.terms
-        if self.pending is not None:
-            self.found[:] = self.pending.result()
-            self.pending = None
         s = self.s
+        region = None
+        if self.region is not None:  # smoothed while the block matching runs
+            image, affine, valid = self.frame
+            region = self.region.bind(image, affine, valid=valid)
+        found = (None, None) if self.matching is None else self.matching.result()
         terms: list[tuple[float, ForceTerm]] = []
         if self.matcher is not None and s.appearance > 0:
             terms.append((s.appearance, _on_nodes(self.matcher, self.watched, self.n)))
-        for weight, term in zip((s.matching, s.anchor), self.found, strict=True):
+        for weight, term in zip((s.matching, s.anchor), found, strict=True):
             if term is not None:
                 terms.append((weight, term))
-        if self.region is not None:
-            image, affine, valid = self.frame
-            terms.append((s.region, self.region.bind(image, affine, valid=valid)))
+        if region is not None:
+            terms.append((s.region, region))
         self.terms = terms
         return terms
 
@@ -819,10 +867,13 @@ def _frames(
         smoothed, gradient = _patch_frame(*full, s)
         here = (smoothed, full[1], crop_valid, s)
         matcher = None
-        pending: Future[Any] | None = None
-        found: list[Any] = [None, None]
+        matching = None
         watched = slice(None)  # the nodes whose patch correlation is the quality's
         if previous is not None:  # the match is also the quality's evidence
+            if s.matching > 0 or s.anchor > 0:
+                matching = _BlockMatching(previous, first, here, run.kept)
+                if pool is not None:  # beside the edge maps, which do not need it
+                    matching.start(pool, threads)
             # the patch term on at most MATCHED_NODES nodes; as evidence only,
             # the median of a smaller sample
             most = MATCHED_NODES if s.appearance > 0 else QUALITY_NODES
@@ -835,22 +886,16 @@ def _frames(
                     previous_valid=previous[2],
                 )
             )
-            if pool is None:
-                found = list(_block_matches(previous, first, here, run.kept))
-            else:  # beside the edge maps below, which do not need it
-                pending = pool.submit(
-                    _block_matches, previous, first, here, run.kept, threads
-                )
 
         finest_terms = _FinestTerms(
             s,
             matcher,
             watched,
             len(current),
-            found,
-            pending,
+            matching,
             run.region,
             (image, level_affine, crop_valid),
+            current,
             gradient,
         )
         fit_at = functools.partial(
