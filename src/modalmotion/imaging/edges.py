@@ -81,13 +81,21 @@ def _smoothed_and_gradient(
             ndi.gaussian_filter1d(values, float(sigma[axis]), axis=axis, order=order)
         )
 
-    along_0, across_0 = g(image, 0, 0), g(image, 0, 1)
+    # in an order that keeps few volumes alive (the gradient's own three,
+    # the smoothed image and at most three in passing)
+    gradient = np.empty((*image.shape, 3))
+    along_0 = g(image, 0, 0)
     smooth_01 = g(along_0, 1, 0)
+    across_1 = g(along_0, 1, 1)
+    del along_0
     smoothed = g(smooth_01, 2, 0)
-    d2 = g(smooth_01, 2, 1)
-    d1 = g(g(along_0, 1, 1), 2, 0)
-    d0 = g(g(across_0, 1, 0), 2, 0)
-    gradient = np.stack([d / spacing[a] for a, d in enumerate((d0, d1, d2))], axis=-1)
+    np.divide(g(smooth_01, 2, 1), spacing[2], out=gradient[..., 2])
+    del smooth_01
+    np.divide(g(across_1, 2, 0), spacing[1], out=gradient[..., 1])
+    del across_1
+    across_0 = g(g(image, 0, 1), 1, 0)
+    np.divide(g(across_0, 2, 0), spacing[0], out=gradient[..., 0])
+    del across_0
     return smoothed, gradient
 
 

@@ -759,6 +759,7 @@ class _FinestTerms:
             self.forces = image_forces(
                 image, affine, self.s, valid=valid, gradient=self.gradient
             )
+            self.gradient = None  # three volumes, not needed again
             if self.matching is not None and self.matching.matched is not None:
                 self.forces.prefetch(self.nodes)  # while the block matching runs
         return self.forces
@@ -898,6 +899,7 @@ def _frames(
             current,
             gradient,
         )
+        del gradient  # the finest terms drop it once their edge map is built
         fit_at = functools.partial(
             _fit_and_judge,
             frame=(image, level_affine, crop_valid),
@@ -923,6 +925,7 @@ def _frames(
                 and second[0].flagged <= judged[0].flagged
             ):
                 fit, judged, refitted = again, second, True
+        del fit_at, finest_terms, matching  # this frame's edge map and terms
         quality = judged[0]
         run.q = fit.amplitudes
         current = fit.surface.nodes
