@@ -21,7 +21,7 @@ HEAVY = ["nibabel", "SimpleITK", "meshio", "rich", "matplotlib"]
 def test_core_does_not_import_heavy_dependencies(module):
     code = f"import {module}, sys; print([m for m in {HEAVY!r} if m in sys.modules])"
     out = subprocess.run(
-        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+        [sys.executable, "-c", code], capture_output=True, encoding="utf-8", check=True
     )
     assert out.stdout.strip() == "[]"
 

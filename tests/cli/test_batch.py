@@ -29,7 +29,7 @@ def _modalmotion(*argv, **kw):
     return subprocess.run(
         [sys.executable, "-m", "modalmotion.cli", *argv],
         capture_output=True,
-        text=True,
+        encoding="utf-8",
         timeout=600,
         **kw,
     )
@@ -190,7 +190,7 @@ def test_interrupted_batch_keeps_what_is_done_and_a_rerun_does_the_rest(
         "--no-cohort",
     ]
     proc = subprocess.Popen(
-        argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+        argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, encoding="utf-8"
     )
     try:
         assert _wait_for(lambda: len(_complete(out)) >= 2)
@@ -280,7 +280,7 @@ def test_a_worker_killed_mid_batch_has_its_subjects_rerun_elsewhere(cohort, tmp_
             ],
             stdout=subprocess.PIPE,
             stderr=subprocess.PIPE,
-            text=True,
+            encoding="utf-8",
         )
         procs.append(batch)
         # kill one worker (by its PID) once the batch is under way

@@ -137,7 +137,7 @@ def test_no_traceback_from_the_installed_command():
             "1",
         ],
         capture_output=True,
-        text=True,
+        encoding="utf-8",
         check=False,
     )
     assert proc.returncode == 2

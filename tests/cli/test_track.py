@@ -307,3 +307,41 @@ def test_a_3d_mask_carries_its_valve_plane_unless_told_not_to(
     assert other["ejection_fraction_percent"] == pytest.approx(
         summary["ejection_fraction_percent"], abs=2.0
     )
+
+
+@pytest.mark.parametrize("where", ["a file", "below a file", "a folder refusing"])
+def test_an_output_that_cannot_be_written_is_refused_before_tracking(
+    capsys, phantom, tmp_path, monkeypatch, where
+):
+    """One line, exit 2, before any frame is tracked (was a traceback at the end)."""
+    import modalmotion.cli.track as track_cli
+
+    blocker = tmp_path / "afile"
+    blocker.write_text("not a folder")
+    out = {"a file": blocker, "below a file": blocker / "run"}.get(
+        where, tmp_path / "run"
+    )
+    if where == "a folder refusing":  # a read-only or special file system
+        real_mkdir = type(tmp_path).mkdir
+
+        def refusing(self, *args, **kwargs):
+            if self.parent == tmp_path:
+                raise PermissionError(13, "Permission denied", str(self))
+            return real_mkdir(self, *args, **kwargs)
+
+        monkeypatch.setattr(type(tmp_path), "mkdir", refusing)
+    monkeypatch.setattr(
+        track_cli,
+        "_track_frames",
+        lambda *a: pytest.fail("tracked although the output cannot be written"),
+    )
+    assert main(_track_args(phantom, out)) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1
+    assert "Traceback" not in err
+    assert {
+        "a file": "is not a folder",
+        "below a file": "which is not a folder",
+        "a folder refusing": "Permission denied",
+    }[where] in err
+    assert blocker.read_text() == "not a folder"

@@ -62,3 +62,39 @@ def test_outputs_that_are_inputs_through_links_are_refused(tmp_path):
         with pytest.raises(InputError, match="is also an input"):
             refuse_overwrite([out], [source])
     refuse_overwrite([tmp_path / "new.json"], [source])  # a new name is fine
+
+
+def test_a_file_below_a_file_or_in_a_refusing_folder_is_one_line(tmp_path, monkeypatch):
+    import os
+
+    from modalmotion.io.atomic import atomic_folder
+
+    blocker = tmp_path / "afile"
+    blocker.write_text("kept")
+    with pytest.raises(InputError, match="which is not a folder"):
+        save_json(blocker / "out.json", {})
+    real_open = os.open
+
+    def refusing(path, *args, **kwargs):
+        if str(path).startswith(str(tmp_path / "ro")):
+            raise OSError(30, "Read-only file system", str(path))
+        return real_open(path, *args, **kwargs)
+
+    (tmp_path / "ro").mkdir()
+    monkeypatch.setattr(os, "open", refusing)
+    with pytest.raises(InputError, match=r"cannot write .*Read-only file system"):
+        save_json(tmp_path / "ro" / "out.json", {})
+    monkeypatch.undo()
+    real_mkdir = type(tmp_path).mkdir
+
+    def no_folders(self, *args, **kwargs):
+        if self.parent == tmp_path:
+            raise OSError(30, "Read-only file system", str(self))
+        return real_mkdir(self, *args, **kwargs)
+
+    monkeypatch.setattr(type(tmp_path), "mkdir", no_folders)
+    with pytest.raises(InputError, match=r"cannot create the output folder"):
+        with atomic_folder(tmp_path / "run"):
+            pass
+    assert blocker.read_text() == "kept"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["afile", "ro"]

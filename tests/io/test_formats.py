@@ -1,5 +1,7 @@
 """MetaImage, NRRD and DICOM through SimpleITK: the same physical points as NIfTI."""
 
+import locale
+
 import numpy as np
 import pytest
 import SimpleITK as sitk
@@ -50,7 +52,19 @@ def test_nifti_and_metaimage_give_the_same_volume(tmp_path):
 
 
 def write_dicom_series(folder, data, affine):
-    """One DICOM file per slice, as in SimpleITK's 'DICOM series from array' example."""
+    """One DICOM file per slice, as in SimpleITK's 'DICOM series from array' example.
+
+    GDCM's writer sets the process's C locale to "C" (Python's preferred
+    encoding then ASCII for every later test): restored after.
+    """
+    kept = locale.setlocale(locale.LC_ALL)
+    try:
+        _write_dicom_series(folder, data, affine)
+    finally:
+        locale.setlocale(locale.LC_ALL, kept)
+
+
+def _write_dicom_series(folder, data, affine):
     folder.mkdir()
     spacing = np.linalg.norm(affine[:3, :3], axis=0)
     img = sitk.GetImageFromArray(np.ascontiguousarray(data.T))

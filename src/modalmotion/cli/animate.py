@@ -14,6 +14,7 @@ from modalmotion.animate import ModalAnimation
 from modalmotion.cli._output import print_summary
 from modalmotion.core import Lattice
 from modalmotion.errors import InputError
+from modalmotion.io.atomic import check_output_folder, output_folder
 from modalmotion.io.tracks import load_track
 
 __all__ = ["register"]
@@ -86,7 +87,7 @@ def run_animate(args: argparse.Namespace) -> int:
     if args.frames < 2:
         raise InputError(f"--frames {args.frames} must be at least 2")
     out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    check_output_folder(out)
     anim = ModalAnimation.from_states(lattice, nodes, times)
     step = float(times[1] - times[0])
     if args.easing == "periodic":
@@ -95,7 +96,11 @@ def run_animate(args: argparse.Namespace) -> int:
         t = np.linspace(times[0], times[-1], args.frames)
     frames = anim.frames(t, easing=args.easing, p=p)
     t = t - t[0]
-    written = _export(out, formats, frames, faces, t, n_frames=args.frames)
+    with output_folder(out) as folder:  # a new folder appears when complete
+        written = [
+            out / p.relative_to(folder)
+            for p in _export(folder, formats, frames, faces, t, n_frames=args.frames)
+        ]
     console = Console(highlight=False)
     rms = float(np.sqrt(np.mean((anim.frames(times, p=p) - nodes) ** 2)))
     print_summary(

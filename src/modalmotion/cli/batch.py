@@ -41,6 +41,7 @@ from modalmotion.cli.track import add_model_options
 from modalmotion.errors import InputError, ModalMotionError
 from modalmotion.io.atomic import (
     atomic_folder,
+    check_output_folder,
     refuse_inside,
     refuse_overwrite,
     save_json,
@@ -392,6 +393,7 @@ def run_batch(args: argparse.Namespace) -> int:
     subjects = read_manifest(args.manifest, base, track_defaults())
     if out.exists() and not out.is_dir():
         raise InputError(f"--out {str(out)!r} exists and is not a folder")
+    check_output_folder(out)  # before a cluster is started
     inputs = [Path(args.manifest), *(p for s in subjects for p in s.inputs)]
     refuse_inside([out / s.id for s in subjects] + [out / _PARTIAL], inputs)
     tables = [out / "cohort.csv", out / "cohort.parquet"]

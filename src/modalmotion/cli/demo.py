@@ -29,6 +29,7 @@ from modalmotion.core import (
 )
 from modalmotion.errors import InputError
 from modalmotion.io import save_json
+from modalmotion.io.atomic import check_output_folder
 from modalmotion.io.figures import (
     plot_dispersion,
     plot_mode_shapes,
@@ -555,6 +556,7 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
 
     if out.exists() and not out.is_dir():
         raise InputError(f"--out {str(out)!r} is a file; give a folder")
+    check_output_folder(out)
     out.mkdir(parents=True, exist_ok=True)
     summary: dict[str, Any] = {"files": []}
     with Progress(console=console, transient=True) as progress:

@@ -22,6 +22,7 @@ from modalmotion.imaging.contour import (
 from modalmotion.imaging.pipeline import PRESETS, TrackingSettings, track
 from modalmotion.imaging.record import TrackRecord, region_from_seed
 from modalmotion.io import refuse_overwrite, save_json, save_npz
+from modalmotion.io.atomic import check_output_folder, output_folder
 from modalmotion.io.images import load_volume, open_sequence
 from modalmotion.io.meshes import save_vtp_series
 from modalmotion.io.polygons import load_polygon
@@ -203,6 +204,7 @@ def run_track(args: argparse.Namespace) -> int:
         v for v in (args.mask, args.contour, getattr(args, "surface", None)) if v
     ]
     refuse_overwrite(outputs, inputs)  # type: ignore[arg-type]
+    check_output_folder(out)  # before the frames are tracked, not after
     given = (args.mask, args.seed, args.contour, getattr(args, "surface", None))
     if sum(v is not None for v in given) != 1:
         raise InputError(
@@ -223,8 +225,8 @@ def run_track(args: argparse.Namespace) -> int:
     console = Console(highlight=False, quiet=args.quiet)
     record, status, failure = _track_frames(seq, first, start, settings, console)
     summary = _run_summary(args, seq, record, settings, start, grid)
-    out.mkdir(parents=True, exist_ok=True)
-    _write(out, outputs, record, summary, grid)
+    with output_folder(out) as folder:  # a new folder appears when complete
+        _write(folder, [folder / o.name for o in outputs], record, summary, grid)
     print_summary(
         console,
         f"tracked {len(record.nodes)} of {seq.n_frames} frames",

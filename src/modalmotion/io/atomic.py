@@ -26,6 +26,7 @@ from modalmotion.errors import InputError
 __all__ = [
     "atomic_folder",
     "atomic_path",
+    "check_output_folder",
     "output_folder",
     "refuse_inside",
     "refuse_overwrite",
@@ -57,7 +58,19 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
         raise InputError(
             f"output folder {str(parent)!r} does not exist; create it first"
         )
+    if not parent.is_dir():
+        raise InputError(
+            f"output {str(given)!r} is inside {str(parent)!r}, which is not a "
+            "folder; give a file in a folder"
+        )
     tmp = parent / f".{target.name}.tmp-{os.getpid()}{target.suffix}"
+    try:  # the folder may refuse files (read-only, a special file system)
+        os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o666))
+    except OSError as exc:
+        raise InputError(
+            f"cannot write {str(given)!r} ({exc.strerror}); give a file in a "
+            "folder you may write in"
+        ) from exc
     try:
         yield tmp
         os.replace(tmp, target)
@@ -111,9 +124,15 @@ def atomic_folder(
             f"output folder {str(target.parent)!r} does not exist; create it first"
         )
     where = staging if staging is not None else target.parent
-    where.mkdir(parents=True, exist_ok=True)
     tmp = where / f".{target.name}.partial-{uuid.uuid4().hex[:12]}"
-    tmp.mkdir()
+    try:  # the folder may refuse files (read-only, a special file system)
+        where.mkdir(parents=True, exist_ok=True)
+        tmp.mkdir()
+    except OSError as exc:
+        raise InputError(
+            f"cannot create the output folder {str(target)!r} ({exc.strerror}); "
+            "give a folder you may write in"
+        ) from exc
     try:
         yield tmp
         if replace and target.is_dir():
@@ -140,14 +159,55 @@ def output_folder(path: str | os.PathLike[str]) -> Iterator[Path]:
     written into, each file atomically.
     """
     target = Path(path)
-    if target.exists() or target.is_symlink():
-        if not target.is_dir():
-            raise InputError(f"output {str(target)!r} is not a folder; give a folder")
+    check_output_folder(target)
+    if target.exists():
         yield target
         return
-    target.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:  # checked above; changed since
+        raise InputError(
+            f"cannot create the output folder {str(target)!r} ({exc.strerror}); "
+            "give a folder you may write in"
+        ) from exc
     with atomic_folder(target) as tmp:
         yield tmp
+
+
+def check_output_folder(path: str | os.PathLike[str]) -> None:
+    """Refuse, before any work, an output folder that could not be written.
+
+    ``path`` must be a folder or not exist yet, and the nearest existing
+    folder at or above it must take new entries (tried: a hidden empty
+    folder made there and removed at once), so that a long run does not end
+    in an error when its results are saved.
+
+    Raises
+    ------
+    InputError
+        ``path`` is a file or a link to one, lies below a file, or cannot be
+        written (read-only, a special file system such as ``/proc``).
+    """
+    target = Path(path)
+    if (target.exists() or target.is_symlink()) and not target.is_dir():
+        raise InputError(f"output {str(target)!r} is not a folder; give a folder")
+    here = target
+    while not here.exists() and not here.is_symlink() and here != here.parent:
+        here = here.parent
+    if not here.is_dir():
+        raise InputError(
+            f"output {str(target)!r} is inside {str(here)!r}, which is not a "
+            "folder; give a folder"
+        )
+    probe = here / f".modalmotion-probe-{uuid.uuid4().hex[:12]}"
+    try:
+        probe.mkdir()
+        probe.rmdir()
+    except OSError as exc:
+        raise InputError(
+            f"cannot write into {str(here)!r} ({exc.strerror}); give an output "
+            "folder you may write in"
+        ) from exc
 
 
 def refuse_inside(
