@@ -93,7 +93,7 @@ def test_track_writes_nodes_and_summary(tracked):
         (["--seed", "500,0,0"], "is outside the image"),
         ([], "give exactly one of --mask MASK, --contour"),
         (["--seed", "0,0"], "must be three numbers"),
-        (["--mask", "WRONGGRID"], "is on another grid"),
+        (["--mask", "WRONGGRID"], "is on another grid (shape (5, 5, 5), voxels 1x1x1"),
         (["--mask", "MASK", "--modes", "0"], "--modes 0 is outside"),
     ],
 )

@@ -8,6 +8,7 @@ from modalmotion.imaging.surface import (
     LatticeSurface,
     cylinder_faces,
     cylinder_from_mask,
+    sphere_from_mask,
 )
 
 
@@ -97,6 +98,14 @@ def test_moved_surface():
             r"do not match grid",
         ),
         (lambda: cylinder_faces(1, 5), r"n_rings=1 is out of range"),
+        (  # one voxel: its covariance is undefined (was a LinAlgError)
+            lambda: sphere_from_mask(_box_mask((1, 1, 1)), np.eye(4)),
+            r"1 voxel\(s\), 1x1x1 voxels across, is too thin",
+        ),
+        (  # one slice of a volume: no surface encloses it
+            lambda: cylinder_from_mask(_box_mask((6, 1, 6)), np.eye(4)),
+            r"6x1x6 voxels across, is too thin",
+        ),
     ],
 )
 def test_bad_input(call, message):
@@ -144,3 +153,15 @@ def test_plane_patch_over_a_sphere_seen_from_the_front():
     uu, vv = np.meshgrid(u, u)
     exact = np.trapezoid(np.trapezoid(12 / np.sqrt(144 - uu**2 - vv**2), u), u)
     assert patch.area() == pytest.approx(exact, rel=0.02)
+
+
+def _box_mask(size):
+    m = np.zeros((12, 12, 12), dtype=bool)
+    m[3 : 3 + size[0], 3 : 3 + size[1], 3 : 3 + size[2]] = True
+    return m
+
+
+def test_the_smallest_regions_still_give_a_surface():
+    for size in [(2, 2, 2), (2, 3, 2), (2, 8, 8)]:
+        surface = sphere_from_mask(_box_mask(size), np.eye(4))
+        assert np.all(np.isfinite(surface.nodes))

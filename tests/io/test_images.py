@@ -50,6 +50,15 @@ def test_bad_images(tmp_path):
         load_volume(tmp_path / "missing.nii.gz")
     with pytest.raises(InputError, match=r"must end in \.nii or \.nii\.gz"):
         save_volume(tmp_path / "v.png", np.zeros((3, 3, 3)), np.eye(4))
+    import nibabel as nib
+
+    complex_voxels = np.zeros((3, 3, 3, 2), dtype=np.complex64)
+    nib.save(nib.Nifti1Image(complex_voxels, np.eye(4)), tmp_path / "c4.nii")
+    nib.save(nib.Nifti1Image(complex_voxels[..., 0], np.eye(4)), tmp_path / "c3.nii")
+    with pytest.raises(InputError, match=r"complex voxels \(complex64\); give a real"):
+        open_sequence(tmp_path / "c4.nii")  # was read as its real part, silently
+    with pytest.raises(InputError, match=r"complex voxels"):
+        load_volume(tmp_path / "c3.nii")
     nan = np.zeros((3, 3, 3, 2), dtype=np.float32)
     nan[1, 1, 1, 1] = np.nan
     save_sequence(tmp_path / "n.nii", nan, np.eye(4), frame_duration=1.0)

@@ -30,6 +30,14 @@ from modalmotion.io.polygons import load_polygon
 __all__ = ["register"]
 
 
+def _grid(shape: Any, affine: Any) -> str:
+    """A grid in words: shape, voxel size (mm) and the first voxel's centre (mm)."""
+    a = np.asarray(affine, dtype=np.float64)
+    size = "x".join(f"{v:.4g}" for v in np.linalg.norm(a[:3, :3], axis=0))
+    origin = ", ".join(f"{v:.4g}" for v in a[:3, 3])
+    return f"shape {tuple(shape)}, voxels {size} mm, origin ({origin}) mm"
+
+
 def _region(args: argparse.Namespace, seq: Any, first: np.ndarray) -> Any:
     """The first frame's region from --mask or --seed (mask voxels)."""
     if args.mask is not None:
@@ -37,10 +45,10 @@ def _region(args: argparse.Namespace, seq: Any, first: np.ndarray) -> Any:
         if mask.shape != seq.shape or not np.allclose(
             mask_affine, seq.affine, atol=1e-4
         ):
+            theirs, ours = _grid(mask.shape, mask_affine), _grid(seq.shape, seq.affine)
             raise InputError(
-                f"--mask {args.mask!r} is on another grid (shape {mask.shape}) than "
-                f"the sequence (shape {seq.shape}); give a mask on the first frame's "
-                "grid"
+                f"--mask {args.mask!r} is on another grid ({theirs}) than the "
+                f"sequence ({ours}); give a mask on the first frame's grid"
             )
         return mask > 0.5
     try:

@@ -201,6 +201,13 @@ def _principal_frame(
     if a.shape != (4, 4):
         raise InputError(f"affine of shape {a.shape} must be 4x4")
     ijk = np.argwhere(m).astype(np.float64)
+    across = np.ptp(ijk, axis=0) + 1
+    if np.any((across < 2) & (np.array(m.shape) > 1)):
+        raise InputError(
+            f"mask region of {len(ijk)} voxel(s), "
+            f"{'x'.join(str(int(v)) for v in across)} voxels across, is too thin for "
+            "a surface; give a region at least 2 voxels across along every axis"
+        )
     xyz = ijk @ a[:3, :3].T + a[:3, 3]
     centre = xyz.mean(axis=0)
     _, vecs = np.linalg.eigh(np.cov((xyz - centre).T))

@@ -138,6 +138,21 @@ def _nifti_data(img: Any, path: Path) -> Any:
         ) from None
 
 
+def _check_scalar(dtype: Any, path: Path) -> None:
+    """Refuse voxels that are not one real number each (complex, RGB records)."""
+    kind = np.dtype(dtype).kind
+    if kind == "c":
+        raise InputError(
+            f"image {str(path)!r} has complex voxels ({np.dtype(dtype)}); give a "
+            "real image, for instance its magnitude"
+        )
+    if kind not in "biuf":
+        raise InputError(
+            f"image {str(path)!r} has voxels of type {np.dtype(dtype)}; give a "
+            "scalar image (one number a voxel; colour as its luminance)"
+        )
+
+
 def _read_volume(path: Path) -> tuple[FloatArray, FloatArray]:
     """Any supported 3D volume: data (X, Y, Z) float64 and affine."""
     if path.is_dir() or not _is_nifti(path):
@@ -153,6 +168,7 @@ def _read_volume(path: Path) -> tuple[FloatArray, FloatArray]:
         img = _load(path)
         data = _nifti_data(img, path)
         affine = np.asarray(img.affine, dtype=np.float64)
+    _check_scalar(np.asarray(data).dtype, path)
     if data.ndim == 2:
         data = data[:, :, None]  # a 2D image: one slice, (X, Y, 1)
     if data.ndim != 3:
@@ -243,6 +259,7 @@ def open_sequence(
             "per frame (a list, a folder or a glob pattern)"
         )
     img = _load(path)
+    _check_scalar(img.get_data_dtype(), path)
     if len(img.shape) != 4:
         raise InputError(
             f"image {str(path)!r} has shape {img.shape}; a 3D+time sequence must be 4D "
