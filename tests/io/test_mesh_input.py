@@ -93,6 +93,17 @@ def test_hostile_meshes_are_one_line_errors(tmp_path):
     m = check_mesh(x, np.vstack([f, [[1, 1, 2]]]))
     assert m.dropped == 1
     assert len(m.faces) == 8
+    # every triangle of zero area (distinct vertices on a line, or at one
+    # point): was an internal 'direction must be a non-zero 3-vector' error
+    line = np.array([[0.0, 0, 0], [1, 0, 0], [2, 0, 0]])
+    with pytest.raises(InputError, match="all 1 triangles have zero area"):
+        check_mesh(line, [[0, 1, 2]])
+    with pytest.raises(InputError, match="zero area"):
+        check_mesh(np.zeros((3, 3)), [[0, 1, 2]])
+    # coordinates of a unit error (products overflowed in the modes' set-up)
+    with pytest.raises(InputError, match=r"coordinates reach \de\+30\d; .* scale it"):
+        check_mesh(x * 1e300, f)
+    assert len(check_mesh(x * 1e6, f).faces) == 8  # 1 km: still a mesh
 
 
 def test_a_header_claiming_a_billion_faces_is_refused_before_parsing(tmp_path):

@@ -281,13 +281,20 @@ def _accessor(gltf: Any, index: int, blob: bytes | None, path: Path) -> np.ndarr
     return np.frombuffer(data, dtype=dtype, count=acc.count * width, offset=start)
 
 
+MAX_COORDINATE = 1e12
+"""Largest vertex coordinate (mm) a mesh may have: 1000 km, far beyond
+anatomy or any object a user animates; beyond, a unit error (and products
+of coordinates overflow near 1e154)."""
+
+
 def check_mesh(points: Any, faces: Any, *, name: str = "mesh") -> Mesh:
     """Check a triangle mesh; drop triangles that repeat a vertex.
 
     Raises
     ------
     InputError
-        No vertices or no triangles, a vertex that is not finite, a face
+        No vertices or no triangles, a vertex that is not finite or beyond
+        :data:`MAX_COORDINATE`, every triangle of zero area, a face
         naming a missing vertex, or an edge shared by more than two
         triangles (non-manifold).
     """
@@ -304,6 +311,12 @@ def check_mesh(points: Any, faces: Any, *, name: str = "mesh") -> Mesh:
             f"{name}: vertex {i} is not finite ({x[i].tolist()}); {int(bad.sum())} "
             "such vertices: repair the mesh"
         )
+    reach = float(np.abs(x).max())
+    if reach > MAX_COORDINATE:
+        raise InputError(
+            f"{name}: vertex coordinates reach {reach:.3g}; a mesh in mm lies within "
+            f"{MAX_COORDINATE:.0e}: scale it"
+        )
     if f.min() < 0 or f.max() >= len(x):
         raise InputError(
             f"{name}: faces name vertices {int(f.min())}..{int(f.max())} of "
@@ -313,6 +326,15 @@ def check_mesh(points: Any, faces: Any, *, name: str = "mesh") -> Mesh:
     f = f[~degenerate]
     if len(f) == 0:
         raise InputError(f"{name}: every triangle repeats a vertex; nothing to show")
+    twice_area = np.linalg.norm(
+        np.cross(x[f[:, 1]] - x[f[:, 0]], x[f[:, 2]] - x[f[:, 0]]), axis=1
+    )
+    extent = float(np.ptp(x[f], axis=(0, 1)).max())
+    if not np.any(twice_area > 1e-12 * extent**2):
+        raise InputError(
+            f"{name}: all {len(f)} triangles have zero area (their vertices on a "
+            "line or a point); give a surface"
+        )
     edges = np.sort(np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]]), axis=1)
     key = edges[:, 0] * len(x) + edges[:, 1]
     uniq, counts = np.unique(key, return_counts=True)
