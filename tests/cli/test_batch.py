@@ -356,4 +356,4 @@ def test_cohort_command_refuses_a_folder_it_cannot_read(tmp_path, capsys):
     (tmp_path / "a" / "track.npz").write_bytes(b"PK\x03\x04 truncated")
     code, _, err = run(capsys, "cohort", str(tmp_path))
     assert code == 2
-    assert "is not a readable track file" in err
+    assert "is not a track file (not a .npz archive)" in err  # numpy: "pickled"

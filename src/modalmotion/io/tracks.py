@@ -39,6 +39,11 @@ def load_track(path: str | Path) -> dict[str, Any]:
     p = Path(path)
     if not p.is_file():
         raise InputError(f"{str(p)!r} does not exist; run 'modalmotion track' first")
+    if not zipfile.is_zipfile(p):  # numpy would call it pickled data
+        raise InputError(
+            f"{str(p)!r} is not a track file (not a .npz archive); give the "
+            "track.npz that 'modalmotion track' writes"
+        )
     try:
         # the file handle is ours: closed even when a damaged archive makes
         # numpy raise halfway (no unclosed file left for the collector)
