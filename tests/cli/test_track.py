@@ -311,7 +311,7 @@ def test_a_3d_mask_carries_its_valve_plane_unless_told_not_to(
 
 @pytest.mark.parametrize("where", ["a file", "below a file", "a folder refusing"])
 def test_an_output_that_cannot_be_written_is_refused_before_tracking(
-    capsys, phantom, tmp_path, monkeypatch, where
+    capsys, phantom, tmp_path, monkeypatch, refusing_folder, where
 ):
     """One line, exit 2, before any frame is tracked (was a traceback at the end)."""
     import modalmotion.cli.track as track_cli
@@ -322,14 +322,7 @@ def test_an_output_that_cannot_be_written_is_refused_before_tracking(
         where, tmp_path / "run"
     )
     if where == "a folder refusing":  # a read-only or special file system
-        real_mkdir = type(tmp_path).mkdir
-
-        def refusing(self, *args, **kwargs):
-            if self.parent == tmp_path:
-                raise PermissionError(13, "Permission denied", str(self))
-            return real_mkdir(self, *args, **kwargs)
-
-        monkeypatch.setattr(type(tmp_path), "mkdir", refusing)
+        refusing_folder(tmp_path, PermissionError(13, "Permission denied"))
     monkeypatch.setattr(
         track_cli,
         "_track_frames",

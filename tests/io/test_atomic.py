@@ -64,7 +64,9 @@ def test_outputs_that_are_inputs_through_links_are_refused(tmp_path):
     refuse_overwrite([tmp_path / "new.json"], [source])  # a new name is fine
 
 
-def test_a_file_below_a_file_or_in_a_refusing_folder_is_one_line(tmp_path, monkeypatch):
+def test_a_file_below_a_file_or_in_a_refusing_folder_is_one_line(
+    tmp_path, monkeypatch, refusing_folder
+):
     import os
 
     from modalmotion.io.atomic import atomic_folder
@@ -85,14 +87,7 @@ def test_a_file_below_a_file_or_in_a_refusing_folder_is_one_line(tmp_path, monke
     with pytest.raises(InputError, match=r"cannot write .*Read-only file system"):
         save_json(tmp_path / "ro" / "out.json", {})
     monkeypatch.undo()
-    real_mkdir = type(tmp_path).mkdir
-
-    def no_folders(self, *args, **kwargs):
-        if self.parent == tmp_path:
-            raise OSError(30, "Read-only file system", str(self))
-        return real_mkdir(self, *args, **kwargs)
-
-    monkeypatch.setattr(type(tmp_path), "mkdir", no_folders)
+    refusing_folder(tmp_path, OSError(30, "Read-only file system"))
     with pytest.raises(InputError, match=r"cannot create the output folder"):
         with atomic_folder(tmp_path / "run"):
             pass

@@ -61,19 +61,20 @@ def _spacing(affine: Any) -> FloatArray:
 
 def _gradient(image: FloatArray, sigma_mm: Any, spacing: FloatArray) -> FloatArray:
     """Gradient (intensity per mm, voxel axes) of the Gaussian-smoothed image."""
-    return _smoothed_and_gradient(image, sigma_mm / spacing, spacing)[1]
+    return _smoothed_and_gradient(image, sigma_mm / spacing, spacing, smooth=False)[1]
 
 
 def _smoothed_and_gradient(
-    image: FloatArray, sigma: FloatArray, spacing: FloatArray
-) -> tuple[FloatArray, FloatArray]:
+    image: FloatArray, sigma: FloatArray, spacing: FloatArray, *, smooth: bool = True
+) -> tuple[FloatArray | None, FloatArray]:
     """The image smoothed by ``sigma`` (voxels, each > 0) and its gradient per mm.
 
     Nine one-dimensional passes give all four, sharing their first passes
     (``ndi.gaussian_filter`` with ``order`` takes nine for the gradient
-    alone, three more for the smoothed image): each output is filtered along
-    axes 0, 1, 2 in that order by the kernels ``gaussian_filter`` uses, so
-    the values are its own.
+    alone, three more for the smoothed image), eight the gradient alone
+    (``smooth=False``: the smoothed image is ``None``): each output is
+    filtered along axes 0, 1, 2 in that order by the kernels
+    ``gaussian_filter`` uses, so the values are its own.
     """
 
     def g(values: FloatArray, axis: int, order: int) -> FloatArray:
@@ -88,7 +89,7 @@ def _smoothed_and_gradient(
     smooth_01 = g(along_0, 1, 0)
     across_1 = g(along_0, 1, 1)
     del along_0
-    smoothed = g(smooth_01, 2, 0)
+    smoothed = g(smooth_01, 2, 0) if smooth else None
     np.divide(g(smooth_01, 2, 1), spacing[2], out=gradient[..., 2])
     del smooth_01
     np.divide(g(across_1, 2, 0), spacing[1], out=gradient[..., 1])
@@ -129,7 +130,9 @@ def smoothed_gradient(
     img = _volume("image", image)
     spacing = _spacing(affine)
     s = _sigma_mm(sigma)
-    return _smoothed_and_gradient(img, s / spacing, spacing)
+    smoothed, gradient = _smoothed_and_gradient(img, s / spacing, spacing)
+    assert smoothed is not None
+    return smoothed, gradient
 
 
 def _sigma_mm(sigma: Any) -> FloatArray:

@@ -372,6 +372,7 @@ def _patch_frame(
     edge_sigma = s.sigma * spacing / spacing  # as image_forces and canny_edges do
     if image.shape[2] > 1 and np.array_equal(edge_sigma, np.full(3, PATCH_SIGMA)):
         smoothed, gradient = _smoothed_and_gradient(image, edge_sigma, spacing)
+        assert smoothed is not None
         return smoothed, gradient
     return smooth_frame(image, PATCH_SIGMA), None
 
@@ -563,9 +564,7 @@ class _BlockMatching:
         return self.found
 
     def _windows(self) -> Any:
-        image, affine, valid, s = self.here
-        if s.matching == 0 and s.anchor == 0:
-            return None
+        image, affine, valid, s = self.here  # built only if matching or anchor
         nodes, normals = self.previous[3]
         pick = _sample_of(len(nodes), MATCHED_NODES)
         offset = None if s.patch_offset == 0 else s.patch_offset * normals[pick]
@@ -581,9 +580,9 @@ class _BlockMatching:
 
     def _match_previous(self) -> ForceTerm | None:
         s = self.here[3]
-        found = self._windows() if self.windows is None else self.windows.result()
-        if found is None or s.matching == 0:
+        if s.matching == 0:
             return None
+        found = self._windows() if self.windows is None else self.windows.result()
         windows, pick, offset = found
         nodes = self.previous[3][0]
         matched = windows.match(
@@ -593,7 +592,7 @@ class _BlockMatching:
 
     def _anchor(self, found: Any) -> ForceTerm | None:
         s = self.here[3]
-        if found is None or s.anchor == 0:
+        if s.anchor == 0:
             return None
         windows, pick, offset = found
         patches = self.kept.get("anchor")  # the windows' size is a track's constant

@@ -129,10 +129,7 @@ def atomic_folder(
         where.mkdir(parents=True, exist_ok=True)
         tmp.mkdir()
     except OSError as exc:
-        raise InputError(
-            f"cannot create the output folder {str(target)!r} ({exc.strerror}); "
-            "give a folder you may write in"
-        ) from exc
+        raise _cannot_create(target, exc) from exc
     try:
         yield tmp
         if replace and target.is_dir():
@@ -166,12 +163,17 @@ def output_folder(path: str | os.PathLike[str]) -> Iterator[Path]:
     try:
         target.parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:  # checked above; changed since
-        raise InputError(
-            f"cannot create the output folder {str(target)!r} ({exc.strerror}); "
-            "give a folder you may write in"
-        ) from exc
+        raise _cannot_create(target, exc) from exc
     with atomic_folder(target) as tmp:
         yield tmp
+
+
+def _cannot_create(target: Path, exc: OSError) -> InputError:
+    """The one-line error of a folder the file system refused to create."""
+    return InputError(
+        f"cannot create the output folder {str(target)!r} ({exc.strerror}); "
+        "give a folder you may write in"
+    )
 
 
 def check_output_folder(path: str | os.PathLike[str]) -> None:
