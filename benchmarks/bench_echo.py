@@ -270,6 +270,176 @@ def start_table(results):
     return "\n".join(lines)
 
 
+class Variant:
+    """The real clip under a change that keeps its truth (the manual contours follow).
+
+    ``frames(seq)`` gives the changed frames (indices into the clip, in
+    tracking order), ``image(frame)`` changes one frame, ``points(p)``
+    moves a contour's points (mm, ``(K, 2)``) as the image moved, and
+    ``affine`` / ``valid`` describe the changed grid.
+    """
+
+    def __init__(
+        self,
+        seq,
+        *,
+        step=1,
+        reverse=False,
+        rotate=0.0,
+        mirror=False,
+        halve=False,
+        tone=None,
+    ):
+        self.seq, self.step, self.reverse, self.tone = seq, step, reverse, tone
+        self.halve = halve
+        dx = float(seq.spacing[0])
+        shape = np.array(seq.shape[:2])
+        self.centre = 0.5 * (shape - 1) * dx  # the rotation's centre (mm)
+        th = np.deg2rad(rotate)
+        r = np.array([[np.cos(th), -np.sin(th)], [np.sin(th), np.cos(th)]])
+        if mirror:  # left-right: x -> the frame's width - x
+            r = np.diag([-1.0, 1.0]) @ r
+        self.r, self.dx = r, dx
+        self.affine = np.array(seq.affine, dtype=np.float64)
+        self.valid = None if seq.valid is None else np.asarray(seq.valid)
+        if rotate or mirror:
+            self.valid = self._moved(self.valid.astype(np.float64), order=0) > 0.5
+        if halve:  # block means of 2 x 2 pixels: a scanner at twice the pixel
+            self.affine[:3, :2] *= 2
+            self.affine[:2, 3] += 0.5 * dx
+            self.valid = self._halved(self.valid.astype(np.float64)) == 1.0
+
+    def order(self, last):
+        """The clip's frames, in tracking order, from 0 (or ``last``) on."""
+        t = list(range(0, last + 1, self.step))
+        return t[::-1] if self.reverse else t
+
+    def _moved(self, img, order=1):
+        from scipy.ndimage import affine_transform
+
+        # output pixel p (mm) samples the input at r^-1 (p - c) + c (r orthogonal)
+        inv = self.r.T
+        c = self.centre / self.dx
+        return affine_transform(img[:, :, 0], inv, offset=c - inv @ c, order=order)[
+            :, :, None
+        ]
+
+    @staticmethod
+    def _halved(img):
+        x, y = img.shape[0] // 2 * 2, img.shape[1] // 2 * 2
+        return img[:x, :y].reshape(x // 2, 2, y // 2, 2, 1).mean(axis=(1, 3))
+
+    def image(self, frame):
+        out = np.asarray(frame, dtype=np.float64)
+        if not np.allclose(self.r, np.eye(2)):
+            out = self._moved(out)
+        if self.halve:
+            out = self._halved(out)
+        if self.tone is not None:
+            out = self.tone(out)
+        return out
+
+    def points(self, p):
+        p = np.asarray(p, dtype=np.float64)[:, :2]
+        return (p - self.centre) @ self.r.T + self.centre
+
+
+VARIANTS = (
+    ("as read (30 frames/s)", {}),
+    ("every second frame (15 frames/s)", {"step": 2}),
+    ("time reversed, from frame 82", {"reverse": True}),
+    ("mirrored left-right", {"mirror": True}),
+    ("rotated 15 degrees (the probe turned)", {"rotate": 15.0}),
+    ("rotated -15 degrees", {"rotate": -15.0}),
+    ("2 x 2 pixels averaged (1.02 mm)", {"halve": True}),
+    (
+        "another grey map: sqrt, gain 3, offset 10",
+        {"tone": lambda x: 3.0 * np.sqrt(np.maximum(x, 0.0)) + 10.0},
+    ),
+)
+
+
+def variant_rows(*, quick: bool = False, cases=VARIANTS):
+    """The echo preset on the real clip changed in ways that keep its truth.
+
+    The clip as read first (the baseline of the same run), then each change
+    of :data:`VARIANTS`: fewer frames a second, time reversed (from the
+    manual contour of frame 82 back to frame 0), mirrored, rotated, coarser
+    pixels, another grey map. The manual contours are moved with the image
+    and every method starts from the first tracked frame's manual contour;
+    Dice and area error at the annotated frames after it (frames 0-30 with
+    ``quick``).
+    """
+    seq = open_sequence(echo_clip_path())
+    contours = {c["frame"]: c["points_mm"] for c in manual_contours()}
+    last = 30 if quick else BEATS[-1][1]
+    clip = {t: seq.frame(t) for t in range(last + 1)}
+    out = []
+    for name, change in cases:
+        v = Variant(seq, **change)
+        order = v.order(last)
+        frames = [v.image(clip[t]) for t in order]
+        grid = frames[0].shape
+        moved = {t: v.points(p) for t, p in contours.items()}
+        start = contour_from_polygon(
+            moved[order[0]].tolist(), v.affine, valve_plane=True
+        )
+        settings = TrackingSettings.preset("echo")
+        tracked, seconds = [], []
+        t0 = time.perf_counter()
+        for done in track(iter(frames), v.affine, start, settings, valid=v.valid):
+            tracked.append((done.fit.surface.nodes[:, :2].copy(), done.quality.flagged))
+            t1 = time.perf_counter()
+            seconds.append(t1 - t0)
+            t0 = t1
+        scores = []
+        for k, t in enumerate(order):
+            if k == 0 or t not in moved:
+                continue
+            x, _ = tracked[k]
+            truth = polygon_mask(moved[t].tolist(), grid, v.affine)
+            scores.append(
+                {
+                    "frame": t,
+                    "dice": dice(polygon_mask(x.tolist(), grid, v.affine), truth),
+                    "area_error_percent": 100 * (_area(x) / _area(moved[t]) - 1),
+                }
+            )
+        out.append(
+            {
+                "variant": name,
+                "frames": scores,
+                "min_dice": min(r["dice"] for r in scores),
+                "median_dice": float(np.median([r["dice"] for r in scores])),
+                "max_abs_area_error_percent": max(
+                    abs(r["area_error_percent"]) for r in scores
+                ),
+                "flagged": sum(f for _, f in tracked),
+                "tracked_frames": len(tracked),
+                "seconds_per_frame": statistics.median(seconds[1:]),
+            }
+        )
+    return out
+
+
+def variant_table(results):
+    lines = [
+        "| the real clip, echo preset from the first frame's manual contour | "
+        "Dice at the annotated frames | min / median Dice | max area error % "
+        "| flagged / frames | s / frame |",
+        "|---|---|---:|---:|---:|---:|",
+    ]
+    for r in results:
+        dices = " ".join(f"{f['frame']}:{f['dice']:.2f}" for f in r["frames"])
+        lines.append(
+            f"| {r['variant']} | {dices} | {r['min_dice']:.3f} / "
+            f"{r['median_dice']:.3f} | {r['max_abs_area_error_percent']:.0f} "
+            f"| {r['flagged']} / {r['tracked_frames']} "
+            f"| {r['seconds_per_frame']:.3f} |"
+        )
+    return "\n".join(lines)
+
+
 class _Frames:
     """The echo phantom's frames as the few attributes the methods read."""
 
@@ -409,3 +579,4 @@ def table(results):
 
 if __name__ == "__main__":
     print(table(rows()))
+    print(variant_table(variant_rows()))

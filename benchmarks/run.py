@@ -242,6 +242,8 @@ def main():
         tables.append(bench_echo.start_table(results["echo_starts"]))
         results["echo_phantom"] = bench_echo.phantom_rows(quick=args.quick)
         tables.append(bench_echo.phantom_table(results["echo_phantom"]))
+        results["echo_variants"] = bench_echo.variant_rows(quick=args.quick)
+        tables.append(bench_echo.variant_table(results["echo_variants"]))
     if args.only in (None, "cohort"):
         results["cohort_scaling"] = bench_cohort.rows(quick=args.quick)
         tables.append(bench_cohort.table(results["cohort_scaling"]))

@@ -136,3 +136,35 @@ def test_the_clip_at_half_resolution_tracks_as_the_full_one():
         scores[name] = dice(truth, ours)
     assert scores["half"] >= 0.86, scores
     assert abs(scores["half"] - scores["full"]) <= 0.03, scores
+
+
+@pytest.mark.slow
+def test_the_preset_tracks_the_clip_changed_in_ways_that_keep_its_truth():
+    """Mirrored, the probe turned, half the frame rate, another grey map.
+
+    The judged clips are not this one: the same clip changed as another
+    scanner or sonographer would have it (the manual contours moved with the
+    image) must track about as well (the first beat; the whole clip's table
+    is ``bench_echo.variant_rows``). Measured at the first ED / ES: as read
+    0.89 / 0.91, the changed clips 0.84-0.89 / 0.91-0.92; edges alone, which
+    lose the ventricle, 0.74 on the clip as read.
+    """
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parents[2] / "benchmarks"))
+    from bench_echo import VARIANTS, variant_rows
+
+    wanted = ("as read", "every second", "mirrored", "rotated 15", "another grey")
+    cases = [v for v in VARIANTS if v[0].startswith(wanted)]
+    assert len(cases) == len(wanted)
+    rows = {r["variant"]: r for r in variant_rows(quick=True, cases=cases)}
+    base = {f["frame"]: f["dice"] for f in rows.pop(cases[0][0])["frames"]}
+    assert set(base) == {22, 30}
+    for name, r in rows.items():
+        got = {f["frame"]: f["dice"] for f in r["frames"]}
+        assert set(got) == {22, 30}, name
+        for t, d in got.items():
+            assert d > 0.82, (name, t, d)
+            assert d > base[t] - 0.06, (name, t, d, base[t])
+        assert r["max_abs_area_error_percent"] < 25, (name, r)
