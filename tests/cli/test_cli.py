@@ -430,3 +430,27 @@ def test_phantom_bad_input_is_one_line(capsys, tmp_path, extra, message):
     assert message in err
     assert len(err.strip().splitlines()) == 1
     assert not list(tmp_path.iterdir())
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["modes", "--topology", "plane", "--shape", "8,8", "--count", "4", "--save"],
+        ["dispersion", "--topology", "chain", "--shape", "16", "--out"],
+    ],
+    ids=["modes --save", "dispersion --out"],
+)
+def test_an_output_file_in_a_missing_folder_is_refused_before_the_work(
+    capsys, tmp_path, monkeypatch, argv
+):
+    """One line naming the folder, before the modes are computed (was after)."""
+    from modalmotion.core import Lattice
+
+    monkeypatch.setattr(
+        Lattice, "lowest_modes", lambda *a, **k: pytest.fail("computed first")
+    )
+    target = tmp_path / "missing" / "out.npz"
+    code, _, err = run(capsys, *argv, str(target))
+    assert code == 2
+    assert err.count("\n") == 1
+    assert "does not exist; create it first" in err

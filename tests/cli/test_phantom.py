@@ -74,3 +74,59 @@ def test_phantom_echo_bad_input_is_one_line(tmp_path, capsys):
     assert err.startswith("error: ")
     assert "pixel" in err
     assert "Traceback" not in err
+
+
+@pytest.mark.parametrize("kind", ["heart", "echo"])
+@pytest.mark.parametrize("where", ["a folder refusing files", "a missing folder"])
+def test_an_output_that_cannot_be_written_is_refused_before_drawing(
+    capsys, tmp_path, monkeypatch, kind, where
+):
+    """One line, exit 2, before any frame is drawn (was an error after them all)."""
+    import os
+
+    import modalmotion.cli.phantom as phantom_cli
+    import modalmotion.io.atomic as atomic
+
+    folder = tmp_path / ("refusing" if where.startswith("a folder") else "missing")
+    if where.startswith("a folder"):
+        folder.mkdir()
+        real_open = os.open
+
+        def refusing_open(path, *args, **kwargs):  # a read-only file system
+            if os.path.dirname(os.fspath(path)) == str(folder):
+                raise OSError(30, "Read-only file system")
+            return real_open(path, *args, **kwargs)
+
+        monkeypatch.setattr(atomic.os, "open", refusing_open)
+    for name in ("heart_phantom", "HeartPhantom"):
+        monkeypatch.setattr(
+            phantom_cli, name, lambda *a, **k: pytest.fail("drawn before the check")
+        )
+    monkeypatch.setattr(
+        "modalmotion.imaging.echo_phantom",
+        lambda *a, **k: pytest.fail("drawn before the check"),
+    )
+    args = ["phantom", kind, "--out", str(folder / "seq.nii.gz")]
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1
+    assert "Traceback" not in err
+    assert ("Read-only" if where.startswith("a folder") else "does not exist") in err
+    if folder.exists():
+        assert list(folder.iterdir()) == []  # no temporary left behind
+
+
+def test_piped_output_has_no_empty_line_where_the_progress_bar_was(tmp_path):
+    """Off a terminal rich draws no bar, but it left an empty first line."""
+    import subprocess
+    import sys
+
+    out = tmp_path / "seq.nii.gz"
+    argv = ["phantom", "heart", "--out", str(out), "--size", "24", "--frames", "3"]
+    done = subprocess.run(
+        [sys.executable, "-m", "modalmotion.cli", *argv],
+        capture_output=True,
+        encoding="utf-8",
+        check=True,
+    )
+    assert done.stdout.splitlines()[0].strip(), done.stdout

@@ -7,9 +7,21 @@ from pathlib import Path
 from typing import Any
 
 from rich.console import Console
+from rich.progress import Progress, ProgressColumn
 from rich.table import Table
 
-__all__ = ["print_summary"]
+__all__ = ["print_summary", "progress_bar"]
+
+
+def progress_bar(console: Console, *columns: str | ProgressColumn) -> Progress:
+    """A transient progress bar on ``console``, drawn only on a terminal.
+
+    Piped or redirected output gets none (rich would draw nothing there but
+    leave an empty line where the bar was).
+    """
+    return Progress(
+        *columns, console=console, transient=True, disable=not console.is_terminal
+    )
 
 
 def print_summary(

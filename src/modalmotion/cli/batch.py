@@ -33,9 +33,10 @@ from pathlib import Path
 from typing import Any
 
 from rich.console import Console
-from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+from rich.progress import BarColumn, MofNCompleteColumn, TextColumn
 from rich.table import Table
 
+from modalmotion.cli._output import progress_bar
 from modalmotion.cli.manifest import Subject, model_dests, read_manifest
 from modalmotion.cli.track import add_model_options
 from modalmotion.errors import InputError, ModalMotionError
@@ -323,7 +324,7 @@ def _run_tasks(
         TextColumn("{task.fields[detail]}"),
     )
     try:
-        with Progress(*columns, console=console, transient=True) as bar:
+        with progress_bar(console, *columns) as bar:
             task = bar.add_task("subjects", total=len(futures), detail="")
             while pending:
                 try:

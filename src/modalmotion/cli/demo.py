@@ -18,9 +18,9 @@ from typing import Any
 import numpy as np
 import scipy.fft
 from rich.console import Console
-from rich.progress import Progress
 from rich.table import Table
 
+from modalmotion.cli._output import progress_bar
 from modalmotion.core import (
     Lattice,
     dispersion_along_axis,
@@ -559,7 +559,7 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
     check_output_folder(out)
     out.mkdir(parents=True, exist_ok=True)
     summary: dict[str, Any] = {"files": []}
-    with Progress(console=console, transient=True) as progress:
+    with progress_bar(console) as progress:
         task = progress.add_task("demo", total=len(_STEPS) + 1)
         for key, description, step in _STEPS:
             progress.update(task, description=description)

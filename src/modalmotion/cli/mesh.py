@@ -19,7 +19,6 @@ from typing import Any
 
 import numpy as np
 from rich.console import Console
-from rich.progress import Progress
 
 from modalmotion._typing import FloatArray
 from modalmotion.animate import (
@@ -28,7 +27,7 @@ from modalmotion.animate import (
     frequency_scale,
     push_amplitudes,
 )
-from modalmotion.cli._output import print_summary
+from modalmotion.cli._output import print_summary, progress_bar
 from modalmotion.core import EmbeddedModes
 from modalmotion.errors import InputError
 from modalmotion.imaging.surface import vertex_normals
@@ -124,7 +123,7 @@ def write_mesh_media(
         "setup_seconds": setup_s,
         "pushes": {},
     }
-    with Progress(console=console, transient=True) as bar:
+    with progress_bar(console) as bar:
         task = bar.add_task("animating", total=len(where) + 2)
         for label, vertex in where.items():
             figures["pushes"][label] = media.push(label, vertex, bar, task)

@@ -8,13 +8,12 @@ from typing import Any
 
 import numpy as np
 from rich.console import Console
-from rich.progress import Progress
 
-from modalmotion.cli._output import print_summary
+from modalmotion.cli._output import print_summary, progress_bar
 from modalmotion.errors import InputError
 from modalmotion.imaging import HeartPhantom, draw_cohort, heart_phantom
 from modalmotion.io import save_npz
-from modalmotion.io.atomic import atomic_folder, save_json
+from modalmotion.io.atomic import atomic_folder, check_output_file, save_json
 from modalmotion.io.images import save_sequence, save_volume
 from modalmotion.io.tables import save_csv
 
@@ -35,7 +34,10 @@ def _outputs(args: argparse.Namespace, *suffixes: str) -> tuple[Path, list[Path]
         raise InputError(f"--seed {args.seed} must be 0 or more")
     out = Path(args.out)
     stem = _stem(out)
-    return out, [out.with_name(f"{stem}_{suffix}") for suffix in suffixes]
+    siblings = [out.with_name(f"{stem}_{suffix}") for suffix in suffixes]
+    for path in (out, *siblings):  # before the frames are drawn, not after
+        check_output_file(path)
+    return out, siblings
 
 
 def run_phantom(args: argparse.Namespace) -> int:
@@ -50,7 +52,7 @@ def run_phantom(args: argparse.Namespace) -> int:
                 f"--spacing {args.spacing!r} is not three numbers (mm)"
             ) from None
     console = Console(highlight=False)
-    with Progress(console=console, transient=True) as progress:
+    with progress_bar(console) as progress:
         task = progress.add_task("phantom frames", total=args.frames)
         images, affine, mask0, truth = heart_phantom(
             frames=args.frames,
@@ -213,7 +215,7 @@ def run_cohort(args: argparse.Namespace) -> int:
     console = Console(highlight=False)
     truth_rows: list[dict[str, Any]] = []
     manifest: list[dict[str, Any]] = []
-    with atomic_folder(out) as tmp, Progress(console=console, transient=True) as bar:
+    with atomic_folder(out) as tmp, progress_bar(console) as bar:
         task = bar.add_task("phantom subjects", total=len(subjects))
         for k, subject in enumerate(subjects):
             truth_rows.append(_write_subject(tmp, subject, rng=args.seed * 1000 + k))

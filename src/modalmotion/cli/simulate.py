@@ -9,9 +9,8 @@ from typing import Any
 
 import numpy as np
 from rich.console import Console
-from rich.progress import Progress
 
-from modalmotion.cli._output import print_summary
+from modalmotion.cli._output import print_summary, progress_bar
 from modalmotion.cli.options import add_lattice_options, check_count, lattice_from_args
 from modalmotion.core import Lattice
 from modalmotion.dynamics import (
@@ -22,6 +21,7 @@ from modalmotion.dynamics import (
 )
 from modalmotion.errors import InputError
 from modalmotion.io import refuse_overwrite, save_npz
+from modalmotion.io.atomic import check_output_file
 
 __all__ = ["register"]
 
@@ -153,6 +153,8 @@ def _rayleigh(text: str | None) -> tuple[float, float]:
 def run_simulate(args: argparse.Namespace) -> int:
     """Simulate the response of a lattice to nodal forces."""
     refuse_overwrite([args.out], [])
+    if args.out is not None:
+        check_output_file(args.out)
     lattice = lattice_from_args(args)
     p = check_count(args.modes, lattice)
     forces = [parse_force(text, lattice) for text in args.force]
@@ -172,7 +174,7 @@ def run_simulate(args: argparse.Namespace) -> int:
     damping = damping_coefficients(modes.omega2, alpha=alpha, beta=beta)
     console = Console(highlight=False)
     status = 0
-    with Progress(console=console, transient=True) as progress:
+    with progress_bar(console) as progress:
         task = progress.add_task("simulating", total=args.steps)
         try:
             traj = simulate(

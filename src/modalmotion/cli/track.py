@@ -8,9 +8,8 @@ from typing import Any
 
 import numpy as np
 from rich.console import Console
-from rich.progress import Progress
 
-from modalmotion.cli._output import print_summary
+from modalmotion.cli._output import print_summary, progress_bar
 from modalmotion.cli.options import parse_shape
 from modalmotion.errors import InputError
 from modalmotion.imaging import cylinder_from_mask, sphere_from_mask
@@ -265,7 +264,7 @@ def _track_frames(
     status = 0
     failure: InputError | None = None
     frames = (first if t == 0 else seq.frame(t) for t in range(seq.n_frames))
-    with Progress(console=console, transient=True) as progress:
+    with progress_bar(console) as progress:
         task = progress.add_task("tracking frames", total=seq.n_frames)
         try:
             for done in track(frames, seq.affine, start, settings, valid=seq.valid):

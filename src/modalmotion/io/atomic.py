@@ -26,6 +26,7 @@ from modalmotion.errors import InputError
 __all__ = [
     "atomic_folder",
     "atomic_path",
+    "check_output_file",
     "check_output_folder",
     "output_folder",
     "refuse_inside",
@@ -44,7 +45,33 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
     The temporary file is ``.{name}.tmp-{pid}{suffix}`` in the same folder
     (so the rename is atomic); it is removed if the body raises.
     """
-    given = Path(path)
+    target, tmp = _writable(Path(path))
+    try:
+        yield tmp
+        os.replace(tmp, target)
+    finally:
+        with contextlib.suppress(FileNotFoundError):
+            tmp.unlink()
+
+
+def check_output_file(path: str | os.PathLike[str]) -> None:
+    """Refuse, before any work, an output file that could not be written.
+
+    The checks of :func:`atomic_path` (a folder, a special file, a missing
+    or read-only folder), its temporary file created and removed at once,
+    so that a long run does not end in an error when its result is saved.
+
+    Raises
+    ------
+    InputError
+        As :func:`atomic_path` would.
+    """
+    _, tmp = _writable(Path(path))
+    tmp.unlink()
+
+
+def _writable(given: Path) -> tuple[Path, Path]:
+    """``(target, tmp)`` of :func:`atomic_path`, the empty ``tmp`` created."""
     target = Path(os.path.realpath(given)) if given.is_symlink() else given
     if target.is_dir():
         raise InputError(f"output {str(given)!r} is a folder; give a file name")
@@ -71,12 +98,7 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
             f"cannot write {str(given)!r} ({exc.strerror}); give a file in a "
             "folder you may write in"
         ) from exc
-    try:
-        yield tmp
-        os.replace(tmp, target)
-    finally:
-        with contextlib.suppress(FileNotFoundError):
-            tmp.unlink()
+    return target, tmp
 
 
 @contextlib.contextmanager
