@@ -141,6 +141,21 @@ def test_a_volume_that_is_all_head_is_refused(tmp_path, capsys):
     assert "all foreground" in err
 
 
+def test_a_bright_background_is_refused_not_taken_for_the_skin(tmp_path, capsys):
+    """The MR head inverted: its 'skin' was the volume's box (693,964 vertices)."""
+    img = nib.load(mr_head_path())
+    vol = np.asarray(img.dataobj, dtype=np.float32)[::2, ::2, ::2]
+    affine = img.affine.copy()
+    affine[:3, :3] *= 2
+    path = tmp_path / "inverted.nii.gz"
+    nib.save(nib.Nifti1Image(vol.max() - vol, affine), path)
+    code, _, err = run(capsys, "head", str(path), "--out", str(tmp_path / "o"))
+    assert code == 2
+    assert err.count("\n") == 1
+    assert "the background is brighter than the head" in err
+    assert not (tmp_path / "o").exists()
+
+
 def test_pydeface_head_through_the_command(tmp_path, capsys):
     out = tmp_path / "h"
     code, _, err = run(

@@ -53,8 +53,9 @@ def skin_mask(volume: Any, affine: Any, *, threshold: float | None = None) -> Bo
     ------
     InputError
         A volume that is not 3D, not finite, constant (all background or all
-        foreground: no head), or whose head would fill the whole field of
-        view (no background around it).
+        foreground: no head), whose head would fill the whole field of view
+        (no background around it), or whose bright region is the background
+        (it covers most of the volume's border: :data:`MAX_BORDER`).
     """
     img = np.asarray(volume, dtype=np.float32)
     if img.ndim != 3:
@@ -86,7 +87,30 @@ def skin_mask(volume: Any, affine: Any, *, threshold: float | None = None) -> Bo
             f"the largest bright region has {int(head.sum())} voxels: no head in this "
             "volume"
         )
+    border = _border_fraction(head)
+    if border > MAX_BORDER:
+        raise InputError(
+            f"the largest bright region covers {100 * border:.0f} % of the volume's "
+            "border: the background is brighter than the head (an inverted or "
+            "windowed image?); give a head with dark air around it"
+        )
     return head
+
+
+MAX_BORDER = 0.5
+"""Most of the volume's border voxels the head may cover.
+
+A head leaves the field of view at the neck, and often at a cropped top or
+face: the MR head shipped with pydeface covers 0.1 % of its border (1 % of
+the neck's face). A larger share is the background itself, bright where the
+head is dark (an inverted image covers 99.9 %): its "skin" would be the box.
+"""
+
+
+def _border_fraction(mask: Any) -> float:
+    """The fraction of a 3D mask's border voxels (its six faces) that are set."""
+    faces = [np.take(mask, i, axis=k) for k in range(3) for i in (0, -1)]
+    return float(sum(int(f.sum()) for f in faces) / sum(f.size for f in faces))
 
 
 def face_patch(
