@@ -338,3 +338,19 @@ def test_an_output_that_cannot_be_written_is_refused_before_tracking(
         "a folder refusing": "Permission denied",
     }[where] in err
     assert blocker.read_text() == "not a folder"
+
+
+@pytest.mark.parametrize(
+    ("flags", "expected"),
+    [([], False), (["--predict"], True), (["--no-predict"], False)],
+)
+def test_predict_reaches_the_settings(flags, expected):
+    from modalmotion.cli.main import build_parser
+    from modalmotion.cli.track import _settings
+
+    args = build_parser().parse_args(["track", "seq.nii.gz", "--out", "o", *flags])
+    assert _settings(args, 1152).predict is expected
+    preset = build_parser().parse_args(
+        ["track", "c.dcm", "--out", "o", "--preset", "echo", *flags]
+    )
+    assert _settings(preset, 64).predict is expected

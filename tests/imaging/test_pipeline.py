@@ -540,3 +540,74 @@ def test_a_cut_through_the_valve_neither_loses_the_cavity_nor_raises_a_flag():
         )
         assert distance.mean() <= 0.4 * voxel, (t, distance.mean() / voxel)
     assert not [f.index for f in out if f.quality.flagged]
+
+
+def _textured_pair(step_px):
+    """A smoothed random texture (0.5 mm pixels) and a copy moved by ``step_px``."""
+    from scipy.ndimage import gaussian_filter
+
+    rng = np.random.default_rng(3)
+    texture = gaussian_filter(rng.normal(size=(240, 240)), 2.0, mode="wrap")
+    affine = np.diag([0.5, 0.5, 1.0, 1.0])
+    before = texture[:, :, None]
+    after = np.roll(texture, step_px, axis=0)[:, :, None]  # +x by step_px pixels
+    return before, after, affine
+
+
+@pytest.mark.parametrize("predicted", [True, False])
+def test_predicted_windows_find_a_motion_beyond_the_search(predicted):
+    """Windows centred on the constant-velocity prediction (``predict``).
+
+    The texture moves 8 mm this frame after 6 mm the frame before; the search
+    is 6 mm. Centred on the nodes the windows cannot reach 8 mm; centred on
+    the prediction (6 mm on) they reach 3 mm around it and find it.
+    """
+    from modalmotion.imaging._sampling import smooth_frame as smooth
+    from modalmotion.imaging.pipeline import PATCH_SIGMA, _BlockMatching
+
+    before, after, affine = _textured_pair(16)  # 8 mm
+    angles = np.linspace(0, 2 * np.pi, 24, endpoint=False)
+    nodes = np.column_stack(
+        (50 + 15 * np.cos(angles), 60 + 15 * np.sin(angles), np.zeros(24))
+    )
+    normals = np.column_stack((np.cos(angles), np.sin(angles), np.zeros(24)))
+    s = TrackingSettings(matching=1.0, search=6.0, predict=predicted)
+    previous = (smooth(before, PATCH_SIGMA), affine, None, (nodes, normals))
+    here = (smooth(after, PATCH_SIGMA), affine, None, s)
+    moved = np.tile([6.0, 0.0, 0.0], (24, 1)) if predicted else None
+    matched, _ = _BlockMatching(previous, previous, here, {}, moved).result()
+    truth = nodes + np.array([8.0, 0.0, 0.0])
+    error = np.linalg.norm(matched.targets - truth, axis=1)
+    if predicted:
+        assert error.max() < 0.25, error.max()
+        assert matched.scores.min() > 0.95
+    else:  # the true position lies beyond the window
+        assert np.median(error) > 1.0, np.median(error)
+
+
+@pytest.mark.slow
+def test_predicted_windows_keep_up_with_a_receding_apex_at_ten_frames_a_cycle():
+    """All four terms, 64^3, 10 frames: 0.67 voxel and EF 50 against 58 without.
+
+    The block matching's windows on the nodes did not keep up with 4-5 mm of
+    motion a frame (and nothing was flagged); centred on the prediction they
+    do (measured 0.284 / 0.69 voxel, EF 59.1).
+    """
+    p = HeartPhantom(atrium=True, papillary=True, apex_recession=8.0)
+    images, affine, mask0, truth = heart_phantom(frames=10, size=64, rng=0, params=p)
+    reference = sphere_from_mask(mask0, affine)
+    s = TrackingSettings(matching=1.0, anchor=1.0, region=1.0, predict=True)
+    out = list(track((images[..., t] for t in range(10)), affine, reference, s))
+    voxel = float(affine[0, 0])
+    worst_mean, worst_p95 = 0.0, 0.0
+    for t, f in enumerate(out):
+        boundary = truth.cavity_boundary(p, t)
+        d = cKDTree(boundary).query(f.fit.surface.nodes)[0] / voxel
+        worst_mean = max(worst_mean, float(d.mean()))
+        worst_p95 = max(worst_p95, float(np.percentile(d, 95)))
+    assert worst_mean <= 0.4, worst_mean
+    assert worst_p95 <= 1.2, worst_p95
+    v = np.array([f.fit.surface.volume() for f in out])
+    ef = 100 * (1 - v.min() / v.max())
+    true_ef = 100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max())
+    assert abs(ef - true_ef) <= 2.0, (ef, true_ef)

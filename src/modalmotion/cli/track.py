@@ -124,6 +124,7 @@ _OPTIONS = {
     "anchor": "anchor",
     "region": "region",
     "search": "search",
+    "predict": "predict",
     "patch_radius": "patch_radius",
     "patch_offset": "patch_offset",
     "polarity": "polarity",
@@ -482,7 +483,6 @@ def _add_fit_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
 
 def _add_force_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
     """The image forces beyond edges: patches, block matching, anchor, region."""
-    del suppress
     p.add_argument(
         "--appearance",
         type=float,
@@ -516,6 +516,15 @@ def _add_force_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
         type=float,
         help="block-matching window half-width, mm (default 6)",
         **d,
+    )
+    p.add_argument(
+        "--predict",
+        action=argparse.BooleanOptionalAction,
+        default=argparse.SUPPRESS if suppress else None,
+        help="centre each block-matching window on the node's position predicted "
+        "from its last displacement, searching half of --search around it "
+        "(default off: faster, and keeps up with large motion, but measured worse on "
+        "the speckled phantom and the real echo clip)",
     )
     p.add_argument(
         "--patch-radius",

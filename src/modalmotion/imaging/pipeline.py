@@ -142,7 +142,23 @@ class TrackingSettings:
         window of ``search`` mm of the current frame,
         :func:`~modalmotion.imaging.appearance.block_match`); 0 leaves it out.
     search : float
-        Half-width (mm) of the block-matching window.
+        Half-width (mm) of the block-matching window: the largest motion of
+        a node from one frame to the next that the search reaches.
+    predict : bool
+        Centre each block-matching window on the node's position predicted
+        from its last displacement, ``x_{t-1} + (x_{t-1} - x_{t-2})``, and
+        search half of ``search`` around it (the prediction's error, a change
+        of velocity, is what the window must cover; at least
+        :data:`PREDICTED_REACH` voxels; the second frame, with no
+        displacement yet, searches the whole ``search``). Off by default.
+        Measured (``docs/command-line.md``): on the 3D phantom with all four
+        terms at 10 frames a cycle, windows on the nodes did not keep up with
+        4-5 mm a frame (realistic anatomy with a receding apex: worst frame
+        0.67 voxel, EF 50 against 58, nothing flagged); with it 0.28 voxel
+        and EF 59, and a 128^3 frame 0.81x the time; but on the speckled
+        phantom (block matching alone) faces fold at 5 of 10 frames
+        (flagged) where they do not without it, and on the real echo clip,
+        from every traced start, Dice is a little lower.
     anchor : float
         Weight of the first frame's patches matched around the latest nodes
         (only matches with a correlation over 0.6 pull): at the same phase of
@@ -187,6 +203,7 @@ class TrackingSettings:
     region_reach: float = 5.0
     matching: float = 0.0
     search: float = 6.0
+    predict: bool = False
     anchor: float = 0.0
     max_iterations: int = 200
     tol: float = 0.01
@@ -524,7 +541,10 @@ class _BlockMatching:
     (:func:`~modalmotion.imaging.appearance.search_windows`, transformed
     once) serves both, and the first frame's patches (along the first
     frame's normals), the same at every frame, are transformed once (kept
-    in ``kept["anchor"]``).
+    in ``kept``, once per window size). With ``moved`` (the nodes' last
+    displacements, :attr:`TrackingSettings.predict`) each window is centred
+    where its node goes if it keeps its velocity, and reaches half of
+    ``search`` around it.
 
     :meth:`start` puts the windows and the previous frame's match on a
     pool's thread (beside the edge maps, which do not need them);
@@ -537,6 +557,7 @@ class _BlockMatching:
     first: Any
     here: tuple[Any, ...]
     kept: dict[str, Any]
+    moved: Any = None  # each node's last displacement (N, 3), mm, if predicting
     windows: Future[Any] | None = None
     matched: Future[Any] | None = None
     found: tuple[ForceTerm | None, ForceTerm | None] | None = None
@@ -568,13 +589,15 @@ class _BlockMatching:
         nodes, normals = self.previous[3]
         pick = _sample_of(len(nodes), MATCHED_NODES)
         offset = None if s.patch_offset == 0 else s.patch_offset * normals[pick]
+        centres = nodes[pick] if offset is None else nodes[pick] + offset
+        reach = s.search
+        if self.moved is not None:  # where each node goes if it keeps its velocity
+            centres = centres + self.moved[pick]
+            reach = min(
+                s.search, max(0.5 * s.search, PREDICTED_REACH * _voxel(image, affine))
+            )
         windows = search_windows(
-            image,
-            affine,
-            nodes[pick] if offset is None else nodes[pick] + offset,
-            radius=s.patch_radius,
-            search=s.search,
-            valid=valid,
+            image, affine, centres, radius=s.patch_radius, search=reach, valid=valid
         )
         return windows, pick, offset
 
@@ -595,16 +618,32 @@ class _BlockMatching:
         if s.anchor == 0:
             return None
         windows, pick, offset = found
-        patches = self.kept.get("anchor")  # the windows' size is a track's constant
+        key = f"anchor {tuple(windows.size)}"  # one size a reach (see predict)
+        patches = self.kept.get(key)
         if patches is None:  # the first frame's patches along its own normals
             first_nodes, first_normals = self.first[3]
             shift = None if offset is None else s.patch_offset * first_normals[pick]
             patches = windows.patches(
                 self.first[0], self.first[1], first_nodes[pick], shift=shift
             )
-            self.kept["anchor"] = patches
+            self.kept[key] = patches
         anchored = windows.find(patches, floor=0.6)
         return _on_nodes(anchored, pick, len(self.previous[3][0]))
+
+
+PREDICTED_REACH = 2.0
+"""Least reach (voxels) of a window centred on a prediction (``predict``).
+
+Half of ``search`` unless that is under two voxels: the prediction errs
+by a voxel or so, and the sub-voxel peak needs a neighbour on each side
+(at 2.25 mm voxels, 2 mm windows folded faces of the speckled phantom).
+"""
+
+
+def _voxel(image: Any, affine: Any) -> float:
+    """The largest voxel side (mm) along the axes an image extends along."""
+    sides = np.linalg.norm(np.asarray(affine, dtype=np.float64)[:3, :3], axis=0)
+    return float(max(sides[k] for k in range(3) if np.shape(image)[k] > 1))
 
 
 def _with_workers(workers: int, call: Callable[[], Any]) -> Any:
@@ -838,6 +877,7 @@ def _frames(
     mask = None if valid is None else np.asarray(valid, dtype=bool)
     previous: tuple[FloatArray, FloatArray, Any, tuple[Any, Any]] | None = None
     first: tuple[FloatArray, FloatArray, Any, tuple[Any, Any]] | None = None
+    before: Any = None  # the nodes of the frame before the previous one
     for t, frame in enumerate(frames):
         frame_start = time.perf_counter()
         image = np.asarray(frame)
@@ -871,7 +911,10 @@ def _frames(
         watched = slice(None)  # the nodes whose patch correlation is the quality's
         if previous is not None:  # the match is also the quality's evidence
             if s.matching > 0 or s.anchor > 0:
-                matching = _BlockMatching(previous, first, here, run.kept)
+                moved = None
+                if s.predict and before is not None:  # its last displacement
+                    moved = previous[3][0] - before
+                matching = _BlockMatching(previous, first, here, run.kept, moved)
                 if pool is not None:  # beside the edge maps, which do not need it
                     matching.start(pool, threads)
             # the patch term on at most MATCHED_NODES nodes; as evidence only,
@@ -930,6 +973,7 @@ def _frames(
         current = fit.surface.nodes
         shape = fit.surface
         _remember(run, fit, judged, matcher is not None, t, s, full, crop_valid)
+        before = None if previous is None else previous[3][0]
         previous = (smoothed, full[1], crop_valid, (current, shape.normals()))
         if t == 0:
             first = previous
