@@ -155,7 +155,7 @@ class TrackingSettings:
         terms at 10 frames a cycle, windows on the nodes did not keep up with
         4-5 mm a frame (realistic anatomy with a receding apex: worst frame
         0.67 voxel, EF 50 against 58, nothing flagged); with it 0.28 voxel
-        and EF 59, and a 128^3 frame 0.81x the time; but on the speckled
+        and EF 59, and a 128^3 frame 0.81-0.86x the time; but on the speckled
         phantom (block matching alone) faces fold at 5 of 10 frames
         (flagged) where they do not without it, and on the real echo clip,
         from every traced start, Dice is a little lower.
