@@ -273,10 +273,10 @@ def start_table(results):
 class Variant:
     """The real clip under a change that keeps its truth (the manual contours follow).
 
-    ``frames(seq)`` gives the changed frames (indices into the clip, in
-    tracking order), ``image(frame)`` changes one frame, ``points(p)``
-    moves a contour's points (mm, ``(K, 2)``) as the image moved, and
-    ``affine`` / ``valid`` describe the changed grid.
+    ``order(last)`` gives the clip's frames in tracking order,
+    ``image(frame)`` changes one frame, ``points(p)`` moves a contour's
+    points (mm, ``(K, 2)``) as the image moved, and ``affine`` / ``valid``
+    describe the changed grid.
     """
 
     def __init__(
@@ -290,24 +290,25 @@ class Variant:
         halve=False,
         tone=None,
     ):
-        self.seq, self.step, self.reverse, self.tone = seq, step, reverse, tone
-        self.halve = halve
+        self.step, self.reverse, self.tone, self.halve = step, reverse, tone, halve
         dx = float(seq.spacing[0])
         shape = np.array(seq.shape[:2])
         self.centre = 0.5 * (shape - 1) * dx  # the rotation's centre (mm)
         th = np.deg2rad(rotate)
         r = np.array([[np.cos(th), -np.sin(th)], [np.sin(th), np.cos(th)]])
-        if mirror:  # left-right: x -> the frame's width - x
+        if mirror:  # left-right about the frame's centre
             r = np.diag([-1.0, 1.0]) @ r
         self.r, self.dx = r, dx
         self.affine = np.array(seq.affine, dtype=np.float64)
         self.valid = None if seq.valid is None else np.asarray(seq.valid)
-        if rotate or mirror:
-            self.valid = self._moved(self.valid.astype(np.float64), order=0) > 0.5
         if halve:  # block means of 2 x 2 pixels: a scanner at twice the pixel
             self.affine[:3, :2] *= 2
             self.affine[:2, 3] += 0.5 * dx
-            self.valid = self._halved(self.valid.astype(np.float64)) == 1.0
+        if self.valid is not None:  # the sector moved as the frames are
+            v = self.valid.astype(np.float64)
+            if rotate or mirror:
+                v = self._moved(v, order=0)
+            self.valid = (self._halved(v) == 1.0) if halve else v > 0.5
 
     def order(self, last):
         """The clip's frames, in tracking order, from 0 (or ``last``) on."""

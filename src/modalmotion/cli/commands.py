@@ -15,7 +15,7 @@ from modalmotion.cli.options import add_lattice_options, check_count, lattice_fr
 from modalmotion.core import Lattice, ModeSet, dispersion_along_axis, truncation_error
 from modalmotion.errors import InputError
 from modalmotion.io import load_field, refuse_overwrite, save_npy, save_npz
-from modalmotion.io.atomic import check_output_file
+from modalmotion.io.atomic import check_output_files
 
 __all__ = ["register"]
 
@@ -72,7 +72,7 @@ def run_modes(args: argparse.Namespace) -> int:
     count = check_count(args.count, lattice)
     if args.save is not None:
         refuse_overwrite([args.save], [])
-        check_output_file(args.save)
+        check_output_files(args.save)
     modes = lattice.lowest_modes(count)
     if args.save is not None:
         save_npz(
@@ -117,8 +117,7 @@ def run_dispersion(args: argparse.Namespace) -> int:
     from modalmotion.io.figures import plot_dispersion
 
     refuse_overwrite([args.out], [args.couplings] if args.couplings else [])
-    if args.out is not None:
-        check_output_file(args.out)
+    check_output_files(args.out)
     if args.couplings is not None:
         from modalmotion.cli.phonons import run_phonon_dispersion
 
@@ -186,8 +185,7 @@ def _print_dispersion(curves: list[Any], labels: list[str], out: Any) -> None:
 def run_transform(args: argparse.Namespace) -> int:
     """Project a displacement field onto the lowest modes."""
     refuse_overwrite([args.out], [args.field])
-    if args.out is not None:
-        check_output_file(args.out)
+    check_output_files(args.out)
     lattice = lattice_from_args(args)
     count = check_count(args.count, lattice)
     field = load_field(args.field)

@@ -13,7 +13,7 @@ from modalmotion.cli._output import print_summary, progress_bar
 from modalmotion.errors import InputError
 from modalmotion.imaging import HeartPhantom, draw_cohort, heart_phantom
 from modalmotion.io import save_npz
-from modalmotion.io.atomic import atomic_folder, check_output_file, save_json
+from modalmotion.io.atomic import atomic_folder, check_output_files, save_json
 from modalmotion.io.images import save_sequence, save_volume
 from modalmotion.io.tables import save_csv
 
@@ -35,8 +35,7 @@ def _outputs(args: argparse.Namespace, *suffixes: str) -> tuple[Path, list[Path]
     out = Path(args.out)
     stem = _stem(out)
     siblings = [out.with_name(f"{stem}_{suffix}") for suffix in suffixes]
-    for path in (out, *siblings):  # before the frames are drawn, not after
-        check_output_file(path)
+    check_output_files(out, *siblings)  # before the frames are drawn, not after
     return out, siblings
 
 

@@ -21,7 +21,7 @@ from modalmotion.dynamics import (
 )
 from modalmotion.errors import InputError
 from modalmotion.io import refuse_overwrite, save_npz
-from modalmotion.io.atomic import check_output_file
+from modalmotion.io.atomic import check_output_files
 
 __all__ = ["register"]
 
@@ -153,8 +153,7 @@ def _rayleigh(text: str | None) -> tuple[float, float]:
 def run_simulate(args: argparse.Namespace) -> int:
     """Simulate the response of a lattice to nodal forces."""
     refuse_overwrite([args.out], [])
-    if args.out is not None:
-        check_output_file(args.out)
+    check_output_files(args.out)
     lattice = lattice_from_args(args)
     p = check_count(args.modes, lattice)
     forces = [parse_force(text, lattice) for text in args.force]

@@ -483,7 +483,6 @@ def _add_fit_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
 
 def _add_force_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
     """The image forces beyond edges: patches, block matching, anchor, region."""
-    _add_search_options(p, d, suppress=suppress)
     p.add_argument(
         "--appearance",
         type=float,
@@ -512,6 +511,26 @@ def _add_force_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
         "frame (default 0, echo 1)",
         **d,
     )
+    _add_search_options(p, d, suppress=suppress)
+
+
+def _add_search_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
+    """How the patches are searched: reach, centre, size, offset, threads."""
+    p.add_argument(
+        "--search",
+        type=float,
+        help="block-matching window half-width, mm (default 6)",
+        **d,
+    )
+    p.add_argument(
+        "--predict",
+        action=argparse.BooleanOptionalAction,
+        default=argparse.SUPPRESS if suppress else None,
+        help="centre each block-matching window on the node's position predicted "
+        "from its last displacement, searching half of --search around it "
+        "(default off: faster, and keeps up with large motion, but measured worse on "
+        "the speckled phantom and the real echo clip)",
+    )
     p.add_argument(
         "--patch-radius",
         type=float,
@@ -531,23 +550,4 @@ def _add_force_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
         help="threads a frame may use: block matching beside the edges, its "
         "transforms on several cores (default: the cores; the results are the same)",
         **d,
-    )
-
-
-def _add_search_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
-    """Where block matching searches: the window's reach and its centre."""
-    p.add_argument(
-        "--search",
-        type=float,
-        help="block-matching window half-width, mm (default 6)",
-        **d,
-    )
-    p.add_argument(
-        "--predict",
-        action=argparse.BooleanOptionalAction,
-        default=argparse.SUPPRESS if suppress else None,
-        help="centre each block-matching window on the node's position predicted "
-        "from its last displacement, searching half of --search around it "
-        "(default off: faster, and keeps up with large motion, but measured worse on "
-        "the speckled phantom and the real echo clip)",
     )

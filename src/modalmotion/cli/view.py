@@ -16,7 +16,7 @@ from rich.console import Console
 from modalmotion.core import Lattice
 from modalmotion.errors import InputError
 from modalmotion.io import refuse_overwrite
-from modalmotion.io.atomic import atomic_path, check_output_file
+from modalmotion.io.atomic import atomic_path, check_output_files
 from modalmotion.io.tracks import load_track
 from modalmotion.viewer.page import serve, write_html
 from modalmotion.viewer.scene import encode_scene, read_scene, scene_from_nodes
@@ -130,9 +130,7 @@ def run_view(args: argparse.Namespace) -> int:
     source = Path(args.result)
     inputs = [source / "track.npz", source] if source.is_dir() else [source]
     refuse_overwrite([args.html, args.screenshot], inputs)  # type: ignore[arg-type]
-    for out in (args.html, args.screenshot):
-        if out is not None:
-            check_output_file(out)
+    check_output_files(args.html, args.screenshot)
     data, title = scene_bytes(args.result, args.modes)
     console = Console(highlight=False)
     if args.screenshot:

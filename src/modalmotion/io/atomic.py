@@ -26,7 +26,7 @@ from modalmotion.errors import InputError
 __all__ = [
     "atomic_folder",
     "atomic_path",
-    "check_output_file",
+    "check_output_files",
     "check_output_folder",
     "output_folder",
     "refuse_inside",
@@ -54,20 +54,23 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
             tmp.unlink()
 
 
-def check_output_file(path: str | os.PathLike[str]) -> None:
+def check_output_files(*paths: str | os.PathLike[str] | None) -> None:
     """Refuse, before any work, an output file that could not be written.
 
     The checks of :func:`atomic_path` (a folder, a special file, a missing
-    or read-only folder), its temporary file created and removed at once,
-    so that a long run does not end in an error when its result is saved.
+    or read-only folder) for each path (``None``, an output not asked for,
+    is skipped), its temporary file created and removed at once, so that a
+    long run does not end in an error when its result is saved.
 
     Raises
     ------
     InputError
         As :func:`atomic_path` would.
     """
-    _, tmp = _writable(Path(path))
-    tmp.unlink()
+    for path in paths:
+        if path is not None:
+            _, tmp = _writable(Path(path))
+            tmp.unlink()
 
 
 def _writable(given: Path) -> tuple[Path, Path]:
