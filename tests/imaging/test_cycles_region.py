@@ -144,6 +144,40 @@ def test_block_match_captures_a_shift_larger_than_the_patch():
     assert np.all(found.weights > 0.8)
 
 
+def test_a_block_match_peaking_on_its_window_border_does_not_pull():
+    """A peak on the window's border is no maximum found: weight 0, not bounded.
+
+    Bright blobs (sigma 2 mm, 15 mm apart) moved 2.6 mm along x (inside a
+    4 mm search) and 5 mm (beyond it), a node on each: the first is found
+    and pulls; in the second the correlation still rises at the window's
+    border, which it reports as the best place (4 mm on), and must not pull.
+    """
+    affine = np.diag([0.5, 0.5, 1.0, 1.0])
+    x, y = np.meshgrid(np.arange(100) * 0.5, np.arange(100) * 0.5, indexing="ij")
+    centres = np.array([(cx, cy) for cx in (10, 30) for cy in (10, 25, 40)], float)
+
+    def blobs(dx):
+        image = np.zeros_like(x)
+        for cx, cy in centres:
+            image += np.exp(-((x - cx - dx) ** 2 + (y - cy) ** 2) / (2 * 2.0**2))
+        return image[:, :, None]
+
+    nodes = np.column_stack((centres, np.zeros(len(centres))))
+    for shift, inside in ((2.6, True), (5.0, False)):
+        found = block_match(
+            blobs(0.0), affine, nodes, blobs(shift), affine, radius=2.0, search=4.0
+        )
+        assert found.bounded is not None
+        assert np.all(found.bounded == inside), (shift, found.bounded)
+        if inside:
+            assert_allclose(found.targets[:, 0] - nodes[:, 0], shift, atol=0.15)
+            assert np.all(found.weights > 0.8)
+        else:
+            assert_allclose(found.targets[:, 0] - nodes[:, 0], 4.0, atol=1e-9)
+            assert np.all(found.scores > 0.3)  # above the floor, yet no pull
+            assert not found.weights.any()
+
+
 def test_valve_plane_contour_has_hinges_and_an_unsupported_base():
     affine = np.eye(4)
     wall = [[10, 0], [5, 10], [0, 20], [-5, 10], [-10, 0]]  # hinge, ..., hinge

@@ -282,12 +282,17 @@ class MatchedTargets:
         Peak normalised cross-correlation of each match.
     weights : ndarray, shape (N,)
         ``max(score - floor, 0) / (1 - floor)``: matches below the floor
-        (0.3) do not pull.
+        (0.3) do not pull; nor do those not ``bounded``.
+    bounded : ndarray of bool, shape (N,), optional
+        The peak lies inside its search window along every searched axis
+        (a peak on the window's border is no maximum found: the correlation
+        may rise beyond it). ``None``: not known (all taken as bounded).
     """
 
     targets: FloatArray
     scores: FloatArray
     weights: FloatArray
+    bounded: Any = None
 
     def linear_force(
         self, points: Any, normals: Any = None
@@ -671,6 +676,8 @@ class SearchWindows:
         Returns
         -------
         MatchedTargets
+            A peak on the window's border (along any searched axis) is
+            not ``bounded`` and does not pull (weight 0).
         """
         if patches.size != tuple(self.size) or len(patches.norm) != len(self.origin):
             raise InputError(
@@ -691,9 +698,11 @@ class SearchWindows:
         scores = flat[np.arange(n), best]
         offset = np.zeros((n, 3))
         rows = np.arange(n)
+        bounded = np.ones(n, dtype=bool)
         for axis, k in enumerate(keep):
             j = peak[:, axis]
             inner = (j > 0) & (j < score.shape[1 + axis] - 1)
+            bounded &= inner
             lo, hi = peak.copy(), peak.copy()
             lo[:, axis] = np.clip(j - 1, 0, None)
             hi[:, axis] = np.clip(j + 1, None, score.shape[1 + axis] - 1)
@@ -706,8 +715,16 @@ class SearchWindows:
         # the template's centre found at voxel origin + offset
         found = (self.origin + offset) @ self.affine[:3, :3].T + self.affine[:3, 3]
         weights = np.clip((scores - floor) / (1.0 - floor), 0.0, 1.0)
+        # a peak on the border: the patch may lie beyond the window, and on a
+        # wall with little texture the correlation is a ridge along it, whose
+        # highest point the border cuts (at 64^3, 10 frames a cycle, these
+        # pulls lost four phantom variants with the anchor on)
+        weights[~bounded] = 0.0
         return MatchedTargets(
-            targets=found + patches.offset, scores=scores, weights=weights
+            targets=found + patches.offset,
+            scores=scores,
+            weights=weights,
+            bounded=bounded,
         )
 
 
