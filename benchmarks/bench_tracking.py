@@ -566,8 +566,8 @@ UNSEEN = (
 motions), for :func:`unseen_rows`."""
 
 
-def unseen_rows(*, quick: bool = False):
-    """The defaults on :data:`UNSEEN`: 64^3 (or the given voxels), 10 frames.
+def unseen_rows(*, quick: bool = False, settings: TrackingSettings | None = None):
+    """The defaults (or ``settings``) on :data:`UNSEEN`: 64^3 (or the given voxels), 10 frames.
 
     Worst frame's mean and 95th-percentile node distance to the true cavity
     boundary (voxels), EF tracked and true, frames refitted and flagged.
@@ -586,7 +586,7 @@ def unseen_rows(*, quick: bool = False):
         reference = sphere_from_mask(
             mask0, affine, valve_plane=extra.get("valve_plane", False)
         )
-        out = _run(images, affine, reference, TrackingSettings())
+        out = _run(images, affine, reference, settings or TrackingSettings())
         rows.append(
             {
                 "case": f"{name}, seed {seed}",
@@ -600,9 +600,24 @@ def unseen_rows(*, quick: bool = False):
     return rows
 
 
-def unseen_table(rows):
+FOUR_TERMS = {"matching": 1.0, "anchor": 1.0, "region": 1.0}
+"""Edges + block matching + anchor + region (the echo preset's forces)."""
+
+
+def four_term_rows(*, quick: bool = False):
+    """:data:`UNSEEN` tracked with all four terms (64^3, 10 frames a cycle).
+
+    The columns of :func:`unseen_rows`. At 10 frames a cycle the motion
+    between frames is 4-5 mm at the apex, most of the block matching's
+    +-6 mm search: the case where a match peaking on its window's border
+    (no maximum found) pulled the anchor along the wall.
+    """
+    return unseen_rows(quick=quick, settings=TrackingSettings(**FOUR_TERMS))
+
+
+def unseen_table(rows, *, label="defaults"):
     lines = [
-        "| unseen phantom variant (defaults, 10 frames) | worst frame: mean / p95 "
+        f"| unseen phantom variant ({label}, 10 frames) | worst frame: mean / p95 "
         "distance (voxels) | EF % tracked / true | refitted | flagged | targets "
         "| area turned % |",
         "|---|---:|---:|---:|---:|---|---:|",

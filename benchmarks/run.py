@@ -231,6 +231,12 @@ def main():
         tables.append(bench_tracking.anatomy_table(results["tracking_anatomy"]))
         results["tracking_unseen"] = bench_tracking.unseen_rows(quick=args.quick)
         tables.append(bench_tracking.unseen_table(results["tracking_unseen"]))
+        results["tracking_four_terms"] = bench_tracking.four_term_rows(quick=args.quick)
+        tables.append(
+            bench_tracking.unseen_table(
+                results["tracking_four_terms"], label="all four terms"
+            )
+        )
         results["tracking_search"] = bench_tracking.search_rows(quick=args.quick)
         tables.append(bench_tracking.search_table(results["tracking_search"]))
         results["tracking_twist"] = bench_tracking.twist_rows(quick=args.quick)
