@@ -38,7 +38,7 @@ import numpy as np
 import scipy.fft
 import scipy.ndimage as ndi
 
-from modalmotion._typing import FloatArray, IntArray
+from modalmotion._typing import BoolArray, FloatArray, IntArray
 from modalmotion.core._validate import as_non_negative, as_positive
 from modalmotion.errors import InputError
 from modalmotion.imaging._sampling import frame_pair, sample, to_voxels
@@ -292,7 +292,7 @@ class MatchedTargets:
     targets: FloatArray
     scores: FloatArray
     weights: FloatArray
-    bounded: Any = None
+    bounded: BoolArray | None = None
 
     def linear_force(
         self, points: Any, normals: Any = None
@@ -717,8 +717,8 @@ class SearchWindows:
         weights = np.clip((scores - floor) / (1.0 - floor), 0.0, 1.0)
         # a peak on the border: the patch may lie beyond the window, and on a
         # wall with little texture the correlation is a ridge along it, whose
-        # highest point the border cuts (at 64^3, 10 frames a cycle, these
-        # pulls lost four phantom variants with the anchor on)
+        # highest point the border cuts (at 64^3, 10 frames a cycle, with the
+        # anchor on, these pulls lost three unseen phantom variants, now kept)
         weights[~bounded] = 0.0
         return MatchedTargets(
             targets=found + patches.offset,
