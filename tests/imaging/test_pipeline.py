@@ -587,60 +587,34 @@ def test_predicted_windows_find_a_motion_beyond_the_search(predicted):
 
 @pytest.mark.slow
 @pytest.mark.parametrize(
-    ("params", "seed", "carried"),
+    ("params", "seed", "carried", "predict"),
     [
-        ({"atrium": True, "papillary": True, "apex_recession": 8.0}, 0, False),
-        ({"atrium": True, "speckle": 0.5}, 10, True),
+        ({"atrium": True, "papillary": True, "apex_recession": 8.0}, 0, False, False),
+        ({"atrium": True, "speckle": 0.5}, 10, True, False),
+        ({"atrium": True, "papillary": True, "apex_recession": 8.0}, 0, False, True),
     ],
-    ids=["apex recedes 8 mm", "atrium, speckle, carried base"],
+    ids=["apex recedes 8 mm", "atrium, speckle, carried base", "apex, predicted"],
 )
-def test_all_four_terms_keep_up_at_ten_frames_a_cycle(params, seed, carried):
+def test_all_four_terms_keep_up_at_ten_frames_a_cycle(params, seed, carried, predict):
     """All four terms, 64^3, 10 frames a cycle, the windows on the nodes.
 
-    While block matches peaking on their window's border pulled, these lost
-    the ventricle with nothing flagged (worst mean 0.67 / 1.23 voxel, p95
-    2.29 / 4.48, EF 50.1 / 36.8 against 58.2): the anchor's correlation is a
-    ridge along the wall, whose highest point the border cuts. Measured
-    since: 0.278 / 0.71 (EF 59.1) and 0.249 / 0.76 (EF 58.4).
+    While block matches peaking on their window's border pulled, the first
+    two lost the ventricle with nothing flagged (worst mean 0.67 / 1.23
+    voxel, p95 2.29 / 4.48, EF 50.1 / 36.8 against 58.2): the anchor's
+    correlation is a ridge along the wall, whose highest point the border
+    cuts. Measured since: 0.278 / 0.71 (EF 59.1) and 0.249 / 0.76 (EF 58.4).
+    The windows centred on the prediction (``predict``) kept up with the
+    first before (0.284 / 0.69, EF 59.1) and still do.
     """
     p = HeartPhantom(**params)
     images, affine, mask0, truth = heart_phantom(frames=10, size=64, rng=seed, params=p)
     reference = sphere_from_mask(mask0, affine, valve_plane=carried)
-    s = TrackingSettings(matching=1.0, anchor=1.0, region=1.0)
+    s = TrackingSettings(matching=1.0, anchor=1.0, region=1.0, predict=predict)
     out = list(track((images[..., t] for t in range(10)), affine, reference, s))
     voxel = float(affine[0, 0])
     worst_mean, worst_p95 = 0.0, 0.0
     for t, f in enumerate(out):
         d = cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)[0] / voxel
-        worst_mean = max(worst_mean, float(d.mean()))
-        worst_p95 = max(worst_p95, float(np.percentile(d, 95)))
-    assert worst_mean <= 0.4, worst_mean
-    assert worst_p95 <= 1.2, worst_p95
-    v = np.array([f.fit.surface.volume() for f in out])
-    ef = 100 * (1 - v.min() / v.max())
-    true_ef = 100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max())
-    assert abs(ef - true_ef) <= 2.0, (ef, true_ef)
-
-
-@pytest.mark.slow
-def test_predicted_windows_keep_up_with_a_receding_apex_at_ten_frames_a_cycle():
-    """All four terms, 64^3, 10 frames, the windows on the prediction.
-
-    Before block matches on their window's border stopped pulling, the
-    windows on the nodes lost this ventricle (0.67 voxel, EF 50 against 58,
-    nothing flagged) and the prediction kept up (measured 0.284 / 0.69 voxel,
-    EF 59.1); it still does.
-    """
-    p = HeartPhantom(atrium=True, papillary=True, apex_recession=8.0)
-    images, affine, mask0, truth = heart_phantom(frames=10, size=64, rng=0, params=p)
-    reference = sphere_from_mask(mask0, affine)
-    s = TrackingSettings(matching=1.0, anchor=1.0, region=1.0, predict=True)
-    out = list(track((images[..., t] for t in range(10)), affine, reference, s))
-    voxel = float(affine[0, 0])
-    worst_mean, worst_p95 = 0.0, 0.0
-    for t, f in enumerate(out):
-        boundary = truth.cavity_boundary(p, t)
-        d = cKDTree(boundary).query(f.fit.surface.nodes)[0] / voxel
         worst_mean = max(worst_mean, float(d.mean()))
         worst_p95 = max(worst_p95, float(np.percentile(d, 95)))
     assert worst_mean <= 0.4, worst_mean
