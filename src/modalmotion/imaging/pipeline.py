@@ -151,14 +151,15 @@ class TrackingSettings:
         of velocity, is what the window must cover; at least
         :data:`PREDICTED_REACH` voxels; the second frame, with no
         displacement yet, searches the whole ``search``). Off by default.
-        Measured (``docs/command-line.md``): on the 3D phantom with all four
-        terms at 10 frames a cycle, windows on the nodes did not keep up with
-        4-5 mm a frame (realistic anatomy with a receding apex: worst frame
-        0.67 voxel, EF 50 against 58, nothing flagged); with it 0.28 voxel
-        and EF 59, and a 128^3 frame 0.81-0.86x the time; but on the speckled
-        phantom (block matching alone) faces fold at 5 of 10 frames
-        (flagged) where they do not without it, and on the real echo clip,
-        from every traced start, Dice is a little lower.
+        Measured (``docs/command-line.md``): a 128^3 frame with all four
+        terms 0.81-0.86x the time. Before block matches peaking on their
+        window's border stopped pulling, the windows on the nodes also lost
+        a receding apex at 10 frames a cycle that the prediction kept up
+        with; since then both keep up (worst frame 0.28 voxel, EF 59 against
+        58). On the speckled phantom (block matching alone, before that
+        rule) faces folded at 5 of 10 frames (flagged) where they did not
+        without it; on the real echo clip, from every traced start, Dice is
+        lower (mean 0.860 against 0.879).
     anchor : float
         Weight of the first frame's patches matched around the latest nodes
         (only matches with a correlation over 0.6 pull): at the same phase of
