@@ -217,6 +217,51 @@ def test_linear_force_matches_force():
     assert np.all(np.linalg.eigvalsh(a) > -1e-12)  # positive semi-definite
 
 
+@pytest.mark.parametrize("metric", ["point", "plane"])
+@pytest.mark.parametrize("polarity", ["any", "along", "against"])
+def test_linear_force_is_the_blend_of_the_corners_projected_pulls(metric, polarity):
+    """``A``, ``b`` against the definition, point by point and corner by corner.
+
+    Each of the 8 voxels around a point pulls toward its nearest edge point
+    ``e`` (brute force over the edge points from the voxel centre) through
+    ``P = n n^T + w (I - n n^T)`` (``I`` for ``point``), ``w`` the blend of
+    the tangential offset, with its trilinear weight; edges of the excluded
+    polarity do not pull.
+    """
+    affine, xyz = grid((20, 22, 18), (1.0, 1.2, 0.9))
+    r = np.linalg.norm(xyz * [1.0, 0.8, 1.1], axis=-1)
+    edges, grad = canny_edges(ndi.gaussian_filter((r < 6).astype(float), 0.7), affine)
+    emap = edge_map(edges, affine, gradient=grad)
+    rng = np.random.default_rng(7)
+    pts = rng.uniform(-7, 7, (15, 3))
+    normals = rng.normal(size=(15, 3))
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    a, b = emap.linear_force(pts, normals=normals, polarity=polarity, metric=metric)
+    h = np.linalg.norm(affine[:3, :3], axis=0).max()
+    for p, normal, a_p, b_p in zip(pts, normals, a, b, strict=True):
+        vox = np.linalg.solve(affine[:3, :3], p - affine[:3, 3])
+        low = np.floor(vox).astype(int)
+        want_a, want_b = np.zeros((3, 3)), np.zeros(3)
+        for corner in np.ndindex(2, 2, 2):
+            ijk = low + corner
+            weight = np.prod(np.where(corner, vox - low, 1 - (vox - low)))
+            centre = affine[:3, :3] @ ijk + affine[:3, 3]
+            k = np.argmin(np.linalg.norm(emap.points - centre, axis=1))
+            e, n = emap.points[k], emap.normals[k]
+            if polarity != "any" and (n @ normal > 0) != (polarity == "along"):
+                continue
+            proj = np.eye(3)
+            if metric == "plane":
+                d = e - p
+                t = np.linalg.norm(d - (d @ n) * n)
+                w = np.clip((t - h) / h, 0.0, 1.0) ** 2
+                proj = np.outer(n, n) + w * (np.eye(3) - np.outer(n, n))
+            want_a += weight * proj
+            want_b += weight * proj @ e
+        assert_allclose(a_p, want_a, atol=1e-12)
+        assert_allclose(b_p, want_b, atol=1e-10)
+
+
 def test_prefetched_nearest_edges_give_the_same_forces():
     """A map whose lookups were done beforehand pulls as a fresh one does."""
     affine, xyz = grid((24, 24, 24), (1.0, 1.2, 0.9))

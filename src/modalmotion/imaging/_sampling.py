@@ -2,15 +2,23 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 import scipy.ndimage as ndi
 
-from modalmotion._typing import FloatArray
+from modalmotion._typing import FloatArray, IntArray
 from modalmotion.errors import InputError
 
-__all__ = ["frame_pair", "sample", "smooth_frame", "to_voxels"]
+__all__ = [
+    "Channels",
+    "frame_pair",
+    "sample",
+    "sample_profiles",
+    "smooth_frame",
+    "to_voxels",
+]
 
 
 def to_voxels(affine: Any, points: Any) -> FloatArray:
@@ -26,17 +34,60 @@ def to_voxels(affine: Any, points: Any) -> FloatArray:
     return np.asarray((p - a[:3, 3]) @ linear.T)
 
 
+def _voxel_steps(affine: FloatArray, vectors: Any) -> FloatArray:
+    """World vectors ``(N, 3)`` (mm) in voxel steps (no translation)."""
+    v = np.asarray(vectors, dtype=np.float64)
+    return np.asarray(np.linalg.solve(affine[:3, :3], v.T).T)
+
+
 def sample(volume: Any, affine: FloatArray, points: FloatArray) -> FloatArray:
     """Trilinear samples of ``volume`` at world points ``(..., 3)`` (edge-clamped).
 
     A 2D image ``(X, Y, 1)`` is sampled in its plane.
     """
     vox = to_voxels(affine, points.reshape(-1, 3)).T
+    return _at_voxels(volume, vox).reshape(points.shape[:-1])
+
+
+def _at_voxels(volume: Any, vox: FloatArray) -> FloatArray:
+    """Trilinear samples at voxel coordinates ``vox (3, ...)`` (edge-clamped)."""
     if volume.shape[2] == 1:
         out = ndi.map_coordinates(volume[:, :, 0], vox[:2], order=1, mode="nearest")
     else:
         out = ndi.map_coordinates(volume, vox, order=1, mode="nearest")
-    return np.asarray(out.reshape(points.shape[:-1]))
+    return np.asarray(out)
+
+
+def sample_profiles(
+    volume: Any, affine: FloatArray, points: Any, directions: Any, distances: Any
+) -> FloatArray:
+    """Samples along lines: ``volume`` at ``points + d * directions`` for each ``d``.
+
+    The same values as :func:`sample` at
+    ``points[:, None] + distances[None, :, None] * directions[:, None]`` (to
+    rounding), the lines built in voxel space, in the layout the
+    interpolation reads (about twice as fast: the profiles of the region
+    term and the contrast are taken at every iteration or frame).
+
+    Parameters
+    ----------
+    volume : ndarray, shape (X, Y, Z)
+    affine : ndarray, shape (4, 4)
+        Voxel to world (mm).
+    points, directions : array_like, shape (N, 3)
+        World points (mm) and directions (mm per unit of ``distances``).
+    distances : array_like, shape (K,)
+
+    Returns
+    -------
+    ndarray of float64, shape (N, K)
+    """
+    a = np.asarray(affine, dtype=np.float64)
+    start = to_voxels(a, points)  # (N, 3)
+    step = _voxel_steps(a, directions)
+    d = np.asarray(distances, dtype=np.float64)
+    vox = start.T[:, :, None] + step.T[:, :, None] * d[None, None, :]  # (3, N, K)
+    return _at_voxels(volume, vox)
 
 
 def frame_pair(
@@ -66,3 +117,101 @@ def smooth_frame(frame: Any, sigma: float) -> FloatArray:
     planar = f.shape[2] == 1
     smoothing = (sigma, sigma, 0.0) if planar else (sigma, sigma, sigma)
     return np.asarray(ndi.gaussian_filter(f, smoothing))
+
+
+@dataclass(frozen=True, eq=False)
+class Channels:
+    """Volumes on one grid, stacked to sample patches of them together.
+
+    A patch whose offsets are whole voxel steps (the patch terms' are)
+    shares its trilinear weights: each node's 8 (4 in a plane) corner
+    weights are computed once, and every channel's values are gathered in
+    one pass, the same samples as :func:`sample` of each volume (to
+    rounding) at several times its speed.
+
+    Attributes
+    ----------
+    data : ndarray, shape (X * Y * Z, C)
+        The channels, voxel-major (C order).
+    shape : tuple of 3 int
+        The grid ``(X, Y, Z)``; ``Z = 1`` for 2D images (sampled in-plane).
+    affine : ndarray, shape (4, 4)
+        Voxel to world (mm).
+    """
+
+    data: FloatArray
+    shape: tuple[int, int, int]
+    affine: FloatArray
+
+    @classmethod
+    def of(cls, volumes: list[Any], affine: Any) -> Channels:
+        """Stack volumes of one shape ``(X, Y, Z)`` with their affine."""
+        shape = np.shape(volumes[0])
+        arrays = [np.asarray(v, dtype=np.float64) for v in volumes]
+        if len(arrays) == 1:  # a view where the volume is contiguous
+            data = np.ascontiguousarray(arrays[0]).reshape(-1, 1)
+        else:
+            data = np.stack(arrays, axis=-1).reshape(-1, len(arrays))
+        return cls(data, shape, np.asarray(affine, dtype=np.float64))
+
+    def steps(self, offsets: Any) -> IntArray | None:
+        """Offsets ``(K, 3)`` (world mm) as whole voxel steps, or None if not."""
+        vox = _voxel_steps(self.affine, offsets)
+        whole = np.rint(vox)
+        if not np.allclose(vox, whole, rtol=0.0, atol=1e-6):
+            return None
+        whole[:, np.array(self.shape) == 1] = 0
+        return np.asarray(whole.astype(np.int64))
+
+    def patches(self, centres: Any, offsets: Any) -> FloatArray:
+        """Samples ``(N, K, C)`` at ``centres[:, None] + offsets[None]`` (mm).
+
+        Trilinear, edge-clamped, as :func:`sample`. Patches reaching past the
+        grid's border (or offsets off the voxel steps) are sampled point by
+        point.
+        """
+        c = np.asarray(centres, dtype=np.float64)
+        o = np.asarray(offsets, dtype=np.float64)
+        n, k, channels = len(c), len(o), self.data.shape[1]
+        out = np.empty((n, k, channels))
+        steps = self.steps(o)
+        shape = np.array(self.shape)
+        flat = shape > 1
+        ok = np.zeros(n, dtype=bool)
+        if steps is not None and n and k:
+            vox = to_voxels(self.affine, c)
+            vox[:, ~flat] = 0.0
+            low = np.floor(vox).astype(np.int64)
+            ok = np.all(low + steps.min(axis=0) >= 0, axis=1) & np.all(
+                low + steps.max(axis=0) + flat <= shape - 1, axis=1
+            )
+            if ok.any():
+                out[ok] = self._gathered(vox[ok], low[ok], steps)
+        if not ok.all():
+            where = c[~ok, None, :] + o[None]
+            vox = to_voxels(self.affine, where.reshape(-1, 3)).T
+            for ch in range(channels):
+                volume = self.data[:, ch].reshape(self.shape)
+                out[~ok, :, ch] = _at_voxels(volume, vox).reshape(where.shape[:2])
+        return out
+
+    def _gathered(self, vox: FloatArray, low: IntArray, steps: IntArray) -> FloatArray:
+        shape = np.array(self.shape)
+        strides = np.array([shape[1] * shape[2], shape[2], 1])
+        corners = np.array(list(np.ndindex(*np.where(shape > 1, 2, 1))))  # (C, 3)
+        frac = vox - low
+        per_axis = np.stack((1.0 - frac, frac))  # (2, N, 3)
+        weight = (
+            per_axis[corners[:, 0], :, 0]
+            * per_axis[corners[:, 1], :, 1]
+            * per_axis[corners[:, 2], :, 2]
+        )  # (C, N)
+        index = (
+            (low @ strides)[:, None, None]
+            + (corners @ strides)[None, :, None]
+            + (steps @ strides)[None, None, :]
+        )  # (N, C, K)
+        values = np.take(self.data, index.reshape(-1), axis=0)
+        values = values.reshape(len(vox), len(corners), -1)
+        mixed = np.matmul(weight.T[:, None, :], values)  # (N, 1, K * channels)
+        return np.asarray(mixed.reshape(len(vox), len(steps), -1))

@@ -41,7 +41,7 @@ import scipy.ndimage as ndi
 from modalmotion._typing import BoolArray, FloatArray, IntArray
 from modalmotion.core._validate import as_non_negative, as_positive
 from modalmotion.errors import InputError
-from modalmotion.imaging._sampling import frame_pair, sample, to_voxels
+from modalmotion.imaging._sampling import Channels, frame_pair, sample, to_voxels
 
 __all__ = [
     "AppearanceMap",
@@ -134,10 +134,18 @@ class AppearanceMap:
         traces = np.trace(a, axis1=1, axis2=2)
         return float(np.median(traces[traces > 0])) if np.any(traces > 0) else 1.0
 
-    def _centre_offsets(self) -> FloatArray:
-        if self.shift is None:
-            return self.offsets[None]
-        return np.asarray(self.shift[:, None, :] + self.offsets[None])
+    @functools.cached_property
+    def _matched(self) -> Channels:
+        """The current frame and its gradient, stacked for the patches."""
+        grad = self.gradient
+        return Channels.of([self.image, *(grad[..., i] for i in range(3))], self.affine)
+
+    @functools.cached_property
+    def _current(self) -> Channels:
+        return Channels.of([self.image], self.affine)
+
+    def _centres(self, x: FloatArray) -> FloatArray:
+        return x if self.shift is None else np.asarray(x + self.shift)
 
     def linear_force(
         self, points: Any, normals: Any = None
@@ -156,11 +164,9 @@ class AppearanceMap:
         return self._force(np.asarray(points, dtype=np.float64), self.scale)
 
     def _force(self, x: FloatArray, scale: float) -> tuple[FloatArray, FloatArray]:
-        where = x[:, None, :] + self._centre_offsets()
-        residual = sample(self.image, self.affine, where) - self.template
-        g = np.stack(
-            [sample(self.gradient[..., i], self.affine, where) for i in range(3)], -1
-        )
+        samples = self._matched.patches(self._centres(x), self.offsets)
+        residual = samples[..., 0] - self.template
+        g = samples[..., 1:]
         # sums over the patch samples as batched products (8x faster than
         # einsum's loop over K = 257 samples of a 3D patch)
         wg = (self.weights[..., None] * g).transpose(0, 2, 1)  # (N, 3, K)
@@ -172,10 +178,8 @@ class AppearanceMap:
     def ncc(self, points: Any) -> FloatArray:
         """Weighted normalised cross-correlation ``(N,)`` of each node's patch."""
         x = np.asarray(points, dtype=np.float64)
-        where = x[:, None, :] + self._centre_offsets()
-        return patch_ncc(
-            sample(self.image, self.affine, where), self.template, self.weights
-        )
+        current = self._current.patches(self._centres(x), self.offsets)[..., 0]
+        return patch_ncc(current, self.template, self.weights)
 
 
 def patch_ncc(a: Any, b: Any, weights: Any) -> FloatArray:
@@ -247,18 +251,19 @@ def appearance_map(
     centre = None if shift is None else np.asarray(shift, dtype=np.float64)
     if centre is not None and centre.shape != nodes.shape:
         raise InputError(f"shift of shape {centre.shape} must be {nodes.shape}")
-    where = nodes[:, None, :] + (
-        offsets[None] if centre is None else centre[:, None] + offsets[None]
-    )
-    template = sample(prev_s, a_prev, where)
+    centres = nodes if centre is None else nodes + centre
+
+    def patches(volume: Any, affine: FloatArray) -> FloatArray:
+        return Channels.of([volume], affine).patches(centres, offsets)[..., 0]
+
+    template = patches(prev_s, a_prev)
     weights = np.broadcast_to(
         np.exp(-0.5 * (np.linalg.norm(offsets, axis=1) / (0.5 * r)) ** 2),
         template.shape,
     ).copy()
     for mask, aff in ((previous_valid, a_prev), (valid, a_cur)):
         if mask is not None:
-            inside = sample(np.asarray(mask, dtype=np.float64), aff, where)
-            weights *= inside > 0.99
+            weights *= patches(mask, aff) > 0.99
     return AppearanceMap(
         image=cur_s,
         affine=a_cur,

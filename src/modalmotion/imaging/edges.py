@@ -365,8 +365,11 @@ class EdgeMap:
         frac = vox - low
         corners = np.array(list(np.ndindex(*np.where(shape > 1, 2, 1))))  # (C, 3)
         ijk = np.minimum(low[None] + corners[:, None, :], shape - 1)
-        weight = np.prod(
-            np.where(corners[:, None, :] == 1, frac[None], 1.0 - frac[None]), axis=2
+        per_axis = np.stack((1.0 - frac, frac))  # (2, N, 3): weight of corner 0 / 1
+        weight = (
+            per_axis[corners[:, 0], :, 0]
+            * per_axis[corners[:, 1], :, 1]
+            * per_axis[corners[:, 2], :, 2]
         )
         return ijk, weight
 
@@ -436,26 +439,32 @@ class EdgeMap:
         h = float(np.linalg.norm(self.affine[:3, :3], axis=0).max())
         edge = self._nearest_at(ijk.reshape(-1, 3)).reshape(weight.shape)
         e = self.points[edge]  # (C, N, 3)
-        eye = np.eye(3)
-        if metric == "plane":
-            assert self.normals is not None
-            n = self.normals[edge]
-            d = e - p[None]
-            tangential = d - np.einsum("cij,cij->ci", d, n)[..., None] * n
-            t = np.linalg.norm(tangential, axis=2)
-            w = np.clip((t - h) / h, 0.0, 1.0) ** 2
-            nn = n[..., :, None] * n[..., None, :]
-            proj = nn + w[..., None, None] * (eye - nn)
-        else:
-            proj = np.broadcast_to(eye, (*weight.shape, 3, 3))
         if nrm is not None:
             assert self.normals is not None
             dot = np.einsum("cij,ij->ci", self.normals[edge], nrm)
             weight = weight * ((dot > 0) if polarity == "along" else (dot < 0))
-        wp = weight[..., None, None] * proj
-        a_sum = wp.sum(axis=0)
-        b_sum = np.einsum("cnab,cnb->na", wp, e)
-        return np.asarray(a_sum), np.asarray(b_sum)
+        a = np.zeros((len(p), 3, 3))
+        diagonal = a.reshape(len(p), 9)[:, ::4]  # a view of the three A_ii
+        if metric == "point":  # P = I: A = (sum of weights) I, b = sum w e
+            diagonal += weight.sum(axis=0)[:, None]
+            return a, np.asarray(np.einsum("cn,cni->ni", weight, e))
+        assert self.normals is not None
+        n = self.normals[edge]
+        d = e - p[None]
+        tangential = d - np.einsum("cij,cij->ci", d, n)[..., None] * n
+        t = np.sqrt(np.einsum("cij,cij->ci", tangential, tangential))
+        w = np.clip((t - h) / h, 0.0, 1.0) ** 2
+        # P = (1 - w) n n^T + w I, summed over the corners without forming it:
+        # A = sum u n n^T + (sum weight w) I and b = sum u (n . e) n + weight w e,
+        # u = weight (1 - w)
+        u = weight * (1.0 - w)
+        un = u[..., None] * n
+        iso = weight * w
+        a += np.einsum("cni,cnj->nij", un, n)
+        diagonal += iso.sum(axis=0)[:, None]
+        b = np.einsum("cni,cn->ni", un, np.einsum("cij,cij->ci", n, e))
+        b += np.einsum("cn,cni->ni", iso, e)
+        return a, np.asarray(b)
 
     def force(
         self,

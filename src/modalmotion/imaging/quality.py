@@ -45,7 +45,7 @@ from typing import Any
 import numpy as np
 
 from modalmotion._typing import FloatArray
-from modalmotion.imaging._sampling import sample
+from modalmotion.imaging._sampling import sample_profiles
 
 __all__ = [
     "WRONG_SIDE_FLOOR",
@@ -154,14 +154,12 @@ def band_measures(
     x = np.asarray(nodes, dtype=np.float64)
     n = np.asarray(normals, dtype=np.float64)
     depths = np.array([1.0, 2.0, 3.0])
-    out_pts = x[:, None, :] + depths[None, :, None] * n[:, None, :]
-    in_pts = x[:, None, :] - depths[None, :, None] * n[:, None, :]
-    outside = sample(img, a, out_pts).reshape(len(x), -1)
-    inside = sample(img, a, in_pts).reshape(len(x), -1)
+    outside = sample_profiles(img, a, x, n, depths)
+    inside = sample_profiles(img, a, x, -n, depths)
     if valid is not None:
         v = np.asarray(valid, dtype=np.float64)
-        out_ok = sample(v, a, out_pts).reshape(outside.shape) > 0.99
-        in_ok = sample(v, a, in_pts).reshape(inside.shape) > 0.99
+        out_ok = sample_profiles(v, a, x, n, depths) > 0.99
+        in_ok = sample_profiles(v, a, x, -n, depths) > 0.99
         values = img[np.asarray(valid, dtype=bool)]
     else:
         out_ok = in_ok = np.ones(outside.shape, dtype=bool)

@@ -32,7 +32,7 @@ import scipy.ndimage as ndi
 from modalmotion._typing import FloatArray
 from modalmotion.core._validate import as_positive
 from modalmotion.errors import InputError
-from modalmotion.imaging._sampling import sample
+from modalmotion.imaging._sampling import sample_profiles
 
 __all__ = ["POLARITY_SEPARATION", "RegionModel", "learn_region"]
 
@@ -125,10 +125,11 @@ class RegionForce:
         spacing = float(np.linalg.norm(self.affine[:3, :3], axis=0)[:2].min())
         step = 0.5 * spacing
         offsets = np.arange(-self.model.reach, self.model.reach + 1e-9, step)
-        where = x[:, None, :] + offsets[None, :, None] * n[:, None, :]
-        ell = self.model.log_ratio(sample(self.image, self.affine, where))
+        profiles = sample_profiles(self.image, self.affine, x, n, offsets)
+        ell = self.model.log_ratio(profiles)
         if self.valid is not None:  # outside the data: no evidence either way
-            ell = ell * (sample(self.valid, self.affine, where) > 0.99)
+            inside = sample_profiles(self.valid, self.affine, x, n, offsets) > 0.99
+            ell = ell * inside
         ell = np.clip(ell, -8.0, 8.0)
         # score of a split before sample j: inside-evidence before, outside after
         before = np.concatenate((np.zeros((len(x), 1)), np.cumsum(ell, axis=1)), 1)
@@ -205,10 +206,10 @@ def learn_region(
     depths = np.linspace(sig, sig + b, 6)
 
     def band_values(sign: float) -> FloatArray:
-        where = x[:, None, :] + sign * depths[None, :, None] * n[:, None, :]
-        values = sample(smooth, a, where).ravel()
+        values = sample_profiles(smooth, a, x, sign * n, depths).ravel()
         if valid is not None:
-            inside = sample(np.asarray(valid, dtype=np.float64), a, where).ravel()
+            v = np.asarray(valid, dtype=np.float64)
+            inside = sample_profiles(v, a, x, sign * n, depths).ravel()
             values = values[inside > 0.99]
         return values
 
