@@ -107,25 +107,14 @@ class AppearanceMap:
     nodes: FloatArray
     shift: FloatArray | None = None
 
-    @functools.cached_property
+    @property
     def gradient(self) -> FloatArray:
         """The current frame's gradient ``(X, Y, Z, 3)`` in world axes (per mm).
 
-        Computed on first use: the confidence's correlation
-        (:meth:`ncc`) does not need it.
+        Computed on first use (a view of the patches' channels): the
+        confidence's correlation (:meth:`ncc`) does not need it.
         """
-        spacing = np.linalg.norm(self.affine[:3, :3], axis=0)
-        img = self.image
-        grad_vox = np.stack(
-            [
-                np.gradient(img, axis=i) / spacing[i]
-                if img.shape[i] > 1
-                else np.zeros_like(img)
-                for i in range(3)
-            ],
-            -1,
-        )
-        return np.asarray(grad_vox @ (self.affine[:3, :3] / spacing[None, :]).T)
+        return self._matched.data.reshape(*self.image.shape, 4)[..., 1:]
 
     @functools.cached_property
     def scale(self) -> float:
@@ -137,8 +126,21 @@ class AppearanceMap:
     @functools.cached_property
     def _matched(self) -> Channels:
         """The current frame and its gradient, stacked for the patches."""
-        grad = self.gradient
-        return Channels.of([self.image, *(grad[..., i] for i in range(3))], self.affine)
+        spacing = np.linalg.norm(self.affine[:3, :3], axis=0)
+        img = self.image
+        grad_vox = np.stack(
+            [
+                np.gradient(img, axis=i) / spacing[i]
+                if img.shape[i] > 1
+                else np.zeros_like(img)
+                for i in range(3)
+            ],
+            -1,
+        )
+        stacked = np.empty((*img.shape, 4))
+        stacked[..., 0] = img
+        stacked[..., 1:] = grad_vox @ (self.affine[:3, :3] / spacing[None, :]).T
+        return Channels(stacked.reshape(-1, 4), img.shape, self.affine)
 
     @functools.cached_property
     def _current(self) -> Channels:
