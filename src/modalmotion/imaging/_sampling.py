@@ -18,6 +18,7 @@ __all__ = [
     "sample_profiles",
     "smooth_frame",
     "to_voxels",
+    "trilinear_corners",
 ]
 
 
@@ -32,6 +33,22 @@ def to_voxels(affine: Any, points: Any) -> FloatArray:
     p = np.asarray(points, dtype=np.float64)
     linear = np.linalg.solve(a[:3, :3], np.eye(3))
     return np.asarray((p - a[:3, 3]) @ linear.T)
+
+
+def trilinear_corners(shape: Any, frac: FloatArray) -> tuple[IntArray, FloatArray]:
+    """The corners ``(C, 3)`` of a voxel cell and their weights ``(C, N)``.
+
+    ``frac (N, 3)`` are the points' offsets from their cell's low corner;
+    along an axis of one voxel (a 2D image) there is one corner, weight 1.
+    """
+    corners = np.array(list(np.ndindex(*np.where(np.asarray(shape) > 1, 2, 1))))
+    per_axis = np.stack((1.0 - frac, frac))  # (2, N, 3): weight of corner 0 / 1
+    weight = (
+        per_axis[corners[:, 0], :, 0]
+        * per_axis[corners[:, 1], :, 1]
+        * per_axis[corners[:, 2], :, 2]
+    )
+    return corners, np.asarray(weight)
 
 
 def _voxel_steps(affine: FloatArray, vectors: Any) -> FloatArray:
@@ -198,14 +215,7 @@ class Channels:
     def _gathered(self, vox: FloatArray, low: IntArray, steps: IntArray) -> FloatArray:
         shape = np.array(self.shape)
         strides = np.array([shape[1] * shape[2], shape[2], 1])
-        corners = np.array(list(np.ndindex(*np.where(shape > 1, 2, 1))))  # (C, 3)
-        frac = vox - low
-        per_axis = np.stack((1.0 - frac, frac))  # (2, N, 3)
-        weight = (
-            per_axis[corners[:, 0], :, 0]
-            * per_axis[corners[:, 1], :, 1]
-            * per_axis[corners[:, 2], :, 2]
-        )  # (C, N)
+        corners, weight = trilinear_corners(shape, vox - low)  # (C, 3), (C, N)
         index = (
             (low @ strides)[:, None, None]
             + (corners @ strides)[None, :, None]

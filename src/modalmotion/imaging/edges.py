@@ -29,7 +29,7 @@ from modalmotion._typing import BoolArray, FloatArray, IntArray
 from modalmotion.core._validate import as_non_negative, as_positive
 from modalmotion.errors import InputError
 from modalmotion.imaging._masks import as_region
-from modalmotion.imaging._sampling import to_voxels
+from modalmotion.imaging._sampling import to_voxels, trilinear_corners
 
 __all__ = [
     "EdgeMap",
@@ -363,14 +363,8 @@ class EdgeMap:
         vox = np.clip(vox, 0.0, shape - 1.0)
         low = np.minimum(np.floor(vox).astype(np.int64), np.maximum(shape - 2, 0))
         frac = vox - low
-        corners = np.array(list(np.ndindex(*np.where(shape > 1, 2, 1))))  # (C, 3)
+        corners, weight = trilinear_corners(shape, frac)
         ijk = np.minimum(low[None] + corners[:, None, :], shape - 1)
-        per_axis = np.stack((1.0 - frac, frac))  # (2, N, 3): weight of corner 0 / 1
-        weight = (
-            per_axis[corners[:, 0], :, 0]
-            * per_axis[corners[:, 1], :, 1]
-            * per_axis[corners[:, 2], :, 2]
-        )
         return ijk, weight
 
     def prefetch(self, points: Any) -> None:
