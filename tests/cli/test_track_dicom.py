@@ -68,6 +68,7 @@ def test_track_a_dicom_clip_from_a_polygon(tmp_path, capsys):
         (["--contour", "bad.json"], "not valid JSON"),
         (["--contour", "few.json"], "3 to"),
         (["--contour", "far.json"], "encloses no voxel centre"),
+        (["--contour", "beside.json"], "points lie off the image, the first at"),
     ],
 )
 def test_bad_polygons_are_refused_in_one_line(tmp_path, capsys, args, message):
@@ -77,6 +78,8 @@ def test_bad_polygons_are_refused_in_one_line(tmp_path, capsys, args, message):
     (tmp_path / "bad.json").write_text("{[")
     (tmp_path / "few.json").write_text("[[1, 2], [3, 4]]")
     (tmp_path / "far.json").write_text("[[1e4, 1e4], [10005, 1e4], [1e4, 10005]]")
+    # encloses the whole image, two of its corners far beside it
+    (tmp_path / "beside.json").write_text("[[0.5, 0.5], [1e4, 0.5], [0.5, 1e4]]")
     argv = [str(tmp_path / a) if a.endswith(".json") else a for a in args]
     code, _, err = run(capsys, "track", str(clip), *argv, "--out", str(tmp_path / "o"))
     assert code == 2

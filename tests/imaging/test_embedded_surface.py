@@ -107,6 +107,16 @@ def test_track_any_topology_and_a_surface_mesh_from_the_command_line(
     assert nodes.shape == (FRAMES, len(start.nodes), 3)
     d = _distances(p, affine, images.shape[:3], 3 / FRAMES, nodes[3])
     assert d.mean() <= 0.5
+    # the same mesh 200 mm beside the image: refused in one line, nothing written
+    save_ply(tmp_path / "beside.ply", start.nodes + 200.0, start.faces())
+    code, _, err = run(
+        capsys, "track", str(tmp_path / "seq.nii.gz"), "--surface",
+        str(tmp_path / "beside.ply"), "--out", str(tmp_path / "c"), "--quiet",
+    )  # fmt: skip
+    assert code == 2
+    assert f"of {len(start.nodes)} points lie off the image" in err
+    assert len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "c").exists()
 
 
 def test_embedded_surface_checks_its_input():

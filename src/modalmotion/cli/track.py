@@ -19,7 +19,11 @@ from modalmotion.imaging.contour import (
     polygon_mask,
 )
 from modalmotion.imaging.pipeline import PRESETS, TrackingSettings, track
-from modalmotion.imaging.record import TrackRecord, region_from_seed
+from modalmotion.imaging.record import (
+    TrackRecord,
+    region_from_seed,
+    require_on_image,
+)
 from modalmotion.io import refuse_overwrite, save_json, save_npz
 from modalmotion.io.atomic import check_output_folder, output_folder
 from modalmotion.io.images import load_volume, open_sequence
@@ -59,6 +63,28 @@ def _region(args: argparse.Namespace, seq: Any, first: np.ndarray) -> Any:
     return region_from_seed(first, seq.affine, point, threshold=args.threshold)
 
 
+def _from_polygon(args: argparse.Namespace, seq: Any, grid: Any, planar: bool) -> Any:
+    """The start contour from --contour: a polygon on the 2D image (world mm)."""
+    points = load_polygon(args.contour)
+    if not planar:
+        raise InputError(
+            f"--contour outlines a region in a 2D image; {args.sequence!r} is "
+            f"{seq.shape} (give --mask for volumes)"
+        )
+    polygon_mask(points, seq.shape, seq.affine)  # refuses polygons off the image
+    start = contour_from_polygon(
+        points, seq.affine, n_nodes=grid[0], valve_plane=bool(args.valve_plane)
+    )
+    # its nodes lie on the image plane, whatever the plane's tilt
+    require_on_image(
+        start.nodes,
+        seq.shape,
+        seq.affine,
+        what=f"--contour {args.contour!r} (as {len(start.nodes)} nodes)",
+    )
+    return start
+
+
 def _start(args: argparse.Namespace, seq: Any, first: np.ndarray) -> tuple[Any, Any]:
     """The reference shape on the first frame, and its grid."""
     planar = seq.shape[2] == 1  # a 2D+time sequence: track a closed contour
@@ -70,17 +96,7 @@ def _start(args: argparse.Namespace, seq: Any, first: np.ndarray) -> tuple[Any, 
             + (what if planar else "two sizes, rings x around")
         )
     if args.contour is not None:
-        points = load_polygon(args.contour)
-        if not planar:
-            raise InputError(
-                f"--contour outlines a region in a 2D image; {args.sequence!r} is "
-                f"{seq.shape} (give --mask for volumes)"
-            )
-        polygon_mask(points, seq.shape, seq.affine)  # refuses polygons off the image
-        start = contour_from_polygon(
-            points, seq.affine, n_nodes=grid[0], valve_plane=bool(args.valve_plane)
-        )
-        return start, grid
+        return _from_polygon(args, seq, grid, planar), grid
     if getattr(args, "surface", None) is not None:
         from modalmotion.imaging.surface import EmbeddedSurface
         from modalmotion.io.mesh_input import load_mesh
@@ -88,6 +104,9 @@ def _start(args: argparse.Namespace, seq: Any, first: np.ndarray) -> tuple[Any, 
         if planar:
             raise InputError("--surface is a 3D mesh; this sequence is 2D")
         mesh = load_mesh(args.surface)
+        require_on_image(
+            mesh.points, seq.shape, seq.affine, what=f"--surface {args.surface!r}"
+        )
         given = EmbeddedSurface.around(mesh.points, mesh.faces)
         return given, given.shape
     region = _region(args, seq, first)

@@ -7,7 +7,8 @@ fractional area change overall and per beat (ED and ES found by
 :func:`~modalmotion.imaging.cycles.cardiac_cycle`, flagged frames left
 out), the per-frame confidence and the flagged frames, and the modal
 spectrum of the motion. :func:`region_from_seed` grows the first frame's
-region from a point, for users without a mask.
+region from a point, for users without a mask; :func:`require_on_image`
+refuses a start shape drawn beside the image.
 """
 
 from __future__ import annotations
@@ -20,11 +21,12 @@ import scipy.ndimage as ndi
 
 from modalmotion._typing import BoolArray, FloatArray
 from modalmotion.errors import InputError
+from modalmotion.imaging._sampling import to_voxels
 from modalmotion.imaging.analysis import motion_spectrum
 from modalmotion.imaging.cycles import cardiac_cycle
 from modalmotion.imaging.pipeline import TrackedFrame, TrackingSettings
 
-__all__ = ["TrackRecord", "region_from_seed"]
+__all__ = ["TrackRecord", "region_from_seed", "require_on_image"]
 
 
 def region_from_seed(
@@ -53,6 +55,56 @@ def region_from_seed(
     if labels[tuple(ijk)] == 0:
         raise InputError(f"seed {p.tolist()} lies below the threshold {level:.4g}")
     return np.asarray(ndi.binary_fill_holes(labels == labels[tuple(ijk)]), dtype=bool)
+
+
+def require_on_image(
+    points: Any, shape: Any, affine: Any, *, what: str, reach: float = 1.0
+) -> None:
+    """Refuse world points (mm) that lie beside an image rather than on it.
+
+    A start shape (a traced polygon, a mesh) whose points lie beyond the
+    image has no image force there: it would be tracked as the model alone
+    and every frame flagged. Points up to ``reach`` voxels past the outer
+    voxels' faces are accepted (a segmentation's mesh touching the border).
+
+    Parameters
+    ----------
+    points : array_like, shape (N, 3)
+        World points (mm).
+    shape : tuple of int
+        The image's shape ``(X, Y, Z)``.
+    affine : array_like, shape (4, 4)
+        Voxel to world (mm).
+    what : str
+        The points' name in the message (``"--contour 'lv.json'"``).
+    reach : float, default 1.0
+        Voxels allowed beyond the image.
+
+    Raises
+    ------
+    InputError
+        Naming how many points lie off the image, the first of them and the
+        image's extent in world mm.
+    """
+    p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    n = np.asarray(shape, dtype=np.float64)[:3]
+    vox = to_voxels(affine, p)
+    off = np.any((vox < -0.5 - reach) | (vox > n - 0.5 + reach), axis=1)
+    if not off.any():
+        return
+    a = np.asarray(affine, dtype=np.float64)
+    corners = np.array(list(np.ndindex(2, 2, 2)), dtype=np.float64) * n - 0.5
+    world = corners @ a[:3, :3].T + a[:3, 3]
+    span = ", ".join(
+        f"{axis} {lo:.4g} to {hi:.4g}"
+        for axis, lo, hi in zip("xyz", world.min(0), world.max(0), strict=True)
+    )
+    first = ", ".join(f"{v:.4g}" for v in p[np.argmax(off)])
+    raise InputError(
+        f"{what}: {int(off.sum())} of {len(p)} points lie off the image, the first "
+        f"at ({first}) mm, while the image spans {span} mm; give points in the "
+        "image's world coordinates (mm)"
+    )
 
 
 @dataclass

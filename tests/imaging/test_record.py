@@ -1,0 +1,62 @@
+"""A start shape on the image or beside it: ``require_on_image`` on any grid."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.spatial.transform import Rotation
+
+from modalmotion.errors import InputError
+from modalmotion.imaging.record import require_on_image
+
+
+def _affine(rng):
+    """A flipped, anisotropic, oblique voxel-to-world matrix."""
+    linear = np.diag(rng.uniform(0.4, 2.5, 3) * rng.choice([-1.0, 1.0], 3))
+    linear = Rotation.from_rotvec(rng.normal(0, 0.5, 3)).as_matrix() @ linear
+    affine = np.eye(4)
+    affine[:3, :3] = linear
+    affine[:3, 3] = rng.uniform(-80, 80, 3)
+    return affine
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    seed=st.integers(0, 10_000),
+    axis=st.integers(0, 2),
+    side=st.sampled_from([-1, 1]),
+    beyond=st.floats(1.05, 50.0),
+)
+def test_points_beyond_the_reach_are_refused_and_those_within_kept(
+    seed, axis, side, beyond
+):
+    rng = np.random.default_rng(seed)
+    shape = (17, 11, 9)
+    affine = _affine(rng)
+    # voxel coordinates anywhere on the image, out to (just within) the reach
+    # of one voxel past the outer voxels' faces
+    n = np.array(shape)
+    vox = np.clip(rng.uniform(-2.0, 1.0, (30, 3)) + rng.uniform(0, 1, (30, 3)) * n,
+                  -1.499, n + 0.499)  # fmt: skip
+    world = vox @ affine[:3, :3].T + affine[:3, 3]
+    require_on_image(world, shape, affine, what="start")  # accepted
+    # one point moved past the reach along one voxel axis
+    stray = vox[7].copy()
+    stray[axis] = -1.5 - beyond if side < 0 else shape[axis] + 0.5 + beyond
+    vox[7] = stray
+    world = vox @ affine[:3, :3].T + affine[:3, 3]
+    with pytest.raises(InputError, match=r"start: 1 of 30 points lie off the image"):
+        require_on_image(world, shape, affine, what="start")
+
+
+def test_the_message_names_the_first_stray_point_and_the_image_extent():
+    affine = np.diag([0.5, 0.5, 1.0, 1.0])
+    affine[:3, 3] = (10.0, 20.0, 0.0)
+    points = [[12.0, 22.0, 0.0], [500.0, 22.0, 0.0], [12.0, -400.0, 0.0]]
+    with pytest.raises(InputError) as info:
+        require_on_image(points, (40, 40, 1), affine, what="--contour 'lv.json'")
+    message = str(info.value)
+    assert "--contour 'lv.json': 2 of 3 points lie off the image" in message
+    assert "the first at (500, 22, 0) mm" in message
+    assert "x 9.75 to 29.75, y 19.75 to 39.75, z -0.5 to 0.5 mm" in message
+    assert "\n" not in message
