@@ -10,7 +10,9 @@ frame are medians over the frames, all methods in the same run.
 
 Methods: modalmotion with its defaults (edges), with the patch term
 (``appearance=1``), with the ``echo`` preset
-(:meth:`~modalmotion.imaging.pipeline.TrackingSettings.preset`), and
+(:meth:`~modalmotion.imaging.pipeline.TrackingSettings.preset`) and with it
+as the last release had it (``free_scale=False``: the model's size held by
+its springs), and
 SimpleITK's fast symmetric-forces demons registering each frame to the one
 before and carrying the contour's points along (the usual baseline).
 """
@@ -174,6 +176,11 @@ def rows(*, quick: bool = False):
     cases = [
         ("modalmotion, defaults (edges)", TrackingSettings(), False),
         ("modalmotion, edges + patch term", TrackingSettings(appearance=1.0), False),
+        (
+            "modalmotion, echo preset of the last release (size held)",
+            TrackingSettings.preset("echo", free_scale=False),
+            True,
+        ),
         ("modalmotion, echo preset", TrackingSettings.preset("echo"), True),
     ]
     for name, settings, valve in cases:
@@ -186,10 +193,14 @@ def rows(*, quick: bool = False):
 
 START_CASES = (
     (
-        "echo preset of the last release (every edge)",
-        {"polarity": "any"},
+        "echo preset, every edge (two releases ago), size held",
+        {"polarity": "any", "free_scale": False},
     ),
-    ("echo preset (edge polarity learned)", {}),
+    (
+        "echo preset of the last release (size held by the springs)",
+        {"free_scale": False},
+    ),
+    ("echo preset (size free: free_scale)", {}),
     (
         "echo preset + patches 3 mm into the wall (tried, left out)",
         {"patch_offset": 3.0},

@@ -8,6 +8,8 @@ import numpy as np
 import pytest
 
 from modalmotion.cli.main import main
+from modalmotion.errors import InputError
+from modalmotion.imaging.pipeline import TrackingSettings
 from modalmotion.io.images import save_volume
 
 
@@ -354,3 +356,26 @@ def test_predict_reaches_the_settings(flags, expected):
         ["track", "c.dcm", "--out", "o", "--preset", "echo", *flags]
     )
     assert _settings(preset, 64).predict is expected
+
+
+@pytest.mark.parametrize(
+    ("flags", "phantom", "echo"),
+    [
+        ([], False, True),
+        (["--free-scale"], True, True),
+        (["--no-free-scale"], False, False),
+    ],
+)
+def test_free_scale_reaches_the_settings(flags, phantom, echo):
+    # off by default, on in the echo preset, either way from the command line
+    from modalmotion.cli.main import build_parser
+    from modalmotion.cli.track import _settings
+
+    args = build_parser().parse_args(["track", "seq.nii.gz", "--out", "o", *flags])
+    assert _settings(args, 1152).free_scale is phantom
+    preset = build_parser().parse_args(
+        ["track", "c.dcm", "--out", "o", "--preset", "echo", *flags]
+    )
+    assert _settings(preset, 64).free_scale is echo
+    with pytest.raises(InputError, match="free_scale needs the modal model"):
+        TrackingSettings(model="nodal", free_scale=True)

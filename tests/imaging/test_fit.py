@@ -7,7 +7,12 @@ from numpy.testing import assert_allclose
 from modalmotion import InputError
 from modalmotion.core import Lattice
 from modalmotion.imaging import canny_edges, cylinder_from_mask, edge_map
-from modalmotion.imaging.fit import _modal_solve, fit_surface, surface_normals
+from modalmotion.imaging.fit import (
+    _modal_solve,
+    fit_surface,
+    scale_coupling,
+    surface_normals,
+)
 
 
 def sphere_image(radius, shape=(40, 40, 40)):
@@ -42,6 +47,62 @@ def test_modal_step_solves_the_explicit_linear_system():
     lhs = np.diag(diagonal) + big_phi.T @ big_a @ big_phi
     rhs = big_phi.T @ (b.reshape(-1) - big_a @ x0.reshape(-1)) + extra.reshape(-1)
     assert_allclose(q.reshape(-1), np.linalg.solve(lhs, rhs), rtol=1e-10, atol=1e-12)
+
+
+def test_a_free_scale_solves_the_problem_with_the_scale_as_an_unknown():
+    # reference: the energy minimised jointly over q and the scale s, the
+    # stiffness measured from the reference scaled by s, as one (3p + 1) system
+    rng = np.random.default_rng(2)
+    modes = Lattice.cylinder(6, 8).lowest_modes(9)
+    phi = modes.vectors
+    n, p = phi.shape
+    x0 = rng.standard_normal((n, 3)) * [3.0, 2.0, 1.0] + 5.0
+    a = rng.standard_normal((n, 3, 3))
+    a = 0.2 * a @ a.transpose(0, 2, 1)
+    b, extra = rng.standard_normal((n, 3)), rng.standard_normal((p, 3))
+    stiffness = np.repeat(np.asarray(modes.omega2) * 4.0, 3)
+    damping = 0.05
+    u = scale_coupling(phi, x0, stiffness)
+    q = _modal_solve(phi, a, b, x0, stiffness + damping, extra, rank_one=u)
+    big_phi = np.kron(phi, np.eye(3))
+    big_a = np.zeros((3 * n, 3 * n))
+    for k in range(n):
+        big_a[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = a[k]
+    g = big_phi.T @ (x0 - x0.mean(axis=0)).reshape(-1)  # the scaling field's amplitudes
+    w = np.diag(stiffness)
+    joint = np.zeros((3 * p + 1, 3 * p + 1))
+    joint[:-1, :-1] = w + damping * np.eye(3 * p) + big_phi.T @ big_a @ big_phi
+    joint[:-1, -1] = joint[-1, :-1] = -w @ g
+    joint[-1, -1] = g @ w @ g
+    rhs = np.zeros(3 * p + 1)
+    rhs[:-1] = big_phi.T @ (b.reshape(-1) - big_a @ x0.reshape(-1)) + extra.reshape(-1)
+    both = np.linalg.solve(joint, rhs)
+    assert_allclose(q.reshape(-1), both[:-1], rtol=1e-9, atol=1e-11)
+    # and it differs from the plain solve (the scale is not held)
+    plain = _modal_solve(phi, a, b, x0, stiffness + damping, extra)
+    assert np.abs(plain - q).max() > 1e-3
+    # no stiffness, nothing to remove
+    assert scale_coupling(phi, x0, np.zeros(3 * p)) is None
+
+
+def test_a_stiff_model_with_a_free_scale_reaches_a_larger_sphere():
+    # a sphere of radius 12 from the outline of radius 9: stiff springs hold
+    # the start's size unless the scale is free (the shape is the same)
+    img, affine, r = sphere_image(12.0)
+    edges, grad = canny_edges(img, affine, sigma=1.0)
+    emap = edge_map(edges, affine, gradient=grad)
+    start = cylinder_from_mask(r < 9, affine, grid=(16, 32))
+    options = {"n_modes": 30, "stiffness": 30.0}
+    held = fit_surface(start, emap, **options)
+    free = fit_surface(start, emap, free_scale=True, **options)
+    inner = slice(2 * 32, 14 * 32)  # off the rims
+    held_r = np.linalg.norm(held.surface.nodes[inner], axis=1).mean()
+    free_r = np.linalg.norm(free.surface.nodes[inner], axis=1).mean()
+    assert held_r < 11.0, held_r
+    assert abs(free_r - 12.0) < 0.4, free_r
+    assert free.mean_distance < 0.5 < held.mean_distance
+    with pytest.raises(InputError, match="free_scale needs the modal model"):
+        fit_surface(start, emap, model="nodal", free_scale=True)
 
 
 def test_point_fit_recovers_a_sphere_from_a_smaller_start():

@@ -144,6 +144,7 @@ _OPTIONS = {
     "region": "region",
     "search": "search",
     "predict": "predict",
+    "free_scale": "free_scale",
     "patch_radius": "patch_radius",
     "patch_offset": "patch_offset",
     "polarity": "polarity",
@@ -469,6 +470,13 @@ def _add_fit_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
         type=float,
         help="spring stiffness relative to the image force (default 0.3; echo 3)",
         **d,
+    )
+    p.add_argument(
+        "--free-scale",
+        action=argparse.BooleanOptionalAction,
+        default=argparse.SUPPRESS if suppress else None,
+        help="measure the model's stiffness from the first shape scaled to the "
+        "current size, so that only changes of shape cost (default off; echo on)",
     )
     p.add_argument(
         "--sigma",

@@ -26,6 +26,16 @@ held by the image term and ``alpha``. The iteration stops when the RMS nodal
 change falls below ``tol`` mm (the modes are orthonormal, so that is
 ``|dq| / sqrt(N)``), or after ``max_iterations``.
 
+With ``free_scale`` the elastic energy is measured from the reference
+scaled about its centre to the current size, ``min_s k (q - s g)^T Omega^2
+(q - s g)`` with ``g`` the modal amplitudes of the scaling field ``X0 -
+centre``: a uniform change of size costs nothing (as a translation already
+does not), so a stiff model follows a ventricle's contraction and filling
+and resists only changes of shape (the global/local split of deformable
+models, Terzopoulos and Metaxas 1991). In the linear problem this removes
+the rank-one part ``k Omega^2 g g^T k Omega^2 / (g^T k Omega^2 g)`` from the
+stiffness (the modal model only).
+
 Tracking (:func:`track_surface`) starts each frame from the previous frame's
 amplitudes; the nodes keep their identity, so ``U_t = X_t - X_0`` is the
 motion of the same material node from the reference frame.
@@ -56,6 +66,7 @@ __all__ = [
     "FitResult",
     "ForceTerm",
     "fit_surface",
+    "scale_coupling",
     "stiff_lattice",
     "supported_nodes",
     "surface_normals",
@@ -161,6 +172,7 @@ def fit_surface(
     metric: Literal["auto", "point", "plane"] = "auto",
     model: Literal["modal", "nodal"] = "modal",
     terms: Sequence[tuple[float, ForceTerm]] = (),
+    free_scale: bool = False,
 ) -> FitResult:
     """Fit ``X0 + Phi q`` to the edges of one image.
 
@@ -200,6 +212,10 @@ def fit_surface(
         the patch matching against the previous frame
         (:func:`~modalmotion.imaging.appearance.appearance_map`), the
         inside/outside region term (:mod:`~modalmotion.imaging.region`).
+    free_scale : bool, default False
+        Measure the elastic energy from the reference scaled about its
+        centre to the current size (a uniform change of size costs nothing;
+        see the module notes). The modal model only.
 
     Returns
     -------
@@ -213,6 +229,10 @@ def fit_surface(
     extra = [(w, term) for w, term in extra if w > 0]
     if model not in ("modal", "nodal"):
         raise InputError(f"model={model!r} must be modal or nodal")
+    if free_scale and model == "nodal":
+        raise InputError(
+            "free_scale needs the modal model; give model='modal' or free_scale=False"
+        )
     kind: Literal["point", "plane"]
     if metric == "auto":
         kind = "plane" if edges.normals is not None else "point"
@@ -243,10 +263,11 @@ def fit_surface(
         )
         phi = reference.mode_values(modes)  # (N, p)
         shape = (modes.n_modes, 3)
+        rank_one = scale_coupling(phi, x0, np.repeat(w2, 3)) if free_scale else None
 
         def step(a: FloatArray, b: FloatArray, damping: float, c: FloatArray) -> Any:
             diagonal = np.repeat(w2, 3) + damping
-            return _modal_solve(phi, a, b, x0, diagonal, damping * c)
+            return _modal_solve(phi, a, b, x0, diagonal, damping * c, rank_one=rank_one)
 
         def positions(c: FloatArray) -> FloatArray:
             return np.asarray(x0 + phi @ c)
@@ -400,6 +421,37 @@ def _nodal_solve(
 _UPPER = ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))
 
 
+def scale_coupling(
+    phi: FloatArray, x0: FloatArray, stiffness: FloatArray
+) -> FloatArray | None:
+    """The rank-one part of the modal stiffness that a free scale removes.
+
+    Parameters
+    ----------
+    phi : ndarray, shape (N, p)
+        The modes' values at the nodes.
+    x0 : ndarray, shape (N, 3)
+        The reference nodes (mm).
+    stiffness : ndarray, shape (3p,)
+        The modal stiffness ``k omega^2`` of each unknown (ordered ``3 i + a``).
+
+    Returns
+    -------
+    ndarray, shape (3p,) or None
+        ``u = W g / sqrt(g^T W g)``, ``W`` the stiffness and ``g`` the modal
+        amplitudes (least squares) of the scaling field ``x0 - mean(x0)``:
+        ``W - u u^T`` is the stiffness of the energy minimised over the scale.
+        ``None`` where the scaling costs nothing already (no stiffness).
+    """
+    field = x0 - x0.mean(axis=0)
+    g = np.linalg.lstsq(phi, field, rcond=None)[0].reshape(-1)  # (3p,), 3 i + a
+    wg = stiffness * g
+    energy = float(g @ wg)
+    if not energy > 1e-12 * max(float(np.abs(stiffness).max()), 1e-300) * (g @ g):
+        return None
+    return np.asarray(wg / math.sqrt(energy))
+
+
 def _modal_solve(
     phi: FloatArray,
     proj: FloatArray,
@@ -407,11 +459,14 @@ def _modal_solve(
     x0: FloatArray,
     diagonal: FloatArray,
     extra: FloatArray,
+    *,
+    rank_one: FloatArray | None = None,
 ) -> FloatArray:
-    """Solve ``(diag + Phi^T A Phi) q = Phi^T (b - A x0) + extra`` for ``q (p, 3)``.
+    """Solve ``(diag - u u^T + Phi^T A Phi) q = Phi^T (b - A x0) + extra`` for q.
 
     ``phi (N, p)``, ``proj`` = ``A (N, 3, 3)`` symmetric, ``pull`` = ``b (N, 3)``,
-    ``x0 (N, 3)``, ``diagonal (3p,)`` and ``extra (p, 3)``; unknowns ordered
+    ``x0 (N, 3)``, ``diagonal (3p,)``, ``extra (p, 3)`` and ``rank_one`` =
+    ``u (3p,)`` (:func:`scale_coupling`; none by default); unknowns ordered
     ``3 i + a``.
     """
     n, p = phi.shape
@@ -425,6 +480,8 @@ def _modal_solve(
         lhs[:, b, :, a] = blocks[:, k]
     matrix = lhs.reshape(3 * p, 3 * p)
     matrix[np.diag_indices(3 * p)] += diagonal
+    if rank_one is not None:
+        matrix -= np.outer(rank_one, rank_one)
     rhs = phi.T @ (pull - np.einsum("nab,nb->na", proj, x0)) + extra
     sol = scipy.linalg.cho_solve(scipy.linalg.cho_factor(matrix), rhs.reshape(-1))
     return np.asarray(sol.reshape(p, 3))

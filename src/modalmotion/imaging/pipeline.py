@@ -166,6 +166,18 @@ class TrackingSettings:
         a later beat the tissue looks as it did, and the anchor pulls the
         nodes back where they were, against the drift of frame-to-frame
         tracking; 0 leaves it out.
+    free_scale : bool
+        Measure the model's elastic energy from the reference scaled to the
+        current size (:func:`~modalmotion.imaging.fit.fit_surface`): a
+        uniform contraction or filling costs nothing, only changes of shape
+        do. Off by default; the echo preset turns it on (its stiffness 3,
+        ten times the default's, held the contour near the first frame's
+        size). Measured on the real clip (``benchmarks/bench_echo.py``): from
+        every traced start mean Dice 0.879 -> 0.887, mean area error 14.3 ->
+        11.5 %; on the echo phantom unchanged within 0.003 Dice. Not for 3D
+        surfaces with a carried valve plane at the default stiffness: on
+        the unseen phantom variants the carried base drifts (worst frame
+        0.20-0.30 -> 0.55-0.87 voxel).
     tol : float
         Stop a frame's Gauss-Newton steps when the RMS nodal change is below
         this (mm): 0.01 (the library's :func:`~modalmotion.imaging.fit.fit_surface`
@@ -206,6 +218,7 @@ class TrackingSettings:
     search: float = 6.0
     predict: bool = False
     anchor: float = 0.0
+    free_scale: bool = False
     max_iterations: int = 200
     tol: float = 0.01
     threads: int | None = None
@@ -228,6 +241,11 @@ class TrackingSettings:
         _within_a_metre("patch_offset", offset)
         if self.margin is not None:
             as_positive("margin", self.margin)
+        if self.free_scale and self.model == "nodal":
+            raise InputError(
+                "free_scale needs the modal model; give model='modal' or "
+                "free_scale=False"
+            )
         if self.polarity not in ("any", "along", "against", "auto"):
             raise InputError(
                 f"polarity={self.polarity!r} must be any, along, against or auto"
@@ -246,7 +264,9 @@ class TrackingSettings:
         learned on the first frame, a smoother model (12 modes, stiffness 3),
         the first frame taken as drawn, and the edge polarity learned on it
         (``polarity="auto"``: a dark cavity keeps only the edges that
-        brighten outward). Measured on the real clip in
+        brighten outward), and the model's size left free
+        (``free_scale``: its elastic energy measured from the first frame's
+        shape scaled to the current size). Measured on the real clip in
         ``benchmarks/bench_echo.py`` (the README's table). ``"texture"``: 3D
         images whose wall carries a texture that moves with it (the speckle
         of 3D echo, myocardial tags): the patch term (Lucas-Kanade against
@@ -287,6 +307,7 @@ PRESETS: dict[str, dict[str, Any]] = {
         "region": 1.0,
         "fit_first": False,
         "polarity": "auto",
+        "free_scale": True,
     },
 }
 
@@ -726,6 +747,7 @@ def track(
         "polarity": s.polarity,
         "metric": s.metric,
         "model": s.model,
+        "free_scale": s.free_scale,
     }
     cores = available_cores()
     threads = min(cores, s.threads or cores)
