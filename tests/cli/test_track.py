@@ -97,6 +97,8 @@ def test_track_writes_nodes_and_summary(tracked):
         (["--seed", "0,0"], "must be three numbers"),
         (["--mask", "WRONGGRID"], "is on another grid (shape (5, 5, 5), voxels 1x1x1"),
         (["--mask", "MASK", "--modes", "0"], "--modes 0 is outside"),
+        (["--mask", "NEGATIVE"], "has no voxel above 0.5 (its values span -3 to 0)"),
+        (["--mask", "FULL"], "has every voxel above 0.5 (its values span 1 to 1)"),
     ],
 )
 def test_track_bad_input(capsys, phantom, tmp_path, extra, message):
@@ -104,6 +106,16 @@ def test_track_bad_input(capsys, phantom, tmp_path, extra, message):
     save_volume(wrong, np.ones((5, 5, 5), dtype=np.uint8), np.eye(4))
     extra = [str(wrong) if v == "WRONGGRID" else v for v in extra]
     extra = [str(phantom / "seq_mask0.nii.gz") if v == "MASK" else v for v in extra]
+    if "NEGATIVE" in extra or "FULL" in extra:  # on the sequence's grid, bad values
+        from modalmotion.io.images import load_volume
+
+        mask, affine = load_volume(phantom / "seq_mask0.nii.gz")
+        values = -3.0 * mask if "NEGATIVE" in extra else np.ones(mask.shape)
+        save_volume(tmp_path / "bad.nii.gz", values.astype(np.float32), affine)
+        extra = [
+            str(tmp_path / "bad.nii.gz") if v in ("NEGATIVE", "FULL") else v
+            for v in extra
+        ]
     code = main(
         ["track", str(phantom / "seq.nii.gz"), *extra, "--out", str(tmp_path / "o")]
     )

@@ -53,7 +53,15 @@ def _region(args: argparse.Namespace, seq: Any, first: np.ndarray) -> Any:
                 f"--mask {args.mask!r} is on another grid ({theirs}) than the "
                 f"sequence ({ours}); give a mask on the first frame's grid"
             )
-        return mask > 0.5
+        region = mask > 0.5
+        if not region.any() or region.all():
+            lo, hi = float(np.min(mask)) + 0.0, float(np.max(mask)) + 0.0  # no -0
+            what = "no voxel" if not region.any() else "every voxel"
+            raise InputError(
+                f"--mask {args.mask!r} has {what} above 0.5 (its values span {lo:g} "
+                f"to {hi:g}); give 1 inside the region and 0 outside"
+            )
+        return region
     try:
         point = [float(v) for v in args.seed.split(",")]
     except ValueError:
