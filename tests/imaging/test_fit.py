@@ -176,3 +176,49 @@ def test_patch_fit_through_the_shape_protocol():
     assert type(fit.surface) is type(start)
     err = np.linalg.norm(fit.surface.nodes, axis=1) - 12.0
     assert np.abs(err).mean() < 0.3
+
+
+def test_the_edge_force_beside_the_other_terms_changes_no_number(monkeypatch):
+    # workers=2: each step's edge force on a second thread, the terms here
+    import threading
+
+    import modalmotion.imaging.fit as fit_module
+    from modalmotion.imaging.appearance import MatchedTargets
+    from modalmotion.imaging.edges import EdgeMap
+
+    img, affine, r = sphere_image(11.0, shape=(32, 32, 32))
+    edges, grad = canny_edges(img, affine, sigma=1.0)
+    emap = edge_map(edges, affine, gradient=grad)
+    start = cylinder_from_mask(r < 8, affine, grid=(10, 16))
+    rng = np.random.default_rng(4)
+    pull = MatchedTargets(
+        targets=start.nodes * 1.3 + rng.normal(0, 0.3, start.nodes.shape),
+        scores=np.ones(len(start.nodes)),
+        weights=rng.uniform(0, 1, len(start.nodes)),
+    )
+    where = []
+    force = EdgeMap.linear_force
+
+    def recorded(self, *args, **kwargs):
+        where.append(threading.current_thread().name)
+        return force(self, *args, **kwargs)
+
+    monkeypatch.setattr(EdgeMap, "linear_force", recorded)
+    fits = {}
+    for workers, least in ((1, 0), (2, 0), (2, 10_000)):
+        monkeypatch.setattr(fit_module, "BESIDE_NODES", least)
+        where.clear()
+        fit = fit_surface(start, emap, n_modes=20, terms=[(0.5, pull)], workers=workers)
+        fits[workers, least] = fit
+        # every step's edge force on the fit's thread, or none of them
+        beside = sum(w.startswith("modalmotion-fit") for w in where)
+        assert beside == (fit.iterations if (workers, least) == (2, 0) else 0)
+    one, two = fits[1, 0], fits[2, 0]
+    np.testing.assert_array_equal(one.amplitudes, two.amplitudes)
+    np.testing.assert_array_equal(one.amplitudes, fits[2, 10_000].amplitudes)
+    assert one.iterations == two.iterations > 1
+    assert not [
+        t for t in threading.enumerate() if t.name.startswith("modalmotion-fit")
+    ]
+    with pytest.raises(InputError, match="workers"):
+        fit_surface(start, emap, n_modes=5, workers=0)

@@ -43,8 +43,11 @@ motion of the same material node from the reference frame.
 
 from __future__ import annotations
 
+import contextlib
+import functools
 import math
 from collections.abc import Callable, Iterable, Sequence
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import Any, Literal, Protocol
 
@@ -62,6 +65,7 @@ from modalmotion.imaging.edges import EdgeMap
 from modalmotion.imaging.surface import LatticeSurface
 
 __all__ = [
+    "BESIDE_NODES",
     "DeformableShape",
     "FitResult",
     "ForceTerm",
@@ -173,6 +177,7 @@ def fit_surface(
     model: Literal["modal", "nodal"] = "modal",
     terms: Sequence[tuple[float, ForceTerm]] = (),
     free_scale: bool = False,
+    workers: int = 1,
 ) -> FitResult:
     """Fit ``X0 + Phi q`` to the edges of one image.
 
@@ -216,6 +221,11 @@ def fit_surface(
         Measure the elastic energy from the reference scaled about its
         centre to the current size (a uniform change of size costs nothing;
         see the module notes). The modal model only.
+    workers : int, default 1
+        Threads for one Gauss-Newton step: with 2 or more, ``terms`` given
+        and at least :data:`BESIDE_NODES` nodes, the edge force is evaluated
+        on a second thread while the other terms are evaluated in this one
+        (the same numbers, summed in the same order).
 
     Returns
     -------
@@ -225,6 +235,7 @@ def fit_surface(
     alpha = as_positive("relaxation", relaxation)
     iters = as_count("max_iterations", max_iterations)
     tolerance = as_positive("tol", tol)
+    threads = as_count("workers", workers, high=1024)
     extra = [(as_non_negative("term weight", w), term) for w, term in terms]
     extra = [(w, term) for w, term in extra if w > 0]
     if model not in ("modal", "nodal"):
@@ -275,8 +286,14 @@ def fit_surface(
     c = np.zeros(shape) if q0 is None else np.array(q0, dtype=np.float64)
     if c.shape != shape:
         raise InputError(f"q0 of shape {c.shape} must be {shape}")
-    with threadpool_limits(limits=1, user_api="blas"):
+    with contextlib.ExitStack() as stack:
         # small dense products and a 3p x 3p Cholesky: one BLAS thread is faster
+        stack.enter_context(threadpool_limits(limits=1, user_api="blas"))
+        beside = None
+        if threads > 1 and extra and n >= BESIDE_NODES:  # edges beside the terms
+            beside = stack.enter_context(
+                ThreadPoolExecutor(1, thread_name_prefix="modalmotion-fit")
+            )
         c, it, converged = _iterate(
             positions,
             step,
@@ -289,6 +306,7 @@ def fit_surface(
             iters,
             tolerance,
             extra,
+            beside,
         )
     x = positions(c)
     distance = np.linalg.norm(edges.force(x, metric=kind), axis=1)
@@ -301,6 +319,18 @@ def fit_surface(
         mean_distance=dist,
     )
 
+
+BESIDE_NODES = 500
+"""Least nodes for which ``fit_surface(workers=2)`` puts the edge force on a thread.
+
+Measured side by side with the code before it (the same nodes to the bit;
+medians of five alternating runs of 8 frames): a 128^3 frame's 1,152-node
+surface with the ``texture`` preset, the fit 0.162 -> 0.124 s (0.77x) and
+the frame 0.262 -> 0.208 s (0.79x); with all four terms the fit 0.91x, the
+frame within the noise; the real echo clip's 64-node contour on a thread
+1.15x slower (handing each step over costs more than its edge force), so
+small shapes stay in one thread.
+"""
 
 POLE_WEIGHT = 0.3
 """Weight of the pull that keeps a closed surface's pole a point (per node)."""
@@ -353,12 +383,15 @@ def _iterate(
     iters: int,
     tolerance: float,
     extra: Sequence[tuple[float, ForceTerm]] = (),
+    beside: ThreadPoolExecutor | None = None,
 ) -> tuple[FloatArray, int, bool]:
     """The damped Gauss-Newton iterations of :func:`fit_surface`.
 
     ``c`` are the unknowns (modal amplitudes or nodal displacements, both
     orthonormal coordinates of the displacement), ``positions(c)`` the nodes
     and ``step(A, b, damping, c)`` the solution of the damped linear problem.
+    With ``beside``, the edge force of each step is evaluated there while the
+    ``extra`` terms are evaluated here.
     """
     n = reference.nodes.shape[0]
     support = getattr(reference, "support", None)
@@ -372,9 +405,13 @@ def _iterate(
         normals = None
         if polarity != "any" or extra:
             normals = reference.with_nodes(x).normals()
-        a, b = edges.linear_force(x, normals=normals, polarity=polarity, metric=metric)
-        for weight, term in extra:
-            a_t, b_t = term.linear_force(x, normals)
+        edge = functools.partial(
+            edges.linear_force, x, normals=normals, polarity=polarity, metric=metric
+        )
+        pending = None if beside is None else beside.submit(edge)
+        forces = [term.linear_force(x, normals) for _, term in extra]
+        a, b = edge() if pending is None else pending.result()
+        for (weight, _), (a_t, b_t) in zip(extra, forces, strict=True):
             a = a + weight * a_t
             b = b + weight * b_t
         if support is not None:  # nodes carried by the model alone

@@ -188,10 +188,13 @@ class TrackingSettings:
         23 steps a frame -> 4).
     threads : int or None
         Threads a frame may use: the block matching runs beside the edge map
-        (they are independent) and its transforms use ``scipy.fft``'s
-        workers. None (the default): the cores this process may run on; 1:
-        everything in the calling thread (``batch`` gives each Dask worker
-        one). The tracked nodes do not depend on it (a test).
+        (they are independent), its transforms use ``scipy.fft``'s workers,
+        and each Gauss-Newton step evaluates the edge force beside the other
+        terms on shapes of :data:`~modalmotion.imaging.fit.BESIDE_NODES`
+        nodes or more (``fit_surface(workers=...)``). None (the default):
+        the cores this process may run on; 1: everything in the calling
+        thread (``batch`` gives each Dask worker one). The tracked nodes do
+        not depend on it (a test).
     relaxation, model, max_iterations
         See :func:`~modalmotion.imaging.fit.fit_surface` (``model="nodal"``:
         the nodal model, every node free, for comparison).
@@ -751,6 +754,7 @@ def track(
     }
     cores = available_cores()
     threads = min(cores, s.threads or cores)
+    options["workers"] = threads  # the edge force beside the other terms
     pool = None
     if threads > 1 and (s.matching > 0 or s.anchor > 0):
         pool = ThreadPoolExecutor(1, thread_name_prefix="modalmotion-match")
