@@ -483,8 +483,8 @@ def _add_fit_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
         "--free-scale",
         action=argparse.BooleanOptionalAction,
         default=argparse.SUPPRESS if suppress else None,
-        help="measure the model's stiffness from the first shape scaled to the "
-        "current size, so that only changes of shape cost (default off; echo on)",
+        help="measure the model's elastic energy from the first shape scaled to "
+        "the current size, so that only changes of shape cost (default off; echo on)",
     )
     p.add_argument(
         "--sigma",
