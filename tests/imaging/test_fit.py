@@ -29,6 +29,15 @@ def sphere_image(radius, shape=(40, 40, 40)):
     return img / 64, affine, np.linalg.norm(xyz, axis=-1)
 
 
+def _dense(phi, a):
+    """The 3N x 3p basis Phi (x) I3 and block-diagonal A (N 3x3 blocks), dense."""
+    n = len(a)
+    big_a = np.zeros((3 * n, 3 * n))
+    for k in range(n):
+        big_a[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = a[k]
+    return np.kron(phi, np.eye(3)), big_a
+
+
 def test_modal_step_solves_the_explicit_linear_system():
     rng = np.random.default_rng(1)
     modes = Lattice.cylinder(6, 8).lowest_modes(7)
@@ -40,10 +49,7 @@ def test_modal_step_solves_the_explicit_linear_system():
     diagonal, extra = rng.uniform(0.1, 1, 3 * p), rng.standard_normal((p, 3))
     q = _modal_solve(phi, a, b, x0, diagonal, extra)
     # reference: the 3N x 3p basis Phi (x) I3 and block-diagonal A, assembled densely
-    big_phi = np.kron(phi, np.eye(3))
-    big_a = np.zeros((3 * n, 3 * n))
-    for k in range(n):
-        big_a[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = a[k]
+    big_phi, big_a = _dense(phi, a)
     lhs = np.diag(diagonal) + big_phi.T @ big_a @ big_phi
     rhs = big_phi.T @ (b.reshape(-1) - big_a @ x0.reshape(-1)) + extra.reshape(-1)
     assert_allclose(q.reshape(-1), np.linalg.solve(lhs, rhs), rtol=1e-10, atol=1e-12)
@@ -64,10 +70,7 @@ def test_a_free_scale_solves_the_problem_with_the_scale_as_an_unknown():
     damping = 0.05
     u = scale_coupling(phi, x0, stiffness)
     q = _modal_solve(phi, a, b, x0, stiffness + damping, extra, rank_one=u)
-    big_phi = np.kron(phi, np.eye(3))
-    big_a = np.zeros((3 * n, 3 * n))
-    for k in range(n):
-        big_a[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = a[k]
+    big_phi, big_a = _dense(phi, a)
     g = big_phi.T @ (x0 - x0.mean(axis=0)).reshape(-1)  # the scaling field's amplitudes
     w = np.diag(stiffness)
     joint = np.zeros((3 * p + 1, 3 * p + 1))

@@ -741,6 +741,8 @@ def track(
         modes = lattice.lowest_modes(
             as_count("n_modes", s.n_modes, high=lattice.n_nodes)
         )
+    cores = available_cores()
+    threads = min(cores, s.threads or cores)
     options = {
         "modes": modes,
         "stiffness": s.stiffness,
@@ -751,10 +753,8 @@ def track(
         "metric": s.metric,
         "model": s.model,
         "free_scale": s.free_scale,
+        "workers": threads,  # the edge force beside the other terms
     }
-    cores = available_cores()
-    threads = min(cores, s.threads or cores)
-    options["workers"] = threads  # the edge force beside the other terms
     pool = None
     if threads > 1 and (s.matching > 0 or s.anchor > 0):
         pool = ThreadPoolExecutor(1, thread_name_prefix="modalmotion-match")
