@@ -55,6 +55,54 @@ def test_patch_matching_recovers_a_known_shift(planar):
     assert np.median(amap.ncc(nodes)) < np.median(amap.ncc(found))
 
 
+@pytest.mark.parametrize("planar", [True, False], ids=["2D", "3D"])
+def test_the_linear_force_equals_its_sums_over_the_patch_in_float64(planar):
+    """A = sum_k w g g^T and b = A x - sum_k w g (I_t - T), by point samples.
+
+    The reference samples the current frame and its np.gradient in world axes
+    point by point (``sample``, float64), independent of the float32 stacked
+    channels and the batched product of the term; an oblique affine.
+    """
+    from modalmotion.imaging._sampling import sample
+
+    shape = (50, 46, 1) if planar else (30, 28, 26)
+    rot = np.eye(3)
+    if not planar:
+        c, s_ = np.cos(0.3), np.sin(0.3)
+        rot = np.array([[c, -s_, 0.0], [s_, c, 0.0], [0.0, 0.0, 1.0]])
+    affine = np.eye(4)
+    affine[:3, :3] = rot @ np.diag([0.9, 1.1, 1.0 if planar else 1.3])
+    affine[:3, 3] = [4.0, -2.0, 1.0]
+    previous, current = texture(shape, 5), texture(shape, 6)
+    centre = affine[:3, :3] @ (np.array(shape) / 2) + affine[:3, 3]
+    rng = np.random.default_rng(1)
+    nodes = centre + rng.uniform(-1, 1, (9, 3)) * (6.0, 6.0, 0.0 if planar else 4.0)
+    if planar:
+        nodes[:, 2] = affine[2, 3]
+    amap = appearance_map(previous, affine, nodes, current, affine, radius=2.5)
+    x = nodes + rng.normal(0.0, 0.4, nodes.shape) * (1, 1, 0 if planar else 1)
+    a, b = amap.linear_force(x)
+
+    spacing = np.linalg.norm(affine[:3, :3], axis=0)
+    img = amap.image
+    grad_vox = [
+        np.gradient(img, axis=i) / spacing[i] if img.shape[i] > 1 else 0 * img
+        for i in range(3)
+    ]
+    axes = affine[:3, :3] / spacing[None, :]  # voxel-axis unit vectors (columns)
+    where = x[:, None, :] + amap.offsets[None]  # (N, K, 3)
+    g_vox = np.stack([sample(gv, affine, where) for gv in grad_vox], -1)
+    g = g_vox @ axes.T
+    residual = sample(img, affine, where) - amap.template
+    w = amap.weights
+    a_ref = np.einsum("nk,nki,nkj->nij", w, g, g) / amap.scale
+    pull = -np.einsum("nk,nki,nk->ni", w, g, residual) / amap.scale
+    b_ref = np.einsum("nij,nj->ni", a_ref, x) + pull
+    assert_allclose(a, a_ref, rtol=1e-5, atol=1e-6 * np.abs(a_ref).max())
+    assert_allclose(b - np.einsum("nij,nj->ni", a, x), pull, rtol=1e-4, atol=1e-5)
+    assert_allclose(b, b_ref, rtol=1e-5, atol=1e-5 * np.abs(b_ref).max())
+
+
 def test_patch_ncc_is_one_for_affine_copies_and_zero_for_flat():
     rng = np.random.default_rng(1)
     a = rng.random((3, 20))

@@ -183,14 +183,14 @@ class Channels:
     def patches(self, centres: Any, offsets: Any) -> FloatArray:
         """Samples ``(N, K, C)`` at ``centres[:, None] + offsets[None]`` (mm).
 
-        Trilinear, edge-clamped, as :func:`sample`. Patches reaching past the
-        grid's border (or offsets off the voxel steps) are sampled point by
-        point.
+        Of ``data``'s dtype; trilinear, edge-clamped, as :func:`sample`.
+        Patches reaching past the grid's border (or offsets off the voxel
+        steps) are sampled point by point.
         """
         c = np.asarray(centres, dtype=np.float64)
         o = np.asarray(offsets, dtype=np.float64)
         n, k, channels = len(c), len(o), self.data.shape[1]
-        out = np.empty((n, k, channels))
+        out = np.empty((n, k, channels), dtype=self.data.dtype)
         steps = self.steps(o)
         shape = np.array(self.shape)
         flat = shape > 1
@@ -223,5 +223,7 @@ class Channels:
         )  # (N, C, K)
         values = np.take(self.data, index.reshape(-1), axis=0)
         values = values.reshape(len(vox), len(corners), -1)
-        mixed = np.matmul(weight.T[:, None, :], values)  # (N, 1, K * channels)
+        mixed = np.matmul(
+            weight.T[:, None, :].astype(values.dtype), values
+        )  # (N, 1, K * channels)
         return np.asarray(mixed.reshape(len(vox), len(steps), -1))

@@ -111,7 +111,7 @@ class AppearanceMap:
     def gradient(self) -> FloatArray:
         """The current frame's gradient ``(X, Y, Z, 3)`` in world axes (per mm).
 
-        Computed on first use (a view of the patches' channels): the
+        Computed on first use (a view of the patches' float32 channels): the
         confidence's correlation (:meth:`ncc`) does not need it.
         """
         return self._matched.data.reshape(*self.image.shape, 4)[..., 1:]
@@ -125,7 +125,14 @@ class AppearanceMap:
 
     @functools.cached_property
     def _matched(self) -> Channels:
-        """The current frame and its gradient, stacked for the patches."""
+        """The current frame and its gradient, stacked for the patches (float32).
+
+        Each Gauss-Newton step gathers ``8 K`` corner values of the four
+        channels at every node: in float32 that traffic halves (the term's
+        force 0.7x its time in float64); the image is normalised, so its
+        values and gradients lie well within float32's range and the sums
+        over one patch keep about 6 digits.
+        """
         spacing = np.linalg.norm(self.affine[:3, :3], axis=0)
         img = self.image
         grad_vox = np.stack(
@@ -137,10 +144,15 @@ class AppearanceMap:
             ],
             -1,
         )
-        stacked = np.empty((*img.shape, 4))
+        stacked = np.empty((*img.shape, 4), dtype=np.float32)
         stacked[..., 0] = img
         stacked[..., 1:] = grad_vox @ (self.affine[:3, :3] / spacing[None, :]).T
         return Channels(stacked.reshape(-1, 4), img.shape, self.affine)
+
+    @functools.cached_property
+    def _single(self) -> tuple[FloatArray, FloatArray]:
+        """``template`` and ``weights`` in the channels' float32."""
+        return self.template.astype(np.float32), self.weights.astype(np.float32)
 
     @functools.cached_property
     def _current(self) -> Channels:
@@ -166,15 +178,16 @@ class AppearanceMap:
         return self._force(np.asarray(points, dtype=np.float64), self.scale)
 
     def _force(self, x: FloatArray, scale: float) -> tuple[FloatArray, FloatArray]:
+        template, weights = self._single
+        # channels first, (N, 4, K): the residual, then the gradient
         samples = self._matched.patches(self._centres(x), self.offsets)
-        residual = samples[..., 0] - self.template
-        g = samples[..., 1:]
-        # sums over the patch samples as batched products (8x faster than
-        # einsum's loop over K = 257 samples of a 3D patch)
-        wg = (self.weights[..., None] * g).transpose(0, 2, 1)  # (N, 3, K)
-        a = np.matmul(wg, g) / scale
-        pull = -np.matmul(wg, residual[..., None])[..., 0] / scale
-        b = np.matmul(a, x[..., None])[..., 0] + pull
+        rows = np.ascontiguousarray(samples.transpose(0, 2, 1))
+        rows[:, 0] -= template
+        # sum_k w g [r, g^T] in one batched product (N, 3, K) @ (N, K, 4): 1.7x
+        # the speed of two products on the channel-last samples
+        sums = np.matmul(rows[:, 1:] * weights[:, None, :], rows.transpose(0, 2, 1))
+        a = sums[:, :, 1:].astype(np.float64) / scale
+        b = np.matmul(a, x[..., None])[..., 0] - sums[:, :, 0] / scale
         return a, b
 
     def ncc(self, points: Any) -> FloatArray:
