@@ -52,7 +52,14 @@ def test_modal_step_solves_the_explicit_linear_system():
     big_phi, big_a = _dense(phi, a)
     lhs = np.diag(diagonal) + big_phi.T @ big_a @ big_phi
     rhs = big_phi.T @ (b.reshape(-1) - big_a @ x0.reshape(-1)) + extra.reshape(-1)
-    assert_allclose(q.reshape(-1), np.linalg.solve(lhs, rhs), rtol=1e-10, atol=1e-12)
+    reference = np.linalg.solve(lhs, rhs)
+    assert_allclose(q.reshape(-1), reference, rtol=1e-10, atol=1e-12)
+    # Phi^T A Phi formed in float32 (large shapes): within float32's digits
+    single = _modal_solve(phi, a, b, x0, diagonal, extra, gram=phi.astype(np.float32))
+    assert not np.array_equal(single, q)  # the float32 product was used
+    assert_allclose(
+        single.reshape(-1), reference, rtol=0, atol=1e-5 * np.abs(reference).max()
+    )
 
 
 def test_a_free_scale_solves_the_problem_with_the_scale_as_an_unknown():

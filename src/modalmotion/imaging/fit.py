@@ -66,6 +66,7 @@ from modalmotion.imaging.surface import LatticeSurface
 
 __all__ = [
     "BESIDE_NODES",
+    "SINGLE_NODES",
     "DeformableShape",
     "FitResult",
     "ForceTerm",
@@ -275,10 +276,13 @@ def fit_surface(
         phi = reference.mode_values(modes)  # (N, p)
         shape = (modes.n_modes, 3)
         rank_one = scale_coupling(phi, x0, np.repeat(w2, 3)) if free_scale else None
+        gram = phi.astype(np.float32) if n >= SINGLE_NODES else None
 
         def step(a: FloatArray, b: FloatArray, damping: float, c: FloatArray) -> Any:
             diagonal = np.repeat(w2, 3) + damping
-            return _modal_solve(phi, a, b, x0, diagonal, damping * c, rank_one=rank_one)
+            return _modal_solve(
+                phi, a, b, x0, diagonal, damping * c, rank_one=rank_one, gram=gram
+            )
 
         def positions(c: FloatArray) -> FloatArray:
             return np.asarray(x0 + phi @ c)
@@ -330,6 +334,17 @@ the frame 0.262 -> 0.208 s (0.79x); with all four terms the fit 0.91x, the
 frame within the noise; the real echo clip's 64-node contour on a thread
 1.15x slower (handing each step over costs more than its edge force), so
 small shapes stay in one thread.
+"""
+
+SINGLE_NODES = 500
+"""Least nodes for which each Gauss-Newton step forms ``Phi^T A Phi`` in float32.
+
+That product (``N x p`` by ``N x 6p``) is the step's largest: in float32 it
+takes 0.55x the time (1,152 nodes, 60 modes: 2.2 -> 1.25 ms a step, one
+BLAS thread), and its entries keep about 7 digits; the right-hand side and
+the Cholesky solve stay in float64, so the solution moves by about 1e-7 of
+itself (a test). Smaller shapes (the echo contour's 64 nodes) gain nothing
+and keep float64 throughout.
 """
 
 POLE_WEIGHT = 0.3
@@ -498,19 +513,23 @@ def _modal_solve(
     extra: FloatArray,
     *,
     rank_one: FloatArray | None = None,
+    gram: Any = None,
 ) -> FloatArray:
     """Solve ``(diag - u u^T + Phi^T A Phi) q = Phi^T (b - A x0) + extra`` for q.
 
     ``phi (N, p)``, ``proj`` = ``A (N, 3, 3)`` symmetric, ``pull`` = ``b (N, 3)``,
     ``x0 (N, 3)``, ``diagonal (3p,)``, ``extra (p, 3)`` and ``rank_one`` =
     ``u (3p,)`` (:func:`scale_coupling`; none by default); unknowns ordered
-    ``3 i + a``.
+    ``3 i + a``. ``gram``: ``phi`` in float32 to form ``Phi^T A Phi`` with
+    (:data:`SINGLE_NODES`); None: in float64.
     """
     n, p = phi.shape
+    basis = phi if gram is None else gram
     # the 6 distinct blocks Phi^T A_ab Phi in one matrix product
     weights = np.stack([proj[:, a, b] for a, b in _UPPER], axis=1)  # (N, 6)
-    wide = (weights[:, :, None] * phi[:, None, :]).reshape(n, 6 * p)
-    blocks = (phi.T @ wide).reshape(p, 6, p)
+    weights = weights.astype(basis.dtype, copy=False)
+    wide = (weights[:, :, None] * basis[:, None, :]).reshape(n, 6 * p)
+    blocks = (basis.T @ wide).astype(np.float64, copy=False).reshape(p, 6, p)
     lhs = np.empty((p, 3, p, 3))
     for k, (a, b) in enumerate(_UPPER):
         lhs[:, a, :, b] = blocks[:, k]
