@@ -11,8 +11,8 @@ frame are medians over the frames, all methods in the same run.
 Methods: modalmotion with its defaults (edges), with the patch term
 (``appearance=1``), with the ``echo`` preset
 (:meth:`~modalmotion.imaging.pipeline.TrackingSettings.preset`) and with it
-as the last release had it (``free_scale=False``: the model's size held by
-its springs), and
+with its size held by its springs (``free_scale=False``, as before that
+option), and
 SimpleITK's fast symmetric-forces demons registering each frame to the one
 before and carrying the contour's points along (the usual baseline).
 """
@@ -177,7 +177,7 @@ def rows(*, quick: bool = False):
         ("modalmotion, defaults (edges)", TrackingSettings(), False),
         ("modalmotion, edges + patch term", TrackingSettings(appearance=1.0), False),
         (
-            "modalmotion, echo preset of the last release (size held)",
+            "modalmotion, echo preset, size held (free_scale off)",
             TrackingSettings.preset("echo", free_scale=False),
             True,
         ),
@@ -193,11 +193,11 @@ def rows(*, quick: bool = False):
 
 START_CASES = (
     (
-        "echo preset, every edge (two releases ago), size held",
+        "echo preset, every edge (polarity any), size held",
         {"polarity": "any", "free_scale": False},
     ),
     (
-        "echo preset of the last release (size held by the springs)",
+        "echo preset, size held by the springs (free_scale off)",
         {"free_scale": False},
     ),
     ("echo preset (size free: free_scale)", {}),

@@ -97,7 +97,7 @@ class TrackingSettings:
         :attr:`TrackedFrame.polarity` says which was used. A dark blood pool
         in echo lies among speckle edges of both kinds: inside the cavity a
         bright fleck's rim darkens outward where the endocardium brightens
-        (the echo preset learns it; measured in ``docs/command-line.md``).
+        (the echo preset learns it; measured in ``docs/tracking.md``).
     levels : int
         Resolution levels. 1 (the default) fits the full image only. With 2
         each frame is first fitted on the image halved along every axis of 16
@@ -151,7 +151,7 @@ class TrackingSettings:
         of velocity, is what the window must cover; at least
         :data:`PREDICTED_REACH` voxels; the second frame, with no
         displacement yet, searches the whole ``search``). Off by default.
-        Measured (``docs/command-line.md``): a 128^3 frame with all four
+        Measured (``docs/changelog.md``): a 128^3 frame with all four
         terms 0.81-0.86x the time. Before block matches peaking on their
         window's border stopped pulling, the windows on the nodes also lost
         a receding apex at 10 frames a cycle that the prediction kept up
