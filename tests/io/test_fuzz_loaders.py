@@ -169,6 +169,27 @@ def test_damaged_track_archives(tmp_path, data):
     assert track["nodes"].ndim == 3
 
 
+@pytest.mark.parametrize(
+    ("key", "values"),
+    [
+        ("nodes", np.ones((3, 24, 3), dtype=np.complex128) * (1 + 2j)),
+        ("nodes", np.full((3, 24, 3), "1")),
+        ("nodes", np.ones((3, 24, 3), dtype=bool)),
+        ("times", np.array([0, 1, 2], dtype=np.complex64)),
+    ],
+    ids=["complex nodes", "text nodes", "bool nodes", "complex times"],
+)
+def test_a_track_of_the_wrong_number_type_is_refused(tmp_path, key, values):
+    """Well-formed archives whose nodes or times are not real numbers."""
+    from modalmotion.io.tracks import load_track
+
+    arrays = dict(np.load(io.BytesIO(_valid_track())))
+    arrays[key] = values
+    np.savez(tmp_path / "track.npz", **arrays)
+    with pytest.raises(InputError, match=f"{key} of type .* must be real numbers"):
+        load_track(tmp_path / "track.npz")
+
+
 def _valid_binary_stl() -> bytes:
     import struct
 

@@ -66,6 +66,12 @@ def load_track(path: str | Path) -> dict[str, Any]:
         if key not in data:
             raise InputError(f"{str(p)!r} lacks {key!r}; it is not a track file")
     nodes, grid_values, times = data["nodes"], data["grid"], data["times"]
+    for key, values in (("nodes", nodes), ("times", times)):
+        if values.dtype.kind not in "iuf":  # complex, bool, text, objects
+            raise InputError(
+                f"{str(p)!r}: {key} of type {values.dtype} must be real numbers "
+                "(mm and s); give the track.npz that 'modalmotion track' writes"
+            )
     if grid_values.ndim != 1 or not np.issubdtype(grid_values.dtype, np.integer):
         raise InputError(f"{str(p)!r}: grid {grid_values!r} is not a list of sizes")
     grid = tuple(int(v) for v in grid_values)
