@@ -30,6 +30,14 @@ def test_all_modes_give_the_keys_back(lattice, easing):
     assert_allclose(frames, x, atol=1e-10)
 
 
+def test_frames_beyond_memory_are_refused_before_they_are_allocated():
+    lattice = Lattice.cylinder(6, 10)
+    anim = ModalAnimation.from_states(lattice, states(lattice), [0.0, 0.1, 0.2, 0.3])
+    many = np.broadcast_to(0.05, (10**13,))  # a view: no memory of its own
+    with pytest.raises(InputError, match="10000000000000 frames of 60 nodes"):
+        anim.frames(many)
+
+
 def test_linear_and_eased_between_two_states():
     lattice = Lattice.cylinder(4, 8)
     x = states(lattice, k=2)

@@ -243,6 +243,8 @@ def test_animate_a_track(tracked, tmp_path):
         (["--format", "stl"], "--format 'stl'"),
         (["--modes", "0"], "--modes 0 is outside"),
         (["--frames", "1"], "--frames 1 must be at least 2"),
+        # checked before the frames (or their times) are allocated
+        (["--frames", str(10**13)], "nodes would need more than 1 PiB"),
     ],
 )
 def test_animate_bad_input(tracked, tmp_path, capsys, extra, message):

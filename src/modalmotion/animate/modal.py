@@ -36,7 +36,12 @@ from scipy.interpolate import CubicSpline
 
 from modalmotion._typing import FloatArray
 from modalmotion.core import Lattice, ModeSet, mode_order
-from modalmotion.core._validate import as_count, as_non_negative, as_positive
+from modalmotion.core._validate import (
+    as_count,
+    as_non_negative,
+    as_positive,
+    check_fits_in_memory,
+)
 from modalmotion.core.modes import axis_vectors
 from modalmotion.dynamics import damping_coefficients
 from modalmotion.dynamics.oscillator import exact_step_map
@@ -191,7 +196,14 @@ class ModalAnimation:
         easing : {"linear", "eased", "periodic"}
         p : int, optional
             Level of detail: the lowest ``p`` modes (default all ``N``).
+
+        Raises
+        ------
+        InputError
+            If the frames (and their coefficients) would not fit in the
+            memory available, checked before they are allocated.
         """
+        check_frames_fit(np.size(times), self.lattice.n_nodes)
         c = self.frame_coefficients(times, easing=easing, p=p)
         return np.stack(
             [self.reference + self.lattice.inverse_transform(ct) for ct in c]
@@ -205,6 +217,21 @@ class ModalAnimation:
         modes = self.lattice.lowest_modes(as_count("p", p, high=self.n_modes))
         order = mode_order(self.lattice)[0][:p]
         return modes, np.asarray(self.coefficients[:, order, :])
+
+
+def check_frames_fit(
+    n_frames: int, n_nodes: int, *, hint: str = "ask for fewer frames"
+) -> None:
+    """Refuse ``n_frames`` frames of ``n_nodes`` nodes that would not fit in memory.
+
+    The frames ``(T, N, 3)`` and their modal coefficients, float64 (twice
+    ``24 T N`` bytes), against the memory the system reports as available.
+    """
+    check_fits_in_memory(
+        2 * 24 * int(n_frames) * int(n_nodes),
+        f"{n_frames} frames of {n_nodes} nodes",
+        hint,
+    )
 
 
 def _times(times: Any) -> FloatArray:

@@ -11,6 +11,7 @@ from rich.console import Console
 
 from modalmotion._typing import FloatArray
 from modalmotion.animate import ModalAnimation
+from modalmotion.animate.modal import check_frames_fit
 from modalmotion.cli._output import print_summary
 from modalmotion.core import Lattice
 from modalmotion.errors import InputError
@@ -86,6 +87,7 @@ def run_animate(args: argparse.Namespace) -> int:
         raise InputError(f"--modes {args.modes} is outside 1..{lattice.n_nodes}")
     if args.frames < 2:
         raise InputError(f"--frames {args.frames} must be at least 2")
+    check_frames_fit(args.frames, lattice.n_nodes, hint="give fewer --frames")
     out = Path(args.out)
     check_output_folder(out)
     anim = ModalAnimation.from_states(lattice, nodes, times)
