@@ -111,6 +111,32 @@ def test_hostile_meshes_exit_2_with_one_line_and_write_nothing(
     assert not out.exists()
 
 
+@pytest.mark.parametrize(
+    ("option", "expected"),
+    [
+        (
+            ["--amplitude", "nan"],
+            "--amplitude nan must be a displacement in (0, 1e6] mm",
+        ),
+        (["--amplitude", "1e300"], "--amplitude 1e+300 must be a displacement"),
+        (["--amplitude", "-2"], "--amplitude -2 must be a displacement"),
+        (["--duration", "1e308"], "--duration 1e+308 must be in (0, 3600]"),
+        (["--view", "nan,0"], "--view nan,0 must be finite degrees"),
+    ],
+)
+def test_hostile_animation_options_name_the_option(capsys, tmp_path, option, expected):
+    """The option's own name and range (the library's names leaked before)."""
+    path = tmp_path / "tet.ply"
+    tet = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]]
+    _write_ply(path, tet, [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    out = tmp_path / "out"
+    code, _, err = run(capsys, "mesh", str(path), "--out", str(out), *option)
+    assert code == 2
+    assert expected in err
+    assert err.count("\n") == 1
+    assert not out.exists()
+
+
 def test_a_billion_faces_are_refused_before_reading(capsys, tmp_path):
     path = tmp_path / "huge.ply"
     path.write_text(

@@ -13,6 +13,7 @@ in the file) and ``NAME.json`` (the figures).
 from __future__ import annotations
 
 import argparse
+import math
 import time
 from pathlib import Path
 from typing import Any
@@ -70,8 +71,17 @@ class MeshMedia:
             raise InputError(f"--modes {modes} is outside 1..1000")
         if not 2 <= frames <= 600:
             raise InputError(f"--frames {frames} is outside 2..600")
-        if not duration > 0:
-            raise InputError(f"--duration {duration} must be positive (s)")
+        if not 0 < duration <= 3600:
+            raise InputError(
+                f"--duration {duration:g} must be in (0, 3600]: the animation's "
+                "length in seconds"
+            )
+        if amplitude is not None and not 0 < amplitude <= 1e6:
+            raise InputError(
+                f"--amplitude {amplitude:g} must be a displacement in (0, 1e6] mm"
+            )
+        if not all(math.isfinite(v) for v in view):
+            raise InputError(f"--view {view[0]:g},{view[1]:g} must be finite degrees")
         if size[0] % 16 or size[1] % 16 or min(size) < 64:
             raise InputError(
                 f"--size {size[0]}x{size[1]} must be multiples of 16, >= 64"
