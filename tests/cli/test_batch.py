@@ -153,10 +153,11 @@ def test_a_truncated_subject_fails_alone_and_the_others_equal_single_runs(
     # a rerun skips every complete subject, retries the failed one (still failed)
     stamp = (out / "subject-001" / "subject.json").stat().st_mtime_ns
     r = _modalmotion(
-        "batch", str(c / "manifest.csv"), "--out", str(out), "--workers", "1"
+        "batch", str(c / "manifest.csv"), "--out", str(out), "--workers", "3"
     )
     assert r.returncode == 1
     assert "5 of 6 subjects already complete" in r.stdout
+    assert "on a local cluster of 1 workers" in r.stdout  # one subject to do
     assert (out / "subject-001" / "subject.json").stat().st_mtime_ns == stamp
 
 

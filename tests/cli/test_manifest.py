@@ -91,6 +91,8 @@ def test_bad_batch_options_are_refused(capsys, files):
     manifest.write_text("id,sequence,mask\n" + GOOD)
     for argv, expected in (
         (["--workers", "0"], "--workers 0"),
+        # before a cluster is started (it spawned processes until killed)
+        (["--workers", "10000000"], "--workers 10000000 local worker processes"),
         (["--retries", "-1"], "--retries -1"),
         (["--cohort-modes", "0"], "--cohort-modes 0"),
     ):

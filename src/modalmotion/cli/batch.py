@@ -39,6 +39,7 @@ from rich.table import Table
 from modalmotion.cli._output import progress_bar
 from modalmotion.cli.manifest import Subject, model_dests, read_manifest
 from modalmotion.cli.track import add_model_options
+from modalmotion.core._validate import check_fits_in_memory
 from modalmotion.errors import InputError, ModalMotionError
 from modalmotion.io.atomic import (
     atomic_folder,
@@ -234,7 +235,17 @@ def _fingerprint(subject: Subject) -> dict[str, Any]:
     return {k: subject.options[k] for k in sorted(subject.options)}
 
 
-def _client(args: argparse.Namespace) -> tuple[Any, Any]:
+WORKER_BYTES = 128 * 2**20
+"""Memory of one idle local worker: its process with the pipeline imported
+(114 MiB resident, measured) and its nanny's (12 MiB)."""
+
+
+def _local_workers(args: argparse.Namespace, n_tasks: int) -> int:
+    """``--workers`` (default: the cores), no more than the subjects to track."""
+    return max(1, min(args.workers or os.cpu_count() or 1, n_tasks))
+
+
+def _client(args: argparse.Namespace, n_tasks: int) -> tuple[Any, Any]:
     """A Dask client on ``--scheduler`` or on a new local cluster."""
     from distributed import Client
 
@@ -248,7 +259,7 @@ def _client(args: argparse.Namespace) -> tuple[Any, Any]:
                 f"--scheduler {args.scheduler!r}: cannot reach a Dask scheduler "
                 f"({exc}); start one with 'dask scheduler' or leave --scheduler out"
             ) from None
-    cluster = local_cluster(args.workers or os.cpu_count() or 1)
+    cluster = local_cluster(_local_workers(args, n_tasks))
     return Client(cluster), cluster
 
 
@@ -406,7 +417,7 @@ def run_batch(args: argparse.Namespace) -> int:
         rows, tasks = _plan(subjects, out)
         client = cluster = None
         if tasks:  # connect first: an unreachable scheduler leaves nothing behind
-            client, cluster = _client(args)
+            client, cluster = _client(args, len(tasks))
             closing = stack.enter_context(contextlib.ExitStack())
             closing.callback(_close, client, cluster)
         if not out.is_dir():
@@ -423,7 +434,7 @@ def run_batch(args: argparse.Namespace) -> int:
         if tasks and client is not None:
             where = (
                 args.scheduler
-                or f"a local cluster of {args.workers or os.cpu_count()} workers"
+                or f"a local cluster of {_local_workers(args, len(tasks))} workers"
             )
             console.print(f"on {where}; dashboard {client.dashboard_link}")
             finished = _run_tasks(client, tasks, args.retries, console, rows)
@@ -459,6 +470,12 @@ def _check_counts(args: argparse.Namespace) -> None:
     """``--workers``, ``--retries`` and ``--cohort-modes`` in range."""
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers {args.workers} must be 1 or more")
+    if args.workers is not None:  # each a process before it tracks anything
+        check_fits_in_memory(
+            args.workers * WORKER_BYTES,
+            f"--workers {args.workers} local worker processes",
+            "give fewer --workers (or --scheduler for a cluster)",
+        )
     if args.retries < 0:
         raise InputError(f"--retries {args.retries} must be 0 or more")
     if args.cohort_modes < 1:
