@@ -163,6 +163,18 @@ def test_memory_refusal(capsys, tmp_path):
     assert not (tmp_path / "m.npz").exists()
 
 
+def test_a_phantom_cohort_beyond_the_disk_is_refused_before_drawing(capsys, tmp_path):
+    # 10^12 subjects: drawing their parameters alone ran for minutes
+    out = tmp_path / "cohort"
+    code, _, err = run(
+        capsys, "phantom", "cohort", "--n", str(10**12), "--out", str(out)
+    )
+    assert code == 2
+    assert "a cohort of 1000000000000 phantoms" in err
+    assert "of disk, more than the" in err
+    assert not out.exists()
+
+
 def test_transform(capsys, tmp_path):
     lat = Lattice.torus(6, 8)
     U = np.random.default_rng(0).standard_normal((48, 3))

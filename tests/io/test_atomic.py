@@ -93,3 +93,16 @@ def test_a_file_below_a_file_or_in_a_refusing_folder_is_one_line(
             pass
     assert blocker.read_text() == "kept"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["afile", "ro"]
+
+
+def test_output_beyond_the_free_disk_is_refused(tmp_path):
+    import shutil
+
+    from modalmotion.io.atomic import check_fits_on_disk
+
+    free = shutil.disk_usage(tmp_path).free
+    deep = tmp_path / "not" / "yet" / "made"  # the nearest existing folder counts
+    check_fits_on_disk(1024, deep, "a test", "give less")
+    with pytest.raises(InputError, match=r"a test would need .* of disk, more than"):
+        check_fits_on_disk(free + 2**40, deep, "a test", "give less")
+    assert not (tmp_path / "not").exists()

@@ -13,7 +13,12 @@ from modalmotion.cli._output import print_summary, progress_bar
 from modalmotion.errors import InputError
 from modalmotion.imaging import HeartPhantom, draw_cohort, heart_phantom
 from modalmotion.io import save_npz
-from modalmotion.io.atomic import atomic_folder, check_output_files, save_json
+from modalmotion.io.atomic import (
+    atomic_folder,
+    check_fits_on_disk,
+    check_output_files,
+    save_json,
+)
 from modalmotion.io.images import save_sequence, save_volume
 from modalmotion.io.tables import save_csv
 
@@ -210,6 +215,13 @@ def run_cohort(args: argparse.Namespace) -> int:
                              ("--frames", args.frames, 4)):  # fmt: skip
         if value < low:
             raise InputError(f"{name} {value} must be {low} or more")
+    # before drawing: float32 frames (gzip barely shrinks their noise), a mask
+    check_fits_on_disk(
+        args.n * args.size**3 * (4 * args.frames + 4),
+        out,
+        f"a cohort of {args.n} phantoms of {args.size}^3 x {args.frames} frames",
+        "use a smaller --n, --size or --frames",
+    )
     subjects = draw_cohort(args.n, size=args.size, frames=args.frames, rng=args.seed)
     console = Console(highlight=False)
     truth_rows: list[dict[str, Any]] = []

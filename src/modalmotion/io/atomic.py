@@ -21,11 +21,13 @@ from typing import Any
 
 import numpy as np
 
+from modalmotion.core._validate import format_bytes
 from modalmotion.errors import InputError
 
 __all__ = [
     "atomic_folder",
     "atomic_path",
+    "check_fits_on_disk",
     "check_output_files",
     "check_output_folder",
     "output_folder",
@@ -235,6 +237,33 @@ def check_output_folder(path: str | os.PathLike[str]) -> None:
             f"cannot write into {str(here)!r} ({exc.strerror}); give an output "
             "folder you may write in"
         ) from exc
+
+
+def check_fits_on_disk(
+    nbytes: int, path: str | os.PathLike[str], what: str, hint: str
+) -> None:
+    """Refuse, before any work, output that would not fit on its file system.
+
+    ``nbytes`` (an upper bound of what will be written) against the free
+    space of the nearest existing folder at or above ``path``.
+
+    Raises
+    ------
+    InputError
+        Naming ``what``, its size, the free space and ``hint``.
+    """
+    here = Path(path)
+    while not here.exists() and here != here.parent:
+        here = here.parent
+    try:
+        free = shutil.disk_usage(here if here.is_dir() else here.parent).free
+    except OSError:  # no usage to read (a special file system): nothing to check
+        return
+    if nbytes > free:
+        raise InputError(
+            f"{what} would need {format_bytes(nbytes)} of disk, more than the "
+            f"{format_bytes(free)} free in {str(here)!r}; {hint}"
+        )
 
 
 def refuse_inside(
