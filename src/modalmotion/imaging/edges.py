@@ -325,8 +325,8 @@ class EdgeMap:
         """Index into ``points`` of each voxel's nearest edge voxel."""
         return self._transform()[1]
 
-    def _nearest_at(self, ijk: IntArray) -> IntArray:
-        """The nearest sub-voxel edge point of voxels ``ijk (M, 3)``, in world mm.
+    def _nearest_at(self, flat: IntArray) -> IntArray:
+        """The nearest sub-voxel edge point of voxels ``flat`` (C-order indices).
 
         Found with a KD-tree of the edge points (built on first use) and
         cached per voxel, so the choice between equidistant edges depends on
@@ -340,7 +340,6 @@ class EdgeMap:
             self._cache["tree"] = cKDTree(self.points)
             cache = np.full(self.edges.size, -1, dtype=np.int64)  # flat, C order
             self._cache["nearest"] = cache
-        flat = np.ravel_multi_index(tuple(ijk.T), self.edges.shape)
         found = cache[flat]
         missing = found < 0
         if missing.any():
@@ -353,10 +352,13 @@ class EdgeMap:
         return np.asarray(found)
 
     def _corners(self, p: FloatArray) -> tuple[IntArray, FloatArray]:
-        """The voxel corners ``(C, N, 3)`` around points and their weights ``(C, N)``.
+        """The voxel corners around points (flat, ``(C, N)``) and their weights.
+
+        Weights ``(C, N)``.
 
         Trilinear, all points at once; along an axis of one voxel (a 2D
-        image) only the first corner has weight.
+        image) only the first corner has weight. The low corner is at most
+        the second last voxel of each axis, so the corners lie in the grid.
         """
         shape = np.array(self.edges.shape)
         vox = to_voxels(self.affine, p)
@@ -364,8 +366,17 @@ class EdgeMap:
         low = np.minimum(np.floor(vox).astype(np.int64), np.maximum(shape - 2, 0))
         frac = vox - low
         corners, weight = trilinear_corners(shape, frac)
-        ijk = np.minimum(low[None] + corners[:, None, :], shape - 1)
-        return ijk, weight
+        strides = np.array([shape[1] * shape[2], shape[2], 1])
+        return (low @ strides)[None, :] + (corners @ strides)[:, None], weight
+
+    def _components(self) -> tuple[FloatArray, FloatArray | None]:
+        """``points`` and ``normals`` as ``(3, M)`` rows, gathered per component."""
+        if "rows" not in self._cache:
+            normals = (
+                None if self.normals is None else np.ascontiguousarray(self.normals.T)
+            )
+            self._cache["rows"] = (np.ascontiguousarray(self.points.T), normals)
+        return self._cache["rows"]  # type: ignore[no-any-return]
 
     def prefetch(self, points: Any) -> None:
         """Find the nearest edges of the voxels around ``points`` now.
@@ -382,7 +393,7 @@ class EdgeMap:
         p = np.asarray(points, dtype=np.float64)
         if p.ndim != 2 or p.shape[1] != 3 or not np.all(np.isfinite(p)):
             raise InputError(f"points of shape {p.shape} must be finite (N, 3) mm")
-        self._nearest_at(self._corners(p)[0].reshape(-1, 3))
+        self._nearest_at(self._corners(p)[0].reshape(-1))
 
     def linear_force(
         self,
@@ -429,36 +440,44 @@ class EdgeMap:
                 raise InputError(
                     f"normals of shape {nrm.shape} must match points {p.shape}"
                 )
-        ijk, weight = self._corners(p)
+        flat, weight = self._corners(p)
         h = float(np.linalg.norm(self.affine[:3, :3], axis=0).max())
-        edge = self._nearest_at(ijk.reshape(-1, 3)).reshape(weight.shape)
-        e = self.points[edge]  # (C, N, 3)
+        edge = self._nearest_at(flat.reshape(-1)).reshape(weight.shape)
+        # component by component, (C, N) each: contiguous rows are 1.5x the
+        # speed of the (C, N, 3) gathers and their einsums
+        points, normals_rows = self._components()
+        e = [points[k][edge] for k in range(3)]
+        n = None if normals_rows is None else [normals_rows[k][edge] for k in range(3)]
         if nrm is not None:
-            assert self.normals is not None
-            dot = np.einsum("cij,ij->ci", self.normals[edge], nrm)
+            assert n is not None
+            dot = n[0] * nrm[:, 0] + n[1] * nrm[:, 1] + n[2] * nrm[:, 2]
             weight = weight * ((dot > 0) if polarity == "along" else (dot < 0))
         a = np.zeros((len(p), 3, 3))
-        diagonal = a.reshape(len(p), 9)[:, ::4]  # a view of the three A_ii
         if metric == "point":  # P = I: A = (sum of weights) I, b = sum w e
-            diagonal += weight.sum(axis=0)[:, None]
-            return a, np.asarray(np.einsum("cn,cni->ni", weight, e))
-        assert self.normals is not None
-        n = self.normals[edge]
-        d = e - p[None]
-        tangential = d - np.einsum("cij,cij->ci", d, n)[..., None] * n
-        t = np.sqrt(np.einsum("cij,cij->ci", tangential, tangential))
+            total = weight.sum(axis=0)
+            for k in range(3):
+                a[:, k, k] = total
+            b = np.stack([(weight * e[k]).sum(axis=0) for k in range(3)], axis=1)
+            return a, b
+        assert n is not None
+        d = [e[k] - p[:, k] for k in range(3)]
+        dn = d[0] * n[0] + d[1] * n[1] + d[2] * n[2]
+        t = np.sqrt(sum((d[k] - dn * n[k]) ** 2 for k in range(3)))
         w = np.clip((t - h) / h, 0.0, 1.0) ** 2
         # P = (1 - w) n n^T + w I, summed over the corners without forming it:
-        # A = sum u n n^T + (sum weight w) I and b = sum u (n . e) n + weight w e,
-        # u = weight (1 - w)
+        # A = sum u n n^T + (sum weight w) I (symmetric: six sums) and
+        # b = sum u (n . e) n + weight w e, u = weight (1 - w)
         u = weight * (1.0 - w)
-        un = u[..., None] * n
         iso = weight * w
-        a += np.einsum("cni,cnj->nij", un, n)
-        diagonal += iso.sum(axis=0)[:, None]
-        b = np.einsum("cni,cn->ni", un, np.einsum("cij,cij->ci", n, e))
-        b += np.einsum("cn,cni->ni", iso, e)
-        return a, np.asarray(b)
+        un = [u * n[k] for k in range(3)]
+        total = iso.sum(axis=0)
+        for i in range(3):
+            for j in range(i, 3):
+                a[:, i, j] = a[:, j, i] = (un[i] * n[j]).sum(axis=0)
+            a[:, i, i] += total
+        ne = n[0] * e[0] + n[1] * e[1] + n[2] * e[2]
+        b = np.stack([(un[k] * ne + iso * e[k]).sum(axis=0) for k in range(3)], axis=1)
+        return a, b
 
     def force(
         self,
