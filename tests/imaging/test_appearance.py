@@ -59,7 +59,8 @@ def test_patch_matching_recovers_a_known_shift(planar):
 def test_the_linear_force_equals_its_sums_over_the_patch_in_float64(planar):
     """A = sum_k w g g^T and b = A x - sum_k w g (I_t - T), by point samples.
 
-    The reference samples the current frame and its np.gradient in world axes
+    Over the patch's samples in 2D, its body-centred half in 3D. The
+    reference samples the current frame and its np.gradient in world axes
     point by point (``sample``, float64), independent of the float32 stacked
     channels and the batched product of the term; an oblique affine.
     """
@@ -90,11 +91,16 @@ def test_the_linear_force_equals_its_sums_over_the_patch_in_float64(planar):
         for i in range(3)
     ]
     axes = affine[:3, :3] / spacing[None, :]  # voxel-axis unit vectors (columns)
-    where = x[:, None, :] + amap.offsets[None]  # (N, K, 3)
+    # in 3D the force samples the patch's body-centred half: voxel steps of
+    # even sum (in 2D every sample)
+    steps = np.rint(np.linalg.solve(affine[:3, :3], amap.offsets.T).T).astype(int)
+    keep = np.ones(len(steps), bool) if planar else steps.sum(axis=1) % 2 == 0
+    assert planar or 0.4 < keep.mean() < 0.6
+    where = x[:, None, :] + amap.offsets[keep][None]  # (N, K, 3)
     g_vox = np.stack([sample(gv, affine, where) for gv in grad_vox], -1)
     g = g_vox @ axes.T
-    residual = sample(img, affine, where) - amap.template
-    w = amap.weights
+    residual = sample(img, affine, where) - amap.template[:, keep]
+    w = amap.weights[:, keep]
     a_ref = np.einsum("nk,nki,nkj->nij", w, g, g) / amap.scale
     pull = -np.einsum("nk,nki,nk->ni", w, g, residual) / amap.scale
     b_ref = np.einsum("nij,nj->ni", a_ref, x) + pull
