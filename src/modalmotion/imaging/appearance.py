@@ -9,9 +9,10 @@ new position ``x_n`` should show the same patch,
 .. math:: E_n(x_n) = \sum_k w_k \left(I_t(x_n + o_k) - I_{t-1}(y_n + o_k)\right)^2,
 
 over patch offsets ``o_k`` (world mm, a grid in the image plane for 2D
-images, a ball in 3D) with Gaussian weights ``w_k`` (Lucas-Kanade in the
-forward-additive form: the gradient ``g_k`` of ``I_t`` is re-sampled at the
-current nodes; the inverse-compositional shortcut, the template's gradient
+images, a ball in 3D, whose body-centred half the force sums over) with
+Gaussian weights ``w_k`` (Lucas-Kanade in the forward-additive form: the
+gradient ``g_k`` of ``I_t`` is re-sampled at the current nodes; the
+inverse-compositional shortcut, the template's gradient
 taken once, was 2x faster on the phantom but folded the contour of the real
 echo clip in two beats of four). Linearised about the current nodes it is a
 quadratic ``(x - x^*)^T A_n (x - x^*)`` with ``A_n = sum_k w_k g_k g_k^T``, the same
@@ -150,16 +151,17 @@ class AppearanceMap:
         return Channels(stacked.reshape(-1, 4), img.shape, self.affine)
 
     @functools.cached_property
-    def _single(self) -> tuple[FloatArray, FloatArray, FloatArray]:
+    def _force_samples(self) -> tuple[FloatArray, FloatArray, FloatArray]:
         """The force's offsets, and its ``template`` and ``weights`` in float32.
 
         In 3D the force samples the patch on its body-centred sub-lattice
         (the offsets whose voxel steps sum to an even number: half of them),
-        the densest packing of a band-limited volume's samples, and the
-        frames are smoothed by :data:`~modalmotion.imaging.pipeline.PATCH_SIGMA`
-        first. Measured: the twist of the three textured 128^3 phantoms
-        within 0.04 degree of every sample's, their distances to the truth
-        within 0.001 voxel. :meth:`ncc` (the confidence) keeps every sample.
+        the most efficient sampling of an isotropically band-limited volume
+        (Petersen and Middleton 1962), of frames smoothed by
+        :data:`~modalmotion.imaging.pipeline.PATCH_SIGMA` voxels first.
+        Measured: the twist of the three textured 128^3 phantoms within 0.04
+        degree of every sample's, their distances to the truth within 0.001
+        voxel. :meth:`ncc` (the confidence) keeps every sample.
         """
         keep = np.arange(len(self.offsets))
         steps = self._matched.steps(self.offsets)
@@ -195,7 +197,7 @@ class AppearanceMap:
         return self._force(np.asarray(points, dtype=np.float64), self.scale)
 
     def _force(self, x: FloatArray, scale: float) -> tuple[FloatArray, FloatArray]:
-        offsets, template, weights = self._single
+        offsets, template, weights = self._force_samples
         # channels first, (N, 4, K): the residual, then the gradient
         samples = self._matched.patches(self._centres(x), offsets)
         rows = np.ascontiguousarray(samples.transpose(0, 2, 1))
