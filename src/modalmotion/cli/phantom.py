@@ -206,9 +206,8 @@ def _write_subject(tmp: Path, subject: Any, *, rng: int) -> dict[str, Any]:
     }
 
 
-def run_cohort(args: argparse.Namespace) -> int:
-    """Write a varied phantom cohort, its truth and ``manifest.csv`` into a folder."""
-    out = Path(args.out)
+def _check_cohort(args: argparse.Namespace, out: Path) -> None:
+    """``phantom cohort``'s counts in range, and its files within the free disk."""
     if args.seed < 0:
         raise InputError(f"--seed {args.seed} must be 0 or more")
     for name, value, low in (("--n", args.n, 1), ("--size", args.size, 16),
@@ -222,6 +221,12 @@ def run_cohort(args: argparse.Namespace) -> int:
         f"a cohort of {args.n} phantoms of {args.size}^3 x {args.frames} frames",
         "use a smaller --n, --size or --frames",
     )
+
+
+def run_cohort(args: argparse.Namespace) -> int:
+    """Write a varied phantom cohort, its truth and ``manifest.csv`` into a folder."""
+    out = Path(args.out)
+    _check_cohort(args, out)
     subjects = draw_cohort(args.n, size=args.size, frames=args.frames, rng=args.seed)
     console = Console(highlight=False)
     truth_rows: list[dict[str, Any]] = []
