@@ -13,6 +13,8 @@
   noise, and with 1.5 x 1.5 x 3 mm voxels: the worst frame's mean distance to
   the true endocardium (voxels, the in-plane voxel for anisotropic ones) and
   the ejection fraction against the truth.
+- ``force_rows``: one Gauss-Newton step's edge force, patch force and modal
+  solve, this release's way against the earlier code's, side by side.
 - ``search_rows``: one frame's block-matching search, the pipeline's way
   (one set of windows, the first frame's patches kept) against a search per
   reference frame.
@@ -28,6 +30,7 @@ import tracemalloc
 
 import numpy as np
 from scipy.spatial import cKDTree
+from threadpoolctl import threadpool_limits
 
 from modalmotion.core import Lattice
 from modalmotion.imaging import HeartPhantom, heart_phantom, sphere_from_mask
@@ -341,6 +344,171 @@ def search_table(rows):
         lines.append(
             f"| {r['case']} | {1e3 * r['seconds']:.0f} | {r['speedup']:.2f} | "
             f"{r['peak_mib']:.0f} | {r['max_target_difference_mm']:.1e} |"
+        )
+    return "\n".join(lines)
+
+
+def _edge_force_einsum(emap, x):
+    """The edge force (plane metric) as the earlier code summed it: (C, N, 3) einsums."""
+    flat, weight = emap._corners(x)
+    edge = emap._nearest_at(flat.reshape(-1)).reshape(weight.shape)
+    e, n = emap.points[edge], emap.normals[edge]
+    h = float(np.linalg.norm(emap.affine[:3, :3], axis=0).max())
+    d = e - x[None]
+    tangential = d - np.einsum("cij,cij->ci", d, n)[..., None] * n
+    t = np.sqrt(np.einsum("cij,cij->ci", tangential, tangential))
+    w = np.clip((t - h) / h, 0.0, 1.0) ** 2
+    u, iso = weight * (1.0 - w), weight * w
+    un = u[..., None] * n
+    a = np.einsum("cni,cnj->nij", un, n) + iso.sum(axis=0)[:, None, None] * np.eye(3)
+    b = np.einsum("cni,cn->ni", un, np.einsum("cij,cij->ci", n, e))
+    return a, b + np.einsum("cn,cni->ni", iso, e)
+
+
+def _patch_force_float64(amap, channels, x, scale):
+    """The patch force as the earlier code summed it: float64, every sample.
+
+    ``channels`` the frame and its gradient stacked in float64, ``x`` the
+    patch centres, ``scale`` the normaliser of ``A``.
+    """
+    samples = channels.patches(x, amap.offsets)
+    g = samples[..., 1:]
+    wg = (amap.weights[..., None] * g).transpose(0, 2, 1)
+    a = np.matmul(wg, g) / scale
+    residual = samples[..., 0] - amap.template
+    pull = -np.matmul(wg, residual[..., None])[..., 0] / scale
+    return a, np.matmul(a, x[..., None])[..., 0] + pull
+
+
+def force_rows(*, quick: bool = False):
+    """One Gauss-Newton step's pieces, this release's way against the earlier code.
+
+    A 128^3 phantom (96^3 with ``quick``), frame 1 cropped as the pipeline
+    does, its 1,152 nodes (the patch force on the pipeline's 384): the edge force (plane metric) summed component
+    by component against the earlier code's einsums over ``(C, N, 3)``
+    arrays (kept here as the baseline, on the same nearest edges); the
+    texture preset's patch force, float32 channels on the patch's
+    body-centred half, against float64 and every sample; the modal step's
+    ``Phi^T A Phi`` in float32 against float64 (60 modes). Alternating calls,
+    medians; the largest difference of the results (for the patch force,
+    whose samples differ by design, the median relative difference of
+    ``A``).
+    """
+    from modalmotion.imaging._sampling import Channels
+    from modalmotion.imaging.appearance import appearance_map
+    from modalmotion.imaging.fit import _modal_solve, stiff_lattice
+    from modalmotion.imaging.pipeline import (
+        MATCHED_NODES,
+        PATCH_SIGMA,
+        _patch_frame,
+        _sample_of,
+        crop_box,
+        image_forces,
+    )
+
+    size = 96 if quick else 128
+    images, affine, mask0, _ = heart_phantom(frames=20, size=size, rng=0)
+    reference = sphere_from_mask(mask0, affine)
+    x = reference.nodes
+    s = TrackingSettings.preset("texture")
+    box, a_crop = crop_box(images.shape[:3], affine, x, s.margin)
+    frames = [np.ascontiguousarray(images[..., t][box], float) for t in (0, 1)]
+    smoothed, gradient = _patch_frame(frames[1], a_crop, s)
+    emap = image_forces(frames[1], a_crop, s, gradient=gradient)
+    emap.prefetch(x)
+    # the patch term on the pipeline's MATCHED_NODES evenly spread nodes
+    watched = _sample_of(len(x), MATCHED_NODES)
+    y = x[watched]
+    shift = reference.normals()[watched] * s.patch_offset
+    before, _ = _patch_frame(frames[0], a_crop, s)
+    amap = appearance_map(
+        before, a_crop, y, smoothed, a_crop, radius=s.patch_radius, sigma=0.0,
+        shift=shift,
+    )  # fmt: skip
+    assert PATCH_SIGMA > 0
+    # every sample's own normaliser: the median trace of A where the patches
+    # were taken (as the term's)
+    channels = Channels(
+        amap._matched.data.astype(np.float64), amap.image.shape, amap.affine
+    )
+    a_full = _patch_force_float64(amap, channels, y + shift, 1.0)[0]
+    traces = np.trace(a_full, axis1=1, axis2=2)
+    full_scale = float(np.median(traces[traces > 0]))
+    modes = stiff_lattice(reference, s.stiffness).lowest_modes(60)
+    phi = reference.mode_values(modes)
+    gram = phi.astype(np.float32)
+    proj, pull = emap.linear_force(x, metric="plane")
+    diagonal = np.repeat(np.asarray(modes.omega2), 3) + 0.01
+    extra = np.zeros((modes.n_modes, 3))
+    pairs = [
+        (
+            "edge force (plane), 1152 nodes",
+            lambda: _edge_force_einsum(emap, x),
+            lambda: emap.linear_force(x, metric="plane"),
+        ),
+        (
+            f"patch force (texture preset), {len(y)} nodes",
+            lambda: _patch_force_float64(amap, channels, y + shift, full_scale),
+            lambda: amap.linear_force(y),
+        ),
+        (
+            "modal step, 60 modes",
+            lambda: _modal_solve(phi, proj, pull, x, diagonal, extra),
+            lambda: _modal_solve(phi, proj, pull, x, diagonal, extra, gram=gram),
+        ),
+    ]
+    rows = []
+    limit = threadpool_limits(limits=1, user_api="blas")  # as the fit has it
+    for name, old, new in pairs:
+        old(), new()  # warm
+        times = {"old": [], "new": []}
+        for _ in range(7 if quick else 25):
+            for key, fn in (("old", old), ("new", new)):
+                t0 = time.perf_counter()
+                fn()
+                times[key].append(time.perf_counter() - t0)
+        r_old, r_new = old(), new()
+        if name.startswith("patch"):
+            a_old, a_new = r_old[0], r_new[0]
+            scale = np.linalg.norm(a_old, axis=(1, 2))
+            ok = scale > 0
+            diff = float(
+                np.median(np.linalg.norm(a_new - a_old, axis=(1, 2))[ok] / scale[ok])
+            )
+            what = "median relative difference of A"
+        else:
+            pieces = r_old if isinstance(r_old, tuple) else (r_old,)
+            news = r_new if isinstance(r_new, tuple) else (r_new,)
+            diff = max(
+                float(np.abs(p - q).max() / np.abs(p).max())
+                for p, q in zip(pieces, news, strict=True)
+            )
+            what = "largest difference, relative"
+        t_old, t_new = statistics.median(times["old"]), statistics.median(times["new"])
+        rows.append(
+            {
+                "case": f"{size}^3, {name}",
+                "earlier_ms": 1e3 * t_old,
+                "now_ms": 1e3 * t_new,
+                "ratio": t_new / t_old,
+                "difference": diff,
+                "difference_kind": what,
+            }
+        )
+    limit.unregister()
+    return rows
+
+
+def force_table(rows):
+    lines = [
+        "| one Gauss-Newton step's piece | earlier code ms | this release ms "
+        "| ratio | results differ |",
+        "|---|---:|---:|---:|---|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['case']} | {r['earlier_ms']:.2f} | {r['now_ms']:.2f} | "
+            f"{r['ratio']:.2f} | {r['difference']:.1e} ({r['difference_kind']}) |"
         )
     return "\n".join(lines)
 
