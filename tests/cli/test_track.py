@@ -156,6 +156,30 @@ def test_analyze_writes_the_modal_analysis(capsys, tracked, tmp_path):
     assert (out / "error_vs_modes.png").exists()
 
 
+@pytest.mark.parametrize(
+    ("damaged", "expected"),
+    [
+        (b"{", "is not valid JSON"),
+        (b"\xff\xfe", "is not valid JSON"),
+        (b"[1, 2]", "JSON list"),
+    ],
+)
+def test_analyze_refuses_a_damaged_summary_before_writing(
+    capsys, tracked, tmp_path, damaged, expected
+):
+    """It holds the track's figures: never replaced (it was, silently)."""
+    out = tmp_path / "run"
+    shutil.copytree(tracked[2], out)
+    (out / "summary.json").write_bytes(damaged)
+    assert main(["analyze", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert expected in err
+    assert err.count("\n") == 1
+    assert (out / "summary.json").read_bytes() == damaged
+    assert not (out / "analysis.npz").exists()
+    assert not (out / "dominant_modes.png").exists()
+
+
 def test_analyze_bad_folder(capsys, tmp_path):
     assert main(["analyze", str(tmp_path)]) == 2
     assert "has no track.npz" in capsys.readouterr().err

@@ -77,6 +77,7 @@ def run_analyze(args: argparse.Namespace) -> int:
 
     folder = Path(args.folder)
     data = _load_track(folder)
+    summary = _read_summary(folder)  # a damaged one refused before any output
     nodes, times = data["nodes"], data["times"]
     if nodes.shape[0] < 2:
         raise InputError("the track has a single frame; there is no motion to analyse")
@@ -105,26 +106,49 @@ def run_analyze(args: argparse.Namespace) -> int:
         node_displacement_mm=displacement,
     )
     checkpoints = [m for m in (1, 5, 10, 20, 60, 100) if m <= n_total]
-    summary = _updated_summary(folder, spectrum, rel, checkpoints, displacement)
+    summary = _updated_summary(
+        folder, summary, spectrum, rel, checkpoints, displacement
+    )
     _print_analysis(folder, spectrum, rel, checkpoints, summary, quiet=args.quiet)
     return 0
 
 
+def _read_summary(folder: Path) -> dict[str, Any]:
+    """The track's ``summary.json`` (empty when missing), read before any output.
+
+    A damaged one (not a JSON object) is refused, never replaced: it holds
+    the track's own figures (the EF, the confidence), which the analysis
+    cannot rebuild.
+    """
+    summary_path = folder / "summary.json"
+    if not summary_path.is_file():
+        return {}
+    try:
+        summary = json.loads(summary_path.read_text(encoding="utf-8"))
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise InputError(
+            f"{str(summary_path)!r} is not valid JSON ({exc}); it holds the "
+            "track's figures, so it is not replaced: restore it (run "
+            "'modalmotion track' again) or move it away"
+        ) from None
+    if not isinstance(summary, dict):
+        raise InputError(
+            f"{str(summary_path)!r} holds a JSON {type(summary).__name__}, not "
+            "the object 'modalmotion track' writes; restore it or move it away"
+        )
+    return summary
+
+
 def _updated_summary(
     folder: Path,
+    summary: dict[str, Any],
     spectrum: Any,
     rel: FloatArray,
     checkpoints: list[int],
     displacement: FloatArray,
 ) -> dict[str, Any]:
-    """``summary.json`` with the analysis's figures added (a damaged one replaced)."""
+    """``summary`` with the analysis's figures added, saved as ``summary.json``."""
     summary_path = folder / "summary.json"
-    summary: dict[str, Any] = {}
-    if summary_path.is_file():
-        try:
-            summary = json.loads(summary_path.read_text(encoding="utf-8"))
-        except json.JSONDecodeError:
-            summary = {}
     summary.update(
         {
             "modes_for_95_percent": spectrum.modes_for(0.95),
