@@ -399,7 +399,6 @@ def force_rows(*, quick: bool = False):
     from modalmotion.imaging.fit import _modal_solve, stiff_lattice
     from modalmotion.imaging.pipeline import (
         MATCHED_NODES,
-        PATCH_SIGMA,
         _patch_frame,
         _sample_of,
         crop_box,
@@ -425,7 +424,6 @@ def force_rows(*, quick: bool = False):
         before, a_crop, y, smoothed, a_crop, radius=s.patch_radius, sigma=0.0,
         shift=shift,
     )  # fmt: skip
-    assert PATCH_SIGMA > 0
     # every sample's own normaliser: the median trace of A where the patches
     # were taken (as the term's)
     channels = Channels(
@@ -458,16 +456,16 @@ def force_rows(*, quick: bool = False):
         ),
     ]
     rows = []
-    limit = threadpool_limits(limits=1, user_api="blas")  # as the fit has it
     for name, old, new in pairs:
-        old(), new()  # warm
-        times = {"old": [], "new": []}
-        for _ in range(7 if quick else 25):
-            for key, fn in (("old", old), ("new", new)):
-                t0 = time.perf_counter()
-                fn()
-                times[key].append(time.perf_counter() - t0)
-        r_old, r_new = old(), new()
+        with threadpool_limits(limits=1, user_api="blas"):  # as the fit has it
+            old(), new()  # warm
+            times = {"old": [], "new": []}
+            for _ in range(7 if quick else 25):
+                for key, fn in (("old", old), ("new", new)):
+                    t0 = time.perf_counter()
+                    fn()
+                    times[key].append(time.perf_counter() - t0)
+            r_old, r_new = old(), new()
         if name.startswith("patch"):
             a_old, a_new = r_old[0], r_new[0]
             scale = np.linalg.norm(a_old, axis=(1, 2))
@@ -495,7 +493,6 @@ def force_rows(*, quick: bool = False):
                 "difference_kind": what,
             }
         )
-    limit.unregister()
     return rows
 
 

@@ -203,6 +203,14 @@ def _cannot_create(target: Path, exc: OSError) -> InputError:
     )
 
 
+def _nearest_existing(path: Path) -> Path:
+    """``path`` or the nearest of its parents that exists (or is a link)."""
+    here = path
+    while not here.exists() and not here.is_symlink() and here != here.parent:
+        here = here.parent
+    return here
+
+
 def check_output_folder(path: str | os.PathLike[str]) -> None:
     """Refuse, before any work, an output folder that could not be written.
 
@@ -220,9 +228,7 @@ def check_output_folder(path: str | os.PathLike[str]) -> None:
     target = Path(path)
     if (target.exists() or target.is_symlink()) and not target.is_dir():
         raise InputError(f"output {str(target)!r} is not a folder; give a folder")
-    here = target
-    while not here.exists() and not here.is_symlink() and here != here.parent:
-        here = here.parent
+    here = _nearest_existing(target)
     if not here.is_dir():
         raise InputError(
             f"output {str(target)!r} is inside {str(here)!r}, which is not a "
@@ -252,9 +258,7 @@ def check_fits_on_disk(
     InputError
         Naming ``what``, its size, the free space and ``hint``.
     """
-    here = Path(path)
-    while not here.exists() and here != here.parent:
-        here = here.parent
+    here = _nearest_existing(Path(path))
     try:
         free = shutil.disk_usage(here if here.is_dir() else here.parent).free
     except OSError:  # no usage to read (a special file system): nothing to check
