@@ -564,6 +564,107 @@ def phantom_table(results):
     return "\n".join(lines)
 
 
+AUTO_PHANTOMS = (
+    ("MR-like (no speckle), dark blood, 1 mm pixels", {"pixel": 1.0}, False),
+    ("MR-like (no speckle), bright blood, 1 mm pixels", {"pixel": 1.0}, True),
+    (
+        "MR-like (no speckle), bright blood, 1.5 mm pixels, noise 0.06",
+        {"pixel": 1.5, "noise": 0.06},
+        True,
+    ),
+)
+"""2D phantoms without speckle for :func:`auto_rows` (the echo phantom's heart
+with an atrium, speckle 0; bright blood: the grey levels inverted in the
+sector), seed 3: never used to choose a setting."""
+
+
+def _phantom_scores(e, images, settings):
+    """The lowest and median Dice and the largest area error (%) against the truth."""
+    start = contour_from_polygon(e.start.tolist(), e.affine, valve_plane=True)
+    frames = (images[..., t] for t in range(images.shape[-1]))
+    scores, errors = [], []
+    for t, done in enumerate(track(frames, e.affine, start, settings, valid=e.valid)):
+        x = done.fit.surface.nodes[:, :2]
+        mask = polygon_mask(x.tolist(), images.shape[:3], e.affine)
+        scores.append(dice(mask, e.cavity[..., t]))
+        errors.append(100 * (_area(x) / e.areas_mm2[t] - 1))
+    return min(scores), float(np.median(scores)), float(np.max(np.abs(errors)))
+
+
+def auto_rows(*, quick: bool = False):
+    """The preset ``track`` picks for 2D+time clips (``echo``) against ``phantom``.
+
+    :func:`~modalmotion.imaging.pipeline.auto_preset`. The real clip from its
+    frame-0 contour (the columns of :func:`rows`' Dice, area error and FAC),
+    and :data:`AUTO_PHANTOMS` (two beats of 25 frames, 12 with ``quick``):
+    min / median Dice and the largest area error against the truth.
+    """
+    from modalmotion.imaging import HeartPhantom, echo_phantom
+    from modalmotion.imaging.pipeline import auto_preset
+
+    out = []
+    seq = open_sequence(echo_clip_path())
+    frames = 32 if quick else BEATS[-1][1] + 1
+    auto = auto_preset(seq.shape)
+    for preset in (auto, "phantom"):
+        nodes, seconds = _ours(seq, frames, TrackingSettings.preset(preset), True)
+        r = _score(seq, "real clip", nodes, seconds)
+        fac = " / ".join(f"{m:.0f}:{t:.0f}" for m, t in r["fac_manual_tracked"])
+        out.append(
+            {
+                "case": "the real echo clip, from the frame-0 manual contour",
+                "preset": preset + (" (auto)" if preset == auto else ""),
+                "min_dice": r["min_dice"],
+                "median_dice": float(np.median([f["dice"] for f in r["frames"]])),
+                "max_abs_area_error_percent": r["max_abs_area_error_percent"],
+                "fac": fac,
+            }
+        )
+    for name, kw, bright in AUTO_PHANTOMS:
+        e = echo_phantom(
+            frames=12 if quick else 25,
+            beats=2,
+            params=HeartPhantom(atrium=True),
+            rng=3,
+            speckle=0.0,
+            **kw,
+        )
+        images = np.asarray(e.images, dtype=np.float64)
+        if bright:  # bright blood, dark wall (bright-blood cine MR)
+            images = np.where(e.valid[..., None], 1.0 - images, 0.0)
+        auto = auto_preset(images.shape[:3])
+        for preset in (auto, "phantom"):
+            low, median, error = _phantom_scores(
+                e, images, TrackingSettings.preset(preset)
+            )
+            out.append(
+                {
+                    "case": name,
+                    "preset": preset + (" (auto)" if preset == auto else ""),
+                    "min_dice": low,
+                    "median_dice": median,
+                    "max_abs_area_error_percent": error,
+                    "fac": "",
+                }
+            )
+    return out
+
+
+def auto_table(results):
+    lines = [
+        "| 2D+time clip | preset | min / median Dice | max area error % "
+        "| FAC % manual:tracked per beat |",
+        "|---|---|---:|---:|---|",
+    ]
+    for r in results:
+        lines.append(
+            f"| {r['case']} | {r['preset']} | {r['min_dice']:.3f} / "
+            f"{r['median_dice']:.3f} | {r['max_abs_area_error_percent']:.1f} "
+            f"| {r['fac'] or '-'} |"
+        )
+    return "\n".join(lines)
+
+
 def table(results):
     lines = [
         "| method | Dice at ED / ES (beats 1-3) | min Dice | max area error % "

@@ -252,6 +252,8 @@ def main():
         tables.append(bench_echo.phantom_table(results["echo_phantom"]))
         results["echo_variants"] = bench_echo.variant_rows(quick=args.quick)
         tables.append(bench_echo.variant_table(results["echo_variants"]))
+        results["echo_auto"] = bench_echo.auto_rows(quick=args.quick)
+        tables.append(bench_echo.auto_table(results["echo_auto"]))
     if args.only in (None, "cohort"):
         results["cohort_scaling"] = bench_cohort.rows(quick=args.quick)
         tables.append(bench_cohort.table(results["cohort_scaling"]))

@@ -87,6 +87,7 @@ def test_track_writes_nodes_and_summary(tracked):
         assert key in summary
     assert len(summary["volumes_ml"]) == 4
     assert summary["edv_ml"] == pytest.approx(120.0, rel=0.15)
+    assert (summary["preset"], summary["preset_requested"]) == ("phantom", "auto")
 
 
 @pytest.mark.parametrize(
@@ -219,6 +220,7 @@ def test_track_2d_time_with_a_contour(tmp_path):
     summary = json.loads((out / "summary.json").read_text())
     assert summary["settings"]["polarity"] == "auto"
     assert summary["edge_polarity"] == "against"  # the phantom's blood is bright
+    assert summary["preset"] == "echo"  # auto, for a 2D+time clip
     assert summary["topology"] == "contour"
     assert len(summary["areas_mm2"]) == 4
     assert 10 < summary["fractional_area_change_percent"] < 90
@@ -389,11 +391,11 @@ def test_predict_reaches_the_settings(flags, expected):
     from modalmotion.cli.track import _settings
 
     args = build_parser().parse_args(["track", "seq.nii.gz", "--out", "o", *flags])
-    assert _settings(args, 1152).predict is expected
+    assert _settings(args, 1152, (64, 64, 64)).predict is expected
     preset = build_parser().parse_args(
         ["track", "c.dcm", "--out", "o", "--preset", "echo", *flags]
     )
-    assert _settings(preset, 64).predict is expected
+    assert _settings(preset, 64, (90, 80, 1)).predict is expected
 
 
 @pytest.mark.parametrize(
@@ -410,10 +412,10 @@ def test_free_scale_reaches_the_settings(flags, phantom, echo):
     from modalmotion.cli.track import _settings
 
     args = build_parser().parse_args(["track", "seq.nii.gz", "--out", "o", *flags])
-    assert _settings(args, 1152).free_scale is phantom
+    assert _settings(args, 1152, (64, 64, 64)).free_scale is phantom
     preset = build_parser().parse_args(
         ["track", "c.dcm", "--out", "o", "--preset", "echo", *flags]
     )
-    assert _settings(preset, 64).free_scale is echo
+    assert _settings(preset, 64, (90, 80, 1)).free_scale is echo
     with pytest.raises(InputError, match="free_scale needs the modal model"):
         TrackingSettings(model="nodal", free_scale=True)

@@ -35,6 +35,9 @@ def test_track_a_dicom_clip_from_a_polygon(tmp_path, capsys):
     psi = np.linspace(0, 2 * np.pi, 24, endpoint=False)
     pts = [[0.4 * (45 + 17 * np.cos(a)), 0.5 * (40 + 17 * np.sin(a))] for a in psi]
     (tmp_path / "lv0.json").write_text(json.dumps({"points": pts, "units": "mm"}))
+    # edges alone (the auto preset of a 2D clip is echo, whose block matching
+    # follows texture: this disc's is fixed while its rim moves, which no
+    # tissue does; the same clip with the auto preset: 12-25 % low)
     code, out, err = run(
         capsys,
         "track",
@@ -45,11 +48,14 @@ def test_track_a_dicom_clip_from_a_polygon(tmp_path, capsys):
         "32",
         "--modes",
         "12",
+        "--preset",
+        "phantom",
         "--out",
         str(tmp_path / "run"),
     )
     assert code == 0, err
     summary = json.loads((tmp_path / "run" / "summary.json").read_text())
+    assert (summary["preset"], summary["preset_requested"]) == ("phantom", "phantom")
     assert summary["source"]["calibration"] == "SequenceOfUltrasoundRegions"
     assert summary["frame_times_s"][1] == pytest.approx(0.04)
     assert len(summary["confidence"]) == 12
@@ -59,6 +65,26 @@ def test_track_a_dicom_clip_from_a_polygon(tmp_path, capsys):
     true_area = np.pi * radius**2 * 0.4 * 0.5
     areas = np.array(summary["areas_mm2"])
     assert np.max(np.abs(areas / true_area - 1)) < 0.08, areas / true_area
+
+
+def test_a_2d_clip_gets_the_echo_preset_unless_one_is_named(tmp_path, capsys):
+    frames, _ = beating_disc(frames=3)
+    clip = tmp_path / "clip.dcm"
+    us_clip(frames).save_as(clip, enforce_file_format=True)
+    psi = np.linspace(0, 2 * np.pi, 24, endpoint=False)
+    pts = [[0.4 * (45 + 17 * np.cos(a)), 0.5 * (40 + 17 * np.sin(a))] for a in psi]
+    (tmp_path / "lv0.json").write_text(json.dumps(pts))
+    code, out, err = run(
+        capsys,
+        "track",
+        str(clip),
+        *("--contour", str(tmp_path / "lv0.json"), "--out", str(tmp_path / "run")),
+    )
+    assert code == 0, err
+    assert "preset echo (auto, for 2D+time frames" in out
+    summary = json.loads((tmp_path / "run" / "summary.json").read_text())
+    assert (summary["preset"], summary["preset_requested"]) == ("echo", "auto")
+    assert summary["modes"] == 12  # the echo preset's
 
 
 @pytest.mark.parametrize(

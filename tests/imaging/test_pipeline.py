@@ -58,6 +58,18 @@ def test_tracking_meets_the_targets(phantom, voxel):
     check(out, affine, truth, voxel)
 
 
+def test_the_auto_preset_is_echo_in_a_plane_and_the_defaults_in_a_volume():
+    from modalmotion.errors import InputError
+    from modalmotion.imaging.pipeline import PRESETS, auto_preset
+
+    assert auto_preset((640, 480, 1)) == "echo"
+    assert auto_preset((64, 64, 64)) == "phantom"
+    assert auto_preset((64, 64, 2)) == "phantom"  # two slices: a volume
+    assert {auto_preset((9, 9, 1)), auto_preset((9, 9, 9))} <= set(PRESETS)
+    with pytest.raises(InputError, match="must be"):
+        auto_preset((640, 480))
+
+
 def test_crop_box_keeps_world_coordinates():
     affine = np.diag([1.5, 2.0, 3.0, 1.0])
     affine[:3, 3] = [-10.0, 4.0, 7.0]

@@ -18,7 +18,7 @@ from modalmotion.imaging.contour import (
     contour_from_polygon,
     polygon_mask,
 )
-from modalmotion.imaging.pipeline import PRESETS, TrackingSettings, track
+from modalmotion.imaging.pipeline import PRESETS, TrackingSettings, auto_preset, track
 from modalmotion.imaging.record import (
     TrackRecord,
     region_from_seed,
@@ -160,8 +160,17 @@ _OPTIONS = {
 }
 
 
-def _settings(args: argparse.Namespace, n_nodes: int) -> TrackingSettings:
-    """The preset with every option given on the command line."""
+def _preset(args: argparse.Namespace, frame_shape: tuple[int, ...]) -> str:
+    """The preset named by ``--preset``, or for ``auto`` the one for these frames."""
+    name = str(getattr(args, "preset", "auto"))
+    return auto_preset(frame_shape) if name == "auto" else name
+
+
+def _settings(
+    args: argparse.Namespace, n_nodes: int, frame_shape: tuple[int, ...]
+) -> TrackingSettings:
+    """The preset (``auto``: for ``frame_shape``) with every option given."""
+    preset = _preset(args, frame_shape)
     changes = {
         f: getattr(args, a) for a, f in _OPTIONS.items() if getattr(args, a) is not None
     }
@@ -169,10 +178,10 @@ def _settings(args: argparse.Namespace, n_nodes: int) -> TrackingSettings:
         changes["margin"] = None if args.margin == 0 else args.margin
     if args.as_drawn:
         changes["fit_first"] = False
-    modes = changes.get("n_modes", PRESETS[args.preset].get("n_modes", 60))
+    modes = changes.get("n_modes", PRESETS[preset].get("n_modes", 60))
     if not 1 <= modes <= n_nodes:
         raise InputError(f"--modes {modes} is outside 1..{n_nodes}")
-    return TrackingSettings.preset(args.preset, **changes)
+    return TrackingSettings.preset(preset, **changes)
 
 
 def _write(
@@ -252,13 +261,19 @@ def run_track(args: argparse.Namespace) -> int:
     )
     first = seq.frame(0)
     start, grid = _start(args, seq, first)
-    settings = _settings(args, start.lattice.n_nodes)
+    settings = _settings(args, start.lattice.n_nodes, seq.shape)
     if settings.sigma > max(seq.shape):
         raise InputError(
             f"--sigma {settings.sigma:g} voxels exceeds the image ({seq.shape}); give "
             "a few voxels"
         )
     console = Console(highlight=False, quiet=args.quiet)
+    if getattr(args, "preset", "auto") == "auto":
+        kind = "2D+time frames" if seq.shape[2] == 1 else "volumes"
+        console.print(
+            f"preset {_preset(args, seq.shape)} (auto, for {kind}; --preset names "
+            "another)"
+        )
     record, status, failure = _track_frames(seq, first, start, settings, console)
     summary = _run_summary(args, seq, record, settings, start, grid)
     with output_folder(out) as folder:  # a new folder appears when complete
@@ -331,7 +346,8 @@ def _run_summary(
         "grid": list(grid),
         "modes": settings.n_modes,
         "valve_plane_carried": bool(np.any(getattr(start, "support", None) == 0)),
-        "preset": args.preset,
+        "preset": _preset(args, seq.shape),
+        "preset_requested": str(getattr(args, "preset", "auto")),
         "source": seq.info,
     } | record.summary()
 
@@ -458,13 +474,13 @@ def _add_fit_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
     """The model and its fit: preset, modes, stiffness, smoothing, crop, levels."""
     p.add_argument(
         "--preset",
-        choices=sorted(PRESETS),
-        **({} if suppress else {"default": "phantom"}),
-        help="settings for a kind of image (default phantom: edges of 3D volumes; "
-        "echo: block matching, region term and a smoother model for 2D echo; "
-        "texture: the patch term in the wall for 3D images whose wall carries "
-        "speckle or tags, which follows its twist); the options below change "
-        "single fields",
+        choices=["auto", *sorted(PRESETS)],
+        **({} if suppress else {"default": "auto"}),
+        help="settings for a kind of image (default auto: echo for 2D+time, "
+        "phantom for volumes; phantom: edges; echo: block matching, region term "
+        "and a smoother model for 2D echo; texture: the patch term in the wall "
+        "for 3D images whose wall carries speckle or tags, which follows its "
+        "twist); the options below change single fields",
         **d,
     )
     p.add_argument(

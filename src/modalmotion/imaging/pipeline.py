@@ -61,6 +61,7 @@ __all__ = [
     "PRESETS",
     "TrackedFrame",
     "TrackingSettings",
+    "auto_preset",
     "crop_box",
     "halve",
     "image_forces",
@@ -313,6 +314,35 @@ PRESETS: dict[str, dict[str, Any]] = {
         "free_scale": True,
     },
 }
+
+
+def auto_preset(frame_shape: tuple[int, ...]) -> str:
+    """The preset for frames of this shape: ``"echo"`` in a plane, else ``"phantom"``.
+
+    What ``modalmotion track`` uses unless ``--preset`` names one. A 2D+time
+    clip (``Z = 1``: echo, cine MR slices) gets the ``echo`` preset and a
+    volume the defaults. Measured (``docs/tracking.md``): on the real echo
+    clip from its frame-0 contour the defaults lose the ventricle (min Dice
+    0.73, FAC -1 / 16 / 19 % against 47 / 53 / 47) where the echo preset
+    keeps it (0.875); on 2D phantoms without speckle (MR-like, dark or bright
+    blood, 1-1.5 mm pixels) the two are within 0.01 Dice (0.965-0.974
+    against 0.971-0.980). The 3D presets are left to the user: the patch
+    term follows a textured wall's twist, but costs volume accuracy on
+    anisotropic voxels.
+
+    Parameters
+    ----------
+    frame_shape : tuple of int
+        ``(X, Y, Z)`` of a frame.
+
+    Returns
+    -------
+    str
+        A key of :data:`PRESETS`.
+    """
+    if len(frame_shape) != 3:
+        raise InputError(f"frame shape {tuple(frame_shape)} must be (X, Y, Z)")
+    return "echo" if int(frame_shape[2]) == 1 else "phantom"
 
 
 def crop_box(

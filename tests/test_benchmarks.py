@@ -1,0 +1,50 @@
+"""The benchmarks that reach private helpers run, so that a rename cannot rot them.
+
+``benchmarks/`` prints tables and is run by ``make bench``, not by the test
+suite; the pieces that call the library's private functions (and keep an
+earlier implementation as their baseline) are run here at their ``quick``
+size, their results checked, their timings not.
+"""
+
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).parents[1] / "benchmarks"))
+
+
+@pytest.mark.slow
+def test_force_rows_compare_each_piece_with_its_baseline():
+    from bench_tracking import force_rows, force_table
+
+    rows = force_rows(quick=True)
+    assert [r["case"].split(", ", 1)[1].split(" ")[0] for r in rows] == [
+        "edge",
+        "patch",
+        "modal",
+    ]
+    edge, patch, modal = (r["difference"] for r in rows)
+    assert edge < 1e-12  # the same sums, another order
+    assert patch < 0.05  # half the samples and float32, by design
+    assert modal < 1e-4  # the float32 Gram
+    assert all(r["earlier_ms"] > 0 and r["now_ms"] > 0 for r in rows)
+    assert force_table(rows).count("\n") == len(rows) + 1
+
+
+@pytest.mark.slow
+def test_auto_rows_score_both_presets_on_every_clip(monkeypatch):
+    import bench_echo
+
+    # the real clip's two tracks at the quick size, one phantom case
+    monkeypatch.setattr(bench_echo, "AUTO_PHANTOMS", bench_echo.AUTO_PHANTOMS[:1])
+    rows = bench_echo.auto_rows(quick=True)
+    assert [r["preset"] for r in rows] == ["echo (auto)", "phantom"] * 2
+    for r in rows:
+        assert 0.0 <= r["min_dice"] <= r["median_dice"] <= 1.0
+    real_echo, real_edges, phantom_echo, _ = rows
+    # the quick real clip (32 frames) holds the first beat: the edges alone
+    # are already lost there, the echo preset is not
+    assert real_echo["min_dice"] > 0.85 > real_edges["min_dice"]
+    assert phantom_echo["min_dice"] > 0.9
+    assert bench_echo.auto_table(rows).count("\n") == len(rows) + 1
