@@ -106,6 +106,83 @@ def test_hostile_meshes_are_one_line_errors(tmp_path):
     assert len(check_mesh(x * 1e6, f).faces) == 8  # 1 km: still a mesh
 
 
+def test_vertices_in_no_triangle_are_dropped_and_the_rest_renumbered(tmp_path):
+    # a stray point far away (it set the box: the push was 40 km at 100 m)
+    # and a NaN placeholder, neither used by a face, between used vertices
+    x, f = _octahedron()
+    stray = np.vstack([x[:2], [[1e6, 1e6, 1e6]], x[2:4], [[np.nan] * 3], x[4:]])
+    index = np.array([0, 1, 3, 4, 6, 7])  # the octahedron's vertices in the file
+    m = check_mesh(stray, index[f])
+    assert m.unreferenced == 2
+    _same(m, x, f)
+    assert m.faces.dtype == np.int64
+    assert np.ptp(m.points, axis=0).max() == pytest.approx(60.0)
+    path = tmp_path / "stray.ply"
+    meshio.write(
+        path, meshio.Mesh(np.nan_to_num(stray, nan=5.0), [("triangle", index[f])])
+    )
+    assert load_mesh(path).unreferenced == 2
+    # errors name the vertex by its index in the file
+    bad = stray.copy()
+    bad[6, 0] = np.inf
+    with pytest.raises(InputError, match="vertex 6 is not finite"):
+        check_mesh(bad, index[f])
+    fin = np.vstack([f, [[0, 2, 1]]])  # three triangles on the edge 0-2
+    with pytest.raises(InputError, match=r"not manifold.*vertices 0-3"):
+        check_mesh(stray, index[fin])
+
+
+def _signed_volume(mesh):
+    p = mesh.points[mesh.faces]
+    return float(np.einsum("ij,ij->", p[:, 0], np.cross(p[:, 1], p[:, 2])) / 6.0)
+
+
+def _closed(mesh):
+    f = mesh.faces
+    edges = np.sort(np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]]), axis=1)
+    return bool(np.all(np.unique(edges, axis=0, return_counts=True)[1] == 2))
+
+
+def _hex_grid(n=2, h=5.0):
+    """``n^3`` hexahedra of side ``h`` (VTK vertex order), some turned over."""
+    g = np.arange(n + 1)
+    x = np.stack(np.meshgrid(g, g, g, indexing="ij"), -1).reshape(-1, 3) * h
+    at = lambda i, j, k: (i * (n + 1) + j) * (n + 1) + k  # noqa: E731
+    cells = []
+    for i, j, k in np.ndindex(n, n, n):
+        bottom = [at(i, j, k), at(i + 1, j, k), at(i + 1, j + 1, k), at(i, j + 1, k)]
+        top = [at(i, j, k + 1), at(i + 1, j, k + 1), at(i + 1, j + 1, k + 1),
+               at(i, j + 1, k + 1)]  # fmt: skip
+        cells.append(bottom + top if (i + j + k) % 2 else top + bottom)
+    return x, np.array(cells)
+
+
+@pytest.mark.parametrize("suffix", [".vtu", ".vtk"])
+def test_a_volume_mesh_gives_the_outward_triangles_of_its_boundary(tmp_path, suffix):
+    # FE software writes volume meshes: hexahedra (some with their vertex
+    # order mirrored), and a cube of five tetrahedra
+    x, hexes = _hex_grid()
+    path = tmp_path / f"hex{suffix}"
+    meshio.write(path, meshio.Mesh(x, [("hexahedron", hexes)]))
+    m = load_mesh(path)
+    assert len(m.faces) == 6 * 4 * 2  # 24 outer quads, two triangles each
+    assert m.unreferenced == 1  # the grid's centre vertex, inside
+    assert _closed(m)
+    assert _signed_volume(m) == pytest.approx(10.0**3)
+    cube = np.array(list(np.ndindex(2, 2, 2)), float) * 3.0  # vertex 4i+2j+k
+    tets = [[0, 3, 5, 6], [1, 0, 3, 5], [2, 0, 3, 6], [4, 0, 5, 6], [7, 3, 6, 5]]
+    meshio.write(tmp_path / "tet.vtu", meshio.Mesh(cube, [("tetra", np.array(tets))]))
+    t = load_mesh(tmp_path / "tet.vtu")
+    assert len(t.faces) == 12
+    assert _closed(t)
+    assert _signed_volume(t) == pytest.approx(27.0)
+    # with surface triangles too, the file's own surface is the mesh
+    ox, of = _octahedron()
+    both = meshio.Mesh(ox, [("triangle", of), ("tetra", np.array([[0, 1, 2, 4]]))])
+    meshio.write(tmp_path / "both.vtu", both)
+    _same(load_mesh(tmp_path / "both.vtu"), ox, of)
+
+
 def test_a_header_claiming_a_billion_faces_is_refused_before_parsing(tmp_path):
     ply = tmp_path / "huge.ply"
     ply.write_text(
@@ -134,10 +211,19 @@ def test_files_that_are_not_surface_meshes(tmp_path):
     empty.write_text("# nothing\n")
     with pytest.raises(InputError, match=r"no vertices|no triangles|cannot read"):
         load_mesh(empty)
-    tet = tmp_path / "t.vtu"
-    meshio.write(tet, meshio.Mesh(np.eye(4, 3), [("tetra", np.array([[0, 1, 2, 3]]))]))
-    with pytest.raises(InputError, match=r"no surface faces.*tetra"):
-        load_mesh(tet)
+    lines = tmp_path / "l.vtu"
+    meshio.write(lines, meshio.Mesh(np.eye(3), [("line", np.array([[0, 1], [1, 2]]))]))
+    with pytest.raises(InputError, match=r"no surface faces.*line"):
+        load_mesh(lines)
+    flat = tmp_path / "flat.vtu"  # a tetrahedron of four points in a line
+    points = np.outer(np.arange(4.0), [1.0, 0.0, 0.0])
+    meshio.write(flat, meshio.Mesh(points, [("tetra", np.array([[0, 1, 2, 3]]))]))
+    with pytest.raises(InputError, match="zero area"):
+        load_mesh(flat)
+    far = tmp_path / "far.vtu"  # a cell naming a vertex the file lacks
+    meshio.write(far, meshio.Mesh(np.eye(4, 3), [("tetra", np.array([[0, 1, 2, 9]]))]))
+    with pytest.raises(InputError, match=r"missing vertices|damaged|cannot read"):
+        load_mesh(far)
     junk = tmp_path / "j.ply"
     junk.write_bytes(
         b"ply\nformat binary_little_endian 1.0\nelement vertex 5\nend_header\n\x01"

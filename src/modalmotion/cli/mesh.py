@@ -363,6 +363,7 @@ def run_mesh(args: argparse.Namespace) -> int:
             ("reconstruction per frame (s)", push["reconstruct_seconds_per_frame"]),
             ("push at vertex", str(push["vertex"])),
             ("triangles dropped (repeated vertex)", str(mesh.dropped)),
+            ("vertices dropped (in no triangle)", str(mesh.unreferenced)),
         ],
         [out / n for n in figures["written"]],
     )

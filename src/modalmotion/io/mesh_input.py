@@ -4,12 +4,15 @@
 legacy VTK, VTU), numpy (binary and ASCII STL, the corners merged into
 vertices), VTK's reader (``.vtp``) or pygltflib (``.gltf``, ``.glb``),
 and returns a :class:`Mesh` of triangles (quads and polygons are split into
-fans). Before anything is parsed, the counts a header declares
-(PLY, OFF, binary STL) and the file's size are checked against the memory
-available; after, the mesh is checked: no vertices or no triangles, a vertex
-that is not finite, faces naming missing vertices, and edges shared by more
+fans; a volume mesh of tetrahedra, pyramids, wedges or hexahedra, as FE
+software writes VTU / VTK, gives the outward triangles of its boundary).
+Before anything is parsed, the counts a header declares (PLY, OFF, binary
+STL) and the file's size are checked against the memory available; after,
+the mesh is checked: no vertices or no triangles, a vertex that is not
+finite, faces naming missing vertices, and edges shared by more
 than two triangles (non-manifold) are refused with one line that names the
-problem. Triangles that repeat a vertex are dropped (counted).
+problem. Triangles that repeat a vertex, and vertices no triangle uses, are
+dropped (counted).
 """
 
 from __future__ import annotations
@@ -59,11 +62,16 @@ class Mesh:
         Triangles, vertex indices.
     dropped : int
         Triangles dropped for repeating a vertex.
+    unreferenced : int
+        Vertices dropped because no triangle uses them (the others
+        renumbered in order): a stray point would set the mesh's box, and
+        the lattice and the push amplitude with it.
     """
 
     points: FloatArray
     faces: IntArray
     dropped: int = 0
+    unreferenced: int = 0
 
 
 def _declared_counts(path: Path) -> tuple[int, int] | None:
@@ -132,11 +140,70 @@ def _guard(path: Path) -> None:
     )
 
 
-def _triangles(blocks: list[tuple[str, Any]]) -> tuple[IntArray, list[str]]:
+_CELL_FACES: dict[str, tuple[tuple[int, ...], ...]] = {
+    "tetra": ((0, 1, 2), (0, 1, 3), (1, 2, 3), (0, 2, 3)),
+    "pyramid": ((0, 1, 2, 3), (0, 1, 4), (1, 2, 4), (2, 3, 4), (3, 0, 4)),
+    "wedge": ((0, 1, 2), (3, 4, 5), (0, 1, 4, 3), (1, 2, 5, 4), (2, 0, 3, 5)),
+    "hexahedron": (
+        (0, 1, 2, 3),
+        (4, 5, 6, 7),
+        (0, 1, 5, 4),
+        (1, 2, 6, 5),
+        (2, 3, 7, 6),
+        (3, 0, 4, 7),
+    ),
+}
+"""The faces of the linear volume cells (VTK's vertex order, as meshio reads it)."""
+
+
+def _boundary(points: FloatArray, cells: list[tuple[str, IntArray]]) -> IntArray:
+    """The outward triangles of volume cells' boundary (faces of one cell only).
+
+    Each face is oriented away from its cell's centroid (any vertex order
+    of convex cells), quads split into two triangles.
+    """
+    x = np.asarray(points, dtype=np.float64)
+    out: list[IntArray] = []
+    for corners in (3, 4):
+        faces, centres = [], []
+        for kind, data in cells:
+            c = np.asarray(data, dtype=np.int64).reshape(len(data), -1)
+            if c.size and (c.min() < 0 or c.max() >= len(x)):
+                raise InputError(
+                    f"{kind} cells name vertices {int(c.min())}..{int(c.max())} of "
+                    f"{len(x)}; the file is damaged"
+                )
+            for local in _CELL_FACES[kind]:
+                if len(local) == corners:
+                    faces.append(c[:, list(local)])
+                    centres.append(x[c].mean(axis=1))
+        if not faces:
+            continue
+        f = np.concatenate(faces)
+        centre = np.concatenate(centres)
+        _, first, count = np.unique(
+            np.sort(f, axis=1), axis=0, return_index=True, return_counts=True
+        )
+        f, centre = f[first[count == 1]], centre[first[count == 1]]
+        p = x[f]  # (M, corners, 3)
+        normal = np.cross(p[:, 2] - p[:, 0], p[:, corners - 1] - p[:, 1])
+        inward = np.einsum("ij,ij->i", normal, p.mean(axis=1) - centre) < 0
+        f[inward] = f[inward, ::-1]
+        out += [f[:, [0, k, k + 1]] for k in range(1, corners - 1)]
+    return np.concatenate(out) if out else np.zeros((0, 3), dtype=np.int64)
+
+
+def _triangles(
+    blocks: list[tuple[str, Any]], points: Any = None
+) -> tuple[IntArray, list[str]]:
+    """Triangles of the surface cells, or else of the volume cells' boundary."""
     tri: list[IntArray] = []
     other: list[str] = []
+    volume: list[tuple[str, IntArray]] = []
     for kind, data in blocks:
-        if kind == "triangle":
+        if kind in _CELL_FACES:
+            volume.append((kind, np.asarray(data, dtype=np.int64)))
+        elif kind == "triangle":
             tri.append(np.asarray(data, dtype=np.int64).reshape(-1, 3))
         elif kind == "quad":
             q = np.asarray(data, dtype=np.int64).reshape(-1, 4)
@@ -149,6 +216,9 @@ def _triangles(blocks: list[tuple[str, Any]]) -> tuple[IntArray, list[str]]:
             tri += [p[:, [0, k, k + 1]] for k in range(1, p.shape[1] - 1)]
         else:
             other.append(kind)
+    if not tri and volume and points is not None:  # a volume mesh: its skin
+        return _boundary(points, volume), other
+    other += [kind for kind, _ in volume]
     faces = np.concatenate(tri) if tri else np.zeros((0, 3), dtype=np.int64)
     return faces, other
 
@@ -172,7 +242,7 @@ def _read_meshio(path: Path) -> tuple[FloatArray, IntArray, list[str]]:
             f"cannot read mesh {str(path)!r}: {failure}; it may be truncated or damaged"
         )
     try:
-        faces, other = _triangles([(c.type, c.data) for c in m.cells])
+        faces, other = _triangles([(c.type, c.data) for c in m.cells], m.points)
     except (ValueError, TypeError) as exc:  # ragged or non-integer cells
         raise InputError(
             f"cannot read the faces of mesh {str(path)!r} ({exc}); it may be damaged"
@@ -288,13 +358,18 @@ of coordinates overflow near 1e154)."""
 
 
 def check_mesh(points: Any, faces: Any, *, name: str = "mesh") -> Mesh:
-    """Check a triangle mesh; drop triangles that repeat a vertex.
+    """Check a triangle mesh; drop triangles that repeat a vertex, unused vertices.
+
+    Vertices no triangle uses are dropped (:attr:`Mesh.unreferenced`) before
+    the vertices are checked, so a stray or placeholder point neither sets
+    the mesh's box nor refuses it; errors name vertices by their index in
+    the file.
 
     Raises
     ------
     InputError
-        No vertices or no triangles, a vertex that is not finite or beyond
-        :data:`MAX_COORDINATE`, every triangle of zero area, a face
+        No vertices or no triangles, a used vertex that is not finite or
+        beyond :data:`MAX_COORDINATE`, every triangle of zero area, a face
         naming a missing vertex, or an edge shared by more than two
         triangles (non-manifold).
     """
@@ -304,19 +379,6 @@ def check_mesh(points: Any, faces: Any, *, name: str = "mesh") -> Mesh:
         raise InputError(f"{name} has no vertices (points {x.shape})")
     if f.ndim != 2 or f.shape[1] != 3 or len(f) == 0:
         raise InputError(f"{name} has no triangles; give a surface mesh")
-    bad = ~np.isfinite(x).all(axis=1)
-    if bad.any():
-        i = int(np.argmax(bad))
-        raise InputError(
-            f"{name}: vertex {i} is not finite ({x[i].tolist()}); {int(bad.sum())} "
-            "such vertices: repair the mesh"
-        )
-    reach = float(np.abs(x).max())
-    if reach > MAX_COORDINATE:
-        raise InputError(
-            f"{name}: vertex coordinates reach {reach:.3g}; a mesh in mm lies within "
-            f"{MAX_COORDINATE:.0e}: scale it"
-        )
     if f.min() < 0 or f.max() >= len(x):
         raise InputError(
             f"{name}: faces name vertices {int(f.min())}..{int(f.max())} of "
@@ -326,6 +388,23 @@ def check_mesh(points: Any, faces: Any, *, name: str = "mesh") -> Mesh:
     f = f[~degenerate]
     if len(f) == 0:
         raise InputError(f"{name}: every triangle repeats a vertex; nothing to show")
+    used, inverse = np.unique(f.ravel(), return_inverse=True)  # file indices
+    f = inverse.reshape(-1, 3)
+    unreferenced = len(x) - len(used)
+    x = x[used] if unreferenced else x
+    bad = ~np.isfinite(x).all(axis=1)
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise InputError(
+            f"{name}: vertex {int(used[i])} is not finite ({x[i].tolist()}); "
+            f"{int(bad.sum())} such vertices: repair the mesh"
+        )
+    reach = float(np.abs(x).max())
+    if reach > MAX_COORDINATE:
+        raise InputError(
+            f"{name}: vertex coordinates reach {reach:.3g}; a mesh in mm lies within "
+            f"{MAX_COORDINATE:.0e}: scale it"
+        )
     twice_area = np.linalg.norm(
         np.cross(x[f[:, 1]] - x[f[:, 0]], x[f[:, 2]] - x[f[:, 0]]), axis=1
     )
@@ -341,13 +420,18 @@ def check_mesh(points: Any, faces: Any, *, name: str = "mesh") -> Mesh:
     over = counts > 2
     if over.any():
         first = int(uniq[np.argmax(over)])
-        a, b = divmod(first, len(x))
+        a, b = (int(used[v]) for v in divmod(first, len(x)))
         raise InputError(
             f"{name} is not manifold: {int(over.sum())} edges are shared by more than "
             f"two triangles (the first: vertices {a}-{b}, {int(counts[over][0])} "
             "triangles); repair it (e.g. MeshLab, pymeshfix)"
         )
-    return Mesh(points=x, faces=f, dropped=int(degenerate.sum()))
+    return Mesh(
+        points=x,
+        faces=np.ascontiguousarray(f, dtype=np.int64),
+        dropped=int(degenerate.sum()),
+        unreferenced=unreferenced,
+    )
 
 
 def load_mesh(path: str | os.PathLike[str]) -> Mesh:
