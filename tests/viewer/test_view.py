@@ -104,6 +104,22 @@ def test_view_never_writes_over_its_scene(tmp_path, capsys):
     assert scene.read_bytes() == before
 
 
+@pytest.mark.parametrize(
+    ("flag", "name"),
+    [("--html", "summary.json"), ("--screenshot", "track.npz"), ("--screenshot", "s")],
+)
+def test_outputs_named_for_other_files_are_refused(tmp_path, capsys, flag, name):
+    # a run's own files, which view does not read: a PNG or a page over them
+    # destroyed the run's summary
+    target = tmp_path / name
+    target.write_text("{}")
+    code, _, err = run(capsys, "view", str(FIXTURE), flag, str(target))
+    assert code == 2
+    assert f"{flag} {str(target)!r} must be a" in err
+    assert len(err.strip().splitlines()) == 1
+    assert target.read_text() == "{}"
+
+
 def _get(url, host=None, method="GET"):
     request = urllib.request.Request(url, method=method)
     if host is not None:
