@@ -445,15 +445,16 @@ def test_phantom_bad_input_is_one_line(capsys, tmp_path, extra, message):
 
 
 @pytest.mark.parametrize(
-    "argv",
+    ("argv", "name"),
     [
-        ["modes", "--topology", "plane", "--shape", "8,8", "--count", "4", "--save"],
-        ["dispersion", "--topology", "chain", "--shape", "16", "--out"],
+        (["modes", "--topology", "plane", "--shape", "8,8", "--count", "4", "--save"],
+         "out.npz"),
+        (["dispersion", "--topology", "chain", "--shape", "16", "--out"], "out.png"),
     ],
     ids=["modes --save", "dispersion --out"],
-)
+)  # fmt: skip
 def test_an_output_file_in_a_missing_folder_is_refused_before_the_work(
-    capsys, tmp_path, monkeypatch, argv
+    capsys, tmp_path, monkeypatch, argv, name
 ):
     """One line naming the folder, before the modes are computed (was after)."""
     from modalmotion.core import Lattice
@@ -461,8 +462,41 @@ def test_an_output_file_in_a_missing_folder_is_refused_before_the_work(
     monkeypatch.setattr(
         Lattice, "lowest_modes", lambda *a, **k: pytest.fail("computed first")
     )
-    target = tmp_path / "missing" / "out.npz"
+    target = tmp_path / "missing" / name
     code, _, err = run(capsys, *argv, str(target))
     assert code == 2
     assert err.count("\n") == 1
     assert "does not exist; create it first" in err
+
+
+@pytest.mark.parametrize(
+    ("argv", "flag", "written"),
+    [
+        (["modes", "--topology", "plane", "--shape", "8,8", "--count", "4", "--save"],
+         "--save", ".npz"),
+        (["dispersion", "--topology", "open-chain", "--shape", "16", "--out"], "--out",
+         ".png"),
+        (["transform", "FIELD", "--topology", "open-chain", "--shape", "5",
+          "--count", "3", "--out"], "--out", ".npy"),
+        (["simulate", "--topology", "plane", "--shape", "8x8", "--modes", "4",
+          "--force", "4,4:0,0,1", "--dt", "0.25", "--steps", "2", "--out"], "--out",
+         ".npz"),
+    ],
+    ids=["modes --save", "dispersion --out", "transform --out", "simulate --out"],
+)  # fmt: skip
+def test_an_output_named_for_another_kind_of_file_is_refused(
+    capsys, tmp_path, argv, flag, written
+):
+    """A PNG written into summary.json, an archive into a .png: refused, kept."""
+    field = tmp_path / "u.npy"
+    np.save(field, np.arange(15.0).reshape(5, 3))
+    target = tmp_path / "summary.json"
+    target.write_text("{}")
+    argv = [str(field) if a == "FIELD" else a for a in argv]
+    code, _, err = run(capsys, *argv, str(target))
+    assert code == 2
+    assert err.count("\n") == 1
+    assert f"{flag} {str(target)!r} must be a {written} file name" in err
+    assert target.read_text() == "{}"
+    code, _, err = run(capsys, *argv, str(tmp_path / f"ok{written.upper()}"))
+    assert code == 0, err  # the suffix in any case

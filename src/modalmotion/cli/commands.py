@@ -11,7 +11,12 @@ import numpy as np
 from rich.console import Console
 from rich.table import Table
 
-from modalmotion.cli.options import add_lattice_options, check_count, lattice_from_args
+from modalmotion.cli.options import (
+    add_lattice_options,
+    check_count,
+    check_named,
+    lattice_from_args,
+)
 from modalmotion.core import Lattice, ModeSet, dispersion_along_axis, truncation_error
 from modalmotion.errors import InputError
 from modalmotion.io import load_field, refuse_overwrite, save_npy, save_npz
@@ -72,6 +77,7 @@ def run_modes(args: argparse.Namespace) -> int:
     count = check_count(args.count, lattice)
     if args.save is not None:
         refuse_overwrite([args.save], [])
+        check_named("--save", args.save, ".npz")
         check_output_files(args.save)
     modes = lattice.lowest_modes(count)
     if args.save is not None:
@@ -117,6 +123,7 @@ def run_dispersion(args: argparse.Namespace) -> int:
     from modalmotion.io.figures import plot_dispersion
 
     refuse_overwrite([args.out], [args.couplings] if args.couplings else [])
+    check_named("--out", args.out, ".png")
     check_output_files(args.out)
     if args.couplings is not None:
         from modalmotion.cli.phonons import run_phonon_dispersion
@@ -185,6 +192,7 @@ def _print_dispersion(curves: list[Any], labels: list[str], out: Any) -> None:
 def run_transform(args: argparse.Namespace) -> int:
     """Project a displacement field onto the lowest modes."""
     refuse_overwrite([args.out], [args.field])
+    check_named("--out", args.out, ".npy")
     check_output_files(args.out)
     lattice = lattice_from_args(args)
     count = check_count(args.count, lattice)

@@ -11,6 +11,21 @@ from modalmotion.errors import InputError
 __all__ = ["add_lattice_options", "lattice_from_args", "parse_shape"]
 
 
+def check_named(flag: str, path: str | None, *suffixes: str) -> None:
+    """Refuse an output file named for another kind of file, in one line.
+
+    ``suffixes`` are what the command writes (the first is the one named
+    in the message): a PNG or an archive written over ``run/summary.json``
+    or a mesh destroyed a result the command itself does not read. ``None``
+    (an output not asked for) passes.
+    """
+    if path is not None and not str(path).lower().endswith(suffixes):
+        raise InputError(
+            f"{flag} {str(path)!r} must be a {suffixes[0]} file name (it is what is "
+            "written); give one"
+        )
+
+
 def parse_shape(text: str) -> tuple[int, ...]:
     """Parse ``7x9``, ``7,9`` or ``7`` into a tuple of sizes."""
     parts = text.lower().replace("x", ",").split(",")

@@ -11,7 +11,12 @@ import numpy as np
 from rich.console import Console
 
 from modalmotion.cli._output import print_summary, progress_bar
-from modalmotion.cli.options import add_lattice_options, check_count, lattice_from_args
+from modalmotion.cli.options import (
+    add_lattice_options,
+    check_count,
+    check_named,
+    lattice_from_args,
+)
 from modalmotion.core import Lattice
 from modalmotion.dynamics import (
     ModalTrajectory,
@@ -153,6 +158,7 @@ def _rayleigh(text: str | None) -> tuple[float, float]:
 def run_simulate(args: argparse.Namespace) -> int:
     """Simulate the response of a lattice to nodal forces."""
     refuse_overwrite([args.out], [])
+    check_named("--out", args.out, ".npz")
     check_output_files(args.out)
     lattice = lattice_from_args(args)
     p = check_count(args.modes, lattice)

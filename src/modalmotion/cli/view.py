@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 from rich.console import Console
 
+from modalmotion.cli.options import check_named
 from modalmotion.core import Lattice
 from modalmotion.errors import InputError
 from modalmotion.io import refuse_overwrite
@@ -125,30 +126,13 @@ def screenshot(data: bytes, title: str, target: Path, *, browser: str) -> Path:
     return target
 
 
-def _check_suffixes(html: str | None, png: str | None) -> None:
-    """Refuse an output named for another kind of file.
-
-    A page or a PNG written over ``run/summary.json`` or a mesh would
-    destroy a result that ``view`` itself does not read; the name says
-    what the file holds.
-    """
-    for given, flag, suffixes in (
-        (html, "--html", (".html", ".htm")),
-        (png, "--screenshot", (".png",)),
-    ):
-        if given is not None and Path(given).suffix.lower() not in suffixes:
-            raise InputError(
-                f"{flag} {given!r} must be a {suffixes[0]} file name (it is what "
-                "is written); give one"
-            )
-
-
 def run_view(args: argparse.Namespace) -> int:
     """Write the self-contained page, or serve the viewer until Ctrl-C."""
     source = Path(args.result)
     inputs = [source / "track.npz", source] if source.is_dir() else [source]
     refuse_overwrite([args.html, args.screenshot], inputs)  # type: ignore[arg-type]
-    _check_suffixes(args.html, args.screenshot)
+    check_named("--html", args.html, ".html", ".htm")
+    check_named("--screenshot", args.screenshot, ".png")
     check_output_files(args.html, args.screenshot)
     data, title = scene_bytes(args.result, args.modes)
     console = Console(highlight=False)
