@@ -8,6 +8,8 @@ import numpy as np
 import pytest
 from clitools import run
 
+from modalmotion.errors import InputError
+
 pytest.importorskip("pydicom")
 sys.path.insert(0, str(Path(__file__).parents[1] / "io"))
 from test_dicom import us_clip
@@ -65,6 +67,40 @@ def test_track_a_dicom_clip_from_a_polygon(tmp_path, capsys):
     true_area = np.pi * radius**2 * 0.4 * 0.5
     areas = np.array(summary["areas_mm2"])
     assert np.max(np.abs(areas / true_area - 1)) < 0.08, areas / true_area
+
+
+def test_a_polygon_in_pixels_is_the_same_polygon_in_mm(tmp_path, capsys):
+    from modalmotion.io.polygons import load_polygon
+
+    frames, _ = beating_disc(frames=3)
+    clip = tmp_path / "clip.dcm"
+    us_clip(frames).save_as(clip, enforce_file_format=True)
+    psi = np.linspace(0, 2 * np.pi, 24, endpoint=False)
+    cols, rows = 45 + 17 * np.cos(psi), 40 + 17 * np.sin(psi)  # a viewer's readout
+    mm = {"points": np.column_stack((0.4 * cols, 0.5 * rows)).tolist()}
+    px = {"points": np.column_stack((cols, rows)).tolist(), "units": "pixels"}
+    nodes = []
+    for name, polygon in (("mm", mm), ("px", px)):
+        path = tmp_path / f"{name}.json"
+        path.write_text(json.dumps(polygon))
+        out = tmp_path / name
+        code, _, err = run(capsys, "track", str(clip), "--contour", str(path),
+                           "--out", str(out), "--quiet")  # fmt: skip
+        assert code == 0, err
+        with np.load(out / "track.npz") as f:
+            nodes.append(f["nodes"])
+    np.testing.assert_allclose(nodes[0], nodes[1], atol=1e-9)
+    # pixels need the image's affine; unknown units are named
+    with pytest.raises(InputError, match="affine is needed"):
+        load_polygon(tmp_path / "px.json")
+    (tmp_path / "in.json").write_text(
+        json.dumps({"points": px["points"], "units": "in"})
+    )
+    inches = str(tmp_path / "in.json")
+    code, _, err = run(capsys, "track", str(clip), "--contour", inches,
+                       "--out", str(tmp_path / "o"))  # fmt: skip
+    assert code == 2
+    assert 'has units \'in\'; give "mm" (world) or "pixels"' in err
 
 
 def test_a_2d_clip_gets_the_echo_preset_unless_one_is_named(tmp_path, capsys):

@@ -73,7 +73,7 @@ def _region(args: argparse.Namespace, seq: Any, first: np.ndarray) -> Any:
 
 def _from_polygon(args: argparse.Namespace, seq: Any, grid: Any, planar: bool) -> Any:
     """The start contour from --contour: a polygon on the 2D image (world mm)."""
-    points = load_polygon(args.contour)
+    points = load_polygon(args.contour, affine=seq.affine)
     if not planar:
         raise InputError(
             f"--contour outlines a region in a 2D image; {args.sequence!r} is "
@@ -398,7 +398,8 @@ def add_subject_options(p: Any, *, suppress: bool = False) -> None:
         "--contour",
         metavar="POINTS.json",
         help="the region as a polygon in world mm, for 2D+time images: a JSON list "
-        '[[x, y], ...] or {"points": [...]}',
+        '[[x, y], ...] or {"points": [...]}; with "units": "pixels", [column, '
+        "row] indices",
         **d,
     )
     p.add_argument(
