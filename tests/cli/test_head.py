@@ -10,6 +10,7 @@ from clitools import run
 from scipy.spatial import cKDTree
 from skimage.measure import marching_cubes
 
+from modalmotion.errors import InputError
 from modalmotion.imaging.head import face_landmarks, skin_mask, skin_surface
 from modalmotion.io.data import load_mr_head, mr_head_path
 
@@ -154,6 +155,30 @@ def test_a_bright_background_is_refused_not_taken_for_the_skin(tmp_path, capsys)
     assert err.count("\n") == 1
     assert "the background is brighter than the head" in err
     assert not (tmp_path / "o").exists()
+
+
+def test_a_head_that_would_not_fit_in_memory_is_refused_before_the_work(
+    tmp_path, capsys, monkeypatch
+):
+    import modalmotion.core._validate as validate
+    from modalmotion.imaging import head as skin
+
+    # 200 MiB free: the 176 x 256 x 256 head loads (92 MB as float64), its
+    # skin would take 32 bytes a voxel (368 MB, 332 measured)
+    monkeypatch.setattr(validate, "available_memory", lambda: 200 * 2**20)
+    monkeypatch.setattr(
+        skin.ndi, "gaussian_filter", lambda *a, **k: pytest.fail("smoothed first")
+    )
+    code, _, err = run(
+        capsys, "head", str(mr_head_path()), "--out", str(tmp_path / "o")
+    )
+    assert code == 2
+    assert err.count("\n") == 1
+    assert "the skin surface of a 176x256x256 volume would need" in err
+    assert "crop or resample the volume" in err
+    assert not (tmp_path / "o").exists()
+    with pytest.raises(InputError, match="the head mask of a 176x256x256 volume"):
+        skin.skin_mask(np.zeros((176, 256, 256), np.float32), np.eye(4))
 
 
 def test_pydeface_head_through_the_command(tmp_path, capsys):

@@ -17,6 +17,7 @@ import numpy as np
 import scipy.ndimage as ndi
 
 from modalmotion._typing import BoolArray
+from modalmotion.core._validate import check_fits_in_memory
 from modalmotion.errors import InputError
 from modalmotion.imaging.edges import _spacing
 from modalmotion.imaging.surface import LatticePatch, plane_from_mask
@@ -57,9 +58,10 @@ def skin_mask(volume: Any, affine: Any, *, threshold: float | None = None) -> Bo
         (no background around it), or whose bright region is the background
         (it covers most of the volume's border: :data:`MAX_BORDER`).
     """
+    if np.ndim(volume) != 3:
+        raise InputError(f"volume of shape {np.shape(volume)} must be 3D")
+    _check_memory(np.shape(volume), MASK_BYTES, "the head mask")
     img = np.asarray(volume, dtype=np.float32)
-    if img.ndim != 3:
-        raise InputError(f"volume of shape {img.shape} must be 3D")
     if not np.all(np.isfinite(img)):
         raise InputError("the volume has values that are not finite (NaN or inf)")
     if float(img.min()) == float(img.max()):
@@ -95,6 +97,28 @@ def skin_mask(volume: Any, affine: Any, *, threshold: float | None = None) -> Bo
             "windowed image?); give a head with dark air around it"
         )
     return head
+
+
+MASK_BYTES = 24
+"""Bytes a voxel that :func:`skin_mask` holds at its peak, beyond the volume.
+
+Measured with tracemalloc on the pydeface head (176 x 256 x 256): 21.0 (a
+float32 copy, its smoothing, the labels, the masks); rounded up."""
+
+SURFACE_BYTES = 32
+"""Bytes a voxel that :func:`skin_surface` holds at its peak, beyond the volume
+(measured as :data:`MASK_BYTES`: 28.8, the mask's, the smoothed level set and
+the marching cubes)."""
+
+
+def _check_memory(shape: Any, per_voxel: int, what: str) -> None:
+    """Refuse a volume whose skin would not fit in memory, before any work."""
+    voxels = int(np.prod([int(n) for n in shape], dtype=object))
+    check_fits_in_memory(
+        per_voxel * voxels,
+        f"{what} of a {'x'.join(str(int(n)) for n in shape)} volume",
+        "crop or resample the volume (1 mm voxels are enough for the skin)",
+    )
 
 
 MAX_BORDER = 0.5
@@ -156,6 +180,8 @@ def skin_surface(
     from skimage.measure import marching_cubes
 
     a = np.asarray(affine, dtype=np.float64)
+    if np.ndim(volume) == 3:
+        _check_memory(np.shape(volume), SURFACE_BYTES, "the skin surface")
     img = np.asarray(volume, dtype=np.float32)
     head = skin_mask(img, a, threshold=threshold)
     sigma = smoothing / _spacing(a)
