@@ -219,6 +219,41 @@ def test_frame_quality_combines_the_measures():
     assert jump.reasons == ("self-intersecting", "size jump 67 %")
 
 
+@pytest.mark.parametrize(
+    ("far", "first", "voxel", "flagged"),
+    [
+        (1.4, 0.29, 1.0, True),  # the lost apex: 4.8 times, over a voxel
+        (0.71, 0.38, 1.0, False),  # a good track on coarse voxels: 1.9 times
+        (0.9, 0.2, 1.0, False),  # 4.5 times, under a voxel
+        (2.9, 1.0, 1.0, False),  # a first frame a voxel off: 2.9 times
+        (3.5, 1.1, 1.0, False),  # a first frame off its edges: not judged
+        (20.0, 12.7, 0.51, False),  # the real echo clip's worst frame
+        (16.1, 4.1, 1.02, False),  # the clip in another grey map: 3.9 times
+        (1.2, 0.3, 0.51, True),  # pixels of echo: a first frame on its edges
+    ],
+)
+def test_nodes_off_the_edges_are_flagged_against_the_first_frame(
+    far, first, voxel, flagged
+):
+    q = frame_quality(
+        contrast=0.5,
+        contrast_typical=0.5,
+        ncc=None,
+        ncc_history=[],
+        intersecting=False,
+        size=100.0,
+        size_before=100.0,
+        far=far * voxel,
+        far_first=first * voxel,
+        voxel=voxel,
+    )
+    assert q.flagged is flagged
+    assert q.off_edges == pytest.approx(far / first)
+    assert q.as_dict()["off_edges"] == pytest.approx(far / first, abs=1e-4)
+    if flagged:
+        assert q.reasons[0].startswith("off the edges: 5 % of the nodes")
+
+
 @pytest.mark.slow
 def test_a_frame_of_noise_is_flagged_and_the_others_are_not():
     frames = 8

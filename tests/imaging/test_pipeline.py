@@ -635,3 +635,40 @@ def test_all_four_terms_keep_up_at_ten_frames_a_cycle(params, seed, carried, pre
     ef = 100 * (1 - v.min() / v.max())
     true_ef = 100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max())
     assert abs(ef - true_ef) <= 2.0, (ef, true_ef)
+
+
+@pytest.mark.slow
+def test_an_apex_lost_inside_the_wall_is_flagged_and_a_good_track_is_not():
+    """All four terms lose a 12 mm receding apex inside the wall (10 frames a cycle).
+
+    The lost nodes sit in the uniform myocardium: the contrast, the patch
+    correlation and the wrong-side fraction (0.000-0.007) saw nothing, and
+    no frame was flagged while the truth lay 3.4-5.2 voxels away. Their
+    95th-percentile edge distance rises to 1.1-1.7 voxels against the
+    first frame's 0.29; the edges alone track the same phantom well and
+    raise no flag.
+    """
+    p = HeartPhantom(atrium=True, papillary=True, apex_recession=12.0)
+    images, affine, mask0, truth = heart_phantom(frames=10, size=64, rng=8, params=p)
+    reference = sphere_from_mask(mask0, affine, valve_plane=True)
+    voxel = float(affine[0, 0])
+    four = TrackingSettings(matching=1.0, anchor=1.0, region=1.0)
+    for settings, lost_somewhere in ((four, True), (TrackingSettings(), False)):
+        out = list(
+            track((images[..., t] for t in range(10)), affine, reference, settings)
+        )
+        p95 = []
+        for t, f in enumerate(out):
+            d = cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)[0]
+            p95.append(float(np.percentile(d, 95)) / voxel)
+        lost = [t for t, d in enumerate(p95) if d > 3.0]
+        flagged = [f.index for f in out if f.quality.flagged]
+        assert bool(lost) is lost_somewhere, p95
+        assert set(lost) <= set(flagged), (lost, flagged)
+        if not lost_somewhere:
+            assert flagged == []
+        else:
+            assert all(
+                any(r.startswith("off the edges") for r in out[t].quality.reasons)
+                for t in lost
+            )

@@ -153,6 +153,10 @@ class FitResult:
         Mean distance (mm) from the fitted nodes the image supports to their
         nearest edge points (a carried valve plane's nodes, which no edge
         holds, left out: see :func:`supported_nodes`).
+    far_distance : float
+        The 95th percentile (mm) of those distances: the nodes farthest
+        from any edge (the confidence compares it with the first frame's,
+        :func:`~modalmotion.imaging.quality.frame_quality`).
     """
 
     surface: Any
@@ -160,6 +164,7 @@ class FitResult:
     iterations: int
     converged: bool
     mean_distance: float
+    far_distance: float = math.nan
 
 
 def fit_surface(
@@ -314,13 +319,14 @@ def fit_surface(
         )
     x = positions(c)
     distance = np.linalg.norm(edges.force(x, metric=kind), axis=1)
-    dist = float(distance[supported_nodes(reference)].mean())
+    held = distance[supported_nodes(reference)]
     return FitResult(
         surface=reference.with_nodes(x),
         amplitudes=c,
         iterations=it,
         converged=converged,
-        mean_distance=dist,
+        mean_distance=float(held.mean()),
+        far_distance=float(np.percentile(held, 95)),
     )
 
 

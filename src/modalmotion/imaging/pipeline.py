@@ -713,15 +713,14 @@ def _as_given(
     """The reference itself as the first frame's result (``fit_first=False``)."""
     shape = (reference.nodes.shape[0] if s.model == "nodal" else s.n_modes, 3)
     nodes = reference.nodes
-    distance = float(
-        np.linalg.norm(forces.force(nodes), axis=1)[supported_nodes(reference)].mean()
-    )
+    held = np.linalg.norm(forces.force(nodes), axis=1)[supported_nodes(reference)]
     return FitResult(
         surface=reference.with_nodes(nodes),
         amplitudes=np.zeros(shape) if q is None else np.asarray(q),
         iterations=0,
         converged=True,
-        mean_distance=distance,
+        mean_distance=float(held.mean()),
+        far_distance=float(np.percentile(held, 95)),
     )
 
 
@@ -827,6 +826,7 @@ class _Run:
     wrong_sides: list[float] = field(default_factory=list)  # the kept frames'
     size_before: float | None = None
     largest: float = 0.0
+    far_first: float | None = None  # the first frame's 95th-percentile edge distance
     region: RegionModel | None = None
     kept: dict[str, Any] = field(default_factory=dict)  # the anchor's patches
 
@@ -1121,6 +1121,9 @@ def _judge(
         largest=max(run.largest, size),
         wrong_side=turned,
         wrong_side_typical=float(np.median(run.wrong_sides)) if t else turned,
+        far=fit.far_distance,
+        far_first=run.far_first if t else fit.far_distance,
+        voxel=_voxel(*full),
     )
     return quality, contrast, size
 
@@ -1171,6 +1174,8 @@ def _remember(
     correlation (every frame after the first).
     """
     quality, contrast, size = judged
+    if t == 0:
+        run.far_first = fit.far_distance
     if t == 0 and s.region > 0:
         run.region = _wall_region(fit.surface, *full, crop_valid, s.region_reach)
     if t == 0 or not quality.flagged:

@@ -27,6 +27,23 @@ lost contour breaks:
   rest still looks fine. Flagged above :data:`WRONG_SIDE_FLOOR` and twice
   the typical fraction (the median over the frames kept, the first
   included: speckle turns some nodes round on every frame);
+- **off the edges**: the 95th percentile of the supported nodes' distances
+  to their nearest edge (:attr:`~modalmotion.imaging.fit.FitResult.far_distance`)
+  over :data:`OFF_EDGES` times the first frame's and over
+  :data:`OFF_EDGES_FLOOR` voxels, where the first frame sat on its edges
+  (its own within that floor). The mean says "fine" while a few nodes
+  are lost (the mean of a whole surface), and in speckle every node has an
+  edge near it; but where the other terms hold part of a surface inside a
+  uniform wall (an apex receding faster than the block matching follows)
+  its nodes lie voxels from any edge while the rest sit on theirs: on the
+  phantom whose apex recedes 12 mm, tracked with all four terms, 1.1-1.7
+  voxels in the frames it was lost (the truth 3.4-5.2 voxels away) against
+  0.23-0.71 in every frame of the variants tracked well. A first frame
+  off its edges says the edges do not hold the shape and nothing is judged:
+  in 2D echo the edges of the learned polarity lie 3-23 pixels from a
+  contour tracked well (12.7 at the real clip's first frame, drawn by hand;
+  4.1 in the same clip with another grey map, whose frames then reach 3-4
+  times that);
 - **size jump**: the area or volume changing from one frame to the next by
   more than ``jump`` (50 %) of the largest size seen so far (a heart imaged
   at 10 frames a cycle changes by up to about 25 % of its ED size between
@@ -34,7 +51,7 @@ lost contour breaks:
 
 ``confidence = clip(min(contrast, match), 0, 1)``; a frame is flagged when
 it is below ``threshold`` (0.5), self-intersects, has its wall on the wrong
-side or jumps.
+side, leaves its edges or jumps.
 """
 
 from __future__ import annotations
@@ -48,6 +65,8 @@ from modalmotion._typing import FloatArray
 from modalmotion.imaging._sampling import sample_profiles
 
 __all__ = [
+    "OFF_EDGES",
+    "OFF_EDGES_FLOOR",
     "WRONG_SIDE_FLOOR",
     "WRONG_SIDE_MARGIN",
     "FrameQuality",
@@ -69,6 +88,18 @@ On the real echo clip tracked with the echo preset the fraction is 0-0.12
 (0.05 typical); on the echo phantom whose contour slides onto the
 epicardium without a carried valve plane it rises from 0.06 to 0.33.
 """
+
+
+OFF_EDGES = 3.0
+"""Multiple of the first frame's 95th-percentile edge distance that flags a frame."""
+
+OFF_EDGES_FLOOR = 1.0
+"""Voxels below which no 95th-percentile edge distance flags a frame (and
+within which the first frame's must lie for any frame to be judged).
+
+A first frame fitted to its own edges holds them to 0.23-0.38 voxel on the
+phantoms; later frames of good tracks reach 0.71 (1.9 times their first
+frame's, on 1.5 x 1.5 x 3 mm voxels)."""
 
 
 @dataclass(frozen=True)
@@ -96,6 +127,9 @@ class FrameQuality:
         largest so far.
     flagged : bool
     reasons : tuple of str
+    off_edges : float
+        The frame's 95th-percentile edge distance as a multiple of the first
+        frame's (1 for the first frame; see the module notes).
     """
 
     confidence: float
@@ -107,6 +141,7 @@ class FrameQuality:
     flagged: bool
     reasons: tuple[str, ...]
     wrong_side: float = 0.0
+    off_edges: float = 1.0
 
     def as_dict(self) -> dict[str, Any]:
         """JSON-ready fields."""
@@ -117,6 +152,7 @@ class FrameQuality:
             "ncc": round(self.ncc, 4),
             "self_intersecting": self.self_intersecting,
             "wrong_side": round(self.wrong_side, 4),
+            "off_edges": round(self.off_edges, 4),
             "size_jump": round(self.size_jump, 4),
             "flagged": self.flagged,
             "reasons": list(self.reasons),
@@ -326,6 +362,9 @@ def frame_quality(
     largest: float | None = None,
     wrong_side: float = 0.0,
     wrong_side_typical: float = 0.0,
+    far: float | None = None,
+    far_first: float | None = None,
+    voxel: float = 1.0,
     threshold: float = 0.5,
     jump: float = 0.5,
 ) -> FrameQuality:
@@ -333,7 +372,9 @@ def frame_quality(
 
     ``wrong_side`` is the frame's :func:`wrong_side_fraction`,
     ``wrong_side_typical`` the median over the frames kept before (the
-    first included).
+    first included). ``far`` and ``far_first`` are the 95th-percentile edge
+    distances (mm) of this frame and of the first, ``voxel`` the voxel
+    side (mm) of :data:`OFF_EDGES_FLOOR`; without them nothing is judged.
     """
     ratio_c = contrast / contrast_typical if abs(contrast_typical) > 1e-3 else 1.0
     history = np.asarray(ncc_history, dtype=np.float64)
@@ -354,6 +395,15 @@ def frame_quality(
         reasons.append("self-intersecting")
     if wrong_side > max(WRONG_SIDE_FLOOR, 2.0 * wrong_side_typical):
         reasons.append(f"wall on the wrong side at {100 * wrong_side:.0f} % of it")
+    off = 1.0
+    if far is not None and far_first is not None and np.isfinite(far):
+        off = far / far_first if far_first > 0 else 1.0
+        on_edges = far_first <= OFF_EDGES_FLOOR * voxel  # else nothing to leave
+        if on_edges and far > max(OFF_EDGES * far_first, OFF_EDGES_FLOOR * voxel):
+            reasons.append(
+                f"off the edges: 5 % of the nodes {far / voxel:.1f} voxels or more "
+                f"from any (the first frame's {far_first / voxel:.1f})"
+            )
     if change > jump:
         reasons.append(f"size jump {100 * change:.0f} %")
     return FrameQuality(
@@ -366,4 +416,5 @@ def frame_quality(
         flagged=bool(reasons),
         reasons=tuple(reasons),
         wrong_side=float(wrong_side),
+        off_edges=float(off),
     )
