@@ -183,39 +183,31 @@ def test_a_pole_turned_inside_out_is_a_self_intersection():
     )
 
 
+def _quality(**changes):
+    """:func:`frame_quality` of a steady frame, with some measures changed."""
+    measures = {
+        "contrast": 0.5,
+        "contrast_typical": 0.5,
+        "ncc": 0.8,
+        "ncc_history": [0.8, 0.82],
+        "intersecting": False,
+        "size": 100.0,
+        "size_before": 98.0,
+    }
+    return frame_quality(**(measures | changes))
+
+
 def test_frame_quality_combines_the_measures():
-    ok = frame_quality(
-        contrast=0.5,
-        contrast_typical=0.5,
-        ncc=0.8,
-        ncc_history=[0.8, 0.82],
-        intersecting=False,
-        size=100.0,
-        size_before=98.0,
-    )
+    ok = _quality()
     assert not ok.flagged
     assert ok.confidence == pytest.approx(0.5 / 0.5 * min(1.0, 0.8 / 0.81))
-    noise = frame_quality(
-        contrast=0.45,
-        contrast_typical=0.5,
-        ncc=0.05,
-        ncc_history=[0.8, 0.82],
-        intersecting=False,
-        size=100.0,
-        size_before=98.0,
-    )
+    noise = _quality(contrast=0.45, ncc=0.05)
     assert noise.flagged
     assert noise.reasons == ("image mismatch",)
-    jump = frame_quality(
-        contrast=0.5,
-        contrast_typical=0.5,
-        ncc=None,
-        ncc_history=[],
-        intersecting=True,
-        size=300.0,
-        size_before=100.0,
+    jump = _quality(
+        ncc=None, ncc_history=[], intersecting=True, size=300.0, size_before=100.0,
         largest=300.0,
-    )
+    )  # fmt: skip
     assert jump.reasons == ("self-intersecting", "size jump 67 %")
 
 
@@ -235,18 +227,8 @@ def test_frame_quality_combines_the_measures():
 def test_nodes_off_the_edges_are_flagged_against_the_first_frame(
     far, first, voxel, flagged
 ):
-    q = frame_quality(
-        contrast=0.5,
-        contrast_typical=0.5,
-        ncc=None,
-        ncc_history=[],
-        intersecting=False,
-        size=100.0,
-        size_before=100.0,
-        far=far * voxel,
-        far_first=first * voxel,
-        voxel=voxel,
-    )
+    q = _quality(ncc=None, ncc_history=[], far=far * voxel, far_first=first * voxel,
+                 voxel=voxel)  # fmt: skip
     assert q.flagged is flagged
     assert q.off_edges == pytest.approx(far / first)
     assert q.as_dict()["off_edges"] == pytest.approx(far / first, abs=1e-4)
