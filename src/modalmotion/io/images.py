@@ -264,6 +264,12 @@ def open_sequence(
         raise InputError(
             f"image {str(path)!r} has shape {img.shape}; a 3D+time sequence must be 4D "
             "(X, Y, Z, T)"
+            + (
+                f", and a 2D+time clip (X, Y, 1, T): if its last axis is time, save "
+                f"it as {(*img.shape[:2], 1, img.shape[2])}"
+                if len(img.shape) == 3
+                else ""
+            )
         )
     zooms = img.header.get_zooms()
     duration = float(zooms[3]) if len(zooms) > 3 and zooms[3] > 0 else 1.0
