@@ -52,6 +52,31 @@ def test_bad_contour_masks():
     ring = (r > 3) & (r < 6)
     with pytest.raises(InputError, match=r"centroid lies outside"):
         contour_from_mask(ring, affine)
+    # two pixels: their centroid lay between them ("outside", star-shaped)
+    pair = np.zeros((8, 8), bool)
+    pair[4, 3:5] = True
+    with pytest.raises(InputError, match=r"has 2 pixels; give a region of at least 9"):
+        contour_from_mask(pair, affine)
+    square = np.zeros((8, 8), bool)
+    square[3:6, 3:6] = True
+    assert len(contour_from_mask(square, affine, n_nodes=12).nodes) == 12
+
+
+def test_polygons_crossing_themselves_are_refused_and_repeated_points_kept():
+    from modalmotion.imaging.contour import contour_from_polygon, polygon_crosses
+
+    eight = [[15.0, 15.0], [30.0, 30.0], [30.0, 15.0], [15.0, 30.0]]
+    assert polygon_crosses(eight)
+    with pytest.raises(InputError, match="polygon crosses itself"):
+        contour_from_polygon(eight, np.eye(4))
+    psi = np.linspace(0, 2 * np.pi, 20, endpoint=False)
+    circle = np.column_stack((20 + 7 * np.cos(psi), 20 + 7 * np.sin(psi)))
+    repeated = np.vstack((circle[:5], circle[[4, 4]], circle[5:]))
+    assert not polygon_crosses(circle)
+    assert not polygon_crosses(repeated)
+    a = contour_from_polygon(circle, np.eye(4), n_nodes=40)
+    b = contour_from_polygon(repeated, np.eye(4), n_nodes=40)
+    assert_allclose(a.nodes, b.nodes, atol=1e-9)
 
 
 def true_area(phantom, z, phase):

@@ -26,9 +26,11 @@ from modalmotion.imaging._sampling import to_voxels
 from modalmotion.imaging.surface import _cast
 
 __all__ = [
+    "MIN_MASK_PIXELS",
     "LatticeContour",
     "contour_from_mask",
     "contour_from_polygon",
+    "polygon_crosses",
     "polygon_mask",
     "slice_mask",
 ]
@@ -143,6 +145,29 @@ def _resample(path: FloatArray, count: int, *, closed: bool) -> FloatArray:
     return np.column_stack([np.interp(where, arc, pts[:, i]) for i in range(3)])
 
 
+def polygon_crosses(points: Any) -> bool:
+    """Whether a closed 2D polygon ``(N, 2)`` has two non-adjacent crossing edges.
+
+    Edges that only touch, and repeated vertices (edges of zero length), do
+    not count. ``O(N^2)``: for contours, not meshes.
+    """
+    p = np.asarray(points, dtype=np.float64)
+    n = len(p)
+    a, b = p, np.roll(p, -1, axis=0)
+    d = b - a
+    # orientation tests for every pair of edges (N^2, fine for contours)
+    rel_a = a[None, :, :] - a[:, None, :]  # a_j - a_i
+    rel_b = b[None, :, :] - a[:, None, :]
+    cross_i_a = d[:, None, 0] * rel_a[..., 1] - d[:, None, 1] * rel_a[..., 0]
+    cross_i_b = d[:, None, 0] * rel_b[..., 1] - d[:, None, 1] * rel_b[..., 0]
+    straddle = (cross_i_a * cross_i_b) < 0
+    both = straddle & straddle.T
+    idx = np.arange(n)
+    gap = np.abs(idx[:, None] - idx[None, :])
+    adjacent = (gap <= 1) | (gap == n - 1)
+    return bool(np.any(both & ~adjacent))
+
+
 def contour_from_polygon(
     points: Any,
     affine: Any,
@@ -191,6 +216,11 @@ def contour_from_polygon(
     world = np.column_stack((flat, np.zeros(len(flat))))
     world = world - ((world - origin) @ normal)[:, None] * normal
     uv = np.column_stack(((world - origin) @ e1, (world - origin) @ e2))
+    if polygon_crosses(uv):
+        raise InputError(
+            "polygon crosses itself (a figure of eight, or its points out of order); "
+            "give its outline in order round the region"
+        )
     signed = 0.5 * float(
         np.sum(uv[:, 0] * np.roll(uv[:, 1], -1) - uv[:, 1] * np.roll(uv[:, 0], -1))
     )
@@ -283,6 +313,12 @@ def slice_mask(mask: Any) -> Any:
     return m
 
 
+MIN_MASK_PIXELS = 9
+"""Fewest pixels of a 2D mask :func:`contour_from_mask` outlines (3 x 3): a
+smaller region's centroid can fall between its pixels (two pixels: outside
+both)."""
+
+
 def contour_from_mask(mask: Any, affine: Any, *, n_nodes: int = 64) -> LatticeContour:
     """A closed contour around a 2D region, by rays from its centroid.
 
@@ -303,6 +339,11 @@ def contour_from_mask(mask: Any, affine: Any, *, n_nodes: int = 64) -> LatticeCo
     a = np.asarray(affine, dtype=np.float64)
     if a.shape != (4, 4):
         raise InputError(f"affine of shape {a.shape} must be 4x4")
+    if int(m.sum()) < MIN_MASK_PIXELS:
+        raise InputError(
+            f"the mask's region has {int(m.sum())} pixels; give a region of at least "
+            f"{MIN_MASK_PIXELS} (3 x 3)"
+        )
     n = as_count("n_nodes", n_nodes, low=3)
     _, e2, normal = _plane_frame(a)
     e1 = np.cross(e2, normal)

@@ -63,6 +63,7 @@ import numpy as np
 
 from modalmotion._typing import FloatArray
 from modalmotion.imaging._sampling import sample_profiles
+from modalmotion.imaging.contour import polygon_crosses
 
 __all__ = [
     "OFF_EDGES",
@@ -236,24 +237,6 @@ def wrong_side_fraction(per_node: Any, sign: float) -> float:
     return float(np.mean(np.sign(sign) * c < -WRONG_SIDE_MARGIN))
 
 
-def _segments_cross(p: FloatArray) -> bool:
-    """Whether a closed 2D polygon ``(N, 2)`` has two non-adjacent crossing edges."""
-    n = len(p)
-    a, b = p, np.roll(p, -1, axis=0)
-    d = b - a
-    # orientation tests for every pair of edges (N^2, fine for contours)
-    rel_a = a[None, :, :] - a[:, None, :]  # a_j - a_i
-    rel_b = b[None, :, :] - a[:, None, :]
-    cross_i_a = d[:, None, 0] * rel_a[..., 1] - d[:, None, 1] * rel_a[..., 0]
-    cross_i_b = d[:, None, 0] * rel_b[..., 1] - d[:, None, 1] * rel_b[..., 0]
-    straddle = (cross_i_a * cross_i_b) < 0
-    both = straddle & straddle.T
-    idx = np.arange(n)
-    gap = np.abs(idx[:, None] - idx[None, :])
-    adjacent = (gap <= 1) | (gap == n - 1)
-    return bool(np.any(both & ~adjacent))
-
-
 def self_intersects(
     shape: Any, reference: Any, *, fold_fraction: float = 0.005
 ) -> bool:
@@ -278,7 +261,7 @@ def self_intersects(
         e1 /= np.linalg.norm(e1)
         e2 = np.cross(normal, e1)
         x = np.asarray(shape.nodes)
-        return _segments_cross(np.column_stack((x @ e1, x @ e2)))
+        return polygon_crosses(np.column_stack((x @ e1, x @ e2)))
     faces = np.asarray(shape.faces())
     face_normals = _face_normals(shape.nodes, faces)
     vertex_normals = np.asarray(shape.normals())[faces].sum(axis=1)
