@@ -189,6 +189,32 @@ def test_analyze_bad_folder(capsys, tmp_path):
     assert "lacks 'grid'" in capsys.readouterr().err
 
 
+def test_a_mask_with_stray_voxels_tracks_its_largest_region(tmp_path, capsys):
+    from modalmotion.imaging import heart_phantom
+    from modalmotion.io.images import save_sequence
+
+    images, affine, mask0, _ = heart_phantom(frames=2, size=40, rng=0)
+    k = 16  # a short-axis slice, (X, Y, 1, T)
+    plane = affine.copy()
+    plane[:3, 3] = (affine @ [0, 0, k, 1])[:3]
+    save_sequence(
+        tmp_path / "sax.nii.gz", images[:, :, k : k + 1], plane, frame_duration=0.2
+    )
+    stray = mask0[:, :, k : k + 1].copy()
+    save_volume(tmp_path / "clean.nii.gz", stray, plane)
+    stray[0, 0, 0] = stray[39, 39, 0] = 1  # two stray voxels in the corners
+    save_volume(tmp_path / "stray.nii.gz", stray, plane)
+    areas = []
+    for name in ("clean", "stray"):
+        out = tmp_path / name
+        argv = ["track", str(tmp_path / "sax.nii.gz"), "--mask"]
+        assert main([*argv, str(tmp_path / f"{name}.nii.gz"), "--out", str(out)]) == 0
+        areas.append(json.loads((out / "summary.json").read_text())["areas_mm2"])
+        text = capsys.readouterr().out
+        assert ("3 separate regions; the largest" in text) is (name == "stray")
+    assert areas[0] == pytest.approx(areas[1], abs=1e-9)
+
+
 def test_track_2d_time_with_a_contour(tmp_path):
     from modalmotion.imaging import heart_phantom
     from modalmotion.io.images import save_sequence

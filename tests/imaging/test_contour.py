@@ -60,6 +60,14 @@ def test_bad_contour_masks():
     square = np.zeros((8, 8), bool)
     square[3:6, 3:6] = True
     assert len(contour_from_mask(square, affine, n_nodes=12).nodes) == 12
+    # a stray pixel apart from the region: the same outline
+    stray = r < 5.0
+    stray[0, 0] = True
+    assert_allclose(
+        contour_from_mask(stray, affine).nodes,
+        contour_from_mask(r < 5.0, affine).nodes,
+        atol=1e-12,
+    )
 
 
 def test_polygons_crossing_themselves_are_refused_and_repeated_points_kept():

@@ -128,6 +128,34 @@ def test_sphere_like_surface_has_poles_and_encloses_the_mask():
     assert np.linalg.norm(rings[0, 0] - rings[-1, 0]) == pytest.approx(64.0, abs=2.0)
 
 
+def test_stray_voxels_are_left_out_and_a_shell_is_refused():
+    """A segmentation's island apart from the region: the same surface.
+
+    The island moved the centroid and the axis (the nodes 0.5 mm off on this
+    ellipsoid); a shell (the wall, not the cavity) gave a surface of zero
+    volume, tracked without a word.
+    """
+    from modalmotion.imaging._masks import largest_region, region_count
+
+    mask, affine = ellipsoid_mask(
+        (1.0, 1.0, 1.0), (48, 48, 56), (10.0, 12.0, 20.0), 0.4
+    )
+    island = mask.copy()
+    island[1:4, 1:4, 1:4] = True  # 27 voxels in a corner
+    island[46, 46, 54] = True  # one more, alone
+    assert region_count(island) == 3
+    assert_array_equal(largest_region(island), mask)
+    for make in (sphere_from_mask, cylinder_from_mask):
+        assert_allclose(
+            make(island, affine).nodes, make(mask, affine).nodes, atol=1e-12
+        )
+    g = np.indices(mask.shape) - np.array(mask.shape)[:, None, None, None] / 2
+    r = np.sqrt((g**2).sum(axis=0))
+    shell = (r > 8) & (r < 14) & (g[2] < 0)  # half a hollow ball
+    with pytest.raises(InputError, match="centroid lies outside it"):
+        sphere_from_mask(shell, affine)
+
+
 def test_plane_patch_over_a_sphere_seen_from_the_front():
     from modalmotion.imaging.surface import LatticePatch, plane_from_mask
 

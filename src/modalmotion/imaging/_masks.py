@@ -5,11 +5,12 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+import scipy.ndimage as ndi
 
 from modalmotion._typing import BoolArray
 from modalmotion.errors import InputError
 
-__all__ = ["as_region", "as_support"]
+__all__ = ["as_region", "as_support", "largest_region", "region_count"]
 
 
 def as_region(mask: Any) -> BoolArray:
@@ -21,6 +22,30 @@ def as_region(mask: Any) -> BoolArray:
     if not m.any() or m.all():
         raise InputError("mask is empty or all foreground; it must outline a region")
     return m
+
+
+_TOUCHING = np.ones((3, 3, 3), dtype=bool)  # 26-connected: touching at a corner
+
+
+def region_count(mask: Any) -> int:
+    """The separate regions of a 3D mask (26-connected)."""
+    return int(ndi.label(np.asarray(mask, dtype=bool), structure=_TOUCHING)[1])
+
+
+def largest_region(mask: Any) -> BoolArray:
+    """The largest connected region of a 3D mask (26-connected); the others dropped.
+
+    A segmentation drawn by hand or thresholded often holds a few stray
+    voxels apart from the region: they would move its centroid and axis
+    (a 27-voxel island in a corner of the heart phantom's mask lost the
+    track at its second frame). Ties: the region met first in C order.
+    """
+    m = np.asarray(mask, dtype=bool)
+    labels, count = ndi.label(m, structure=_TOUCHING)
+    if count <= 1:
+        return m
+    sizes = np.bincount(labels.ravel())[1:]
+    return np.asarray(labels == int(np.argmax(sizes)) + 1)
 
 
 def as_support(support: Any, n: int) -> Any:

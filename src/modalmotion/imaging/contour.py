@@ -21,7 +21,7 @@ from modalmotion._typing import BoolArray, FloatArray, IntArray
 from modalmotion.core import Lattice
 from modalmotion.core._validate import as_count
 from modalmotion.errors import InputError
-from modalmotion.imaging._masks import as_region, as_support
+from modalmotion.imaging._masks import as_region, as_support, largest_region
 from modalmotion.imaging._sampling import to_voxels
 from modalmotion.imaging.surface import _cast
 
@@ -322,6 +322,9 @@ both)."""
 def contour_from_mask(mask: Any, affine: Any, *, n_nodes: int = 64) -> LatticeContour:
     """A closed contour around a 2D region, by rays from its centroid.
 
+    The mask's largest connected region is outlined (stray pixels apart
+    from it left out).
+
     Parameters
     ----------
     mask : array_like of bool, shape (X, Y) or (X, Y, 1)
@@ -335,7 +338,7 @@ def contour_from_mask(mask: Any, affine: Any, *, n_nodes: int = 64) -> LatticeCo
     -------
     LatticeContour
     """
-    m = as_region(slice_mask(mask))
+    m = largest_region(as_region(slice_mask(mask)))
     a = np.asarray(affine, dtype=np.float64)
     if a.shape != (4, 4):
         raise InputError(f"affine of shape {a.shape} must be 4x4")

@@ -23,7 +23,8 @@ from modalmotion._typing import FloatArray, IntArray
 from modalmotion.core import Lattice
 from modalmotion.core._validate import as_count
 from modalmotion.errors import InputError
-from modalmotion.imaging._masks import as_region, as_support
+from modalmotion.imaging._masks import as_region, as_support, largest_region
+from modalmotion.imaging._sampling import to_voxels
 
 __all__ = [
     "EmbeddedSurface",
@@ -195,8 +196,11 @@ def _principal_frame(
 ) -> tuple[
     Any, FloatArray, FloatArray, FloatArray, FloatArray, FloatArray, float, float
 ]:
-    """Mask, affine, centroid, axis (narrow end first), e1, e2 and the axial extent."""
-    m = as_region(mask)
+    """Mask, affine, centroid, axis (narrow end first), e1, e2 and the axial extent.
+
+    The mask's largest connected region (``_masks.largest_region``).
+    """
+    m = largest_region(as_region(mask))
     a = np.asarray(affine, dtype=np.float64)
     if a.shape != (4, 4):
         raise InputError(f"affine of shape {a.shape} must be 4x4")
@@ -333,7 +337,8 @@ def sphere_from_mask(
 ) -> LatticeSurface:
     """A closed sphere-like surface: cylinder topology with both end rings at poles.
 
-    Rays from the mask's centroid in the directions of polar angle
+    Rays from the centroid of the mask's largest connected region (stray
+    voxels apart from it left out) in the directions of polar angle
     ``theta_i = pi i / (n_rings - 1)`` from the narrow end (ring 0, the
     apex) to the other end (the last ring, the centre of a ventricle's base)
     and azimuth ``psi_j``, each stopping at the mask's first exit. Suits
@@ -356,6 +361,13 @@ def sphere_from_mask(
         + np.sin(theta)[:, None, None] * around[None]
     )
     radius = _cast(m, a, centre, directions)
+    nearest = np.rint(to_voxels(a, centre)).astype(np.int64)
+    if not m[tuple(np.clip(nearest, 0, np.array(m.shape) - 1))]:
+        # the rays start outside the region: a shell, a C, a ring
+        raise InputError(
+            "the mask's centroid lies outside it (a wall or a curved region?); give "
+            "a filled, star-shaped region such as the cavity"
+        )
     nodes = centre + radius[..., None] * directions
     surface = LatticeSurface(
         nodes=np.ascontiguousarray(nodes.reshape(n0 * n1, 3)), grid=(n0, n1)
