@@ -384,7 +384,10 @@ def force_rows(*, quick: bool = False):
     """One Gauss-Newton step's pieces, this release's way against the earlier code.
 
     A 128^3 phantom (96^3 with ``quick``), frame 1 cropped as the pipeline
-    does, its 1,152 nodes (the patch force on the pipeline's 384): the edge force (plane metric) summed component
+    does, its 1,152 nodes (the patch force on the pipeline's 384): the
+    frame's edge map, Canny and the map sharing the suppression's samples
+    (``edges._canny_edge_map``) against the two in
+    turn; the edge force (plane metric) summed component
     by component against the earlier code's einsums over ``(C, N, 3)``
     arrays (kept here as the baseline, on the same nearest edges); the
     texture preset's patch force, float32 channels on the patch's
@@ -396,6 +399,8 @@ def force_rows(*, quick: bool = False):
     """
     from modalmotion.imaging._sampling import Channels
     from modalmotion.imaging.appearance import appearance_map
+    from modalmotion.imaging.edges import _canny_edge_map, canny_edges, edge_map
+    from modalmotion.imaging.edges import _spacing as affine_spacing
     from modalmotion.imaging.fit import _modal_solve, stiff_lattice
     from modalmotion.imaging.pipeline import (
         MATCHED_NODES,
@@ -438,7 +443,24 @@ def force_rows(*, quick: bool = False):
     proj, pull = emap.linear_force(x, metric="plane")
     diagonal = np.repeat(np.asarray(modes.omega2), 3) + 0.01
     extra = np.zeros((modes.n_modes, 3))
+    edge_kw = {"sigma": tuple(s.sigma * affine_spacing(a_crop)), "low": s.low,
+               "high": s.high, "gradient": gradient}  # fmt: skip
     pairs = [
+        (
+            "edge map of the crop (Canny, then the map)",
+            lambda: (
+                edge_map(
+                    canny_edges(frames[1], a_crop, **edge_kw)[0],
+                    a_crop,
+                    gradient=gradient,
+                ).points
+            ),
+            lambda: (
+                _canny_edge_map(
+                    frames[1], a_crop, edge_kw["sigma"], s.low, s.high, None, gradient
+                ).points
+            ),
+        ),
         (
             "edge force (plane), 1152 nodes",
             lambda: _edge_force_einsum(emap, x),
@@ -498,7 +520,8 @@ def force_rows(*, quick: bool = False):
 
 def force_table(rows):
     lines = [
-        "| one Gauss-Newton step's piece | earlier code ms | this release ms "
+        "| a frame's piece (the edge map once a frame, the rest once a step) "
+        "| earlier code ms | this release ms "
         "| ratio | results differ |",
         "|---|---:|---:|---:|---|",
     ]

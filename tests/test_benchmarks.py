@@ -21,10 +21,12 @@ def test_force_rows_compare_each_piece_with_its_baseline():
     rows = force_rows(quick=True)
     assert [r["case"].split(", ", 1)[1].split(" ")[0] for r in rows] == [
         "edge",
+        "edge",
         "patch",
         "modal",
     ]
-    edge, patch, modal = (r["difference"] for r in rows)
+    edge_map, edge, patch, modal = (r["difference"] for r in rows)
+    assert edge_map == 0.0  # the same edge points to the bit
     assert edge < 1e-12  # the same sums, another order
     assert patch < 0.05  # half the samples and float32, by design
     assert modal < 1e-4  # the float32 Gram

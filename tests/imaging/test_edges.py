@@ -58,6 +58,30 @@ def test_sphere_edges_lie_on_the_sphere(shape, spacing):
     assert np.all(np.einsum("ij,ij->i", g, xyz[edges]) < 0)
 
 
+@pytest.mark.parametrize("planar", [False, True])
+@pytest.mark.parametrize("sector", [False, True])
+def test_the_shared_edge_map_is_canny_then_edge_map_to_the_bit(planar, sector):
+    from modalmotion.imaging.edges import _canny_edge_map
+
+    # without a valid mask the map reuses the suppression's samples along
+    # the gradient; with one it computes its own (the suppression's
+    # magnitude is masked at the border): either way the same numbers
+    images, affine, _, _ = heart_phantom(frames=2, size=32, rng=1, noise=0.05)
+    frame = images[..., 1][:, :, 16:17] if planar else images[..., 1]
+    valid = None
+    if sector:
+        valid = np.zeros(frame.shape, dtype=bool)
+        valid[3:-3, 2:-5] = True
+    sigma = (1.2, 1.2, 1.2)
+    edges, grad = canny_edges(frame, affine, sigma=sigma, valid=valid)
+    before = edge_map(edges, affine, gradient=grad)
+    after = _canny_edge_map(frame, affine, sigma, 0.1, 0.2, valid, None)
+    np.testing.assert_array_equal(after.edges, before.edges)
+    np.testing.assert_array_equal(after.points, before.points)
+    np.testing.assert_array_equal(after.normals, before.normals)
+    assert len(after.points) > 50
+
+
 def test_hysteresis_drops_weak_isolated_edges():
     affine, xyz = grid((40, 40, 40), (1, 1, 1))
     centre = np.array([8.0, 0.0, 0.0])

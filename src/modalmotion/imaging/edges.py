@@ -208,6 +208,49 @@ def canny_edges(
     gradient : ndarray of float64, shape (X, Y, Z, 3)
         The smoothed gradient (intensity per mm) along the voxel axes.
     """
+    edges, grad, _ = _canny(
+        image, affine, sigma=sigma, low=low, high=high, valid=valid, gradient=gradient
+    )
+    return edges, grad
+
+
+def _canny_edge_map(
+    image: Any, affine: Any, sigma: Any, low: float, high: float, valid: Any, grad: Any
+) -> EdgeMap:
+    """:func:`canny_edges` then :func:`edge_map`, sharing what both compute.
+
+    The same map as ``edge_map(edges, affine, gradient=...)`` of
+    :func:`canny_edges`' result (its parameters, in order, ``grad`` its
+    ``gradient``): without ``valid`` the edge map takes the
+    gradient magnitude and its samples one step ahead and behind along the
+    gradient from the non-maximum suppression, which evaluated them at every
+    candidate voxel already (a 128^3 frame's crop: 0.83x the time, 40-47 ->
+    33-39 ms, in ``benchmarks/bench_tracking.force_rows``); with ``valid``
+    the suppression sees the magnitude masked at the sector's border and
+    the map computes its own, as :func:`edge_map` does.
+    """
+    edges, gradient, shared = _canny(
+        image, affine, sigma=sigma, low=low, high=high, valid=valid, gradient=grad
+    )
+    return _edge_map(edges, affine, gradient, subvoxel=True, shared=shared)
+
+
+_Shared = tuple[FloatArray, tuple[IntArray, ...], FloatArray, FloatArray, FloatArray]
+"""The unmasked gradient magnitude, the suppression's candidate voxels and
+its samples ahead and behind with the unit steps along the gradient."""
+
+
+def _canny(
+    image: Any,
+    affine: Any,
+    *,
+    sigma: Any,
+    low: float,
+    high: float,
+    valid: Any,
+    gradient: Any,
+) -> tuple[BoolArray, FloatArray, _Shared | None]:
+    """:func:`canny_edges`, and its samples where :func:`edge_map` may share them."""
     img = _volume("image", image)
     spacing = _spacing(affine)
     s = _sigma_mm(sigma)
@@ -245,12 +288,13 @@ def canny_edges(
         mag = np.where(inner, mag, 0.0)
     top = float(mag.max())
     if top == 0.0:
-        return np.zeros(img.shape, dtype=bool), grad
+        return np.zeros(img.shape, dtype=bool), grad, None
     # non-maximum suppression: compare with the magnitude one voxel step ahead and
     # behind along the gradient direction (in voxel units, trilinear), evaluated
     # only where the magnitude clears the low threshold
     candidates = np.nonzero(mag > lo * top)
-    ahead, behind, _ = _along_gradient(mag, grad, spacing, candidates)
+    along = _along_gradient(mag, grad, spacing, candidates)
+    ahead, behind, _ = along
     here = mag[candidates]
     is_peak = (here >= ahead) & (here > behind)
     peak = np.zeros(img.shape, dtype=bool)
@@ -259,7 +303,7 @@ def canny_edges(
     labels, _ = ndi.label(peak, structure=np.ones((3, 3, 3), dtype=bool))
     keep = np.unique(labels[strong])
     edges = np.isin(labels, keep[keep > 0])
-    return edges, grad
+    return edges, grad, None if valid is not None else (mag, candidates, *along)
 
 
 def mask_boundary(mask: Any) -> BoolArray:
@@ -546,6 +590,13 @@ def edge_map(
         step ahead along the gradient (clipped to half a step), instead of
         the voxel centre.
     """
+    return _edge_map(edges, affine, gradient, subvoxel=subvoxel, shared=None)
+
+
+def _edge_map(
+    edges: Any, affine: Any, gradient: Any, *, subvoxel: bool, shared: _Shared | None
+) -> EdgeMap:
+    """:func:`edge_map`, with :func:`_canny`'s samples where it shares them."""
     e = np.asarray(edges, dtype=bool)
     if e.ndim != 3:
         raise InputError(f"edges of shape {e.shape} must be 3D")
@@ -563,8 +614,13 @@ def edge_map(
                 f"gradient of shape {g.shape} must be {(*e.shape, 3)} (edges + (3,))"
             )
         if subvoxel:
-            mag = np.sqrt(np.einsum("...i,...i->...", g, g))
-            ahead, behind, step = _along_gradient(mag, g, spacing, where)
+            if shared is not None:  # the suppression's own samples
+                mag, candidates, ahead, behind, step = shared
+                kept = e[candidates]  # the edges among the candidates, in C order
+                ahead, behind, step = ahead[kept], behind[kept], step[kept]
+            else:
+                mag = np.sqrt(np.einsum("...i,...i->...", g, g))
+                ahead, behind, step = _along_gradient(mag, g, spacing, where)
             here = mag[where]
             curvature = behind - 2.0 * here + ahead
             offset = np.divide(

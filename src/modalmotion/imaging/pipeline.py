@@ -35,10 +35,9 @@ from modalmotion.imaging.appearance import (
 )
 from modalmotion.imaging.edges import (
     EdgeMap,
+    _canny_edge_map,
     _smoothed_and_gradient,
     _spacing,
-    canny_edges,
-    edge_map,
 )
 from modalmotion.imaging.fit import (
     DeformableShape,
@@ -403,7 +402,8 @@ def image_forces(
     around : array_like, shape (N, 3), optional
         World points (the current surface) to crop around.
     valid : array_like of bool, shape (X, Y, Z), optional
-        Where the image holds data (see :func:`canny_edges`).
+        Where the image holds data (see
+        :func:`~modalmotion.imaging.edges.canny_edges`).
     gradient : array_like, shape (X, Y, Z, 3), optional
         The image's smoothed gradient at ``settings.sigma`` if already
         computed (:func:`~modalmotion.imaging.edges.smoothed_gradient`).
@@ -418,16 +418,10 @@ def image_forces(
         valid = None if valid is None else np.asarray(valid)[box]
         gradient = None if gradient is None else np.asarray(gradient)[box]
     sigma = settings.sigma * _spacing(a)
-    edges, grad = canny_edges(
-        img,
-        a,
-        sigma=tuple(sigma),
-        low=settings.low,
-        high=settings.high,
-        valid=valid,
-        gradient=gradient,
+    # Canny and the map sharing the suppression's samples (the same numbers)
+    return _canny_edge_map(
+        img, a, tuple(sigma), settings.low, settings.high, valid, gradient
     )
-    return edge_map(edges, a, gradient=grad)
 
 
 def _patch_frame(
