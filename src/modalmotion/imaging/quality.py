@@ -38,7 +38,8 @@ lost contour breaks:
   its nodes lie voxels from any edge while the rest sit on theirs: on the
   phantom whose apex recedes 12 mm, tracked with all four terms, 1.1-1.7
   voxels in the frames it was lost (the truth 3.4-5.2 voxels away) against
-  0.23-0.71 in every frame of the variants tracked well. A first frame
+  0.23-0.71 in every frame of five variants tracked well with the same
+  terms (and no flag on any of the 11 with the defaults). A first frame
   off its edges says the edges do not hold the shape and nothing is judged:
   in 2D echo the edges of the learned polarity lie 3-23 pixels from a
   contour tracked well (12.7 at the real clip's first frame, drawn by hand;
