@@ -13,7 +13,7 @@ from modalmotion.cli._output import print_summary, progress_bar
 from modalmotion.cli.options import parse_shape
 from modalmotion.errors import InputError
 from modalmotion.imaging import cylinder_from_mask, sphere_from_mask
-from modalmotion.imaging._masks import largest_region, region_count
+from modalmotion.imaging._masks import regions
 from modalmotion.imaging.contour import (
     contour_from_mask,
     contour_from_polygon,
@@ -62,8 +62,9 @@ def _region(args: argparse.Namespace, seq: Any, first: np.ndarray) -> Any:
                 f"--mask {args.mask!r} has {what} above 0.5 (its values span {lo:g} "
                 f"to {hi:g}); give 1 inside the region and 0 outside"
             )
-        if (count := region_count(region)) > 1:  # the shapes take the largest
-            kept = int(largest_region(region).sum())
+        largest, count = regions(region)
+        if count > 1:  # the shapes take the largest
+            kept = int(largest.sum())
             Console(highlight=False, quiet=getattr(args, "quiet", False)).print(
                 f"--mask: {count} separate regions; the largest ({kept:,} voxels) is "
                 "tracked"

@@ -10,7 +10,7 @@ import scipy.ndimage as ndi
 from modalmotion._typing import BoolArray
 from modalmotion.errors import InputError
 
-__all__ = ["as_region", "as_support", "largest_region", "region_count"]
+__all__ = ["as_region", "as_support", "largest_region", "region_count", "regions"]
 
 
 def as_region(mask: Any) -> BoolArray:
@@ -27,9 +27,19 @@ def as_region(mask: Any) -> BoolArray:
 _TOUCHING = np.ones((3, 3, 3), dtype=bool)  # 26-connected: touching at a corner
 
 
+def regions(mask: Any) -> tuple[BoolArray, int]:
+    """:func:`largest_region` and the number of separate regions, one labelling."""
+    m = np.asarray(mask, dtype=bool)
+    labels, count = ndi.label(m, structure=_TOUCHING)
+    if count <= 1:
+        return m, int(count)
+    sizes = np.bincount(labels.ravel())[1:]
+    return np.asarray(labels == int(np.argmax(sizes)) + 1), int(count)
+
+
 def region_count(mask: Any) -> int:
     """The separate regions of a 3D mask (26-connected)."""
-    return int(ndi.label(np.asarray(mask, dtype=bool), structure=_TOUCHING)[1])
+    return regions(mask)[1]
 
 
 def largest_region(mask: Any) -> BoolArray:
@@ -40,12 +50,7 @@ def largest_region(mask: Any) -> BoolArray:
     (a 27-voxel island in a corner of the heart phantom's mask lost the
     track at its second frame). Ties: the region met first in C order.
     """
-    m = np.asarray(mask, dtype=bool)
-    labels, count = ndi.label(m, structure=_TOUCHING)
-    if count <= 1:
-        return m
-    sizes = np.bincount(labels.ravel())[1:]
-    return np.asarray(labels == int(np.argmax(sizes)) + 1)
+    return regions(mask)[0]
 
 
 def as_support(support: Any, n: int) -> Any:

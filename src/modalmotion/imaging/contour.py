@@ -155,17 +155,32 @@ def polygon_crosses(points: Any) -> bool:
     n = len(p)
     a, b = p, np.roll(p, -1, axis=0)
     d = b - a
-    # orientation tests for every pair of edges (N^2, fine for contours)
-    rel_a = a[None, :, :] - a[:, None, :]  # a_j - a_i
-    rel_b = b[None, :, :] - a[:, None, :]
-    cross_i_a = d[:, None, 0] * rel_a[..., 1] - d[:, None, 1] * rel_a[..., 0]
-    cross_i_b = d[:, None, 0] * rel_b[..., 1] - d[:, None, 1] * rel_b[..., 0]
-    straddle = (cross_i_a * cross_i_b) < 0
-    both = straddle & straddle.T
     idx = np.arange(n)
-    gap = np.abs(idx[:, None] - idx[None, :])
-    adjacent = (gap <= 1) | (gap == n - 1)
-    return bool(np.any(both & ~adjacent))
+
+    def straddles(i: Any, j: Any) -> Any:
+        """Whether edge ``j``'s ends lie strictly on both sides of edge ``i``'s line."""
+        rel_a = a[None, j] - a[i, None]  # a_j - a_i
+        rel_b = b[None, j] - a[i, None]
+        cross_a = d[i, None, 0] * rel_a[..., 1] - d[i, None, 1] * rel_a[..., 0]
+        cross_b = d[i, None, 0] * rel_b[..., 1] - d[i, None, 1] * rel_b[..., 0]
+        return cross_a * cross_b < 0
+
+    # orientation tests for every pair of edges, in blocks of rows (memory
+    # O(N x block): a polygon file may hold 100,000 points)
+    block = max(1, 2**22 // max(n, 1))
+    for start in range(0, n, block):
+        i = idx[start : start + block]
+        both = straddles(i, idx) & straddles(idx, i).T
+        gap = np.abs(i[:, None] - idx[None, :])
+        if np.any(both & ~((gap <= 1) | (gap == n - 1))):
+            return True
+    return False
+
+
+CROSSING_POINTS = 2048
+"""Most vertices of a start polygon tested for crossing itself (evenly spread;
+a loop between two of them, a fraction of the outline, is left to the
+resampling to :attr:`LatticeContour.nodes`)."""
 
 
 def contour_from_polygon(
@@ -216,7 +231,10 @@ def contour_from_polygon(
     world = np.column_stack((flat, np.zeros(len(flat))))
     world = world - ((world - origin) @ normal)[:, None] * normal
     uv = np.column_stack(((world - origin) @ e1, (world - origin) @ e2))
-    if polygon_crosses(uv):
+    # a hand-drawn outline has hundreds of points, a file up to 100,000: the
+    # O(N^2) test on at most CROSSING_POINTS of them, evenly spread
+    test = uv[np.unique(np.linspace(0, len(uv) - 1, CROSSING_POINTS).astype(int))]
+    if polygon_crosses(test):
         raise InputError(
             "polygon crosses itself (a figure of eight, or its points out of order); "
             "give its outline in order round the region"

@@ -360,14 +360,14 @@ def sphere_from_mask(
         -np.cos(theta)[:, None, None] * axis
         + np.sin(theta)[:, None, None] * around[None]
     )
-    radius = _cast(m, a, centre, directions)
     nearest = np.rint(to_voxels(a, centre)).astype(np.int64)
     if not m[tuple(np.clip(nearest, 0, np.array(m.shape) - 1))]:
-        # the rays start outside the region: a shell, a C, a ring
+        # the rays would start outside the region: a shell, a C, a ring
         raise InputError(
             "the mask's centroid lies outside it (a wall or a curved region?); give "
             "a filled, star-shaped region such as the cavity"
         )
+    radius = _cast(m, a, centre, directions)
     nodes = centre + radius[..., None] * directions
     surface = LatticeSurface(
         nodes=np.ascontiguousarray(nodes.reshape(n0 * n1, 3)), grid=(n0, n1)

@@ -163,20 +163,23 @@ def _boundary(points: FloatArray, cells: list[tuple[str, IntArray]]) -> IntArray
     of convex cells), quads split into two triangles.
     """
     x = np.asarray(points, dtype=np.float64)
+    blocks = []  # (kind, cells (C, k), their centroids (C, 3)), checked once
+    for kind, data in cells:
+        c = np.asarray(data, dtype=np.int64).reshape(len(data), -1)
+        if c.size and (c.min() < 0 or c.max() >= len(x)):
+            raise InputError(
+                f"{kind} cells name vertices {int(c.min())}..{int(c.max())} of "
+                f"{len(x)}; the file is damaged"
+            )
+        blocks.append((kind, c, x[c].mean(axis=1)))
     out: list[IntArray] = []
     for corners in (3, 4):
         faces, centres = [], []
-        for kind, data in cells:
-            c = np.asarray(data, dtype=np.int64).reshape(len(data), -1)
-            if c.size and (c.min() < 0 or c.max() >= len(x)):
-                raise InputError(
-                    f"{kind} cells name vertices {int(c.min())}..{int(c.max())} of "
-                    f"{len(x)}; the file is damaged"
-                )
+        for kind, c, middle in blocks:
             for local in _CELL_FACES[kind]:
                 if len(local) == corners:
                     faces.append(c[:, list(local)])
-                    centres.append(x[c].mean(axis=1))
+                    centres.append(middle)
         if not faces:
             continue
         f = np.concatenate(faces)
