@@ -188,16 +188,23 @@ def _expected_world(orientation, positions, spacing, i, j, k):
     return p * np.array([-1, -1, 1])
 
 
-def test_enhanced_mr_frames_grouped_by_position_and_time(tmp_path):
+def _enhanced_mr(tmp_path, *, when="trigger", n_t=4):
+    """An enhanced MR cine file (3 oblique slices x ``n_t`` phases, stored shuffled).
+
+    ``when``: what says each frame's phase (``"trigger"`` delay in ms,
+    ``"datetime"`` of the frame, a temporal ``"index"``, or ``"nothing"``).
+    Returns the path and the volumes ``(T, Z, rows, cols)``.
+    """
     orientation, positions, spacing = _geometry()
-    rows, cols, n_t = 6, 5, 4
+    rows, cols = 6, 5
     rng = np.random.default_rng(1)
     volumes = rng.integers(0, 255, (n_t, 3, rows, cols), dtype=np.uint8)
     ds = _dataset(ENHANCED_MR, rows, cols)
     ds.Modality = "MR"
     ds.SamplesPerPixel = 1
     ds.PhotometricInterpretation = "MONOCHROME2"
-    order = [(t, z) for z in (2, 0, 1) for t in (3, 1, 0, 2)]  # stored shuffled
+    shuffled = [3, 1, 0, 2, *range(4, n_t)][:n_t] if n_t >= 4 else list(range(n_t))
+    order = [(t, z) for z in (2, 0, 1) for t in shuffled]
     ds.NumberOfFrames = len(order)
     shared = Dataset()
     measures, plane = Dataset(), Dataset()
@@ -208,16 +215,32 @@ def test_enhanced_mr_frames_grouped_by_position_and_time(tmp_path):
     ds.SharedFunctionalGroupsSequence = [shared]
     groups = []
     for t, z in order:
-        g, pos, sync = Dataset(), Dataset(), Dataset()
+        g, pos = Dataset(), Dataset()
         pos.ImagePositionPatient = [float(v) for v in positions[z]]
-        sync.NominalCardiacTriggerDelayTime = 100.0 * t
         g.PlanePositionSequence = [pos]
-        g.CardiacSynchronizationSequence = [sync]
+        if when == "trigger":
+            sync = Dataset()
+            sync.NominalCardiacTriggerDelayTime = 100.0 * t
+            g.CardiacSynchronizationSequence = [sync]
+        elif when in ("datetime", "index"):
+            content = Dataset()
+            if when == "datetime":
+                content.FrameReferenceDateTime = f"20261223101500.{25000 * t:06d}"
+            else:
+                content.TemporalPositionIndex = t + 1
+            g.FrameContentSequence = [content]
         groups.append(g)
     ds.PerFrameFunctionalGroupsSequence = groups
     ds.PixelData = np.stack([volumes[t, z] for t, z in order]).tobytes()
     path = tmp_path / "cine.dcm"
     ds.save_as(path, enforce_file_format=True)
+    return path, volumes
+
+
+def test_enhanced_mr_frames_grouped_by_position_and_time(tmp_path):
+    orientation, positions, spacing = _geometry()
+    path, volumes = _enhanced_mr(tmp_path)
+    rows, cols, n_t = 6, 5, 4
     seq = open_sequence(path)
     assert seq.shape == (cols, rows, 3)
     assert seq.n_frames == n_t
@@ -231,7 +254,44 @@ def test_enhanced_mr_frames_grouped_by_position_and_time(tmp_path):
         )
 
 
-def test_cine_folder_one_file_per_slice_and_phase(tmp_path):
+def test_enhanced_mr_phases_from_frame_date_times(tmp_path):
+    path, volumes = _enhanced_mr(tmp_path, when="datetime")
+    seq = open_sequence(path)
+    assert_allclose(seq.times, [0.0, 0.025, 0.05, 0.075], atol=1e-6)
+    assert_array_equal(seq.frame(3), volumes[3].transpose(2, 1, 0))
+
+
+@pytest.mark.parametrize("when", ["index", "nothing"])
+def test_enhanced_mr_phases_without_times_need_a_frame_duration(tmp_path, when):
+    """A temporal index orders the phases but is no time (it was read as seconds).
+
+    Without any temporal attribute the frames at each position are phases in
+    the order stored.
+    """
+    path, volumes = _enhanced_mr(tmp_path, when=when)
+    with pytest.raises(InputError, match=r"4 phases but no times.*--frame-duration"):
+        open_sequence(path)
+    seq = open_sequence(path, frame_duration=0.03)
+    assert_allclose(seq.times, [0.0, 0.03, 0.06, 0.09])
+    stored = [3, 1, 0, 2]  # the order the builder stores the phases in
+    for t in range(4):
+        phase = t if when == "index" else stored[t]
+        assert_array_equal(seq.frame(t), volumes[phase].transpose(2, 1, 0))
+
+
+def test_one_phase_of_slices_is_a_volume_not_a_sequence(tmp_path):
+    path, _ = _enhanced_mr(tmp_path, when="nothing", n_t=1)
+    with pytest.raises(InputError, match="has one phase"):
+        open_sequence(path, frame_duration=0.03)
+
+
+def _cine_folder(tmp_path, *, trigger=True):
+    """Single-frame MR files, 2 slices x 3 phases, written in shuffled order.
+
+    Each file's ``InstanceNumber`` follows the phase (``2 z + t + 1``); the
+    ``TriggerTime`` (35 ms a phase) is left out unless ``trigger``. Returns
+    the volumes ``(T, Z, rows, cols)``.
+    """
     orientation, positions, spacing = _geometry(n_slices=2)
     rows, cols = 6, 5
     rng = np.random.default_rng(2)
@@ -245,11 +305,19 @@ def test_cine_folder_one_file_per_slice_and_phase(tmp_path):
         ds.ImageOrientationPatient = [float(v) for v in orientation]
         ds.ImagePositionPatient = [float(v) for v in positions[z]]
         ds.PixelSpacing = list(spacing)
-        ds.TriggerTime = 35.0 * t
-        ds.InstanceNumber = n + 1
+        if trigger:
+            ds.TriggerTime = 35.0 * t
+        ds.InstanceNumber = 3 * z + t + 1
         ds.RescaleSlope, ds.RescaleIntercept = 2.0, -10.0
         ds.PixelData = volumes[t, z].tobytes()
         ds.save_as(tmp_path / f"im{n:02d}.dcm", enforce_file_format=True)
+    return volumes
+
+
+def test_cine_folder_one_file_per_slice_and_phase(tmp_path):
+    orientation, positions, spacing = _geometry(n_slices=2)
+    rows, cols = 6, 5
+    volumes = _cine_folder(tmp_path)
     seq = open_sequence(tmp_path)
     assert seq.shape == (cols, rows, 2)
     assert seq.n_frames == 3
@@ -260,6 +328,20 @@ def test_cine_folder_one_file_per_slice_and_phase(tmp_path):
     assert_allclose(
         world[:3], _expected_world(orientation, positions, spacing, 4, 5, 1)
     )
+
+
+def test_cine_folder_without_trigger_times_is_ordered_by_instance(tmp_path):
+    """The instance numbers order the phases; their times must be given.
+
+    Each instance number was read as a phase's time in seconds.
+    """
+    volumes = _cine_folder(tmp_path, trigger=False)
+    with pytest.raises(InputError, match=r"3 phases but no times.*--frame-duration"):
+        open_sequence(tmp_path)
+    seq = open_sequence(tmp_path, frame_duration=0.04)
+    assert_allclose(seq.times, [0.0, 0.04, 0.08])
+    for t in range(3):
+        assert_allclose(seq.frame(t), 2.0 * volumes[t].transpose(2, 1, 0) - 10.0)
 
 
 def test_cine_folder_with_a_missing_frame_is_refused(tmp_path):
@@ -336,6 +418,50 @@ def test_the_real_echo_clip_read_straight_from_its_dicom():
     # the fan holds the tissue; outside it only black, text and icons
     assert 0.25 < valid.mean() < 0.4
     assert frame[valid].mean() > 4 * frame[~valid].mean()
+
+
+def _testdata(name):
+    from pydicom.data import get_testdata_file
+
+    path = get_testdata_file(name)
+    if path is None:  # pragma: no cover - pydicom-data is a test dependency
+        pytest.skip(f"{name} is not installed")
+    return path
+
+
+def test_palette_colour_clip_with_a_region_ending_one_past_the_frame():
+    """pydicom-data's obstetric clip: PALETTE COLOR, its region's X1 = Columns.
+
+    The region ends at 800 for 800 columns (a writer's off-by-one), which
+    was refused as a resized clip; its colours' luminance is the frame (the
+    palette indices were read as grey values).
+    """
+    import pydicom
+    from pydicom.pixels import apply_color_lut, pixel_array
+
+    path = _testdata("OBXXXX1A_2frame.dcm")
+    seq = open_sequence(path, frame_duration=0.05)
+    assert seq.info["calibration"] == "SequenceOfUltrasoundRegions"
+    assert_allclose(seq.spacing[:2], 0.2622878766, rtol=1e-9)
+    ds = pydicom.dcmread(path)
+    colours = apply_color_lut(pixel_array(ds, index=1), ds)
+    assert_allclose(seq.frame(1)[:, :, 0].T, luminance(colours))
+    with pytest.raises(InputError, match="no frame times"):
+        open_sequence(path)
+
+
+@pytest.mark.parametrize(
+    ("name", "message"),
+    [
+        ("liver.dcm", "is a segmentation"),  # DICOM SEG: labels
+        ("rtdose.dcm", "holds one volume: its frames step along GridFrameOffsetVector"),
+        ("eCT_Supplemental.dcm", "has one phase"),  # enhanced CT, 2 slices
+    ],
+)
+def test_multi_frame_files_that_are_no_sequence_say_what_they_are(name, message):
+    """Each was read as time frames or refused as 'not a full grid'."""
+    with pytest.raises(InputError, match=message):
+        open_sequence(_testdata(name), frame_duration=0.04)
 
 
 def test_full_range_ybr_is_read_as_its_luminance_channel():

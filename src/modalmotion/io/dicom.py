@@ -54,6 +54,12 @@ _LUMA = np.array([0.299, 0.587, 0.114])
 _CM = 3  # PhysicalUnits: 3 = cm
 _ULTRASOUND = "1.2.840.10008.5.1.4.1.1.3.1"
 _MAX_FRAME_VOXELS = 2**30  # 8 GiB of float64 a frame: beyond, a damaged header
+_SEGMENTATION = "1.2.840.10008.5.1.4.1.1.66.4"
+_SPATIAL_STEPS = frozenset(
+    {"GridFrameOffsetVector", "SliceVector", "SliceLocationVector", "AngularViewVector"}
+)
+"""``FrameIncrementPointer`` targets that step the frames through space (an RT
+dose grid, nuclear-medicine slices or views): frames of a volume, not times."""
 
 
 def _pydicom() -> Any:
@@ -127,8 +133,14 @@ def _ultrasound_calibration(
                 "RegionLocationMaxY1",
             )
         ]
-        if not (0 <= box[0] <= box[2] < cols and 0 <= box[1] <= box[3] < rows):
-            outside = box
+        # a region ending one past the last pixel (800 for 800 columns) is
+        # a common writer's off-by-one (pydicom's OBXXXX1A_2frame.dcm): kept,
+        # cut to the frame
+        stored, box = box, [*box[:2], min(box[2], cols - 1), min(box[3], rows - 1)]
+        if not (0 <= box[0] <= box[2] <= stored[2] <= cols) or not (
+            0 <= box[1] <= box[3] <= stored[3] <= rows
+        ):
+            outside = stored
             continue
         area = (box[2] - box[0]) * (box[3] - box[1])
         if best is None or area > best[0]:
@@ -154,7 +166,30 @@ def _check_frame_size(path: Path, shape: tuple[int, ...]) -> None:
         )
 
 
-def _frame_times(ds: Any, n: int, frame_duration: float | None) -> FloatArray:
+def _check_steps_in_time(ds: Any, path: Path) -> None:
+    """Refuse a multi-frame file whose frames step through space, not time."""
+    from pydicom.datadict import keyword_for_tag
+
+    pointer = ds.get("FrameIncrementPointer")
+    if pointer is None:
+        return
+    tags = pointer if isinstance(pointer, (list, tuple)) else [pointer]
+    try:
+        names = {keyword_for_tag(t) for t in tags}
+    except Exception:  # a damaged pointer says nothing either way
+        return
+    spatial = sorted(names & _SPATIAL_STEPS)
+    if spatial and not names & {"FrameTime", "FrameTimeVector", "TimeSlotVector"}:
+        raise InputError(
+            f"DICOM file {str(path)!r} holds one volume: its frames step along "
+            f"{spatial[0]} (FrameIncrementPointer), not time; open it with "
+            "load_volume, or give a series with two or more phases"
+        )
+
+
+def _frame_times(
+    ds: Any, path: Path, n: int, frame_duration: float | None
+) -> FloatArray:
     """Seconds at each frame: ``FrameTimeVector``, ``FrameTime``, or the given step."""
     if frame_duration is not None:
         return np.arange(n, dtype=np.float64) * float(frame_duration)
@@ -171,8 +206,8 @@ def _frame_times(ds: Any, n: int, frame_duration: float | None) -> FloatArray:
     if rate is not None and float(rate) > 0:
         return np.arange(n, dtype=np.float64) / float(rate)
     raise InputError(
-        "the DICOM file has no frame times (no FrameTime, FrameTimeVector or "
-        "CineRate); give --frame-duration SECONDS"
+        f"DICOM file {str(path)!r} has no frame times (no FrameTime, "
+        "FrameTimeVector or CineRate); give --frame-duration SECONDS"
     )
 
 
@@ -205,6 +240,7 @@ def _decoder(ds: Any, path: Path) -> Callable[[int], FloatArray]:
     # as Y: decoded as stored, with no trip through RGB (half the time, and no
     # clipping of saturated colours)
     as_luma = samples == 3 and photometric in _FULL_RANGE_YBR
+    palette = samples == 1 and photometric == "PALETTE COLOR"
 
     def decode(i: int) -> FloatArray:
         try:
@@ -215,7 +251,11 @@ def _decoder(ds: Any, path: Path) -> Callable[[int], FloatArray]:
                 f"({type(exc).__name__}: {exc}); compressed DICOM needs pylibjpeg "
                 "and pylibjpeg-libjpeg (installed with modalmotion)"
             ) from None
-        if as_luma:
+        if palette:  # indices into a colour table: its colours' luminance
+            from pydicom.pixels import apply_color_lut  # type: ignore[attr-defined]
+
+            out = luminance(apply_color_lut(arr, ds))
+        elif as_luma:
             out = np.asarray(arr[..., 0], dtype=np.float64)
         elif samples == 3:
             out = luminance(arr)
@@ -264,6 +304,12 @@ def _open_multiframe(
     if "PixelData" not in ds:
         raise InputError(f"DICOM file {str(path)!r} holds no image (no PixelData)")
     n = int(ds.get("NumberOfFrames", 1) or 1)
+    if str(ds.get("Modality", "")) == "SEG" or str(ds.SOPClassUID) == _SEGMENTATION:
+        raise InputError(
+            f"DICOM file {str(path)!r} is a segmentation (labels, not an image); "
+            "track the images it was drawn on, with the label as --mask (NIfTI)"
+        )
+    _check_steps_in_time(ds, path)
     if "PerFrameFunctionalGroupsSequence" in ds:
         return _open_enhanced(ds, path, n, frame_duration)
     if n < 2:
@@ -296,7 +342,7 @@ def _open_multiframe(
         )
     cols, rows = int(ds.Columns), int(ds.Rows)
     _check_frame_size(path, (cols, rows, 1))
-    times = _frame_times(ds, n, frame_duration)
+    times = _frame_times(ds, path, n, frame_duration)
     digests = _frame_digests(ds, n)
     keep = [0] + [i for i in range(1, n) if digests[i] != digests[i - 1]]
     decode = _decoder(ds, path)
@@ -378,6 +424,7 @@ def _phases(
 def _build(
     path: Path,
     keys: list[tuple[float, tuple[float, float, float]]],
+    timed: bool,
     orientation: Any,
     spacing: Any,
     shape: tuple[int, int],
@@ -386,15 +433,22 @@ def _build(
     frame_duration: float | None,
     exact: dict[tuple[float, float, float], Any],
 ) -> Any:
-    """The sequence of a grid of frames keyed by (time s, rounded position).
+    """The sequence of a grid of frames keyed by (time, rounded position).
 
-    ``exact`` maps a rounded position to the position as stored (mm, LPS).
+    The times are seconds where ``timed``, else the phases' ranks (then
+    ``frame_duration`` is needed). ``exact`` maps a rounded position to the
+    position as stored (mm, LPS).
     """
     times, positions = _phases(keys)
     if len(times) < 2:
         raise InputError(
             f"DICOM {str(path)!r} has one phase; a sequence needs two or more "
             "(read a single volume with load_volume)"
+        )
+    if not timed and frame_duration is None:
+        raise InputError(
+            f"DICOM {str(path)!r} has {len(times)} phases but no times (no trigger "
+            "delay, trigger time or frame date-time); give --frame-duration SECONDS"
         )
     stored = np.asarray([[float(v) for v in exact[p]] for p in positions])
     affine, order = _geometry(orientation, spacing, stored)
@@ -430,17 +484,52 @@ def _position_key(position: Any) -> tuple[float, float, float]:
     return (x, y, z)
 
 
-def _frame_time(group: Any, fallback: float) -> float:
-    """Seconds of a frame: trigger delay, else its temporal position."""
-    for seq, key in (
-        ("CardiacSynchronizationSequence", "NominalCardiacTriggerDelayTime"),
-        ("FrameContentSequence", "TemporalPositionIndex"),
-    ):
-        items = group.get(seq)
-        if items and key in items[0]:
-            value = float(items[0].get(key))
-            return value / 1e3 if key.endswith("Time") else value
-    return fallback
+def _frame_time(group: Any) -> tuple[float | None, float | None]:
+    """A frame's seconds (trigger delay, else its date-time) and temporal index.
+
+    Either may be None: the index (``TemporalPositionIndex``) orders frames
+    but is no time.
+    """
+    sync = group.get("CardiacSynchronizationSequence")
+    if sync and "NominalCardiacTriggerDelayTime" in sync[0]:
+        return float(sync[0].NominalCardiacTriggerDelayTime) / 1e3, None
+    content = group.get("FrameContentSequence")
+    item = content[0] if content else {}
+    for key in ("FrameReferenceDateTime", "FrameAcquisitionDateTime"):
+        if key in item:
+            from pydicom.valuerep import DT
+
+            return DT(str(item.get(key))).timestamp(), None
+    index = item.get("TemporalPositionIndex") if content else None
+    return None, None if index is None else float(index)
+
+
+def _phase_keys(
+    stamps: Sequence[float | None],
+    order: Sequence[float | None],
+    where: Sequence[tuple[float, float, float]],
+) -> tuple[list[tuple[float, tuple[float, float, float]]], bool]:
+    """(time, position) keys of frames, and whether the times are seconds.
+
+    ``stamps`` are the frames' seconds where known, ``order`` what orders
+    them otherwise (a temporal index, an instance number). Seconds where
+    every frame has them; else each frame's rank among the frames at its
+    position (by ``order`` where every frame has one, else as stored): the
+    phases' order without their times.
+    """
+    if all(t is not None for t in stamps):
+        keys = [(round(float(t), 6), w) for t, w in zip(stamps, where, strict=True)]  # type: ignore[arg-type]
+        return keys, True
+    ordered = all(o is not None for o in order)
+    at: dict[tuple[float, float, float], list[int]] = {}
+    for i, w in enumerate(where):
+        at.setdefault(w, []).append(i)
+    phase = [0.0] * len(where)
+    for frames in at.values():
+        frames.sort(key=lambda i: (float(order[i]) if ordered else 0.0, i))  # type: ignore[arg-type]
+        for k, i in enumerate(frames):
+            phase[i] = float(k)
+    return [(phase[i], w) for i, w in enumerate(where)], False
 
 
 def _open_enhanced(ds: Any, path: Path, n: int, frame_duration: float | None) -> Any:
@@ -465,16 +554,20 @@ def _open_enhanced(ds: Any, path: Path, n: int, frame_duration: float | None) ->
         )
     orientation = attr(groups[0], "PlaneOrientationSequence", "ImageOrientationPatient")
     spacing = attr(groups[0], "PixelMeasuresSequence", "PixelSpacing")
-    keys = []
     exact = {}
-    for i, g in enumerate(groups):
+    where, stamps, order = [], [], []
+    for g in groups:
         pos = attr(g, "PlanePositionSequence", "ImagePositionPatient")
-        where = _position_key(pos)
-        exact[where] = pos
-        keys.append((round(_frame_time(g, float(i)), 6), where))
+        where.append(_position_key(pos))
+        exact[where[-1]] = pos
+        stamp, index = _frame_time(g)
+        stamps.append(stamp)
+        order.append(index)
+    keys, timed = _phase_keys(stamps, order, where)
     return _build(
         path,
         keys,
+        timed,
         orientation,
         spacing,
         (int(ds.Rows), int(ds.Columns)),
@@ -491,8 +584,8 @@ def _open_cine_folder(folder: Path, frame_duration: float | None) -> Any:
     if not files:
         raise InputError(f"folder {str(folder)!r} holds no DICOM Part 10 files")
     headers = [_read(f, stop_before_pixels=True) for f in files]
-    keys = []
     exact = {}
+    where, stamps, order = [], [], []
     for f, h in zip(files, headers, strict=True):
         missing = [
             k
@@ -504,11 +597,12 @@ def _open_cine_folder(folder: Path, frame_duration: float | None) -> Any:
                 f"DICOM file {str(f)!r} lacks {', '.join(missing)}; it cannot be "
                 "placed in space"
             )
-        when = h.get("TriggerTime")
-        stamp = float(when) / 1e3 if when is not None else float(h.InstanceNumber)
-        where = _position_key(h.ImagePositionPatient)
-        exact[where] = h.ImagePositionPatient
-        keys.append((round(stamp, 6), where))
+        when, number = h.get("TriggerTime"), h.get("InstanceNumber")
+        stamps.append(float(when) / 1e3 if when is not None else None)
+        order.append(float(number) if number is not None else None)
+        where.append(_position_key(h.ImagePositionPatient))
+        exact[where[-1]] = h.ImagePositionPatient
+    keys, timed = _phase_keys(stamps, order, where)
     first = headers[0]
     for f, h in zip(files, headers, strict=True):
         if (int(h.Rows), int(h.Columns)) != (int(first.Rows), int(first.Columns)):
@@ -524,6 +618,7 @@ def _open_cine_folder(folder: Path, frame_duration: float | None) -> Any:
     return _build(
         folder,
         keys,
+        timed,
         first.ImageOrientationPatient,
         first.PixelSpacing,
         (int(first.Rows), int(first.Columns)),
