@@ -176,7 +176,9 @@ def test_a_contour_that_slides_onto_the_epicardium_is_flagged():
         mask = polygon_mask(f.fit.surface.nodes.tolist(), e.images.shape[:3], e.affine)
         return dice(mask, e.cavity[..., f.index])
 
-    lost = {f.index for f in runs["edges"] if score(f) < 0.93}
+    # worst Dice 0.931 (0.887 before the fit stopped at a flip-flop's midpoint:
+    # its steps ran to 200 iterations there and the contour slid further)
+    lost = {f.index for f in runs["edges"] if score(f) < 0.95}
     turned = {
         f.index
         for f in runs["edges"]

@@ -232,3 +232,45 @@ def test_the_edge_force_beside_the_other_terms_changes_no_number(monkeypatch):
     ]
     with pytest.raises(InputError, match="workers"):
         fit_surface(start, emap, n_modes=5, workers=0)
+
+
+class _SwitchingPull:
+    """Pulls each node ``h`` mm past the radius ``r0``, to the side it is not on.
+
+    A correspondence that switches sides at ``r0`` (as a nearest edge or a
+    region's split does at a voxel's scale): no fixed point but ``r0``'s
+    neighbourhood, so Gauss-Newton flip-flops across it.
+    """
+
+    def __init__(self, r0, h):
+        self.r0, self.h = r0, h
+
+    def linear_force(self, points, normals):
+        r = np.linalg.norm(points, axis=1, keepdims=True)
+        target = points / r * np.where(r < self.r0, self.r0 + self.h, self.r0 - self.h)
+        return np.broadcast_to(np.eye(3), (len(points), 3, 3)).copy(), target
+
+
+def test_a_flip_flop_ends_at_its_midpoint_within_the_tolerance():
+    """Steps that turn back damp the fit, which stops between the two sides.
+
+    Before, the damping grew on a step that did not shrink and halved on one
+    that did: across a switching correspondence it rose and fell in turn and
+    the fit ran on (the tail of a 128^3 frame with all four terms).
+    """
+    img, affine, r = sphere_image(8.0, shape=(24, 24, 24))
+    edges, _ = canny_edges(img, affine, sigma=1.0)
+    start = cylinder_from_mask(r < 6, affine, grid=(8, 12))
+    tol = 1e-3
+    fit = fit_surface(
+        start,
+        edge_map(edges, affine),
+        n_modes=20,
+        stiffness=0.0,
+        tol=tol,
+        terms=[(1e3, _SwitchingPull(7.0, 0.5))],  # the edges at 8 mm: a whisper
+    )
+    assert fit.converged
+    assert fit.iterations < 30, fit.iterations
+    radius = np.linalg.norm(fit.surface.nodes, axis=1)
+    assert np.abs(radius - 7.0).mean() < 0.05, np.abs(radius - 7.0).mean()

@@ -19,12 +19,14 @@ a ``3p x 3p`` symmetric positive-definite system (``Omega^2`` the modal
 frequencies of the unit-stiffness lattice, ``k`` = ``stiffness``, the ratio of
 the spring stiffness to the image-force weight: 0 keeps only the low-pass of
 the ``p`` modes, larger values smooth more). The damping grows fourfold
-whenever a step is not at least 10 % shorter than the one before (a
-flip-flop between correspondences) and halves back toward ``alpha`` while
-the steps shrink. Rigid modes (``omega = 0``) are
-held by the image term and ``alpha``. The iteration stops when the RMS nodal
-change falls below ``tol`` mm (the modes are orthonormal, so that is
-``|dq| / sqrt(N)``), or after ``max_iterations``.
+whenever a step is not at least 10 % shorter than the one before or turns
+back on it (cosine below -1/2: a flip-flop between correspondences) and
+halves back toward ``alpha`` while the steps shrink. Rigid modes (``omega =
+0``) are held by the image term and ``alpha``. The iteration stops when the
+RMS nodal change falls below ``tol`` mm (the modes are orthonormal, so that
+is ``|dq| / sqrt(N)``), when a step turns back by less than twice ``tol``
+(the fit then ends at the step's midpoint, within ``tol`` of both ends), or
+after ``max_iterations``.
 
 With ``free_scale`` the elastic energy is measured from the reference
 scaled about its centre to the current size, ``min_s k (q - s g)^T Omega^2
@@ -419,6 +421,7 @@ def _iterate(
     poles = pole_rings(reference)
     damping = alpha
     previous = math.inf
+    last: FloatArray | None = None
     converged = False
     it = 0
     for it in range(1, iters + 1):  # noqa: B007 - the count is reported
@@ -441,21 +444,38 @@ def _iterate(
         for ring in poles:  # a point stays a point (its ring would open)
             a[ring] += POLE_WEIGHT * np.eye(3)
             b[ring] += POLE_WEIGHT * x[ring].mean(axis=0)
-        c_new = step(a, b, damping, c)
-        change = float(np.linalg.norm(c_new - c)) / math.sqrt(n)
-        c = c_new
+        delta = step(a, b, damping, c) - c
+        change = float(np.linalg.norm(delta)) / math.sqrt(n)
+        turned = _reverses(delta, last)
+        if turned and 0.5 * change < tolerance:
+            # a flip-flop between two sets of correspondences whose midpoint
+            # is within the tolerance of both: that midpoint is the answer
+            c = c + 0.5 * delta
+            converged = True
+            break
+        c = c + delta
+        last = delta
         if change < tolerance:
             converged = True
             break
-        # Levenberg-Marquardt: damp harder while the steps stop shrinking (a
-        # correspondence flip-flop), relax back toward alpha while they shrink
+        # Levenberg-Marquardt: damp harder while the steps stop shrinking or
+        # turn back (a correspondence flip-flop), relax back toward alpha
+        # while they shrink
         damping = (
             min(damping * 4.0, 1e6)
-            if change > 0.9 * previous
+            if change > 0.9 * previous or turned
             else max(alpha, damping / 2)
         )
         previous = change
     return c, it, converged
+
+
+def _reverses(step: FloatArray, last: FloatArray | None) -> bool:
+    """Whether ``step`` turns back on ``last`` (cosine below -1/2)."""
+    if last is None:
+        return False
+    scale = float(np.linalg.norm(step)) * float(np.linalg.norm(last))
+    return float(np.vdot(step, last)) < -0.5 * scale
 
 
 def _nodal_solve(
