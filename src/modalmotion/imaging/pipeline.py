@@ -322,8 +322,8 @@ def auto_preset(frame_shape: tuple[int, ...]) -> str:
     clip (``Z = 1``: echo, cine MR slices) gets the ``echo`` preset and a
     volume the defaults. Measured (``docs/tracking.md``): on the real echo
     clip from its frame-0 contour the defaults lose the ventricle (min Dice
-    0.73, FAC -1 / 16 / 19 % against 47 / 53 / 47) where the echo preset
-    keeps it (0.875); on 2D phantoms without speckle (MR-like, dark or bright
+    0.69, FAC 11 / 8 / 12 % against 47 / 53 / 47) where the echo preset
+    keeps it (0.877); on 2D phantoms without speckle (MR-like, dark or bright
     blood, 1-1.5 mm pixels) the two are within 0.01 Dice (0.965-0.974
     against 0.971-0.980). The 3D presets are left to the user: the patch
     term follows a textured wall's twist, but costs volume accuracy on
