@@ -330,3 +330,39 @@ def test_a_wall_on_the_wrong_side_is_flagged_against_the_typical_fraction():
     assert not frame_quality(**common, wrong_side=0.3, wrong_side_typical=0.2).flagged
     # below the floor, however low the typical fraction
     assert not frame_quality(**common, wrong_side=0.15, wrong_side_typical=0.0).flagged
+
+
+def test_the_contrast_spread_from_a_sample_of_a_large_frame_is_the_whole_ones():
+    """Over :data:`SPREAD_SAMPLES` voxels the spread comes from every k-th.
+
+    The 5-95 percentile range of a speckled 96^3 frame (884,736 voxels) from
+    a thirteenth of them is the whole frame's within 0.5 %, and so is the
+    contrast (the range divides it).
+    """
+    from modalmotion.imaging._sampling import sample_profiles
+    from modalmotion.imaging.quality import SPREAD_SAMPLES
+
+    rng = np.random.default_rng(5)
+    n = 96
+    r = np.linalg.norm(np.indices((n, n, n)) - n / 2, axis=0)
+    img = np.where(r < 20, 20.0, 80.0) * rng.rayleigh(1.0, (n, n, n))
+    assert img.size > 10 * SPREAD_SAMPLES
+    affine = np.eye(4)
+    affine[:3, 3] = -n / 2
+    psi = np.linspace(0, np.pi, 12)[1:-1]
+    phi = np.linspace(0, 2 * np.pi, 24, endpoint=False)
+    unit = np.stack(
+        [
+            np.outer(np.sin(psi), np.cos(phi)),
+            np.outer(np.sin(psi), np.sin(phi)),
+            np.outer(np.cos(psi), np.ones_like(phi)),
+        ],
+        -1,
+    ).reshape(-1, 3)
+    pooled, per_node = band_measures(img, affine, 20.0 * unit, unit)
+    lo, hi = np.percentile(img, [5, 95])
+    inside = sample_profiles(img, affine, 20.0 * unit, -unit, np.array([1.0, 2, 3]))
+    outside = sample_profiles(img, affine, 20.0 * unit, unit, np.array([1.0, 2, 3]))
+    whole = (np.median(outside) - np.median(inside)) / (hi - lo)
+    assert pooled == pytest.approx(whole, rel=5e-3)
+    assert_allclose(per_node, (outside.mean(1) - inside.mean(1)) / (hi - lo), rtol=5e-3)

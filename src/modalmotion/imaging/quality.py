@@ -69,6 +69,7 @@ from modalmotion.imaging.contour import polygon_crosses
 __all__ = [
     "OFF_EDGES",
     "OFF_EDGES_FLOOR",
+    "SPREAD_SAMPLES",
     "WRONG_SIDE_FLOOR",
     "WRONG_SIDE_MARGIN",
     "FrameQuality",
@@ -161,6 +162,10 @@ class FrameQuality:
         }
 
 
+SPREAD_SAMPLES = 65536
+"""Voxels (at least) whose 5-95 percentile range is :func:`band_measures`' spread."""
+
+
 def band_measures(
     image: Any, affine: Any, nodes: Any, normals: Any, *, valid: Any = None
 ) -> tuple[float, FloatArray]:
@@ -182,7 +187,8 @@ def band_measures(
     contrast : float
         ``(outside - inside) / spread``: medians over bands 1-3 mm along the
         normals (every node's samples pooled), ``spread`` the 5-95 percentile
-        range of the image (of its valid part); 0 without samples.
+        range of the image (of its valid part; of every k-th voxel of it, at
+        least :data:`SPREAD_SAMPLES`); 0 without samples.
     per_node : ndarray, shape (N,)
         Each node's ``(outside - inside) / spread`` (means over its three
         depths); NaN where a sample falls outside ``valid``.
@@ -204,7 +210,11 @@ def band_measures(
         values = img.ravel()
     if not out_ok.any() or not in_ok.any() or values.size == 0:
         return 0.0, np.full(len(x), np.nan)
-    lo, hi = np.percentile(values, [5, 95])
+    # the range from an even sample of the voxels (every k-th): the same
+    # percentiles to a fraction of a percent of the range, at a 128^3 crop
+    # 1.5 ms instead of 11 (most of a frame's judge)
+    stride = max(1, values.size // SPREAD_SAMPLES)
+    lo, hi = np.percentile(values[::stride], [5, 95])
     spread = float(hi - lo) if hi > lo else 1.0
     pooled = (np.median(outside[out_ok]) - np.median(inside[in_ok])) / spread
     whole = out_ok.all(axis=1) & in_ok.all(axis=1)
