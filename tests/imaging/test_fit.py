@@ -274,3 +274,32 @@ def test_a_flip_flop_ends_at_its_midpoint_within_the_tolerance():
     assert fit.iterations < 30, fit.iterations
     radius = np.linalg.norm(fit.surface.nodes, axis=1)
     assert np.abs(radius - 7.0).mean() < 0.05, np.abs(radius - 7.0).mean()
+
+
+def test_the_fit_runs_on_one_blas_thread_and_gives_the_others_back():
+    """The small dense products of a step are faster on one BLAS thread.
+
+    The limit is set through pools found once (``fit._blas``), so it must
+    still reach every BLAS library and be lifted after the fit.
+    """
+    from threadpoolctl import threadpool_info
+
+    def blas_threads():
+        return [p["num_threads"] for p in threadpool_info() if p["user_api"] == "blas"]
+
+    seen = []
+
+    class Watch:
+        def linear_force(self, points, normals):
+            seen.append(blas_threads())
+            n = len(points)
+            return np.zeros((n, 3, 3)), np.zeros((n, 3))
+
+    before = blas_threads()
+    img, affine, r = sphere_image(8.0, shape=(24, 24, 24))
+    edges, _ = canny_edges(img, affine, sigma=1.0)
+    start = cylinder_from_mask(r < 6, affine, grid=(6, 8))
+    fit_surface(start, edge_map(edges, affine), n_modes=5, terms=[(1.0, Watch())])
+    assert seen
+    assert all(threads == [1] * len(before) for threads in seen), seen
+    assert blas_threads() == before

@@ -57,7 +57,7 @@ import numpy as np
 import scipy.linalg
 import scipy.sparse
 import scipy.sparse.linalg
-from threadpoolctl import threadpool_limits
+from threadpoolctl import ThreadpoolController
 
 from modalmotion._typing import FloatArray
 from modalmotion.core import Lattice, ModeSet
@@ -299,7 +299,7 @@ def fit_surface(
         raise InputError(f"q0 of shape {c.shape} must be {shape}")
     with contextlib.ExitStack() as stack:
         # small dense products and a 3p x 3p Cholesky: one BLAS thread is faster
-        stack.enter_context(threadpool_limits(limits=1, user_api="blas"))
+        stack.enter_context(_blas().limit(limits=1, user_api="blas"))
         beside = None
         if threads > 1 and extra and n >= BESIDE_NODES:  # edges beside the terms
             beside = stack.enter_context(
@@ -468,6 +468,18 @@ def _iterate(
         )
         previous = change
     return c, it, converged
+
+
+@functools.cache
+def _blas() -> ThreadpoolController:
+    """The process's thread pools, found once.
+
+    ``threadpool_limits`` looks for them at every call (it reads the
+    process's loaded libraries: 1.8 ms with the imaging stack loaded, a
+    fifth of a 2D echo frame's fit); the BLAS libraries are loaded with numpy
+    and scipy, before any fit.
+    """
+    return ThreadpoolController()
 
 
 def _reverses(step: FloatArray, last: FloatArray | None) -> bool:
