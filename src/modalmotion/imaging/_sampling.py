@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from typing import Any
 
@@ -31,8 +32,21 @@ def to_voxels(affine: Any, points: Any) -> FloatArray:
     """
     a = np.asarray(affine, dtype=np.float64)
     p = np.asarray(points, dtype=np.float64)
-    linear = np.linalg.solve(a[:3, :3], np.eye(3))
+    linear = _inverse(np.ascontiguousarray(a[:3, :3]).tobytes())
     return np.asarray((p - a[:3, 3]) @ linear.T)
+
+
+@functools.lru_cache(maxsize=64)
+def _inverse(linear: bytes) -> FloatArray:
+    """The inverse of a 3x3 float64 matrix given by its bytes, kept.
+
+    A frame's few affines are inverted once instead of at each of the
+    hundreds of samplings a frame makes (30 us of Python a solve).
+    """
+    matrix = np.frombuffer(linear, dtype=np.float64).reshape(3, 3)
+    out: FloatArray = np.asarray(np.linalg.solve(matrix, np.eye(3)), np.float64)
+    out.flags.writeable = False
+    return out
 
 
 def trilinear_corners(shape: Any, frac: FloatArray) -> tuple[IntArray, FloatArray]:
