@@ -69,7 +69,7 @@ def test_track_a_dicom_clip_from_a_polygon(tmp_path, capsys):
     assert np.max(np.abs(areas / true_area - 1)) < 0.08, areas / true_area
 
 
-def test_a_polygon_in_pixels_is_the_same_polygon_in_mm(tmp_path, capsys):
+def test_a_polygon_in_pixels_or_from_slicer_is_the_same_polygon_in_mm(tmp_path, capsys):
     from modalmotion.io.polygons import load_polygon
 
     frames, _ = beating_disc(frames=3)
@@ -79,8 +79,12 @@ def test_a_polygon_in_pixels_is_the_same_polygon_in_mm(tmp_path, capsys):
     cols, rows = 45 + 17 * np.cos(psi), 40 + 17 * np.sin(psi)  # a viewer's readout
     mm = {"points": np.column_stack((0.4 * cols, 0.5 * rows)).tolist()}
     px = {"points": np.column_stack((cols, rows)).tolist(), "units": "pixels"}
+    # a closed curve drawn in 3D Slicer, saved in its LPS convention
+    lps = np.column_stack((-0.4 * cols, -0.5 * rows, np.zeros_like(cols)))
+    slicer = {"markups": [{"type": "ClosedCurve", "coordinateSystem": "LPS",
+              "controlPoints": [{"position": p} for p in lps.tolist()]}]}  # fmt: skip
     nodes = []
-    for name, polygon in (("mm", mm), ("px", px)):
+    for name, polygon in (("mm", mm), ("px", px), ("slicer", slicer)):
         path = tmp_path / f"{name}.json"
         path.write_text(json.dumps(polygon))
         out = tmp_path / name
@@ -90,6 +94,7 @@ def test_a_polygon_in_pixels_is_the_same_polygon_in_mm(tmp_path, capsys):
         with np.load(out / "track.npz") as f:
             nodes.append(f["nodes"])
     np.testing.assert_allclose(nodes[0], nodes[1], atol=1e-9)
+    np.testing.assert_allclose(nodes[0], nodes[2], atol=1e-9)
     # pixels need the image's affine; unknown units are named
     with pytest.raises(InputError, match="affine is needed"):
         load_polygon(tmp_path / "px.json")

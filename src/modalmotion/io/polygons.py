@@ -12,6 +12,15 @@ the image's first two (three) array axes at pixel centres, turned into
 world mm by the image's affine::
 
     {"points": [[352, 160], [330, 240], ...], "units": "pixels"}
+
+3D Slicer's markups files (``.mrk.json``: a closed curve, curve or point
+list drawn on the image) are read too: the control points of the file's
+first markup with three placed points or more, converted from its
+``coordinateSystem`` (``"LPS"``, what Slicer writes, or ``"RAS"``) to
+modalmotion's RAS world, which is Slicer's
+for images with a patient frame (NIfTI, DICOM MR / CT). Points Slicer marks
+as not placed (``positionStatus`` ``"undefined"`` or ``"missing"``) are left
+out.
 """
 
 from __future__ import annotations
@@ -63,6 +72,8 @@ def load_polygon(path: str | os.PathLike[str], *, affine: Any = None) -> FloatAr
     except (json.JSONDecodeError, UnicodeDecodeError, RecursionError) as exc:
         raise InputError(f"polygon file {str(p)!r} is not valid JSON ({exc})") from None
     units = "mm"
+    if isinstance(data, dict) and "markups" in data:
+        return _slicer_markups(p, data["markups"])
     if isinstance(data, dict):
         units = data.get("units", "mm")
         if units != "mm" and units not in _PIXELS:
@@ -102,3 +113,59 @@ def load_polygon(path: str | os.PathLike[str], *, affine: Any = None) -> FloatAr
         index[:, : points.shape[1]] = points
         return np.asarray(index @ a[:3, :3].T + a[:3, 3])
     return points
+
+
+_LPS_TO_RAS = np.array([-1.0, -1.0, 1.0])
+
+
+def _slicer_markups(path: Path, markups: Any) -> FloatArray:
+    """World RAS points ``(K, 3)`` of a 3D Slicer markups file's markup."""
+    name = str(path)
+    if not isinstance(markups, list) or not all(isinstance(m, dict) for m in markups):
+        raise InputError(f"markups file {name!r}: 'markups' must be a list of objects")
+
+    def placed(markup: dict[str, Any]) -> list[Any]:
+        points = markup.get("controlPoints") or []
+        if not isinstance(points, list):
+            return []
+        return [
+            pt.get("position")
+            for pt in points
+            if isinstance(pt, dict)
+            and pt.get("positionStatus", "defined") not in ("undefined", "missing")
+            and pt.get("position") is not None
+        ]
+
+    usable = [m for m in markups if len(placed(m)) >= 3]
+    if not usable:
+        raise InputError(
+            f"markups file {name!r} has no markup with 3 or more placed control "
+            "points; draw a closed curve round the region"
+        )
+    markup = usable[0]
+    system = markup.get("coordinateSystem", "LPS")
+    if system not in ("LPS", "RAS"):
+        raise InputError(
+            f"markups file {name!r} has coordinateSystem {system!r}; Slicer writes "
+            '"LPS" or "RAS"'
+        )
+    if markup.get("coordinateUnits", "mm") != "mm":
+        raise InputError(
+            f"markups file {name!r} has coordinateUnits "
+            f"{markup.get('coordinateUnits')!r}; give the points in mm"
+        )
+    positions = placed(markup)
+    if not 3 <= len(positions) <= _MAX_POINTS or not all(
+        isinstance(v, list)
+        and len(v) == 3
+        and all(isinstance(c, (int, float)) and not isinstance(c, bool) for c in v)
+        for v in positions
+    ):
+        raise InputError(
+            f"markups file {name!r}: every control point's position must be "
+            f"[x, y, z] numbers (mm), 3 to {_MAX_POINTS} of them"
+        )
+    points = np.asarray(positions, dtype=np.float64)
+    if not np.all(np.isfinite(points)):
+        raise InputError(f"markups file {name!r} has NaN or infinite coordinates")
+    return points * _LPS_TO_RAS if system == "LPS" else points
