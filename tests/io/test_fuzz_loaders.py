@@ -101,6 +101,47 @@ def test_any_text_as_a_polygon(tmp_path, text):
     assert np.all(np.isfinite(points))
 
 
+_JSON = st.recursive(
+    st.none() | st.booleans() | st.integers(-5, 5) | st.floats() | st.text(max_size=5),
+    lambda inner: (
+        st.lists(inner, max_size=4)
+        | st.dictionaries(st.text(max_size=5), inner, max_size=3)
+    ),
+    max_leaves=12,
+)
+_POINT = st.fixed_dictionaries(
+    {"position": st.lists(st.floats(-1e3, 1e3), min_size=3, max_size=3) | _JSON},
+    optional={"positionStatus": st.sampled_from(["defined", "undefined"]) | _JSON},
+)
+_MARKUP = st.fixed_dictionaries(
+    {"controlPoints": st.lists(_POINT, max_size=6) | _JSON},
+    optional={
+        "coordinateSystem": st.sampled_from(["LPS", "RAS"]) | _JSON,
+        "coordinateUnits": st.just("mm") | _JSON,
+        "type": st.just("ClosedCurve"),
+    },
+)
+
+
+@given(markups=st.lists(_MARKUP | _JSON, max_size=3) | _JSON)
+@FUZZ
+def test_any_slicer_markups_file_as_a_polygon(tmp_path, markups):
+    """Markups-shaped JSON with anything in its fields: points or one line."""
+    import json
+
+    from modalmotion.io.polygons import load_polygon
+
+    path = tmp_path / "curve.mrk.json"
+    path.write_text(json.dumps({"markups": markups}), encoding="utf-8")
+    try:
+        points = load_polygon(path)
+    except InputError:
+        return
+    assert points.shape[0] >= 3
+    assert points.shape[1] == 3
+    assert np.all(np.isfinite(points))
+
+
 @pytest.fixture(scope="module")
 def scene_bytes() -> bytes:
     from modalmotion.core import Lattice
