@@ -192,7 +192,8 @@ def _enhanced_mr(tmp_path, *, when="trigger", n_t=4):
     """An enhanced MR cine file (3 oblique slices x ``n_t`` phases, stored shuffled).
 
     ``when``: what says each frame's phase (``"trigger"`` delay in ms,
-    ``"datetime"`` of the frame, a temporal ``"index"``, or ``"nothing"``).
+    ``"datetime"`` of the frame, a temporal ``"index"``, a ``"dynamic"``
+    series' index with each slice's own acquisition time, or ``"nothing"``).
     Returns the path and the volumes ``(T, Z, rows, cols)``.
     """
     orientation, positions, spacing = _geometry()
@@ -222,12 +223,16 @@ def _enhanced_mr(tmp_path, *, when="trigger", n_t=4):
             sync = Dataset()
             sync.NominalCardiacTriggerDelayTime = 100.0 * t
             g.CardiacSynchronizationSequence = [sync]
-        elif when in ("datetime", "index"):
+        elif when in ("datetime", "index", "dynamic"):
             content = Dataset()
             if when == "datetime":
                 content.FrameReferenceDateTime = f"20261223101500.{25000 * t:06d}"
             else:
                 content.TemporalPositionIndex = t + 1
+            if when == "dynamic":  # slices taken one after another, 2 s a phase
+                content.FrameAcquisitionDateTime = (
+                    f"202612231015{10 + 2 * t:02d}.{100000 * z:06d}"
+                )
             g.FrameContentSequence = [content]
         groups.append(g)
     ds.PerFrameFunctionalGroupsSequence = groups
@@ -259,6 +264,19 @@ def test_enhanced_mr_phases_from_frame_date_times(tmp_path):
     seq = open_sequence(path)
     assert_allclose(seq.times, [0.0, 0.025, 0.05, 0.075], atol=1e-6)
     assert_array_equal(seq.frame(3), volumes[3].transpose(2, 1, 0))
+
+
+def test_a_dynamic_series_is_grouped_by_index_and_timed_by_its_first_slice(tmp_path):
+    """Slices of a phase taken 0.1 s apart: the index groups them, not the time.
+
+    Grouped by date-time, the 12 frames were 12 phases of one slice each.
+    """
+    path, volumes = _enhanced_mr(tmp_path, when="dynamic")
+    seq = open_sequence(path)
+    assert seq.shape[2] == 3
+    assert_allclose(seq.times, [0.0, 2.0, 4.0, 6.0], atol=1e-6)
+    for t in range(4):
+        assert_array_equal(seq.frame(t), volumes[t].transpose(2, 1, 0))
 
 
 @pytest.mark.parametrize("when", ["index", "nothing"])

@@ -484,24 +484,58 @@ def _position_key(position: Any) -> tuple[float, float, float]:
     return (x, y, z)
 
 
-def _frame_time(group: Any) -> tuple[float | None, float | None]:
-    """A frame's seconds (trigger delay, else its date-time) and temporal index.
+def _frame_time(group: Any) -> tuple[float | None, float | None, float | None]:
+    """A frame's trigger delay (s), date-time (s) and temporal index, where given.
 
-    Either may be None: the index (``TemporalPositionIndex``) orders frames
-    but is no time.
+    The index (``TemporalPositionIndex``) orders phases but is no time; the
+    date-time (``FrameReferenceDateTime``, else ``FrameAcquisitionDateTime``)
+    is when the frame itself was taken (slices of one phase differ by their
+    acquisition).
     """
     sync = group.get("CardiacSynchronizationSequence")
+    delay = None
     if sync and "NominalCardiacTriggerDelayTime" in sync[0]:
-        return float(sync[0].NominalCardiacTriggerDelayTime) / 1e3, None
+        delay = float(sync[0].NominalCardiacTriggerDelayTime) / 1e3
     content = group.get("FrameContentSequence")
     item = content[0] if content else {}
+    taken = None
     for key in ("FrameReferenceDateTime", "FrameAcquisitionDateTime"):
         if key in item:
             from pydicom.valuerep import DT
 
-            return DT(str(item.get(key))).timestamp(), None
-    index = item.get("TemporalPositionIndex") if content else None
-    return None, None if index is None else float(index)
+            taken = DT(str(item.get(key))).timestamp()
+            break
+    index = item.get("TemporalPositionIndex")
+    return delay, taken, None if index is None else float(index)
+
+
+def _enhanced_keys(
+    times: Sequence[tuple[float | None, float | None, float | None]],
+    where: Sequence[tuple[float, float, float]],
+) -> tuple[list[tuple[float, tuple[float, float, float]]], bool]:
+    """(time, position) keys of enhanced frames, and whether the times are seconds.
+
+    By trigger delay where every frame has one; else by temporal index, each
+    phase timed by its first frame's date-time where every frame has one;
+    else by date-time where the frames of each phase share it; else the
+    phases' order alone (:func:`_phase_keys`).
+    """
+    delay, taken, index = (list(column) for column in zip(*times, strict=True))
+    if all(t is not None for t in delay):
+        return _phase_keys(delay, index, where)
+    if all(i is not None for i in index) and all(t is not None for t in taken):
+        start: dict[float, float] = {}
+        for i, t in zip(index, taken, strict=True):
+            start[i] = min(t, start.get(i, math.inf))
+        return _phase_keys([start[i] for i in index], index, where)
+    if all(t is not None for t in taken):
+        keys, timed = _phase_keys(taken, index, where)
+        full = (
+            len(set(keys)) == len(keys) == len({k[0] for k in keys}) * len(set(where))
+        )
+        if full:  # each phase's slices share their date-time
+            return keys, timed
+    return _phase_keys([None] * len(where), index, where)
 
 
 def _phase_keys(
@@ -555,15 +589,12 @@ def _open_enhanced(ds: Any, path: Path, n: int, frame_duration: float | None) ->
     orientation = attr(groups[0], "PlaneOrientationSequence", "ImageOrientationPatient")
     spacing = attr(groups[0], "PixelMeasuresSequence", "PixelSpacing")
     exact = {}
-    where, stamps, order = [], [], []
+    where = []
     for g in groups:
         pos = attr(g, "PlanePositionSequence", "ImagePositionPatient")
         where.append(_position_key(pos))
         exact[where[-1]] = pos
-        stamp, index = _frame_time(g)
-        stamps.append(stamp)
-        order.append(index)
-    keys, timed = _phase_keys(stamps, order, where)
+    keys, timed = _enhanced_keys([_frame_time(g) for g in groups], where)
     return _build(
         path,
         keys,
