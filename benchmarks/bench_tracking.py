@@ -457,7 +457,12 @@ def force_rows(*, quick: bool = False):
             ),
             lambda: (
                 _canny_edge_map(
-                    frames[1], a_crop, edge_kw["sigma"], s.low, s.high, None, gradient
+                    frames[1],
+                    a_crop,
+                    sigma=edge_kw["sigma"],
+                    low=s.low,
+                    high=s.high,
+                    gradient=gradient,
                 ).points
             ),
         ),

@@ -75,7 +75,7 @@ def test_the_shared_edge_map_is_canny_then_edge_map_to_the_bit(planar, sector):
     sigma = (1.2, 1.2, 1.2)
     edges, grad = canny_edges(frame, affine, sigma=sigma, valid=valid)
     before = edge_map(edges, affine, gradient=grad)
-    after = _canny_edge_map(frame, affine, sigma, 0.1, 0.2, valid, None)
+    after = _canny_edge_map(frame, affine, sigma=sigma, low=0.1, high=0.2, valid=valid)
     np.testing.assert_array_equal(after.edges, before.edges)
     np.testing.assert_array_equal(after.points, before.points)
     np.testing.assert_array_equal(after.normals, before.normals)

@@ -215,24 +215,30 @@ def canny_edges(
 
 
 def _canny_edge_map(
-    image: Any, affine: Any, sigma: Any, low: float, high: float, valid: Any, grad: Any
+    image: Any,
+    affine: Any,
+    *,
+    sigma: Any,
+    low: float,
+    high: float,
+    valid: Any = None,
+    gradient: Any = None,
 ) -> EdgeMap:
     """:func:`canny_edges` then :func:`edge_map`, sharing what both compute.
 
     The same map as ``edge_map(edges, affine, gradient=...)`` of
-    :func:`canny_edges`' result (its parameters, in order, ``grad`` its
-    ``gradient``): without ``valid`` the edge map takes the
-    gradient magnitude and its samples one step ahead and behind along the
-    gradient from the non-maximum suppression, which evaluated them at every
+    :func:`canny_edges`' result (with its parameters): without ``valid``
+    the edge map takes the gradient magnitude and its samples one step ahead
+    and behind along the gradient from the non-maximum suppression, which evaluated them at every
     candidate voxel already (a 128^3 frame's crop: 0.83x the time, 40-47 ->
     33-39 ms, in ``benchmarks/bench_tracking.force_rows``); with ``valid``
     the suppression sees the magnitude masked at the sector's border and
     the map computes its own, as :func:`edge_map` does.
     """
-    edges, gradient, shared = _canny(
-        image, affine, sigma=sigma, low=low, high=high, valid=valid, gradient=grad
+    edges, grad, shared = _canny(
+        image, affine, sigma=sigma, low=low, high=high, valid=valid, gradient=gradient
     )
-    return _edge_map(edges, affine, gradient, subvoxel=True, shared=shared)
+    return _edge_map(edges, affine, grad, subvoxel=True, shared=shared)
 
 
 _Shared = tuple[FloatArray, tuple[IntArray, ...], FloatArray, FloatArray, FloatArray]

@@ -420,7 +420,13 @@ def image_forces(
     sigma = settings.sigma * _spacing(a)
     # Canny and the map sharing the suppression's samples (the same numbers)
     return _canny_edge_map(
-        img, a, tuple(sigma), settings.low, settings.high, valid, gradient
+        img,
+        a,
+        sigma=tuple(sigma),
+        low=settings.low,
+        high=settings.high,
+        valid=valid,
+        gradient=gradient,
     )
 
 
