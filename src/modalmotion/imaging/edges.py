@@ -228,12 +228,13 @@ def _canny_edge_map(
 
     The same map as ``edge_map(edges, affine, gradient=...)`` of
     :func:`canny_edges`' result (with its parameters): without ``valid``
-    the edge map takes the gradient magnitude and its samples one step ahead
-    and behind along the gradient from the non-maximum suppression, which
-    evaluated them at every candidate voxel already (a 128^3 frame's crop: 0.83x the time, 40-47 ->
-    33-39 ms, in ``benchmarks/bench_tracking.force_rows``); with ``valid``
-    the suppression sees the magnitude masked at the sector's border and
-    the map computes its own, as :func:`edge_map` does.
+    the edge map takes the gradient magnitude and its samples one step
+    ahead and behind along the gradient from the non-maximum suppression,
+    which evaluated them at every candidate voxel already (a 128^3 frame's
+    crop: 0.83x the time, 40-47 -> 33-39 ms, in
+    ``benchmarks/bench_tracking.force_rows``); with ``valid`` the
+    suppression sees the magnitude masked at the sector's border and the
+    map computes its own, as :func:`edge_map` does.
     """
     edges, grad, shared = _canny(
         image, affine, sigma=sigma, low=low, high=high, valid=valid, gradient=gradient
