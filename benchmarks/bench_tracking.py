@@ -808,6 +808,73 @@ def four_term_rows(*, quick: bool = False):
     return unseen_rows(quick=quick, settings=TrackingSettings(**FOUR_TERMS))
 
 
+THICK = (
+    ("1.5 x 1.5 x 5 mm", (1.5, 1.5, 5.0), 13, {}),
+    ("1.5 x 1.5 x 8 mm", (1.5, 1.5, 8.0), 13, {}),
+    ("1.2 x 1.2 x 10 mm", (1.2, 1.2, 10.0), 15, {}),
+    ("1.5 x 1.5 x 8 mm, atrium + papillary, carried", (1.5, 1.5, 8.0), 14,
+     {"atrium": True, "papillary": True}),
+)  # fmt: skip
+"""Stacks of thick slices (cine MR short-axis stacks), seeds never used before."""
+
+
+def thick_rows(*, quick: bool = False):
+    """:data:`THICK` tracked as given and interpolated (``max_aspect`` None / 2).
+
+    10 frames a cycle, the defaults otherwise; worst frame's mean and p95
+    node distance to the true cavity boundary in mm (voxels are not one
+    length here), EF tracked and true, flagged frames, seconds a frame.
+    """
+    rows = []
+    for name, spacing, seed, params in THICK[:2] if quick else THICK:
+        p = HeartPhantom(**params)
+        images, affine, mask0, truth = heart_phantom(
+            frames=10, rng=seed, params=p, spacing=spacing
+        )
+        reference = sphere_from_mask(mask0, affine, valve_plane=p.atrium)
+        for aspect in (None, 2.0):
+            t0 = time.perf_counter()
+            out = _run(images, affine, reference, TrackingSettings(max_aspect=aspect))
+            seconds = (time.perf_counter() - t0) / len(out)
+            d = [
+                cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)[0]
+                for t, f in enumerate(out)
+            ]
+            volumes = np.array([f.fit.surface.volume() for f in out])
+            rows.append(
+                {
+                    "case": f"{name}, seed {seed}",
+                    "max_aspect": aspect,
+                    "worst_mean_mm": float(max(x.mean() for x in d)),
+                    "worst_p95_mm": float(max(np.percentile(x, 95) for x in d)),
+                    "ef_percent": float(100 * (1 - volumes.min() / volumes.max())),
+                    "true_ef_percent": float(
+                        100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max())
+                    ),
+                    "flagged": sum(f.quality.flagged for f in out),
+                    "seconds_per_frame": seconds,
+                }
+            )
+    return rows
+
+
+def thick_table(rows):
+    lines = [
+        "| thick-slice stack (defaults, 10 frames) | max_aspect | worst frame: mean "
+        "/ p95 distance (mm) | EF % tracked / true | flagged | s / frame |",
+        "|---|---|---:|---:|---:|---:|",
+    ]
+    for r in rows:
+        aspect = "as given" if r["max_aspect"] is None else f"{r['max_aspect']:g}"
+        lines.append(
+            f"| {r['case']} | {aspect} | {r['worst_mean_mm']:.2f} / "
+            f"{r['worst_p95_mm']:.2f} | {r['ef_percent']:.1f} / "
+            f"{r['true_ef_percent']:.1f} | {r['flagged']} | "
+            f"{r['seconds_per_frame']:.2f} |"
+        )
+    return "\n".join(lines)
+
+
 def unseen_table(rows, *, label="defaults"):
     lines = [
         f"| unseen phantom variant ({label}, 10 frames) | worst frame: mean / p95 "

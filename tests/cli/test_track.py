@@ -98,6 +98,8 @@ def test_track_writes_nodes_and_summary(tracked):
         (["--seed", "0,0"], "must be three numbers"),
         (["--mask", "WRONGGRID"], "is on another grid (shape (5, 5, 5), voxels 1x1x1"),
         (["--mask", "MASK", "--modes", "0"], "--modes 0 is outside"),
+        (["--mask", "MASK", "--max-aspect", "0.5"], "max_aspect=0.5 must be a ratio"),
+        (["--mask", "MASK", "--max-aspect", "inf"], "max_aspect=inf must be a ratio"),
         (["--mask", "NEGATIVE"], "has no voxel above 0.5 (its values span -3 to 0)"),
         (["--mask", "FULL"], "has every voxel above 0.5 (its values span 1 to 1)"),
     ],

@@ -672,3 +672,45 @@ def test_an_apex_lost_inside_the_wall_is_flagged_and_a_good_track_is_not():
                 any(r.startswith("off the edges") for r in out[t].quality.reasons)
                 for t in lost
             )
+
+
+@pytest.mark.slow
+def test_a_stack_of_thick_slices_is_tracked_as_interpolated_and_layout_free():
+    """1.5 x 1.5 x 8 mm voxels (a cine MR short-axis stack), seed 13, untuned.
+
+    As given (``max_aspect=None``) the edges see the stack smoothed by a slice
+    (8 mm) along z: the worst frame's mean node distance is 2.25 mm, EF 54 %
+    against 58.2; interpolated to 2.67 mm along z (the default) 0.96 mm, EF
+    56.1. The same stack stored with its thick axis first and flipped gives
+    the same nodes.
+    """
+    from modalmotion.imaging import HeartPhantom
+
+    p = HeartPhantom()
+    frames = 10
+    images, affine, mask0, truth = heart_phantom(
+        frames=frames, rng=13, params=p, spacing=(1.5, 1.5, 8.0)
+    )
+
+    def run(imgs, aff, m, **changes):
+        reference = sphere_from_mask(m, aff)
+        s = TrackingSettings(**changes)
+        out = list(track((imgs[..., t] for t in range(frames)), aff, reference, s))
+        return np.array([f.fit.surface.nodes for f in out])
+
+    def worst_mean(nodes):
+        return max(
+            cKDTree(truth.cavity_boundary(p, t)).query(x)[0].mean()
+            for t, x in enumerate(nodes)
+        )
+
+    interpolated = run(images, affine, mask0)
+    assert worst_mean(interpolated) < 1.2
+    assert worst_mean(run(images, affine, mask0, max_aspect=None)) > 1.8
+    change = np.eye(4)[[2, 1, 0, 3]]  # voxel axes (z, y, x), then x flipped
+    flip = np.diag([-1.0, 1.0, 1.0, 1.0])
+    flip[0, 3] = images.shape[2] - 1
+    other = images.transpose(2, 1, 0, 3)[::-1]
+    other_mask = mask0.transpose(2, 1, 0)[::-1]
+    moved = run(other, affine @ change @ flip, other_mask)
+    assert np.abs(moved - interpolated).max() < 0.05 * 1.5

@@ -94,3 +94,40 @@ def test_profiles_are_the_samples_along_the_lines(seed, planar, oblique):
         sample(volumes[0], affine, where),
         atol=1e-12,
     )
+
+
+def test_thick_axes_are_subdivided_keeping_their_slices():
+    """8 mm slices of 1.5 mm pixels, ratio 2: each gap cut in 3 (2.67 mm).
+
+    The interpolated frame at every world point is ``sample``'s (trilinear
+    between the two slices around it), the original slices exactly; the
+    valid mask is the slices' own, and both slices' between them.
+    """
+    from modalmotion.imaging._sampling import subdivide_thick_axes
+
+    rng = np.random.default_rng(3)
+    affine = np.diag([-1.5, 1.5, 8.0, 1.0]) @ np.eye(4)
+    affine[:3, 3] = [20.0, -7.0, 3.0]
+    image = rng.standard_normal((9, 7, 5))
+    valid = rng.random(image.shape) > 0.2
+    fine, a, v = subdivide_thick_axes(image, affine, valid, max_aspect=2.0)
+    assert fine.shape == (9, 7, 13)
+    assert_allclose(a[:3, 2], [0.0, 0.0, 8.0 / 3])
+    assert_allclose(a[:3, 3], affine[:3, 3])
+    np.testing.assert_array_equal(fine[:, :, ::3], image)
+    idx = np.indices(fine.shape).reshape(3, -1).T
+    world = idx @ a[:3, :3].T + a[:3, 3]
+    assert_allclose(fine.ravel(), sample(image, affine, world), atol=1e-12)
+    np.testing.assert_array_equal(v[:, :, ::3], valid)
+    np.testing.assert_array_equal(v[:, :, 1], valid[:, :, 0] & valid[:, :, 1])
+    # within the ratio, or with no limit: as given
+    for aspect in (6.0, np.inf):
+        same, b, w = subdivide_thick_axes(image, affine, valid, max_aspect=aspect)
+        np.testing.assert_array_equal(same, image)
+        np.testing.assert_array_equal(b, affine)
+        np.testing.assert_array_equal(w, valid)
+    # a 2D frame's single slice is no axis to subdivide
+    flat, b, _ = subdivide_thick_axes(
+        image[:, :, :1], np.diag([1.0, 1.0, 9.0, 1.0]), max_aspect=2.0
+    )
+    assert flat.shape == (9, 7, 1)

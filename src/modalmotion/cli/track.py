@@ -165,6 +165,7 @@ _OPTIONS = {
     "patch_offset": "patch_offset",
     "polarity": "polarity",
     "threads": "threads",
+    "max_aspect": "max_aspect",
 }
 
 
@@ -184,6 +185,8 @@ def _settings(
     }
     if args.margin is not None:
         changes["margin"] = None if args.margin == 0 else args.margin
+    if changes.get("max_aspect") == 0:
+        changes["max_aspect"] = None
     if args.as_drawn:
         changes["fit_first"] = False
     modes = changes.get("n_modes", PRESETS[preset].get("n_modes", 60))
@@ -572,6 +575,14 @@ def _add_force_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
         **d,
     )
     _add_search_options(p, d, suppress=suppress)
+    p.add_argument(
+        "--max-aspect",
+        type=float,
+        help="largest ratio of a voxel's sides the forces see: longer voxels (thick "
+        "slices of a short-axis stack) are interpolated linearly along that axis "
+        "(default 2; 0: as given)",
+        **d,
+    )
 
 
 def _add_search_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:

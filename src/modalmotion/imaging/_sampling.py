@@ -10,6 +10,7 @@ import numpy as np
 import scipy.ndimage as ndi
 
 from modalmotion._typing import FloatArray, IntArray
+from modalmotion.core._validate import check_fits_in_memory
 from modalmotion.errors import InputError
 
 __all__ = [
@@ -18,6 +19,7 @@ __all__ = [
     "sample",
     "sample_profiles",
     "smooth_frame",
+    "subdivide_thick_axes",
     "to_voxels",
     "trilinear_corners",
 ]
@@ -241,3 +243,73 @@ class Channels:
             weight.T[:, None, :].astype(values.dtype), values
         )  # (N, 1, K * channels)
         return np.asarray(mixed.reshape(len(vox), len(steps), -1))
+
+
+def subdivide_thick_axes(
+    image: Any, affine: Any, valid: Any = None, *, max_aspect: float
+) -> tuple[FloatArray, FloatArray, Any]:
+    """Interpolate a frame along the axes whose voxels are too long for their width.
+
+    A voxel side over ``max_aspect`` times the shortest (among the axes the
+    frame extends along) is cut into ``m`` equal steps, the fewest that
+    bring it within the ratio: the frame is interpolated linearly along that
+    axis, its original slices kept as every ``m``-th, so the same world
+    points are sampled however the frame is stored (flipped, transposed).
+    What a cine MR short-axis stack needs (8-10 mm slices of 1.2-1.5 mm
+    pixels): the edges, their smoothing (``sigma`` in voxels) and their
+    sub-voxel positions then see the stack at a quarter of its slice gap.
+
+    Parameters
+    ----------
+    image : array_like, shape (X, Y, Z)
+        The frame.
+    affine : array_like, shape (4, 4)
+        Voxel to world (mm).
+    valid : array_like of bool, shape (X, Y, Z), optional
+        Where the frame holds data: a new slice is valid where both slices
+        around it are.
+    max_aspect : float
+        Largest ratio of a voxel's sides kept (``inf``: the frame as given).
+
+    Returns
+    -------
+    image : ndarray, shape (X', Y', Z')
+    affine : ndarray, shape (4, 4)
+        The new grid's voxel to world (the first voxel's centre unchanged).
+    valid : ndarray of bool or None
+    """
+    img = np.asarray(image, dtype=np.float64)
+    a = np.array(affine, dtype=np.float64)
+    v = None if valid is None else np.asarray(valid, dtype=bool)
+    sides = np.linalg.norm(a[:3, :3], axis=0)
+    spread = [k for k in range(img.ndim) if img.shape[k] > 1]
+    if not spread or not np.isfinite(max_aspect):
+        return img, a, v
+    shortest = float(min(sides[k] for k in spread))
+    steps = [
+        max(1, int(np.ceil(sides[k] / (max_aspect * shortest) - 1e-9)))
+        if k in spread
+        else 1
+        for k in range(img.ndim)
+    ]
+    shape = [(n - 1) * m + 1 for n, m in zip(img.shape, steps, strict=True)]
+    # the interpolated frame and two of its temporaries, float64
+    check_fits_in_memory(
+        3 * 8 * int(np.prod(shape)),
+        f"a frame of {img.shape} voxels interpolated to {tuple(shape)}",
+        "give max_aspect a larger ratio, or crop the frames",
+    )
+    for k in spread:
+        m = steps[k]
+        if m <= 1:
+            continue
+        n = img.shape[k]
+        at = np.arange((n - 1) * m + 1) / m
+        lo = np.minimum(np.floor(at).astype(np.int64), n - 2)
+        w = (at - lo).reshape([-1 if j == k else 1 for j in range(img.ndim)])
+        img = np.take(img, lo, axis=k) * (1.0 - w) + np.take(img, lo + 1, axis=k) * w
+        if v is not None:  # an original slice keeps its own; between, both
+            below, above = np.take(v, lo, axis=k), np.take(v, lo + 1, axis=k)
+            v = np.where(w == 0, below, np.where(w == 1, above, below & above))
+        a[:3, k] /= m
+    return img, a, v

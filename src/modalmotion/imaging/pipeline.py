@@ -28,7 +28,11 @@ from modalmotion._typing import FloatArray
 from modalmotion.core import ModeSet
 from modalmotion.core._validate import as_count, as_non_negative, as_positive
 from modalmotion.errors import InputError
-from modalmotion.imaging._sampling import smooth_frame, to_voxels
+from modalmotion.imaging._sampling import (
+    smooth_frame,
+    subdivide_thick_axes,
+    to_voxels,
+)
 from modalmotion.imaging.appearance import (
     appearance_map,
     search_windows,
@@ -85,6 +89,14 @@ class TrackingSettings:
         Hysteresis thresholds (fractions of the largest gradient).
     margin : float or None
         Crop the image to the surface's box grown by this (mm); None: whole frame.
+    max_aspect : float or None
+        Largest ratio of a voxel's sides the forces see (default 2): a frame
+        whose voxels are longer along an axis (a cine MR short-axis stack,
+        8-10 mm slices of 1.2-1.5 mm pixels) is interpolated linearly along
+        it, the crop alone, its slices kept
+        (:func:`~modalmotion.imaging._sampling.subdivide_thick_axes`);
+        None: as given. Measured (``docs/tracking.md``): on 1.2 x 1.2 x 10
+        mm voxels the worst frame's mean node distance 6.2 -> 1.5 mm.
     metric : {"point", "plane"}
         Image force (see :meth:`~modalmotion.imaging.edges.EdgeMap.force`).
     polarity : {"any", "along", "against", "auto"}
@@ -206,6 +218,7 @@ class TrackingSettings:
     low: float = 0.1
     high: float = 0.25
     margin: float | None = 15.0
+    max_aspect: float | None = 2.0
     metric: Literal["point", "plane"] = "plane"
     polarity: Literal["any", "along", "against", "auto"] = "any"
     relaxation: float = 0.01
@@ -244,6 +257,11 @@ class TrackingSettings:
         _within_a_metre("patch_offset", offset)
         if self.margin is not None:
             as_positive("margin", self.margin)
+        if self.max_aspect is not None and not 1.0 <= self.max_aspect < math.inf:
+            raise InputError(
+                f"max_aspect={self.max_aspect} must be a ratio of a voxel's sides, "
+                "1 or more (None, --max-aspect 0: never interpolate)"
+            )
         if self.free_scale and self.model == "nodal":
             raise InputError(
                 "free_scale needs the modal model; give model='modal' or "
@@ -953,6 +971,10 @@ def _frames(
             image = image[box]
             crop_valid = None if mask is None else mask[box]
         image = np.ascontiguousarray(image, dtype=np.float64)  # the crop alone
+        if s.max_aspect is not None:  # thick slices interpolated, the crop alone
+            image, level_affine, crop_valid = subdivide_thick_axes(
+                image, level_affine, crop_valid, max_aspect=s.max_aspect
+            )
         full = (image, level_affine)
         if t == 0 and s.polarity == "auto":
             options = {
