@@ -362,6 +362,31 @@ def test_cine_folder_without_trigger_times_is_ordered_by_instance(tmp_path):
         assert_allclose(seq.frame(t), 2.0 * volumes[t].transpose(2, 1, 0) - 10.0)
 
 
+def test_a_folder_of_several_series_names_them(tmp_path):
+    """A scanner's export: the cine beside a localizer, refused by series.
+
+    Before, the localizer's position read as a slice: "not a full grid".
+    """
+    _cine_folder(tmp_path)
+    ds = _dataset(MR, 6, 5)
+    ds.Modality, ds.SamplesPerPixel = "MR", 1
+    ds.PhotometricInterpretation = "MONOCHROME2"
+    ds.SeriesInstanceUID, ds.SeriesNumber = generate_uid(), 2
+    ds.SeriesDescription = "localizer"
+    ds.ImageOrientationPatient = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0]
+    ds.ImagePositionPatient = [0.0, 0.0, 0.0]
+    ds.PixelSpacing = [1.0, 1.0]
+    ds.TriggerTime = 0.0
+    ds.PixelData = np.zeros((6, 5), np.uint8).tobytes()
+    ds.save_as(tmp_path / "loc.dcm", enforce_file_format=True)
+    with pytest.raises(
+        InputError,
+        match=r"holds 2 DICOM series: 'no description' \(6 files.*'localizer' "
+        r"\(1 file, series 2\); give a folder of one series",
+    ):
+        open_sequence(tmp_path)
+
+
 def test_cine_folder_with_a_missing_frame_is_refused(tmp_path):
     test_cine_folder_one_file_per_slice_and_phase(tmp_path)
     (tmp_path / "im03.dcm").unlink()

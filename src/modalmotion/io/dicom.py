@@ -609,12 +609,34 @@ def _open_enhanced(ds: Any, path: Path, n: int, frame_duration: float | None) ->
     )
 
 
+def _one_series(folder: Path, headers: Sequence[Any]) -> None:
+    """Refuse a folder whose files belong to several series, naming them."""
+    series: dict[str, list[Any]] = {}
+    for h in headers:
+        series.setdefault(str(h.get("SeriesInstanceUID", "")), []).append(h)
+    if len(series) < 2:
+        return
+    listed = sorted(series.values(), key=len, reverse=True)
+    names = ", ".join(
+        f"{str(group[0].get('SeriesDescription', '') or 'no description')!r} "
+        f"({len(group)} file{'' if len(group) == 1 else 's'}, series "
+        f"{group[0].get('SeriesNumber', '?')})"
+        for group in listed[:4]
+    )
+    more = f" and {len(listed) - 4} more" if len(listed) > 4 else ""
+    raise InputError(
+        f"folder {str(folder)!r} holds {len(series)} DICOM series: {names}{more}; "
+        "give a folder of one series (a cine: one file per slice and phase)"
+    )
+
+
 def _open_cine_folder(folder: Path, frame_duration: float | None) -> Any:
     """A folder of single-frame files: one per phase, or per slice and phase."""
     files = sorted(f for f in folder.iterdir() if f.is_file() and is_dicom_file(f))
     if not files:
         raise InputError(f"folder {str(folder)!r} holds no DICOM Part 10 files")
     headers = [_read(f, stop_before_pixels=True) for f in files]
+    _one_series(folder, headers)
     exact = {}
     where, stamps, order = [], [], []
     for f, h in zip(files, headers, strict=True):
