@@ -135,7 +135,7 @@ def test_stray_voxels_are_left_out_and_a_shell_is_refused():
     ellipsoid); a shell (the wall, not the cavity) gave a surface of zero
     volume, tracked without a word.
     """
-    from modalmotion.imaging._masks import largest_region, region_count
+    from modalmotion.imaging._masks import largest_region, regions
 
     mask, affine = ellipsoid_mask(
         (1.0, 1.0, 1.0), (48, 48, 56), (10.0, 12.0, 20.0), 0.4
@@ -143,7 +143,7 @@ def test_stray_voxels_are_left_out_and_a_shell_is_refused():
     island = mask.copy()
     island[1:4, 1:4, 1:4] = True  # 27 voxels in a corner
     island[46, 46, 54] = True  # one more, alone
-    assert region_count(island) == 3
+    assert regions(island)[1] == 3
     assert_array_equal(largest_region(island), mask)
     for make in (sphere_from_mask, cylinder_from_mask):
         assert_allclose(

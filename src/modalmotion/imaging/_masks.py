@@ -10,7 +10,7 @@ import scipy.ndimage as ndi
 from modalmotion._typing import BoolArray
 from modalmotion.errors import InputError
 
-__all__ = ["as_region", "as_support", "largest_region", "region_count", "regions"]
+__all__ = ["as_region", "as_support", "largest_region", "regions"]
 
 
 def as_region(mask: Any) -> BoolArray:
@@ -35,11 +35,6 @@ def regions(mask: Any) -> tuple[BoolArray, int]:
         return m, int(count)
     sizes = np.bincount(labels.ravel())[1:]
     return np.asarray(labels == int(np.argmax(sizes)) + 1), int(count)
-
-
-def region_count(mask: Any) -> int:
-    """The separate regions of a 3D mask (26-connected)."""
-    return regions(mask)[1]
 
 
 def largest_region(mask: Any) -> BoolArray:

@@ -88,20 +88,12 @@ def load_polygon(path: str | os.PathLike[str], *, affine: Any = None) -> FloatAr
             '(or {"points": [...]})'
         )
     width = len(data[0]) if isinstance(data[0], list) else 0
-    ok = width in (2, 3) and all(
-        isinstance(pt, list)
-        and len(pt) == width
-        and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in pt)
-        for pt in data
-    )
-    if not ok:
+    if width not in (2, 3) or not _numbers(data, width):
         raise InputError(
             f"polygon file {str(p)!r}: every point must be [x, y] or [x, y, z] numbers"
             " (mm), all of one length"
         )
-    points = np.asarray(data, dtype=np.float64)
-    if not np.all(np.isfinite(points)):
-        raise InputError(f"polygon file {str(p)!r} has NaN or infinite coordinates")
+    points = _finite(data, f"polygon file {str(p)!r}")
     if units in _PIXELS:
         if affine is None:
             raise InputError(
@@ -136,13 +128,13 @@ def _slicer_markups(path: Path, markups: Any) -> FloatArray:
             and pt.get("position") is not None
         ]
 
-    usable = [m for m in markups if len(placed(m)) >= 3]
+    usable = [(m, pts) for m in markups if len(pts := placed(m)) >= 3]
     if not usable:
         raise InputError(
             f"markups file {name!r} has no markup with 3 or more placed control "
             "points; draw a closed curve round the region"
         )
-    markup = usable[0]
+    markup, positions = usable[0]
     system = markup.get("coordinateSystem", "LPS")
     if system not in ("LPS", "RAS"):
         raise InputError(
@@ -154,18 +146,28 @@ def _slicer_markups(path: Path, markups: Any) -> FloatArray:
             f"markups file {name!r} has coordinateUnits "
             f"{markup.get('coordinateUnits')!r}; give the points in mm"
         )
-    positions = placed(markup)
-    if not 3 <= len(positions) <= _MAX_POINTS or not all(
-        isinstance(v, list)
-        and len(v) == 3
-        and all(isinstance(c, (int, float)) and not isinstance(c, bool) for c in v)
-        for v in positions
-    ):
+    if len(positions) > _MAX_POINTS or not _numbers(positions, 3):
         raise InputError(
             f"markups file {name!r}: every control point's position must be "
             f"[x, y, z] numbers (mm), 3 to {_MAX_POINTS} of them"
         )
-    points = np.asarray(positions, dtype=np.float64)
-    if not np.all(np.isfinite(points)):
-        raise InputError(f"markups file {name!r} has NaN or infinite coordinates")
+    points = _finite(positions, f"markups file {name!r}")
     return points * _LPS_TO_RAS if system == "LPS" else points
+
+
+def _numbers(points: list[Any], width: int) -> bool:
+    """Whether every point is a list of ``width`` numbers (booleans are not)."""
+    return all(
+        isinstance(pt, list)
+        and len(pt) == width
+        and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in pt)
+        for pt in points
+    )
+
+
+def _finite(points: list[Any], what: str) -> FloatArray:
+    """The points as float64 ``(K, width)``, refused with NaN or infinities."""
+    out = np.asarray(points, dtype=np.float64)
+    if not np.all(np.isfinite(out)):
+        raise InputError(f"{what} has NaN or infinite coordinates")
+    return out
