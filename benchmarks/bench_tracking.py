@@ -24,6 +24,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import statistics
 import time
 import tracemalloc
@@ -856,6 +857,71 @@ def thick_rows(*, quick: bool = False):
                 }
             )
     return rows
+
+
+JUMP_SIZES = (48, 64, 96, 128, 192)
+"""Grid sizes of :func:`jump_rows` (144 mm across: 3 to 0.75 mm voxels)."""
+
+
+def jump_rows(*, quick: bool = False):
+    """End-diastole to end-systole in one frame (4 frames a cycle), by voxel size.
+
+    The defaults, whose flagged frames are fitted again from a coarse image
+    (``pipeline.refit_levels``: halved toward 6 mm voxels), against the refit
+    before, from half resolution whatever the voxels (``refit_levels``
+    replaced by 2 for that run), and ``levels=2`` on every frame: the
+    end-systolic volume tracked and true, the worst frame's mean node
+    distance to the true cavity boundary (voxels), frames refitted / flagged.
+    """
+    from unittest import mock
+
+    from modalmotion.imaging import pipeline
+
+    rows = []
+    for size in JUMP_SIZES[1:3] if quick else JUMP_SIZES:
+        images, affine, mask0, truth = heart_phantom(frames=4, size=size, rng=0)
+        reference = sphere_from_mask(mask0, affine)
+        voxel = float(affine[0, 0])
+        cases = [
+            ("refit from half resolution (before)", TrackingSettings(), True),
+            ("levels 2 on every frame", TrackingSettings(levels=2), False),
+            ("defaults: refit from about 6 mm voxels", TrackingSettings(), False),
+        ]
+        for name, settings, before in cases:
+            with (
+                mock.patch.object(pipeline, "refit_levels", return_value=2)
+                if before
+                else contextlib.nullcontext()
+            ):
+                out = _run(images, affine, reference, settings)
+            d = np.array(_distances(out, 4)) / voxel
+            rows.append(
+                {
+                    "case": f"{size}^3, {voxel:g} mm voxels, {name}",
+                    "refit_levels": pipeline.refit_levels((size, size, size), affine),
+                    "es_ml": float(out[1].fit.surface.volume() / 1e3),
+                    "true_es_ml": float(truth.volumes_ml[1]),
+                    "worst_mean_voxels": float(d.max()),
+                    "refitted": sum(f.refitted for f in out),
+                    "flagged": sum(f.quality.flagged for f in out),
+                }
+            )
+    return rows
+
+
+def jump_table(rows):
+    lines = [
+        "| end-diastole to end-systole in one frame (4 frames a cycle) | "
+        "end-systolic volume ml tracked / true | worst frame: mean distance "
+        "(voxels) | refitted | flagged |",
+        "|---|---:|---:|---:|---:|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['case']} | {r['es_ml']:.1f} / {r['true_es_ml']:.1f} | "
+            f"{r['worst_mean_voxels']:.2f} | {r['refitted']} | {r['flagged']} |"
+        )
+    return "\n".join(lines)
 
 
 def thick_table(rows):

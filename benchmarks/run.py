@@ -239,6 +239,8 @@ def main():
         )
         results["tracking_thick"] = bench_tracking.thick_rows(quick=args.quick)
         tables.append(bench_tracking.thick_table(results["tracking_thick"]))
+        results["tracking_jump"] = bench_tracking.jump_rows(quick=args.quick)
+        tables.append(bench_tracking.jump_table(results["tracking_jump"]))
         results["tracking_forces"] = bench_tracking.force_rows(quick=args.quick)
         tables.append(bench_tracking.force_table(results["tracking_forces"]))
         results["tracking_search"] = bench_tracking.search_rows(quick=args.quick)

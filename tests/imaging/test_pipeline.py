@@ -526,6 +526,46 @@ def test_a_frame_lost_at_one_level_is_fitted_again_from_half_resolution():
     assert not any(f.refitted for f in matched)
 
 
+def test_end_diastole_to_end_systole_in_one_frame_is_refitted_from_coarse_voxels():
+    """Four frames a cycle at 1.5 mm voxels: the volume halves in one frame.
+
+    The surface starts inside the end-systolic wall, nearer its epicardium;
+    one halving (3 mm voxels, the refit before) follows it outward (154 ml
+    for 56), two (6 mm, :func:`refit_levels`) find the endocardium.
+    """
+    from modalmotion.imaging.pipeline import refit_levels
+
+    images, affine, mask0, truth = heart_phantom(frames=4, size=96, rng=0)
+    reference = sphere_from_mask(mask0, affine)
+    assert refit_levels((60, 60, 60), affine) == 3
+
+    def volumes(s):
+        out = list(track((images[..., t] for t in range(4)), affine, reference, s))
+        return np.array([f.fit.surface.volume() / 1e3 for f in out]), out
+
+    tracked, out = volumes(TrackingSettings())
+    assert out[1].refitted
+    assert_allclose(tracked[1:], truth.volumes_ml[1:], rtol=0.05)
+    halved_once, _ = volumes(TrackingSettings(levels=2))  # no refit at 2 levels
+    assert halved_once[1] > 1.5 * truth.volumes_ml[1]
+
+
+def test_refit_levels_halve_the_largest_voxel_toward_the_refit_scale():
+    from modalmotion.imaging.pipeline import REFIT_SCALE, refit_levels
+
+    def levels(shape, *spacing):
+        return refit_levels(shape, np.diag([*spacing, 1.0]))
+
+    assert levels((80, 80, 80), REFIT_SCALE / 4, REFIT_SCALE / 4, REFIT_SCALE / 4) == 3
+    # the largest side decides (thick slices), at least one halving
+    assert levels((80, 80, 40), 0.75, 0.75, 3.0) == 2
+    assert levels((80, 80, 80), 20.0, 20.0, 20.0) == 2
+    # a 2D image refits from half resolution (coarser lost the real echo)
+    assert levels((200, 200, 1), 0.5, 0.5, 10.0) == 2
+    # no more halvings than halve() makes: axes of 16 voxels or more
+    assert levels((40, 40, 40), 0.5, 0.5, 0.5) == 3  # 40 -> 20 -> 10
+
+
 @pytest.mark.slow
 def test_a_cut_through_the_valve_neither_loses_the_cavity_nor_raises_a_flag():
     """Frames 4-6 with the valve cut open: the atrial blood joins the cavity.

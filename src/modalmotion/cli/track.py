@@ -537,9 +537,10 @@ def _add_fit_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
     p.add_argument(
         "--levels",
         type=int,
-        choices=[1, 2],
-        help="2: fit a half-resolution image first, for few frames a cycle "
-        "(large motion between frames; default 1)",
+        choices=[1, 2, 3, 4],
+        help="2-4: fit images halved 1-3 times first, coarse to fine (large "
+        "motion between frames; default 1: a frame lost at one level is fitted "
+        "again from voxels of about 6 mm)",
         **d,
     )
 

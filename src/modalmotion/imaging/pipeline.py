@@ -68,6 +68,7 @@ __all__ = [
     "crop_box",
     "halve",
     "image_forces",
+    "refit_levels",
     "track",
 ]
 
@@ -120,6 +121,9 @@ class TrackingSettings:
         phantom at 5 frames a cycle: worst frame 0.18 voxel with 2 levels,
         1.3 with 1), at about twice the time per frame; the coarse level needs
         voxels of about 2 mm or less (at 3 mm it fails: 6 mm coarse voxels).
+        3 and 4 halve again. At one level a frame that is flagged or whose
+        edge distance jumps is fitted again from :func:`refit_levels` levels
+        (coarsest voxels near 6 mm) unless block matching is on.
     appearance : float
         Weight of the appearance term (each node's patch matched against the
         previous frame, :mod:`~modalmotion.imaging.appearance`) relative to
@@ -827,10 +831,65 @@ def _pyramid(image: Any, affine: Any, valid: Any, levels: int) -> list[Any]:
 
 REFIT_DISTANCE = 1.5
 """A one-level frame whose mean edge distance exceeds this multiple of the
-median over the frames before (or that is flagged) is fitted again from the
-half-resolution image first (:func:`track`), unless block matching (whose
-search reaches 6 mm) is on: edges and patches capture a few voxels of
-motion, and a speckled wall has edges inside it to lock onto."""
+median over the frames before (or that is flagged) is fitted again from a
+coarse image first (:func:`track`, :func:`refit_levels`), unless block
+matching (whose search reaches 6 mm) is on: edges and patches capture a few
+voxels of motion, and a speckled wall has edges inside it to lock onto."""
+
+REFIT_SCALE = 6.0
+"""Voxel side (mm) that a refit's coarsest level comes nearest to.
+
+The coarse level's forces smooth by one of its voxels, so its reach grows
+with the voxel; it must still resolve the wall (a myocardium of about 10 mm).
+Measured on the heart phantom at 4 frames a cycle (end-diastole to
+end-systole in one frame, the volume halved: ``docs/tracking.md``): the
+coarsest voxel at 4.5-7.2 mm recovers the end-systolic volume at every
+resolution from 2.25 to 0.75 mm voxels; at 3.0-3.6 mm the surface stays on
+the epicardium at 0.75-0.9 mm voxels, and one halving alone (the refit
+before) lost it at every voxel of 1.5 mm or less.
+"""
+
+
+def refit_levels(shape: tuple[int, ...], affine: Any) -> int:
+    """The levels of a frame's refit: its voxels halved toward :data:`REFIT_SCALE`.
+
+    The number of halvings whose coarsest voxel is nearest to
+    :data:`REFIT_SCALE` on a log scale, at least one, and no more than
+    :func:`halve` can make (it halves axes of 16 voxels or more). A 2D image
+    (one slice) refits from half resolution, as before the scale was
+    measured: on the real echo clip with the edges alone, refits from 8 mm
+    pixels lost it sooner (min Dice 0.694 -> 0.648; lost either way) and no
+    2D case was found that they help.
+
+    Parameters
+    ----------
+    shape : tuple of int
+        ``(X, Y, Z)`` of the frame's crop (``Z = 1`` for 2D images).
+    affine : array_like, shape (4, 4)
+        Voxel to world (mm).
+
+    Returns
+    -------
+    int
+        The levels, 2 or more (the finest included).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> [refit_levels((80, 80, 80), np.diag([v, v, v, 1])) for v in (2.25, 1.125, 0.75)]
+    [2, 3, 4]
+    """
+    dims = np.array([int(n) for n in shape])
+    extends = dims > 1
+    if np.count_nonzero(extends) < 3:
+        return 2
+    voxel = float(_spacing(np.asarray(affine, dtype=np.float64))[extends].max())
+    wanted = max(1, round(math.log2(REFIT_SCALE / voxel)))
+    halvings = 0
+    while halvings < wanted and np.any(dims >= 16):
+        dims = np.where(dims >= 16, (dims + 1) // 2, dims)
+        halvings += 1
+    return 1 + max(halvings, 1)
 
 
 @dataclass
@@ -1037,13 +1096,16 @@ def _frames(
         refitted = False
         if _needs_refit(s, t, fit, judged[0], run):
             # lost at one level (the motion beyond the edges' reach): again from
-            # the half-resolution image first, kept if it is better on both counts
-            again, second, t_again = fit_at(2)
+            # a coarse image first, kept if it is better on both counts
+            again, second, t_again = fit_at(refit_levels(image.shape, level_affine))
             t_fit += t_again
             if (
                 second[0].confidence >= judged[0].confidence
                 and again.mean_distance < fit.mean_distance
                 and second[0].flagged <= judged[0].flagged
+                # no new failure: a contour collapsed onto the edges of a
+                # coarse image is near them too, but it turns and jumps
+                and len(second[0].reasons) <= len(judged[0].reasons)
             ):
                 fit, judged, refitted = again, second, True
         del fit_at, finest_terms, matching  # this frame's edge map and terms
