@@ -188,6 +188,11 @@ def test_the_fuzzers_start_from_files_that_load(tmp_path):
     assert load_field(tmp_path / "f.npy").shape == (10, 3)
     assert len(load_mesh(tmp_path / "m.obj").faces) == 4
     assert Path(tmp_path / "m.obj").is_file()
+    # the meshes' other starting files: the same tetrahedron
+    for name, raw in (("r.obj", _valid_relative_obj()), ("c.off", _valid_coff())):
+        (tmp_path / name).write_bytes(raw)
+        mesh = load_mesh(tmp_path / name)
+        assert sorted(map(tuple, np.sort(mesh.faces, axis=1))) == _TETRA
 
 
 def _valid_track() -> bytes:
@@ -257,6 +262,19 @@ _PLY_HEADER = (
 _TETRA = [(0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)]
 
 
+def _valid_coff() -> bytes:
+    body = "".join(f"{v} 255 0 0 255\n" for v in ("0 0 0", "1 0 0", "0 1 0", "0 0 1"))
+    faces = "".join(f"3 {a} {b} {c} 0.5 0.5 0.5\n" for a, b, c in _TETRA)
+    return ("COFF\n4 4 0\n" + body + faces).encode()
+
+
+def _valid_relative_obj() -> bytes:
+    return (
+        b"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1 0.5 0.5 0.5\n"
+        b"f -4 -3 -2\nf -4/1 -3/1 -1/1\nf -4//1 -2//1 -1//1\nf -3 -2 -1\n"
+    )
+
+
 def _valid_ascii_ply() -> bytes:
     body = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n" + "".join(
         f"3 {a} {b} {c}\n" for a, b, c in _TETRA
@@ -279,6 +297,8 @@ def _valid_binary_ply() -> bytes:
     # forever (found by this fuzzer; now refused before meshio reads it)
     [
         (".obj", _valid_obj),
+        (".obj", _valid_relative_obj),
+        (".off", _valid_coff),
         (".stl", _valid_binary_stl),
         (".ply", _valid_ascii_ply),
         (".ply", _valid_binary_ply),

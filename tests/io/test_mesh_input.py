@@ -66,6 +66,73 @@ def test_quads_are_split_into_triangles(tmp_path):
     assert load_mesh(path).faces.tolist() == [[0, 1, 2], [0, 2, 3]]
 
 
+@pytest.mark.parametrize("extra", ["", " 1.0", " 0.8 0.2 0.1", " 0.8 0.2 0.1 1.0"])
+def test_obj_vertices_with_a_weight_or_a_colour_keep_their_position(tmp_path, extra):
+    """``v x y z w`` (the format's weight) and ``v x y z r g b [a]`` (MeshLab)."""
+    x, f = _octahedron()
+    path = tmp_path / "c.obj"
+    lines = [f"v {a} {b} {c}{extra}" for a, b, c in x]
+    lines += [f"f {i + 1} {j + 1} {k + 1}" for i, j, k in f]
+    path.write_text("\n".join(lines) + "\n")
+    _same(load_mesh(path), x, f)
+
+
+def test_obj_relative_indices_count_back_from_each_face_line(tmp_path):
+    """``f -3 -2 -1``: the last three vertices before that line, object by object."""
+    x, f = _octahedron()
+    lines = ["o first"]
+    for face in f[:4]:  # each triangle's own three vertices, then the face
+        lines += [f"v {a} {b} {c}" for a, b, c in x[face]]
+        lines.append("f -3/-3/-3 -2//-2 -1")
+    lines.append("o rest")
+    lines += [f"v {a} {b} {c}" for a, b, c in x]
+    n = len(x)
+    lines += [" ".join(["f", *(str(i - n) for i in face)]) for face in f[4:]]
+    path = tmp_path / "r.obj"
+    path.write_text("\n".join(lines) + "\n")
+    mesh = load_mesh(path)
+    # the first four triangles, each on its own vertices, then the last four
+    np.testing.assert_allclose(mesh.points[mesh.faces[:4]], x[f[:4]], atol=1e-12)
+    np.testing.assert_allclose(mesh.points[mesh.faces[4:]], x[f[4:]], atol=1e-12)
+    bad = tmp_path / "b.obj"
+    bad.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 x\n")
+    with pytest.raises(InputError, match=r"b\.obj"):
+        load_mesh(bad)
+
+
+def test_off_files_of_every_ascii_kind_read_back(tmp_path):
+    """COFF (MeshLab: a colour after each vertex and face), NOFF, counts inline."""
+    x, f = _octahedron()
+    for head, vertex, face in [
+        ("OFF\n{} {} 0", "", ""),
+        ("COFF {} {} 0", " 255 0 0 255", " 0.5 0.5 0.5"),
+        ("# made by hand\nNOFF\n\n{} {} 0", " 0 0 1", ""),
+        ("STCOFF\n{} {} 0", " 0.1 0.2 1 1 1 1", ""),
+    ]:
+        lines = [head.format(len(x), len(f))]
+        lines += [f"{a} {b} {c}{vertex}" for a, b, c in x]
+        lines += [f"3 {i} {j} {k}{face}" for i, j, k in f]
+        path = tmp_path / "m.off"
+        path.write_text("\n".join(lines) + "\n")
+        _same(load_mesh(path), x, f)
+    lines = ["OFF", f"{len(x)} 1 0", *(f"{a} {b} {c}" for a, b, c in x)]
+    (tmp_path / "q.off").write_text("\n".join([*lines, "4 0 2 1 3"]) + "\n")
+    q = check_mesh(x, np.array([[0, 2, 1], [0, 1, 3]]))
+    # a polygon line split into a fan
+    assert load_mesh(tmp_path / "q.off").faces.tolist() == q.faces.tolist()
+    for text, message in [
+        ("OFF BINARY\n", "not read"),
+        ("OFF\n6 8 0\n0 0 0\n", "truncated"),
+        ("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1\n3 0 1 2\n", "line 5"),
+        ("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "line 6"),
+        ("PLY\n", "does not begin with OFF"),
+    ]:
+        bad = tmp_path / "b.off"
+        bad.write_text(text)
+        with pytest.raises(InputError, match=message):
+            load_mesh(bad)
+
+
 def test_vtp_and_glb_written_here_read_back(tmp_path):
     x, f = _octahedron()
     save_glb(tmp_path / "m.glb", x[None], f, [0.0], scale=1.0)

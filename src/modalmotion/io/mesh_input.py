@@ -1,8 +1,9 @@
 """Reading any triangle mesh, checked: STL, OBJ, PLY, OFF, VTK, VTU, VTP, glTF.
 
-:func:`load_mesh` reads a surface mesh through meshio (OBJ, PLY, OFF,
-legacy VTK, VTU), numpy (binary and ASCII STL, the corners merged into
-vertices), VTK's reader (``.vtp``) or pygltflib (``.gltf``, ``.glb``),
+:func:`load_mesh` reads a surface mesh through meshio (PLY, legacy VTK,
+VTU), numpy (binary and ASCII STL, the corners merged into vertices; ASCII
+OFF of every Geomview kind, COFF included; OBJ's vertex and face lines),
+VTK's reader (``.vtp``) or pygltflib (``.gltf``, ``.glb``),
 and returns a :class:`Mesh` of triangles (quads and polygons are split into
 fans; a volume mesh of tetrahedra, pyramids, wedges or hexahedra, as FE
 software writes VTU / VTK, gives the outward triangles of its boundary).
@@ -253,6 +254,118 @@ def _read_meshio(path: Path) -> tuple[FloatArray, IntArray, list[str]]:
     return np.asarray(m.points, dtype=np.float64), faces, other
 
 
+def _read_obj(path: Path) -> tuple[FloatArray, IntArray, list[str]]:
+    """An OBJ file's vertices and faces (fans), its other lines left out.
+
+    A ``v`` line's first three numbers are the position: the format's weight
+    ``w`` or a vertex colour (``r g b [a]``, as MeshLab and photogrammetry
+    tools write it) may follow. A face index ``-k`` is the ``k``-th vertex
+    before its line (the relative form; meshio read it as absolute, and
+    refused vertex lines of mixed lengths). Curves, lines and points
+    (``curv``, ``l``, ``p``) are not faces.
+    """
+    name = f"mesh {str(path)!r}"
+    points: list[list[float]] = []
+    triangles: list[tuple[int, int, int]] = []
+    other: list[str] = []
+    with open(path, encoding="utf-8", errors="replace") as lines:
+        for number, raw in enumerate(lines, start=1):
+            words = raw.split("#", 1)[0].split()
+            if not words:
+                continue
+            try:
+                if words[0] == "v":
+                    points.append([float(w) for w in words[1:4]])
+                    if len(points[-1]) < 3:
+                        raise ValueError
+                elif words[0] == "f":
+                    count = len(points)
+                    given = [int(w.split("/", 1)[0]) for w in words[1:]]
+                    index = [i - 1 if i > 0 else count + i for i in given]
+                    triangles.extend(
+                        (index[0], index[k], index[k + 1])
+                        for k in range(1, len(index) - 1)
+                    )
+                elif words[0] in ("l", "p", "curv", "curv2", "surf"):
+                    other.append(words[0])
+            except ValueError:
+                raise InputError(
+                    f"{name}, line {number}: not a vertex (three numbers) or a face "
+                    "(vertex indices); the file is damaged"
+                ) from None
+    x = np.array(points, dtype=np.float64).reshape(-1, 3)
+    return x, np.array(triangles, dtype=np.int64).reshape(-1, 3), other
+
+
+_OFF_KEYWORD = re.compile(r"(ST)?(C)?(N)?(4)?(n)?OFF(\s+BINARY)?$", re.IGNORECASE)
+
+
+def _read_off(path: Path) -> tuple[FloatArray, IntArray, list[str]]:
+    """An ASCII OFF file of any Geomview kind (OFF, COFF, NOFF, CNOFF, STOFF).
+
+    meshio reads plain OFF only; MeshLab writes COFF (a colour after each
+    vertex and face). Each vertex's first three numbers are its position,
+    each face line's first number its vertex count; what follows (colours,
+    normals, texture coordinates) is left out. Polygons are split into fans.
+    """
+    name = f"mesh {str(path)!r}"
+    with open(path, encoding="utf-8", errors="replace") as handle:
+        rows = [
+            (number, line.split("#", 1)[0].split())
+            for number, line in enumerate(handle, start=1)
+        ]
+    rows = [(number, words) for number, words in rows if words]
+    if not rows:
+        raise InputError(f"{name} is empty")
+    number, words = rows[0]
+    keyword = _OFF_KEYWORD.match(" ".join(words[:2])) or _OFF_KEYWORD.match(words[0])
+    if keyword is None:
+        raise InputError(f"{name} does not begin with OFF (or COFF, NOFF, STOFF...)")
+    if keyword.group(4) or keyword.group(5) or keyword.group(6):
+        raise InputError(
+            f"{name} is a {' '.join(words[:2])} file (4D, nD or binary vertices), "
+            "which is not read; save it as ASCII OFF, PLY or STL"
+        )
+    rest = words[2 if keyword.group(6) else 1 :]
+    at = 1
+    if not rest:  # the counts on the next line
+        if len(rows) < 2:
+            raise InputError(f"{name} ends before its vertex and face counts")
+        number, rest = rows[1]
+        at = 2
+    try:
+        n_vertices, n_faces = int(rest[0]), int(rest[1])
+    except (ValueError, IndexError):
+        raise InputError(
+            f"{name}, line {number}: the vertex and face counts are not two integers"
+        ) from None
+    if n_vertices < 0 or n_faces < 0 or at + n_vertices + n_faces > len(rows):
+        raise InputError(
+            f"{name} declares {n_vertices} vertices and {n_faces} faces in "
+            f"{len(rows) - at} lines; the file is truncated or damaged"
+        )
+    points = np.empty((n_vertices, 3))
+    triangles: list[tuple[int, int, int]] = []
+    line = number  # the line an error names (the loops' variable)
+    try:
+        for k, (line, words) in enumerate(rows[at : at + n_vertices]):  # noqa: B007
+            points[k] = [float(w) for w in words[:3]]
+        for line, words in rows[at + n_vertices : at + n_vertices + n_faces]:  # noqa: B007
+            count = int(words[0])
+            index = [int(w) for w in words[1 : 1 + count]]
+            if count < 3 or len(index) < count:
+                raise ValueError
+            triangles.extend(
+                (index[0], index[j], index[j + 1]) for j in range(1, count - 1)
+            )
+    except (ValueError, IndexError):
+        raise InputError(
+            f"{name}, line {line}: not a vertex (three numbers) or a face (a count "
+            "of 3 or more and as many indices); the file is damaged"
+        ) from None
+    return points, np.array(triangles, dtype=np.int64).reshape(-1, 3), []
+
+
 def _read_stl(path: Path) -> tuple[FloatArray, IntArray, list[str]]:
     """Binary or ASCII STL, the triangles' repeated corners merged into vertices."""
     data = path.read_bytes()
@@ -466,6 +579,10 @@ def load_mesh(path: str | os.PathLike[str]) -> Mesh:
         x, f, other = _read_gltf(p)
     elif suffix == ".stl":
         x, f, other = _read_stl(p)
+    elif suffix == ".off":
+        x, f, other = _read_off(p)
+    elif suffix == ".obj":
+        x, f, other = _read_obj(p)
     else:
         x, f, other = _read_meshio(p)
     if len(f) == 0 and other:
