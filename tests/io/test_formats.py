@@ -121,6 +121,16 @@ def test_sequence_of_frame_files(tmp_path):
             assert_array_equal(seq.frame(t), frames[t])
 
 
+def test_frames_numbered_without_padding_keep_their_time_order(tmp_path):
+    """``t2`` before ``t10`` in a folder and a glob (text order put 10 after 1)."""
+    affine = oblique_affine()
+    for t in range(12):
+        save_volume(tmp_path / f"t{t}.nii.gz", np.full((4, 3, 2), float(t)), affine)
+    for source in (tmp_path, str(tmp_path / "t*.nii.gz")):
+        seq = open_sequence(source)
+        assert [float(seq.frame(t)[0, 0, 0]) for t in range(12)] == list(range(12))
+
+
 def test_frames_of_different_sizes_are_refused(tmp_path):
     affine = oblique_affine()
     save_volume(tmp_path / "t0.nrrd", volume((7, 6, 5)), affine)

@@ -22,6 +22,7 @@ from __future__ import annotations
 import glob
 import math
 import os
+import re
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -183,21 +184,44 @@ def _read_volume(path: Path) -> tuple[FloatArray, FloatArray]:
 
 
 def _frame_files(source: Any) -> list[Path] | None:
-    """The per-frame files of a list, a folder of frame files or a glob; else None."""
+    """The per-frame files of a list, a folder of frame files or a glob; else None.
+
+    A folder's or a glob's files are in natural order (:func:`_natural_key`):
+    ``frame_2`` before ``frame_10``, as a list gives them.
+    """
     if isinstance(source, (list, tuple)):
         return [Path(p) for p in source]
     text = str(source)
     if any(c in text for c in "*?["):
-        return [Path(p) for p in sorted(glob.glob(text))]
+        return [Path(p) for p in sorted(glob.glob(text), key=_natural_key)]
     p = Path(text)
     if p.is_dir():
         files = sorted(
-            f
-            for f in p.iterdir()
-            if f.is_file() and f.name.lower().endswith(_NIFTI + _ITK[:4])
+            (
+                f
+                for f in p.iterdir()
+                if f.is_file() and f.name.lower().endswith(_NIFTI + _ITK[:4])
+            ),
+            key=_natural_key,
         )
         return files or None  # a folder without frame files: a DICOM series
     return None
+
+
+def _natural_key(path: str | os.PathLike[str]) -> tuple[Any, ...]:
+    """Sort key of a path with its digit runs compared as numbers.
+
+    ``frame_2.nii`` sorts before ``frame_10.nii`` (text order puts ``10``
+    first: frames written without zero padding would be tracked out of
+    time order); zero-padded names keep their order.
+
+    Examples
+    --------
+    >>> sorted(["f10.nii", "f2.nii", "f1.nii"], key=_natural_key)
+    ['f1.nii', 'f2.nii', 'f10.nii']
+    """
+    parts = re.split(r"(\d+)", os.fspath(path))
+    return tuple((0, int(w), w) if w.isdigit() else (1, 0, w) for w in parts)
 
 
 def _is_dicom_source(path: Path) -> bool:
