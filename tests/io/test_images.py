@@ -84,3 +84,30 @@ def test_truncated_sequence(tmp_path):
     seq.frame(0)
     with pytest.raises(InputError, match="truncated"):
         seq.frame(3)
+
+
+@pytest.mark.parametrize(
+    ("space", "time", "mm", "seconds"),
+    [("mm", "sec", 1.0, 1.0), ("unknown", "unknown", 1.0, 1.0),
+     ("meter", "msec", 1000.0, 1e-3), ("micron", "usec", 1e-3, 1e-6)],
+)  # fmt: skip
+def test_nifti_units_are_read_as_mm_and_seconds(tmp_path, space, time, mm, seconds):
+    """``xyzt_units``: a clip saved in metres and milliseconds is the same clip."""
+    import nibabel as nib
+
+    affine = np.diag([0.9, 1.1, 2.0, 1.0])
+    affine[:3, 3] = [10.0, -20.0, 5.0]
+    data = np.random.default_rng(0).random((5, 4, 3, 6)).astype(np.float32)
+    units = affine.copy()
+    units[:3] /= mm  # the same geometry in the header's units
+    img = nib.Nifti1Image(data, units)
+    img.header.set_xyzt_units(space, time)
+    img.header["pixdim"][4] = 0.04 / seconds  # 40 ms a frame
+    nib.save(img, tmp_path / "c.nii.gz")
+    seq = open_sequence(tmp_path / "c.nii.gz")
+    np.testing.assert_allclose(seq.affine, affine, rtol=1e-6, atol=1e-6)
+    assert seq.frame_duration == pytest.approx(0.04)
+    frame = nib.Nifti1Image(data[..., 0], units)
+    frame.header.set_xyzt_units(space, time)
+    nib.save(frame, tmp_path / "f.nii.gz")
+    np.testing.assert_allclose(load_volume(tmp_path / "f.nii.gz")[1], affine, atol=1e-6)

@@ -154,6 +154,32 @@ def _check_scalar(dtype: Any, path: Path) -> None:
         )
 
 
+_SPACE_UNITS = {"meter": 1000.0, "micron": 1e-3}
+"""mm per unit of a NIfTI header's spatial units (``xyzt_units``); mm and
+"unknown" (the usual 0, read as mm) are 1."""
+
+_TIME_UNITS = {"msec": 1e-3, "usec": 1e-6}
+"""Seconds per unit of a NIfTI header's time units; seconds and "unknown"
+are 1 (a frequency or ppm axis, not time, is read as given)."""
+
+
+def _nifti_affine(img: Any) -> FloatArray:
+    """A NIfTI image's voxel-to-world affine in mm, whatever its spatial units.
+
+    nibabel gives the affine in the header's units (``xyzt_units``): a file
+    in metres or microns would be tracked 1000 times too small or too large.
+    """
+    affine = np.asarray(img.affine, dtype=np.float64).copy()
+    affine[:3] *= _SPACE_UNITS.get(_units(img)[0], 1.0)
+    return affine
+
+
+def _units(img: Any) -> tuple[str, str]:
+    """A NIfTI header's spatial and time units (``"unknown"`` where it has none)."""
+    units = getattr(img.header, "get_xyzt_units", None)
+    return ("unknown", "unknown") if units is None else tuple(units())
+
+
 def _read_volume(path: Path) -> tuple[FloatArray, FloatArray]:
     """Any supported 3D volume: data (X, Y, Z) float64 and affine."""
     if path.is_dir() or not _is_nifti(path):
@@ -168,7 +194,7 @@ def _read_volume(path: Path) -> tuple[FloatArray, FloatArray]:
     else:
         img = _load(path)
         data = _nifti_data(img, path)
-        affine = np.asarray(img.affine, dtype=np.float64)
+        affine = _nifti_affine(img)
     _check_scalar(np.asarray(data).dtype, path)
     if data.ndim == 2:
         data = data[:, :, None]  # a 2D image: one slice, (X, Y, 1)
@@ -296,13 +322,14 @@ def open_sequence(
             )
         )
     zooms = img.header.get_zooms()
-    duration = float(zooms[3]) if len(zooms) > 3 and zooms[3] > 0 else 1.0
+    step = float(zooms[3]) * _TIME_UNITS.get(_units(img)[1], 1.0)
+    duration = step if len(zooms) > 3 and step > 0 else 1.0
     proxy = img.dataobj
     return ImageSequence(
         path=path,
         shape=tuple(int(v) for v in img.shape[:3]),  # type: ignore[arg-type]
         n_frames=int(img.shape[3]),
-        affine=np.asarray(img.affine, dtype=np.float64),
+        affine=_nifti_affine(img),
         frame_duration=duration if frame_duration is None else float(frame_duration),
         _read=lambda t: proxy[..., t],
     )
