@@ -96,7 +96,7 @@ def test_track_writes_nodes_and_summary(tracked):
         (["--seed", "500,0,0"], "is outside the image"),
         ([], "give exactly one of --mask MASK, --contour"),
         (["--seed", "0,0"], "must be three numbers"),
-        (["--mask", "WRONGGRID"], "is on another grid (shape (5, 5, 5), voxels 1x1x1"),
+        (["--mask", "WRONGGRID"], "(shape (5, 5, 5), voxels 1x1x1 mm, origin (1000"),
         (["--mask", "MASK", "--modes", "0"], "--modes 0 is outside"),
         (["--mask", "MASK", "--max-aspect", "0.5"], "max_aspect=0.5 must be a ratio"),
         (["--mask", "MASK", "--max-aspect", "inf"], "max_aspect=inf must be a ratio"),
@@ -105,8 +105,10 @@ def test_track_writes_nodes_and_summary(tracked):
     ],
 )
 def test_track_bad_input(capsys, phantom, tmp_path, extra, message):
-    wrong = tmp_path / "wrong.nii.gz"
-    save_volume(wrong, np.ones((5, 5, 5), dtype=np.uint8), np.eye(4))
+    wrong = tmp_path / "wrong.nii.gz"  # a metre beside the sequence
+    beside = np.eye(4)
+    beside[:3, 3] = 1000.0
+    save_volume(wrong, np.ones((5, 5, 5), dtype=np.uint8), beside)
     extra = [str(wrong) if v == "WRONGGRID" else v for v in extra]
     extra = [str(phantom / "seq_mask0.nii.gz") if v == "MASK" else v for v in extra]
     if "NEGATIVE" in extra or "FULL" in extra:  # on the sequence's grid, bad values
@@ -126,6 +128,49 @@ def test_track_bad_input(capsys, phantom, tmp_path, extra, message):
     assert code == 2
     assert message in err
     assert not (tmp_path / "o" / "summary.json").exists()
+
+
+def test_a_mask_on_another_grid_is_resampled_to_the_same_world_region(
+    capsys, phantom, tmp_path
+):
+    """A segmentation cropped to its extent (3D Slicer) and a 2x finer label map.
+
+    The cropped one is the same region voxel for voxel: the same nodes to the
+    bit; the finer one (each voxel split in eight) the same region too.
+    """
+    from modalmotion.io.images import load_volume
+
+    mask, affine = load_volume(phantom / "seq_mask0.nii.gz")
+    lo = np.argwhere(mask > 0.5).min(axis=0) - 2
+    hi = np.argwhere(mask > 0.5).max(axis=0) + 3
+    cropped = affine.copy()
+    cropped[:3, 3] = affine[:3, :3] @ lo + affine[:3, 3]
+    save_volume(
+        tmp_path / "crop.nii.gz",
+        mask[lo[0] : hi[0], lo[1] : hi[1], lo[2] : hi[2]],
+        cropped,
+    )
+    fine = affine.copy()
+    fine[:3, :3] = affine[:3, :3] / 2
+    fine[:3, 3] = affine[:3, 3] - affine[:3, :3] @ [0.25, 0.25, 0.25]
+    doubled = mask.repeat(2, 0).repeat(2, 1).repeat(2, 2)
+    save_volume(tmp_path / "fine.nii.gz", doubled.astype(np.uint8), fine)
+    nodes = {}
+    for name in ("seq_mask0", "crop", "fine"):
+        path = (
+            phantom / "seq_mask0.nii.gz"
+            if name == "seq_mask0"
+            else tmp_path / f"{name}.nii.gz"
+        )
+        out = tmp_path / f"o_{name}"
+        args = ["track", str(phantom / "seq.nii.gz"), "--mask", str(path)]
+        assert main([*args, "--out", str(out)]) == 0
+        text = capsys.readouterr().out
+        assert ("resampled onto the sequence" in text) == (name != "seq_mask0")
+        with np.load(out / "track.npz") as f:
+            nodes[name] = f["nodes"]
+    np.testing.assert_array_equal(nodes["crop"], nodes["seq_mask0"])
+    np.testing.assert_allclose(nodes["fine"], nodes["seq_mask0"], atol=1e-6)
 
 
 def test_track_refuses_a_3d_input(capsys, phantom, tmp_path):

@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
 from modalmotion.errors import InputError
-from modalmotion.imaging.record import require_on_image
+from modalmotion.imaging.record import region_on_grid, require_on_image
 
 
 def _affine(rng):
@@ -60,3 +60,44 @@ def test_the_message_names_the_first_stray_point_and_the_image_extent():
     assert "the first at (500, 22, 0) mm" in message
     assert "x 9.75 to 29.75, y 19.75 to 39.75, z -0.5 to 0.5 mm" in message
     assert "\n" not in message
+
+
+def test_region_on_grid_keeps_a_world_ball_across_grids():
+    """A ball drawn on an oblique grid, carried onto a flipped, coarser one."""
+
+    def grid_ball(shape, affine, radius=9.0, centre=(3.0, -2.0, 5.0)):
+        idx = np.indices(shape).reshape(3, -1).astype(float)
+        world = affine[:3, :3] @ idx + affine[:3, 3:4]
+        d = np.linalg.norm(world - np.reshape(centre, (3, 1)), axis=0)
+        return (d <= radius).reshape(shape)
+
+    a = np.eye(4)
+    a[:3, :3] = (
+        Rotation.from_euler("xyz", [20, -10, 35], degrees=True).as_matrix() * 0.5
+    )
+    a[:3, 3] = a[:3, :3] @ [-30.0, -30.0, -30.0] + [3.0, -2.0, 5.0]
+    mask = grid_ball((60, 60, 60), a)
+    b = np.diag([-1.2, 1.0, 1.5, 1.0])  # x flipped, anisotropic
+    b[:3, 3] = [20.0, -20.0, -15.0]
+    got = region_on_grid(mask.astype(np.uint8), a, (34, 40, 30), b)
+    want = grid_ball((34, 40, 30), b)
+    assert abs(int(got.sum()) - int(want.sum())) <= 0.05 * want.sum()
+    assert (got ^ want).sum() <= 0.1 * want.sum()  # the rim only
+    # beside the mask's grid: nothing
+    far = b.copy()
+    far[:3, 3] += 500.0
+    assert not region_on_grid(mask, a, (10, 10, 10), far).any()
+
+
+def test_region_on_grid_of_one_slice_holds_its_plane():
+    mask = np.zeros((8, 6, 1))
+    mask[2:5, 1:4, 0] = 1.0
+    a = np.diag([0.5, 0.5, 1.0, 1.0])
+    flipped = a.copy()
+    flipped[0, 0] = -0.5
+    flipped[0, 3] = 3.5  # the same pixels, x stored the other way
+    got = region_on_grid(mask, a, (8, 6, 1), flipped)
+    np.testing.assert_array_equal(got[::-1], mask > 0.5)
+    above = a.copy()
+    above[2, 3] = 0.6  # more than half a slice off its plane
+    assert not region_on_grid(mask, a, (8, 6, 1), above).any()

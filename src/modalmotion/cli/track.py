@@ -23,6 +23,7 @@ from modalmotion.imaging.pipeline import PRESETS, TrackingSettings, auto_preset,
 from modalmotion.imaging.record import (
     TrackRecord,
     region_from_seed,
+    region_on_grid,
     require_on_image,
 )
 from modalmotion.io import refuse_overwrite, save_json, save_npz
@@ -42,19 +43,31 @@ def _grid(shape: Any, affine: Any) -> str:
     return f"shape {tuple(shape)}, voxels {size} mm, origin ({origin}) mm"
 
 
+def _on_sequence_grid(
+    args: argparse.Namespace, mask: Any, mask_affine: Any, seq: Any
+) -> Any:
+    """The mask's region (above 0.5) on the sequence's grid, resampled if need be."""
+    if mask.shape == seq.shape and np.allclose(mask_affine, seq.affine, atol=1e-4):
+        return mask > 0.5
+    # a segmentation cropped to its extent, a finer label map: the same world
+    region = region_on_grid(mask, mask_affine, seq.shape, seq.affine)
+    theirs, ours = _grid(mask.shape, mask_affine), _grid(seq.shape, seq.affine)
+    if not region.any() and np.any(mask > 0.5):
+        raise InputError(
+            f"--mask {args.mask!r} ({theirs}) lies beside the sequence ({ours}): "
+            "no voxel of its region falls on the image; give a mask of this image"
+        )
+    Console(highlight=False, quiet=getattr(args, "quiet", False)).print(
+        f"--mask: on another grid ({theirs}); resampled onto the sequence's ({ours})"
+    )
+    return region
+
+
 def _region(args: argparse.Namespace, seq: Any, first: np.ndarray) -> Any:
     """The first frame's region from --mask or --seed (mask voxels)."""
     if args.mask is not None:
         mask, mask_affine = load_volume(args.mask)
-        if mask.shape != seq.shape or not np.allclose(
-            mask_affine, seq.affine, atol=1e-4
-        ):
-            theirs, ours = _grid(mask.shape, mask_affine), _grid(seq.shape, seq.affine)
-            raise InputError(
-                f"--mask {args.mask!r} is on another grid ({theirs}) than the "
-                f"sequence ({ours}); give a mask on the first frame's grid"
-            )
-        region = mask > 0.5
+        region = _on_sequence_grid(args, mask, mask_affine, seq)
         if not region.any() or region.all():
             lo, hi = float(np.min(mask)) + 0.0, float(np.max(mask)) + 0.0  # no -0
             what = "no voxel" if not region.any() else "every voxel"
@@ -538,9 +551,8 @@ def _add_fit_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
         "--levels",
         type=int,
         choices=[1, 2, 3, 4],
-        help="2-4: fit images halved 1-3 times first, coarse to fine (large "
-        "motion between frames; default 1: a frame lost at one level is fitted "
-        "again from voxels of about 6 mm)",
+        help="2-4: fit images halved 1-3 times first (large motion between frames; "
+        "default 1: a lost frame is fitted again from voxels of about 6 mm)",
         **d,
     )
 

@@ -7,7 +7,9 @@ fractional area change overall and per beat (ED and ES found by
 :func:`~modalmotion.imaging.cycles.cardiac_cycle`, flagged frames left
 out), the per-frame confidence and the flagged frames, and the modal
 spectrum of the motion. :func:`region_from_seed` grows the first frame's
-region from a point, for users without a mask; :func:`require_on_image`
+region from a point, for users without a mask; :func:`region_on_grid`
+carries a mask saved on another grid (a segmentation cropped to its
+extent, a finer label map) onto the image's; :func:`require_on_image`
 refuses a start shape drawn beside the image.
 """
 
@@ -26,7 +28,55 @@ from modalmotion.imaging.analysis import motion_spectrum
 from modalmotion.imaging.cycles import cardiac_cycle
 from modalmotion.imaging.pipeline import TrackedFrame, TrackingSettings
 
-__all__ = ["TrackRecord", "region_from_seed", "require_on_image"]
+__all__ = ["TrackRecord", "region_from_seed", "region_on_grid", "require_on_image"]
+
+
+def region_on_grid(
+    mask: Any, mask_affine: Any, shape: tuple[int, ...], affine: Any
+) -> BoolArray:
+    """A mask's region (values above 0.5) on another grid of the same world.
+
+    Each voxel of the target grid takes the mask's trilinear value at its
+    centre, 0 beyond the mask's grid, and is inside where that is above 0.5
+    (the same region in world mm, whatever the two grids' origins, voxel
+    sizes and orientations). A mask of one slice holds its plane: a point
+    within half a slice of it takes the slice's value. Slice by slice,
+    so the coordinates never take more than one slice's memory.
+
+    Parameters
+    ----------
+    mask : array_like, shape (X', Y', Z')
+        The mask's values.
+    mask_affine, affine : array_like, shape (4, 4)
+        Voxel to world (mm) of the mask and of the target grid.
+    shape : tuple of int
+        ``(X, Y, Z)`` of the target grid.
+
+    Returns
+    -------
+    ndarray of bool, shape (X, Y, Z)
+    """
+    m = np.asarray(mask, dtype=np.float64)
+    if m.ndim != 3:
+        raise InputError(f"mask of shape {m.shape} must be 3D (X, Y, Z)")
+    to_mask = np.linalg.solve(
+        np.asarray(mask_affine, dtype=np.float64), np.asarray(affine, dtype=np.float64)
+    )  # target voxel -> mask voxel
+    nx, ny, nz = (int(v) for v in shape)
+    ii, jj = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
+    plane = np.stack([ii.ravel(), jj.ravel(), np.zeros(ii.size)]).astype(np.float64)
+    flat = [k for k in range(3) if m.shape[k] == 1]
+    out = np.zeros((nx, ny, nz), dtype=bool)
+    for z in range(nz):
+        plane[2] = z
+        vox = to_mask[:3, :3] @ plane + to_mask[:3, 3:4]
+        beyond = np.zeros(vox.shape[1], dtype=bool)
+        for k in flat:  # one slice: its plane, half a slice either side
+            beyond |= np.abs(vox[k]) > 0.5
+            vox[k] = 0.0
+        values = ndi.map_coordinates(m, vox, order=1, mode="constant", cval=0.0)
+        out[:, :, z] = ((values > 0.5) & ~beyond).reshape(nx, ny)
+    return out
 
 
 def region_from_seed(
