@@ -51,6 +51,14 @@ def _distances(out, frames):
     ]
 
 
+def _truth_distances(out, truth, p):
+    """Each frame's node distances (mm) to the phantom's true cavity boundary."""
+    return [
+        cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)[0]
+        for t, f in enumerate(out)
+    ]
+
+
 def _run(images, affine, reference, settings):
     frames = images.shape[-1]
     return list(
@@ -837,10 +845,7 @@ def thick_rows(*, quick: bool = False):
             t0 = time.perf_counter()
             out = _run(images, affine, reference, TrackingSettings(max_aspect=aspect))
             seconds = (time.perf_counter() - t0) / len(out)
-            d = [
-                cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)[0]
-                for t, f in enumerate(out)
-            ]
+            d = _truth_distances(out, truth, p)
             volumes = np.array([f.fit.surface.volume() for f in out])
             rows.append(
                 {
@@ -907,6 +912,87 @@ def jump_rows(*, quick: bool = False):
                 }
             )
     return rows
+
+
+CT_CASES = (
+    ("MR-like: the phantom's grey levels, noise 0.05", None, 0.05),
+    ("CT: fat beyond the epicardium (-100 HU), noise 25 HU", -100.0, 25.0),
+    ("CT: lung beyond the epicardium (-800 HU), noise 25 HU", -800.0, 25.0),
+    ("CT: lung beyond the epicardium, noise 50 HU", -800.0, 50.0),
+)
+"""The cases of :func:`ct_rows`: the background's level (HU) and the noise."""
+
+
+def ct_rows(*, quick: bool = False):
+    """The heart phantom in CT-like grey levels, the edges' scale before and now.
+
+    The noise-free phantom's blood, myocardium and background mapped to
+    350 / 100 / ``background`` HU (piecewise linear), Gaussian noise added;
+    the defaults with the hysteresis thresholds scaled by the largest
+    gradient (``edges.boundary_fraction`` replaced by 1: before) and by the
+    drawn boundary's contrast (now). Worst frame's mean / p95 node distance
+    to the true cavity boundary (voxels), EF tracked and true, flagged.
+    """
+    from unittest import mock
+
+    from modalmotion.imaging import pipeline
+
+    size = 64 if quick else 96
+    p = HeartPhantom()
+    images, affine, mask0, truth = heart_phantom(
+        frames=10, size=size, rng=0, params=p, noise=0.0
+    )
+    reference = sphere_from_mask(mask0, affine)
+    true_ef = float(100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max()))
+    rows = []
+    for name, background, noise in CT_CASES:
+        rng = np.random.default_rng(1)
+        if background is None:
+            grey = images.copy()
+        else:
+            grey = np.where(
+                images >= 0.35,
+                100 + (images - 0.35) / 0.65 * 250,
+                background + (images - 0.08) / 0.27 * (100 - background),
+            )
+        grey += noise * rng.standard_normal(grey.shape)
+        for way in ("largest gradient (before)", "drawn boundary's contrast"):
+            before = way.endswith("(before)")
+            with (
+                mock.patch.object(pipeline, "boundary_fraction", return_value=1.0)
+                if before
+                else contextlib.nullcontext()
+            ):
+                out = _run(grey, affine, reference, TrackingSettings())
+            d = [x / affine[0, 0] for x in _truth_distances(out, truth, p)]
+            v = np.array([f.fit.surface.volume() for f in out])
+            rows.append(
+                {
+                    "case": f"{size}^3, {name}",
+                    "scale": way,
+                    "worst_mean_voxels": float(max(x.mean() for x in d)),
+                    "worst_p95_voxels": float(max(np.percentile(x, 95) for x in d)),
+                    "ef_percent": float(100 * (1 - v.min() / v.max())),
+                    "true_ef_percent": true_ef,
+                    "flagged": sum(f.quality.flagged for f in out),
+                }
+            )
+    return rows
+
+
+def ct_table(rows):
+    lines = [
+        "| grey levels (defaults, 10 frames) | hysteresis scale | worst frame: "
+        "mean / p95 distance (voxels) | EF % tracked / true | flagged |",
+        "|---|---|---:|---:|---:|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['case']} | {r['scale']} | {r['worst_mean_voxels']:.3f} / "
+            f"{r['worst_p95_voxels']:.2f} | {r['ef_percent']:.1f} / "
+            f"{r['true_ef_percent']:.1f} | {r['flagged']} |"
+        )
+    return "\n".join(lines)
 
 
 def jump_table(rows):

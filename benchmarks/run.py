@@ -241,6 +241,8 @@ def main():
         tables.append(bench_tracking.thick_table(results["tracking_thick"]))
         results["tracking_jump"] = bench_tracking.jump_rows(quick=args.quick)
         tables.append(bench_tracking.jump_table(results["tracking_jump"]))
+        results["tracking_ct"] = bench_tracking.ct_rows(quick=args.quick)
+        tables.append(bench_tracking.ct_table(results["tracking_ct"]))
         results["tracking_forces"] = bench_tracking.force_rows(quick=args.quick)
         tables.append(bench_tracking.force_table(results["tracking_forces"]))
         results["tracking_search"] = bench_tracking.search_rows(quick=args.quick)

@@ -305,3 +305,42 @@ def test_prefetched_nearest_edges_give_the_same_forces():
             assert_allclose(got, want, rtol=0, atol=1e-12)
     with pytest.raises(InputError, match=r"points of shape \(3,\)"):
         warm.prefetch(np.zeros(3))
+
+
+def _shells(size=48, voxel=1.0):
+    """Blood (250) in a 9 mm myocardium (100) in lung (-800): CT-like HU."""
+    affine = np.diag([voxel, voxel, voxel, 1.0])
+    affine[:3, 3] = -0.5 * (size - 1) * voxel
+    idx = np.indices((size,) * 3).reshape(3, -1).T @ affine[:3, :3].T + affine[:3, 3]
+    r = np.linalg.norm(idx, axis=1).reshape((size,) * 3)
+    image = np.where(r < 12.0, 250.0, np.where(r < 21.0, 100.0, -800.0))
+    image = ndi.gaussian_filter(image, 0.6 / voxel)
+    image += 25.0 * np.random.default_rng(0).standard_normal(image.shape)
+    # the tracked boundary: the inner sphere, 400 points on it
+    k = np.arange(400) + 0.5
+    theta, phi = np.arccos(1 - 2 * k / 400), np.pi * (1 + 5**0.5) * k
+    ring = np.c_[
+        np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi), np.cos(theta)
+    ]
+    return image, affine, 12.0 * ring
+
+
+def test_a_weaker_tracked_boundary_sets_the_hysteresis_scale():
+    """The lung's edge 6x the endocardium's: without the fraction it is lost."""
+    from modalmotion.imaging.edges import BOUNDARY_SCALE, boundary_fraction
+
+    image, affine, boundary = _shells()
+    fraction = boundary_fraction(image, affine, boundary, sigma=1.5)
+    assert 0.3 < fraction < 0.8  # 3x the inner edge's share of the largest
+    points = {}
+    for name, f in (("largest", None), ("boundary", fraction)):
+        edges, _ = canny_edges(image, affine, sigma=1.5, low=0.1, high=0.25, fraction=f)
+        x = np.argwhere(edges) @ affine[:3, :3].T + affine[:3, 3]
+        points[name] = np.linalg.norm(x, axis=1)
+    inner = {k: int((np.abs(r - 12.0) < 1.0).sum()) for k, r in points.items()}
+    outer = {k: int((np.abs(r - 21.0) < 1.0).sum()) for k, r in points.items()}
+    assert inner["largest"] < 0.1 * inner["boundary"]
+    assert outer["largest"] == pytest.approx(outer["boundary"], rel=0.05)
+    # where the tracked boundary is the strongest edge the scale is the largest
+    assert boundary_fraction(image, affine, 21.0 * boundary / 12.0, sigma=1.5) == 1.0
+    assert BOUNDARY_SCALE > 1.0

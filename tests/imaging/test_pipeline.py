@@ -550,6 +550,49 @@ def test_end_diastole_to_end_systole_in_one_frame_is_refitted_from_coarse_voxels
     assert halved_once[1] > 1.5 * truth.volumes_ml[1]
 
 
+@pytest.mark.slow
+def test_a_ct_like_ventricle_beside_lung_keeps_its_endocardium(monkeypatch):
+    """Blood 350, myocardium 100, lung -800 HU beyond it, noise 25 HU.
+
+    The epicardium's edge is several times the endocardium's: with the
+    hysteresis scaled by the largest gradient every frame tracked the
+    epicardium (4.7-6.5 voxels off, nothing flagged); scaled by the drawn
+    boundary's own contrast (``edges.boundary_fraction``) it meets the
+    targets. A refit onto the epicardium (nearer its clean edges, its
+    contrast 4x) is no longer kept.
+    """
+    import modalmotion.imaging.pipeline as pipeline
+
+    p = HeartPhantom()
+    images, affine, mask0, truth = heart_phantom(
+        frames=10, size=96, rng=0, params=p, noise=0.0
+    )
+    hu = np.where(
+        images >= 0.35,
+        100 + (images - 0.35) / 0.65 * 250,
+        -800 + (images - 0.08) / 0.27 * 900,
+    )
+    hu += 25.0 * np.random.default_rng(1).standard_normal(hu.shape)
+    reference = sphere_from_mask(mask0, affine)
+
+    def worst_and_ef():
+        out = list(track((hu[..., t] for t in range(10)), affine, reference))
+        d = [
+            cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)[0]
+            for t, f in enumerate(out)
+        ]
+        v = np.array([f.fit.surface.volume() for f in out])
+        return max(x.mean() for x in d) / affine[0, 0], 100 * (1 - v.min() / v.max())
+
+    true_ef = 100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max())
+    worst, ef = worst_and_ef()
+    assert worst <= 0.4
+    assert abs(ef - true_ef) <= 2.0
+    monkeypatch.setattr(pipeline, "boundary_fraction", lambda *a, **k: 1.0)
+    worst, _ = worst_and_ef()
+    assert worst > 2.0  # the largest gradient's scale: on the epicardium
+
+
 def test_refit_levels_halve_the_largest_voxel_toward_the_refit_scale():
     from modalmotion.imaging.pipeline import REFIT_SCALE, refit_levels
 

@@ -33,6 +33,7 @@ from modalmotion.imaging._sampling import to_voxels, trilinear_corners
 
 __all__ = [
     "EdgeMap",
+    "boundary_fraction",
     "canny_edges",
     "edge_map",
     "mask_boundary",
@@ -176,6 +177,7 @@ def canny_edges(
     high: float = 0.2,
     valid: Any = None,
     gradient: Any = None,
+    fraction: float | None = None,
 ) -> tuple[BoolArray, FloatArray]:
     """3D Canny edges.
 
@@ -199,6 +201,12 @@ def canny_edges(
     gradient : array_like, shape (X, Y, Z, 3), optional
         The smoothed gradient if already computed (:func:`smoothed_gradient`
         with this ``sigma``): the smoothing is skipped.
+    fraction : float, optional
+        The thresholds' scale as a fraction (at most 1) of the largest
+        magnitude: the tracked boundary's own contrast
+        (:func:`boundary_fraction`), so that a stronger edge nearby (the
+        lung beyond a CT myocardium) does not lift them above the tracked
+        boundary. Default 1: the largest magnitude.
 
     Returns
     -------
@@ -209,7 +217,14 @@ def canny_edges(
         The smoothed gradient (intensity per mm) along the voxel axes.
     """
     edges, grad, _ = _canny(
-        image, affine, sigma=sigma, low=low, high=high, valid=valid, gradient=gradient
+        image,
+        affine,
+        sigma=sigma,
+        low=low,
+        high=high,
+        valid=valid,
+        gradient=gradient,
+        fraction=fraction,
     )
     return edges, grad
 
@@ -223,6 +238,7 @@ def _canny_edge_map(
     high: float,
     valid: Any = None,
     gradient: Any = None,
+    fraction: float | None = None,
 ) -> EdgeMap:
     """:func:`canny_edges` then :func:`edge_map`, sharing what both compute.
 
@@ -237,7 +253,14 @@ def _canny_edge_map(
     map computes its own, as :func:`edge_map` does.
     """
     edges, grad, shared = _canny(
-        image, affine, sigma=sigma, low=low, high=high, valid=valid, gradient=gradient
+        image,
+        affine,
+        sigma=sigma,
+        low=low,
+        high=high,
+        valid=valid,
+        gradient=gradient,
+        fraction=fraction,
     )
     return _edge_map(edges, affine, grad, subvoxel=True, shared=shared)
 
@@ -245,6 +268,23 @@ def _canny_edge_map(
 _Shared = tuple[FloatArray, tuple[IntArray, ...], FloatArray, FloatArray, FloatArray]
 """The unmasked gradient magnitude, the suppression's candidate voxels and
 its samples ahead and behind with the unit steps along the gradient."""
+
+
+def _magnitude(grad: FloatArray, valid: Any, sigma: FloatArray, spacing: Any) -> Any:
+    """The gradient magnitude, 0 outside ``valid`` and within ``3 sigma`` of it."""
+    mag = np.sqrt(np.einsum("...i,...i->...", grad, grad))
+    if valid is not None:
+        v = np.asarray(valid, dtype=bool)
+        if v.shape != mag.shape:
+            raise InputError(f"valid mask of shape {v.shape} must be {mag.shape}")
+        reach = np.ceil(3.0 * sigma / spacing).astype(int)
+        size = tuple(
+            int(2 * r + 1) if n > 1 else 1
+            for r, n in zip(reach, mag.shape, strict=True)
+        )
+        inner = ndi.binary_erosion(v, structure=np.ones(size, dtype=bool))
+        mag = np.where(inner, mag, 0.0)
+    return mag
 
 
 def _canny(
@@ -256,6 +296,7 @@ def _canny(
     high: float,
     valid: Any,
     gradient: Any,
+    fraction: float | None = None,
 ) -> tuple[BoolArray, FloatArray, _Shared | None]:
     """:func:`canny_edges`, and its samples where :func:`edge_map` may share them."""
     img = _volume("image", image)
@@ -281,21 +322,12 @@ def _canny(
                 f"gradient of shape {grad.shape} must be the image's {img.shape} "
                 "by 3 (from smoothed_gradient)"
             )
-    mag = np.sqrt(np.einsum("...i,...i->...", grad, grad))
-    if valid is not None:
-        v = np.asarray(valid, dtype=bool)
-        if v.shape != img.shape:
-            raise InputError(f"valid mask of shape {v.shape} must be {img.shape}")
-        reach = np.ceil(3.0 * s / spacing).astype(int)
-        size = tuple(
-            int(2 * r + 1) if n > 1 else 1
-            for r, n in zip(reach, img.shape, strict=True)
-        )
-        inner = ndi.binary_erosion(v, structure=np.ones(size, dtype=bool))
-        mag = np.where(inner, mag, 0.0)
+    mag = _magnitude(grad, valid, s, spacing)
     top = float(mag.max())
     if top == 0.0:
         return np.zeros(img.shape, dtype=bool), grad, None
+    if fraction is not None:  # the tracked boundary's own contrast
+        top *= min(max(float(fraction), 1e-6), 1.0)
     # non-maximum suppression: compare with the magnitude one voxel step ahead and
     # behind along the gradient direction (in voxel units, trilinear), evaluated
     # only where the magnitude clears the low threshold
@@ -311,6 +343,70 @@ def _canny(
     keep = np.unique(labels[strong])
     edges = np.isin(labels, keep[keep > 0])
     return edges, grad, None if valid is not None else (mag, candidates, *along)
+
+
+BOUNDARY_SCALE = 3.0
+"""Multiple of the tracked boundary's median gradient magnitude that the
+hysteresis thresholds take as their scale where the largest magnitude is
+more (:func:`boundary_fraction`).
+
+Found on a CT-like phantom (blood 350, myocardium 100, lung -800 HU, noise
+25 HU): the epicardium's edge is 3.6 times as strong as the endocardium's,
+whose median magnitude was 0.2 of the largest, under the 0.25 high
+threshold: 191 of its edge voxels were kept where an MR-like image keeps
+6,133, and every frame tracked the epicardium (``docs/tracking.md``).
+"""
+
+
+def boundary_fraction(
+    image: Any, affine: Any, points: Any, *, sigma: Any, valid: Any = None
+) -> float:
+    """The tracked boundary's contrast as a fraction of the image's largest gradient.
+
+    :data:`BOUNDARY_SCALE` times the median gradient magnitude at the
+    boundary's points over the largest magnitude, at most 1: what
+    :func:`canny_edges` takes as ``fraction``, learned on a frame where the
+    boundary is known (the start shape on the first frame) and kept for the
+    frames after it and for coarser levels (a fraction, so smoothing, which
+    lowers every edge's magnitude alike, leaves it as it is).
+
+    Parameters
+    ----------
+    image : array_like, shape (X, Y, Z)
+    affine : array_like, shape (4, 4)
+        Voxel to world (mm).
+    points : array_like, shape (N, 3)
+        World points (mm) on the boundary.
+    sigma : float or sequence of 3 floats
+        The edges' smoothing (mm), as given to :func:`canny_edges`.
+    valid : array_like of bool, optional
+        Where the image holds data, as given to :func:`canny_edges`.
+
+    Returns
+    -------
+    float
+        In (0, 1]; 1 where the boundary is the strongest edge (or the image
+        has no gradient).
+    """
+    img = _volume("image", image)
+    spacing = _spacing(affine)
+    s = _sigma_mm(sigma)
+    mag = _magnitude(_gradient(img, s, spacing), valid, s, spacing)
+    top = float(mag.max())
+    x = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    if top == 0.0 or len(x) == 0:
+        return 1.0
+    vox = np.linalg.solve(
+        np.asarray(affine, dtype=np.float64), np.c_[x, np.ones(len(x))].T
+    )[:3]
+    keep = [k for k in range(3) if mag.shape[k] > 1]
+    values = ndi.map_coordinates(
+        mag.reshape([mag.shape[k] for k in keep]), vox[keep], order=1, mode="nearest"
+    )
+    values = values[values > 0]  # the valid region's border and beyond left out
+    if values.size == 0:
+        return 1.0
+    return float(min(1.0, max(BOUNDARY_SCALE * float(np.median(values)) / top, 1e-6)))
 
 
 def mask_boundary(mask: Any) -> BoolArray:

@@ -42,6 +42,7 @@ from modalmotion.imaging.edges import (
     _canny_edge_map,
     _smoothed_and_gradient,
     _spacing,
+    boundary_fraction,
 )
 from modalmotion.imaging.fit import (
     DeformableShape,
@@ -344,7 +345,7 @@ def auto_preset(frame_shape: tuple[int, ...]) -> str:
     clip (``Z = 1``: echo, cine MR slices) gets the ``echo`` preset and a
     volume the defaults. Measured (``docs/tracking.md``): on the real echo
     clip from its frame-0 contour the defaults lose the ventricle (min Dice
-    0.69, FAC 11 / 8 / 12 % against 47 / 53 / 47) where the echo preset
+    0.72, FAC 6 / -3 / 2 % against 47 / 53 / 47) where the echo preset
     keeps it (0.877); on 2D phantoms without speckle (MR-like, dark or bright
     blood, 1-1.5 mm pixels) the two are within 0.01 Dice (0.965-0.974
     against 0.971-0.980). The 3D presets are left to the user: the patch
@@ -410,6 +411,7 @@ def image_forces(
     around: Any = None,
     valid: Any = None,
     gradient: Any = None,
+    fraction: float | None = None,
 ) -> EdgeMap:
     """Canny edges and the nearest-edge map of one frame (cropped around points).
 
@@ -429,6 +431,11 @@ def image_forces(
     gradient : array_like, shape (X, Y, Z, 3), optional
         The image's smoothed gradient at ``settings.sigma`` if already
         computed (:func:`~modalmotion.imaging.edges.smoothed_gradient`).
+    fraction : float, optional
+        The tracked boundary's contrast learned on the first frame, as a
+        fraction of the largest gradient
+        (:func:`~modalmotion.imaging.edges.boundary_fraction`): the hysteresis
+        thresholds' scale (default 1, the largest gradient).
     """
     img = np.asarray(image)
     a = np.asarray(affine, dtype=np.float64)
@@ -449,6 +456,7 @@ def image_forces(
         high=settings.high,
         valid=valid,
         gradient=gradient,
+        fraction=fraction,
     )
 
 
@@ -897,6 +905,7 @@ class _Run:
     """What the frames of one :func:`track` carry from frame to frame."""
 
     q: Any = None
+    edge_fraction: float | None = None  # edges.boundary_fraction on the first frame
     history: list[float] = field(default_factory=list)
     distances: list[float] = field(default_factory=list)
     contrasts: list[float] = field(default_factory=list)  # the kept frames'
@@ -921,6 +930,7 @@ class _FinestTerms:
     frame: tuple[Any, Any, Any]  # the crop, its affine and valid region
     nodes: Any  # the previous frame's, where the fit starts
     gradient: Any = None  # the crop's smoothed gradient, if shared with the patches
+    fraction: float | None = None  # the edges' threshold scale, learned on frame 0
     terms: list[tuple[float, ForceTerm]] | None = None
     forces: EdgeMap | None = None
 
@@ -929,7 +939,12 @@ class _FinestTerms:
         if self.forces is None:
             image, affine, valid = self.frame
             self.forces = image_forces(
-                image, affine, self.s, valid=valid, gradient=self.gradient
+                image,
+                affine,
+                self.s,
+                valid=valid,
+                gradient=self.gradient,
+                fraction=self.fraction,
             )
             self.gradient = None  # three volumes, not needed again
             if self.matching is not None and self.matching.matched is not None:
@@ -981,7 +996,13 @@ def _fit_levels(
         forces = (
             finest_terms.edge_map()
             if finest
-            else image_forces(level_image, lev_affine, s, valid=lev_valid)
+            else image_forces(
+                level_image,
+                lev_affine,
+                s,
+                valid=lev_valid,
+                fraction=finest_terms.fraction,
+            )
         )
         terms = finest_terms() if finest else []
         t1 = time.perf_counter()
@@ -1068,6 +1089,16 @@ def _frames(
                 )
             )
 
+        if t == 0 and s.region == 0:  # the tracked boundary's contrast, known here
+            # (with the region term, which learns the boundary's two sides, the
+            # extra speckle edges cost the real echo clip: min Dice 0.877 -> 0.865)
+            run.edge_fraction = boundary_fraction(
+                image,
+                level_affine,
+                current,
+                sigma=s.sigma * _spacing(level_affine),
+                valid=crop_valid,
+            )
         finest_terms = _FinestTerms(
             s,
             matcher,
@@ -1078,6 +1109,7 @@ def _frames(
             (image, level_affine, crop_valid),
             current,
             gradient,
+            run.edge_fraction,
         )
         del gradient  # the finest terms drop it once their edge map is built
         fit_at = functools.partial(
@@ -1106,6 +1138,11 @@ def _frames(
                 # no new failure: a contour collapsed onto the edges of a
                 # coarse image is near them too, but it turns and jumps
                 and len(second[0].reasons) <= len(judged[0].reasons)
+                # the same boundary: no further from the frames' typical
+                # inside/outside contrast (a CT surface moved onto the
+                # epicardium's clean edges is nearer them, its contrast 4x)
+                and _contrast_change(second[1], run)
+                <= _contrast_change(judged[1], run) + REFIT_CONTRAST
             ):
                 fit, judged, refitted = again, second, True
         del fit_at, finest_terms, matching  # this frame's edge map and terms
@@ -1154,6 +1191,20 @@ def _fit_and_judge(
         t == 0 and not s.fit_first,
     )
     return fit, _judge(fit, full, valid, *evidence, reference, run, t, s), seconds
+
+
+REFIT_CONTRAST = 0.25
+"""How much further (a fraction of the typical contrast) a refit's
+inside/outside contrast may lie from the frames before than the first
+fit's, for the refit to be kept (:func:`track`)."""
+
+
+def _contrast_change(contrast: float, run: _Run) -> float:
+    """``|contrast / typical - 1|``, the typical the median of the kept frames'."""
+    if not run.contrasts:
+        return 0.0
+    typical = float(np.median(run.contrasts))
+    return abs(contrast / typical - 1.0) if typical != 0 else 0.0
 
 
 def _needs_refit(
