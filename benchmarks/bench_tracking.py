@@ -622,10 +622,7 @@ def twist_table(rows):
 def _against_truth(out, affine, truth, params):
     """Worst frame's mean and p95 node distance to the true cavity (voxels), EF."""
     voxel = float(np.diag(affine)[:3].min())
-    dist = [
-        cKDTree(truth.cavity_boundary(params, t)).query(f.fit.surface.nodes)[0] / voxel
-        for t, f in enumerate(out)
-    ]
+    dist = [d / voxel for d in _truth_distances(out, truth, params)]
     volumes = np.array([f.fit.surface.volume() / 1e3 for f in out])
     return {
         "worst_mean_voxels": float(max(d.mean() for d in dist)),
@@ -943,7 +940,6 @@ def ct_rows(*, quick: bool = False):
         frames=10, size=size, rng=0, params=p, noise=0.0
     )
     reference = sphere_from_mask(mask0, affine)
-    true_ef = float(100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max()))
     rows = []
     for name, background, noise in CT_CASES:
         rng = np.random.default_rng(1)
@@ -964,16 +960,11 @@ def ct_rows(*, quick: bool = False):
                 else contextlib.nullcontext()
             ):
                 out = _run(grey, affine, reference, TrackingSettings())
-            d = [x / affine[0, 0] for x in _truth_distances(out, truth, p)]
-            v = np.array([f.fit.surface.volume() for f in out])
             rows.append(
                 {
                     "case": f"{size}^3, {name}",
                     "scale": way,
-                    "worst_mean_voxels": float(max(x.mean() for x in d)),
-                    "worst_p95_voxels": float(max(np.percentile(x, 95) for x in d)),
-                    "ef_percent": float(100 * (1 - v.min() / v.max())),
-                    "true_ef_percent": true_ef,
+                    **_against_truth(out, affine, truth, p),
                     "flagged": sum(f.quality.flagged for f in out),
                 }
             )

@@ -10,6 +10,7 @@ what tracemalloc traces (numpy/scipy allocations) in one extra run.
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import os
 import platform
@@ -227,28 +228,35 @@ def main():
         )
         results["tracking_variants"] = bench_tracking.variant_rows(quick=args.quick)
         tables.append(variant_table(results["tracking_variants"]))
-        results["tracking_anatomy"] = bench_tracking.anatomy_rows(quick=args.quick)
-        tables.append(bench_tracking.anatomy_table(results["tracking_anatomy"]))
-        results["tracking_unseen"] = bench_tracking.unseen_rows(quick=args.quick)
-        tables.append(bench_tracking.unseen_table(results["tracking_unseen"]))
-        results["tracking_four_terms"] = bench_tracking.four_term_rows(quick=args.quick)
-        tables.append(
-            bench_tracking.unseen_table(
-                results["tracking_four_terms"], label="all four terms"
-            )
-        )
-        results["tracking_thick"] = bench_tracking.thick_rows(quick=args.quick)
-        tables.append(bench_tracking.thick_table(results["tracking_thick"]))
-        results["tracking_jump"] = bench_tracking.jump_rows(quick=args.quick)
-        tables.append(bench_tracking.jump_table(results["tracking_jump"]))
-        results["tracking_ct"] = bench_tracking.ct_rows(quick=args.quick)
-        tables.append(bench_tracking.ct_table(results["tracking_ct"]))
-        results["tracking_forces"] = bench_tracking.force_rows(quick=args.quick)
-        tables.append(bench_tracking.force_table(results["tracking_forces"]))
-        results["tracking_search"] = bench_tracking.search_rows(quick=args.quick)
-        tables.append(bench_tracking.search_table(results["tracking_search"]))
-        results["tracking_twist"] = bench_tracking.twist_rows(quick=args.quick)
-        tables.append(bench_tracking.twist_table(results["tracking_twist"]))
+        for key, rows, table in (
+            (
+                "tracking_anatomy",
+                bench_tracking.anatomy_rows,
+                bench_tracking.anatomy_table,
+            ),
+            (
+                "tracking_unseen",
+                bench_tracking.unseen_rows,
+                bench_tracking.unseen_table,
+            ),
+            (
+                "tracking_four_terms",
+                bench_tracking.four_term_rows,
+                functools.partial(bench_tracking.unseen_table, label="all four terms"),
+            ),
+            ("tracking_thick", bench_tracking.thick_rows, bench_tracking.thick_table),
+            ("tracking_jump", bench_tracking.jump_rows, bench_tracking.jump_table),
+            ("tracking_ct", bench_tracking.ct_rows, bench_tracking.ct_table),
+            ("tracking_forces", bench_tracking.force_rows, bench_tracking.force_table),
+            (
+                "tracking_search",
+                bench_tracking.search_rows,
+                bench_tracking.search_table,
+            ),
+            ("tracking_twist", bench_tracking.twist_rows, bench_tracking.twist_table),
+        ):
+            results[key] = rows(quick=args.quick)
+            tables.append(table(results[key]))
     if args.only in (None, "echo"):
         results["echo"] = bench_echo.rows(quick=args.quick)
         tables.append(bench_echo.table(results["echo"]))

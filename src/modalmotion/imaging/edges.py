@@ -29,7 +29,7 @@ from modalmotion._typing import BoolArray, FloatArray, IntArray
 from modalmotion.core._validate import as_non_negative, as_positive
 from modalmotion.errors import InputError
 from modalmotion.imaging._masks import as_region
-from modalmotion.imaging._sampling import to_voxels, trilinear_corners
+from modalmotion.imaging._sampling import sample, to_voxels, trilinear_corners
 
 __all__ = [
     "EdgeMap",
@@ -359,7 +359,13 @@ threshold: 191 of its edge voxels were kept where an MR-like image keeps
 
 
 def boundary_fraction(
-    image: Any, affine: Any, points: Any, *, sigma: Any, valid: Any = None
+    image: Any,
+    affine: Any,
+    points: Any,
+    *,
+    sigma: Any,
+    valid: Any = None,
+    gradient: Any = None,
 ) -> float:
     """The tracked boundary's contrast as a fraction of the image's largest gradient.
 
@@ -381,6 +387,9 @@ def boundary_fraction(
         The edges' smoothing (mm), as given to :func:`canny_edges`.
     valid : array_like of bool, optional
         Where the image holds data, as given to :func:`canny_edges`.
+    gradient : array_like, shape (X, Y, Z, 3), optional
+        The smoothed gradient if already computed (:func:`smoothed_gradient`
+        with this ``sigma``), as :func:`canny_edges` takes it.
 
     Returns
     -------
@@ -391,18 +400,13 @@ def boundary_fraction(
     img = _volume("image", image)
     spacing = _spacing(affine)
     s = _sigma_mm(sigma)
-    mag = _magnitude(_gradient(img, s, spacing), valid, s, spacing)
+    grad = _gradient(img, s, spacing) if gradient is None else np.asarray(gradient)
+    mag = _magnitude(grad, valid, s, spacing)
     top = float(mag.max())
     x = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     if top == 0.0 or len(x) == 0:
         return 1.0
-    vox = np.linalg.solve(
-        np.asarray(affine, dtype=np.float64), np.c_[x, np.ones(len(x))].T
-    )[:3]
-    keep = [k for k in range(3) if mag.shape[k] > 1]
-    values = ndi.map_coordinates(
-        mag.reshape([mag.shape[k] for k in keep]), vox[keep], order=1, mode="nearest"
-    )
+    values = sample(mag, np.asarray(affine, dtype=np.float64), x)
     values = values[values > 0]  # the valid region's border and beyond left out
     if values.size == 0:
         return 1.0

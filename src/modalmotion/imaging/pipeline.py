@@ -1098,6 +1098,7 @@ def _frames(
                 current,
                 sigma=s.sigma * _spacing(level_affine),
                 valid=crop_valid,
+                gradient=gradient,  # the patch frame's, where the two share it
             )
         finest_terms = _FinestTerms(
             s,

@@ -322,8 +322,8 @@ def open_sequence(
             )
         )
     zooms = img.header.get_zooms()
-    step = float(zooms[3]) * _TIME_UNITS.get(_units(img)[1], 1.0)
-    duration = step if len(zooms) > 3 and step > 0 else 1.0
+    step = float(zooms[3]) * _TIME_UNITS.get(_units(img)[1], 1.0)  # a 4D image
+    duration = step if step > 0 else 1.0
     proxy = img.dataobj
     return ImageSequence(
         path=path,
