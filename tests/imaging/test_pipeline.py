@@ -370,6 +370,47 @@ def test_threads_change_no_tracked_node_and_stopping_early_releases_them():
     assert not [n for n in names if n.startswith("modalmotion-match")]
 
 
+@pytest.mark.parametrize("predict", [False, True])
+def test_each_frames_windows_are_built_once_and_its_patches_ahead(monkeypatch, predict):
+    """One set of search windows a frame, on one thread or two.
+
+    With two, the previous frame's patches are transformed ahead (while the
+    next frame is read) and only searched in its windows; the nodes are the
+    ones the single thread finds, which builds each frame's patches in turn.
+    With ``predict`` the reach halves from the third frame: the patches
+    ahead are built for it.
+    """
+    from modalmotion.imaging import appearance, pipeline
+
+    images, affine, mask0, _ = heart_phantom(
+        frames=10, size=48, rng=4, params=HeartPhantom(speckle=0.8)
+    )
+    reference = sphere_from_mask(mask0, affine, grid=(12, 24))
+    calls = {"windows": 0, "match": 0}
+    windows, match = pipeline.search_windows, appearance.SearchWindows.match
+
+    def counted_windows(*args, **kwargs):
+        calls["windows"] += 1
+        return windows(*args, **kwargs)
+
+    def counted_match(self, *args, **kwargs):
+        calls["match"] += 1
+        return match(self, *args, **kwargs)
+
+    monkeypatch.setattr(pipeline, "search_windows", counted_windows)
+    monkeypatch.setattr(appearance.SearchWindows, "match", counted_match)
+    nodes, seen = {}, {}
+    for threads in (1, 2):
+        calls.update(windows=0, match=0)
+        s = TrackingSettings(matching=1.0, anchor=1.0, predict=predict, threads=threads)
+        out = list(track((images[..., t] for t in range(5)), affine, reference, s))
+        nodes[threads] = np.stack([f.fit.surface.nodes for f in out])
+        seen[threads] = dict(calls)
+    np.testing.assert_array_equal(nodes[1], nodes[2])
+    assert seen[1] == {"windows": 4, "match": 4}  # frames 1-4, once each
+    assert seen[2] == {"windows": 4, "match": 0}  # the patches came ahead
+
+
 def test_threads_out_of_range_are_refused():
     from modalmotion import InputError
 

@@ -51,8 +51,10 @@ __all__ = [
     "SearchWindows",
     "appearance_map",
     "block_match",
+    "node_patches",
     "patch_ncc",
     "search_windows",
+    "window_geometry",
 ]
 
 
@@ -652,33 +654,16 @@ class SearchWindows:
         -------
         Patches
         """
-        prev = np.asarray(previous, dtype=np.float64)
-        a_prev = np.asarray(previous_affine, dtype=np.float64)
-        nodes = np.asarray(previous_nodes, dtype=np.float64)
-        if nodes.shape != (len(self.origin), 3):
-            raise InputError(
-                f"nodes of shape {nodes.shape} must be one per window "
-                f"({len(self.origin)}, 3)"
-            )
-        centres = nodes if shift is None else nodes + np.asarray(shift, np.float64)
-        axes_t = [np.arange(-h, h + 1) for h in self.half]
-        steps = self.affine[:3, :3]
-        if np.allclose(a_prev[:3, :3], steps):
-            # the template on the earlier frame's own voxels, around the
-            # voxel nearest each patch centre (no interpolation, as the windows)
-            t_origin = np.rint(to_voxels(a_prev, centres)).astype(np.int64)
-            templates = _voxel_box(prev, t_origin, axes_t)
-            anchor = t_origin @ a_prev[:3, :3].T + a_prev[:3, 3]  # the template centre
-        else:
-            grid = np.stack(np.meshgrid(*axes_t, indexing="ij"), -1).reshape(-1, 3)
-            templates = sample(prev, a_prev, centres[:, None, :] + grid @ steps.T)
-            anchor = centres
-        t_shape = [2 * int(self.half[k]) + 1 for k in self._keep]
-        spectrum, norm = _templates(
-            templates.reshape(len(nodes), *t_shape), self.size, self.spectrum.real.dtype
+        return node_patches(
+            previous,
+            previous_affine,
+            previous_nodes,
+            steps=self.affine[:3, :3],
+            half=self.half,
+            room=self.room,
+            shift=shift,
+            windows=len(self.origin),
         )
-        # the node keeps its offset from its template's centre (a local translation)
-        return Patches(spectrum, norm, nodes - anchor, tuple(self.size))
 
     def match(
         self,
@@ -767,6 +752,108 @@ class SearchWindows:
         )
 
 
+def window_geometry(
+    affine: Any, planar: bool, *, radius: float, search: float
+) -> tuple[IntArray, IntArray]:
+    """Template half-width and search reach (voxels) on a frame's grid.
+
+    Parameters
+    ----------
+    affine : array_like, shape (4, 4)
+        The frame's voxel to world (mm).
+    planar : bool
+        A 2D image (``Z = 1``): nothing along the third axis.
+    radius, search : float
+        Patch radius and search half-width (mm), as :func:`search_windows`.
+
+    Returns
+    -------
+    half, room : ndarray of int64, shape (3,)
+        What :attr:`SearchWindows.half` and :attr:`SearchWindows.room` hold:
+        at least one voxel each, 0 off the plane of a 2D image.
+    """
+    r = as_positive("radius", radius)
+    reach = as_positive("search", search)
+    spacing = np.linalg.norm(np.asarray(affine, dtype=np.float64)[:3, :3], axis=0)
+    half = np.maximum(np.ceil(r / spacing).astype(np.int64), 1)
+    room = np.maximum(np.ceil(reach / spacing).astype(np.int64), 1)
+    if planar:
+        half[2] = room[2] = 0
+    return half, room
+
+
+def node_patches(
+    previous: Any,
+    previous_affine: Any,
+    previous_nodes: Any,
+    *,
+    steps: Any,
+    half: Any,
+    room: Any,
+    shift: Any = None,
+    windows: int | None = None,
+) -> Patches:
+    """The patches of an earlier (smoothed) frame, transformed for search windows.
+
+    What :meth:`SearchWindows.patches` returns for windows of this geometry,
+    without the windows: the pipeline transforms the previous frame's
+    patches while the next frame is still being read.
+
+    Parameters
+    ----------
+    previous : array_like, shape (X, Y, Z)
+        The earlier frame, smoothed as the windows' frame is.
+    previous_affine : array_like, shape (4, 4)
+        Its voxel to world (mm).
+    previous_nodes : array_like, shape (N, 3)
+        The nodes there (mm), one per window.
+    steps : array_like, shape (3, 3)
+        The windows' frame's voxel axes (mm), its affine's ``[:3, :3]``.
+    half, room : array_like of int, shape (3,)
+        Template half-width and search reach (voxels), as
+        :func:`window_geometry` gives them.
+    shift : array_like, shape (N, 3), optional
+        Patch centres relative to the nodes (mm).
+    windows : int, optional
+        The number of windows the patches are for (checked against ``N``).
+
+    Returns
+    -------
+    Patches
+    """
+    prev = np.asarray(previous, dtype=np.float64)
+    a_prev = np.asarray(previous_affine, dtype=np.float64)
+    nodes = np.asarray(previous_nodes, dtype=np.float64)
+    n = len(nodes) if windows is None else windows
+    if nodes.shape != (n, 3):
+        raise InputError(
+            f"nodes of shape {nodes.shape} must be one per window ({n}, 3)"
+        )
+    half = np.asarray(half, dtype=np.int64)
+    room = np.asarray(room, dtype=np.int64)
+    steps = np.asarray(steps, dtype=np.float64)
+    centres = nodes if shift is None else nodes + np.asarray(shift, np.float64)
+    axes_t = [np.arange(-h, h + 1) for h in half]
+    if np.allclose(a_prev[:3, :3], steps):
+        # the template on the earlier frame's own voxels, around the
+        # voxel nearest each patch centre (no interpolation, as the windows)
+        t_origin = np.rint(to_voxels(a_prev, centres)).astype(np.int64)
+        templates = _voxel_box(prev, t_origin, axes_t)
+        anchor = t_origin @ a_prev[:3, :3].T + a_prev[:3, 3]  # the template centre
+    else:
+        grid = np.stack(np.meshgrid(*axes_t, indexing="ij"), -1).reshape(-1, 3)
+        templates = sample(prev, a_prev, centres[:, None, :] + grid @ steps.T)
+        anchor = centres
+    keep = [i for i in range(3) if half[i] > 0]
+    t_shape = [2 * int(half[k]) + 1 for k in keep]
+    size = [2 * int(half[k] + room[k]) + 1 for k in keep]
+    spectrum, norm = _templates(
+        templates.reshape(len(nodes), *t_shape), size, _FFT_DTYPE
+    )
+    # the node keeps its offset from its template's centre (a local translation)
+    return Patches(spectrum, norm, nodes - anchor, tuple(size))
+
+
 def search_windows(
     current: Any,
     current_affine: Any,
@@ -794,17 +881,11 @@ def search_windows(
     valid : array_like of bool, shape (X, Y, Z), optional
         Where the frame holds data; outside, the local mean (no texture).
     """
-    r = as_positive("radius", radius)
-    reach = as_positive("search", search)
     cur = np.asarray(current, dtype=np.float64)
     if cur.ndim != 3:
         raise InputError("frames must be 3D (X, Y, Z); 2D images are (X, Y, 1)")
     a_cur = np.asarray(current_affine, dtype=np.float64)
-    spacing = np.linalg.norm(a_cur[:3, :3], axis=0)
-    half = np.maximum(np.ceil(r / spacing).astype(np.int64), 1)
-    room = np.maximum(np.ceil(reach / spacing).astype(np.int64), 1)
-    if cur.shape[2] == 1:
-        half[2] = room[2] = 0
+    half, room = window_geometry(a_cur, cur.shape[2] == 1, radius=radius, search=search)
     # windows on the frame's own voxels around the nearest voxel of each
     # centre: plain indexing, no interpolation; beyond the frame, its edge
     origin = np.rint(to_voxels(a_cur, np.asarray(centres, np.float64))).astype(np.int64)

@@ -19,6 +19,7 @@ convention); points and forces are ``(N, 3)`` world mm.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -66,7 +67,12 @@ def _gradient(image: FloatArray, sigma_mm: Any, spacing: FloatArray) -> FloatArr
 
 
 def _smoothed_and_gradient(
-    image: FloatArray, sigma: FloatArray, spacing: FloatArray, *, smooth: bool = True
+    image: FloatArray,
+    sigma: FloatArray,
+    spacing: FloatArray,
+    *,
+    smooth: bool = True,
+    then: Callable[[FloatArray], None] | None = None,
 ) -> tuple[FloatArray | None, FloatArray]:
     """The image smoothed by ``sigma`` (voxels, each > 0) and its gradient per mm.
 
@@ -75,7 +81,9 @@ def _smoothed_and_gradient(
     alone, three more for the smoothed image), eight the gradient alone
     (``smooth=False``: the smoothed image is ``None``): each output is
     filtered along axes 0, 1, 2 in that order by the kernels
-    ``gaussian_filter`` uses, so the values are its own.
+    ``gaussian_filter`` uses, so the values are its own. ``then(smoothed)``
+    is called as soon as the smoothed image exists (the gradient's last five
+    passes after it).
     """
 
     def g(values: FloatArray, axis: int, order: int) -> FloatArray:
@@ -91,6 +99,8 @@ def _smoothed_and_gradient(
     across_1 = g(along_0, 1, 1)
     del along_0
     smoothed = g(smooth_01, 2, 0) if smooth else None
+    if then is not None and smoothed is not None:
+        then(smoothed)
     np.divide(g(smooth_01, 2, 1), spacing[2], out=gradient[..., 2])
     del smooth_01
     np.divide(g(across_1, 2, 0), spacing[1], out=gradient[..., 1])

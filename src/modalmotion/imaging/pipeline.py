@@ -35,7 +35,9 @@ from modalmotion.imaging._sampling import (
 )
 from modalmotion.imaging.appearance import (
     appearance_map,
+    node_patches,
     search_windows,
+    window_geometry,
 )
 from modalmotion.imaging.edges import (
     EdgeMap,
@@ -461,7 +463,11 @@ def image_forces(
 
 
 def _patch_frame(
-    image: FloatArray, affine: FloatArray, s: TrackingSettings
+    image: FloatArray,
+    affine: FloatArray,
+    s: TrackingSettings,
+    *,
+    then: Callable[[FloatArray], None] | None = None,
 ) -> tuple[FloatArray, FloatArray | None]:
     """The frame smoothed for the patch terms, and the edges' gradient if shared.
 
@@ -469,14 +475,21 @@ def _patch_frame(
     :data:`PATCH_SIGMA` voxels, the defaults), one set of passes gives both
     (:func:`~modalmotion.imaging.edges.smoothed_gradient`, the same values);
     otherwise the gradient is ``None`` (the edges smooth on their own).
+    ``then(smoothed)`` is called as soon as the smoothed frame exists (the
+    block matching starts on it while the gradient is computed).
     """
     spacing = _spacing(affine)
     edge_sigma = s.sigma * spacing / spacing  # as image_forces and canny_edges do
     if image.shape[2] > 1 and np.array_equal(edge_sigma, np.full(3, PATCH_SIGMA)):
-        smoothed, gradient = _smoothed_and_gradient(image, edge_sigma, spacing)
+        smoothed, gradient = _smoothed_and_gradient(
+            image, edge_sigma, spacing, then=then
+        )
         assert smoothed is not None
         return smoothed, gradient
-    return smooth_frame(image, PATCH_SIGMA), None
+    smoothed = smooth_frame(image, PATCH_SIGMA)
+    if then is not None:
+        then(smoothed)
+    return smoothed, None
 
 
 def halve(image: Any, affine: Any) -> tuple[FloatArray, FloatArray]:
@@ -643,9 +656,25 @@ class _BlockMatching:
     here: tuple[Any, ...]
     kept: dict[str, Any]
     moved: Any = None  # each node's last displacement (N, 3), mm, if predicting
+    ahead: Future[Any] | None = None  # the previous frame's patches (_patches_ahead)
     windows: Future[Any] | None = None
     matched: Future[Any] | None = None
     found: tuple[ForceTerm | None, ForceTerm | None] | None = None
+
+    def begin(
+        self,
+        pool: ThreadPoolExecutor | None,
+        workers: int,
+        smoothed: FloatArray,
+    ) -> None:
+        """The frame smoothed (``here``'s first item): started on ``pool`` if any.
+
+        Called by :func:`_patch_frame` as soon as the smoothed frame exists,
+        before the edges' gradient: the windows do not wait for it.
+        """
+        self.here = (smoothed, *self.here[1:])
+        if pool is not None:
+            self.start(pool, workers)
 
     def start(self, pool: ThreadPoolExecutor, workers: int) -> None:
         """Search windows and the previous frame's match on ``pool``.
@@ -660,7 +689,8 @@ class _BlockMatching:
         """The matching and the anchor terms (``None`` where the weight is 0)."""
         if self.found is None:
             if self.matched is None:  # not started: all in this thread
-                self.found = (self._match_previous(), self._anchor(self._windows()))
+                windows = self._windows()  # once, for both searches
+                self.found = (self._match_previous(windows), self._anchor(windows))
             else:
                 assert self.windows is not None
                 with scipy.fft.set_workers(1):  # the pool's thread is busy
@@ -672,30 +702,36 @@ class _BlockMatching:
     def _windows(self) -> Any:
         image, affine, valid, s = self.here  # built only if matching or anchor
         nodes, normals = self.previous[3]
-        pick = _sample_of(len(nodes), MATCHED_NODES)
-        offset = None if s.patch_offset == 0 else s.patch_offset * normals[pick]
+        pick, offset = _matched_nodes(nodes, normals, s)
         centres = nodes[pick] if offset is None else nodes[pick] + offset
-        reach = s.search
         if self.moved is not None:  # where each node goes if it keeps its velocity
             centres = centres + self.moved[pick]
-            reach = min(
-                s.search, max(0.5 * s.search, PREDICTED_REACH * _voxel(image, affine))
-            )
+        reach = _reach(s, image, affine, predicting=self.moved is not None)
         windows = search_windows(
             image, affine, centres, radius=s.patch_radius, search=reach, valid=valid
         )
         return windows, pick, offset
 
-    def _match_previous(self) -> ForceTerm | None:
+    def _match_previous(self, found: Any = None) -> ForceTerm | None:
         s = self.here[3]
         if s.matching == 0:
             return None
-        found = self._windows() if self.windows is None else self.windows.result()
+        if found is None:  # on the pool: the windows' future
+            assert self.windows is not None
+            found = self.windows.result()
         windows, pick, offset = found
         nodes = self.previous[3][0]
-        matched = windows.match(
-            self.previous[0], self.previous[1], nodes[pick], shift=offset
-        )
+        ahead = None if self.ahead is None else self.ahead.result()
+        if (
+            ahead is not None
+            and ahead[1].size == tuple(windows.size)
+            and np.allclose(ahead[0], windows.affine[:3, :3])
+        ):  # transformed while this frame was read: the same patches
+            matched = windows.find(ahead[1])
+        else:
+            matched = windows.match(
+                self.previous[0], self.previous[1], nodes[pick], shift=offset
+            )
         return _on_nodes(matched, pick, len(nodes))
 
     def _anchor(self, found: Any) -> ForceTerm | None:
@@ -714,6 +750,46 @@ class _BlockMatching:
             self.kept[key] = patches
         anchored = windows.find(patches, floor=0.6)
         return _on_nodes(anchored, pick, len(self.previous[3][0]))
+
+
+def _matched_nodes(nodes: Any, normals: Any, s: TrackingSettings) -> tuple[Any, Any]:
+    """The block-matched nodes (:data:`MATCHED_NODES`) and their patch shifts (mm)."""
+    pick = _sample_of(len(nodes), MATCHED_NODES)
+    offset = None if s.patch_offset == 0 else s.patch_offset * normals[pick]
+    return pick, offset
+
+
+def _reach(s: TrackingSettings, image: Any, affine: Any, *, predicting: bool) -> float:
+    """The block matching's search half-width (mm): ``search``, less if predicting."""
+    if not predicting:
+        return s.search
+    return min(s.search, max(0.5 * s.search, PREDICTED_REACH * _voxel(image, affine)))
+
+
+def _patches_ahead(
+    previous: tuple[Any, ...], s: TrackingSettings, predicting: bool
+) -> tuple[FloatArray, Any]:
+    """A frame's patches, transformed for the next frame's windows before it comes.
+
+    Run on the block matching's thread once the frame is tracked, while the
+    next one is read and smoothed (that thread is idle then); the next
+    frame's match uses them where its windows have this geometry (the same
+    voxel axes: :class:`_BlockMatching` checks). Returns the voxel axes
+    assumed and the :class:`~modalmotion.imaging.appearance.Patches`.
+    """
+    smoothed, affine, _, (nodes, normals) = previous
+    pick, offset = _matched_nodes(nodes, normals, s)
+    steps = np.asarray(affine, dtype=np.float64)[:3, :3]
+    half, room = window_geometry(
+        affine,
+        smoothed.shape[2] == 1,
+        radius=s.patch_radius,
+        search=_reach(s, smoothed, affine, predicting=predicting),
+    )
+    patches = node_patches(
+        smoothed, affine, nodes[pick], steps=steps, half=half, room=room, shift=offset
+    )
+    return steps, patches
 
 
 PREDICTED_REACH = 2.0
@@ -1033,6 +1109,7 @@ def _frames(
     previous: tuple[FloatArray, FloatArray, Any, tuple[Any, Any]] | None = None
     first: tuple[FloatArray, FloatArray, Any, tuple[Any, Any]] | None = None
     before: Any = None  # the nodes of the frame before the previous one
+    ahead: Future[Any] | None = None  # the previous frame's patches, transformed
     for t, frame in enumerate(frames):
         frame_start = time.perf_counter()
         image = np.asarray(frame)
@@ -1062,20 +1139,26 @@ def _frames(
                 "polarity": _learned_polarity(reference, *full, crop_valid),
             }
 
-        # once for every patch term (and, at the defaults, the edges' gradient)
-        smoothed, gradient = _patch_frame(*full, s)
+        matching = None
+        if previous is not None and (s.matching > 0 or s.anchor > 0):
+            moved = None
+            if s.predict and before is not None:  # its last displacement
+                moved = previous[3][0] - before
+            coming = (None, full[1], crop_valid, s)  # the smoothed frame to come
+            matching = _BlockMatching(previous, first, coming, run.kept, moved, ahead)
+        # once for every patch term (and, at the defaults, the edges' gradient);
+        # the block matching starts on the smoothed frame, beside the edge maps
+        smoothed, gradient = _patch_frame(
+            *full,
+            s,
+            then=None
+            if matching is None
+            else functools.partial(matching.begin, pool, threads),
+        )
         here = (smoothed, full[1], crop_valid, s)
         matcher = None
-        matching = None
         watched = slice(None)  # the nodes whose patch correlation is the quality's
         if previous is not None:  # the match is also the quality's evidence
-            if s.matching > 0 or s.anchor > 0:
-                moved = None
-                if s.predict and before is not None:  # its last displacement
-                    moved = previous[3][0] - before
-                matching = _BlockMatching(previous, first, here, run.kept, moved)
-                if pool is not None:  # beside the edge maps, which do not need it
-                    matching.start(pool, threads)
             # the patch term on at most MATCHED_NODES nodes; as evidence only,
             # the median of a smaller sample
             most = MATCHED_NODES if s.appearance > 0 else QUALITY_NODES
@@ -1156,6 +1239,15 @@ def _frames(
         previous = (smoothed, full[1], crop_valid, (current, shape.normals()))
         if t == 0:
             first = previous
+        ahead = None  # the next frame's patches of this one, while it is read
+        if pool is not None and s.matching > 0:
+            ahead = pool.submit(
+                _with_workers,
+                threads,
+                functools.partial(
+                    _patches_ahead, previous, s, s.predict and before is not None
+                ),
+            )
         yield TrackedFrame(
             index=t,
             fit=fit,
