@@ -114,3 +114,15 @@ def test_unreachable_scheduler_leaves_nothing_behind(capsys, files):
     assert code == 2
     assert "cannot reach a Dask scheduler" in err
     assert not out.exists()
+
+
+def test_a_label_column_chooses_each_subjects_label(files):
+    """A cohort of label maps (CAMUS: 1 the cavity; ACDC: 3): a ``label`` column."""
+    from modalmotion.cli.manifest import read_manifest
+
+    manifest = files / "m.csv"
+    manifest.write_text(
+        "id,sequence,mask,label\na,a.nii.gz,a_mask.nii.gz,1\nb,b.nii.gz,b_mask.nii.gz,\n"
+    )
+    subjects = read_manifest(manifest, {"label": "3"}, {"label": None})
+    assert [s.options["label"] for s in subjects] == ["1", "3"]

@@ -492,3 +492,52 @@ def test_free_scale_reaches_the_settings(flags, phantom, echo):
     assert _settings(preset, 64, (90, 80, 1)).free_scale is echo
     with pytest.raises(InputError, match="free_scale needs the modal model"):
         TrackingSettings(model="nodal", free_scale=True)
+
+
+def test_a_label_map_mask_tracks_the_chosen_label_and_is_refused_without(
+    capsys, phantom, tmp_path
+):
+    """An ACDC-like label map (1 RV beside, 2 the wall, 3 the LV cavity).
+
+    ``--label 3`` tracks the same nodes as the binary mask of the cavity;
+    without ``--label`` every non-zero voxel would merge the three, so the
+    map is refused in one line that lists its labels.
+    """
+    from scipy import ndimage as ndi
+
+    from modalmotion.io.images import load_volume
+
+    mask, affine = load_volume(phantom / "seq_mask0.nii.gz")
+    cavity = mask > 0.5
+    labels = np.zeros(mask.shape, dtype=np.uint8)
+    labels[ndi.binary_dilation(cavity, iterations=2)] = 2
+    labels[cavity] = 3
+    beside = np.roll(ndi.binary_dilation(cavity, iterations=1), 14, axis=0)
+    labels[beside & (labels == 0)] = 1
+    save_volume(tmp_path / "labels.nii.gz", labels, affine)
+    base = ["track", str(phantom / "seq.nii.gz"), "--grid", "12x24", "--modes", "30"]
+    nodes = {}
+    for name, region in (
+        ("binary", ["--mask", str(phantom / "seq_mask0.nii.gz")]),
+        ("label", ["--mask", str(tmp_path / "labels.nii.gz"), "--label", "3"]),
+    ):
+        out = tmp_path / name
+        assert main([*base, *region, "--out", str(out), "--quiet"]) == 0
+        with np.load(out / "track.npz") as f:
+            nodes[name] = f["nodes"]
+    np.testing.assert_array_equal(nodes["label"], nodes["binary"])
+    capsys.readouterr()
+    refused = [
+        ["--mask", str(tmp_path / "labels.nii.gz")],
+        ["--mask", str(tmp_path / "labels.nii.gz"), "--label", "4"],
+        ["--seed", "0,0,0", "--label", "3"],
+    ]
+    for region, what in zip(
+        refused, ("labels 1, 2, 3", "label '4' is not in", "give --mask"), strict=True
+    ):
+        assert main([*base, *region, "--out", str(tmp_path / "no")]) == 2
+        err = capsys.readouterr().err
+        assert what in err, err
+        assert err.count("\n") == 1
+        assert "Traceback" not in err
+    assert not (tmp_path / "no").exists()

@@ -28,7 +28,8 @@ from modalmotion.imaging.record import (
 )
 from modalmotion.io import refuse_overwrite, save_json, save_npz
 from modalmotion.io.atomic import check_output_folder, output_folder
-from modalmotion.io.images import load_volume, open_sequence
+from modalmotion.io.images import open_sequence
+from modalmotion.io.masks import load_mask
 from modalmotion.io.meshes import save_vtp_series
 from modalmotion.io.polygons import load_polygon
 
@@ -65,8 +66,11 @@ def _on_sequence_grid(
 
 def _region(args: argparse.Namespace, seq: Any, first: np.ndarray) -> Any:
     """The first frame's region from --mask or --seed (mask voxels)."""
+    label = getattr(args, "label", None)
+    if label is not None and args.mask is None:
+        raise InputError(f"--label {label!r} chooses a label of --mask; give --mask")
     if args.mask is not None:
-        mask, mask_affine = load_volume(args.mask)
+        mask, mask_affine = load_mask(args.mask, label=label)
         region = _on_sequence_grid(args, mask, mask_affine, seq)
         if not region.any() or region.all():
             lo, hi = float(np.min(mask)) + 0.0, float(np.max(mask)) + 0.0  # no -0
@@ -407,7 +411,17 @@ def add_subject_options(p: Any, *, suppress: bool = False) -> None:
     """
     d: dict[str, Any] = {"default": argparse.SUPPRESS} if suppress else {}
     p.add_argument(
-        "--mask", help="binary mask of the region in the first frame (same grid)", **d
+        "--mask",
+        help="binary mask of the region in the first frame (same world; another "
+        "grid is resampled), or a label map or 3D Slicer segmentation with --label",
+        **d,
+    )
+    p.add_argument(
+        "--label",
+        metavar="VALUE|NAME",
+        help="the structure to track in a --mask label map: its value (CAMUS: 1 "
+        "for the LV cavity; ACDC: 3), or a segment's name in a .seg.nrrd",
+        **d,
     )
     p.add_argument("--seed", help="a point inside the region, x,y,z in mm", **d)
     p.add_argument(

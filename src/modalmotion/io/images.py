@@ -81,6 +81,17 @@ def _load(path: str | os.PathLike[str]) -> Any:
 
 def _read_itk(path: Path) -> tuple[Any, FloatArray]:
     """Read with SimpleITK (a file, or a folder of one DICOM series)."""
+    img = _itk_image(path)
+    if img.GetNumberOfComponentsPerPixel() != 1:
+        raise InputError(
+            f"image {str(path)!r} has {img.GetNumberOfComponentsPerPixel()} "
+            "components per voxel; give a scalar image"
+        )
+    return _itk_array(img)
+
+
+def _itk_image(path: Path) -> Any:
+    """The SimpleITK image of a file or a folder of one DICOM series."""
     sitk = _sitk()
 
     try:
@@ -103,11 +114,12 @@ def _read_itk(path: Path) -> tuple[Any, FloatArray]:
         raise InputError(
             f"image {str(path)!r} is not a readable image ({first})"
         ) from None
-    if img.GetNumberOfComponentsPerPixel() != 1:
-        raise InputError(
-            f"image {str(path)!r} has {img.GetNumberOfComponentsPerPixel()} "
-            "components per voxel; give a scalar image"
-        )
+    return img
+
+
+def _itk_array(img: Any) -> tuple[Any, FloatArray]:
+    """A scalar SimpleITK image's voxels ``(X, Y, Z)`` and RAS+ affine."""
+    sitk = _sitk()
     dim = img.GetDimension()
     data = sitk.GetArrayFromImage(img).T  # a copy, (X, Y, Z) order
     direction = np.eye(3)
