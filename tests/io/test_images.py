@@ -38,11 +38,9 @@ def test_bad_images(tmp_path):
     save_volume(tmp_path / "v.nii", np.zeros((3, 3, 3)), np.eye(4))
     with pytest.raises(InputError, match=r"a 3D\+time sequence must be 4D"):
         open_sequence(tmp_path / "v.nii")
-    # a 2D+time clip saved without its slice axis: the shape to save it as
+    # a 2D+time clip saved without its slice axis: the option that reads it
     save_volume(tmp_path / "xyt.nii", np.zeros((6, 5, 12)), np.eye(4))
-    with pytest.raises(
-        InputError, match=r"2D\+time clip .* save it as \(6, 5, 1, 12\)"
-    ):
+    with pytest.raises(InputError, match=r"2D\+time clip .* give --time-axis z"):
         open_sequence(tmp_path / "xyt.nii")
     save_sequence(
         tmp_path / "s.nii", np.zeros((3, 3, 3, 2)), np.eye(4), frame_duration=1.0

@@ -285,7 +285,10 @@ def run_track(args: argparse.Namespace) -> int:
             "--surface MESH"
         )
     seq = open_sequence(
-        args.sequence, frame_duration=args.frame_duration, pixel_size=args.pixel_size
+        args.sequence,
+        frame_duration=args.frame_duration,
+        pixel_size=args.pixel_size,
+        time_axis=getattr(args, "time_axis", None) or "t",
     )
     first = seq.frame(0)
     start, grid = _start(args, seq, first)
@@ -451,6 +454,13 @@ def add_subject_options(p: Any, *, suppress: bool = False) -> None:
         "--frame-duration",
         type=float,
         help="seconds between frames (default: the file's, or 1)",
+        **d,
+    )
+    p.add_argument(
+        "--time-axis",
+        choices=("t", "z"),
+        help="z: SEQ is one 3D file whose third axis is time, a 2D+time clip "
+        "saved as a volume (CAMUS *_sequence.mhd); default t",
         **d,
     )
 

@@ -32,8 +32,10 @@ import numpy as np
 from modalmotion._typing import FloatArray
 from modalmotion.core._validate import check_fits_in_memory
 from modalmotion.errors import InputError
+from modalmotion.io._itk import _LPS_TO_RAS, _read_itk, _sitk
 from modalmotion.io.atomic import atomic_path
 from modalmotion.io.sequence import ImageSequence
+from modalmotion.io.stacks import open_stack, stack_frames
 
 __all__ = [
     "ImageSequence",
@@ -46,19 +48,12 @@ __all__ = [
 
 _NIFTI = (".nii", ".nii.gz")
 _ITK = (".mha", ".mhd", ".nrrd", ".nhdr", ".dcm")
-_LPS_TO_RAS = np.diag([-1.0, -1.0, 1.0])
 
 
 def _nib() -> Any:
     import nibabel
 
     return nibabel
-
-
-def _sitk() -> Any:
-    import SimpleITK
-
-    return SimpleITK
 
 
 def _is_nifti(p: Path) -> bool:
@@ -77,61 +72,6 @@ def _load(path: str | os.PathLike[str]) -> Any:
             f"image {str(p)!r} is not a readable NIfTI image "
             f"({type(exc).__name__}: {exc})"
         ) from None
-
-
-def _read_itk(path: Path) -> tuple[Any, FloatArray]:
-    """Read with SimpleITK (a file, or a folder of one DICOM series)."""
-    img = _itk_image(path)
-    if img.GetNumberOfComponentsPerPixel() != 1:
-        raise InputError(
-            f"image {str(path)!r} has {img.GetNumberOfComponentsPerPixel()} "
-            "components per voxel; give a scalar image"
-        )
-    return _itk_array(img)
-
-
-def _itk_image(path: Path) -> Any:
-    """The SimpleITK image of a file or a folder of one DICOM series."""
-    sitk = _sitk()
-
-    try:
-        if path.is_dir():
-            reader = sitk.ImageSeriesReader()
-            ids = reader.GetGDCMSeriesIDs(str(path))
-            if not ids:
-                raise InputError(f"folder {str(path)!r} holds no DICOM series")
-            if len(ids) > 1:
-                raise InputError(
-                    f"folder {str(path)!r} holds {len(ids)} DICOM series; give a "
-                    "folder with one"
-                )
-            reader.SetFileNames(reader.GetGDCMSeriesFileNames(str(path), ids[0]))
-            img = reader.Execute()
-        else:
-            img = sitk.ReadImage(str(path))
-    except RuntimeError as exc:
-        first = str(exc).strip().splitlines()[-1] if str(exc).strip() else ""
-        raise InputError(
-            f"image {str(path)!r} is not a readable image ({first})"
-        ) from None
-    return img
-
-
-def _itk_array(img: Any) -> tuple[Any, FloatArray]:
-    """A scalar SimpleITK image's voxels ``(X, Y, Z)`` and RAS+ affine."""
-    sitk = _sitk()
-    dim = img.GetDimension()
-    data = sitk.GetArrayFromImage(img).T  # a copy, (X, Y, Z) order
-    direction = np.eye(3)
-    spacing = np.ones(3)
-    origin = np.zeros(3)
-    direction[:dim, :dim] = np.reshape(img.GetDirection(), (dim, dim))
-    spacing[:dim] = img.GetSpacing()
-    origin[:dim] = img.GetOrigin()
-    affine = np.eye(4)
-    affine[:3, :3] = _LPS_TO_RAS @ direction @ np.diag(spacing)
-    affine[:3, 3] = _LPS_TO_RAS @ origin
-    return data, affine
 
 
 def _nifti_data(img: Any, path: Path) -> Any:
@@ -276,11 +216,19 @@ def _is_dicom_source(path: Path) -> bool:
     return False
 
 
+def _is_stack(source: Any) -> bool:
+    """One MetaImage / NRRD file holding frames (4D, or a Slicer sequence)."""
+    if isinstance(source, (list, tuple)) or any(c in str(source) for c in "*?["):
+        return False
+    return stack_frames(str(source)) is not None
+
+
 def open_sequence(
     source: str | os.PathLike[str] | Sequence[str | os.PathLike[str]],
     *,
     frame_duration: float | None = None,
     pixel_size: float | None = None,
+    time_axis: str = "t",
 ) -> ImageSequence:
     """Open a 3D+time (or 2D+time) sequence without reading its voxels.
 
@@ -289,12 +237,17 @@ def open_sequence(
     source : path, glob pattern or list of paths
         A 4D NIfTI file; one 3D volume per frame in any supported format
         (a list, a folder of them, or a glob pattern), in time order; a
-        multi-frame DICOM file; or a folder of DICOM cine frames.
+        multi-frame DICOM file; a folder of DICOM cine frames; or a 4D
+        MetaImage / NRRD file or 3D Slicer sequence (``.seq.nrrd``), read
+        whole (:mod:`modalmotion.io.stacks`).
     frame_duration : float, optional
         Seconds between frames; default the file's (NIfTI ``pixdim[4]``,
-        DICOM frame times), else 1.0.
+        DICOM and Slicer frame times), else 1.0.
     pixel_size : float, optional
         mm per pixel for a DICOM file without calibration (used only then).
+    time_axis : {"t", "z"}, default "t"
+        ``"z"``: ``source`` is one 3D file whose third axis is time, a
+        2D+time clip saved as a volume (CAMUS); its frames are ``(X, Y, 1)``.
     """
     if frame_duration is not None and not (
         math.isfinite(frame_duration) and frame_duration > 0
@@ -304,6 +257,17 @@ def open_sequence(
         )
     if pixel_size is not None and not (math.isfinite(pixel_size) and pixel_size > 0):
         raise InputError(f"pixel size {pixel_size!r} must be a positive number of mm")
+    if time_axis != "t":
+        if time_axis != "z":
+            raise InputError(f"time axis {time_axis!r} must be 't' or 'z'")
+        if isinstance(source, (list, tuple)) or any(c in str(source) for c in "*?["):
+            raise InputError(
+                f"--time-axis z reads one file whose third axis is time; "
+                f"{source!r} names several"
+            )
+        return _z_as_time(Path(str(source)), frame_duration)
+    if _is_stack(source):
+        return open_stack(str(source), frame_duration=frame_duration)
     if not isinstance(source, (list, tuple)) and _is_dicom_source(Path(str(source))):
         from modalmotion.io.dicom import open_dicom_sequence
 
@@ -316,9 +280,10 @@ def open_sequence(
     path = Path(str(source))
     if not _is_nifti(path):
         raise InputError(
-            f"sequence {str(path)!r} must be a 4D NIfTI file (.nii, .nii.gz), a "
-            "multi-frame DICOM file, a folder of DICOM cine frames, or one 3D file "
-            "per frame (a list, a folder or a glob pattern)"
+            f"sequence {str(path)!r} must be a 4D NIfTI, MetaImage or NRRD file, a "
+            "3D Slicer sequence (.seq.nrrd), a multi-frame DICOM file, a folder of "
+            "DICOM cine frames, or one 3D file per frame (a list, a folder or a glob "
+            "pattern); a 2D+time clip saved as a volume with --time-axis z"
         )
     img = _load(path)
     _check_scalar(img.get_data_dtype(), path)
@@ -327,8 +292,8 @@ def open_sequence(
             f"image {str(path)!r} has shape {img.shape}; a 3D+time sequence must be 4D "
             "(X, Y, Z, T)"
             + (
-                f", and a 2D+time clip (X, Y, 1, T): if its last axis is time, save "
-                f"it as {(*img.shape[:2], 1, img.shape[2])}"
+                ", and a 2D+time clip (X, Y, 1, T): if its last axis is time, give "
+                "--time-axis z"
                 if len(img.shape) == 3
                 else ""
             )
@@ -344,6 +309,29 @@ def open_sequence(
         affine=_nifti_affine(img),
         frame_duration=duration if frame_duration is None else float(frame_duration),
         _read=lambda t: proxy[..., t],
+    )
+
+
+def _z_as_time(p: Path, frame_duration: float | None) -> ImageSequence:
+    """A volume ``(X, Y, T)`` as a 2D+time clip of ``(X, Y, 1)`` frames."""
+    data, affine = _read_volume(p)
+    if data.shape[2] < 2:
+        raise InputError(
+            f"--time-axis z reads the third axis of {str(p)!r} as time; it has "
+            f"{data.shape[2]} slice (shape {data.shape})"
+        )
+    a = affine.copy()
+    normal = a[:3, 2] / np.linalg.norm(a[:3, 2])
+    a[:3, 2] = normal  # one slice 1 mm thick, along the file's third axis
+    step = 1.0 if frame_duration is None else float(frame_duration)
+    return ImageSequence(
+        path=p,
+        shape=(int(data.shape[0]), int(data.shape[1]), 1),
+        n_frames=int(data.shape[2]),
+        affine=a,
+        frame_duration=step,
+        _read=lambda t: data[:, :, t : t + 1],
+        info={"format": "volume, z as time"},
     )
 
 

@@ -24,7 +24,8 @@ import numpy as np
 
 from modalmotion._typing import FloatArray
 from modalmotion.errors import InputError
-from modalmotion.io.images import _itk_array, _itk_image, _read_volume, _sitk
+from modalmotion.io._itk import _itk_array, _itk_header, _itk_image, _sitk
+from modalmotion.io.images import _read_volume
 
 __all__ = ["Segment", "load_mask", "segments"]
 
@@ -72,12 +73,8 @@ def _header(p: Path) -> tuple[list[Segment], int]:
     """A NRRD file's segments and its components per voxel (``[], 1`` otherwise)."""
     if not p.name.lower().endswith(_NRRD) or not p.is_file():
         return [], 1
-    sitk = _sitk()
-    reader = sitk.ImageFileReader()
-    reader.SetFileName(str(p))
-    try:
-        reader.ReadImageInformation()
-    except RuntimeError:
+    reader = _itk_header(p)
+    if reader is None:
         return [], 1  # unreadable: reading the image says why
     fields: dict[int, dict[str, str]] = {}
     for key in reader.GetMetaDataKeys():
