@@ -189,3 +189,58 @@ def test_track_follows_a_clip_saved_as_a_volume_as_the_same_clip(capsys, tmp_pat
         == 2
     )
     assert "--time-axis z" in capsys.readouterr().err
+
+
+def test_track_follows_a_4d_metaimage_as_the_same_nifti_sequence(tmp_path):
+    """The heart phantom as a 4D NIfTI and as a 4D MetaImage: the same nodes."""
+    import SimpleITK as sitk
+
+    from modalmotion.cli.main import main
+
+    seq_path = tmp_path / "seq.nii.gz"
+    assert (
+        main(
+            [
+                "phantom",
+                "heart",
+                "--out",
+                str(seq_path),
+                "--frames",
+                "3",
+                "--size",
+                "32",
+            ]
+        )
+        == 0
+    )
+    seq = open_sequence(seq_path)
+    frames = np.stack([seq.frame(t) for t in range(seq.n_frames)])  # (T, X, Y, Z)
+    img = sitk.GetImageFromArray(frames.transpose(0, 3, 2, 1), isVector=False)
+    lps = np.diag([-1.0, -1.0, 1.0]) @ seq.affine[:3, :3]
+    spacing = np.linalg.norm(lps, axis=0)
+    direction = np.eye(4)
+    direction[:3, :3] = lps / spacing
+    img.SetSpacing((*spacing, 1.0))
+    img.SetOrigin((*(np.diag([-1.0, -1.0, 1.0]) @ seq.affine[:3, 3]), 0.0))
+    img.SetDirection(direction.ravel().tolist())
+    sitk.WriteImage(img, str(tmp_path / "seq.mha"))
+    nodes = {}
+    for name in ("seq.nii.gz", "seq.mha"):
+        out = tmp_path / f"out_{name}"
+        args = [
+            "track",
+            str(tmp_path / name),
+            "--mask",
+            str(tmp_path / "seq_mask0.nii.gz"),
+            "--grid",
+            "8x16",
+            "--modes",
+            "20",
+            "--quiet",
+            "--out",
+            str(out),
+        ]
+        assert main(args) == 0
+        with np.load(out / "track.npz") as f:
+            nodes[name] = f["nodes"]
+    assert_allclose(nodes["seq.mha"], nodes["seq.nii.gz"], atol=1e-9)
