@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from modalmotion.errors import InputError
 from modalmotion.io.images import load_volume, save_volume
@@ -128,3 +130,25 @@ def test_a_vector_image_that_is_no_segmentation_is_refused_as_before(tmp_path):
         load_mask(tmp_path / "rgb.nrrd")
     with pytest.raises(InputError, match="3 components per voxel"):
         load_volume(tmp_path / "rgb.nrrd")
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    labels=st.lists(st.integers(1, 300), min_size=2, max_size=5, unique=True),
+    seed=st.integers(0, 2**31 - 1),
+)
+def test_any_label_of_a_map_is_exactly_its_voxels(tmp_path_factory, labels, seed):
+    """Property: ``label=v`` is ``data == v`` for every label present; absent refused."""
+    rng = np.random.default_rng(seed)
+    d = rng.choice([0, *labels], size=(6, 5, 4)).astype(np.uint16)
+    d[0, : len(labels), 0] = labels  # every label present at least once
+    path = tmp_path_factory.mktemp("labels") / "m.nii.gz"
+    save_volume(path, d, AFFINE)
+    with pytest.raises(InputError, match="label map"):
+        load_mask(path)
+    for v in labels:
+        data, _ = load_mask(path, label=v)
+        np.testing.assert_array_equal(data, (d == v).astype(float))
+    absent = max(labels) + 1
+    with pytest.raises(InputError, match=f"label {absent} is not in"):
+        load_mask(path, label=absent)

@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from numpy.testing import assert_allclose, assert_array_equal
 
 from modalmotion.errors import InputError
@@ -244,3 +246,38 @@ def test_track_follows_a_4d_metaimage_as_the_same_nifti_sequence(tmp_path):
         with np.load(out / "track.npz") as f:
             nodes[name] = f["nodes"]
     assert_allclose(nodes["seq.mha"], nodes["seq.nii.gz"], atol=1e-9)
+
+
+@settings(max_examples=15, deadline=None)
+@given(
+    seed=st.integers(0, 2**31 - 1),
+    frames=st.integers(2, 4),
+    spacing=st.tuples(*[st.floats(0.2, 3.0)] * 3),
+)
+def test_a_4d_file_is_its_frames_as_files_in_any_orientation(
+    tmp_path_factory, seed, frames, spacing
+):
+    """Property: an oblique 4D MetaImage reads as its frames saved one file each."""
+    import SimpleITK as sitk
+
+    rng = np.random.default_rng(seed)
+    q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+    origin = tuple(float(v) for v in rng.uniform(-50, 50, 3))
+    data = rng.random((frames, 3, 4, 5)).astype(np.float32)
+    folder = tmp_path_factory.mktemp("oblique")
+    img = sitk.GetImageFromArray(data, isVector=False)
+    img.SetSpacing((*spacing, 1.0))
+    img.SetOrigin((*origin, 0.0))
+    direction = np.eye(4)
+    direction[:3, :3] = q
+    img.SetDirection(direction.ravel().tolist())
+    sitk.WriteImage(img, str(folder / "four.mha"))
+    paths = []
+    for t in range(frames):
+        f = sitk.GetImageFromArray(data[t])
+        f.SetSpacing(spacing)
+        f.SetOrigin(origin)
+        f.SetDirection(q.ravel().tolist())
+        paths.append(str(folder / f"f{t}.mha"))
+        sitk.WriteImage(f, paths[-1])
+    _check_same(open_sequence(folder / "four.mha"), open_sequence(paths))
