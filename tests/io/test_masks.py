@@ -138,7 +138,7 @@ def test_a_vector_image_that_is_no_segmentation_is_refused_as_before(tmp_path):
     seed=st.integers(0, 2**31 - 1),
 )
 def test_any_label_of_a_map_is_exactly_its_voxels(tmp_path_factory, labels, seed):
-    """Property: ``label=v`` is ``data == v`` for every label present; absent refused."""
+    """Property: ``label=v`` is ``data == v`` for each label present; others refused."""
     rng = np.random.default_rng(seed)
     d = rng.choice([0, *labels], size=(6, 5, 4)).astype(np.uint16)
     d[0, : len(labels), 0] = labels  # every label present at least once
