@@ -86,12 +86,19 @@ def test_damaged_npy_fields(tmp_path, data):
     assert np.all(np.isfinite(field))
 
 
-@given(text=st.text(max_size=200))
+@given(
+    text=st.text(max_size=200)
+    | st.lists(
+        st.lists(st.floats() | st.integers(-9, 9) | st.text(max_size=4), max_size=4),
+        max_size=8,
+    ).map(lambda rows: "\n".join(",".join(map(str, r)) for r in rows)),
+    name=st.sampled_from(["p.json", "p.csv", "p.txt"]),
+)
 @FUZZ
-def test_any_text_as_a_polygon(tmp_path, text):
+def test_any_text_as_a_polygon(tmp_path, text, name):
     from modalmotion.io.polygons import load_polygon
 
-    path = tmp_path / "p.json"
+    path = tmp_path / name
     path.write_text(text, encoding="utf-8")
     try:
         points = load_polygon(path)

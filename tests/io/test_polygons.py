@@ -72,3 +72,51 @@ def test_bad_markups_files_are_named_in_one_line(tmp_path, markup, message):
     path.write_text(json.dumps({"markups": {"type": "ClosedCurve"}}))
     with pytest.raises(InputError, match="must be a list of objects"):
         load_polygon(path)
+
+
+@pytest.mark.parametrize(
+    ("text", "name"),
+    [
+        ("10,-20\n14,-18\n12,-14\n8,-15\n", "p.csv"),
+        ("x,y\n10,-20\n14,-18\n# a comment\n12,-14\n8,-15\n", "p.csv"),
+        ('"x_mm";"y_mm"\n10;-20\n14;-18\n12;-14\n8;-15\n', "p.csv"),
+        ("10\t-20\n14\t-18\n\n12\t-14\n8\t-15\n", "p.tsv"),
+        ("\ufeffx y\n10 -20\n14 -18\n12 -14\n8 -15\n", "p.txt"),
+    ],
+)
+def test_a_text_table_is_the_same_polygon_as_its_json(tmp_path, text, name):
+    """Spreadsheet and tracing-tool exports: one point a line, any separator."""
+    (tmp_path / name).write_text(text, encoding="utf-8")
+    (tmp_path / "p.json").write_text(json.dumps(RAS[:, :2].tolist()))
+    assert_allclose(
+        load_polygon(tmp_path / name), load_polygon(tmp_path / "p.json"), atol=0
+    )
+
+
+def test_a_text_table_in_pixels_is_placed_by_the_affine(tmp_path):
+    affine = np.diag([0.5, 0.25, 1.0, 1.0])
+    affine[:3, 3] = [3.0, 4.0, 0.0]
+    (tmp_path / "px.csv").write_text("column,row\n0,0\n4,0\n4,8\n")
+    (tmp_path / "px.json").write_text(
+        json.dumps({"points": [[0, 0], [4, 0], [4, 8]], "units": "pixels"})
+    )
+    assert_allclose(
+        load_polygon(tmp_path / "px.csv", affine=affine),
+        load_polygon(tmp_path / "px.json", affine=affine),
+    )
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("x,y\n1,2\nthree,4\n5,6\n", "line 3: 'three,4' is not two or three numbers"),
+        ("a,b\n1,2\n3,4\n5,6\n", "line 1"),
+        ("1,2\n3,4\n", "3 to"),
+        ("1,2\n3,4,5\n6,7\n", "all of one length"),
+        ("1,2\nnan,4\n5,6\n", "finite"),
+    ],
+)
+def test_bad_text_tables_are_named_in_one_line(tmp_path, text, message):
+    (tmp_path / "bad.csv").write_text(text)
+    with pytest.raises(InputError, match=message):
+        load_polygon(tmp_path / "bad.csv")

@@ -440,7 +440,9 @@ def add_subject_options(p: Any, *, suppress: bool = False) -> None:
         metavar="POINTS.json",
         help="the region as a polygon in world mm, for 2D+time images: a JSON list "
         '[[x, y], ...] or {"points": [...]}; with "units": "pixels", [column, '
-        "row] indices; or a 3D Slicer markups file (.mrk.json, a closed curve)",
+        "row] indices; a text table (.csv, .tsv, .txt: x,y a line, or a "
+        "column,row header); or a 3D Slicer markups file (.mrk.json, a closed "
+        "curve)",
         **d,
     )
     p.add_argument(

@@ -21,6 +21,16 @@ modalmotion's RAS world, which is Slicer's
 for images with a patient frame (NIfTI, DICOM MR / CT). Points Slicer marks
 as not placed (``positionStatus`` ``"undefined"`` or ``"missing"``) are left
 out.
+
+Text tables (``.csv``, ``.tsv``, ``.txt``: what spreadsheets and tracing
+tools export) hold one point a line, two or three numbers separated by
+commas, semicolons, tabs or spaces; ``#`` starts a comment. A first line of
+names is a header: ``x, y[, z]`` (or ``x_mm``...) for mm, ``column, row``
+(or ``col``, ``i, j[, k]``) for pixels::
+
+    column,row
+    352,160
+    330,240
 """
 
 from __future__ import annotations
@@ -28,6 +38,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 from pathlib import Path
 from typing import Any
 
@@ -64,13 +75,20 @@ def load_polygon(path: str | os.PathLike[str], *, affine: Any = None) -> FloatAr
             f"polygon file {str(p)!r} is over {_MAX_BYTES // 2**20} MiB; a polygon "
             "is a list of points"
         )
-    try:
-        data = json.loads(
-            p.read_text(encoding="utf-8"),
-            parse_constant=lambda c: math.nan,  # NaN / Infinity: refused below
-        )
-    except (json.JSONDecodeError, UnicodeDecodeError, RecursionError) as exc:
-        raise InputError(f"polygon file {str(p)!r} is not valid JSON ({exc})") from None
+    data: Any
+    if p.name.lower().endswith(_TABLES):
+        rows, table_units = _table(p)
+        data = {"points": rows, "units": table_units}
+    else:
+        try:
+            data = json.loads(
+                p.read_text(encoding="utf-8"),
+                parse_constant=lambda c: math.nan,  # NaN / Infinity: refused below
+            )
+        except (json.JSONDecodeError, UnicodeDecodeError, RecursionError) as exc:
+            raise InputError(
+                f"polygon file {str(p)!r} is not valid JSON ({exc})"
+            ) from None
     units = "mm"
     if isinstance(data, dict) and "markups" in data:
         return _slicer_markups(p, data["markups"])
@@ -105,6 +123,36 @@ def load_polygon(path: str | os.PathLike[str], *, affine: Any = None) -> FloatAr
         index[:, : points.shape[1]] = points
         return np.asarray(index @ a[:3, :3].T + a[:3, 3])
     return points
+
+
+_TABLES = (".csv", ".tsv", ".txt")
+_MM_NAMES = {"x", "y", "z", "x_mm", "y_mm", "z_mm", "x (mm)", "y (mm)", "z (mm)"}
+_PIXEL_NAMES = {"column", "row", "col", "i", "j", "k", "slice"}
+
+
+def _table(p: Path) -> tuple[list[list[float]], str]:
+    """A text table's points (one a line) and their units (``"mm"``, ``"pixels"``)."""
+    try:
+        text = p.read_text(encoding="utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise InputError(f"polygon file {str(p)!r} is not text ({exc})") from None
+    rows, units = [], "mm"
+    for number, line in enumerate(text.splitlines(), start=1):
+        fields = [f for f in re.split(r"[,;\t ]+", line.split("#")[0].strip()) if f]
+        if not fields:
+            continue
+        try:
+            rows.append([float(f) for f in fields])
+        except ValueError:
+            names = {f.strip().strip('"').lower() for f in fields}
+            if rows or not (names <= _MM_NAMES or names <= _PIXEL_NAMES):
+                raise InputError(
+                    f"polygon file {str(p)!r} line {number}: {line.strip()[:60]!r} is "
+                    "not two or three numbers (a first line of names may be x,y[,z] "
+                    "or column,row)"
+                ) from None
+            units = "mm" if names <= _MM_NAMES else "pixels"
+    return rows, units
 
 
 _LPS_TO_RAS = np.array([-1.0, -1.0, 1.0])
