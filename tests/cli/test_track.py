@@ -541,3 +541,48 @@ def test_a_label_map_mask_tracks_the_chosen_label_and_is_refused_without(
         assert err.count("\n") == 1
         assert "Traceback" not in err
     assert not (tmp_path / "no").exists()
+
+
+def test_masks_are_each_frames_region_on_the_image_grid(capsys, phantom, tmp_path):
+    """``--masks``: a 4D uint8 NIfTI of the tracked region, the volumes the track's.
+
+    Frame 0's region is the start mask's (Dice > 0.95), and every frame's voxel
+    count is the tracked surface's volume (within 3 %).
+    """
+    import nibabel as nib
+
+    from modalmotion.io.images import load_volume
+
+    out = tmp_path / "run"
+    assert main(_track_args(phantom, out, "--masks", "--quiet")) == 0
+    img = nib.load(out / "masks.nii.gz")
+    masks = np.asarray(img.dataobj)
+    seq_img = nib.load(phantom / "seq.nii.gz")
+    assert masks.dtype == np.uint8
+    assert masks.shape == seq_img.shape
+    np.testing.assert_allclose(img.affine, seq_img.affine, atol=1e-6)
+    start, _ = load_volume(phantom / "seq_mask0.nii.gz")
+    m0, s0 = masks[..., 0] > 0, start > 0.5
+    assert 2 * (m0 & s0).sum() / (m0.sum() + s0.sum()) > 0.95
+    voxel_ml = abs(np.linalg.det(img.affine[:3, :3])) / 1e3
+    with np.load(out / "track.npz") as f:
+        volumes = f["volumes_ml"]
+    np.testing.assert_allclose(masks.sum(axis=(0, 1, 2)) * voxel_ml, volumes, rtol=0.03)
+
+
+def test_masks_of_a_2d_clip_hold_its_tracked_areas(tmp_path):
+    """The echo phantom: each frame's mask is the tracked contour's area (2 %)."""
+    import nibabel as nib
+
+    clip = tmp_path / "echo.nii.gz"
+    assert main(["phantom", "echo", "--out", str(clip), "--frames", "8",
+                 "--beats", "1", "--pixel", "1.0"]) == 0  # fmt: skip
+    out = tmp_path / "run"
+    args = ["track", str(clip), "--contour", str(tmp_path / "echo_start.json")]
+    assert main([*args, "--masks", "--quiet", "--out", str(out)]) == 0
+    img = nib.load(out / "masks.nii.gz")
+    pixel_mm2 = abs(np.linalg.det(img.affine[:2, :2]))
+    with np.load(out / "track.npz") as f:
+        areas = f["areas_mm2"]
+    counted = np.asarray(img.dataobj).sum(axis=(0, 1, 2)) * pixel_mm2
+    np.testing.assert_allclose(counted, areas, rtol=0.02)

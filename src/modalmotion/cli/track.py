@@ -11,6 +11,7 @@ from rich.console import Console
 
 from modalmotion.cli._output import print_summary, progress_bar
 from modalmotion.cli.options import parse_shape
+from modalmotion.core._validate import check_fits_in_memory
 from modalmotion.errors import InputError
 from modalmotion.imaging import cylinder_from_mask, sphere_from_mask
 from modalmotion.imaging._masks import regions
@@ -20,6 +21,7 @@ from modalmotion.imaging.contour import (
     polygon_mask,
 )
 from modalmotion.imaging.pipeline import PRESETS, TrackingSettings, auto_preset, track
+from modalmotion.imaging.raster import region_mask
 from modalmotion.imaging.record import (
     TrackRecord,
     region_from_seed,
@@ -28,7 +30,7 @@ from modalmotion.imaging.record import (
 )
 from modalmotion.io import refuse_overwrite, save_json, save_npz
 from modalmotion.io.atomic import check_output_folder, output_folder
-from modalmotion.io.images import open_sequence
+from modalmotion.io.images import open_sequence, save_sequence
 from modalmotion.io.masks import load_mask
 from modalmotion.io.meshes import save_vtp_series
 from modalmotion.io.polygons import load_polygon
@@ -257,6 +259,22 @@ def _write(
     save_json(outputs[1], summary)
 
 
+def _write_masks(path: Path, record: TrackRecord, seq: Any) -> None:
+    """Every tracked frame's region on the image grid, a 4D uint8 NIfTI."""
+    x = record.positions()
+    shape = tuple(int(v) for v in seq.shape)
+    check_fits_in_memory(
+        int(np.prod(shape)) * len(x), "--masks", "track fewer frames or crop"
+    )
+    masks = np.zeros((*shape, len(x)), dtype=np.uint8)
+    for t, nodes in enumerate(x):
+        region = region_mask(record.start.with_nodes(nodes), shape, seq.affine)
+        masks[..., t] = region
+    save_sequence(
+        path, masks, seq.affine, frame_duration=seq.frame_duration, dtype=np.uint8
+    )
+
+
 _SHOWN = (
     "edv_ml",
     "esv_ml",
@@ -273,10 +291,11 @@ def run_track(args: argparse.Namespace) -> int:
     """Track a surface through the sequence and write track.npz and summary.json."""
     out = Path(args.out)
     outputs = [out / "track.npz", out / "summary.json", out / "surface.pvd"]
+    masks = [out / "masks.nii.gz"] if getattr(args, "masks", False) else []
     inputs = [args.sequence] + [
         v for v in (args.mask, args.contour, getattr(args, "surface", None)) if v
     ]
-    refuse_overwrite(outputs, inputs)  # type: ignore[arg-type]
+    refuse_overwrite(outputs + masks, inputs)  # type: ignore[arg-type]
     check_output_folder(out)  # before the frames are tracked, not after
     given = (args.mask, args.seed, args.contour, getattr(args, "surface", None))
     if sum(v is not None for v in given) != 1:
@@ -309,11 +328,13 @@ def run_track(args: argparse.Namespace) -> int:
     summary = _run_summary(args, seq, record, settings, start, grid)
     with output_folder(out) as folder:  # a new folder appears when complete
         _write(folder, [folder / o.name for o in outputs], record, summary, grid)
+        if getattr(args, "masks", False):
+            _write_masks(folder / "masks.nii.gz", record, seq)
     print_summary(
         console,
         f"tracked {len(record.nodes)} of {seq.n_frames} frames",
         [(k, summary[k]) for k in _SHOWN if k in summary],
-        outputs,
+        outputs + masks,
     )
     style = "bold red" if summary["flagged_frames"] else "green"
     console.print(f"[{style}]{summary['reliability']}[/]")
@@ -391,17 +412,24 @@ def register(sub: Any) -> None:
         description="Fit a lattice surface (modal model, image forces toward 3D edges) "
         "to the first frame from a mask or a seed, and track it through the sequence; "
         "writes DIR/track.npz, DIR/summary.json and DIR/surface.pvd with one "
-        ".vtp per frame (ParaView).",
+        ".vtp per frame (ParaView), and with --masks DIR/masks.nii.gz.",
     )
     p.add_argument(
         "sequence",
         metavar="SEQ",
         help="4D NIfTI (X, Y, Z, T), or one 3D file per frame (a folder or a quoted "
-        "glob; NIfTI, MetaImage, NRRD or DICOM); 2D+time as (X, Y, 1, T)",
+        "glob; NIfTI, MetaImage, NRRD or DICOM; a 4D MetaImage / NRRD or a 3D "
+        "Slicer .seq.nrrd); 2D+time as (X, Y, 1, T)",
     )
     add_subject_options(p)
     add_model_options(p)
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    p.add_argument(
+        "--masks",
+        action="store_true",
+        help="also write DIR/masks.nii.gz: the tracked region of every frame on "
+        "the image grid (X, Y, Z, T), 1 inside, for Slicer, ITK-SNAP or a Dice",
+    )
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.set_defaults(run=run_track)
 

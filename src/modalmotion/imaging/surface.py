@@ -133,8 +133,12 @@ class LatticeSurface(_GridSurface):
         """Triangles of the surface, ``(F, 3)`` node indices."""
         return cylinder_faces(*self.grid)
 
-    def volume(self) -> float:
-        """Enclosed volume (mm^3), the end rings closed by fans to their centroids."""
+    def closed_triangles(self) -> FloatArray:
+        """Triangles ``(F + 2 n1, 3, 3)`` (mm), the end rings fanned to their centroids.
+
+        The surface closed as :meth:`volume` measures it (and as
+        :func:`~modalmotion.imaging.raster.region_mask` fills it).
+        """
         x = self.nodes
         n0, n1 = self.grid
         tri = [x[self.faces()]]
@@ -144,7 +148,11 @@ class LatticeSurface(_GridSurface):
             nxt = np.roll(pts, -1, axis=0)
             fan = np.stack([centre, nxt, pts] if flip else [centre, pts, nxt], axis=1)
             tri.append(fan)
-        t = np.concatenate(tri)
+        return np.concatenate(tri)
+
+    def volume(self) -> float:
+        """Enclosed volume (mm^3), the end rings closed by fans to their centroids."""
+        t = self.closed_triangles()
         signed = np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])).sum() / 6.0
         return float(abs(signed))
 

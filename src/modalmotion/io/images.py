@@ -418,10 +418,18 @@ def _save_itk(target: Path, data: Any, affine: Any) -> Path:
 
 
 def save_sequence(
-    path: str | os.PathLike[str], images: Any, affine: Any, *, frame_duration: float
+    path: str | os.PathLike[str],
+    images: Any,
+    affine: Any,
+    *,
+    frame_duration: float,
+    dtype: Any = np.float32,
 ) -> Path:
-    """Write a 4D ``(X, Y, Z, T)`` sequence (float32) with its affine and frame time."""
-    arr = np.asarray(images, dtype=np.float32)
+    """Write a 4D ``(X, Y, Z, T)`` sequence with its affine and frame time.
+
+    ``dtype`` of the stored voxels: float32 by default, ``uint8`` for masks.
+    """
+    arr = np.asarray(images, dtype=dtype)
     if arr.ndim != 4:
         raise InputError(f"images of shape {arr.shape} must be 4D (X, Y, Z, T)")
     spacing = np.linalg.norm(np.asarray(affine)[:3, :3], axis=0)
