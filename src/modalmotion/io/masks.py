@@ -97,11 +97,15 @@ def _header(p: Path) -> tuple[list[Segment], int]:
 def _labels(data: Any) -> list[int] | None:
     """The non-zero labels of an integer-valued volume; ``None`` if not integers."""
     d = np.asarray(data)
-    if not np.array_equal(d, np.rint(d)):
+    # slice by slice: no copy of the whole volume (a 512^3 mask is 1 GiB)
+    if not all(np.array_equal(part, np.rint(part)) for part in d):
         return None  # a soft mask
     lo, hi = float(d.min()), float(d.max())
     if lo >= 0 and hi < 2**16:
-        present = np.flatnonzero(np.bincount(d.astype(np.int64).ravel()))
+        counts = np.zeros(int(hi) + 1, dtype=np.int64)
+        for part in d:
+            counts += np.bincount(part.astype(np.int64).ravel(), minlength=len(counts))
+        present = np.flatnonzero(counts)
     else:
         present = np.unique(d).astype(np.int64)
     return [int(v) for v in present if v != 0]
