@@ -358,3 +358,29 @@ def test_cohort_command_refuses_a_folder_it_cannot_read(tmp_path, capsys):
     code, _, err = run(capsys, "cohort", str(tmp_path))
     assert code == 2
     assert "is not a track file (not a .npz archive)" in err  # numpy: "pickled"
+
+
+def test_batch_masks_reach_each_subjects_track(cohort, tmp_path):
+    """``batch --masks``: the option reaches each subject's track (on a worker).
+
+    The subject's task is run here as a worker runs it (``track_subject``),
+    from the manifest read with the batch's options.
+    """
+    from modalmotion.cli.batch import _fingerprint, track_defaults, track_subject
+    from modalmotion.cli.manifest import read_manifest
+
+    subjects = read_manifest(cohort / "manifest.csv", {"masks": True}, track_defaults())
+    subject = subjects[0]
+    assert subject.options["masks"] is True
+    task = {
+        "id": subject.id,
+        "folder": str(tmp_path / subject.id),
+        "options": subject.options,
+        "fingerprint": _fingerprint(subject),
+    }
+    row = track_subject(task)
+    assert row.get("status") != "failed", row
+    assert (tmp_path / subject.id / "masks.nii.gz").is_file()
+    plain = read_manifest(cohort / "manifest.csv", {}, track_defaults())[0]
+    assert plain.options["masks"] is False
+    assert _fingerprint(plain) != _fingerprint(subject)  # a rerun redoes it

@@ -399,7 +399,7 @@ def run_batch(args: argparse.Namespace) -> int:
     _check_counts(args)
     base = {
         k: getattr(args, k)
-        for k in [*model_dests(), "frame_duration"]
+        for k in [*model_dests(), "frame_duration", "masks"]
         if hasattr(args, k)
     }
     subjects = read_manifest(args.manifest, base, track_defaults())
@@ -559,6 +559,12 @@ def register(sub: Any) -> None:
     )
     p.add_argument("manifest", metavar="MANIFEST", help="the subjects, a CSV file")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    p.add_argument(
+        "--masks",
+        action="store_true",
+        help="also write DIR/<id>/masks.nii.gz, each subject's tracked region a "
+        "frame (as track --masks)",
+    )
     p.add_argument(
         "--scheduler",
         metavar="ADDRESS",
