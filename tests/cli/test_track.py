@@ -586,3 +586,54 @@ def test_masks_of_a_2d_clip_hold_its_tracked_areas(tmp_path):
         areas = f["areas_mm2"]
     counted = np.asarray(img.dataobj).sum(axis=(0, 1, 2)) * pixel_mm2
     np.testing.assert_allclose(counted, areas, rtol=0.02)
+
+
+def test_start_frame_tracks_as_the_clip_cut_at_that_frame(capsys, tmp_path):
+    """``--start-frame K`` with frame K's outline: the clip from K on, as if cut.
+
+    The echo phantom's true cavity at frame 5 is the mask; the track of the
+    whole clip from frame 5 equals the track of a copy holding frames 5 on,
+    node for node, and its summary says which frame it started at.
+    """
+    from modalmotion.io.images import open_sequence, save_sequence
+
+    clip = tmp_path / "echo.nii.gz"
+    assert main(["phantom", "echo", "--out", str(clip), "--frames", "10",
+                 "--beats", "1", "--pixel", "1.0"]) == 0  # fmt: skip
+    seq = open_sequence(clip)
+    with np.load(tmp_path / "echo_truth.npz") as f:
+        cavity = f["cavity"][..., 5]
+    save_volume(tmp_path / "mask5.nii.gz", cavity.astype(np.uint8), seq.affine)
+    frames = np.stack([seq.frame(t) for t in range(5, seq.n_frames)], axis=-1)
+    save_sequence(tmp_path / "cut.nii.gz", frames, seq.affine,
+                  frame_duration=seq.frame_duration)  # fmt: skip
+    mask = ["--mask", str(tmp_path / "mask5.nii.gz"), "--quiet"]
+    runs = {
+        "whole": [str(clip), "--start-frame", "5"],
+        "cut": [str(tmp_path / "cut.nii.gz")],
+    }
+    nodes, summaries = {}, {}
+    for name, source in runs.items():
+        out = tmp_path / name
+        assert main(["track", *source, *mask, "--out", str(out)]) == 0
+        with np.load(out / "track.npz") as f:
+            nodes[name] = f["nodes"]
+        summaries[name] = json.loads((out / "summary.json").read_text())
+    np.testing.assert_array_equal(nodes["whole"], nodes["cut"])
+    assert summaries["whole"]["first_frame"] == 5
+    assert summaries["whole"]["frames_total"] == seq.n_frames
+    assert summaries["whole"]["frames_tracked"] == seq.n_frames - 5
+    np.testing.assert_allclose(summaries["whole"]["frame_times_s"], seq.times[5:])
+    capsys.readouterr()
+    bad = [
+        "track",
+        str(clip),
+        *mask,
+        "--start-frame",
+        "99",
+        "--out",
+        str(tmp_path / "no"),
+    ]
+    assert main(bad) == 2
+    err = capsys.readouterr().err
+    assert f"--start-frame 99 is outside 0..{seq.n_frames - 1}" in err, err

@@ -66,6 +66,19 @@ def _on_sequence_grid(
     return region
 
 
+def _from_start_frame(args: argparse.Namespace, seq: Any) -> Any:
+    """The sequence from --start-frame on (the frame the region outlines)."""
+    k = getattr(args, "start_frame", None)
+    if k is None or k == 0:
+        return seq
+    if not 0 <= k < seq.n_frames:
+        raise InputError(
+            f"--start-frame {k} is outside 0..{seq.n_frames - 1} ({args.sequence!r} "
+            f"has {seq.n_frames} frames)"
+        )
+    return seq.from_frame(k)
+
+
 def _region(args: argparse.Namespace, seq: Any, first: np.ndarray) -> Any:
     """The first frame's region from --mask or --seed (mask voxels)."""
     label = getattr(args, "label", None)
@@ -309,6 +322,7 @@ def run_track(args: argparse.Namespace) -> int:
         pixel_size=args.pixel_size,
         time_axis=getattr(args, "time_axis", None) or "t",
     )
+    seq = _from_start_frame(args, seq)
     first = seq.frame(0)
     start, grid = _start(args, seq, first)
     settings = _settings(args, start.lattice.n_nodes, seq.shape)
@@ -393,7 +407,10 @@ def _run_summary(
     return {
         "sequence": str(args.sequence),
         "frames_tracked": len(record.nodes),
-        "frames_total": seq.n_frames,
+        "frames_total": seq.n_frames + seq.first_frame,
+        # frame t of this summary (and of track.npz, the series, the masks) is
+        # the sequence's frame first_frame + t
+        "first_frame": seq.first_frame,
         "topology": topology,
         "grid": list(grid),
         "modes": settings.n_modes,
@@ -473,6 +490,11 @@ def add_subject_options(p: Any, *, suppress: bool = False) -> None:
         "curve)",
         **d,
     )
+    _add_frame_options(p, d)
+
+
+def _add_frame_options(p: Any, d: dict[str, Any]) -> None:
+    """The options of the sequence's frames: calibration, time, the first frame."""
     p.add_argument(
         "--pixel-size",
         type=float,
@@ -484,6 +506,15 @@ def add_subject_options(p: Any, *, suppress: bool = False) -> None:
         "--frame-duration",
         type=float,
         help="seconds between frames (default: the file's, or 1)",
+        **d,
+    )
+    p.add_argument(
+        "--start-frame",
+        type=int,
+        metavar="K",
+        help="the frame the region outlines (an end-diastole traced at frame K): "
+        "frames K to the last are tracked, and the outputs' frame t is frame K + t "
+        "(default 0)",
         **d,
     )
     p.add_argument(

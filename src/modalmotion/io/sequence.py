@@ -8,7 +8,7 @@ files, cine folders) both return an :class:`ImageSequence`.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -42,6 +42,9 @@ class ImageSequence:
     info : dict
         What the reader found (format, calibration, dropped frames), for
         summaries.
+    first_frame : int
+        The file's frame that is frame 0 here (:meth:`from_frame`; 0 for a
+        whole sequence); messages name the file's frame numbers.
     """
 
     path: Path
@@ -53,6 +56,7 @@ class ImageSequence:
     times: FloatArray | None = None
     valid: Any = None
     info: dict[str, Any] = field(default_factory=dict)
+    first_frame: int = 0
 
     def __post_init__(self) -> None:
         """Fill the frame times, check the valid mask."""
@@ -78,18 +82,55 @@ class ImageSequence:
         """Frame ``t`` as float64 ``(X, Y, Z)``; NaN or infinite voxels are refused."""
         if not 0 <= t < self.n_frames:
             raise InputError(f"frame {t} is outside 0..{self.n_frames - 1}")
+        number = self.first_frame + t  # the file's
         try:
             data = np.asarray(self._read(t), dtype=np.float64)
         except (OSError, EOFError, ValueError) as exc:
             raise InputError(
-                f"image {str(self.path)!r}: frame {t} cannot be read ({exc}); "
+                f"image {str(self.path)!r}: frame {number} cannot be read ({exc}); "
                 "the file may be truncated"
             ) from None
         if not np.all(np.isfinite(data)):
             raise InputError(
-                f"image {str(self.path)!r}: frame {t} has NaN or infinite voxels"
+                f"image {str(self.path)!r}: frame {number} has NaN or infinite voxels"
             )
         return data
+
+    def from_frame(self, first: int) -> ImageSequence:
+        """The sequence from frame ``first`` on (a view: nothing is read).
+
+        Frame ``t`` of the view is frame ``first + t`` of this sequence; the
+        times are this sequence's own (the view's first time is
+        ``times[first]``), and :attr:`first_frame` counts from the file's.
+
+        Parameters
+        ----------
+        first : int
+            ``0 <= first < n_frames``.
+
+        Returns
+        -------
+        ImageSequence
+        """
+        if isinstance(first, bool) or not isinstance(first, (int, np.integer)):
+            raise InputError(f"first frame {first!r} must be a frame number")
+        k = int(first)
+        if not 0 <= k < self.n_frames:
+            raise InputError(
+                f"first frame {k} is outside 0..{self.n_frames - 1} (the sequence "
+                f"has {self.n_frames} frames)"
+            )
+        if k == 0:
+            return self
+        assert self.times is not None
+        read = self._read
+        return replace(
+            self,
+            n_frames=self.n_frames - k,
+            _read=lambda t: read(k + t),
+            times=np.asarray(self.times)[k:],
+            first_frame=self.first_frame + k,
+        )
 
     @property
     def spacing(self) -> FloatArray:
