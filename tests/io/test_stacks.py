@@ -281,3 +281,22 @@ def test_a_4d_file_is_its_frames_as_files_in_any_orientation(
         paths.append(str(folder / f"f{t}.mha"))
         sitk.WriteImage(f, paths[-1])
     _check_same(open_sequence(folder / "four.mha"), open_sequence(paths))
+
+
+def test_a_damaged_or_vector_4d_file_is_refused_in_one_line(tmp_path):
+    import SimpleITK as sitk
+
+    img = sitk.GetImageFromArray(FRAMES, isVector=False)
+    sitk.WriteImage(img, str(tmp_path / "four.nrrd"))
+    data = (tmp_path / "four.nrrd").read_bytes()
+    (tmp_path / "cut.nrrd").write_bytes(data[: len(data) - 400])  # truncated
+    assert stack_frames(tmp_path / "cut.nrrd") == 5  # its header is whole
+    with pytest.raises(InputError, match="not a readable image"):
+        open_sequence(tmp_path / "cut.nrrd")
+    vectors = sitk.GetImageFromArray(
+        np.zeros((5, 6, 7, 8, 3), np.float32), isVector=True
+    )  # 4D, three components a voxel
+    sitk.WriteImage(vectors, str(tmp_path / "vec.mha"))
+    if stack_frames(tmp_path / "vec.mha") is not None:
+        with pytest.raises(InputError, match="components per voxel"):
+            open_sequence(tmp_path / "vec.mha")

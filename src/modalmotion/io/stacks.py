@@ -24,7 +24,7 @@ import numpy as np
 from modalmotion._typing import FloatArray
 from modalmotion.core._validate import check_fits_in_memory
 from modalmotion.errors import InputError
-from modalmotion.io._itk import _LPS_TO_RAS, _itk_header, _sitk
+from modalmotion.io._itk import _LPS_TO_RAS, _itk_header, _itk_image, _sitk
 from modalmotion.io.sequence import ImageSequence
 
 __all__ = ["open_stack", "stack_frames"]
@@ -124,8 +124,13 @@ def open_stack(
     nbytes = int(np.prod(size)) * max(1, reader.GetNumberOfComponents()) * 8
     check_fits_in_memory(nbytes, f"sequence {str(p)!r}", "give one file per frame")
     sitk = _sitk()
-    img = sitk.ReadImage(str(p))
+    img = _itk_image(p)  # a damaged file: one line
     arr = sitk.GetArrayFromImage(img)  # (T, Z, Y, X) or (Z, Y, X, T)
+    if arr.ndim != 4:
+        raise InputError(
+            f"sequence {str(p)!r} has {img.GetNumberOfComponentsPerPixel()} "
+            "components per voxel in each frame; give a scalar image"
+        )
     listed = img.GetDimension() == 3
     times = _list_times(reader, n, p) if listed else None
     frames = np.moveaxis(arr, -1, 0) if listed else arr  # (T, Z, Y, X)
