@@ -17,7 +17,7 @@ import numpy as np
 from modalmotion._typing import BoolArray, FloatArray
 from modalmotion.errors import InputError
 from modalmotion.imaging._sampling import to_voxels
-from modalmotion.imaging.contour import polygon_mask
+from modalmotion.imaging.contour import LatticeContour, polygon_mask
 
 __all__ = ["region_mask", "triangles_mask"]
 
@@ -110,7 +110,7 @@ def region_mask(shape: Any, grid: Any, affine: Any) -> BoolArray:
     -------
     ndarray of bool, shape (X, Y, Z)
     """
-    if hasattr(shape, "area") and not hasattr(shape, "faces"):  # a contour
+    if isinstance(shape, LatticeContour):
         return polygon_mask(shape.nodes, grid, affine)
     if not hasattr(shape, "volume"):
         raise InputError(

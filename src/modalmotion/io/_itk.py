@@ -80,16 +80,25 @@ def _itk_image(path: Path) -> Any:
 
 def _itk_array(img: Any) -> tuple[Any, FloatArray]:
     """A scalar SimpleITK image's voxels ``(X, Y, Z)`` and RAS+ affine."""
-    sitk = _sitk()
+    data = _sitk().GetArrayFromImage(img).T  # a copy, (X, Y, Z) order
+    return data, _itk_affine(img)
+
+
+def _itk_affine(img: Any) -> FloatArray:
+    """RAS+ voxel-to-world affine of a SimpleITK image's first three axes.
+
+    A 2D image gets a unit third axis; a 4D one (frames along the fourth)
+    its first three.
+    """
     dim = img.GetDimension()
-    data = sitk.GetArrayFromImage(img).T  # a copy, (X, Y, Z) order
+    k = min(dim, 3)
     direction = np.eye(3)
     spacing = np.ones(3)
     origin = np.zeros(3)
-    direction[:dim, :dim] = np.reshape(img.GetDirection(), (dim, dim))
-    spacing[:dim] = img.GetSpacing()
-    origin[:dim] = img.GetOrigin()
+    direction[:k, :k] = np.reshape(img.GetDirection(), (dim, dim))[:k, :k]
+    spacing[:k] = img.GetSpacing()[:k]
+    origin[:k] = img.GetOrigin()[:k]
     affine = np.eye(4)
     affine[:3, :3] = _LPS_TO_RAS @ direction @ np.diag(spacing)
     affine[:3, 3] = _LPS_TO_RAS @ origin
-    return data, affine
+    return affine

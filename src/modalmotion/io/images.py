@@ -216,11 +216,14 @@ def _is_dicom_source(path: Path) -> bool:
     return False
 
 
+def _several(source: Any) -> bool:
+    """A list of paths or a glob pattern: several files, not one."""
+    return isinstance(source, (list, tuple)) or any(c in str(source) for c in "*?[")
+
+
 def _is_stack(source: Any) -> bool:
     """One MetaImage / NRRD file holding frames (4D, or a Slicer sequence)."""
-    if isinstance(source, (list, tuple)) or any(c in str(source) for c in "*?["):
-        return False
-    return stack_frames(str(source)) is not None
+    return not _several(source) and stack_frames(str(source)) is not None
 
 
 def open_sequence(
@@ -260,7 +263,7 @@ def open_sequence(
     if time_axis != "t":
         if time_axis != "z":
             raise InputError(f"time axis {time_axis!r} must be 't' or 'z'")
-        if isinstance(source, (list, tuple)) or any(c in str(source) for c in "*?["):
+        if _several(source):
             raise InputError(
                 f"--time-axis z reads one file whose third axis is time; "
                 f"{source!r} names several"

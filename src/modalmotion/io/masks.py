@@ -153,11 +153,10 @@ def _layer_of(value: int, named: list[Segment], path: Path, components: int) -> 
 
 
 def _layered(
-    path: Path, layer: int | None, named: list[Segment]
+    path: Path, layer: int | None, named: list[Segment], n: int
 ) -> tuple[FloatArray, FloatArray]:
-    """A Slicer segmentation's voxels in one layer (its overlapping segments)."""
+    """A Slicer segmentation's voxels in one of its ``n`` layers."""
     sitk = _sitk()
-    n = _header(path)[1]
     if layer is None:
         listing = ", ".join(f"{s.name!r} (layer {s.layer}, {s.value})" for s in named)
         raise InputError(
@@ -211,7 +210,7 @@ def load_mask(
     if value is not None and layer is None and named:
         layer = _layer_of(value, named, p, components)
     if named and components > 1:  # overlapping segments, one layer each
-        data, affine = _layered(p, layer, named)
+        data, affine = _layered(p, layer, named, components)
     else:
         data, affine = _read_volume(p)
     labels = _labels(data)

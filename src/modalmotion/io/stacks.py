@@ -24,7 +24,7 @@ import numpy as np
 from modalmotion._typing import FloatArray
 from modalmotion.core._validate import check_fits_in_memory
 from modalmotion.errors import InputError
-from modalmotion.io._itk import _LPS_TO_RAS, _itk_header, _itk_image, _sitk
+from modalmotion.io._itk import _itk_affine, _itk_header, _itk_image, _sitk
 from modalmotion.io.sequence import ImageSequence
 
 __all__ = ["open_stack", "stack_frames"]
@@ -41,7 +41,11 @@ def stack_frames(path: str | Path) -> int | None:
     p = Path(path)
     if not p.is_file() or not p.name.lower().endswith(_STACKS):
         return None
-    reader = _itk_header(p)
+    return _frames_in(_itk_header(p))
+
+
+def _frames_in(reader: Any) -> int | None:
+    """:func:`stack_frames` from a header already read (``None``: unreadable)."""
     if reader is None:
         return None
     if reader.GetDimension() == 4:
@@ -84,16 +88,6 @@ def _list_times(reader: Any, n: int, path: Path) -> FloatArray | None:
     return np.asarray(times, dtype=np.float64)
 
 
-def _affine3(img: Any) -> FloatArray:
-    """RAS+ voxel-to-world affine of the first three axes of a SimpleITK image."""
-    dim = img.GetDimension()
-    direction = np.reshape(img.GetDirection(), (dim, dim))[:3, :3]
-    affine = np.eye(4)
-    affine[:3, :3] = _LPS_TO_RAS @ direction @ np.diag(img.GetSpacing()[:3])
-    affine[:3, 3] = _LPS_TO_RAS @ np.asarray(img.GetOrigin()[:3])
-    return affine
-
-
 def open_stack(
     path: str | Path, *, frame_duration: float | None = None
 ) -> ImageSequence:
@@ -113,8 +107,8 @@ def open_stack(
         Frames ``(X, Y, Z)``.
     """
     p = Path(path)
-    reader = _itk_header(p)
-    n = stack_frames(p)
+    reader = _itk_header(p) if p.is_file() else None
+    n = _frames_in(reader)
     if reader is None or n is None:
         raise InputError(
             f"sequence {str(p)!r} holds one volume, not frames; give one file per "
@@ -148,7 +142,7 @@ def open_stack(
         path=p,
         shape=(int(frames.shape[3]), int(frames.shape[2]), int(frames.shape[1])),
         n_frames=n,
-        affine=_affine3(img),
+        affine=_itk_affine(img),
         frame_duration=step,
         _read=lambda t: frames[t].T,
         times=times,
