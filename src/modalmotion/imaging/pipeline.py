@@ -792,6 +792,38 @@ def _patches_ahead(
     return steps, patches
 
 
+@dataclass
+class _AheadOf:
+    """:func:`_patches_ahead` of a frame started on ``pool`` once it is fitted.
+
+    Called with the frame's fit (:func:`_fit_and_judge`'s ``then``): keeps
+    the frame as the next one's ``previous`` (its smoothed crop, affine,
+    valid region, nodes and normals) and the future of its patches, while
+    the caller judges the fit. ``before`` is the frame before's
+    ``previous``: the patches are for a predicted window if it exists.
+    """
+
+    pool: ThreadPoolExecutor
+    threads: int
+    frame: tuple[Any, Any, Any]
+    s: TrackingSettings
+    before: Any
+    fit: FitResult | None = None
+    previous: Any = None
+    future: Future[Any] | None = None
+
+    def __call__(self, fit: FitResult) -> None:
+        shape = fit.surface
+        self.fit = fit
+        self.previous = (*self.frame, (shape.nodes, shape.normals()))
+        predicting = self.s.predict and self.before is not None
+        self.future = self.pool.submit(
+            _with_workers,
+            self.threads,
+            functools.partial(_patches_ahead, self.previous, self.s, predicting),
+        )
+
+
 PREDICTED_REACH = 2.0
 """Least reach (voxels) of a window centred on a prediction (``predict``).
 
@@ -1196,6 +1228,13 @@ def _frames(
             run.edge_fraction,
         )
         del gradient  # the finest terms drop it once their edge map is built
+        # the patches for the next frame's windows, on the pool's thread as
+        # soon as the fit is known (the judge then runs beside them)
+        ahead_of = (
+            _AheadOf(pool, threads, (smoothed, full[1], crop_valid), s, previous)
+            if pool is not None and s.matching > 0
+            else None
+        )
         fit_at = functools.partial(
             _fit_and_judge,
             frame=(image, level_affine, crop_valid),
@@ -1208,7 +1247,7 @@ def _frames(
             evidence=(matcher, watched),
             t=t,
         )
-        fit, judged, t_fit = fit_at(s.levels)
+        fit, judged, t_fit = fit_at(s.levels, then=ahead_of)
         refitted = False
         if _needs_refit(s, t, fit, judged[0], run):
             # lost at one level (the motion beyond the edges' reach): again from
@@ -1236,18 +1275,13 @@ def _frames(
         shape = fit.surface
         _remember(run, fit, judged, matcher is not None, t, s, full, crop_valid)
         before = None if previous is None else previous[3][0]
-        previous = (smoothed, full[1], crop_valid, (current, shape.normals()))
+        if ahead_of is not None and ahead_of.fit is fit:  # (no refit with matching)
+            previous, ahead = ahead_of.previous, ahead_of.future
+        else:
+            previous = (smoothed, full[1], crop_valid, (current, shape.normals()))
+            ahead = None
         if t == 0:
             first = previous
-        ahead = None  # the next frame's patches of this one, while it is read
-        if pool is not None and s.matching > 0:
-            ahead = pool.submit(
-                _with_workers,
-                threads,
-                functools.partial(
-                    _patches_ahead, previous, s, s.predict and before is not None
-                ),
-            )
         yield TrackedFrame(
             index=t,
             fit=fit,
@@ -1271,8 +1305,12 @@ def _fit_and_judge(
     finest_terms: Any,
     evidence: tuple[Any, Any],
     t: int,
+    then: Callable[[FitResult], None] | None = None,
 ) -> tuple[FitResult, tuple[FrameQuality, float, float], float]:
-    """A frame fitted on ``levels`` levels: the fit, :func:`_judge`'s, seconds."""
+    """A frame fitted on ``levels`` levels: the fit, :func:`_judge`'s, seconds.
+
+    ``then(fit)`` is called between the fit and the judge.
+    """
     image, affine, valid = frame
     fit, seconds = _fit_levels(
         _pyramid(image, affine, valid, levels),
@@ -1283,6 +1321,8 @@ def _fit_and_judge(
         finest_terms,
         t == 0 and not s.fit_first,
     )
+    if then is not None:
+        then(fit)
     return fit, _judge(fit, full, valid, *evidence, reference, run, t, s), seconds
 
 
