@@ -380,8 +380,12 @@ def test_frame_box_sums_equal_explicit_sums_of_the_edge_extended_frame(
 
     rng = np.random.default_rng(seed)
     frame = rng.random(shape)
-    # origins inside, on the border and far beyond it
+    # origins inside, on the border and far beyond it, or all in one
+    # corner of a larger frame (the filter then runs over part of it)
     origin = rng.integers(-12, 21, (5, 3))
+    if seed % 2:
+        frame = rng.random(tuple(3 * n + 8 for n in shape))
+        origin = rng.integers(0, 6, (5, 3))
     s1, s2 = _frame_box_sums(frame, origin, np.array(half), np.array(room))
     far = 30  # an edge extension past every box
     extended = np.pad(frame, far, mode="edge")

@@ -520,17 +520,37 @@ def _frame_box_sums(
     ``(N, *(2 room + 1))`` arrays. The frame is padded by ``half`` alone: a
     box centred further out holds edge values only, the same sums as the box
     ``half`` out, which is what :func:`_voxel_box` gives beyond the padding.
+    The filter runs only over the block the boxes reach (windows around a
+    surface leave most of a crop's margin out: 0.6x the voxels at 128^3).
     """
-    pad = [int(h) for h in half]
-    extended = np.pad(frame, [(k, k) for k in pad], mode="edge")
+    pad = np.array([int(h) for h in half], dtype=np.int64)
+    extended = np.pad(frame, [(int(k), int(k)) for k in pad], mode="edge")
     size = tuple(int(2 * h + 1) for h in half)
     count = float(np.prod(size))
-    axes = [np.arange(-int(m), int(m) + 1) for m in room]
-    at = np.asarray(origin) + np.array(pad)
+    reach = np.array([int(m) for m in room], dtype=np.int64)
+    at = np.asarray(origin, dtype=np.int64).reshape(-1, 3) + pad
+    top = np.array(extended.shape) - 1
+    if not len(at):
+        empty = np.zeros((0, *[int(2 * m + 1) for m in reach]))
+        return empty, empty.copy()
+    # the box centres sought (beyond the volume: its border's, as the
+    # gather clamps them) and the voxels their boxes hold
+    lo = np.clip(at.min(axis=0) - reach, 0, top)
+    hi = np.clip(at.max(axis=0) + reach, 0, top)
+    first = np.maximum(lo - pad, 0)
+    block = tuple(
+        slice(int(a), int(b) + 1)
+        for a, b in zip(first, np.minimum(hi + pad, top), strict=True)
+    )
+    kept = tuple(
+        slice(int(a), int(b) + 1) for a, b in zip(lo - first, hi - first, strict=True)
+    )
+    values = extended[block]
+    axes = [np.arange(-int(m), int(m) + 1) for m in reach]
     out = []
-    for values in (extended, extended * extended):
-        box = ndi.uniform_filter(values, size, mode="nearest") * count
-        out.append(np.asarray(_voxel_box(box, at, axes)))
+    for v in (values, values * values):
+        box = ndi.uniform_filter(v, size, mode="nearest")[kept] * count
+        out.append(np.asarray(_voxel_box(box, at - lo, axes)))
     return out[0], out[1]
 
 
