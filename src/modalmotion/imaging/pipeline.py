@@ -644,10 +644,11 @@ class _BlockMatching:
     where its node goes if it keeps its velocity, and reaches half of
     ``search`` around it.
 
-    :meth:`start` puts the windows and the previous frame's match on a
-    pool's thread (beside the edge maps, which do not need them);
-    :meth:`result` then searches the anchor's patches in the caller's
-    thread while that match runs, and waits for it. Without :meth:`start`,
+    :meth:`start` puts the windows, the previous frame's match and then
+    the anchor's search on a pool's thread (beside the edge maps, which do
+    not need them); :meth:`result` searches the anchor's patches in the
+    caller's thread instead if the pool has not begun them (the caller's
+    edges done first), and waits for the rest. Without :meth:`start`,
     :meth:`result` does all of it in turn. The terms are the same either way.
     """
 
@@ -659,6 +660,7 @@ class _BlockMatching:
     ahead: Future[Any] | None = None  # the previous frame's patches (_patches_ahead)
     windows: Future[Any] | None = None
     matched: Future[Any] | None = None
+    anchored: Future[Any] | None = None
     found: tuple[ForceTerm | None, ForceTerm | None] | None = None
 
     def begin(
@@ -677,13 +679,14 @@ class _BlockMatching:
             self.start(pool, workers)
 
     def start(self, pool: ThreadPoolExecutor, workers: int) -> None:
-        """Search windows and the previous frame's match on ``pool``.
+        """Search windows, the previous frame's match and the anchor on ``pool``.
 
         ``workers`` threads for their transforms (``scipy.fft``'s setting
         is thread-local: these calls alone).
         """
         self.windows = pool.submit(_with_workers, workers, self._windows)
         self.matched = pool.submit(_with_workers, workers, self._match_previous)
+        self.anchored = pool.submit(_with_workers, workers, self._anchor)
 
     def result(self) -> tuple[ForceTerm | None, ForceTerm | None]:
         """The matching and the anchor terms (``None`` where the weight is 0)."""
@@ -693,10 +696,14 @@ class _BlockMatching:
                 self.found = (self._match_previous(windows), self._anchor(windows))
             else:
                 assert self.windows is not None
-                with scipy.fft.set_workers(1):  # the pool's thread is busy
-                    anchored = self._anchor(self.windows.result())
+                assert self.anchored is not None
+                if self.anchored.cancel():  # not begun there: here, meanwhile
+                    with scipy.fft.set_workers(1):  # the pool's thread is busy
+                        anchored = self._anchor(self.windows.result())
+                else:
+                    anchored = self.anchored.result()
                 self.found = (self.matched.result(), anchored)
-                self.windows = self.matched = None
+                self.windows = self.matched = self.anchored = None
         return self.found
 
     def _windows(self) -> Any:
@@ -734,10 +741,13 @@ class _BlockMatching:
             )
         return _on_nodes(matched, pick, len(nodes))
 
-    def _anchor(self, found: Any) -> ForceTerm | None:
+    def _anchor(self, found: Any = None) -> ForceTerm | None:
         s = self.here[3]
         if s.anchor == 0:
             return None
+        if found is None:  # on the pool: the windows' future
+            assert self.windows is not None
+            found = self.windows.result()
         windows, pick, offset = found
         key = f"anchor {tuple(windows.size)}"  # one size a reach (see predict)
         patches = self.kept.get(key)
