@@ -11,6 +11,7 @@ import pytest
 from numpy.testing import assert_allclose
 from scipy.spatial import cKDTree
 
+from modalmotion.errors import InputError
 from modalmotion.imaging import HeartPhantom, heart_phantom, sphere_from_mask
 from modalmotion.imaging.pipeline import (
     TrackingSettings,
@@ -348,19 +349,25 @@ def test_the_mean_edge_distance_leaves_out_the_carried_cap():
 
 
 def test_threads_change_no_tracked_node_and_stopping_early_releases_them():
-    """Block matching beside the edge maps, FFTs on two workers: the same nodes."""
+    """Block matching beside the edge maps, FFTs on two workers: the same nodes.
+
+    And the same confidence to the bit.
+    """
     import threading
 
     images, affine, mask0, _ = heart_phantom(
         frames=10, size=48, rng=3, params=HeartPhantom(speckle=0.8)
     )
     reference = sphere_from_mask(mask0, affine, grid=(12, 24))
-    nodes = {}
+    nodes, quality = {}, {}
     for threads in (1, 2):
         s = TrackingSettings(matching=1.0, anchor=1.0, region=1.0, threads=threads)
         out = list(track((images[..., t] for t in range(4)), affine, reference, s))
         nodes[threads] = np.stack([f.fit.surface.nodes for f in out])
+        quality[threads] = [f.quality for f in out]
     np.testing.assert_array_equal(nodes[1], nodes[2])
+    assert quality[1] == quality[2]
+    assert [f.index for f in out] == [0, 1, 2, 3]
     s = TrackingSettings(matching=1.0, threads=2)
     frames = track((images[..., t] for t in range(10)), affine, reference, s)
     for _ in zip(range(3), frames, strict=False):
@@ -368,6 +375,36 @@ def test_threads_change_no_tracked_node_and_stopping_early_releases_them():
     frames.close()  # a caller that stops early: the matching thread is gone
     names = [t.name for t in threading.enumerate()]
     assert not [n for n in names if n.startswith("modalmotion-match")]
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+@pytest.mark.parametrize("failure", ["read", "interrupt", "bad frame"])
+def test_a_sequence_failing_at_a_frame_delivers_every_frame_before_it(threads, failure):
+    """The frames done are delivered before a failure raises.
+
+    A read that fails, an interrupt or a frame refused, on one thread or
+    two (the next frame's patches are prepared on the second while the
+    generator waits).
+    """
+    images, affine, mask0, _ = heart_phantom(
+        frames=10, size=48, rng=3, params=HeartPhantom(speckle=0.8)
+    )
+    reference = sphere_from_mask(mask0, affine, grid=(12, 24))
+    error = {"read": OSError, "interrupt": KeyboardInterrupt, "bad frame": InputError}
+
+    def frames():
+        for t in range(3):
+            yield images[..., t]
+        if failure == "bad frame":
+            yield images[..., 3].astype(complex)
+        raise error[failure]("the disk is gone")
+
+    s = TrackingSettings(matching=1.0, anchor=1.0, region=1.0, threads=threads)
+    delivered = []
+    tracked = track(frames(), affine, reference, s)
+    with pytest.raises(error[failure], match=r"disk|real numbers"):
+        delivered.extend(f.index for f in tracked)
+    assert delivered == [0, 1, 2]
 
 
 @pytest.mark.parametrize("predict", [False, True])
