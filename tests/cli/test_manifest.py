@@ -3,6 +3,8 @@
 import pytest
 from clitools import run
 
+from modalmotion.errors import InputError
+
 
 @pytest.fixture
 def files(tmp_path):
@@ -126,3 +128,22 @@ def test_a_label_column_chooses_each_subjects_label(files):
     )
     subjects = read_manifest(manifest, {"label": "3"}, {"label": None})
     assert [s.options["label"] for s in subjects] == ["1", "3"]
+
+
+def test_start_frame_and_both_ways_columns_are_each_subjects(files):
+    """Each subject traced at its own end-diastole, some tracked back to frame 0."""
+    from modalmotion.cli.manifest import read_manifest
+
+    manifest = files / "m.csv"
+    manifest.write_text(
+        "id,sequence,mask,start_frame,both_ways\n"
+        "a,a.nii.gz,a_mask.nii.gz,3,true\nb,b.nii.gz,b_mask.nii.gz,,\n"
+    )
+    subjects = read_manifest(manifest, {}, {"start_frame": None})
+    assert [s.options.get("start_frame") for s in subjects] == [3, None]
+    assert [s.options.get("both_ways", False) for s in subjects] == [True, False]
+    manifest.write_text(
+        "id,sequence,mask,both_ways\na,a.nii.gz,a_mask.nii.gz,sometimes\n"
+    )
+    with pytest.raises(InputError, match="'sometimes' is not true or false"):
+        read_manifest(manifest, {}, {})

@@ -588,6 +588,49 @@ def test_masks_of_a_2d_clip_hold_its_tracked_areas(tmp_path):
     np.testing.assert_allclose(counted, areas, rtol=0.02)
 
 
+def test_both_ways_tracks_back_to_frame_0_as_a_reversed_clip(tmp_path):
+    """``--start-frame K --both-ways``: the whole clip, from frame K's outline.
+
+    Frames K on as without it, frames K - 1 back to 0 as the track of a copy
+    of the clip reversed from K, node for node; every frame's area within
+    5 % of the echo phantom's true cavity.
+    """
+    from modalmotion.io.images import open_sequence, save_sequence
+
+    clip = tmp_path / "echo.nii.gz"
+    assert main(["phantom", "echo", "--out", str(clip), "--frames", "10",
+                 "--beats", "1", "--pixel", "1.0"]) == 0  # fmt: skip
+    seq = open_sequence(clip)
+    with np.load(tmp_path / "echo_truth.npz") as f:
+        cavity = f["cavity"]
+    save_volume(tmp_path / "mask5.nii.gz", cavity[..., 5].astype(np.uint8), seq.affine)
+    back = np.stack([seq.frame(t) for t in range(5, -1, -1)], axis=-1)
+    save_sequence(tmp_path / "back.nii.gz", back, seq.affine,
+                  frame_duration=seq.frame_duration)  # fmt: skip
+    mask = ["--mask", str(tmp_path / "mask5.nii.gz"), "--quiet"]
+    runs = {
+        "both": [str(clip), "--start-frame", "5", "--both-ways"],
+        "ahead": [str(clip), "--start-frame", "5"],
+        "back": [str(tmp_path / "back.nii.gz")],
+    }
+    nodes, summaries = {}, {}
+    for name, source in runs.items():
+        out = tmp_path / name
+        assert main(["track", *source, *mask, "--out", str(out)]) == 0
+        with np.load(out / "track.npz") as f:
+            nodes[name] = f["nodes"]
+        summaries[name] = json.loads((out / "summary.json").read_text())
+    both = summaries["both"]
+    np.testing.assert_array_equal(nodes["both"][5:], nodes["ahead"])
+    np.testing.assert_array_equal(nodes["both"][:6], nodes["back"][::-1])
+    assert (both["first_frame"], both["start_frame"]) == (0, 5)
+    assert both["frames_tracked"] == both["frames_total"] == seq.n_frames
+    np.testing.assert_allclose(both["frame_times_s"], seq.times)
+    pixel_mm2 = abs(np.linalg.det(seq.affine[:2, :2]))
+    true = cavity.sum(axis=(0, 1, 2)) * pixel_mm2
+    np.testing.assert_allclose(both["areas_mm2"], true, rtol=0.05)
+
+
 def test_start_frame_tracks_as_the_clip_cut_at_that_frame(capsys, tmp_path):
     """``--start-frame K`` with frame K's outline: the clip from K on, as if cut.
 

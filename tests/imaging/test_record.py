@@ -101,3 +101,54 @@ def test_region_on_grid_of_one_slice_holds_its_plane():
     above = a.copy()
     above[2, 3] = 0.6  # more than half a slice off its plane
     assert not region_on_grid(mask, a, (8, 6, 1), above).any()
+
+
+@given(
+    k=st.integers(0, 6),
+    ahead=st.integers(1, 6),
+    back_refits=st.sets(st.integers(0, 6)),
+    ahead_refits=st.sets(st.integers(0, 5)),
+)
+@settings(max_examples=40, deadline=None)
+def test_a_backward_run_joins_a_forward_one_in_time_order(
+    k, ahead, back_refits, ahead_refits
+):
+    """A run tracked back from frame ``k`` and one ahead from it: one record.
+
+    Frames ``k, k - 1, ..., 0`` and ``k, ...`` give frames ``0, 1, ...``,
+    frame ``k`` once (the forward run's), the refitted frames renumbered
+    with them.
+    """
+    from modalmotion.imaging import TrackingSettings
+    from modalmotion.imaging.record import TrackRecord
+
+    start = object()
+
+    def run(frames, refits):
+        n = len(frames)
+        return TrackRecord(
+            start=start,
+            times=np.arange(n, dtype=float),
+            settings=TrackingSettings(),
+            nodes=[np.full((2, 3), float(f)) for f in frames],
+            quality=[{"frame": f} for f in frames],
+            distances=[float(f) for f in frames],
+            seconds=[float(f) for f in frames],
+            refitted=sorted(i for i in refits if i < n),
+        )
+
+    back = run(list(range(k, -1, -1)), back_refits)
+    forward = run(list(range(k, k + ahead)), ahead_refits)
+    joined = forward.after(back, np.arange(k + ahead) * 0.1)
+    frames = list(range(k + ahead))
+    assert [float(x[0, 0]) for x in joined.nodes] == frames
+    assert [q["frame"] for q in joined.quality] == frames
+    assert joined.distances == joined.seconds == [float(f) for f in frames]
+    refit = {k - i for i in back.refitted if i > 0} | {k + i for i in forward.refitted}
+    assert joined.refitted == sorted(refit)
+    np.testing.assert_allclose(joined.times, np.arange(k + ahead) * 0.1)
+    other = TrackRecord(
+        start=object(), times=back.times, settings=back.settings, nodes=back.nodes
+    )
+    with pytest.raises(InputError, match="same start"):
+        forward.after(other, back.times)

@@ -66,6 +66,16 @@ def _on_sequence_grid(
     return region
 
 
+def _opened(args: argparse.Namespace) -> Any:
+    """The whole sequence SEQ, as the frame options read it."""
+    return open_sequence(
+        args.sequence,
+        frame_duration=args.frame_duration,
+        pixel_size=args.pixel_size,
+        time_axis=getattr(args, "time_axis", None) or "t",
+    )
+
+
 def _from_start_frame(args: argparse.Namespace, seq: Any) -> Any:
     """The sequence from --start-frame on (the frame the region outlines)."""
     k = getattr(args, "start_frame", None)
@@ -316,13 +326,8 @@ def run_track(args: argparse.Namespace) -> int:
             "give exactly one of --mask MASK, --contour POINTS.json, --seed x,y,z or "
             "--surface MESH"
         )
-    seq = open_sequence(
-        args.sequence,
-        frame_duration=args.frame_duration,
-        pixel_size=args.pixel_size,
-        time_axis=getattr(args, "time_axis", None) or "t",
-    )
-    seq = _from_start_frame(args, seq)
+    whole = _opened(args)
+    seq = _from_start_frame(args, whole)
     first = seq.frame(0)
     start, grid = _start(args, seq, first)
     settings = _settings(args, start.lattice.n_nodes, seq.shape)
@@ -338,7 +343,9 @@ def run_track(args: argparse.Namespace) -> int:
             f"preset {_preset(args, seq.shape)} (auto, for {kind}; --preset names "
             "another)"
         )
-    record, status, failure = _track_frames(seq, first, start, settings, console)
+    record, status, failure, seq = _tracked(
+        args, whole, seq, (first, start, settings), console
+    )
     summary = _run_summary(args, seq, record, settings, start, grid)
     with output_folder(out) as folder:  # a new folder appears when complete
         _write(folder, [folder / o.name for o in outputs], record, summary, grid)
@@ -361,21 +368,60 @@ def run_track(args: argparse.Namespace) -> int:
     return status
 
 
+def _tracked(
+    args: argparse.Namespace,
+    whole: Any,
+    seq: Any,
+    begun: tuple[Any, Any, TrackingSettings],
+    console: Console,
+) -> tuple[TrackRecord, int, InputError | None, Any]:
+    """:func:`_track_frames` of ``seq``, then with --both-ways back to frame 0.
+
+    ``begun``: ``seq``'s first frame, the start shape and the settings.
+    Returns the record, the status and failure of :func:`_track_frames`,
+    and the sequence the record's frames are (from the earliest tracked).
+    """
+    first, start, settings = begun
+    record, status, failure = _track_frames(seq, first, start, settings, console)
+    k = seq.first_frame
+    if not getattr(args, "both_ways", False) or k == 0 or status or failure:
+        return record, status, failure, seq
+    back, status, failure = _track_frames(
+        whole, first, start, settings, console, order=range(k, -1, -1)
+    )
+    if len(back.nodes) < 2:  # not one frame before k: the run ahead alone
+        return record, status, failure, seq
+    view = whole.from_frame(k - (len(back.nodes) - 1))
+    return record.after(back, view.times), status, failure, view
+
+
 def _track_frames(
-    seq: Any, first: Any, start: Any, settings: TrackingSettings, console: Console
+    seq: Any,
+    first: Any,
+    start: Any,
+    settings: TrackingSettings,
+    console: Console,
+    *,
+    order: range | None = None,
 ) -> tuple[TrackRecord, int, InputError | None]:
     """Track every frame with a progress bar; Ctrl-C or a bad frame keep those done.
 
-    Returns the record, the exit status (130 when interrupted) and the error
-    of a frame that could not be read (None if none).
+    ``order``: the frames of ``seq`` in the order tracked, the first of them
+    ``first`` (default: all, from 0; backward from the start frame with
+    --both-ways, where a run interrupted before its second frame keeps
+    nothing and raises nothing). Returns the record, the exit status (130
+    when interrupted) and the error of a frame that could not be read (None
+    if none).
     """
     assert seq.times is not None
     record = TrackRecord(start=start, times=seq.times, settings=settings)
     status = 0
     failure: InputError | None = None
-    frames = (first if t == 0 else seq.frame(t) for t in range(seq.n_frames))
+    frames_in = range(seq.n_frames) if order is None else order
+    frames = (first if i == 0 else seq.frame(t) for i, t in enumerate(frames_in))
+    label = "tracking frames" if order is None else f"back to frame {order[-1]}"
     with progress_bar(console) as progress:
-        task = progress.add_task("tracking frames", total=seq.n_frames)
+        task = progress.add_task(label, total=len(frames_in))
         try:
             for done in track(frames, seq.affine, start, settings, valid=seq.valid):
                 record.add(done)
@@ -384,7 +430,7 @@ def _track_frames(
             status = 130
         except InputError as exc:  # a frame that cannot be read: keep those done
             failure = exc
-    if not record.nodes:
+    if not record.nodes and order is None:
         raise failure or InputError(
             "interrupted before the first frame was tracked; nothing written"
         )
@@ -411,6 +457,8 @@ def _run_summary(
         # frame t of this summary (and of track.npz, the series, the masks) is
         # the sequence's frame first_frame + t
         "first_frame": seq.first_frame,
+        # the frame the region outlines (--both-ways: tracked back from it)
+        "start_frame": getattr(args, "start_frame", None) or 0,
         "topology": topology,
         "grid": list(grid),
         "modes": settings.n_modes,
@@ -515,6 +563,13 @@ def _add_frame_options(p: Any, d: dict[str, Any]) -> None:
         help="the frame the region outlines (an end-diastole traced at frame K): "
         "frames K to the last are tracked, and the outputs' frame t is frame K + t "
         "(default 0)",
+        **d,
+    )
+    p.add_argument(
+        "--both-ways",
+        action="store_true",
+        help="with --start-frame K, also track from frame K back to frame 0 (from "
+        "the same outline): the outputs then hold every frame, frame t is frame t",
         **d,
     )
     p.add_argument(

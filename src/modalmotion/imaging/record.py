@@ -230,6 +230,41 @@ class TrackRecord:
         emb = EmbeddedModes(modes, self.start.origin, self.start.size)
         return embedded_spectrum(emb, x[0], x)
 
+    def after(self, back: TrackRecord, times: Any) -> TrackRecord:
+        """The frames tracked back from this run's first frame, then this run's.
+
+        ``back`` tracked the sequence backward from the same start at the
+        same frame (its frames ``K, K - 1, ...``: its first is this run's
+        first, the same fit, left out). The record returned holds the frames
+        in time order, from the earliest ``back`` reached.
+
+        Parameters
+        ----------
+        back : TrackRecord
+            The backward run, of the same start and settings.
+        times : array_like, shape (T,)
+            Seconds at every frame from the earliest one ``back`` reached.
+
+        Returns
+        -------
+        TrackRecord
+        """
+        if back.start is not self.start or not back.nodes or not self.nodes:
+            raise InputError("a backward run joins a forward one of the same start")
+        n = len(back.nodes) - 1  # the frames before this run's first
+        return TrackRecord(
+            start=self.start,
+            times=np.asarray(times, dtype=np.float64),
+            settings=self.settings,
+            nodes=back.nodes[:0:-1] + self.nodes,
+            quality=back.quality[:0:-1] + self.quality,
+            distances=back.distances[:0:-1] + self.distances,
+            seconds=back.seconds[:0:-1] + self.seconds,
+            refitted=sorted(n - i for i in back.refitted if i > 0)
+            + [n + i for i in self.refitted],
+            polarity=self.polarity,
+        )
+
     def flagged(self) -> list[int]:
         """Frames whose confidence checks failed."""
         return [t for t, q in enumerate(self.quality) if q["flagged"]]
