@@ -588,6 +588,18 @@ def test_masks_of_a_2d_clip_hold_its_tracked_areas(tmp_path):
     np.testing.assert_allclose(counted, areas, rtol=0.02)
 
 
+def _tracked_runs(tmp_path, runs, options):
+    """``track`` of each ``{name: [SEQ, ...]}`` with ``options``: nodes, summary."""
+    nodes, summaries = {}, {}
+    for name, source in runs.items():
+        out = tmp_path / name
+        assert main(["track", *source, *options, "--out", str(out)]) == 0
+        with np.load(out / "track.npz") as f:
+            nodes[name] = f["nodes"]
+        summaries[name] = json.loads((out / "summary.json").read_text())
+    return nodes, summaries
+
+
 def test_both_ways_tracks_back_to_frame_0_as_a_reversed_clip(tmp_path):
     """``--start-frame K --both-ways``: the whole clip, from frame K's outline.
 
@@ -613,13 +625,7 @@ def test_both_ways_tracks_back_to_frame_0_as_a_reversed_clip(tmp_path):
         "ahead": [str(clip), "--start-frame", "5"],
         "back": [str(tmp_path / "back.nii.gz")],
     }
-    nodes, summaries = {}, {}
-    for name, source in runs.items():
-        out = tmp_path / name
-        assert main(["track", *source, *mask, "--out", str(out)]) == 0
-        with np.load(out / "track.npz") as f:
-            nodes[name] = f["nodes"]
-        summaries[name] = json.loads((out / "summary.json").read_text())
+    nodes, summaries = _tracked_runs(tmp_path, runs, mask)
     both = summaries["both"]
     np.testing.assert_array_equal(nodes["both"][5:], nodes["ahead"])
     np.testing.assert_array_equal(nodes["both"][:6], nodes["back"][::-1])
@@ -655,13 +661,7 @@ def test_start_frame_tracks_as_the_clip_cut_at_that_frame(capsys, tmp_path):
         "whole": [str(clip), "--start-frame", "5"],
         "cut": [str(tmp_path / "cut.nii.gz")],
     }
-    nodes, summaries = {}, {}
-    for name, source in runs.items():
-        out = tmp_path / name
-        assert main(["track", *source, *mask, "--out", str(out)]) == 0
-        with np.load(out / "track.npz") as f:
-            nodes[name] = f["nodes"]
-        summaries[name] = json.loads((out / "summary.json").read_text())
+    nodes, summaries = _tracked_runs(tmp_path, runs, mask)
     np.testing.assert_array_equal(nodes["whole"], nodes["cut"])
     assert summaries["whole"]["first_frame"] == 5
     assert summaries["whole"]["frames_total"] == seq.n_frames
