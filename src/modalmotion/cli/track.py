@@ -569,7 +569,8 @@ def _add_frame_options(p: Any, d: dict[str, Any]) -> None:
         "--both-ways",
         action="store_true",
         help="with --start-frame K, also track from frame K back to frame 0 (from "
-        "the same outline): the outputs then hold every frame, frame t is frame t",
+        "the same outline): the outputs then hold every frame, frame t is frame t "
+        "(nothing to add at K = 0)",
         **d,
     )
     p.add_argument(
