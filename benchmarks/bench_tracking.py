@@ -66,9 +66,18 @@ def _run(images, affine, reference, settings):
     )
 
 
-def timing_rows(*, quick: bool = False):
+def timing_rows(*, quick: bool = False, repeats: int | None = None):
+    """The cases of the module docstring, each tracked ``repeats`` times, interleaved.
+
+    The machines are shared and noisy: every case runs once per round, the
+    rounds one after another (5 by default, 1 quick), and each figure is the
+    median over the rounds of the per-frame medians; ``ratio_to_default`` is
+    the median of each round's ratio to that round's default, ``total_range_s``
+    the rounds' fastest and slowest.
+    """
     # a 20-frame cycle (the default frame rate), the first frames tracked
     size, frames = (64, 4) if quick else (128, 8)
+    rounds = repeats if repeats is not None else (1 if quick else 5)
     images, affine, mask0, _ = heart_phantom(frames=20, size=size, rng=0)
     images = images[..., :frames]
     voxel = float(affine[0, 0])
@@ -83,22 +92,41 @@ def timing_rows(*, quick: bool = False):
         ("+ block matching, anchor, region, matching beside the edges", forces),
         ("texture preset (patch term in the wall)", TrackingSettings.preset("texture")),
     ]
+    runs: list[list[dict]] = [[] for _ in cases]
+    for _ in range(rounds):
+        for k, (_, settings) in enumerate(cases):
+            _run(images[..., :1], affine, reference, settings)  # warm-up
+            out = _run(images, affine, reference, settings)
+            runs[k].append(
+                {
+                    "out": out,
+                    "forces_s": statistics.median(f.seconds_forces for f in out),
+                    "fit_s": statistics.median(f.seconds_fit for f in out),
+                    "total_s": statistics.median(
+                        f.seconds_forces + f.seconds_fit for f in out
+                    ),
+                }
+            )
     rows = []
-    for name, settings in cases:
-        _run(images[..., :1], affine, reference, settings)  # warm-up
-        out = _run(images, affine, reference, settings)
+    for (name, settings), done in zip(cases, runs, strict=True):
         tracemalloc.start()
         _run(images[..., :1], affine, reference, settings)
         _, peak = tracemalloc.get_traced_memory()
         tracemalloc.stop()
+        out = done[0]["out"]
         d = np.array(_distances(out, 20)) / voxel
+        totals = [r["total_s"] for r in done]
         rows.append(
             {
                 "case": f"{size}^3, 24x48, {name}",
-                "forces_s": statistics.median(f.seconds_forces for f in out),
-                "fit_s": statistics.median(f.seconds_fit for f in out),
-                "total_s": statistics.median(
-                    f.seconds_forces + f.seconds_fit for f in out
+                "rounds": rounds,
+                "forces_s": statistics.median(r["forces_s"] for r in done),
+                "fit_s": statistics.median(r["fit_s"] for r in done),
+                "total_s": statistics.median(totals),
+                "total_range_s": [min(totals), max(totals)],
+                "ratio_to_default": statistics.median(
+                    r["total_s"] / b["total_s"]
+                    for r, b in zip(done, runs[0], strict=True)
                 ),
                 "iterations": statistics.median(f.fit.iterations for f in out),
                 "max_distance_voxels": float(d.max()),
@@ -106,9 +134,6 @@ def timing_rows(*, quick: bool = False):
                 "peak_mib": peak / 2**20,
             }
         )
-    base_total = rows[0]["total_s"]
-    for r in rows:
-        r["ratio_to_default"] = r["total_s"] / base_total
     return rows
 
 

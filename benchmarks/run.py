@@ -133,14 +133,17 @@ def variant_table(rows):
 
 def tracking_tables(timing, accuracy, spec):
     lines = [
-        "| tracking, per frame | edges + distance map ms | fit ms | total ms "
-        "| / default | GN iterations | mean dist. to truth (voxels) | worst frame | MiB |",
+        "| tracking, per frame (median of rounds) | edges + distance map ms | fit ms "
+        "| total ms (rounds' range) | / default | GN iterations "
+        "| mean dist. to truth (voxels) | worst frame | MiB |",
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for r in timing:
+        lo, hi = r["total_range_s"]
         lines.append(
             f"| {r['case']} | {1e3 * r['forces_s']:.0f} | {1e3 * r['fit_s']:.0f} "
-            f"| {1e3 * r['total_s']:.0f} | {r['ratio_to_default']:.2f} | {r['iterations']:.0f} "
+            f"| {1e3 * r['total_s']:.0f} ({1e3 * lo:.0f}-{1e3 * hi:.0f}) "
+            f"| {r['ratio_to_default']:.2f} | {r['iterations']:.0f} "
             f"| {r['mean_distance_voxels']:.3f} | {r['max_distance_voxels']:.3f} | {r['peak_mib']:.0f} |"
         )
     lines += [
