@@ -281,6 +281,130 @@ def start_table(results):
     return "\n".join(lines)
 
 
+def both_ways_rows(*, quick: bool = False):
+    """Each annotated ED / ES frame as the start, tracked ahead and back from it.
+
+    What ``track --start-frame K --both-ways`` does: the clip from each
+    manual contour of frames 22, 30, 46, 56, 74 and 82 (two with ``quick``)
+    tracked ahead to frame 82 and back to frame 0 with the echo preset, and
+    scored at every other annotated frame (Dice, area error; ``back``: the
+    frame lies before the start).
+    """
+    seq = open_sequence(echo_clip_path())
+    contours = {c["frame"]: c["points_mm"] for c in manual_contours()}
+    last = BEATS[-1][1]
+    starts = (22, 30) if quick else (22, 30, 46, 56, 74, 82)
+    settings = TrackingSettings.preset("echo")
+    rows = []
+    for k in starts:
+        start = contour_from_polygon(contours[k], seq.affine, valve_plane=True)
+
+        def nodes(order, start=start):
+            frames = (seq.frame(t) for t in order)
+            done = track(frames, seq.affine, start, settings, valid=seq.valid)
+            return [f.fit.surface.nodes[:, :2] for f in done]
+
+        at = dict(zip(range(k, last + 1), nodes(range(k, last + 1)), strict=True))
+        at |= dict(zip(range(k, -1, -1), nodes(range(k, -1, -1)), strict=True))
+        for t in sorted(contours):
+            if t != k and t <= last:
+                rows.append(
+                    {
+                        "start": k,
+                        "frame": t,
+                        "back": t < k,
+                        "dice": dice(
+                            _mask(seq, at[t].tolist()), _mask(seq, contours[t])
+                        ),
+                        "area_error_percent": 100
+                        * (_area(at[t]) / _area(contours[t]) - 1),
+                    }
+                )
+    return rows
+
+
+def both_ways_table(rows):
+    frames = sorted({r["frame"] for r in rows} | {r["start"] for r in rows})
+    phase = {c["frame"]: c["phase"] for c in manual_contours()}
+    lines = [
+        "| start | " + " | ".join(f"{t} ({phase.get(t, '')})" for t in frames) + " |",
+        "|---|" + "---|" * len(frames),
+    ]
+    for k in sorted({r["start"] for r in rows}):
+        cells = {
+            r["frame"]: f"{'<' if r['back'] else '>'} {r['dice']:.2f} / "
+            f"{r['area_error_percent']:+.0f} %"
+            for r in rows
+            if r["start"] == k
+        }
+        lines.append(
+            f"| {k} ({phase[k]}) | "
+            + " | ".join(cells.get(t, "") for t in frames)
+            + " |"
+        )
+    return "\n".join(lines)
+
+
+def tracing_offset_rows(*, quick: bool = False):
+    """Where the manual contours lie against the blood / wall statistics.
+
+    The region statistics the echo preset learns on frame 0 (blood and wall
+    grey levels, from the frame-0 manual contour) sampled along the manual
+    contours' outward normals at every annotated ED / ES frame: the fraction
+    of the contour's wall nodes whose smoothed intensity looks like blood
+    (log-ratio above 0), 3 to 1 mm inside and 1 to 3 mm outside.
+    """
+    from modalmotion.imaging._sampling import sample
+    from modalmotion.imaging.pipeline import _wall_region
+    from modalmotion.imaging.region import _smooth
+
+    seq = open_sequence(echo_clip_path())
+    contours = {c["frame"]: c for c in manual_contours()}
+    first = contour_from_polygon(contours[0]["points_mm"], seq.affine, valve_plane=True)
+    model = _wall_region(first, seq.frame(0), seq.affine, seq.valid, 5.0)
+    frames = (22, 30) if quick else sorted(t for t in contours if t > 0)
+    rows = []
+    for t in frames:
+        c = contour_from_polygon(contours[t]["points_mm"], seq.affine, valve_plane=True)
+        image = _smooth(seq.frame(t), seq.affine, model.sigma)
+        wall = np.asarray(c.support) > 0
+        x, n = c.nodes[wall], c.normals()[wall]
+        rows.append(
+            {
+                "frame": t,
+                "phase": contours[t]["phase"],
+                "blood": [float(v) for v in model.inside],
+                "wall": [float(v) for v in model.outside],
+                "blood_like": {
+                    d: float(
+                        np.mean(
+                            model.log_ratio(sample(image, seq.affine, x + d * n)) > 0
+                        )
+                    )
+                    for d in (-3, -2, -1, 1, 2, 3)
+                },
+            }
+        )
+    return rows
+
+
+def tracing_offset_table(rows):
+    mm = (-3, -2, -1, 1, 2, 3)
+    lines = [
+        "| manual contour | "
+        + " | ".join(f"{abs(d)} mm {'in' if d < 0 else 'out'}" for d in mm)
+        + " |",
+        "|---|" + "---:|" * len(mm),
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['frame']} ({r['phase']}) | "
+            + " | ".join(f"{100 * r['blood_like'][d]:.0f} %" for d in mm)
+            + " |"
+        )
+    return "\n".join(lines)
+
+
 class Variant:
     """The real clip under a change that keeps its truth (the manual contours follow).
 

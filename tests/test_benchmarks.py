@@ -50,3 +50,17 @@ def test_auto_rows_score_both_presets_on_every_clip(monkeypatch):
     assert real_echo["min_dice"] > 0.85 > real_edges["min_dice"]
     assert phantom_echo["min_dice"] > 0.9
     assert bench_echo.auto_table(rows).count("\n") == len(rows) + 1
+
+
+def test_tracing_offset_rows_sample_both_sides_of_the_manual_contours():
+    """The region statistics along the manual contours (private helpers)."""
+    import bench_echo
+
+    rows = bench_echo.tracing_offset_rows(quick=True)
+    assert [r["frame"] for r in rows] == [22, 30]
+    for r in rows:
+        assert r["blood"][0] < r["wall"][0]  # a dark cavity
+        inside = [r["blood_like"][d] for d in (-3, -2, -1)]
+        outside = [r["blood_like"][d] for d in (1, 2, 3)]
+        assert min(inside) > max(outside)  # blood inside, wall outside
+    assert bench_echo.tracing_offset_table(rows).count("\n") == len(rows) + 1
