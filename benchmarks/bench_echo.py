@@ -325,7 +325,7 @@ def both_ways_rows(*, quick: bool = False):
 
 def both_ways_table(rows):
     frames = sorted({r["frame"] for r in rows} | {r["start"] for r in rows})
-    phase = {c["frame"]: c["phase"] for c in manual_contours()}
+    phase = {c["frame"]: c["phase"].split(" (")[0] for c in manual_contours()}
     lines = [
         "| start | " + " | ".join(f"{t} ({phase.get(t, '')})" for t in frames) + " |",
         "|---|" + "---|" * len(frames),
