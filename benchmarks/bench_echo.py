@@ -295,6 +295,7 @@ def both_ways_rows(*, quick: bool = False):
     last = BEATS[-1][1]
     starts = (22, 30) if quick else (22, 30, 46, 56, 74, 82)
     settings = TrackingSettings.preset("echo")
+    truth = {t: _mask(seq, p) for t, p in contours.items()}  # once for all starts
     rows = []
     for k in starts:
         start = contour_from_polygon(contours[k], seq.affine, valve_plane=True)
@@ -313,9 +314,7 @@ def both_ways_rows(*, quick: bool = False):
                         "start": k,
                         "frame": t,
                         "back": t < k,
-                        "dice": dice(
-                            _mask(seq, at[t].tolist()), _mask(seq, contours[t])
-                        ),
+                        "dice": dice(_mask(seq, at[t].tolist()), truth[t]),
                         "area_error_percent": 100
                         * (_area(at[t]) / _area(contours[t]) - 1),
                     }

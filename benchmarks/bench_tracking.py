@@ -93,13 +93,14 @@ def timing_rows(*, quick: bool = False, repeats: int | None = None):
         ("texture preset (patch term in the wall)", TrackingSettings.preset("texture")),
     ]
     runs: list[list[dict]] = [[] for _ in cases]
+    tracked: list = [None] * len(cases)  # the first round's frames (distances)
     for _ in range(rounds):
         for k, (_, settings) in enumerate(cases):
             _run(images[..., :1], affine, reference, settings)  # warm-up
             out = _run(images, affine, reference, settings)
+            tracked[k] = tracked[k] or out
             runs[k].append(
                 {
-                    "out": out,
                     "forces_s": statistics.median(f.seconds_forces for f in out),
                     "fit_s": statistics.median(f.seconds_fit for f in out),
                     "total_s": statistics.median(
@@ -108,12 +109,11 @@ def timing_rows(*, quick: bool = False, repeats: int | None = None):
                 }
             )
     rows = []
-    for (name, settings), done in zip(cases, runs, strict=True):
+    for (name, settings), done, out in zip(cases, runs, tracked, strict=True):
         tracemalloc.start()
         _run(images[..., :1], affine, reference, settings)
         _, peak = tracemalloc.get_traced_memory()
         tracemalloc.stop()
-        out = done[0]["out"]
         d = np.array(_distances(out, 20)) / voxel
         totals = [r["total_s"] for r in done]
         rows.append(

@@ -707,6 +707,11 @@ class _BlockMatching:
                 self.windows = self.matched = self.anchored = None
         return self.found
 
+    def _started(self) -> Any:
+        """The windows started on the pool (:meth:`start`), awaited."""
+        assert self.windows is not None
+        return self.windows.result()
+
     def _windows(self) -> Any:
         image, affine, valid, s = self.here  # built only if matching or anchor
         nodes, normals = self.previous[3]
@@ -724,10 +729,7 @@ class _BlockMatching:
         s = self.here[3]
         if s.matching == 0:
             return None
-        if found is None:  # on the pool: the windows' future
-            assert self.windows is not None
-            found = self.windows.result()
-        windows, pick, offset = found
+        windows, pick, offset = self._started() if found is None else found
         nodes = self.previous[3][0]
         ahead = None if self.ahead is None else self.ahead.result()
         if (
@@ -746,10 +748,7 @@ class _BlockMatching:
         s = self.here[3]
         if s.anchor == 0:
             return None
-        if found is None:  # on the pool: the windows' future
-            assert self.windows is not None
-            found = self.windows.result()
-        windows, pick, offset = found
+        windows, pick, offset = self._started() if found is None else found
         key = f"anchor {tuple(windows.size)}"  # one size a reach (see predict)
         patches = self.kept.get(key)
         if patches is None:  # the first frame's patches along its own normals
