@@ -28,6 +28,7 @@ import contextlib
 import statistics
 import time
 import tracemalloc
+from typing import Any
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -790,14 +791,98 @@ UNSEEN = (
 motions), for :func:`unseen_rows`."""
 
 
-def unseen_rows(*, quick: bool = False, settings: TrackingSettings | None = None):
+SLICES = (
+    # the variants that showed the edges' smoothing along slices up to twice
+    # as thick (a sigma of their own voxels) and chose pipeline.edge_sigma
+    ("2 x 2 x 4 mm, atrium, carried", {"atrium": True}, 27, (2.0, 2.0, 4.0)),
+    ("2 x 2 x 4 mm, atrium, carried", {"atrium": True}, 30, (2.0, 2.0, 4.0)),
+    ("2 x 2 x 3.9 mm, atrium, carried", {"atrium": True}, 44, (2.0, 2.0, 3.9)),
+    (
+        "2 x 2 x 4 mm, atrium, apex recedes 12 mm, carried",
+        {"atrium": True, "apex_recession": 12.0},
+        45,
+        (2.0, 2.0, 4.0),
+    ),
+    ("2 x 2 x 4 mm", {}, 27, (2.0, 2.0, 4.0)),
+    ("1 x 1 x 2 mm, atrium, carried", {"atrium": True}, 41, (1.0, 1.0, 2.0)),
+    ("1.75 x 1.75 x 3.5 mm, atrium, carried", {"atrium": True}, 43, (1.75, 1.75, 3.5)),
+    # held out: run once the rule was chosen
+    (
+        "1.25 x 1.25 x 2.5 mm, atrium + papillary, carried",
+        {"atrium": True, "papillary": True},
+        71,
+        (1.25, 1.25, 2.5),
+    ),
+    (
+        "1.8 x 1.8 x 3.6 mm, atrium, breathing 5 mm, carried",
+        {"atrium": True, "breathing": 5.0},
+        72,
+        (1.8, 1.8, 3.6),
+    ),
+    ("2.25 x 2.25 x 4.5 mm, atrium, carried", {"atrium": True}, 73, (2.25, 2.25, 4.5)),
+    ("2.25 x 2.25 x 4.5 mm", {}, 74, (2.25, 2.25, 4.5)),
+    (
+        "1.5 x 1.5 x 2.25 mm, atrium, EF 0.45, carried",
+        {"atrium": True, "ef": 0.45},
+        75,
+        (1.5, 1.5, 2.25),
+    ),
+    (
+        "2 x 2 x 3 mm, atrium + papillary, apex recedes 15 mm, carried",
+        {"atrium": True, "papillary": True, "apex_recession": 15.0},
+        76,
+        (2.0, 2.0, 3.0),
+    ),
+    (
+        "2 x 2 x 4 mm, atrium, speckle 0.5, carried",
+        {"atrium": True, "speckle": 0.5},
+        77,
+        (2.0, 2.0, 4.0),
+    ),
+    ("2 x 4 x 2 mm (thick y), atrium, carried", {"atrium": True}, 78, (2.0, 4.0, 2.0)),
+    (
+        "1.4 x 1.4 x 2.8 mm, atrium, EDV 180 ml, EF 0.35, carried",
+        {"atrium": True, "edv_ml": 180.0, "ef": 0.35},
+        79,
+        (1.4, 1.4, 2.8),
+    ),
+)
+"""Voxels up to twice as long along one axis as across (:func:`slice_rows`):
+the first seven found the edges' smoothing of a voxel along z too wide, the
+rest were held out until the rule was chosen."""
+
+
+def slice_rows(*, quick: bool = False):
+    """The defaults on :data:`SLICES` (10 frames), as :func:`unseen_rows` reports."""
+    cases = [
+        (
+            name,
+            params,
+            seed,
+            {"spacing": spacing, "valve_plane": params.get("atrium", False)},
+        )
+        for name, params, seed, spacing in (SLICES[:2] if quick else SLICES)
+    ]
+    return unseen_rows(cases=cases)
+
+
+def unseen_rows(
+    *,
+    quick: bool = False,
+    settings: TrackingSettings | None = None,
+    cases: Any = None,
+):
     """The defaults (or ``settings``) on :data:`UNSEEN`: 64^3 (or the given voxels), 10 frames.
 
     Worst frame's mean and 95th-percentile node distance to the true cavity
-    boundary (voxels), EF tracked and true, frames refitted and flagged.
+    boundary (voxels of the shortest side), EF tracked and true, frames
+    refitted and flagged. ``cases``: others than :data:`UNSEEN`, as it
+    lists them.
     """
     rows = []
-    for name, params, seed, extra in UNSEEN[:3] if quick else UNSEEN:
+    if cases is None:
+        cases = UNSEEN[:3] if quick else UNSEEN
+    for name, params, seed, extra in cases:
         p = HeartPhantom(**params)
         kw = {"noise": extra["noise"]} if "noise" in extra else {}
         if "spacing" in extra:

@@ -248,6 +248,13 @@ def main():
                 functools.partial(bench_tracking.unseen_table, label="all four terms"),
             ),
             ("tracking_thick", bench_tracking.thick_rows, bench_tracking.thick_table),
+            (
+                "tracking_slices",
+                bench_tracking.slice_rows,
+                functools.partial(
+                    bench_tracking.unseen_table, label="defaults, slices up to 2x"
+                ),
+            ),
             ("tracking_jump", bench_tracking.jump_rows, bench_tracking.jump_table),
             ("tracking_ct", bench_tracking.ct_rows, bench_tracking.ct_table),
             ("tracking_forces", bench_tracking.force_rows, bench_tracking.force_table),

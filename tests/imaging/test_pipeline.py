@@ -6,8 +6,11 @@ phantoms: defaults, twice the noise, and anisotropic voxels. The full-size
 runs are in benchmarks/bench_tracking.py.
 """
 
+import hypothesis
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 from scipy.spatial import cKDTree
 
@@ -16,6 +19,7 @@ from modalmotion.imaging import HeartPhantom, heart_phantom, sphere_from_mask
 from modalmotion.imaging.pipeline import (
     TrackingSettings,
     crop_box,
+    edge_sigma,
     image_forces,
     track,
 )
@@ -835,15 +839,100 @@ def test_an_apex_lost_inside_the_wall_is_flagged_and_a_good_track_is_not():
             )
 
 
+def _affine(*spacing):
+    return np.diag([*spacing, 1.0])
+
+
+def test_edge_sigma_on_isotropic_thick_interpolated_and_planar_voxels():
+    shape = (40, 40, 20)
+    assert_allclose(edge_sigma(1.5, _affine(2.0, 2.0, 2.0), shape), [3.0, 3.0, 3.0])
+    # slices twice as thick or less: the finest voxels' smoothing along them
+    assert_allclose(edge_sigma(1.0, _affine(2.0, 2.0, 4.0), shape), [2.0, 2.0, 2.0])
+    assert_allclose(edge_sigma(1.0, _affine(1.5, 1.5, 2.5), shape), [1.5, 1.5, 1.5])
+    # thicker, as given: half a slice
+    assert_allclose(edge_sigma(1.0, _affine(1.5, 1.5, 8.0), shape), [1.5, 1.5, 4.0])
+    # 8 mm slices interpolated to 8 / 3 mm: sigma of the interpolated voxels
+    thirds = _affine(1.5, 1.5, 8.0 / 3.0)
+    acquired = (1.5, 1.5, 8.0)
+    assert_allclose(
+        edge_sigma(1.0, thirds, shape, acquired=acquired), [1.5, 1.5, 8.0 / 3.0]
+    )
+    # interpolated in two (4 mm to 2 mm): the same
+    assert_allclose(
+        edge_sigma(1.0, _affine(1.5, 1.5, 2.0), shape, acquired=(1.5, 1.5, 4.0)),
+        [1.5, 1.5, 2.0],
+    )
+    # a coarse level (voxels halved to 4.5 mm) keeps sigma of its voxels
+    assert_allclose(
+        edge_sigma(1.0, _affine(4.5, 4.5, 4.5), shape, acquired=(2.25,) * 3),
+        [4.5, 4.5, 4.5],
+    )
+    # a 2D image: the third axis (one voxel) keeps its own; the plane's finest
+    planar = edge_sigma(1.0, _affine(0.5, 0.6, 3.0), (64, 64, 1))
+    assert_allclose(planar, [0.5, 0.5, 3.0])
+    with pytest.raises(InputError, match="acquired"):
+        edge_sigma(1.0, _affine(1.0, 1.0, 1.0), shape, acquired=(1.0, 0.0, 1.0))
+    with pytest.raises(InputError, match="shape"):
+        edge_sigma(1.0, _affine(1.0, 1.0, 1.0), (4, 4))
+
+
+@hypothesis.settings(max_examples=60, deadline=None)
+@given(
+    spacing=st.lists(st.floats(0.2, 12.0), min_size=3, max_size=3),
+    factor=st.lists(st.integers(1, 4), min_size=3, max_size=3),
+    sigma=st.floats(0.3, 3.0),
+    order=st.permutations([0, 1, 2]),
+)
+def test_edge_sigma_is_bounded_and_free_of_the_axes_order(
+    spacing, factor, sigma, order
+):
+    acquired = np.array(spacing)
+    seen = acquired / np.array(factor)  # each axis interpolated in `factor`
+    shape = (30, 30, 30)
+    out = edge_sigma(sigma, _affine(*seen), shape, acquired=acquired)
+    assert np.all(out >= sigma * seen.min() * (1 - 1e-12))
+    assert np.all(out <= sigma * seen * (1 + 1e-12))
+    assert np.all(out <= sigma * np.maximum(0.5 * acquired, seen.min()) * (1 + 1e-12))
+    moved = edge_sigma(sigma, _affine(*seen[order]), shape, acquired=acquired[order])
+    assert_allclose(moved, out[order], rtol=1e-12)
+
+
+@pytest.mark.slow
+def test_a_base_beneath_an_atrium_on_slices_twice_as_thick_keeps_its_edge():
+    """2 x 2 x 4 mm voxels, atrium carried, seed 27: a variant nothing was chosen on.
+
+    With ``sigma`` voxels along every axis (4 mm along z) the base's edge
+    beneath the atrium faded in systole and the surface climbed the atrium's
+    neck: the worst frame's 95th percentile 2.7 voxels (2 mm), EF 55.7
+    against 58.2, nothing flagged. The edges' smoothing now half a slice
+    along z (:func:`edge_sigma`): 0.95.
+    """
+    p = HeartPhantom(atrium=True)
+    frames = 10
+    images, affine, mask0, truth = heart_phantom(
+        frames=frames, rng=27, params=p, spacing=(2.0, 2.0, 4.0)
+    )
+    reference = sphere_from_mask(mask0, affine, valve_plane=True)
+    out = list(track((images[..., t] for t in range(frames)), affine, reference))
+    for t, f in enumerate(out):
+        d = cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)[0] / 2.0
+        assert d.mean() <= 0.4, (t, d.mean())
+        assert np.percentile(d, 95) <= 1.2, (t, np.percentile(d, 95))
+    volumes = np.array([f.fit.surface.volume() for f in out])
+    ef = 100 * (1 - volumes.min() / volumes.max())
+    assert abs(ef - 100 * (1 - truth.volumes_ml.min() / truth.volumes_ml.max())) <= 2
+
+
 @pytest.mark.slow
 def test_a_stack_of_thick_slices_is_tracked_as_interpolated_and_layout_free():
     """1.5 x 1.5 x 8 mm voxels (a cine MR short-axis stack), seed 13, untuned.
 
-    As given (``max_aspect=None``) the edges see the stack smoothed by a slice
-    (8 mm) along z: the worst frame's mean node distance is 2.25 mm, EF 54 %
-    against 58.2; interpolated to 2.67 mm along z (the default) 0.96 mm, EF
-    56.1. The same stack stored with its thick axis first and flipped gives
-    the same nodes.
+    As given (``max_aspect=None``) the edges see the stack smoothed by half a
+    slice (4 mm) along z: the worst frame's mean node distance is 1.80 mm, EF
+    55.4 % against 58.2 (by a whole slice, before :func:`edge_sigma`: 2.25 mm,
+    EF 54); interpolated to 2.67 mm along z (the default) 0.96 mm, EF 56.1.
+    The same stack stored with its thick axis first and flipped gives the
+    same nodes.
     """
     from modalmotion.imaging import HeartPhantom
 
@@ -867,7 +956,7 @@ def test_a_stack_of_thick_slices_is_tracked_as_interpolated_and_layout_free():
 
     interpolated = run(images, affine, mask0)
     assert worst_mean(interpolated) < 1.2
-    assert worst_mean(run(images, affine, mask0, max_aspect=None)) > 1.8
+    assert worst_mean(run(images, affine, mask0, max_aspect=None)) > 1.5
     change = np.eye(4)[[2, 1, 0, 3]]  # voxel axes (z, y, x), then x flipped
     flip = np.diag([-1.0, 1.0, 1.0, 1.0])
     flip[0, 3] = images.shape[2] - 1

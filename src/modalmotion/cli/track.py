@@ -671,7 +671,8 @@ def _add_fit_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
     p.add_argument(
         "--sigma",
         type=float,
-        help="edge smoothing in voxels along each axis (default 1.0)",
+        help="edge smoothing in voxels (default 1.0); along thicker voxels half a "
+        "slice times this, at least this many of the finest",
         **d,
     )
     p.add_argument(

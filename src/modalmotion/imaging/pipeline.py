@@ -69,6 +69,7 @@ __all__ = [
     "TrackingSettings",
     "auto_preset",
     "crop_box",
+    "edge_sigma",
     "halve",
     "image_forces",
     "refit_levels",
@@ -87,8 +88,9 @@ class TrackingSettings:
     stiffness : float
         Spring stiffness relative to the image-force weight.
     sigma : float
-        Edge smoothing in voxels, along each voxel axis (anisotropic voxels
-        get anisotropic smoothing in mm).
+        Edge smoothing in voxels: along an axis of longer voxels, half a
+        slice times ``sigma``, within ``sigma`` finest voxels and ``sigma``
+        of its own (:func:`edge_sigma`).
     low, high : float
         Hysteresis thresholds (fractions of the largest gradient).
     margin : float or None
@@ -415,6 +417,7 @@ def image_forces(
     valid: Any = None,
     gradient: Any = None,
     fraction: float | None = None,
+    acquired: Any = None,
 ) -> EdgeMap:
     """Canny edges and the nearest-edge map of one frame (cropped around points).
 
@@ -439,6 +442,12 @@ def image_forces(
         fraction of the largest gradient
         (:func:`~modalmotion.imaging.edges.boundary_fraction`): the hysteresis
         thresholds' scale (default 1, the largest gradient).
+    acquired : array_like, shape (3,), optional
+        The voxel size (mm) the frame was acquired at, where ``image`` is
+        interpolated along its thick axes
+        (:func:`~modalmotion.imaging._sampling.subdivide_thick_axes`): the
+        edges' smoothing along them (:func:`edge_sigma`). Default: the
+        affine's.
     """
     img = np.asarray(image)
     a = np.asarray(affine, dtype=np.float64)
@@ -449,7 +458,7 @@ def image_forces(
         img = img[box]
         valid = None if valid is None else np.asarray(valid)[box]
         gradient = None if gradient is None else np.asarray(gradient)[box]
-    sigma = settings.sigma * _spacing(a)
+    sigma = edge_sigma(settings.sigma, a, img.shape, acquired=acquired)
     # Canny and the map sharing the suppression's samples (the same numbers)
     return _canny_edge_map(
         img,
@@ -463,12 +472,61 @@ def image_forces(
     )
 
 
+def edge_sigma(
+    sigma: float, affine: Any, shape: tuple[int, ...], *, acquired: Any = None
+) -> FloatArray:
+    """The edges' Gaussian smoothing (mm) along each voxel axis of a frame.
+
+    ``sigma`` voxels (:attr:`TrackingSettings.sigma`) along each axis of
+    isotropic voxels. Along an axis of longer voxels, ``sigma`` times half
+    the slice thickness as acquired, between ``sigma`` finest voxels and
+    ``sigma`` of its own: a slice is already a blur, and a full slice more
+    blurs the edges that cross it (on 2 x 2 x 4 mm voxels the base of a
+    ventricle beneath its atrium lost its edge, and the surface climbed into
+    the atrium: 2.7 voxels at the 95th percentile against 0.95); a thick
+    slice interpolated in two or more (``max_aspect``) keeps ``sigma`` of
+    its interpolated voxels.
+
+    Parameters
+    ----------
+    sigma : float
+        Smoothing in voxels (> 0).
+    affine : array_like, shape (4, 4)
+        The frame's voxel to world (mm).
+    shape : tuple of int
+        The frame's shape ``(X, Y, Z)``: an axis of one voxel (a 2D image's
+        third) keeps ``sigma`` of its voxel size.
+    acquired : array_like, shape (3,), optional
+        The voxel size (mm) as acquired, where the frame is interpolated
+        along thick axes or halved (each axis: the larger of the two).
+        Default: the affine's.
+
+    Returns
+    -------
+    ndarray of float64, shape (3,)
+        Standard deviations (mm) along the voxel axes.
+    """
+    spacing = _spacing(np.asarray(affine, dtype=np.float64))
+    size = np.asarray(spacing if acquired is None else acquired, dtype=np.float64)
+    if size.shape != (3,) or not np.all(np.isfinite(size) & (size > 0)):
+        raise InputError(f"acquired={acquired!r} must be 3 voxel sizes (mm), each > 0")
+    if len(shape) != 3:
+        raise InputError(f"shape {tuple(shape)} must be a frame's (X, Y, Z)")
+    slices = np.maximum(size, spacing)
+    many = np.array(shape) > 1
+    if not many.any():
+        return np.asarray(sigma * spacing)
+    wide = np.clip(0.5 * slices, spacing[many].min(), spacing)
+    return np.asarray(sigma * np.where(many, wide, spacing))
+
+
 def _patch_frame(
     image: FloatArray,
     affine: FloatArray,
     s: TrackingSettings,
     *,
     then: Callable[[FloatArray], None] | None = None,
+    acquired: Any = None,
 ) -> tuple[FloatArray, FloatArray | None]:
     """The frame smoothed for the patch terms, and the edges' gradient if shared.
 
@@ -480,11 +538,10 @@ def _patch_frame(
     block matching starts on it while the gradient is computed).
     """
     spacing = _spacing(affine)
-    edge_sigma = s.sigma * spacing / spacing  # as image_forces and canny_edges do
-    if image.shape[2] > 1 and np.array_equal(edge_sigma, np.full(3, PATCH_SIGMA)):
-        smoothed, gradient = _smoothed_and_gradient(
-            image, edge_sigma, spacing, then=then
-        )
+    # in voxels, as image_forces gives them to canny_edges
+    edges = edge_sigma(s.sigma, affine, image.shape, acquired=acquired) / spacing
+    if image.shape[2] > 1 and np.array_equal(edges, np.full(3, PATCH_SIGMA)):
+        smoothed, gradient = _smoothed_and_gradient(image, edges, spacing, then=then)
         assert smoothed is not None
         return smoothed, gradient
     smoothed = smooth_frame(image, PATCH_SIGMA)
@@ -1049,6 +1106,7 @@ class _FinestTerms:
     nodes: Any  # the previous frame's, where the fit starts
     gradient: Any = None  # the crop's smoothed gradient, if shared with the patches
     fraction: float | None = None  # the edges' threshold scale, learned on frame 0
+    acquired: Any = None  # the frames' voxel size as acquired (mm)
     terms: list[tuple[float, ForceTerm]] | None = None
     forces: EdgeMap | None = None
 
@@ -1063,6 +1121,7 @@ class _FinestTerms:
                 valid=valid,
                 gradient=self.gradient,
                 fraction=self.fraction,
+                acquired=self.acquired,
             )
             self.gradient = None  # three volumes, not needed again
             if self.matching is not None and self.matching.matched is not None:
@@ -1120,6 +1179,7 @@ def _fit_levels(
                 s,
                 valid=lev_valid,
                 fraction=finest_terms.fraction,
+                acquired=finest_terms.acquired,
             )
         )
         terms = finest_terms() if finest else []
@@ -1146,6 +1206,7 @@ def _frames(
 ) -> Iterator[TrackedFrame]:
     """The loop of :func:`track` (``pool``: where the block matching runs)."""
     run = _Run()
+    acquired = _spacing(np.asarray(affine, dtype=np.float64))  # before max_aspect
     # the pool's transforms: one thread fewer, this one works beside them (at
     # 128^3 on two cores, two there: windows 56-78 ms a frame, one: 43-67)
     pooled = max(1, threads - 1)
@@ -1199,6 +1260,7 @@ def _frames(
             then=None
             if matching is None
             else functools.partial(matching.begin, pool, pooled),
+            acquired=acquired,
         )
         here = (smoothed, full[1], crop_valid, s)
         matcher = None
@@ -1224,7 +1286,7 @@ def _frames(
                 image,
                 level_affine,
                 current,
-                sigma=s.sigma * _spacing(level_affine),
+                sigma=edge_sigma(s.sigma, level_affine, image.shape, acquired=acquired),
                 valid=crop_valid,
                 gradient=gradient,  # the patch frame's, where the two share it
             )
@@ -1239,6 +1301,7 @@ def _frames(
             current,
             gradient,
             run.edge_fraction,
+            acquired,
         )
         del gradient  # the finest terms drop it once their edge map is built
         # the patches for the next frame's windows, on the pool's thread as
