@@ -384,3 +384,14 @@ def test_batch_masks_reach_each_subjects_track(cohort, tmp_path):
     plain = read_manifest(cohort / "manifest.csv", {}, track_defaults())[0]
     assert plain.options["masks"] is False
     assert _fingerprint(plain) != _fingerprint(subject)  # a rerun redoes it
+
+
+@pytest.mark.parametrize(
+    "note", [" (the 3 frames before it were saved)", " (the frame before it was saved)"]
+)
+def test_a_failed_subject_s_error_drops_the_note_on_frames_saved(note):
+    from modalmotion.cli.batch import _without_saved_note
+
+    said = "image 'a.nii.gz': frame 3 has NaN or infinite voxels"
+    assert _without_saved_note(said + note) == said
+    assert _without_saved_note(said) == said

@@ -374,15 +374,22 @@ def test_huge_sigma_is_refused_before_anything_is_written(capsys, phantom, tmp_p
     assert not (tmp_path / "o").exists()
 
 
-def test_a_frame_that_cannot_be_read_keeps_the_frames_before_it(capsys, tmp_path):
-    # frames as files, the third one damaged: frames 0-1 are saved, exit 2
+@pytest.mark.parametrize(
+    ("damaged", "said"),
+    [(2, "the 2 frames before it were saved"), (1, "the frame before it was saved")],
+)
+def test_a_frame_that_cannot_be_read_keeps_the_frames_before_it(
+    capsys, tmp_path, damaged, said
+):
+    # frames as files, one damaged: the frames before it are saved, exit 2
     from modalmotion.imaging import heart_phantom
 
     images, affine, mask0, _ = heart_phantom(frames=4, size=32, rng=0)
     for t in range(4):
         save_volume(tmp_path / f"f{t}.nii.gz", images[..., t], affine)
     save_volume(tmp_path / "m.nii.gz", mask0, affine)
-    (tmp_path / "f2.nii.gz").write_bytes((tmp_path / "f2.nii.gz").read_bytes()[:200])
+    bad = tmp_path / f"f{damaged}.nii.gz"
+    bad.write_bytes(bad.read_bytes()[:200])
     code = main(
         [
             "track",
@@ -399,9 +406,9 @@ def test_a_frame_that_cannot_be_read_keeps_the_frames_before_it(capsys, tmp_path
     )
     err = capsys.readouterr().err
     assert code == 2
-    assert "frames before it were saved" in err
+    assert said in err
     summary = json.loads((tmp_path / "run" / "summary.json").read_text())
-    assert summary["frames_tracked"] == 2
+    assert summary["frames_tracked"] == damaged
 
 
 def test_a_3d_mask_carries_its_valve_plane_unless_told_not_to(

@@ -118,6 +118,16 @@ def _peak_mb() -> float:
     return round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0, 1)
 
 
+def _without_saved_note(message: str) -> str:
+    """``track``'s error without its note on the frames saved.
+
+    A failed subject's folder is not kept, nor are the frames it tracked.
+    """
+    return re.sub(
+        r" \(the (\d+ frames|frame) before it (were|was) saved\)$", "", message
+    )
+
+
 def track_subject(task: dict[str, Any]) -> dict[str, Any]:
     """Track and analyse one subject into its folder; return its table row.
 
@@ -158,8 +168,7 @@ def track_subject(task: dict[str, Any]) -> dict[str, Any]:
                 {"id": sid, "fingerprint": task["fingerprint"], "row": row},
             )
     except ModalMotionError as exc:
-        # the subject's folder is not kept: drop track's "frames saved" note
-        error = re.sub(r" \(the \d+ frames before it were saved\)$", "", str(exc))
+        error = _without_saved_note(str(exc))
         return row | {
             "status": "failed",
             "error": error,

@@ -362,9 +362,9 @@ def run_track(args: argparse.Namespace) -> int:
     if status:
         console.print(f"interrupted: the {len(record.nodes)} frames done were saved")
     if failure is not None:
-        raise InputError(
-            f"{failure} (the {len(record.nodes)} frames before it were saved)"
-        )
+        n = len(record.nodes)
+        done = f"the {n} frames before it were" if n != 1 else "the frame before it was"
+        raise InputError(f"{failure} ({done} saved)")
     return status
 
 
@@ -671,8 +671,7 @@ def _add_fit_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
     p.add_argument(
         "--sigma",
         type=float,
-        help="edge smoothing in voxels (default 1.0); along thicker voxels half a "
-        "slice times this, at least this many of the finest",
+        help="edge smoothing in voxels (default 1), along longer voxels in half-slices",
         **d,
     )
     p.add_argument(
