@@ -212,23 +212,26 @@ def test_frame_quality_combines_the_measures():
 
 
 @pytest.mark.parametrize(
-    ("far", "first", "voxel", "flagged"),
+    ("far", "first", "voxel", "radius", "flagged"),
     [
-        (1.4, 0.29, 1.0, True),  # the lost apex: 4.8 times, over a voxel
-        (0.71, 0.38, 1.0, False),  # a good track on coarse voxels: 1.9 times
-        (0.9, 0.2, 1.0, False),  # 4.5 times, under a voxel
-        (2.9, 1.0, 1.0, False),  # a first frame a voxel off: 2.9 times
-        (3.5, 1.1, 1.0, False),  # a first frame off its edges: not judged
-        (20.0, 12.7, 0.51, False),  # the real echo clip's worst frame
-        (16.1, 4.1, 1.02, False),  # the clip in another grey map: 3.9 times
-        (1.2, 0.3, 0.51, True),  # pixels of echo: a first frame on its edges
+        (1.4, 0.29, 1.0, 0.0, True),  # the lost apex: 4.8 times, over a voxel
+        (1.4, 0.29, 1.0, 31.0, True),  # the same: 3 % of 31 mm under a voxel
+        (0.71, 0.38, 1.0, 0.0, False),  # a good track on coarse voxels: 1.9 times
+        (0.9, 0.2, 1.0, 0.0, False),  # 4.5 times, under a voxel
+        (2.9, 1.0, 1.0, 0.0, False),  # a first frame a voxel off: 2.9 times
+        (3.5, 1.1, 1.0, 0.0, False),  # a first frame off its edges: not judged
+        (20.0, 12.7, 0.51, 0.0, False),  # the real echo clip's worst frame
+        (16.1, 4.1, 1.02, 0.0, False),  # the clip in another grey map: 3.9 times
+        (1.2, 0.3, 0.51, 0.0, True),  # pixels of echo: a first frame on its edges
+        (2.0, 0.5, 0.3, 31.0, False),  # 0.3 mm pixels, 0.6 mm: under 3 % of 31
+        (4.0, 0.5, 0.3, 31.0, True),  # 1.2 mm: over both floors
     ],
 )
 def test_nodes_off_the_edges_are_flagged_against_the_first_frame(
-    far, first, voxel, flagged
+    far, first, voxel, radius, flagged
 ):
     q = _quality(ncc=None, ncc_history=[], far=far * voxel, far_first=first * voxel,
-                 voxel=voxel)  # fmt: skip
+                 voxel=voxel, radius=radius)  # fmt: skip
     assert q.flagged is flagged
     assert q.off_edges == pytest.approx(far / first)
     assert q.as_dict()["off_edges"] == pytest.approx(far / first, abs=1e-4)

@@ -78,6 +78,33 @@ def test_the_echo_preset_follows_the_phantom_without_drift(variant):
     assert not any(f.quality.flagged for f in out)
 
 
+@pytest.mark.slow
+def test_a_good_track_on_fine_pixels_raises_no_flag():
+    """0.3 mm pixels, seed 31: a variant nothing was chosen on.
+
+    Tracked within Dice 0.98 of the truth, 5 % of the nodes 0.45-0.6 mm from
+    their edges (1.5-2 pixels, 3-4 times the first frame's): flagged off the
+    edges at 12 of 30 frames while that floor was one pixel alone
+    (``quality.OFF_EDGES_SHAPE``).
+    """
+    e = echo_phantom(
+        frames=30, beats=1, pixel=0.3, params=HeartPhantom(atrium=True), rng=31
+    )
+    start = contour_from_polygon(e.start.tolist(), e.affine, valve_plane=True)
+    frames = (e.images[..., t] for t in range(e.images.shape[-1]))
+    settings = TrackingSettings.preset("echo")
+    out = list(track(frames, e.affine, start, settings, valid=e.valid))
+    shape = e.images.shape[:3]
+    scores = [
+        dice(
+            polygon_mask(f.fit.surface.nodes[:, :2], shape, e.affine), e.cavity[..., t]
+        )
+        for t, f in enumerate(out)
+    ]
+    assert min(scores) > 0.97, np.round(scores, 3)
+    assert [f.index for f in out if f.quality.flagged] == []
+
+
 def test_the_region_is_learned_from_the_wall_not_beyond_the_valve_plane():
     """Edges + region alone, the valve plane carried: the base stays at the valve.
 

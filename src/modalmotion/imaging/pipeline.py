@@ -1430,6 +1430,12 @@ def _needs_refit(
     )
 
 
+def _rms_radius(points: Any) -> float:
+    """The RMS distance (mm) of ``points (N, 3)`` from their centroid."""
+    x = np.asarray(points, dtype=np.float64)
+    return float(np.sqrt(((x - x.mean(axis=0)) ** 2).sum(axis=1).mean()))
+
+
 def _judge(
     fit: FitResult,
     full: tuple[Any, Any],
@@ -1468,6 +1474,7 @@ def _judge(
         far=fit.far_distance,
         far_first=run.far_first if t else fit.far_distance,
         voxel=_voxel(*full),
+        radius=_rms_radius(nodes[wall]),
     )
     return quality, contrast, size
 

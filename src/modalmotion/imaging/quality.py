@@ -30,8 +30,9 @@ lost contour breaks:
 - **off the edges**: the 95th percentile of the supported nodes' distances
   to their nearest edge (:attr:`~modalmotion.imaging.fit.FitResult.far_distance`)
   over :data:`OFF_EDGES` times the first frame's and over
-  :data:`OFF_EDGES_FLOOR` voxels, where the first frame sat on its edges
-  (its own within that floor). The mean says "fine" while a few nodes
+  :data:`OFF_EDGES_FLOOR` voxels (and :data:`OFF_EDGES_SHAPE` of the
+  shape's RMS radius), where the first frame sat on its edges (its own
+  within that floor). The mean says "fine" while a few nodes
   are lost (the mean of a whole surface), and in speckle every node has an
   edge near it; but where the other terms hold part of a surface inside a
   uniform wall (an apex receding faster than the block matching follows)
@@ -69,6 +70,7 @@ from modalmotion.imaging.contour import polygon_crosses
 __all__ = [
     "OFF_EDGES",
     "OFF_EDGES_FLOOR",
+    "OFF_EDGES_SHAPE",
     "SPREAD_SAMPLES",
     "WRONG_SIDE_FLOOR",
     "WRONG_SIDE_MARGIN",
@@ -103,6 +105,17 @@ within which the first frame's must lie for any frame to be judged).
 A first frame fitted to its own edges holds them to 0.23-0.38 voxel on the
 phantoms; later frames of good tracks reach 0.71 (1.9 times their first
 frame's, on 1.5 x 1.5 x 3 mm voxels)."""
+
+OFF_EDGES_SHAPE = 0.03
+"""Fraction of the shape's RMS radius below which no 95th-percentile edge
+distance flags a frame either (the larger of the two floors).
+
+The model's few modes leave a good track a fraction of a millimetre from
+its edges whatever the voxels: on the echo phantom at 0.3 mm pixels,
+tracked within Dice 0.983 of the truth, 0.45-0.6 mm (1.5-2 pixels, 3-4
+times the first frame's), which the voxel floor alone flagged at 22 frames
+of 60; 3 % of its 31 mm radius is 0.9 mm. At 1.125 mm voxels or more the
+voxel floor is the larger for a ventricle's 30 mm."""
 
 
 @dataclass(frozen=True)
@@ -359,6 +372,7 @@ def frame_quality(
     far: float | None = None,
     far_first: float | None = None,
     voxel: float = 1.0,
+    radius: float = 0.0,
     threshold: float = 0.5,
     jump: float = 0.5,
 ) -> FrameQuality:
@@ -368,7 +382,8 @@ def frame_quality(
     ``wrong_side_typical`` the median over the frames kept before (the
     first included). ``far`` and ``far_first`` are the 95th-percentile edge
     distances (mm) of this frame and of the first, ``voxel`` the voxel
-    side (mm) of :data:`OFF_EDGES_FLOOR`; without them nothing is judged.
+    side (mm) of :data:`OFF_EDGES_FLOOR` and ``radius`` the shape's RMS
+    radius (mm) of :data:`OFF_EDGES_SHAPE`; without them nothing is judged.
     """
     ratio_c = contrast / contrast_typical if abs(contrast_typical) > 1e-3 else 1.0
     history = np.asarray(ncc_history, dtype=np.float64)
@@ -392,8 +407,9 @@ def frame_quality(
     off = 1.0
     if far is not None and far_first is not None and np.isfinite(far):
         off = far / far_first if far_first > 0 else 1.0
-        on_edges = far_first <= OFF_EDGES_FLOOR * voxel  # else nothing to leave
-        if on_edges and far > max(OFF_EDGES * far_first, OFF_EDGES_FLOOR * voxel):
+        floor = max(OFF_EDGES_FLOOR * voxel, OFF_EDGES_SHAPE * radius)
+        on_edges = far_first <= floor  # else nothing to leave
+        if on_edges and far > max(OFF_EDGES * far_first, floor):
             reasons.append(
                 f"off the edges: 5 % of the nodes {far / voxel:.1f} voxels or more "
                 f"from any (the first frame's {far_first / voxel:.1f})"
