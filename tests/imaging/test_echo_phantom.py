@@ -45,6 +45,22 @@ def test_bad_echo_phantom_requests():
         echo_phantom(speckle=2.0)
 
 
+def _echo_preset_dice(e):
+    """The echo preset on phantom ``e`` from its start: the frames and their Dice."""
+    start = contour_from_polygon(e.start.tolist(), e.affine, valve_plane=True)
+    frames = (e.images[..., t] for t in range(e.images.shape[-1]))
+    settings = TrackingSettings.preset("echo")
+    out = list(track(frames, e.affine, start, settings, valid=e.valid))
+    shape = e.images.shape[:3]
+    scores = [
+        dice(
+            polygon_mask(f.fit.surface.nodes[:, :2], shape, e.affine), e.cavity[..., t]
+        )
+        for t, f in enumerate(out)
+    ]
+    return out, scores
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize(
     "variant",
@@ -60,17 +76,7 @@ def test_the_echo_preset_follows_the_phantom_without_drift(variant):
     seed = v.pop("seed", 0)
     heart = HeartPhantom(atrium=True, papillary=bool(v), apex_recession=6.0 * bool(v))
     e = echo_phantom(frames=20, beats=2, pixel=0.6, params=heart, rng=seed, **v)
-    start = contour_from_polygon(e.start.tolist(), e.affine, valve_plane=True)
-    settings = TrackingSettings.preset("echo")
-    frames = (e.images[..., t] for t in range(e.images.shape[-1]))
-    out = list(track(frames, e.affine, start, settings, valid=e.valid))
-    shape = e.images.shape[:3]
-    scores = [
-        dice(
-            polygon_mask(f.fit.surface.nodes[:, :2], shape, e.affine), e.cavity[..., t]
-        )
-        for t, f in enumerate(out)
-    ]
+    out, scores = _echo_preset_dice(e)
     assert min(scores) > 0.95, np.round(scores, 3)
     # the same phase one beat later: back within 1 mm (bounded drift)
     x0, x1 = out[0].fit.surface.nodes, out[20].fit.surface.nodes
@@ -90,17 +96,7 @@ def test_a_good_track_on_fine_pixels_raises_no_flag():
     e = echo_phantom(
         frames=30, beats=1, pixel=0.3, params=HeartPhantom(atrium=True), rng=31
     )
-    start = contour_from_polygon(e.start.tolist(), e.affine, valve_plane=True)
-    frames = (e.images[..., t] for t in range(e.images.shape[-1]))
-    settings = TrackingSettings.preset("echo")
-    out = list(track(frames, e.affine, start, settings, valid=e.valid))
-    shape = e.images.shape[:3]
-    scores = [
-        dice(
-            polygon_mask(f.fit.surface.nodes[:, :2], shape, e.affine), e.cavity[..., t]
-        )
-        for t, f in enumerate(out)
-    ]
+    out, scores = _echo_preset_dice(e)
     assert min(scores) > 0.97, np.round(scores, 3)
     assert [f.index for f in out if f.quality.flagged] == []
 
