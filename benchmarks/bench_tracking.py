@@ -866,6 +866,57 @@ def slice_rows(*, quick: bool = False):
     return unseen_rows(cases=cases)
 
 
+def random_variants(count: int = 14, *, seed: int = 2026) -> list[tuple[Any, ...]]:
+    """Phantom variants drawn at random (:func:`random_rows`), as :data:`UNSEEN` lists them.
+
+    EDV 60-220 ml, EF 0.25-0.75, walls 6-13 mm, long axes 40-65 mm, twist
+    0-25 degrees, shortening 0.08-0.25; six in ten with an atrium (its valve
+    plane carried), papillary muscles half of those, the apex receding 0-14
+    mm and breathing 0-7 mm; four in ten noisier (0.04-0.15). Seeds 100 on.
+    """
+    import random
+
+    r = random.Random(seed)
+    cases = []
+    for k in range(count):
+        params: dict[str, Any] = {
+            "edv_ml": round(r.uniform(60, 220)),
+            "ef": round(r.uniform(0.25, 0.75), 2),
+            "thickness": round(r.uniform(6, 13), 1),
+            "long_axis": round(r.uniform(40, 65)),
+            "twist": round(r.uniform(0, 25)),
+            "shortening": round(r.uniform(0.08, 0.25), 2),
+        }
+        extra: dict[str, Any] = {}
+        if r.random() < 0.6:
+            params |= {
+                "atrium": True,
+                "papillary": r.random() < 0.5,
+                "apex_recession": round(r.uniform(0, 14)),
+                "breathing": round(r.uniform(0, 7)),
+            }
+            extra["valve_plane"] = True
+        if r.random() < 0.4:
+            extra["noise"] = round(r.uniform(0.04, 0.15), 2)
+        words = [f"EDV {params['edv_ml']}, EF {params['ef']}"]
+        words.append(f"wall {params['thickness']}, twist {params['twist']}")
+        if params.get("atrium"):
+            words.append(
+                "atrium"
+                + (" + papillary" if params["papillary"] else "")
+                + f", apex {params['apex_recession']}, breathing {params['breathing']}"
+            )
+        if "noise" in extra:
+            words.append(f"noise {extra['noise']}")
+        cases.append((", ".join(words), params, 100 + k, extra))
+    return cases
+
+
+def random_rows(*, quick: bool = False):
+    """The defaults on :func:`random_variants` (64^3, 10 frames), as :func:`unseen_rows`."""
+    return unseen_rows(cases=random_variants(3 if quick else 14))
+
+
 def unseen_rows(
     *,
     quick: bool = False,

@@ -249,6 +249,13 @@ def main():
             ),
             ("tracking_thick", bench_tracking.thick_rows, bench_tracking.thick_table),
             (
+                "tracking_random",
+                bench_tracking.random_rows,
+                functools.partial(
+                    bench_tracking.unseen_table, label="defaults, drawn at random"
+                ),
+            ),
+            (
                 "tracking_slices",
                 bench_tracking.slice_rows,
                 functools.partial(

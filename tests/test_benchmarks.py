@@ -64,3 +64,25 @@ def test_tracing_offset_rows_sample_both_sides_of_the_manual_contours():
         outside = [r["blood_like"][d] for d in (1, 2, 3)]
         assert min(inside) > max(outside)  # blood inside, wall outside
     assert bench_echo.tracing_offset_table(rows).count("\n") == len(rows) + 1
+
+
+def test_the_random_variants_are_fixed_valid_and_varied():
+    """``random_variants`` draws the same cases every run, each a valid phantom."""
+    from bench_tracking import random_variants
+
+    from modalmotion.imaging import HeartPhantom
+
+    cases = random_variants()
+    assert cases == random_variants()  # a fixed seed
+    assert len(cases) == 14
+    assert [seed for _, _, seed, _ in cases] == list(range(100, 114))
+    for _, params, _, extra in cases:
+        HeartPhantom(**params)  # valid parameters
+        assert extra.get("valve_plane", False) == params.get("atrium", False)
+    carried = sum(bool(p.get("atrium")) for _, p, _, _ in cases)
+    assert 0 < carried < len(cases)
+    edv = [p["edv_ml"] for _, p, _, _ in cases]
+    assert 60 <= min(edv)
+    assert max(edv) <= 220
+    assert len(set(edv)) > len(cases) // 2
+    assert all(0.25 <= p["ef"] <= 0.75 for _, p, _, _ in cases)
