@@ -353,7 +353,7 @@ def tracing_offset_rows(*, quick: bool = False):
     of the contour's wall nodes whose smoothed intensity looks like blood
     (log-ratio above 0), 3 to 1 mm inside and 1 to 3 mm outside.
     """
-    from modalmotion.imaging._sampling import sample
+    from modalmotion.imaging._sampling import sample_profiles
     from modalmotion.imaging.pipeline import _wall_region
     from modalmotion.imaging.region import _smooth
 
@@ -362,26 +362,23 @@ def tracing_offset_rows(*, quick: bool = False):
     first = contour_from_polygon(contours[0]["points_mm"], seq.affine, valve_plane=True)
     model = _wall_region(first, seq.frame(0), seq.affine, seq.valid, 5.0)
     frames = (22, 30) if quick else sorted(t for t in contours if t > 0)
+    mm = (-3, -2, -1, 1, 2, 3)
     rows = []
     for t in frames:
         c = contour_from_polygon(contours[t]["points_mm"], seq.affine, valve_plane=True)
         image = _smooth(seq.frame(t), seq.affine, model.sigma)
         wall = np.asarray(c.support) > 0
-        x, n = c.nodes[wall], c.normals()[wall]
+        profiles = sample_profiles(
+            image, seq.affine, c.nodes[wall], c.normals()[wall], mm
+        )
+        blood = model.log_ratio(profiles) > 0  # (nodes, offsets)
         rows.append(
             {
                 "frame": t,
                 "phase": contours[t]["phase"],
                 "blood": [float(v) for v in model.inside],
                 "wall": [float(v) for v in model.outside],
-                "blood_like": {
-                    d: float(
-                        np.mean(
-                            model.log_ratio(sample(image, seq.affine, x + d * n)) > 0
-                        )
-                    )
-                    for d in (-3, -2, -1, 1, 2, 3)
-                },
+                "blood_like": {d: float(blood[:, j].mean()) for j, d in enumerate(mm)},
             }
         )
     return rows
