@@ -176,3 +176,57 @@ def test_a_flipped_copy_of_a_2d_clip_tracks_to_the_same_contour(tmp_path):
         out = track(iter(images), aff, start, TrackingSettings.preset("echo"))
         runs.append(np.array([f.fit.surface.nodes for f in out]))
     assert np.abs(runs[0] - runs[1]).max() < 0.05 * 0.4
+
+
+def test_a_polygon_on_an_oblique_slice_starts_where_it_was_drawn(tmp_path, capsys):
+    """A cine MR long-axis slice lies oblique in the world: (x, y, z) count.
+
+    The polygon in pixels (read back as world mm), in world mm with ``z``
+    and as a 3D Slicer closed curve: the same start, on the disc drawn.
+    Until the points were projected onto the plane along its normal, the
+    first two dropped ``z`` and started 10-25 mm off the disc.
+    """
+    import nibabel as nib
+    from scipy.spatial.transform import Rotation
+
+    rng = np.random.default_rng(0)
+    shape, frames = (90, 80), 3
+    i, j = np.mgrid[: shape[0], : shape[1]]
+    radius = 14 + 2 * np.arange(frames)  # pixels
+    tissue = 90 + 60 * rng.random(shape)
+    disc = np.hypot(i - 45, j - 40)[..., None] < radius
+    images = np.where(disc, 15.0, tissue[..., None])[:, :, None, :]
+    affine = np.eye(4)
+    turn = Rotation.from_euler("xyz", [35, -20, 50], degrees=True).as_matrix()
+    affine[:3, :3] = turn @ np.diag([0.8, 0.8, 6.0])
+    affine[:3, 3] = [-40.0, 20.0, 15.0]
+    clip = tmp_path / "slice.nii.gz"
+    nib.save(nib.Nifti1Image(images.astype(np.float32), affine), clip)
+    psi = np.linspace(0, 2 * np.pi, 24, endpoint=False)
+    px = np.column_stack((45 + 15 * np.cos(psi), 40 + 15 * np.sin(psi)))
+    world = np.column_stack((px, np.zeros(len(px)))) @ affine[:3, :3].T + affine[:3, 3]
+    lps = world * [-1, -1, 1]
+    polygons = {
+        "px": {"points": px.tolist(), "units": "pixels"},
+        "mm": {"points": world.tolist()},
+        "slicer": {"markups": [{"type": "ClosedCurve", "coordinateSystem": "LPS",
+                   "controlPoints": [{"position": p} for p in lps.tolist()]}]},
+    }  # fmt: skip
+    centre = np.array([45.0, 40.0, 0.0]) @ affine[:3, :3].T + affine[:3, 3]
+    nodes = []
+    for name, polygon in polygons.items():
+        path = tmp_path / f"{name}.json"
+        path.write_text(json.dumps(polygon))
+        code, _, err = run(capsys, "track", str(clip), "--contour", str(path),
+                           "--preset", "phantom", "--grid", "32", "--modes", "12",
+                           "--quiet",
+                           "--out", str(tmp_path / name))  # fmt: skip
+        assert code == 0, err
+        with np.load(tmp_path / name / "track.npz") as f:
+            nodes.append(f["nodes"])
+        # every frame's nodes on the disc's rim (its radius in mm), in the plane
+        for t in range(frames):
+            r = np.linalg.norm(nodes[-1][t] - centre, axis=1) / 0.8
+            assert np.abs(r - radius[t]).max() < 1.5, (name, t, r.min(), r.max())
+    np.testing.assert_allclose(nodes[0], nodes[1], atol=1e-6)
+    np.testing.assert_allclose(nodes[0], nodes[2], atol=1e-6)

@@ -7,7 +7,11 @@ from numpy.testing import assert_allclose
 from modalmotion import InputError
 from modalmotion.core import Lattice
 from modalmotion.imaging import HeartPhantom, heart_phantom
-from modalmotion.imaging.contour import LatticeContour, contour_from_mask
+from modalmotion.imaging.contour import (
+    LatticeContour,
+    contour_from_mask,
+    polygon_mask,
+)
 from modalmotion.imaging.pipeline import track
 
 
@@ -116,3 +120,65 @@ def test_short_axis_slice_is_tracked():
     truth = np.array([true_area(p, z, t / frames) for t in range(frames)])
     fac = 1 - areas.min() / areas.max()
     assert fac == pytest.approx(1 - truth.min() / truth.max(), abs=0.03)
+
+
+def _oblique_plane():
+    from scipy.spatial.transform import Rotation
+
+    a = np.eye(4)
+    turn = Rotation.from_euler("xyz", [35, -20, 50], degrees=True).as_matrix()
+    a[:3, :3] = turn @ np.diag([0.8, 0.8, 6.0])  # a cine MR long-axis slice
+    a[:3, 3] = [-40.0, 20.0, 15.0]
+    return a
+
+
+def test_polygons_on_an_oblique_plane_are_where_they_were_drawn():
+    from scipy.spatial import cKDTree
+
+    from modalmotion.imaging.contour import contour_from_polygon, in_plane
+
+    a = _oblique_plane()
+    pixels = np.array(
+        [[30.3, 30.6, 0], [60.7, 32.2, 0], [62.4, 70.9, 0], [28.1, 66.3, 0]]
+    )
+    drawn = pixels @ a[:3, :3].T + a[:3, 3]  # world (x, y, z), in the plane
+    assert_allclose(in_plane(drawn, a), drawn, atol=1e-9)
+    # off the plane along its normal: projected back onto it
+    normal = np.cross(a[:3, 0], a[:3, 1])
+    normal /= np.linalg.norm(normal)
+    assert_allclose(in_plane(drawn + 2.5 * normal, a), drawn, atol=1e-9)
+    # (x, y) alone: the plane's points with those x and y
+    assert_allclose(in_plane(drawn[:, :2], a), drawn, atol=1e-9)
+    c = contour_from_polygon(drawn.tolist(), a, n_nodes=40)
+    t = np.linspace(0.0, 1.0, 400, endpoint=False)[:, None]
+    outline = np.concatenate(
+        [drawn[k] + t * (drawn[(k + 1) % 4] - drawn[k]) for k in range(4)]
+    )
+    # dropping z and projecting (x, y, 0) along the normal put nodes 23 mm off
+    assert cKDTree(outline).query(c.nodes)[0].max() < 0.1
+    # the mask of the pixels drawn (but for a centre on the outline, which
+    # rounding puts on either side)
+    from skimage.draw import polygon2mask
+
+    inside = polygon2mask((80, 80), pixels[:, :2])[:, :, None]
+    for points in (drawn, drawn[:, :2]):
+        assert (polygon_mask(points, (80, 80, 1), a) != inside).sum() <= 2
+
+
+def test_points_x_y_on_a_plane_parallel_to_z_are_refused():
+    from modalmotion.imaging.contour import contour_from_polygon, in_plane
+
+    coronal = np.eye(4)[:, [0, 2, 1, 3]]  # the image plane spans world x and z
+    square = [[10.0, 10.0], [20.0, 10.0], [20.0, 20.0], [10.0, 20.0]]
+    with pytest.raises(InputError, match=r"nearly parallel to world z.*\(x, y, z\)"):
+        contour_from_polygon(square, coronal)
+    with pytest.raises(InputError, match="nearly parallel to world z"):
+        polygon_mask(square, (30, 30, 1), coronal)
+    # an axial image: (x, y) and (x, y, any z) both land on its plane, exactly
+    axial = np.diag([0.5, 0.5, 1.0, 1.0])
+    axial[:3, 3] = [-3.0, 4.0, 7.25]
+    flat = in_plane(np.array(square), axial)
+    assert np.array_equal(flat[:, :2], square)
+    assert np.all(flat[:, 2] == 7.25)
+    lifted = np.column_stack((square, [0.0, -3.0, 12.0, 7.25]))
+    assert np.array_equal(in_plane(lifted, axial), flat)

@@ -27,9 +27,11 @@ from modalmotion.imaging.surface import _cast
 
 __all__ = [
     "MIN_MASK_PIXELS",
+    "STEEPEST_XY_PLANE",
     "LatticeContour",
     "contour_from_mask",
     "contour_from_polygon",
+    "in_plane",
     "polygon_crosses",
     "polygon_mask",
     "slice_mask",
@@ -132,6 +134,68 @@ def _plane_frame(affine: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray
     return e1, np.cross(normal, e1), normal
 
 
+STEEPEST_XY_PLANE = 0.1
+"""Least ``|n_z|`` of an image plane's unit normal for polygon points ``(x, y)``.
+
+Two world coordinates place a point in a plane along world ``z``; a plane
+nearly parallel to ``z`` (sagittal, coronal: ``|n_z|`` under 0.1, steeper than
+84 degrees) leaves ``z`` undetermined, and its polygons need ``(x, y, z)``
+or pixels."""
+
+
+def in_plane(points: Any, affine: Any) -> FloatArray:
+    """Polygon points ``(K, 2)`` or ``(K, 3)`` (world mm) in a 2D image's plane.
+
+    ``(x, y, z)`` are projected onto the plane along its normal; ``(x, y)``
+    become the plane's point with those world ``x`` and ``y`` (its ``z``
+    solved from the plane's equation: the whole plane if the image is axial,
+    as an echo clip's is). On an oblique plane (a cine MR long-axis slice)
+    both are the points drawn, where dropping ``z`` and projecting ``(x, y,
+    0)`` along the normal moved them by up to tens of mm.
+
+    Parameters
+    ----------
+    points : array_like, shape (K, 2) or (K, 3)
+        World mm.
+    affine : array_like, shape (4, 4)
+        Voxel to world (mm) of the 2D image; its first two columns span the
+        plane, its translation lies in it.
+
+    Returns
+    -------
+    ndarray, shape (K, 3)
+        World mm, in the plane.
+
+    Raises
+    ------
+    InputError
+        ``(x, y)`` points on a plane nearly parallel to world ``z``
+        (:data:`STEEPEST_XY_PLANE`).
+    """
+    a = np.asarray(affine, dtype=np.float64)
+    pts = np.asarray(points, dtype=np.float64)
+    origin = a[:3, 3]
+    normal = np.cross(a[:3, 0], a[:3, 1])
+    normal /= np.linalg.norm(normal)
+    if pts.shape[1] == 2:
+        if abs(normal[2]) < STEEPEST_XY_PLANE:
+            raise InputError(
+                f"the image plane (normal {np.round(normal, 3).tolist()}) is nearly "
+                "parallel to world z, so points (x, y) do not place a point in it; "
+                "give the polygon as (x, y, z) mm or in pixels"
+            )
+        out = np.column_stack((pts, np.zeros(len(pts))))
+        k = 2
+    else:
+        out = pts - ((pts - origin) @ normal)[:, None] * normal
+        k = int(np.argmax(np.abs(normal)))
+    # the coordinate along the normal's largest component from the plane's
+    # equation: exact on an axis-aligned plane (its z, for an axial image)
+    rest = [i for i in range(3) if i != k]
+    out[:, k] = origin[k] - ((out[:, rest] - origin[rest]) @ normal[rest]) / normal[k]
+    return np.asarray(out)
+
+
 def _resample(path: FloatArray, count: int, *, closed: bool) -> FloatArray:
     """``count`` points at equal arc length along a polyline (closed: a loop)."""
     pts = np.vstack((path, path[:1])) if closed else path
@@ -195,9 +259,10 @@ def contour_from_polygon(
     Parameters
     ----------
     points : array_like, shape (K, 2) or (K, 3)
-        The polygon's vertices (mm) in order (either direction), ``K >= 3``;
-        ``(x, y)`` lie in the image plane of ``affine`` (a third coordinate,
-        if given, is replaced by the plane's).
+        The polygon's vertices (mm) in order (either direction), ``K >= 3``,
+        taken into the image plane of ``affine`` by :func:`in_plane`: world
+        ``(x, y, z)`` projected onto it, or world ``(x, y)`` with the plane's
+        ``z`` there.
     affine : array_like, shape (4, 4)
         Voxel to world (mm) of the 2D image.
     n_nodes : int, default 64
@@ -226,10 +291,7 @@ def contour_from_polygon(
     n = as_count("n_nodes", n_nodes, low=6)
     e1, e2, normal = _plane_frame(a)
     origin = a[:3, 3]
-    flat = pts[:, :2]
-    # world (x, y) of the plane -> 3D points in the plane through the origin
-    world = np.column_stack((flat, np.zeros(len(flat))))
-    world = world - ((world - origin) @ normal)[:, None] * normal
+    world = in_plane(pts, a)
     uv = np.column_stack(((world - origin) @ e1, (world - origin) @ e2))
     # a hand-drawn outline has hundreds of points, a file up to 100,000: the
     # O(N^2) test on at most CROSSING_POINTS of them, evenly spread
@@ -274,9 +336,9 @@ def polygon_mask(points: Any, shape: Any, affine: Any) -> BoolArray:
     Parameters
     ----------
     points : array_like, shape (K, 2) or (K, 3)
-        Vertices (mm) in order, ``K >= 3``; ``(x, y)`` are world coordinates
-        in the image plane (a third coordinate, if given, must lie in the
-        plane within half a voxel).
+        Vertices (mm) in order, ``K >= 3``: world ``(x, y)`` with the
+        plane's ``z`` there (:func:`in_plane`), or ``(x, y, z)`` within half
+        a voxel of the plane.
     shape : (int, int, 1)
         The image grid ``(X, Y, 1)``.
     affine : array_like, shape (4, 4)
@@ -304,7 +366,7 @@ def polygon_mask(points: Any, shape: Any, affine: Any) -> BoolArray:
     if not np.all(np.isfinite(pts)):
         raise InputError("polygon has NaN or infinite coordinates")
     if pts.shape[1] == 2:
-        pts = np.column_stack((pts, np.full(len(pts), a[2, 3])))
+        pts = in_plane(pts, a)
     vox = to_voxels(a, pts)
     if np.abs(vox[:, 2]).max() > 0.5:
         raise InputError(
