@@ -126,23 +126,44 @@ def test_the_region_is_learned_from_the_wall_not_beyond_the_valve_plane():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("layout", ["flipped", "transposed"])
+@pytest.mark.parametrize("layout", ["flipped", "transposed", "oblique"])
 def test_the_echo_preset_does_not_depend_on_the_pixel_layout(layout):
-    """Block matching, anchor and region too: the same world clip, the same nodes."""
+    """Block matching, anchor and region too: the same world clip, the same nodes.
+
+    Oblique: the same pixels on a plane turned in the world (a cine MR
+    long-axis slice), the start outline turned with it: the nodes turned.
+    Until the windows' sizes allowed for rounding (0.5 mm pixels turned are
+    0.49999999999999994 mm), its patches were a pixel wider: 3.5 pixels off.
+    """
+    from scipy.spatial.transform import Rotation
+
     e = echo_phantom(frames=12, beats=1, params=HeartPhantom(atrium=True), rng=0)
+    turn = np.eye(4)
     if layout == "flipped":
         change = np.diag([-1.0, 1.0, 1.0, 1.0])
         change[0, 3] = e.images.shape[0] - 1
         other, other_valid = e.images[::-1], e.valid[::-1]
-    else:
+    elif layout == "transposed":
         change = np.eye(4)[[1, 0, 2, 3]]
         other, other_valid = e.images.transpose(1, 0, 2, 3), e.valid.transpose(1, 0, 2)
+    else:
+        change, other, other_valid = np.eye(4), e.images, e.valid
+        turn[:3, :3] = Rotation.from_euler(
+            "xyz", [35, -20, 50], degrees=True
+        ).as_matrix()
+        turn[:3, 3] = [10.0, -5.0, 3.0]
+    drawn = np.column_stack((e.start[:, :2], np.full(len(e.start), e.affine[2, 3])))
     runs = []
-    for images, affine, valid in (
-        (e.images, e.affine, e.valid),
-        (np.ascontiguousarray(other), e.affine @ change, other_valid),
+    for images, affine, valid, points in (
+        (e.images, e.affine, e.valid, drawn),
+        (
+            np.ascontiguousarray(other),
+            turn @ e.affine @ change,
+            other_valid,
+            drawn @ turn[:3, :3].T + turn[:3, 3],
+        ),
     ):
-        start = contour_from_polygon(e.start.tolist(), affine, valve_plane=True)
+        start = contour_from_polygon(points.tolist(), affine, valve_plane=True)
         out = track(
             (images[..., t] for t in range(12)),
             affine,
@@ -151,8 +172,9 @@ def test_the_echo_preset_does_not_depend_on_the_pixel_layout(layout):
             valid=valid,
         )
         runs.append(np.array([f.fit.surface.nodes for f in out]))
+    back = (runs[1] - turn[:3, 3]) @ turn[:3, :3]
     pixel = float(np.linalg.norm(e.affine[:3, 0]))
-    assert np.abs(runs[0] - runs[1]).max() < 0.05 * pixel
+    assert np.abs(runs[0] - back).max() < 0.05 * pixel
 
 
 def test_a_start_drawn_inside_the_cavity_raises_no_flag():

@@ -204,27 +204,55 @@ def test_halve_keeps_world_coordinates():
     assert_allclose(a @ [3, 4, 1, 1], affine @ [6, 8, 1, 1])
 
 
+def _oblique(affine):
+    """``affine`` turned and moved in the world: an oblique copy's, and the turn."""
+    from scipy.spatial.transform import Rotation
+
+    turn = np.eye(4)
+    turn[:3, :3] = Rotation.from_euler("xyz", [35, -20, 50], degrees=True).as_matrix()
+    turn[:3, 3] = [10.0, -5.0, 3.0]
+    return turn @ affine, turn
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("layout", ["flipped", "transposed"])
+@pytest.mark.parametrize("layout", ["flipped", "transposed", "oblique"])
 def test_tracked_nodes_do_not_depend_on_the_voxel_layout(layout):
-    # the same world image stored in another voxel order gives the same nodes
+    # the same world image stored in another voxel order gives the same nodes;
+    # an oblique copy (the same voxels, the world turned) the same nodes turned,
+    # from the same start turned (a start built from its mask has its angular
+    # origin fixed by the world axes: other nodes, the same surface)
     frames = 10
     images, affine, mask0, _ = heart_phantom(frames=frames, size=40, rng=0)
+    turn = np.eye(4)
     if layout == "flipped":
         change = np.diag([-1.0, 1.0, 1.0, 1.0])
         change[0, 3] = images.shape[0] - 1
         other, other_mask = images[::-1], mask0[::-1]
-    else:
+        other_affine = affine @ change
+    elif layout == "transposed":
         change = np.eye(4)[[1, 0, 2, 3]]
         other, other_mask = images.transpose(1, 0, 2, 3), mask0.transpose(1, 0, 2)
-    other_affine = affine @ change
+        other_affine = affine @ change
+    else:
+        other, other_mask = images, mask0
+        other_affine, turn = _oblique(affine)
     runs = []
-    for imgs, aff, m in ((images, affine, mask0), (other, other_affine, other_mask)):
-        reference = sphere_from_mask(m, aff)
+    first = sphere_from_mask(mask0, affine)
+    for imgs, aff, reference in (
+        (images, affine, first),
+        (
+            other,
+            other_affine,
+            sphere_from_mask(other_mask, other_affine)
+            if layout != "oblique"
+            else first.with_nodes(first.nodes @ turn[:3, :3].T + turn[:3, 3]),
+        ),
+    ):
         out = track((imgs[..., t] for t in range(frames)), aff, reference)
         runs.append(np.array([f.fit.surface.nodes for f in out]))
+    back = (runs[1] - turn[:3, 3]) @ turn[:3, :3]
     voxel = float(np.linalg.norm(affine[:3, 0]))
-    assert np.abs(runs[0] - runs[1]).max() < 0.05 * voxel
+    assert np.abs(runs[0] - back).max() < 0.05 * voxel
 
 
 @pytest.mark.slow

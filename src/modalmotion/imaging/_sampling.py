@@ -25,6 +25,18 @@ __all__ = [
 ]
 
 
+def voxels_spanning(length: Any, spacing: Any) -> Any:
+    """Whole voxels that span ``length`` mm: ``ceil(length / spacing)``, per axis.
+
+    Less ``1e-9`` before the ceiling: a ratio that is a whole number but for
+    rounding (0.5 mm pixels of an oblique affine are 0.49999999999999994
+    mm long) counts as that number, so that a rotated or reordered copy of
+    the same grid gets the same windows and patches.
+    """
+    ratio = np.asarray(length, dtype=np.float64) / np.asarray(spacing, np.float64)
+    return np.ceil(ratio - 1e-9).astype(np.int64)
+
+
 def to_voxels(affine: Any, points: Any) -> FloatArray:
     """Voxel coordinates ``(..., 3)`` of world points ``(..., 3)`` (mm).
 
@@ -287,7 +299,7 @@ def subdivide_thick_axes(
         return img, a, v
     shortest = float(min(sides[k] for k in spread))
     steps = [
-        max(1, int(np.ceil(sides[k] / (max_aspect * shortest) - 1e-9)))
+        max(1, int(voxels_spanning(sides[k], max_aspect * shortest)))
         if k in spread
         else 1
         for k in range(img.ndim)

@@ -42,7 +42,13 @@ import scipy.ndimage as ndi
 from modalmotion._typing import BoolArray, FloatArray, IntArray
 from modalmotion.core._validate import as_non_negative, as_positive
 from modalmotion.errors import InputError
-from modalmotion.imaging._sampling import Channels, frame_pair, sample, to_voxels
+from modalmotion.imaging._sampling import (
+    Channels,
+    frame_pair,
+    sample,
+    to_voxels,
+    voxels_spanning,
+)
 
 __all__ = [
     "AppearanceMap",
@@ -66,7 +72,7 @@ def _offsets(affine: FloatArray, planar: bool, radius: float) -> FloatArray:
     """
     spacing = np.linalg.norm(affine[:3, :3], axis=0)
     radius = max(radius, 1.5 * float(spacing[: 2 if planar else 3].max()))
-    steps = np.maximum(np.ceil(radius / spacing).astype(int), 1)
+    steps = np.maximum(voxels_spanning(radius, spacing), 1)
     if planar:
         steps[2] = 0
     grid = np.stack(
@@ -795,8 +801,8 @@ def window_geometry(
     r = as_positive("radius", radius)
     reach = as_positive("search", search)
     spacing = np.linalg.norm(np.asarray(affine, dtype=np.float64)[:3, :3], axis=0)
-    half = np.maximum(np.ceil(r / spacing).astype(np.int64), 1)
-    room = np.maximum(np.ceil(reach / spacing).astype(np.int64), 1)
+    half = np.maximum(voxels_spanning(r, spacing), 1)
+    room = np.maximum(voxels_spanning(reach, spacing), 1)
     if planar:
         half[2] = room[2] = 0
     return half, room

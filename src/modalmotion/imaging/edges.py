@@ -30,7 +30,12 @@ from modalmotion._typing import BoolArray, FloatArray, IntArray
 from modalmotion.core._validate import as_non_negative, as_positive
 from modalmotion.errors import InputError
 from modalmotion.imaging._masks import as_region
-from modalmotion.imaging._sampling import sample, to_voxels, trilinear_corners
+from modalmotion.imaging._sampling import (
+    sample,
+    to_voxels,
+    trilinear_corners,
+    voxels_spanning,
+)
 
 __all__ = [
     "EdgeMap",
@@ -287,7 +292,7 @@ def _magnitude(grad: FloatArray, valid: Any, sigma: FloatArray, spacing: Any) ->
         v = np.asarray(valid, dtype=bool)
         if v.shape != mag.shape:
             raise InputError(f"valid mask of shape {v.shape} must be {mag.shape}")
-        reach = np.ceil(3.0 * sigma / spacing).astype(int)
+        reach = voxels_spanning(3.0 * sigma, spacing)
         size = tuple(
             int(2 * r + 1) if n > 1 else 1
             for r, n in zip(reach, mag.shape, strict=True)
