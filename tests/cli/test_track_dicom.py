@@ -12,7 +12,7 @@ from modalmotion.errors import InputError
 
 pytest.importorskip("pydicom")
 sys.path.insert(0, str(Path(__file__).parents[1] / "io"))
-from test_dicom import us_clip
+from test_dicom import MR, _dataset, us_clip
 
 
 def beating_disc(frames=12, rows=80, cols=90, seed=0):
@@ -230,3 +230,53 @@ def test_a_polygon_on_an_oblique_slice_starts_where_it_was_drawn(tmp_path, capsy
             assert np.abs(r - radius[t]).max() < 1.5, (name, t, r.min(), r.max())
     np.testing.assert_allclose(nodes[0], nodes[1], atol=1e-6)
     np.testing.assert_allclose(nodes[0], nodes[2], atol=1e-6)
+
+
+def test_a_long_axis_cine_folder_tracks_from_a_polygon_beside_its_images(
+    tmp_path, capsys
+):
+    """One oblique cine MR slice, one file a phase, the polygon in its folder.
+
+    The folder's reader leaves the polygon (not DICOM), the slice's plane is
+    turned in the world, the polygon is in pixels: the nodes follow the disc.
+    """
+    rows, cols, frames = 60, 70, 4
+    row_dir = np.array([0.82, 0.28, 0.50])
+    row_dir /= np.linalg.norm(row_dir)
+    col_dir = np.cross(row_dir, [0.2, 0.3, 0.9])
+    col_dir /= np.linalg.norm(col_dir)
+    rng = np.random.default_rng(0)
+    r, c = np.mgrid[:rows, :cols]
+    radius = 12 + 1.5 * np.arange(frames)  # pixels
+    for t in range(frames):
+        ds = _dataset(MR, rows, cols)
+        ds.BitsAllocated, ds.BitsStored, ds.HighBit = 16, 16, 15
+        ds.Modality, ds.SamplesPerPixel = "MR", 1
+        ds.PhotometricInterpretation = "MONOCHROME2"
+        ds.ImageOrientationPatient = [float(v) for v in (*row_dir, *col_dir)]
+        ds.ImagePositionPatient = [-30.0, 12.0, 40.0]
+        ds.PixelSpacing = [0.9, 0.9]
+        ds.TriggerTime, ds.InstanceNumber = 40.0 * t, t + 1
+        disc = np.hypot(r - 30, c - 35) < radius[t]
+        grey = np.where(disc, 1500, 400) + rng.integers(0, 60, (rows, cols))
+        ds.PixelData = grey.astype(np.uint16).tobytes()
+        ds.save_as(tmp_path / f"im{t:02d}.dcm", enforce_file_format=True)
+    psi = np.linspace(0, 2 * np.pi, 24, endpoint=False)
+    drawn = np.column_stack((35 + 13 * np.cos(psi), 30 + 13 * np.sin(psi)))
+    polygon = tmp_path / "lv0.json"  # (column, row), as a viewer shows them
+    polygon.write_text(json.dumps({"points": drawn.tolist(), "units": "pixels"}))
+    code, _, err = run(capsys, "track", str(tmp_path), "--contour", str(polygon),
+                       "--preset", "phantom", "--grid", "32", "--modes", "12",
+                       "--quiet", "--out", str(tmp_path / "run"))  # fmt: skip
+    assert code == 0, err
+    from modalmotion.imaging._sampling import to_voxels
+    from modalmotion.io.images import open_sequence
+
+    affine = open_sequence(tmp_path).affine
+    with np.load(tmp_path / "run" / "track.npz") as f:
+        nodes = f["nodes"]
+    for t in range(frames):
+        v = to_voxels(affine, nodes[t])
+        assert np.abs(v[:, 2]).max() < 1e-6  # in the slice's plane
+        rim = np.hypot(v[:, 0] - 35, v[:, 1] - 30)
+        assert np.abs(rim - radius[t]).max() < 1.0, (t, rim.min(), rim.max())

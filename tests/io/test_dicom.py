@@ -387,6 +387,39 @@ def test_a_folder_of_several_series_names_them(tmp_path):
         open_sequence(tmp_path)
 
 
+def test_a_cine_folder_keeps_its_images_and_leaves_the_other_files(tmp_path):
+    """An export as users have it: a DICOMDIR, notes, a polygon, ``.DS_Store``.
+
+    Before, one file that was not DICOM made the folder "not a sequence"
+    (the generic message), and a DICOMDIR was refused as an image that
+    "cannot be placed in space".
+    """
+    volumes = _cine_folder(tmp_path)
+    (tmp_path / "README.txt").write_text("cine, 2 slices x 3 phases\n")
+    (tmp_path / ".DS_Store").write_bytes(b"\x00\x00\x00\x01Bud1")
+    (tmp_path / "lv0.json").write_text('{"points": [[1, 1], [4, 1], [4, 4]]}')
+    meta = FileMetaDataset()  # a media directory: DICOM, no pixels
+    meta.MediaStorageSOPClassUID = "1.2.840.10008.1.3.10"
+    meta.MediaStorageSOPInstanceUID = generate_uid()
+    meta.TransferSyntaxUID = ExplicitVRLittleEndian
+    directory = Dataset()
+    directory.file_meta = meta
+    directory.FileSetID = "EXPORT"
+    directory.save_as(tmp_path / "DICOMDIR", enforce_file_format=True)
+    seq = open_sequence(tmp_path)
+    assert (seq.shape, seq.n_frames) == ((5, 6, 2), 3)
+    for t in range(3):
+        assert_allclose(seq.frame(t), 2.0 * volumes[t].transpose(2, 1, 0) - 10.0)
+    # DICOM files with no image among them, or no DICOM at all: one line each
+    for f in tmp_path.glob("im*.dcm"):
+        f.unlink()
+    with pytest.raises(InputError, match=r"holds 1 DICOM file but no image"):
+        open_sequence(tmp_path)
+    (tmp_path / "DICOMDIR").unlink()
+    with pytest.raises(InputError, match=r"must be a 4D NIfTI.*folder of DICOM"):
+        open_sequence(tmp_path)
+
+
 def test_cine_folder_with_a_missing_frame_is_refused(tmp_path):
     test_cine_folder_one_file_per_slice_and_phase(tmp_path)
     (tmp_path / "im03.dcm").unlink()

@@ -632,10 +632,24 @@ def _one_series(folder: Path, headers: Sequence[Any]) -> None:
 
 def _open_cine_folder(folder: Path, frame_duration: float | None) -> Any:
     """A folder of single-frame files: one per phase, or per slice and phase."""
-    files = sorted(f for f in folder.iterdir() if f.is_file() and is_dicom_file(f))
+    files = sorted(
+        f
+        for f in folder.iterdir()
+        if f.is_file() and not f.name.startswith(".") and is_dicom_file(f)
+    )
     if not files:
         raise InputError(f"folder {str(folder)!r} holds no DICOM Part 10 files")
     headers = [_read(f, stop_before_pixels=True) for f in files]
+    # the images alone: a DICOMDIR, a report, a presentation state or a key
+    # object beside them in an export has no pixels (nor rows and columns)
+    images = [(f, h) for f, h in zip(files, headers, strict=True) if "Rows" in h]
+    if not images:
+        raise InputError(
+            f"folder {str(folder)!r} holds {len(files)} DICOM file"
+            f"{'' if len(files) == 1 else 's'} but no image (a DICOMDIR or reports "
+            "alone); give the folder of the series' images"
+        )
+    files, headers = [f for f, _ in images], [h for _, h in images]
     _one_series(folder, headers)
     exact = {}
     where, stamps, order = [], [], []

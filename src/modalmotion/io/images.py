@@ -203,16 +203,25 @@ def _natural_key(path: str | os.PathLike[str]) -> tuple[Any, ...]:
 
 
 def _is_dicom_source(path: Path) -> bool:
-    """A multi-frame DICOM file, or a folder of DICOM files (and nothing else)."""
+    """A multi-frame DICOM file, or a folder of DICOM files and no frame files.
+
+    A folder's other files (a ``README``, ``.DS_Store``, a polygon drawn on
+    the images, a viewer's thumbnails) do not make it something else: the
+    DICOM reader takes the DICOM files' images and leaves the rest. A folder
+    that holds NIfTI / MetaImage / NRRD files is a folder of frame files
+    (:func:`_frame_files`).
+    """
     from modalmotion.io.dicom import is_dicom_file
 
     if path.is_file():
         return path.name.lower().endswith(".dcm") or is_dicom_file(path)
     if path.is_dir():
-        files = [f for f in path.iterdir() if f.is_file()]
-        return bool(files) and all(
-            f.name.lower().endswith(".dcm") or is_dicom_file(f) for f in files[:64]
-        )
+        files = [
+            f for f in path.iterdir() if f.is_file() and not f.name.startswith(".")
+        ]
+        if any(f.name.lower().endswith(_NIFTI + _ITK[:4]) for f in files):
+            return False
+        return any(f.name.lower().endswith(".dcm") or is_dicom_file(f) for f in files)
     return False
 
 
