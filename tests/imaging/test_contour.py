@@ -182,3 +182,5 @@ def test_points_x_y_on_a_plane_parallel_to_z_are_refused():
     assert np.all(flat[:, 2] == 7.25)
     lifted = np.column_stack((square, [0.0, -3.0, 12.0, 7.25]))
     assert np.array_equal(in_plane(lifted, axial), flat)
+    with pytest.raises(InputError, match=r"points of shape \(4, 1\) must be"):
+        in_plane(np.ones((4, 1)), axial)

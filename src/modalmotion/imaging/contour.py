@@ -169,11 +169,16 @@ def in_plane(points: Any, affine: Any) -> FloatArray:
     Raises
     ------
     InputError
-        ``(x, y)`` points on a plane nearly parallel to world ``z``
-        (:data:`STEEPEST_XY_PLANE`).
+        Points or an affine of another shape; ``(x, y)`` points on a plane
+        nearly parallel to world ``z`` (:data:`STEEPEST_XY_PLANE`).
     """
     a = np.asarray(affine, dtype=np.float64)
     pts = np.asarray(points, dtype=np.float64)
+    if pts.ndim != 2 or pts.shape[1] not in (2, 3) or a.shape != (4, 4):
+        raise InputError(
+            f"points of shape {pts.shape} must be (K, 2) or (K, 3) and the affine "
+            f"of shape {a.shape} 4x4"
+        )
     origin = a[:3, 3]
     normal = np.cross(a[:3, 0], a[:3, 1])
     normal /= np.linalg.norm(normal)
