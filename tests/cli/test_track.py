@@ -577,6 +577,51 @@ def test_masks_are_each_frames_region_on_the_image_grid(capsys, phantom, tmp_pat
     np.testing.assert_allclose(masks.sum(axis=(0, 1, 2)) * voxel_ml, volumes, rtol=0.03)
 
 
+def test_a_4d_mask_outlines_the_start_frame(capsys, phantom, tmp_path):
+    """A mask a frame (``--masks``, a 4D segmentation): its start frame's is read.
+
+    Before, any 4D mask was refused ("a volume must be 3D"), its own
+    ``--masks`` and a frame-0 label saved on a 4D image (a fourth axis of 1).
+    """
+    import nibabel as nib
+
+    first = tmp_path / "first"
+    assert main(_track_args(phantom, first, "--masks", "--quiet")) == 0
+    masks = first / "masks.nii.gz"
+    # frame 2 of the written masks as the start of a track from frame 2, the
+    # same as that frame's mask saved alone
+    img = nib.load(masks)
+    alone = tmp_path / "frame2.nii.gz"
+    nib.save(nib.Nifti1Image(np.asarray(img.dataobj)[..., 2], img.affine), alone)
+    nodes = []
+    for mask in (masks, alone):
+        out = tmp_path / f"from_{mask.name.split('.')[0]}"
+        args = _track_args(phantom, out, "--start-frame", "2", "--quiet")
+        args[args.index("--mask") + 1] = str(mask)
+        assert main(args) == 0, capsys.readouterr().err
+        with np.load(out / "track.npz") as f:
+            nodes.append(f["nodes"])
+    assert len(nodes[0]) == 2  # frames 2 and 3
+    np.testing.assert_array_equal(nodes[0], nodes[1])
+    # a fourth axis of one: that mask, whatever the start frame
+    one = tmp_path / "one.nii.gz"
+    nib.save(nib.Nifti1Image(np.asarray(img.dataobj)[..., 2:3], img.affine), one)
+    args = _track_args(phantom, tmp_path / "one", "--start-frame", "2", "--quiet")
+    args[args.index("--mask") + 1] = str(one)
+    assert main(args) == 0
+    with np.load(tmp_path / "one" / "track.npz") as f:
+        np.testing.assert_array_equal(f["nodes"], nodes[1])
+    # a start frame past a 4D mask's frames: one line
+    two = tmp_path / "two.nii.gz"
+    nib.save(nib.Nifti1Image(np.asarray(img.dataobj)[..., :2], img.affine), two)
+    args = _track_args(phantom, tmp_path / "late", "--start-frame", "3")
+    args[args.index("--mask") + 1] = str(two)
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert "holds 2 frames of masks; the start frame 3 is not one of them" in err
+    assert err.count("\n") == 1
+
+
 def test_masks_of_a_2d_clip_hold_its_tracked_areas(tmp_path):
     """The echo phantom: each frame's mask is the tracked contour's area (2 %)."""
     import nibabel as nib

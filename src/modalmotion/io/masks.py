@@ -174,8 +174,37 @@ def _layered(
     return np.asarray(data, dtype=np.float64), affine
 
 
+def _frame_of_sequence(p: Path, frame: int) -> tuple[FloatArray, FloatArray] | None:
+    """Frame ``frame`` of a mask file holding one mask a frame; ``None`` if 3D.
+
+    A 4D NIfTI, MetaImage or NRRD file (``track --masks`` writes one); a
+    fourth axis of one (a mask drawn on one frame of a 4D image, saved
+    with its axes) is the mask of whichever frame starts.
+    """
+    from modalmotion.io.images import _is_nifti, _load, open_sequence
+    from modalmotion.io.stacks import stack_frames
+
+    if not p.is_file():
+        return None
+    if _is_nifti(p):
+        if len(_load(p).shape) != 4:
+            return None
+    elif stack_frames(str(p)) is None:
+        return None
+    seq = open_sequence(p)
+    if seq.n_frames == 1:  # a fourth axis of one: a 3D mask, whatever the frame
+        frame = 0
+    if not 0 <= frame < seq.n_frames:
+        raise InputError(
+            f"mask {str(p)!r} holds {seq.n_frames} frame"
+            f"{'' if seq.n_frames == 1 else 's'} of masks; the start frame {frame} is "
+            "not one of them (give --start-frame within them, or a 3D mask)"
+        )
+    return np.asarray(seq.frame(frame), dtype=np.float64), seq.affine
+
+
 def load_mask(
-    path: str | os.PathLike[str], *, label: int | str | None = None
+    path: str | os.PathLike[str], *, label: int | str | None = None, frame: int = 0
 ) -> tuple[FloatArray, FloatArray]:
     """A mask file's region: ``(data (X, Y, Z) float64, affine (4, 4))``.
 
@@ -183,11 +212,17 @@ def load_mask(
     ----------
     path : str or path-like
         A binary or soft mask, a label map, or a 3D Slicer segmentation, in
-        any format :func:`~modalmotion.io.images.load_volume` reads.
+        any format :func:`~modalmotion.io.images.load_volume` reads; or a
+        4D file of one such mask a frame (``(X, Y, Z, T)``, as ``track
+        --masks`` writes them), of which frame ``frame`` is read (``T = 1``:
+        that one, whatever ``frame``).
     label : int or str, optional
         The structure to track: a label value, or a Slicer segment's name
         (case-insensitive). Required for a label map (more than one non-zero
         integer value) and for a segmentation whose segments overlap.
+    frame : int, default 0
+        The frame of a 4D mask file to read (the sequence's start frame);
+        a 3D mask is the start's whatever it is.
 
     Returns
     -------
@@ -212,7 +247,8 @@ def load_mask(
     if named and components > 1:  # overlapping segments, one layer each
         data, affine = _layered(p, layer, named, components)
     else:
-        data, affine = _read_volume(p)
+        framed = None if named else _frame_of_sequence(p, int(frame))
+        data, affine = _read_volume(p) if framed is None else framed
     labels = _labels(data)
     if value is None:
         if labels is not None and len(labels) > 1:
