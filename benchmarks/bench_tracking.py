@@ -647,7 +647,7 @@ def twist_table(rows):
 
 def _against_truth(out, affine, truth, params):
     """Worst frame's mean and p95 node distance to the true cavity (voxels), EF."""
-    voxel = float(np.diag(affine)[:3].min())
+    voxel = float(np.linalg.norm(np.asarray(affine)[:3, :3], axis=0).min())
     dist = [d / voxel for d in _truth_distances(out, truth, params)]
     volumes = np.array([f.fit.surface.volume() / 1e3 for f in out])
     return {
@@ -864,6 +864,89 @@ def slice_rows(*, quick: bool = False):
         for name, params, seed, spacing in (SLICES[:2] if quick else SLICES)
     ]
     return unseen_rows(cases=cases)
+
+
+OBLIQUE = (
+    # (name, phantom, seed, turn of the grid in the world: xyz degrees, voxels mm)
+    ("isotropic 1.5 mm", {}, 120, (35.0, -20.0, 50.0), (1.5, 1.5, 1.5)),
+    ("isotropic 2 mm", {}, 121, (60.0, 10.0, -30.0), (2.0, 2.0, 2.0)),
+    ("1.5 x 1.5 x 3 mm", {}, 122, (35.0, -20.0, 50.0), (1.5, 1.5, 3.0)),
+    ("1.5 x 1.5 x 3 mm", {}, 123, (0.0, 45.0, 0.0), (1.5, 1.5, 3.0)),
+    ("1.5 x 1.5 x 3 mm, long axis across the slices", {}, 124, (90.0, 0.0, 0.0),
+     (1.5, 1.5, 3.0)),
+    ("isotropic 1.5 mm, atrium + papillary, carried",
+     {"atrium": True, "papillary": True}, 125, (35.0, -20.0, 50.0), (1.5, 1.5, 1.5)),
+    ("1.5 x 1.5 x 3 mm, atrium, carried", {"atrium": True}, 126, (0.0, 45.0, 0.0),
+     (1.5, 1.5, 3.0)),
+    ("isotropic 1.5 mm, EF 0.35, EDV 180 ml, twist 20", {"ef": 0.35, "edv_ml": 180.0,
+     "twist": 20.0}, 127, (-40.0, 25.0, 70.0), (1.5, 1.5, 1.5)),
+    ("1.2 x 1.2 x 2.4 mm, atrium, apex recedes 10 mm, breathing 5 mm, carried",
+     {"atrium": True, "apex_recession": 10.0, "breathing": 5.0}, 128,
+     (20.0, 30.0, -15.0), (1.2, 1.2, 2.4)),
+    ("isotropic 1.5 mm, speckle 0.6", {"speckle": 0.6}, 129, (15.0, -35.0, 40.0),
+     (1.5, 1.5, 1.5)),
+)  # fmt: skip
+"""The left ventricle at an angle to the voxels (a CT or 3D echo volume, or a
+3D acquisition not planned along the heart): each phantom, built on 1.5 mm
+voxels with its long axis along z, resampled (trilinear) on a grid turned
+in the world; the truth stays in world mm. Seeds never used before; none
+of these chose a setting."""
+
+
+def on_turned_grid(images, affine, mask0, angles, spacing):
+    """Frames and mask resampled on a grid turned by ``angles`` (xyz degrees).
+
+    The new grid has ``spacing`` mm voxels, is centred where the old one is
+    and spans 0.8 of its extent (the corners of a turned box would reach
+    past it); world coordinates are the same, so the phantom's truth holds.
+    Returns ``(images (X, Y, Z, T), affine, mask (X, Y, Z) bool)``.
+    """
+    import scipy.ndimage as ndi
+    from scipy.spatial.transform import Rotation
+
+    old = np.asarray(affine, dtype=np.float64)
+    shape0 = np.array(images.shape[:3])
+    centre = old[:3, :3] @ ((shape0 - 1) / 2) + old[:3, 3]
+    extent = 0.8 * shape0 * np.linalg.norm(old[:3, :3], axis=0)
+    shape = np.ceil(extent / np.asarray(spacing)).astype(int)
+    turned = np.eye(4)
+    turned[:3, :3] = Rotation.from_euler("xyz", angles, degrees=True).as_matrix()
+    turned[:3, :3] = turned[:3, :3] @ np.diag(spacing)
+    turned[:3, 3] = centre - turned[:3, :3] @ ((shape - 1) / 2)
+    m = np.linalg.solve(old, turned)  # new voxel -> old voxel
+
+    def resample(volume):
+        return ndi.affine_transform(
+            volume, m[:3, :3], m[:3, 3], output_shape=tuple(shape), order=1,
+            mode="nearest",
+        )  # fmt: skip
+
+    frames = np.stack([resample(images[..., t]) for t in range(images.shape[-1])], -1)
+    return frames, turned, resample(mask0.astype(np.float64)) > 0.5
+
+
+def oblique_rows(*, quick: bool = False):
+    """The defaults on :data:`OBLIQUE` (10 frames), the columns of :func:`unseen_rows`."""
+    rows = []
+    for name, params, seed, angles, spacing in OBLIQUE[:2] if quick else OBLIQUE:
+        p = HeartPhantom(**params)
+        images, affine, mask0, truth = heart_phantom(
+            frames=10, rng=seed, params=p, size=48 if quick else 96
+        )
+        frames, turned, mask = on_turned_grid(images, affine, mask0, angles, spacing)
+        reference = sphere_from_mask(mask, turned, valve_plane=p.atrium)
+        out = _run(frames, turned, reference, TrackingSettings())
+        rows.append(
+            {
+                "case": f"{name}, turned {angles}, seed {seed}",
+                **_against_truth(out, turned, truth, p),
+                "refitted": sum(f.refitted for f in out),
+                "flagged": sum(f.quality.flagged for f in out),
+                "turned_percent": 100
+                * max(turned_area_fraction(f.fit.surface, reference) for f in out),
+            }
+        )
+    return rows
 
 
 def random_variants(count: int = 14, *, seed: int = 2026) -> list[tuple[Any, ...]]:

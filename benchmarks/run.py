@@ -262,6 +262,13 @@ def main():
                     bench_tracking.unseen_table, label="defaults, slices up to 2x"
                 ),
             ),
+            (
+                "tracking_oblique",
+                bench_tracking.oblique_rows,
+                functools.partial(
+                    bench_tracking.unseen_table, label="defaults, turned grid"
+                ),
+            ),
             ("tracking_jump", bench_tracking.jump_rows, bench_tracking.jump_table),
             ("tracking_ct", bench_tracking.ct_rows, bench_tracking.ct_table),
             ("tracking_forces", bench_tracking.force_rows, bench_tracking.force_table),

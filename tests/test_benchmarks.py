@@ -86,3 +86,40 @@ def test_the_random_variants_are_fixed_valid_and_varied():
     assert max(edv) <= 220
     assert len(set(edv)) > len(cases) // 2
     assert all(0.25 <= p["ef"] <= 0.75 for _, p, _, _ in cases)
+
+
+def test_the_turned_grid_keeps_the_world():
+    """``on_turned_grid`` resamples in world mm: a linear field, a sphere.
+
+    Trilinear interpolation reproduces a linear function exactly, so the
+    turned copy of ``f(x) = g . x + c`` (world mm) holds ``f`` at its own
+    voxel centres; a ball's mask stays the ball.
+    """
+    import numpy as np
+    from bench_tracking import on_turned_grid
+
+    affine = np.diag([1.5, 1.5, 1.5, 1.0])
+    affine[:3, 3] = [-30.0, -20.0, -25.0]
+    ijk = np.stack(np.indices((40, 40, 40)), -1).reshape(-1, 3)
+    world = ijk @ affine[:3, :3].T + affine[:3, 3]
+    g, c = np.array([0.3, -0.7, 0.2]), 5.0
+    field = (world @ g + c).reshape(40, 40, 40)
+    centre = world.mean(axis=0)
+    ball = (np.linalg.norm(world - centre, axis=1) < 15.0).reshape(40, 40, 40)
+    frames, turned, mask = on_turned_grid(
+        np.stack([field, 2 * field], -1), affine, ball, (35, -20, 50), (1.2, 1.2, 2.4)
+    )
+    assert not np.allclose(turned[:3, :3], np.diag(np.diag(turned[:3, :3])))
+    new_ijk = np.stack(np.indices(mask.shape), -1).reshape(-1, 3)
+    new_world = new_ijk @ turned[:3, :3].T + turned[:3, 3]
+    # where the turned voxels fall inside the first grid (its corners reach
+    # past it: edge values there)
+    old_ijk = np.linalg.solve(affine[:3, :3], (new_world - affine[:3, 3]).T).T
+    inside = np.all((old_ijk >= 0) & (old_ijk <= 39), axis=1)
+    assert inside.mean() > 0.8
+    values = frames[..., 0].ravel()
+    np.testing.assert_allclose(values[inside], (new_world @ g + c)[inside], atol=1e-9)
+    np.testing.assert_allclose(frames[..., 1], 2 * frames[..., 0], atol=1e-9)
+    r = np.linalg.norm(new_world - centre, axis=1).reshape(mask.shape)
+    assert mask[r < 15.0 - 2.4].all()
+    assert not mask[r > 15.0 + 2.4].any()
