@@ -611,15 +611,22 @@ def test_a_4d_mask_outlines_the_start_frame(capsys, phantom, tmp_path):
     assert main(args) == 0
     with np.load(tmp_path / "one" / "track.npz") as f:
         np.testing.assert_array_equal(f["nodes"], nodes[1])
-    # a start frame past a 4D mask's frames: one line
+    # a fourth axis that is not the sequence's frames (one-hot channels, two
+    # of four frames): one line, never its first channel taken as the mask
     two = tmp_path / "two.nii.gz"
     nib.save(nib.Nifti1Image(np.asarray(img.dataobj)[..., :2], img.affine), two)
-    args = _track_args(phantom, tmp_path / "late", "--start-frame", "3")
+    args = _track_args(phantom, tmp_path / "late", "--start-frame", "1")
     args[args.index("--mask") + 1] = str(two)
     assert main(args) == 2
     err = capsys.readouterr().err
-    assert "holds 2 frames of masks; the start frame 3 is not one of them" in err
+    assert "holds 2 masks along its fourth axis and the sequence 4 frames" in err
     assert err.count("\n") == 1
+    from modalmotion.errors import InputError
+    from modalmotion.io.masks import load_mask
+
+    assert load_mask(two, frame=1)[0].shape == img.shape[:3]
+    with pytest.raises(InputError, match="holds 2 frames of masks; the start frame 3"):
+        load_mask(two, frame=3)
 
 
 def test_masks_of_a_2d_clip_hold_its_tracked_areas(tmp_path):

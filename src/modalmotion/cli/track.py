@@ -96,7 +96,9 @@ def _region(args: argparse.Namespace, seq: Any, first: np.ndarray) -> Any:
         raise InputError(f"--label {label!r} chooses a label of --mask; give --mask")
     if args.mask is not None:
         frame = getattr(args, "start_frame", None) or 0  # of a 4D mask file
-        mask, mask_affine = load_mask(args.mask, label=label, frame=frame)
+        mask, mask_affine = load_mask(
+            args.mask, label=label, frame=frame, frames=seq.first_frame + seq.n_frames
+        )
         region = _on_sequence_grid(args, mask, mask_affine, seq)
         if not region.any() or region.all():
             lo, hi = float(np.min(mask)) + 0.0, float(np.max(mask)) + 0.0  # no -0

@@ -174,7 +174,9 @@ def _layered(
     return np.asarray(data, dtype=np.float64), affine
 
 
-def _frame_of_sequence(p: Path, frame: int) -> tuple[FloatArray, FloatArray] | None:
+def _frame_of_sequence(
+    p: Path, frame: int, frames: int | None
+) -> tuple[FloatArray, FloatArray] | None:
     """Frame ``frame`` of a mask file holding one mask a frame; ``None`` if 3D.
 
     A 4D NIfTI, MetaImage or NRRD file (``track --masks`` writes one); a
@@ -194,6 +196,14 @@ def _frame_of_sequence(p: Path, frame: int) -> tuple[FloatArray, FloatArray] | N
     seq = open_sequence(p)
     if seq.n_frames == 1:  # a fourth axis of one: a 3D mask, whatever the frame
         frame = 0
+    elif frames is not None and seq.n_frames != frames:
+        # a fourth axis that is not the sequence's frames: channels of a
+        # one-hot segmentation, another study's masks
+        raise InputError(
+            f"mask {str(p)!r} holds {seq.n_frames} masks along its fourth axis and "
+            f"the sequence {frames} frames; a mask a frame needs one for each (or "
+            "one): give the start frame's mask as a 3D file"
+        )
     if not 0 <= frame < seq.n_frames:
         raise InputError(
             f"mask {str(p)!r} holds {seq.n_frames} frame"
@@ -204,7 +214,11 @@ def _frame_of_sequence(p: Path, frame: int) -> tuple[FloatArray, FloatArray] | N
 
 
 def load_mask(
-    path: str | os.PathLike[str], *, label: int | str | None = None, frame: int = 0
+    path: str | os.PathLike[str],
+    *,
+    label: int | str | None = None,
+    frame: int = 0,
+    frames: int | None = None,
 ) -> tuple[FloatArray, FloatArray]:
     """A mask file's region: ``(data (X, Y, Z) float64, affine (4, 4))``.
 
@@ -223,6 +237,10 @@ def load_mask(
     frame : int, default 0
         The frame of a 4D mask file to read (the sequence's start frame);
         a 3D mask is the start's whatever it is.
+    frames : int, optional
+        The sequence's number of frames: a 4D mask file must hold as many
+        (or one), else it is refused (its fourth axis is something else,
+        the channels of a one-hot segmentation); any number if omitted.
 
     Returns
     -------
@@ -247,7 +265,7 @@ def load_mask(
     if named and components > 1:  # overlapping segments, one layer each
         data, affine = _layered(p, layer, named, components)
     else:
-        framed = None if named else _frame_of_sequence(p, int(frame))
+        framed = None if named else _frame_of_sequence(p, int(frame), frames)
         data, affine = _read_volume(p) if framed is None else framed
     labels = _labels(data)
     if value is None:
