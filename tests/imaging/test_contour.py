@@ -184,3 +184,6 @@ def test_points_x_y_on_a_plane_parallel_to_z_are_refused():
     assert np.array_equal(in_plane(lifted, axial), flat)
     with pytest.raises(InputError, match=r"points of shape \(4, 1\) must be"):
         in_plane(np.ones((4, 1)), axial)
+    flat_affine = np.diag([1.0, 0.0, 1.0, 1.0])  # no second voxel axis
+    with pytest.raises(InputError, match="do not span a plane"):
+        in_plane(np.array(square), flat_affine)

@@ -181,7 +181,13 @@ def in_plane(points: Any, affine: Any) -> FloatArray:
         )
     origin = a[:3, 3]
     normal = np.cross(a[:3, 0], a[:3, 1])
-    normal /= np.linalg.norm(normal)
+    length = float(np.linalg.norm(normal))
+    if not np.all(np.isfinite(a)) or length < 1e-12:
+        raise InputError(
+            "the affine's first two columns do not span a plane (a zero, parallel "
+            "or non-finite voxel axis); give the image's voxel-to-world affine"
+        )
+    normal /= length
     if pts.shape[1] == 2:
         if abs(normal[2]) < STEEPEST_XY_PLANE:
             raise InputError(
