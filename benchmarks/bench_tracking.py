@@ -1115,7 +1115,8 @@ def jump_rows(*, quick: bool = False):
     The defaults, whose flagged frames are fitted again from a coarse image
     (``pipeline.refit_levels``: halved toward 6 mm voxels), against the refit
     before, from half resolution whatever the voxels (``refit_levels``
-    replaced by 2 for that run), and ``levels=2`` on every frame: the
+    replaced by 2 for that run, and no second refit one level coarser), and
+    ``levels=2`` on every frame: the
     end-systolic volume tracked and true, the worst frame's mean node
     distance to the true cavity boundary (voxels), frames refitted / flagged.
     """
@@ -1134,11 +1135,16 @@ def jump_rows(*, quick: bool = False):
             ("defaults: refit from about 6 mm voxels", TrackingSettings(), False),
         ]
         for name, settings, before in cases:
-            with (
-                mock.patch.object(pipeline, "refit_levels", return_value=2)
-                if before
-                else contextlib.nullcontext()
-            ):
+            with contextlib.ExitStack() as stack:
+                if before:
+                    stack.enter_context(
+                        mock.patch.object(pipeline, "refit_levels", return_value=2)
+                    )
+                    stack.enter_context(
+                        mock.patch.object(
+                            pipeline, "_coarser_refit", return_value=False
+                        )
+                    )
                 out = _run(images, affine, reference, settings)
             d = np.array(_distances(out, 4)) / voxel
             rows.append(

@@ -123,3 +123,31 @@ def test_the_turned_grid_keeps_the_world():
     r = np.linalg.norm(new_world - centre, axis=1).reshape(mask.shape)
     assert mask[r < 15.0 - 2.4].all()
     assert not mask[r > 15.0 + 2.4].any()
+
+
+@pytest.mark.slow
+def test_an_apex_lost_in_one_frame_is_refitted_from_a_coarser_level():
+    """The turned-grid variant whose apex rises 6 mm from frame 0 to frame 1.
+
+    Its first refit (from 4.8 mm voxels) was off the edges too and the apex
+    stayed on the wall's outer side (worst mean 3.3 voxels, 8 frames
+    flagged); still flagged, the frame is refitted once more from one level
+    coarser (9.6 mm), and every frame meets the targets.
+    """
+    from bench_tracking import _against_truth, _run, on_turned_grid
+
+    from modalmotion.imaging import HeartPhantom, heart_phantom, sphere_from_mask
+    from modalmotion.imaging.pipeline import TrackingSettings
+
+    p = HeartPhantom(atrium=True, apex_recession=10.0, breathing=5.0)
+    images, affine, mask0, truth = heart_phantom(frames=10, rng=128, params=p, size=96)
+    frames, turned, mask = on_turned_grid(  # the first three of 10 frames a cycle
+        images[..., :3], affine, mask0, (20.0, 30.0, -15.0), (1.2, 1.2, 2.4)
+    )
+    reference = sphere_from_mask(mask, turned, valve_plane=True)
+    out = _run(frames, turned, reference, TrackingSettings())
+    scores = _against_truth(out, turned, truth, p)
+    assert scores["worst_mean_voxels"] <= 0.4, scores
+    assert scores["worst_p95_voxels"] <= 1.2, scores
+    assert out[1].refitted
+    assert not any(f.quality.flagged for f in out)

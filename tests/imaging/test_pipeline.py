@@ -992,3 +992,12 @@ def test_a_stack_of_thick_slices_is_tracked_as_interpolated_and_layout_free():
     other_mask = mask0.transpose(2, 1, 0)[::-1]
     moved = run(other, affine @ change @ flip, other_mask)
     assert np.abs(moved - interpolated).max() < 0.05 * 1.5
+
+
+def test_a_refit_goes_one_level_coarser_only_where_the_frame_can_halve_again():
+    from modalmotion.imaging.pipeline import _coarser_refit
+
+    assert _coarser_refit((80, 80, 80), 2)  # 40^3 after one halving: once more
+    assert not _coarser_refit((24, 24, 24), 2)  # 12^3: no axis of 16 left
+    assert _coarser_refit((24, 24, 40), 2)  # the long axis halves on
+    assert not _coarser_refit((200, 200, 1), 2)  # 2D: never coarser

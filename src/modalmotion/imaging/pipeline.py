@@ -128,7 +128,8 @@ class TrackingSettings:
         voxels of about 2 mm or less (at 3 mm it fails: 6 mm coarse voxels).
         3 and 4 halve again. At one level a frame that is flagged or whose
         edge distance jumps is fitted again from :func:`refit_levels` levels
-        (coarsest voxels near 6 mm) unless block matching is on.
+        (coarsest voxels near 6 mm) unless block matching is on, and a 3D
+        frame still flagged then once more from one level coarser.
     appearance : float
         Weight of the appearance term (each node's patch matched against the
         previous frame, :mod:`~modalmotion.imaging.appearance`) relative to
@@ -943,8 +944,9 @@ def track(
     Each frame starts from the previous one's amplitudes and its forces are
     computed around the previous frame's surface. A one-level frame that is
     flagged, or whose mean edge distance jumps past :data:`REFIT_DISTANCE`
-    times the median before it, is fitted again from its half-resolution
-    image first (kept if better; :attr:`TrackedFrame.refitted`). A
+    times the median before it, is fitted again from a coarse image first
+    (:func:`refit_levels`; a 3D frame still flagged, once more from one
+    level coarser; each kept if better, :attr:`TrackedFrame.refitted`). A
     generator: frames are read lazily and a caller can stop (or be
     interrupted) at any frame, keeping the frames done.
 
@@ -1327,23 +1329,18 @@ def _frames(
         refitted = False
         if _needs_refit(s, t, fit, judged[0], run):
             # lost at one level (the motion beyond the edges' reach): again from
-            # a coarse image first, kept if it is better on both counts
-            again, second, t_again = fit_at(refit_levels(image.shape, level_affine))
-            t_fit += t_again
-            if (
-                second[0].confidence >= judged[0].confidence
-                and again.mean_distance < fit.mean_distance
-                and second[0].flagged <= judged[0].flagged
-                # no new failure: a contour collapsed onto the edges of a
-                # coarse image is near them too, but it turns and jumps
-                and len(second[0].reasons) <= len(judged[0].reasons)
-                # the same boundary: no further from the frames' typical
-                # inside/outside contrast (a CT surface moved onto the
-                # epicardium's clean edges is nearer them, its contrast 4x)
-                and _contrast_change(second[1], run)
-                <= _contrast_change(judged[1], run) + REFIT_CONTRAST
-            ):
-                fit, judged, refitted = again, second, True
+            # a coarse image first, kept if it is better on both counts; a 3D
+            # frame still flagged then, once more from one level coarser
+            first = refit_levels(image.shape, level_affine)
+            for levels in (first, first + 1):
+                if levels > first and not (
+                    judged[0].flagged and _coarser_refit(image.shape, first)
+                ):
+                    break
+                again, second, t_again = fit_at(levels)
+                t_fit += t_again
+                if _refit_is_better(again, second, fit, judged, run):
+                    fit, judged, refitted = again, second, True
         del fit_at, finest_terms, matching  # this frame's edge map and terms
         quality = judged[0]
         run.q = fit.amplitudes
@@ -1400,6 +1397,40 @@ def _fit_and_judge(
     if then is not None:
         then(fit)
     return fit, _judge(fit, full, valid, *evidence, reference, run, t, s), seconds
+
+
+def _refit_is_better(
+    again: FitResult, second: Any, fit: FitResult, judged: Any, run: _Run
+) -> bool:
+    """Whether a refit (``again``, judged ``second``) is kept over ``fit``."""
+    return bool(
+        second[0].confidence >= judged[0].confidence
+        and again.mean_distance < fit.mean_distance
+        and second[0].flagged <= judged[0].flagged
+        # no new failure: a contour collapsed onto the edges of a coarse
+        # image is near them too, but it turns and jumps
+        and len(second[0].reasons) <= len(judged[0].reasons)
+        # the same boundary: no further from the frames' typical inside /
+        # outside contrast (a CT surface moved onto the epicardium's clean
+        # edges is nearer them, its contrast 4x)
+        and _contrast_change(second[1], run)
+        <= _contrast_change(judged[1], run) + REFIT_CONTRAST
+    )
+
+
+def _coarser_refit(shape: tuple[int, ...], levels: int) -> bool:
+    """Whether a 3D frame's refit can start one level coarser than ``levels``.
+
+    Not for 2D images (:func:`refit_levels`: coarser pixels lost the real
+    echo clip sooner), and only where :func:`halve` can make one halving
+    more (an axis of 16 voxels or more after ``levels - 1`` of them).
+    """
+    dims = np.array([int(n) for n in shape])
+    if np.count_nonzero(dims > 1) < 3:
+        return False
+    for _ in range(levels - 1):
+        dims = np.where(dims >= 16, (dims + 1) // 2, dims)
+    return bool(np.any(dims >= 16))
 
 
 REFIT_CONTRAST = 0.25
