@@ -1331,10 +1331,10 @@ def _frames(
             # lost at one level (the motion beyond the edges' reach): again from
             # a coarse image first, kept if it is better on both counts; a 3D
             # frame still flagged then, once more from one level coarser
-            first = refit_levels(image.shape, level_affine)
-            for levels in (first, first + 1):
-                if levels > first and not (
-                    judged[0].flagged and _coarser_refit(image.shape, first)
+            coarse = refit_levels(image.shape, level_affine)
+            for levels in (coarse, coarse + 1):
+                if levels > coarse and not (
+                    judged[0].flagged and _coarser_refit(image.shape, coarse)
                 ):
                     break
                 again, second, t_again = fit_at(levels)
