@@ -937,16 +937,28 @@ def oblique_rows(*, quick: bool = False):
         reference = sphere_from_mask(mask, turned, valve_plane=p.atrium)
         out = _run(frames, turned, reference, TrackingSettings())
         rows.append(
-            {
-                "case": f"{name}, turned {angles}, seed {seed}",
-                **_against_truth(out, turned, truth, p),
-                "refitted": sum(f.refitted for f in out),
-                "flagged": sum(f.quality.flagged for f in out),
-                "turned_percent": 100
-                * max(turned_area_fraction(f.fit.surface, reference) for f in out),
-            }
+            _variant_row(
+                f"{name}, turned {angles}, seed {seed}",
+                out,
+                turned,
+                truth,
+                p,
+                reference,
+            )
         )
     return rows
+
+
+def _variant_row(case, out, affine, truth, params, reference):
+    """One row of :func:`unseen_rows`' columns for a tracked phantom variant."""
+    return {
+        "case": case,
+        **_against_truth(out, affine, truth, params),
+        "refitted": sum(f.refitted for f in out),
+        "flagged": sum(f.quality.flagged for f in out),
+        "turned_percent": 100
+        * max(turned_area_fraction(f.fit.surface, reference) for f in out),
+    }
 
 
 def random_variants(count: int = 14, *, seed: int = 2026) -> list[tuple[Any, ...]]:
@@ -1031,14 +1043,7 @@ def unseen_rows(
         )
         out = _run(images, affine, reference, settings or TrackingSettings())
         rows.append(
-            {
-                "case": f"{name}, seed {seed}",
-                **_against_truth(out, affine, truth, p),
-                "refitted": sum(f.refitted for f in out),
-                "flagged": sum(f.quality.flagged for f in out),
-                "turned_percent": 100
-                * max(turned_area_fraction(f.fit.surface, reference) for f in out),
-            }
+            _variant_row(f"{name}, seed {seed}", out, affine, truth, p, reference)
         )
     return rows
 

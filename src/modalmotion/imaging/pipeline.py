@@ -1070,11 +1070,17 @@ def refit_levels(shape: tuple[int, ...], affine: Any) -> int:
         return 2
     voxel = float(_spacing(np.asarray(affine, dtype=np.float64))[extends].max())
     wanted = max(1, round(math.log2(REFIT_SCALE / voxel)))
-    halvings = 0
-    while halvings < wanted and np.any(dims >= 16):
+    return 1 + max(min(wanted, _halvings(shape)), 1)
+
+
+def _halvings(shape: tuple[int, ...]) -> int:
+    """How many times :func:`halve` halves a frame of ``shape`` (axes of 16 or more)."""
+    dims = np.array([int(n) for n in shape])
+    count = 0
+    while np.any(dims >= 16):
         dims = np.where(dims >= 16, (dims + 1) // 2, dims)
-        halvings += 1
-    return 1 + max(halvings, 1)
+        count += 1
+    return count
 
 
 @dataclass
@@ -1425,12 +1431,9 @@ def _coarser_refit(shape: tuple[int, ...], levels: int) -> bool:
     echo clip sooner), and only where :func:`halve` can make one halving
     more (an axis of 16 voxels or more after ``levels - 1`` of them).
     """
-    dims = np.array([int(n) for n in shape])
-    if np.count_nonzero(dims > 1) < 3:
+    if np.count_nonzero(np.array(shape) > 1) < 3:
         return False
-    for _ in range(levels - 1):
-        dims = np.where(dims >= 16, (dims + 1) // 2, dims)
-    return bool(np.any(dims >= 16))
+    return _halvings(shape) > levels - 1
 
 
 REFIT_CONTRAST = 0.25
