@@ -178,6 +178,113 @@ def test_a_block_match_peaking_on_its_window_border_does_not_pull():
             assert not found.weights.any()
 
 
+def _layouts(volume, affine):
+    """``volume`` stored flipped along y and with x and z swapped: the same world."""
+    flip = np.diag([1.0, -1.0, 1.0, 1.0])
+    flip[1, 3] = volume.shape[1] - 1
+    swap = np.eye(4)[[2, 1, 0, 3]]
+    return [
+        (volume, affine),
+        (np.ascontiguousarray(volume[:, ::-1]), affine @ flip),
+        (np.ascontiguousarray(volume.transpose(2, 1, 0)), affine @ swap),
+    ]
+
+
+def test_a_match_along_a_wall_without_texture_goes_to_the_least_motion():
+    """A ridge of equal correlations: the nodes move across the wall, not along it.
+
+    A smooth wall (intensity a function of x alone, anisotropic voxels)
+    moved 1.2 mm across: every displacement along the wall matches as well,
+    up to rounding, and the plain maximum of such a ridge lies anywhere on
+    it (nodes slid by chance, differently in another voxel layout). With
+    the motion prior each node moves 1.2 mm across and not along, in every
+    layout of the same world image, and its match pulls.
+    """
+    spacing = np.array([0.8, 1.0, 1.25])
+    affine = np.diag([*spacing, 1.0])
+    shape = (40, 30, 24)
+    x = np.arange(shape[0]) * spacing[0]
+
+    def wall(dx):
+        profile = np.tanh((x - 15.0 - dx) / 2.0)
+        return np.broadcast_to(profile[:, None, None], shape).copy()
+
+    rng = np.random.default_rng(5)
+    nodes = np.column_stack(
+        (np.full(12, 15.0), rng.uniform(8, 20, 12), rng.uniform(8, 20, 12))
+    )
+    targets = []
+    for (before, a), (after, _) in zip(
+        _layouts(wall(0.0), affine), _layouts(wall(1.2), affine), strict=True
+    ):
+        found = block_match(before, a, nodes, after, a, radius=3.0, search=4.0)
+        assert np.all(found.weights > 0.9)
+        targets.append(found.targets)
+        motion = found.targets - nodes
+        assert_allclose(motion[:, 0], 1.2, atol=0.1)  # across the wall
+        assert_allclose(motion[:, 1:], 0.0, atol=0.05)  # not along it
+    assert_allclose(targets[1], targets[0], atol=1e-6)
+    assert_allclose(targets[2], targets[0], atol=1e-6)
+
+
+@given(seed=st.integers(0, 10_000), shift=st.tuples(*[st.floats(-2.0, 2.0)] * 3))
+@settings(max_examples=15, deadline=None)
+def test_block_match_does_not_depend_on_the_voxel_layout(seed, shift):
+    # a smooth random texture moved by up to 2 mm: the same targets (mm)
+    # whatever the voxel order (the parabolic sub-voxel peak is within half
+    # a voxel of the truth: 0.13 mm median, 0.5 at most)
+    rng = np.random.default_rng(seed)
+    affine = np.diag([0.8, 1.0, 1.25, 1.0])
+    base = ndi.gaussian_filter(rng.standard_normal((28, 24, 20)), 1.5)
+    voxels = np.asarray(shift) / np.diag(affine)[:3]
+    moved = ndi.shift(base, voxels, order=3, mode="nearest")
+    nodes = rng.uniform(8.0, 14.0, (8, 3))
+    results = [
+        block_match(b, a, nodes, m, a, radius=2.5, search=3.0, sigma=0.0).targets
+        for (b, a), (m, _) in zip(
+            _layouts(base, affine), _layouts(moved, affine), strict=True
+        )
+    ]
+    for other in results[1:]:
+        assert_allclose(other, results[0], atol=1e-4)
+    assert_allclose(results[0] - nodes, np.broadcast_to(shift, nodes.shape), atol=0.6)
+
+
+def test_the_motion_prior_costs_textured_matches_little():
+    # 240 nodes of smooth random textures moved by up to 2 mm: the median
+    # error of the prior's peaks within 0.02 mm of the plain maxima's
+    errors = {0.01: [], 0.0: []}
+    for seed in range(30):
+        rng = np.random.default_rng(seed)
+        shift = rng.uniform(-2, 2, 3)
+        affine = np.diag([0.8, 1.0, 1.25, 1.0])
+        base = ndi.gaussian_filter(rng.standard_normal((28, 24, 20)), 1.5)
+        moved = ndi.shift(base, shift / np.diag(affine)[:3], order=3, mode="nearest")
+        nodes = rng.uniform(8.0, 14.0, (8, 3))
+        for prior, found in errors.items():
+            targets = block_match(
+                base,
+                affine,
+                nodes,
+                moved,
+                affine,
+                radius=2.5,
+                search=3.0,
+                sigma=0.0,
+                prior=prior,
+            ).targets
+            found.extend(np.linalg.norm(targets - nodes - shift, axis=1))
+    plain = np.median(errors[0.0])
+    assert plain < 0.2
+    assert np.median(errors[0.01]) == pytest.approx(plain, abs=0.02)
+
+
+def test_block_match_refuses_a_negative_prior():
+    image = np.zeros((8, 8, 8))
+    with pytest.raises(InputError, match="prior"):
+        block_match(image, np.eye(4), [[4.0, 4, 4]], image, np.eye(4), prior=-1.0)
+
+
 def test_valve_plane_contour_has_hinges_and_an_unsupported_base():
     affine = np.eye(4)
     wall = [[10, 0], [5, 10], [0, 20], [-5, 10], [-10, 0]]  # hinge, ..., hinge

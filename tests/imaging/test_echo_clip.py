@@ -59,7 +59,11 @@ def test_frames_whose_hinge_comes_off_the_annulus_are_flagged():
     preset's (every edge kept, as here); with the edge polarity learned the
     hinge stays nearer the annulus, and frames 61-62 are flagged. Since block
     matches peaking on their window's border no longer pull, the cusp is
-    milder: frames 59-61 flagged (60-64 before).
+    milder: frames 59-61 flagged (60-64 before). With block matching's ties
+    broken toward the least motion (``appearance.MATCH_PRIOR``) the contrast
+    of frames 59-62 is 0.54 / 0.40 / 0.28 / 0.50 of the typical frame's
+    (0.46 / 0.39 / 0.37 / 0.63 before): frames 60-61 flagged, 59 and 62
+    just above the threshold (0.5).
     """
     from modalmotion.io.data import echo_clip_path, echo_manual_contours
     from modalmotion.io.images import open_sequence
@@ -71,7 +75,7 @@ def test_frames_whose_hinge_comes_off_the_annulus_are_flagged():
     frames = (seq.frame(t) for t in range(68))
     out = list(track(frames, seq.affine, start, settings, valid=seq.valid))
     low = [f.index for f in out if "low contrast inside/outside" in f.quality.reasons]
-    assert len(set(range(59, 67)) & set(low)) >= 3, low
+    assert len(set(range(59, 67)) & set(low)) >= 2, low
     assert not [t for t in low if t < 55], low
 
 

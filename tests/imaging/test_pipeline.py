@@ -215,12 +215,20 @@ def _oblique(affine):
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("forces", ["edges", "four terms"])
 @pytest.mark.parametrize("layout", ["flipped", "transposed", "oblique"])
-def test_tracked_nodes_do_not_depend_on_the_voxel_layout(layout):
+def test_tracked_nodes_do_not_depend_on_the_voxel_layout(layout, forces):
     # the same world image stored in another voxel order gives the same nodes;
     # an oblique copy (the same voxels, the world turned) the same nodes turned,
     # from the same start turned (a start built from its mask has its angular
-    # origin fixed by the world axes: other nodes, the same surface)
+    # origin fixed by the world axes: other nodes, the same surface). With
+    # block matching, anchor and region: before the motion prior
+    # (appearance.MATCH_PRIOR) the flipped copy's nodes were 0.26 voxel apart
+    settings = (
+        TrackingSettings()
+        if forces == "edges"
+        else TrackingSettings(matching=1.0, anchor=1.0, region=1.0)
+    )
     frames = 10
     images, affine, mask0, _ = heart_phantom(frames=frames, size=40, rng=0)
     turn = np.eye(4)
@@ -248,7 +256,7 @@ def test_tracked_nodes_do_not_depend_on_the_voxel_layout(layout):
             else first.with_nodes(first.nodes @ turn[:3, :3].T + turn[:3, 3]),
         ),
     ):
-        out = track((imgs[..., t] for t in range(frames)), aff, reference)
+        out = track((imgs[..., t] for t in range(frames)), aff, reference, settings)
         runs.append(np.array([f.fit.surface.nodes for f in out]))
     back = (runs[1] - turn[:3, 3]) @ turn[:3, :3]
     voxel = float(np.linalg.norm(affine[:3, 0]))

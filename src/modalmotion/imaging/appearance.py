@@ -51,6 +51,7 @@ from modalmotion.imaging._sampling import (
 )
 
 __all__ = [
+    "MATCH_PRIOR",
     "AppearanceMap",
     "MatchedTargets",
     "Patches",
@@ -365,6 +366,24 @@ def _box_sums(values: FloatArray, size: tuple[int, ...]) -> FloatArray:
     return np.asarray(out)
 
 
+MATCH_PRIOR = 0.01
+"""Correlation that a block match gives up at the search's reach to move less.
+
+Each peak maximises ``ncc - MATCH_PRIOR * (d / reach)**2``, ``d`` (mm) the
+displacement from where the window expects the patch. On a wall without
+texture the correlation is a ridge along the wall whose heights differ by
+rounding alone (1e-7 in the float32 transforms), and its plain maximum
+slid nodes along the wall by chance: the same phantom stored flipped gave
+nodes 3.5 voxels apart after ten frames, a relative change of 1e-9 in the
+image 0.5 voxel. The prior breaks such ties toward the least motion, in
+world mm (the same for any voxel layout), as video coders' rate term
+favours short motion vectors. A textured peak, whose correlation falls
+by 0.1 or more a voxel, hardly moves: on smooth random textures shifted by
+up to 2 mm the median error is 0.139 mm against the plain maximum's 0.131
+(the parabolic sub-voxel peak's own error). Measured in
+``docs/tracking.md``.
+"""
+
 _FFT_DTYPE = np.float32
 """The block matching's transforms: float32 (2-3x faster than float64 for
 thousands of small 3D transforms; the NCC to about 1e-6, its variance terms
@@ -419,12 +438,17 @@ class Patches:
         the node's target.
     size : tuple of int
         The windows' transform lengths.
+    rounding : ndarray, shape (N, 3)
+        Each template's centre less its patch's exact centre (mm): nonzero
+        where the template was cut on its frame's voxels around the voxel
+        nearest that centre.
     """
 
     spectrum: Any = field(repr=False)
     norm: FloatArray
     offset: FloatArray
     size: tuple[int, ...]
+    rounding: FloatArray
 
 
 def _templates(templates: Any, size: list[int], dtype: Any) -> tuple[Any, FloatArray]:
@@ -636,6 +660,11 @@ class SearchWindows:
     half, room : ndarray of int64, shape (3,)
         Template half-width and search reach (voxels) along each axis (0 off
         the plane of a 2D image).
+    centres : ndarray, shape (N, 3)
+        Where each window is centred (mm): where its patch lies if nothing
+        moved.
+    reach : float
+        The search half-width (mm) the windows were built for.
     """
 
     frame: FloatArray
@@ -646,6 +675,8 @@ class SearchWindows:
     spectrum: Any = field(repr=False)
     size: list[int] = field(repr=False)
     spread: FloatArray = field(repr=False)
+    centres: FloatArray = field(repr=False)
+    reach: float
 
     @property
     def _keep(self) -> list[int]:
@@ -699,6 +730,7 @@ class SearchWindows:
         *,
         shift: Any = None,
         floor: float = 0.3,
+        prior: float = MATCH_PRIOR,
     ) -> MatchedTargets:
         """Find each node's patch of an earlier (smoothed) frame in its window.
 
@@ -710,9 +742,38 @@ class SearchWindows:
         MatchedTargets
         """
         found = self.patches(previous, previous_affine, previous_nodes, shift=shift)
-        return self.find(found, floor=floor)
+        return self.find(found, floor=floor, prior=prior)
 
-    def find(self, patches: Patches, *, floor: float = 0.3) -> MatchedTargets:
+    def _prior_penalty(self, patches: Patches, prior: float) -> FloatArray:
+        """``prior * (d / reach)**2`` over each window's offsets, ``(N, *window)``.
+
+        ``d`` (mm) from where each template's centre lies if nothing moved:
+        the window's centre moved as the template's own centre is from its
+        patch's (:attr:`Patches.rounding`). Up to a constant per window (no
+        matter to its peak): ``|(g - e) A|^2 = g G g - 2 g G e + e G e``
+        with ``G = A^T A``, the grid's term shared and the cross term a sum
+        of one line per axis.
+        """
+        keep = self._keep
+        n = len(self.origin)
+        expected = to_voxels(self.affine, self.centres + patches.rounding)
+        expected = expected[:, keep] - self.origin[:, keep]
+        steps = self.affine[:3, :3][:, keep]
+        metric = steps.T @ steps * (prior / self.reach**2)  # (d, d)
+        lines = [np.arange(-self.room[k], self.room[k] + 1.0) for k in keep]
+        grid = np.stack(np.meshgrid(*lines, indexing="ij"), -1)  # (*window, d)
+        shared = np.einsum("...i,ij,...j", grid, metric, grid)
+        slope = -2.0 * expected @ metric  # (N, d)
+        penalty = np.broadcast_to(shared, (n, *shared.shape)).copy()
+        for axis, line in enumerate(lines):
+            shape = [n] + [1] * len(keep)
+            shape[1 + axis] = len(line)
+            penalty += (slope[:, axis, None] * line).reshape(shape)
+        return penalty
+
+    def find(
+        self, patches: Patches, *, floor: float = 0.3, prior: float = MATCH_PRIOR
+    ) -> MatchedTargets:
         """:meth:`match` for patches already transformed (:meth:`patches`).
 
         Parameters
@@ -722,10 +783,16 @@ class SearchWindows:
             (refused otherwise).
         floor : float, default 0.3
             Correlation below which a match does not pull.
+        prior : float, default :data:`MATCH_PRIOR`
+            The peak maximises the correlation less ``prior * (d / reach)**2``,
+            ``d`` (mm) the displacement from where the window expects the
+            patch (its centre) and ``reach`` the search half-width: ties
+            along a ridge go to the least motion; 0 takes the plain maximum.
 
         Returns
         -------
         MatchedTargets
+            ``scores`` are the correlations themselves (the prior left out).
             A peak on the window's border (along any searched axis) is
             not ``bounded`` and does not pull (weight 0).
         """
@@ -741,11 +808,14 @@ class SearchWindows:
             _valid_inverse(self.spectrum * patches.spectrum, self.size, n_valid),
             dtype=np.float64,
         )
-        score = _ncc(num, patches.norm, self.spread.reshape(num.shape))
+        raw = _ncc(num, patches.norm, self.spread.reshape(num.shape))
+        prior = as_non_negative("prior", prior)
+        score = raw - self._prior_penalty(patches, prior) if prior > 0 else raw
         flat = score.reshape(n, -1)
         best = np.argmax(flat, axis=1)
         peak = np.stack(np.unravel_index(best, score.shape[1:]), axis=1)  # (N, d)
-        scores = flat[np.arange(n), best]
+        scores = raw.reshape(n, -1)[np.arange(n), best]
+        top = flat[np.arange(n), best]
         offset = np.zeros((n, 3))
         rows = np.arange(n)
         bounded = np.ones(n, dtype=bool)
@@ -758,7 +828,7 @@ class SearchWindows:
             hi[:, axis] = np.clip(j + 1, None, score.shape[1 + axis] - 1)
             f0 = score[(rows, *lo.T)]
             f2 = score[(rows, *hi.T)]
-            curve = f0 - 2 * scores + f2
+            curve = f0 - 2 * top + f2
             sub = np.divide(0.5 * (f0 - f2), curve, out=np.zeros(n), where=curve < 0)
             sub = np.where(inner, np.clip(sub, -0.5, 0.5), 0.0)
             offset[:, k] = j - self.room[k] + sub
@@ -877,7 +947,7 @@ def node_patches(
         templates.reshape(len(nodes), *t_shape), size, _FFT_DTYPE
     )
     # the node keeps its offset from its template's centre (a local translation)
-    return Patches(spectrum, norm, nodes - anchor, tuple(size))
+    return Patches(spectrum, norm, nodes - anchor, tuple(size), anchor - centres)
 
 
 def search_windows(
@@ -943,6 +1013,8 @@ def search_windows(
             int(np.prod(2 * half + 1)),
             mean,
         ),
+        centres=np.asarray(centres, np.float64),
+        reach=float(search),
     )
 
 
@@ -960,6 +1032,7 @@ def block_match(
     valid: Any = None,
     floor: float = 0.3,
     around: Any = None,
+    prior: float = MATCH_PRIOR,
 ) -> MatchedTargets:
     """Match each node's patch of the previous frame in a search window of the current.
 
@@ -967,7 +1040,9 @@ def block_match(
     ``skimage.feature.match_template`` computes it node by node) of a
     patch of ``radius`` mm around each node (or around ``node + shift``)
     over displacements up to ``search`` mm, on the current frame's voxel
-    grid, with a parabolic sub-voxel peak. Block matching captures motion
+    grid, with a parabolic sub-voxel peak; ``prior`` (default
+    :data:`MATCH_PRIOR`) breaks near-ties toward the least motion, as
+    :meth:`SearchWindows.find` says. Block matching captures motion
     larger than a patch between frames (the mitral annulus moves 3-5 mm a
     frame in early diastole at 30 frames a second), where a gradient
     method (:func:`appearance_map`) only refines. ``around`` (N, 3) centres
@@ -995,4 +1070,6 @@ def block_match(
         search=search,
         valid=valid,
     )
-    return windows.match(prev_s, previous_affine, nodes, shift=shift, floor=floor)
+    return windows.match(
+        prev_s, previous_affine, nodes, shift=shift, floor=floor, prior=prior
+    )
