@@ -407,7 +407,10 @@ class Variant:
     ``order(last)`` gives the clip's frames in tracking order,
     ``image(frame)`` changes one frame, ``points(p)`` moves a contour's
     points (mm, ``(K, 2)``) as the image moved, and ``affine`` / ``valid``
-    describe the changed grid.
+    describe the changed grid. ``noise`` multiplies each frame by ``1 +
+    noise * n``, ``n`` standard normal drawn from ``seed`` frame after frame
+    (a change no one would see at 1e-3: the clip's grey levels are whole
+    numbers up to 255).
     """
 
     def __init__(
@@ -420,8 +423,11 @@ class Variant:
         mirror=False,
         halve=False,
         tone=None,
+        noise=0.0,
+        seed=0,
     ):
         self.step, self.reverse, self.tone, self.halve = step, reverse, tone, halve
+        self.noise, self.rng = noise, np.random.default_rng(seed)
         dx = float(seq.spacing[0])
         shape = np.array(seq.shape[:2])
         self.centre = 0.5 * (shape - 1) * dx  # the rotation's centre (mm)
@@ -469,6 +475,8 @@ class Variant:
             out = self._halved(out)
         if self.tone is not None:
             out = self.tone(out)
+        if self.noise:
+            out = out * (1.0 + self.noise * self.rng.standard_normal(out.shape))
         return out
 
     def points(self, p):
@@ -489,6 +497,24 @@ VARIANTS = (
         {"tone": lambda x: 3.0 * np.sqrt(np.maximum(x, 0.0)) + 10.0},
     ),
 )
+
+
+NOISE_VARIANTS = (
+    ("as read (30 frames/s)", {}),
+    *(
+        (f"x (1 + {level:g} n), draw {seed}", {"noise": level, "seed": seed})
+        for level in (1e-3, 1e-2)
+        for seed in (1, 2, 3)
+    ),
+)
+"""The clip as read and times ``1 + e n`` (``n`` standard normal, three draws
+each of ``e`` = 0.1 % and 1 %): how far its figures move for changes that
+no reader of the clip would see (:func:`noise_rows`)."""
+
+
+def noise_rows(*, quick: bool = False):
+    """:func:`variant_rows` of :data:`NOISE_VARIANTS`: the figures' noise floor."""
+    return variant_rows(quick=quick, cases=NOISE_VARIANTS)
 
 
 def variant_rows(*, quick: bool = False, cases=VARIANTS):

@@ -151,3 +151,26 @@ def test_an_apex_lost_in_one_frame_is_refitted_from_a_coarser_level():
     assert scores["worst_p95_voxels"] <= 1.2, scores
     assert out[1].refitted
     assert not any(f.quality.flagged for f in out)
+
+
+def test_the_noise_variants_change_the_clip_by_their_level_and_repeat():
+    """``Variant(noise=e, seed=s)``: frames times ``1 + e n``, the same for a seed."""
+    import bench_echo
+    import numpy as np
+
+    class Clip:  # what Variant reads of a sequence
+        spacing = (0.5, 0.5, 1.0)
+        shape = (40, 30, 1)
+        affine = np.diag([0.5, 0.5, 1.0, 1.0])
+        valid = None
+
+    frame = np.full((40, 30, 1), 100.0)
+    first, again, other = (
+        bench_echo.Variant(Clip(), noise=1e-2, seed=s).image(frame) for s in (1, 1, 2)
+    )
+    np.testing.assert_array_equal(first, again)
+    assert not np.array_equal(first, other)
+    relative = first / frame - 1.0
+    assert abs(relative.std() - 1e-2) < 1e-3
+    assert abs(relative.mean()) < 1e-3
+    assert bench_echo.NOISE_VARIANTS[0][0].startswith("as read")
