@@ -401,6 +401,96 @@ def tracing_offset_table(rows):
     return "\n".join(lines)
 
 
+TERM_NAMES = ("edges", "block matching", "anchor", "region")
+
+
+def _normal_pull(force, x, normals):
+    """Each node's pull along its outward normal (mm x weight): ``n . (b - A x)``."""
+    a, b = force
+    return np.einsum("ni,ni->n", b - np.einsum("nij,nj->ni", a, x), normals)
+
+
+def term_pull_rows(*, quick: bool = False):
+    """What each term of the echo preset says at the tracked and the manual contours.
+
+    The clip tracked from its frame-0 contour; at each annotated frame the
+    terms of that frame's last fit (edges, block matching, the anchor, the
+    region term, weighted) are evaluated at the tracked nodes and at the
+    manual contour resampled to as many nodes: the mean pull along the
+    outward normals (mm), positive outward, over the wall's nodes. At the
+    tracked contour the pulls balance against the model's stiffness; at the
+    manual one the edges and the region term are image evidence (block
+    matching and the anchor pull toward where they moved the previous nodes).
+    Frames up to 30 with ``quick``. The fit's private Gauss-Newton loop is
+    wrapped to keep each fit's terms (as ``bench_tracking.jump_rows`` mocks
+    a private step).
+    """
+    from unittest import mock
+
+    import modalmotion.imaging.fit as fit
+
+    seq = open_sequence(echo_clip_path())
+    contours = {c["frame"]: c for c in manual_contours()}
+    fits = []
+    plain = fit._iterate
+
+    def kept(positions, step, c, edges, reference, polarity, metric, *rest):
+        # (alpha, iters, tolerance, extra, beside), as fit_surface passes them
+        out = plain(positions, step, c, edges, reference, polarity, metric, *rest)
+        fits.append(
+            (positions(out[0]), edges, list(rest[3]), reference, polarity, metric)
+        )
+        return out
+
+    last = 30 if quick else BEATS[-1][1]
+    with mock.patch.object(fit, "_iterate", kept):
+        nodes, _ = _ours(seq, last + 1, TrackingSettings.preset("echo"), True)
+    rows = []
+    for t in sorted(k for k in contours if 0 < k <= last):
+        x, edges, extra, reference, polarity, metric = min(
+            fits, key=lambda f: float(np.abs(f[0][:, :2] - nodes[t]).max())
+        )
+        manual = contour_from_polygon(
+            contours[t]["points_mm"], seq.affine, n_nodes=len(x), valve_plane=True
+        )
+        row = {"frame": t, "phase": contours[t]["phase"]}
+        for where, shape in (("tracked", reference.with_nodes(x)), ("manual", manual)):
+            at, normals = shape.nodes, shape.normals()
+            forces = [
+                edges.linear_force(
+                    at, normals=normals, polarity=polarity, metric=metric
+                )
+            ] + [
+                tuple(w * f for f in term.linear_force(at, normals))
+                for w, term in extra
+            ]
+            wall = np.asarray(shape.support) > 0
+            row[where] = {
+                name: float(_normal_pull(f, at, normals)[wall].mean())
+                for name, f in zip(TERM_NAMES, forces, strict=True)
+            }
+        rows.append(row)
+    return rows
+
+
+def term_pull_table(rows):
+    lines = [
+        "| frame | at the tracked contour: "
+        + " / ".join(TERM_NAMES)
+        + " | at the manual contour: "
+        + " / ".join(TERM_NAMES)
+        + " |",
+        "|---|---|---|",
+    ]
+    for r in rows:
+        cells = [
+            " / ".join(f"{r[w][n]:+.2f}" for n in TERM_NAMES)
+            for w in ("tracked", "manual")
+        ]
+        lines.append(f"| {r['frame']} ({r['phase']}) | {cells[0]} | {cells[1]} |")
+    return "\n".join(lines)
+
+
 class Variant:
     """The real clip under a change that keeps its truth (the manual contours follow).
 

@@ -174,3 +174,20 @@ def test_the_noise_variants_change_the_clip_by_their_level_and_repeat():
     assert abs(relative.std() - 1e-2) < 1e-3
     assert abs(relative.mean()) < 1e-3
     assert bench_echo.NOISE_VARIANTS[0][0].startswith("as read")
+
+
+@pytest.mark.slow
+def test_term_pull_rows_evaluate_every_term_at_both_contours():
+    """The echo preset's terms kept from its fits (a private loop, wrapped)."""
+    import bench_echo
+    import numpy as np
+
+    rows = bench_echo.term_pull_rows(quick=True)
+    assert [r["frame"] for r in rows] == [22, 30]
+    for r in rows:
+        for where in ("tracked", "manual"):
+            assert list(r[where]) == list(bench_echo.TERM_NAMES)
+            assert np.all(np.isfinite(list(r[where].values())))
+    # the same terms at two places: the edge map's pull differs between them
+    assert rows[0]["tracked"]["edges"] != rows[0]["manual"]["edges"]
+    assert bench_echo.term_pull_table(rows).count("\n") == len(rows) + 1
