@@ -264,6 +264,28 @@ def test_tracked_nodes_do_not_depend_on_the_voxel_layout(layout, forces):
 
 
 @pytest.mark.slow
+def test_all_four_terms_give_the_same_nodes_on_a_flipped_64_cubed_phantom():
+    # block matching's ties broken toward the least motion and one normal per
+    # pole ring: the same nodes to 1e-4 voxel (before: 1.8 voxels, then 0.068
+    # with the region term's pole normals turning over)
+    frames = 10
+    images, affine, mask0, _ = heart_phantom(frames=frames, size=64, rng=0)
+    change = np.diag([-1.0, 1.0, 1.0, 1.0])
+    change[0, 3] = images.shape[0] - 1
+    settings = TrackingSettings(matching=1.0, anchor=1.0, region=1.0)
+    runs = []
+    for imgs, aff, mask in (
+        (images, affine, mask0),
+        (np.ascontiguousarray(images[::-1]), affine @ change, mask0[::-1]),
+    ):
+        reference = sphere_from_mask(mask, aff)
+        out = track((imgs[..., t] for t in range(frames)), aff, reference, settings)
+        runs.append(np.array([f.fit.surface.nodes for f in out]))
+    voxel = float(affine[0, 0])
+    assert np.abs(runs[0] - runs[1]).max() < 0.005 * voxel
+
+
+@pytest.mark.slow
 def test_realistic_anatomy_meets_the_targets():
     # LV blood continuous with the atrium and the outflow (no base edge),
     # papillary muscles, an apex that recedes and breathing: defaults, untuned

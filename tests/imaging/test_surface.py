@@ -128,6 +128,43 @@ def test_sphere_like_surface_has_poles_and_encloses_the_mask():
     assert np.linalg.norm(rings[0, 0] - rings[-1, 0]) == pytest.approx(64.0, abs=2.0)
 
 
+def test_a_pole_ring_has_one_normal_however_it_opens_or_folds():
+    """Each pole node's own normal is its sector's: tilted, and over where it folds.
+
+    A closed surface (``sphere_from_mask``) gives every node of a pole ring
+    the normal of the pole's whole fan, at its start and after its ring has
+    opened to a millimetre with its nodes shuffled (folded sectors); an open
+    tube's end rings keep their own normals, and ``with_nodes`` keeps the
+    closure.
+    """
+    mask, affine = ellipsoid_mask(
+        (1.0, 1.0, 1.0), (72, 72, 72), (15.0, 18.0, 32.0), 0.4
+    )
+    surf = sphere_from_mask(mask, affine, grid=(24, 48))
+    assert surf.closed
+    n0, n1 = surf.grid
+    rng = np.random.default_rng(3)
+    opened = surf.nodes.copy()
+    for ring in (0, n0 - 1):
+        opened[ring * n1 : (ring + 1) * n1] += rng.normal(0.0, 0.5, (n1, 3))
+    for shape in (surf, surf.with_nodes(opened)):
+        assert shape.closed
+        normals = shape.normals()
+        axis = surf.nodes[(n0 - 1) * n1] - surf.nodes[0]
+        axis /= np.linalg.norm(axis)
+        for ring, outward in ((0, -axis), (n0 - 1, axis)):
+            pole = normals[ring * n1 : (ring + 1) * n1]
+            assert_allclose(pole, np.broadcast_to(pole[0], pole.shape), atol=1e-12)
+            assert pole[0] @ outward > 0.9  # along the long axis, outward
+    # the same nodes as an open tube: the pole nodes' own sector normals
+    plain = LatticeSurface(nodes=opened, grid=(n0, n1)).normals()[:n1]
+    assert np.ptp(plain, axis=0).max() > 0.5
+    tube = prism()
+    assert not tube.closed
+    ends = tube.normals()[: tube.grid[1]]
+    assert np.ptp(ends[:, :2], axis=0).min() > 0.5  # each end node its own way
+
+
 def test_stray_voxels_are_left_out_and_a_shell_is_refused():
     """A segmentation's island apart from the region: the same surface.
 

@@ -13,7 +13,7 @@ volume).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Self
 
 import numpy as np
@@ -83,11 +83,7 @@ class _GridSurface:
 
     def with_nodes(self, nodes: Any) -> Self:
         """The same lattice shape with other node positions ``(N, 3)`` mm."""
-        return type(self)(
-            nodes=np.asarray(nodes, dtype=np.float64),
-            grid=self.grid,
-            support=self.support,
-        )
+        return replace(self, nodes=np.asarray(nodes, dtype=np.float64))
 
     def moved(self, displacement: Any) -> Self:
         """The shape with nodes ``X + U`` for a displacement ``U (N, 3)`` in mm."""
@@ -122,7 +118,13 @@ class LatticeSurface(_GridSurface):
         of weight 0 are carried by the model: a ventricle's valve plane, where
         the blood of the atrium continues the cavity's and no edge marks the
         boundary, follows the annulus instead of drifting.
+    closed : bool
+        Both end rings are poles (:func:`sphere_from_mask`: each end ring's
+        nodes start at one point), whatever their nodes' spread later:
+        :meth:`normals` gives each pole ring one normal.
     """
+
+    closed: bool = False
 
     @property
     def lattice(self) -> Lattice:
@@ -132,6 +134,26 @@ class LatticeSurface(_GridSurface):
     def faces(self) -> IntArray:
         """Triangles of the surface, ``(F, 3)`` node indices."""
         return cylinder_faces(*self.grid)
+
+    def normals(self) -> FloatArray:
+        """Unit normals ``(N, 3)`` at the nodes (area-weighted face normals).
+
+        On a :attr:`closed` surface every node of a pole ring takes the
+        normal of the pole's whole fan of faces. Each node's own is its
+        sector's alone: tilted from the pole's by the fan's slope, and turned
+        over where the ring, opened to a millimetre or so by the fit, folds
+        (the profiles and patches along the normals left one point in as many
+        directions as the ring has nodes; with the region term a relative
+        change of 1e-9 in one image turned pole normals over and grew a
+        hundredfold a frame).
+        """
+        sums = _normal_sums(self.nodes, self.faces())
+        if self.closed:
+            n0, n1 = self.grid
+            for ring in (0, n0 - 1):
+                index = slice(ring * n1, (ring + 1) * n1)
+                sums[index] = sums[index].sum(axis=0)
+        return _unit(sums)
 
     def closed_triangles(self) -> FloatArray:
         """Triangles ``(F + 2 n1, 3, 3)`` (mm), the end rings fanned to their centroids.
@@ -157,24 +179,32 @@ class LatticeSurface(_GridSurface):
         return float(abs(signed))
 
 
-def vertex_normals(x: FloatArray, faces: Any) -> FloatArray:
-    """Unit normals ``(N, 3)`` at the vertices: the sums of their faces' normals.
-
-    Area-weighted (the cross products' lengths); zero at a vertex no face uses.
-    """
+def _normal_sums(x: FloatArray, faces: Any) -> FloatArray:
+    """Each vertex's sum of its faces' cross products ``(N, 3)`` (area-weighted)."""
     f = np.asarray(faces)
     t = x[f]
     n = np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])
     corners = f.ravel()
-    out = np.stack(
+    return np.stack(
         [
             np.bincount(corners, np.repeat(n[:, c], 3), minlength=len(x))
             for c in range(3)
         ],
         axis=1,
     )
-    norm = np.linalg.norm(out, axis=1, keepdims=True)
-    return np.asarray(np.divide(out, norm, out=np.zeros_like(out), where=norm > 0))
+
+
+def _unit(rows: FloatArray) -> FloatArray:
+    norm = np.linalg.norm(rows, axis=1, keepdims=True)
+    return np.asarray(np.divide(rows, norm, out=np.zeros_like(rows), where=norm > 0))
+
+
+def vertex_normals(x: FloatArray, faces: Any) -> FloatArray:
+    """Unit normals ``(N, 3)`` at the vertices: the sums of their faces' normals.
+
+    Area-weighted (the cross products' lengths); zero at a vertex no face uses.
+    """
+    return _unit(_normal_sums(x, faces))
 
 
 def _world_reference(axis: FloatArray) -> FloatArray:
@@ -378,7 +408,9 @@ def sphere_from_mask(
     radius = _cast(m, a, centre, directions)
     nodes = centre + radius[..., None] * directions
     surface = LatticeSurface(
-        nodes=np.ascontiguousarray(nodes.reshape(n0 * n1, 3)), grid=(n0, n1)
+        nodes=np.ascontiguousarray(nodes.reshape(n0 * n1, 3)),
+        grid=(n0, n1),
+        closed=True,
     )
     if not valve_plane:
         return surface
@@ -386,9 +418,7 @@ def sphere_from_mask(
     voxel = float(np.linalg.norm(a[:3, :3], axis=0).max())
     facing = surface.normals() @ axis > np.cos(np.deg2rad(30.0))
     cap = facing & (height > height.max() - voxel)
-    return LatticeSurface(
-        nodes=surface.nodes, grid=(n0, n1), support=np.where(cap, 0.0, 1.0)
-    )
+    return replace(surface, support=np.where(cap, 0.0, 1.0))
 
 
 def plane_faces(n0: int, n1: int) -> IntArray:
