@@ -744,15 +744,17 @@ class SearchWindows:
         found = self.patches(previous, previous_affine, previous_nodes, shift=shift)
         return self.find(found, floor=floor, prior=prior)
 
-    def _prior_penalty(self, patches: Patches, prior: float) -> FloatArray:
-        """``prior * (d / reach)**2`` over each window's offsets, ``(N, *window)``.
+    def _less_prior(
+        self, score: FloatArray, patches: Patches, prior: float
+    ) -> FloatArray:
+        """``score (N, *window)`` less ``prior * (d / reach)**2``, a new array.
 
         ``d`` (mm) from where each template's centre lies if nothing moved:
         the window's centre moved as the template's own centre is from its
         patch's (:attr:`Patches.rounding`). Up to a constant per window (no
         matter to its peak): ``|(g - e) A|^2 = g G g - 2 g G e + e G e``
         with ``G = A^T A``, the grid's term shared and the cross term a sum
-        of one line per axis.
+        of one line per axis, subtracted in place.
         """
         keep = self._keep
         n = len(self.origin)
@@ -762,14 +764,13 @@ class SearchWindows:
         metric = steps.T @ steps * (prior / self.reach**2)  # (d, d)
         lines = [np.arange(-self.room[k], self.room[k] + 1.0) for k in keep]
         grid = np.stack(np.meshgrid(*lines, indexing="ij"), -1)  # (*window, d)
-        shared = np.einsum("...i,ij,...j", grid, metric, grid)
+        out = score - np.einsum("...i,ij,...j", grid, metric, grid)
         slope = -2.0 * expected @ metric  # (N, d)
-        penalty = np.broadcast_to(shared, (n, *shared.shape)).copy()
         for axis, line in enumerate(lines):
             shape = [n] + [1] * len(keep)
             shape[1 + axis] = len(line)
-            penalty += (slope[:, axis, None] * line).reshape(shape)
-        return penalty
+            out -= (slope[:, axis, None] * line).reshape(shape)
+        return np.asarray(out)
 
     def find(
         self, patches: Patches, *, floor: float = 0.3, prior: float = MATCH_PRIOR
@@ -810,14 +811,14 @@ class SearchWindows:
         )
         raw = _ncc(num, patches.norm, self.spread.reshape(num.shape))
         prior = as_non_negative("prior", prior)
-        score = raw - self._prior_penalty(patches, prior) if prior > 0 else raw
+        score = self._less_prior(raw, patches, prior) if prior > 0 else raw
         flat = score.reshape(n, -1)
         best = np.argmax(flat, axis=1)
         peak = np.stack(np.unravel_index(best, score.shape[1:]), axis=1)  # (N, d)
-        scores = raw.reshape(n, -1)[np.arange(n), best]
-        top = flat[np.arange(n), best]
-        offset = np.zeros((n, 3))
         rows = np.arange(n)
+        scores = raw.reshape(n, -1)[rows, best]  # the correlations themselves
+        top = flat[rows, best]  # the peak the sub-voxel parabola is fitted to
+        offset = np.zeros((n, 3))
         bounded = np.ones(n, dtype=bool)
         for axis, k in enumerate(keep):
             j = peak[:, axis]
