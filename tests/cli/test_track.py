@@ -188,6 +188,28 @@ def test_track_refuses_a_3d_input(capsys, phantom, tmp_path):
     assert "must be 4D" in capsys.readouterr().err
 
 
+def test_track_refuses_a_mask_whose_affine_is_singular(capsys, phantom, tmp_path):
+    """A mask header with a zero spacing: one line naming it (was a traceback)."""
+    import nibabel as nib
+
+    mask = nib.load(phantom / "seq_mask0.nii.gz")
+    flat = nib.Nifti1Image(np.asarray(mask.dataobj), None)
+    flat.set_sform(np.diag([1.0, 1.0, 0.0, 1.0]), code=1)
+    nib.save(flat, tmp_path / "flat.nii.gz")
+    out = tmp_path / "o"
+    code = main(
+        [
+            *("track", str(phantom / "seq.nii.gz"), "--mask"),
+            *(str(tmp_path / "flat.nii.gz"), "--out", str(out)),
+        ]
+    )
+    assert code == 2
+    err = capsys.readouterr().err
+    assert "'" + str(tmp_path / "flat.nii.gz") + "' has a singular" in err
+    assert "Traceback" not in err
+    assert not out.exists()
+
+
 def test_analyze_writes_the_modal_analysis(capsys, tracked, tmp_path):
     out = tmp_path / "run"
     shutil.copytree(tracked[2], out)  # analyze writes into the folder: work on a copy

@@ -72,6 +72,45 @@ def test_bad_images(tmp_path):
         seq.frame(1)
 
 
+@pytest.mark.parametrize("reader", ["volume", "sequence", "metaimage"])
+def test_a_singular_affine_is_refused_by_name(tmp_path, reader):
+    """A header whose axes span no volume (a zero spacing) stops at the reader.
+
+    It was read, and failed later as a LinAlgError (a mask resampled onto
+    the sequence: a traceback) or as a mask that "lies beside" the image.
+    """
+    import nibabel as nib
+
+    flat = np.diag([1.0, 0.0, 1.0, 1.0])
+    if reader == "metaimage":  # ITK refuses a zero spacing itself
+        (tmp_path / "v.raw").write_bytes(bytes(60))
+        path = tmp_path / "v.mhd"
+        path.write_text(
+            "ObjectType = Image\nNDims = 3\nDimSize = 3 4 5\n"
+            "ElementSpacing = 1 0 1\nElementType = MET_UCHAR\n"
+            "ElementDataFile = v.raw\n"
+        )
+        with pytest.raises(InputError, match=r"'.*v\.mhd' is not a readable image"):
+            load_volume(path)
+        return
+    else:
+        shape = (3, 4, 5) if reader == "volume" else (3, 4, 5, 2)
+        img = nib.Nifti1Image(np.zeros(shape, dtype=np.float32), np.eye(4))
+        img.set_sform(flat, code=1)
+        img.set_qform(None)
+        path = tmp_path / "v.nii"
+        nib.save(img, path)
+    read = open_sequence if reader == "sequence" else load_volume
+    with pytest.raises(InputError, match=r"'.*v\.\w+' has a singular voxel-to-world"):
+        read(path)
+    # a thin but proper grid is read
+    thin = nib.Nifti1Image(
+        np.zeros((3, 4, 5), dtype=np.float32), np.diag([1.0, 1e-3, 5.0, 1.0])
+    )
+    nib.save(thin, tmp_path / "thin.nii")
+    assert load_volume(tmp_path / "thin.nii")[1][1, 1] == pytest.approx(1e-3)
+
+
 def test_truncated_sequence(tmp_path):
     save_sequence(
         tmp_path / "s.nii", np.ones((8, 8, 8, 4)), np.eye(4), frame_duration=1.0

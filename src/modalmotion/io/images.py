@@ -34,7 +34,7 @@ from modalmotion.core._validate import check_fits_in_memory
 from modalmotion.errors import InputError
 from modalmotion.io._itk import _LPS_TO_RAS, _read_itk, _sitk
 from modalmotion.io.atomic import atomic_path
-from modalmotion.io.sequence import ImageSequence
+from modalmotion.io.sequence import ImageSequence, check_affine
 from modalmotion.io.stacks import open_stack, stack_frames
 
 __all__ = [
@@ -158,7 +158,7 @@ def _read_volume(path: Path) -> tuple[FloatArray, FloatArray]:
     out = np.asarray(data, dtype=np.float64)
     if not np.all(np.isfinite(out)):
         raise InputError(f"image {str(path)!r} has NaN or infinite voxels")
-    return out, affine
+    return out, check_affine(f"image {str(path)!r}", affine)
 
 
 def _frame_files(source: Any) -> list[Path] | None:

@@ -17,7 +17,50 @@ import numpy as np
 from modalmotion._typing import FloatArray
 from modalmotion.errors import InputError
 
-__all__ = ["ImageSequence"]
+__all__ = ["ImageSequence", "check_affine"]
+
+
+def check_affine(what: str, affine: Any) -> FloatArray:
+    """``affine`` as a float64 (4, 4) voxel-to-world matrix that maps a volume.
+
+    A header with a zero voxel size or two parallel axes (a damaged or
+    hand-edited sform, a spacing of 0) maps the whole image onto a plane: no
+    world point has a voxel, and every later step would fail far from the
+    cause.
+
+    Parameters
+    ----------
+    what : str
+        The file or option, as messages name it (``"image 'a.nii'"``).
+    affine : array_like, shape (4, 4)
+        Voxel to world (mm).
+
+    Returns
+    -------
+    ndarray of float64, shape (4, 4)
+
+    Raises
+    ------
+    InputError
+        Not finite, not (4, 4), or its 3x3 part singular (its smallest
+        singular value under 1e-6 of its largest).
+    """
+    a = np.asarray(affine, dtype=np.float64)
+    if a.shape != (4, 4) or not np.all(np.isfinite(a)):
+        raise InputError(
+            f"{what} has a voxel-to-world affine of shape {a.shape} that is not a "
+            "finite 4x4 matrix; fix its header (sform / qform, or spacing, origin "
+            "and direction)"
+        )
+    sv = np.linalg.svd(a[:3, :3], compute_uv=False)
+    if not sv[-1] > 1e-6 * sv[0]:
+        sizes = "x".join(f"{v:g}" for v in np.linalg.norm(a[:3, :3], axis=0))
+        raise InputError(
+            f"{what} has a singular voxel-to-world affine (voxel sizes {sizes} mm, "
+            "axes in one plane): no world point has a voxel; fix its header "
+            "(sform / qform, or spacing and direction)"
+        )
+    return a
 
 
 @dataclass(frozen=True, eq=False)
@@ -59,7 +102,10 @@ class ImageSequence:
     first_frame: int = 0
 
     def __post_init__(self) -> None:
-        """Fill the frame times, check the valid mask."""
+        """Fill the frame times, check the affine and the valid mask."""
+        object.__setattr__(
+            self, "affine", check_affine(f"image {str(self.path)!r}", self.affine)
+        )
         if self.times is None:
             object.__setattr__(
                 self, "times", np.arange(self.n_frames) * self.frame_duration
