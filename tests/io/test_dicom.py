@@ -159,6 +159,43 @@ def test_missing_frame_times_need_an_explicit_duration(tmp_path):
     assert_allclose(open_sequence(path, frame_duration=0.02).times[-1], 0.08)
 
 
+@pytest.mark.parametrize(
+    ("tags", "found"),
+    [
+        ({"FrameTime": 0.0}, r"FrameTime 0\.0 ms"),
+        ({"FrameTime": -33.3}, r"FrameTime -33\.3 ms"),
+        ({"FrameTimeVector": [0, 20, 20]}, r"FrameTimeVector of 3 values"),
+        ({"FrameTimeVector": [0, 20, -20, 20, 20]}, r"FrameTimeVector of 5 values"),
+    ],
+)
+def test_unusable_frame_times_are_named(tmp_path, tags, found):
+    """Frame times that are there but wrong: the message names them (not "no")."""
+    frames, _ = fan_frames()
+    ds = us_clip(frames, frame_time=None)
+    for name, value in tags.items():
+        setattr(ds, name, value)
+    path = tmp_path / "clip.dcm"
+    ds.save_as(path, enforce_file_format=True)
+    with pytest.raises(
+        InputError,
+        match=rf"unusable frame times \({found} for 5 frames: steps must be positive"
+        r".*--frame-duration",
+    ):
+        open_sequence(path)
+
+
+def test_an_undecodable_native_frame_is_not_told_to_install_jpeg_decoders(tmp_path):
+    """Pixel data cut short in an uncompressed file: pydicom's reason, no JPEG hint."""
+    frames, _ = fan_frames()
+    ds = us_clip(frames)
+    ds.PixelData = ds.PixelData[: len(ds.PixelData) // 2]
+    path = tmp_path / "clip.dcm"
+    ds.save_as(path, enforce_file_format=True)
+    with pytest.raises(InputError, match=r"frame 0 cannot be decoded") as err:
+        open_sequence(path).frame(0)
+    assert "pylibjpeg" not in str(err.value)
+
+
 @pytest.mark.parametrize("bad", [0.0, -1.0, float("nan"), float("inf")])
 def test_bad_frame_duration_and_pixel_size(tmp_path, bad):
     frames, _ = fan_frames()

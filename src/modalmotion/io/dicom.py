@@ -205,9 +205,24 @@ def _frame_times(
     rate = ds.get("CineRate") or ds.get("RecommendedDisplayFrameRate")
     if rate is not None and float(rate) > 0:
         return np.arange(n, dtype=np.float64) / float(rate)
+    found = [
+        f"{name} {value}"
+        for name, value in (
+            ("FrameTimeVector of", None if vector is None else f"{len(vector)} values"),
+            ("FrameTime", None if frame_time is None else f"{frame_time} ms"),
+            ("CineRate", rate),
+        )
+        if value is not None
+    ]
+    what = (
+        "unusable frame times ("
+        + ", ".join(found)
+        + f" for {n} frames: steps must be positive, one a frame)"
+        if found
+        else "no frame times (no FrameTime, FrameTimeVector or CineRate)"
+    )
     raise InputError(
-        f"DICOM file {str(path)!r} has no frame times (no FrameTime, "
-        "FrameTimeVector or CineRate); give --frame-duration SECONDS"
+        f"DICOM file {str(path)!r} has {what}; give --frame-duration SECONDS"
     )
 
 
@@ -241,6 +256,7 @@ def _decoder(ds: Any, path: Path) -> Callable[[int], FloatArray]:
     # clipping of saturated colours)
     as_luma = samples == 3 and photometric in _FULL_RANGE_YBR
     palette = samples == 1 and photometric == "PALETTE COLOR"
+    compressed = bool(ds.file_meta.TransferSyntaxUID.is_compressed)
 
     def decode(i: int) -> FloatArray:
         try:
@@ -248,8 +264,13 @@ def _decoder(ds: Any, path: Path) -> Callable[[int], FloatArray]:
         except Exception as exc:  # decoders raise many unrelated types
             raise InputError(
                 f"DICOM file {str(path)!r}: frame {i} cannot be decoded "
-                f"({type(exc).__name__}: {exc}); compressed DICOM needs pylibjpeg "
-                "and pylibjpeg-libjpeg (installed with modalmotion)"
+                f"({type(exc).__name__}: {exc})"
+                + (
+                    "; compressed DICOM needs pylibjpeg and pylibjpeg-libjpeg "
+                    "(installed with modalmotion)"
+                    if compressed
+                    else ""
+                )
             ) from None
         if palette:  # indices into a colour table: its colours' luminance
             from pydicom.pixels import apply_color_lut  # type: ignore[attr-defined]
