@@ -210,6 +210,34 @@ def test_track_refuses_a_mask_whose_affine_is_singular(capsys, phantom, tmp_path
     assert not out.exists()
 
 
+def test_track_never_writes_a_frame_through_a_link_to_its_input(
+    capsys, phantom, tmp_path
+):
+    """A user's folder where ``surface_0001.vtp`` links to the image.
+
+    The per-frame files are named once the frames are tracked, after the
+    outputs known beforehand were checked: the image was overwritten by a
+    VTP file and the folder left with half the outputs.
+    """
+    out = tmp_path / "mine"
+    out.mkdir()
+    image = out / "seq.nii.gz"
+    shutil.copy(phantom / "seq.nii.gz", image)
+    before = image.read_bytes()
+    (out / "surface_0001.vtp").symlink_to(image)
+    args = _track_args(phantom, out)
+    args[1] = str(image)
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert "'" + str(out / "surface_0001.vtp") + "' is also an input" in err
+    assert image.read_bytes() == before
+    assert sorted(p.name for p in out.iterdir()) == ["seq.nii.gz", "surface_0001.vtp"]
+    (out / "surface_0001.vtp").unlink()
+    assert main(args) == 0  # the same folder, no link: written beside the image
+    assert (out / "surface_0001.vtp").is_file()
+    assert image.read_bytes() == before
+
+
 def test_analyze_writes_the_modal_analysis(capsys, tracked, tmp_path):
     out = tmp_path / "run"
     shutil.copytree(tracked[2], out)  # analyze writes into the folder: work on a copy

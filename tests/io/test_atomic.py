@@ -106,3 +106,75 @@ def test_output_beyond_the_free_disk_is_refused(tmp_path):
     with pytest.raises(InputError, match=r"a test would need .* of disk, more than"):
         check_fits_on_disk(free + 2**40, deep, "a test", "give less")
     assert not (tmp_path / "not").exists()
+
+
+def test_inputs_are_guarded_against_every_later_write(tmp_path):
+    """A write named after refuse_overwrite (one per frame) still spares the inputs."""
+    from modalmotion.io.atomic import guarding_inputs
+
+    source = tmp_path / "in.json"
+    save_json(source, {"kept": True})
+    (tmp_path / "hard.json").hardlink_to(source)
+    (tmp_path / "soft.json").symlink_to(source)
+    with guarding_inputs():
+        refuse_overwrite([tmp_path / "out.json"], [source])
+        for name in ("in.json", "hard.json", "soft.json"):
+            with pytest.raises(InputError, match=rf"'.*{name}' is also an input"):
+                save_json(tmp_path / name, {})
+        save_json(tmp_path / "out.json", {})  # another file is written
+    assert '"kept": true' in source.read_text()
+    save_json(tmp_path / "soft.json", {"a": 3})  # outside the guard: as before
+    assert '"a": 3' in source.read_text()
+
+
+def test_a_glob_input_guards_the_files_it_matches(tmp_path):
+    from modalmotion.io.atomic import guarding_inputs
+
+    for t in range(2):
+        save_json(tmp_path / f"frame_{t}.json", {"t": t})
+    (tmp_path / "out_1.json").symlink_to(tmp_path / "frame_1.json")
+    with guarding_inputs():
+        refuse_overwrite([], [str(tmp_path / "frame_*.json")])
+        with pytest.raises(InputError, match="a link to"):
+            save_json(tmp_path / "out_1.json", {})
+
+
+def test_an_existing_folder_gets_all_files_or_none(tmp_path):
+    """A refused place leaves the user's folder as it was: no file moved in."""
+    from modalmotion.io.atomic import guarding_inputs, output_folder
+
+    source = tmp_path / "image.json"
+    save_json(source, {"kept": True})
+    out = tmp_path / "run"
+    out.mkdir()
+    (out / "notes.txt").write_text("mine")
+    (out / "b.json").symlink_to(source)
+    with guarding_inputs():
+        refuse_overwrite([out / "a.json"], [source])
+        written = []
+
+        def write_both():
+            with output_folder(out) as folder:
+                written.append(folder)
+                save_json(folder / "a.json", {})
+                save_json(folder / "b.json", {})
+
+        with pytest.raises(InputError, match=r"'.*b\.json' is also an input"):
+            write_both()
+    assert written[0].parent == out  # staged inside the user's folder, then gone
+    assert sorted(p.name for p in out.iterdir()) == ["b.json", "notes.txt"]
+    assert '"kept": true' in source.read_text()
+    with output_folder(out) as folder:  # unguarded: written, the link followed
+        save_json(folder / "a.json", {"a": 1})
+        (folder / "sub").mkdir()
+        save_json(folder / "sub" / "c.json", {})
+        save_json(folder / "b.json", {"b": 2})
+    assert sorted(p.name for p in out.iterdir()) == [
+        "a.json",
+        "b.json",
+        "notes.txt",
+        "sub",
+    ]
+    assert (out / "b.json").is_symlink()
+    assert '"b": 2' in source.read_text()
+    assert (out / "sub" / "c.json").is_file()

@@ -15,6 +15,7 @@ from collections.abc import Sequence
 from modalmotion import __version__
 from modalmotion.cli import commands
 from modalmotion.errors import ModalMotionError
+from modalmotion.io.atomic import guarding_inputs
 
 __all__ = ["build_parser", "main"]
 
@@ -51,7 +52,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        return int(args.run(args))
+        with guarding_inputs():  # no write of this command replaces an input
+            return int(args.run(args))
     except ModalMotionError as exc:
         if args.traceback:
             traceback.print_exc()

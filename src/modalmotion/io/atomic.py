@@ -4,12 +4,18 @@ A reader never sees a half-written file, and an interrupted write leaves the
 previous file (if any) untouched. An output that is a symbolic link is written
 through it (the file it points to is replaced, the link stays); an output
 that exists and is not a regular file (a FIFO, a device such as
-``/dev/null``, a socket) is refused, never replaced.
+``/dev/null``, a socket) is refused, never replaced. Within
+:func:`guarding_inputs` (every command of the CLI), every write refuses a
+file that :func:`refuse_overwrite` was given as an input, whatever name or
+link leads to it: the files a command names only once it has run (one per
+frame) are checked too.
 """
 
 from __future__ import annotations
 
 import contextlib
+import contextvars
+import glob
 import json
 import os
 import shutil
@@ -30,6 +36,7 @@ __all__ = [
     "check_fits_on_disk",
     "check_output_files",
     "check_output_folder",
+    "guarding_inputs",
     "output_folder",
     "refuse_inside",
     "refuse_overwrite",
@@ -75,9 +82,58 @@ def check_output_files(*paths: str | os.PathLike[str] | None) -> None:
             tmp.unlink()
 
 
+_Inputs = tuple[frozenset[Path], frozenset[tuple[int, int]]]
+_INPUTS: contextvars.ContextVar[_Inputs | None] = contextvars.ContextVar(
+    "modalmotion_inputs", default=None
+)
+"""The guarded inputs' resolved paths and (device, inode) pairs, or None."""
+
+
+@contextlib.contextmanager
+def guarding_inputs() -> Iterator[None]:
+    """Within: no write replaces a file given to :func:`refuse_overwrite` as an input.
+
+    :func:`refuse_overwrite` checks the outputs a command knows before it
+    runs; the inputs it is given are kept here, and every later write
+    (:func:`atomic_path`) refuses a target that is one of them, through
+    symbolic and hard links, so that a file named only once the work is done
+    (``surface_0001.vtp`` in a user's folder, a link to the image) never
+    replaces one. The files a glob pattern matches count as inputs (a
+    folder is itself: a command may write beside what it read there).
+    Nothing is kept outside.
+    """
+    token = _INPUTS.set((frozenset(), frozenset()))
+    try:
+        yield
+    finally:
+        _INPUTS.reset(token)
+
+
+def _input_files(given: Path) -> list[Path]:
+    """``given``, or the files a glob pattern matches (a folder stays itself)."""
+    text = str(given)
+    if any(c in text for c in "*?[") and not given.exists():
+        return [Path(p) for p in glob.glob(text)]
+    return [given]
+
+
+def _guarded(target: Path) -> bool:
+    """Whether ``target`` is one of the inputs of :func:`guarding_inputs`."""
+    kept = _INPUTS.get()
+    if kept is None or not target.exists():
+        return False
+    return target.resolve() in kept[0] or _identity(target) in kept[1]
+
+
 def _writable(given: Path) -> tuple[Path, Path]:
     """``(target, tmp)`` of :func:`atomic_path`, the empty ``tmp`` created."""
     target = Path(os.path.realpath(given)) if given.is_symlink() else given
+    if _guarded(target):
+        raise InputError(
+            f"output {str(given)!r} is also an input"
+            + (f" (a link to {str(target)!r})" if target != given else "")
+            + "; choose another output name or folder"
+        )
     if target.is_dir():
         raise InputError(f"output {str(given)!r} is a folder; give a file name")
     if target.exists() and not target.is_file():
@@ -179,13 +235,23 @@ def output_folder(path: str | os.PathLike[str]) -> Iterator[Path]:
     """Where a command writes its files: a new folder appears only when complete.
 
     A folder that does not exist yet is built with :func:`atomic_folder`
-    (nothing there until the body succeeds); one that exists (the user's) is
-    written into, each file atomically.
+    (nothing there until the body succeeds). Into one that exists (the
+    user's) the body writes in a hidden folder inside it; when it succeeds,
+    every file's place is checked (not a folder, a special file or an input
+    of :func:`guarding_inputs`, through links) before any is moved in, so
+    that a refusal leaves the folder as it was. A file whose place is a
+    link replaces the file the link points to, as :func:`atomic_path` does.
     """
     target = Path(path)
     check_output_folder(target)
     if target.exists():
-        yield target
+        stage = target / f".modalmotion-partial-{uuid.uuid4().hex[:12]}"
+        try:
+            stage.mkdir()
+            yield stage
+            _move_in(stage, target)
+        finally:
+            shutil.rmtree(stage, ignore_errors=True)
         return
     try:
         target.parent.mkdir(parents=True, exist_ok=True)
@@ -193,6 +259,28 @@ def output_folder(path: str | os.PathLike[str]) -> Iterator[Path]:
         raise _cannot_create(target, exc) from exc
     with atomic_folder(target) as tmp:
         yield tmp
+
+
+def _move_in(stage: Path, target: Path) -> None:
+    """Move the files written in ``stage`` to their places in ``target``.
+
+    Every place is checked first (:func:`_writable`'s refusals), then the
+    files are renamed in (a rename within one file system: each appears
+    whole).
+    """
+    moves = []
+    for f in sorted(stage.rglob("*")):
+        if f.is_file() and not f.is_symlink():
+            place = target / f.relative_to(stage)
+            if place.parent.exists():  # else a new subfolder: nothing to check
+                dest, tmp = _writable(place)
+                tmp.unlink()
+            else:
+                dest = place
+            moves.append((f, dest))
+    for f, dest in moves:
+        dest.parent.mkdir(parents=True, exist_ok=True)
+        os.replace(f, dest)
 
 
 def _cannot_create(target: Path, exc: OSError) -> InputError:
@@ -321,8 +409,12 @@ def refuse_overwrite(
     device and inode); an output that exists and is not a regular file is
     refused too (see :func:`atomic_path`).
     """
-    resolved = {Path(p).resolve() for p in inputs}
-    identities = {i for i in (_identity(Path(p)) for p in inputs) if i is not None}
+    files = [f for p in inputs for f in _input_files(Path(p))]
+    resolved = {f.resolve() for f in files}
+    identities = {i for i in (_identity(f) for f in files) if i is not None}
+    kept = _INPUTS.get()
+    if kept is not None:  # for the writes named later (guarding_inputs)
+        _INPUTS.set((kept[0] | resolved, kept[1] | identities))
     for out in outputs:
         if out is None:
             continue
