@@ -111,6 +111,27 @@ def test_a_singular_affine_is_refused_by_name(tmp_path, reader):
     assert load_volume(tmp_path / "thin.nii")[1][1, 1] == pytest.approx(1e-3)
 
 
+@pytest.mark.parametrize("reader", ["volume", "sequence"])
+def test_a_header_larger_than_memory_is_refused_before_reading(tmp_path, reader):
+    """A header that claims 64 TB a frame and holds a kilobyte.
+
+    A sequence's first frame was read into memory: a MemoryError traceback
+    from ``track``; now both readers say so before any voxel is read.
+    """
+    import nibabel as nib
+
+    shape = (20000, 20000, 20000) + ((2,) if reader == "sequence" else ())
+    header = nib.Nifti1Header()
+    header.set_data_shape(shape)
+    header.set_data_dtype(np.uint8)
+    header.set_sform(np.eye(4), code=1)
+    path = tmp_path / "big.nii"
+    path.write_bytes(header.binaryblock + bytes(4) + bytes(1000))
+    read = open_sequence if reader == "sequence" else load_volume
+    with pytest.raises(InputError, match=r"'.*big\.nii'.*would need .* more than"):
+        read(path)
+
+
 def test_truncated_sequence(tmp_path):
     save_sequence(
         tmp_path / "s.nii", np.ones((8, 8, 8, 4)), np.eye(4), frame_duration=1.0

@@ -7,6 +7,7 @@ files, cine folders) both return an :class:`ImageSequence`.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -15,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from modalmotion._typing import FloatArray
+from modalmotion.core._validate import check_fits_in_memory
 from modalmotion.errors import InputError
 
 __all__ = ["ImageSequence", "check_affine"]
@@ -105,6 +107,11 @@ class ImageSequence:
         """Fill the frame times, check the affine and the valid mask."""
         object.__setattr__(
             self, "affine", check_affine(f"image {str(self.path)!r}", self.affine)
+        )
+        check_fits_in_memory(  # one frame as float64, before any is read
+            8 * math.prod(self.shape),
+            f"a frame of image {str(self.path)!r} (shape {tuple(self.shape)}, float64)",
+            "check the file: its header may be damaged",
         )
         if self.times is None:
             object.__setattr__(
