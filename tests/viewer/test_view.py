@@ -176,3 +176,30 @@ def test_server_survives_idle_connections_and_aborted_downloads(capfd):
 def test_bad_ports_are_refused(port):
     with pytest.raises(InputError, match=r"0\.\.65535"), serve(b"", "t", port=port):
         pass
+
+
+def test_view_names_what_it_reads_and_takes_a_track_file_for_its_folder(
+    tmp_path, capsys
+):
+    """An image or a table given as RESULT: what RESULT may be, not "bad magic"."""
+    from modalmotion.io.images import save_sequence
+
+    save_sequence(
+        tmp_path / "seq.nii.gz", np.zeros((3, 3, 3, 2)), np.eye(4), frame_duration=1.0
+    )
+    code, _, err = run(capsys, "view", str(tmp_path / "seq.nii.gz"))
+    assert code == 2
+    assert "is neither a .mmscene file, a track folder nor a mesh" in err
+    assert "modalmotion track" in err
+    renamed = tmp_path / "scene.bin"  # a scene under another name: read by its bytes
+    shutil.copy(FIXTURE, renamed)
+    out = tmp_path / "v.html"
+    assert run(capsys, "view", str(renamed), "--html", str(out))[0] == 0
+    assert out.is_file()
+    run_dir = tmp_path / "run"
+    run_dir.mkdir()
+    (run_dir / "track.npz").write_bytes(b"not a track")
+    code, _, err = run(capsys, "view", str(run_dir / "track.npz"))
+    assert code == 2
+    assert "track.npz" in err
+    assert "neither" not in err  # read as the track folder's file

@@ -20,7 +20,12 @@ from modalmotion.io import refuse_overwrite
 from modalmotion.io.atomic import atomic_path, check_output_files
 from modalmotion.io.tracks import load_track
 from modalmotion.viewer.page import serve, write_html
-from modalmotion.viewer.scene import encode_scene, read_scene, scene_from_nodes
+from modalmotion.viewer.scene import (
+    MAGIC,
+    encode_scene,
+    read_scene,
+    scene_from_nodes,
+)
 
 __all__ = ["register", "scene_bytes"]
 
@@ -58,8 +63,27 @@ def scene_bytes(result: str, n_modes: int) -> tuple[bytes, str]:
             title=f"{path.name}: tracked surface",
         )
         return encode_scene(scene), scene.title
+    if path.is_file() and path.name == "track.npz":  # the folder's file itself
+        return scene_bytes(str(path.parent), n_modes)
+    if path.is_file() and not _is_scene(path):
+        raise InputError(
+            f"{result!r} is neither a .mmscene file, a track folder nor a mesh "
+            f"({', '.join(sorted(MESH_SUFFIXES))}); give one of those (images are "
+            "tracked first: modalmotion track)"
+        )
     scene = read_scene(path)  # validates
     return path.read_bytes(), scene.title or path.stem
+
+
+def _is_scene(path: Path) -> bool:
+    """Whether ``path`` is named as a scene or starts as one (a renamed file)."""
+    if path.suffix.lower() == ".mmscene":
+        return True
+    try:
+        with open(path, "rb") as f:
+            return f.read(len(MAGIC)) == MAGIC
+    except OSError:
+        return False
 
 
 def _mesh_scene_bytes(path: Path, n_modes: int) -> tuple[bytes, str]:
