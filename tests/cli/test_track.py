@@ -241,7 +241,8 @@ def test_track_never_writes_a_frame_through_a_link_to_its_input(
 def test_analyze_writes_the_modal_analysis(capsys, tracked, tmp_path):
     out = tmp_path / "run"
     shutil.copytree(tracked[2], out)  # analyze writes into the folder: work on a copy
-    assert main(["analyze", str(out), "--modes", "30"]) == 0
+    # the folder or its track.npz (what a user points at in a file browser)
+    assert main(["analyze", str(out / "track.npz"), "--modes", "30"]) == 0
     text = capsys.readouterr().out
     assert "95 % of the energy" in text
     summary = json.loads((out / "summary.json").read_text())
@@ -281,6 +282,9 @@ def test_analyze_refuses_a_damaged_summary_before_writing(
 def test_analyze_bad_folder(capsys, tmp_path):
     assert main(["analyze", str(tmp_path)]) == 2
     assert "has no track.npz" in capsys.readouterr().err
+    (tmp_path / "seq.nii.gz").write_bytes(b"")
+    assert main(["animate", str(tmp_path / "seq.nii.gz"), "--out", "x"]) == 2
+    assert "'modalmotion track' wrote" in capsys.readouterr().err
     np.savez(tmp_path / "track.npz", nodes=np.zeros((2, 5, 3)))
     assert main(["analyze", str(tmp_path)]) == 2
     assert "lacks 'grid'" in capsys.readouterr().err

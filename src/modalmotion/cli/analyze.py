@@ -12,6 +12,7 @@ from rich.console import Console
 from rich.table import Table
 
 from modalmotion._typing import FloatArray
+from modalmotion.cli.options import track_folder
 from modalmotion.core import Lattice
 from modalmotion.errors import InputError
 from modalmotion.imaging.analysis import motion_spectrum
@@ -19,15 +20,6 @@ from modalmotion.io import save_json, save_npz
 from modalmotion.io.tracks import load_track
 
 __all__ = ["register"]
-
-
-def _load_track(folder: Path) -> dict[str, Any]:
-    path = folder / "track.npz"
-    if not path.is_file():
-        raise InputError(
-            f"{str(folder)!r} has no track.npz; run 'modalmotion track' first"
-        )
-    return load_track(path)
 
 
 def _modal_analysis(
@@ -75,8 +67,8 @@ def run_analyze(args: argparse.Namespace) -> int:
     """Energy spectrum, modes for 95/99 %, errors against p, dominant amplitudes."""
     from modalmotion.io.figures import plot_dominant_modes, plot_truncation_error
 
-    folder = Path(args.folder)
-    data = _load_track(folder)
+    folder = track_folder(args.folder)
+    data = load_track(folder / "track.npz")
     summary = _read_summary(folder)  # a damaged one refused before any output
     nodes, times = data["nodes"], data["times"]
     if nodes.shape[0] < 2:

@@ -13,6 +13,7 @@ from modalmotion._typing import FloatArray
 from modalmotion.animate import ModalAnimation
 from modalmotion.animate.modal import check_frames_fit
 from modalmotion.cli._output import print_summary
+from modalmotion.cli.options import track_folder
 from modalmotion.core import Lattice
 from modalmotion.errors import InputError
 from modalmotion.io.atomic import check_output_folder, output_folder
@@ -61,12 +62,8 @@ def _export(
 
 def run_animate(args: argparse.Namespace) -> int:
     """Interpolate the tracked frames' modal amplitudes and write the exports."""
-    folder = Path(args.result)
+    folder = track_folder(args.result)
     track = folder / "track.npz"
-    if not track.is_file():
-        raise InputError(
-            f"{args.result!r} has no track.npz; run 'modalmotion track' first"
-        )
     formats = [f.strip() for f in args.format.split(",") if f.strip()]
     unknown = [f for f in formats if f not in _FORMATS]
     if unknown or not formats:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import math
+from pathlib import Path
 
 from modalmotion.core import TOPOLOGIES, Lattice
 from modalmotion.errors import InputError
@@ -24,6 +25,26 @@ def check_named(flag: str, path: str | None, *suffixes: str) -> None:
             f"{flag} {str(path)!r} must be a {suffixes[0]} file name (it is what is "
             "written); give one"
         )
+
+
+def track_folder(given: str) -> Path:
+    """The folder that ``modalmotion track`` wrote, from the folder or its track.npz.
+
+    Raises
+    ------
+    InputError
+        ``given`` is neither (another file, a folder without ``track.npz``).
+    """
+    path = Path(given)
+    if path.name == "track.npz" and path.is_file():
+        return path.parent
+    if not (path / "track.npz").is_file():
+        what = "is a file" if path.is_file() else "has no track.npz"
+        raise InputError(
+            f"{given!r} {what}; give the folder 'modalmotion track' wrote (it holds "
+            "track.npz), or run 'modalmotion track' first"
+        )
+    return path
 
 
 def parse_shape(text: str) -> tuple[int, ...]:

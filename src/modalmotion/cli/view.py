@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 from rich.console import Console
 
-from modalmotion.cli.options import check_named
+from modalmotion.cli.options import check_named, track_folder
 from modalmotion.core import Lattice
 from modalmotion.errors import InputError
 from modalmotion.io import refuse_overwrite
@@ -37,13 +37,9 @@ def scene_bytes(result: str, n_modes: int) -> tuple[bytes, str]:
     path = Path(result)
     if path.suffix.lower() in MESH_SUFFIXES:
         return _mesh_scene_bytes(path, n_modes)
-    if path.is_dir():
-        track = path / "track.npz"
-        if not track.is_file():
-            raise InputError(
-                f"{result!r} has no track.npz; give a track folder or a .mmscene file"
-            )
-        data = load_track(track)
+    if path.is_dir() or path.name == "track.npz":
+        path = track_folder(result)
+        data = load_track(path / "track.npz")
         grid = tuple(int(v) for v in data["grid"])
         if len(grid) != 2:
             raise InputError(
@@ -63,8 +59,6 @@ def scene_bytes(result: str, n_modes: int) -> tuple[bytes, str]:
             title=f"{path.name}: tracked surface",
         )
         return encode_scene(scene), scene.title
-    if path.is_file() and path.name == "track.npz":  # the folder's file itself
-        return scene_bytes(str(path.parent), n_modes)
     if path.is_file() and not _is_scene(path):
         raise InputError(
             f"{result!r} is neither a .mmscene file, a track folder nor a mesh "
