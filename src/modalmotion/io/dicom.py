@@ -256,7 +256,8 @@ def _decoder(ds: Any, path: Path) -> Callable[[int], FloatArray]:
     # clipping of saturated colours)
     as_luma = samples == 3 and photometric in _FULL_RANGE_YBR
     palette = samples == 1 and photometric == "PALETTE COLOR"
-    compressed = bool(ds.file_meta.TransferSyntaxUID.is_compressed)
+    syntax = getattr(getattr(ds, "file_meta", None), "TransferSyntaxUID", None)
+    compressed = bool(getattr(syntax, "is_compressed", True))  # unknown: say so
 
     def decode(i: int) -> FloatArray:
         try:
