@@ -230,3 +230,32 @@ def test_the_smallest_regions_still_give_a_surface():
     for size in [(2, 2, 2), (2, 3, 2), (2, 8, 8)]:
         surface = sphere_from_mask(_box_mask(size), np.eye(4))
         assert np.all(np.isfinite(surface.nodes))
+
+
+@pytest.mark.parametrize("spacing", [(1.0, 1.0, 1.0), (0.5, 0.5, 2.0)])
+def test_more_nodes_than_a_boundary_resolves_are_refused_up_front(spacing):
+    """``--grid 2000x2000`` on an 8-voxel cube ran for minutes; now one line.
+
+    The bound is the staircase boundary over (a tenth of the smallest
+    voxel)^2: 6 faces of 8 x 8 voxels at 1 mm hold 38,400 nodes; grids well
+    under it are built, over it refused, before any ray is cast.
+    """
+    from modalmotion.imaging.contour import contour_from_mask
+
+    mask = np.zeros((20, 20, 20), dtype=bool)
+    mask[6:14, 6:14, 6:14] = True
+    affine = np.diag([*spacing, 1.0])
+    faces = 2 * 64 * (spacing[1] * spacing[2] + spacing[0] * spacing[2])
+    faces += 2 * 64 * spacing[0] * spacing[1]
+    most = int(faces / (0.1 * min(spacing)) ** 2 * (1 + 1e-12))
+    for build in (sphere_from_mask, cylinder_from_mask):
+        assert build(mask, affine, grid=(24, 48)).nodes.shape == (24 * 48, 3)
+        with pytest.raises(InputError, match=rf"at most {most:,} nodes"):
+            build(mask, affine, grid=(400, 800))
+    # a contour: the region's edges in its slice, mm over a tenth of a pixel
+    square = mask[:, :, 10:11]
+    length = 2 * 8 * (spacing[0] + spacing[1])
+    nodes = int(length / (0.1 * min(spacing[:2])) * (1 + 1e-12))
+    assert contour_from_mask(square, affine, n_nodes=64).nodes.shape == (64, 3)
+    with pytest.raises(InputError, match=rf"n_nodes=5000 puts .* at most {nodes:,}"):
+        contour_from_mask(square, affine, n_nodes=5000)

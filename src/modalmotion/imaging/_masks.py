@@ -10,7 +10,64 @@ import scipy.ndimage as ndi
 from modalmotion._typing import BoolArray
 from modalmotion.errors import InputError
 
-__all__ = ["as_region", "as_support", "largest_region", "regions"]
+__all__ = [
+    "FINEST_NODE_SPACING",
+    "as_region",
+    "as_support",
+    "check_node_count",
+    "largest_region",
+    "regions",
+]
+
+FINEST_NODE_SPACING = 0.1
+"""Least mean spacing of a shape's nodes on its start region, in voxels.
+
+Nodes closer than a tenth of a voxel sample no more of the image than
+nodes a voxel apart, at many times the cost: ``--grid 2000x2000`` on a
+20^3 image ran for minutes where 24x48 takes a second.
+"""
+
+
+def check_node_count(region: Any, affine: Any, n_nodes: int, what: str) -> None:
+    """Refuse more nodes than the region's boundary can hold at the finest spacing.
+
+    The boundary's size is the region's voxel faces (3D, mm^2) or edges
+    (one slice, mm) that border the outside: a staircase, at most 1.5
+    times a smooth surface's area, so the bound errs on the generous side.
+    At most ``area / (FINEST_NODE_SPACING v)^2`` nodes on a surface and
+    ``length / (FINEST_NODE_SPACING v)`` on a contour, ``v`` the smallest
+    voxel size.
+
+    Parameters
+    ----------
+    region : array_like of bool, shape (X, Y, Z)
+        The start region (``Z = 1``: a 2D image, a contour's region).
+    affine : array_like, shape (4, 4)
+        Voxel to world (mm).
+    n_nodes : int
+        The nodes asked for.
+    what : str
+        The option, as the message names it (``"grid (2000, 2000)"``).
+    """
+    m = np.asarray(region, dtype=bool)
+    spacing = np.linalg.norm(np.asarray(affine, dtype=np.float64)[:3, :3], axis=0)
+    flat = m.ndim == 3 and m.shape[2] == 1
+    axes = (0, 1) if flat else (0, 1, 2)
+    size = 0.0
+    for axis in axes:  # the region's faces (3D) or edges (2D) across this axis
+        padded = np.pad(m, [(1, 1) if k == axis else (0, 0) for k in range(m.ndim)])
+        crossings = int(np.count_nonzero(np.diff(padded, axis=axis)))
+        others = [spacing[k] for k in axes if k != axis]
+        size += crossings * float(np.prod(others))
+    v = FINEST_NODE_SPACING * float(spacing[list(axes)].min())
+    most = int((size / v if flat else size / (v * v)) * (1 + 1e-12))
+    if n_nodes > max(most, 1):
+        unit = "mm" if flat else "mm^2"
+        raise InputError(
+            f"{what} puts {n_nodes:,} nodes on a boundary of about {size:,.0f} {unit}: "
+            f"closer than {FINEST_NODE_SPACING} voxel, finer than the image "
+            f"resolves; give at most {most:,} nodes"
+        )
 
 
 def as_region(mask: Any) -> BoolArray:

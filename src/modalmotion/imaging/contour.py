@@ -21,7 +21,12 @@ from modalmotion._typing import BoolArray, FloatArray, IntArray
 from modalmotion.core import Lattice
 from modalmotion.core._validate import as_count
 from modalmotion.errors import InputError
-from modalmotion.imaging._masks import as_region, as_support, largest_region
+from modalmotion.imaging._masks import (
+    as_region,
+    as_support,
+    check_node_count,
+    largest_region,
+)
 from modalmotion.imaging._sampling import to_voxels
 from modalmotion.imaging.surface import _cast
 
@@ -439,6 +444,7 @@ def contour_from_mask(mask: Any, affine: Any, *, n_nodes: int = 64) -> LatticeCo
             f"{MIN_MASK_PIXELS} (3 x 3)"
         )
     n = as_count("n_nodes", n_nodes, low=3)
+    check_node_count(m, a, n, f"n_nodes={n}")
     _, e2, normal = _plane_frame(a)
     e1 = np.cross(e2, normal)
     ijk = np.argwhere(m).astype(np.float64)

@@ -23,7 +23,12 @@ from modalmotion._typing import FloatArray, IntArray
 from modalmotion.core import Lattice
 from modalmotion.core._validate import as_count
 from modalmotion.errors import InputError
-from modalmotion.imaging._masks import as_region, as_support, largest_region
+from modalmotion.imaging._masks import (
+    as_region,
+    as_support,
+    check_node_count,
+    largest_region,
+)
 from modalmotion.imaging._sampling import to_voxels
 
 __all__ = [
@@ -355,6 +360,7 @@ def cylinder_from_mask(
     m, a, centre, axis, e1, e2, lo, hi = _principal_frame(mask, affine)
     n0 = as_count("grid[0]", grid[0], low=2)
     n1 = as_count("grid[1]", grid[1], low=3)
+    check_node_count(m, a, n0 * n1, f"grid {n0}x{n1}")
     heights = np.linspace(lo, hi, n0)  # end rings on the extreme voxel centres
     psi = 2.0 * np.pi * np.arange(n1) / n1
     directions = np.cos(psi)[:, None] * e1 + np.sin(psi)[:, None] * e2  # (n1, 3)
@@ -391,6 +397,7 @@ def sphere_from_mask(
     m, a, centre, axis, e1, e2, _, _ = _principal_frame(mask, affine)
     n0 = as_count("grid[0]", grid[0], low=3)
     n1 = as_count("grid[1]", grid[1], low=3)
+    check_node_count(m, a, n0 * n1, f"grid {n0}x{n1}")
     theta = np.pi * np.arange(n0) / (n0 - 1)
     psi = 2.0 * np.pi * np.arange(n1) / n1
     around = np.cos(psi)[:, None] * e1 + np.sin(psi)[:, None] * e2
