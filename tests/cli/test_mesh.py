@@ -120,7 +120,9 @@ def test_hostile_meshes_exit_2_with_one_line_and_write_nothing(
         ),
         (["--amplitude", "1e300"], "--amplitude 1e+300 must be a displacement"),
         (["--amplitude", "-2"], "--amplitude -2 must be a displacement"),
-        (["--duration", "1e308"], "--duration 1e+308 must be in (0, 3600]"),
+        (["--duration", "1e308"], "--duration 1e+308 must be in [0.01, 3600]"),
+        # an OverflowError traceback from the ring-down's frequencies before
+        (["--duration", "1e-300"], "--duration 1e-300 must be in [0.01, 3600]"),
         (["--view", "nan,0"], "--view nan,0 must be finite degrees"),
     ],
 )

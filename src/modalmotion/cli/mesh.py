@@ -71,9 +71,9 @@ class MeshMedia:
             raise InputError(f"--modes {modes} is outside 1..1000")
         if not 2 <= frames <= 600:
             raise InputError(f"--frames {frames} is outside 2..600")
-        if not 0 < duration <= 3600:
+        if not 0.01 <= duration <= 3600:  # 1e-300 s overflowed the ring-down
             raise InputError(
-                f"--duration {duration:g} must be in (0, 3600]: the animation's "
+                f"--duration {duration:g} must be in [0.01, 3600]: the animation's "
                 "length in seconds"
             )
         if amplitude is not None and not 0 < amplitude <= 1e6:
