@@ -500,3 +500,21 @@ def test_an_output_named_for_another_kind_of_file_is_refused(
     assert target.read_text() == "{}"
     code, _, err = run(capsys, *argv, str(tmp_path / f"ok{written.upper()}"))
     assert code == 0, err  # the suffix in any case
+
+
+@pytest.mark.parametrize("where", ["output", "input"])
+def test_a_name_longer_than_the_file_system_allows_is_one_line(capsys, tmp_path, where):
+    """A 300-character file name: an OSError traceback from ``view --html`` before."""
+    long = "x" * 300
+    field = tmp_path / "field.npy"
+    np.save(field, np.zeros((4, 3)))
+    given = str(tmp_path / f"{long}.npy") if where == "input" else str(field)
+    out = (
+        str(tmp_path / f"{long}.npy") if where == "output" else str(tmp_path / "c.npy")
+    )
+    argv = ["transform", given, "--topology", "open-chain", "--shape", "4"]
+    code, _, err = run(capsys, *argv, "--count", "2", "--out", out)
+    assert code == 2
+    assert err.startswith("error: ")
+    assert "longer than the file system allows" in err
+    assert err.count("\n") == 1

@@ -49,7 +49,10 @@ HOSTILE = [
     "--",
 ]
 # options that name files or folders (never fuzzed: they point into tmp_path)
-PATHS = {"out", "save", "couplings", "field", "mesh", "manifest", "volume", "mask"}
+PATHS = {
+    *("out", "save", "couplings", "field", "mesh", "manifest", "volume", "mask"),
+    *("surface", "sequence"),
+}
 SECONDS = 30  # a run longer than this is a hang
 
 
@@ -137,17 +140,35 @@ COMMANDS = [
 ]
 
 
-@pytest.mark.parametrize("command", COMMANDS)
+@pytest.fixture(scope="module")
+def tracked_phantom(tmp_path_factory):
+    """A 16^3, two-frame phantom and its mask, for ``track``'s options."""
+    folder = tmp_path_factory.mktemp("fuzz-phantom")
+    seq = folder / "seq.nii.gz"
+    argv = ["phantom", "heart", "--size", "16", "--frames", "2", "--out", str(seq)]
+    assert main(argv) == 0
+    return seq, folder / "seq_mask0.nii.gz"
+
+
+@pytest.mark.parametrize("command", [*COMMANDS, "track"])
 @given(data=st.data())
 @settings(
     max_examples=40,
     deadline=None,
     suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow],
 )
-def test_hostile_option_values(tmp_path, capsys, command, data):
+def test_hostile_option_values(tmp_path, capsys, tracked_phantom, command, data):
     options = _options(command)
     assert options, f"{command} has value-taking options"
-    argv = _base(tmp_path)[command]
+    if command == "track":  # a start region of its own: not --seed / --contour
+        seq, mask = tracked_phantom
+        argv = [
+            *("track", str(seq), "--mask", str(mask), "--grid", "6x8"),
+            *("--modes", "5", "--out", str(tmp_path / "out" / "track")),
+        ]
+        options = [o for o in options if o not in ("--seed", "--contour")]
+    else:
+        argv = _base(tmp_path)[command]
     for flag in data.draw(
         st.lists(st.sampled_from(options), min_size=1, max_size=3, unique=True)
     ):

@@ -590,6 +590,30 @@ def test_lengths_no_image_holds_are_refused(field, value, message):
         TrackingSettings(**{field: value})
 
 
+@pytest.mark.parametrize(
+    ("field", "value", "message"),
+    [
+        ("sigma", 1e-300, "sigma=1e-300 voxels is below 0.05"),  # 1 / 0 in the kernel
+        ("appearance", 1e308, "appearance=1e[+]308 is a weight relative to the edges"),
+        ("matching", 1e7, "matching=1e[+]07 is a weight"),
+        ("anchor", 1e308, "give 0 to 1e[+]06"),
+        ("region", 1e308, "region=1e[+]308"),  # a LinAlgError traceback before
+    ],
+)
+def test_weights_and_smoothing_beyond_any_use_are_refused(field, value, message):
+    """Found by a sweep of every track option over the fuzz test's hostile values.
+
+    A weight of 1e308 overflowed the fit's normal equations (a ValueError
+    or a LinAlgError traceback from ``track``), a sigma of 1e-300 voxel
+    divided by zero; the largest and smallest accepted still build.
+    """
+    from modalmotion import InputError
+
+    with pytest.raises(InputError, match=message):
+        TrackingSettings(**{field: value})
+    TrackingSettings(sigma=0.05, appearance=1e6, matching=1e6, anchor=1e6, region=1e6)
+
+
 def test_an_unknown_polarity_is_refused():
     from modalmotion import InputError
 

@@ -8,6 +8,7 @@ Ctrl-C exits with status 130.
 from __future__ import annotations
 
 import argparse
+import errno
 import sys
 import traceback
 from collections.abc import Sequence
@@ -58,6 +59,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.traceback:
             traceback.print_exc()
         print(f"error: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:
+        if exc.errno != errno.ENAMETOOLONG:  # a file system's own limit: one line
+            raise
+        if args.traceback:
+            traceback.print_exc()
+        print(
+            f"error: the file name {exc.filename!r} is longer than the file system "
+            "allows; give a shorter one",
+            file=sys.stderr,
+        )
         return 2
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)

@@ -254,12 +254,19 @@ class TrackingSettings:
         """Validate."""
         as_count("n_modes", self.n_modes)
         as_non_negative("stiffness", self.stiffness)
-        as_positive("sigma", self.sigma)
+        if as_positive("sigma", self.sigma) < MIN_SIGMA:  # 1e-300: 1 / 0 in the kernel
+            raise InputError(
+                f"sigma={self.sigma:g} voxels is below {MIN_SIGMA}: a Gaussian that "
+                "narrow does not smooth; give 0.05 or more (1 is the default)"
+            )
         as_count("levels", self.levels, high=4)
-        as_non_negative("appearance", self.appearance)
-        as_non_negative("region", self.region)
-        as_non_negative("matching", self.matching)
-        as_non_negative("anchor", self.anchor)
+        for name in ("appearance", "region", "matching", "anchor"):
+            weight = as_non_negative(name, getattr(self, name))
+            if weight > MAX_WEIGHT:  # 1e308 overflowed the fit's normal equations
+                raise InputError(
+                    f"{name}={weight:g} is a weight relative to the edges' 1; give "
+                    f"0 to {MAX_WEIGHT:g}"
+                )
         for name in ("patch_radius", "region_reach", "search"):
             _within_a_metre(name, as_positive(name, getattr(self, name)))
         offset = float(self.patch_offset)
@@ -324,6 +331,12 @@ def _within_a_metre(name: str, mm: float) -> None:
     if abs(mm) > 1000.0:
         raise InputError(f"{name}={mm:g} mm is over a metre; give it in mm")
 
+
+MIN_SIGMA = 0.05
+"""Least edge smoothing (voxels): a narrower Gaussian is a copy of the image."""
+
+MAX_WEIGHT = 1e6
+"""Largest weight of a term beyond the edges (relative to the edges' 1)."""
 
 PATCH_SIGMA = 1.0
 """Smoothing (voxels) of the frames before the patch terms, against speckle."""
