@@ -64,6 +64,7 @@ def _base(tmp_path: Path) -> dict[str, list[str]]:
         "v 0 0 0\nv 10 0 0\nv 0 10 0\nv 0 0 10\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n"
     )
     out = tmp_path / "out"
+    out.mkdir(exist_ok=True)  # the files' folder (a command makes its own folders)
     return {
         "simulate": [
             "simulate", "--topology", "plane", "--shape", "4x4", "--modes", "3",
@@ -81,11 +82,11 @@ def _base(tmp_path: Path) -> dict[str, list[str]]:
             "--out", str(out / "heart.nii.gz"),
         ],
         "phantom echo": [
-            "phantom", "echo", "--frames", "2", "--out", str(out / "echo.nii.gz"),
+            "phantom", "echo", "--frames", "4", "--out", str(out / "echo.nii.gz"),
         ],
         "mesh": [
             "mesh", str(obj), "--out", str(out / "mesh"), "--modes", "3",
-            "--frames", "2", "--size", "32x32",
+            "--frames", "2", "--size", "64x64",
         ],
     }  # fmt: skip
 
@@ -138,6 +139,20 @@ COMMANDS = [
     "phantom echo",
     "mesh",
 ]
+
+
+@pytest.mark.parametrize("command", COMMANDS)
+def test_every_base_command_line_runs(tmp_path, capsys, command):
+    """The lines the hostile values go into run as they are.
+
+    A base that is refused itself fuzzed nothing: every example ended at
+    that refusal. ``phantom echo --frames 2`` and ``mesh --size 32x32``
+    were under their minimums, and ``simulate`` and ``phantom`` wrote into
+    a folder that did not exist; ``mesh --duration 1e-300`` and ``--nodes
+    1e11`` kept their tracebacks.
+    """
+    code = main(_base(tmp_path)[command])
+    assert code == 0, capsys.readouterr().err
 
 
 @pytest.fixture(scope="module")

@@ -44,6 +44,9 @@ from modalmotion.errors import InputError
 
 __all__ = ["EmbeddedModes", "axis_factors"]
 
+MAX_EDGE_NODES = 4096
+"""Most nodes along the embedding box's longest edge (4096^3: 6.9e10 nodes)."""
+
 _CHUNK = 8192  # points per evaluation chunk (a chunk of p = 100 modes: 6.6 MB)
 
 
@@ -219,7 +222,9 @@ class EmbeddedModes:
         grow = float(margin)
         origin = lo - grow * extent
         size = extent * (1.0 + 2.0 * grow)
-        top = as_count("nodes", nodes, low=2)
+        # analytic modes cost nothing at any size, but their index tables need
+        # a node count that numpy can index (1e11 along an edge: a ValueError)
+        top = as_count("nodes", nodes, low=2, high=MAX_EDGE_NODES)
         shape = tuple(
             int(max(2, round(top * float(v) / float(size.max())))) for v in size
         )

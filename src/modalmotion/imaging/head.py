@@ -17,7 +17,7 @@ import numpy as np
 import scipy.ndimage as ndi
 
 from modalmotion._typing import BoolArray
-from modalmotion.core._validate import check_fits_in_memory
+from modalmotion.core._validate import as_positive, check_fits_in_memory
 from modalmotion.errors import InputError
 from modalmotion.imaging.edges import _spacing
 from modalmotion.imaging.surface import LatticePatch, plane_from_mask
@@ -183,8 +183,15 @@ def skin_surface(
     if np.ndim(volume) == 3:
         _check_memory(np.shape(volume), SURFACE_BYTES, "the skin surface")
     img = np.asarray(volume, dtype=np.float32)
+    extent = float((np.array(img.shape[:3]) * _spacing(a)).min()) if img.ndim else 0.0
+    s = as_positive("smoothing", smoothing)
+    if s > 0.25 * extent:  # 3e8 mm hung in the Gaussian; inf overflowed
+        raise InputError(
+            f"smoothing={s:g} mm is over a quarter of the volume's smallest extent "
+            f"({extent:.0f} mm); give a few mm (1 is the default)"
+        )
     head = skin_mask(img, a, threshold=threshold)
-    sigma = smoothing / _spacing(a)
+    sigma = s / _spacing(a)
     soft = ndi.gaussian_filter(img, sigma)
     level = otsu_threshold(soft) if threshold is None else float(threshold)
     # the smoothed intensity's own level set (sub-voxel, no terraces), kept to
