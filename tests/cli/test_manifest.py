@@ -96,6 +96,7 @@ def test_bad_batch_options_are_refused(capsys, files):
         # before a cluster is started (it spawned processes until killed)
         (["--workers", "10000000"], "--workers 10000000 local worker processes"),
         (["--retries", "-1"], "--retries -1"),
+        (["--retries", "9" * 400], "must be 0 to 100"),  # it hung the scheduler
         (["--cohort-modes", "0"], "--cohort-modes 0"),
     ):
         code, _, err = run(

@@ -178,6 +178,10 @@ def test_bad_cohorts_are_refused():
         cohort_model(["a", "b", "c"], nodes, times, GRID, normalise="mm")
     with pytest.raises(InputError, match="n_modes"):
         cohort_model(["a", "b", "c"], nodes, times, GRID, n_modes=10_000)
+    # cohort --phases 99999999999 was a MemoryError traceback
+    for phases in (1, 99_999_999_999):
+        with pytest.raises(InputError, match=rf"phases={phases} must be 2 to 10000"):
+            cohort_model(["a", "b", "c"], nodes, times, GRID, phases=phases)
 
 
 @given(

@@ -485,8 +485,8 @@ def _check_counts(args: argparse.Namespace) -> None:
             f"--workers {args.workers} local worker processes",
             "give fewer --workers (or --scheduler for a cluster)",
         )
-    if args.retries < 0:
-        raise InputError(f"--retries {args.retries} must be 0 or more")
+    if not 0 <= args.retries <= 100:  # a 400-digit count hung the scheduler
+        raise InputError(f"--retries {args.retries} must be 0 to 100")
     if args.cohort_modes < 1:
         raise InputError(f"--cohort-modes {args.cohort_modes} must be 1 or more")
 

@@ -78,6 +78,10 @@ def _interp(t: FloatArray, x: FloatArray, query: FloatArray) -> FloatArray:
     return np.asarray((1.0 - w) * x[j] + w * x[j + 1])
 
 
+MAX_PHASES = 10_000
+"""Most samples of the normalised cycle (a cine has tens of frames a beat)."""
+
+
 def normalised_cycle(
     nodes: Any, times: Any, sizes: Any, *, phases: int = 20
 ) -> tuple[FloatArray, float]:
@@ -120,8 +124,8 @@ def normalised_cycle(
         )
     if not np.all(np.diff(t) > 0):
         raise InputError("times must increase")
-    if phases < 2:
-        raise InputError(f"phases={phases} must be 2 or more")
+    if not 2 <= phases <= MAX_PHASES:  # 1e11 was a MemoryError
+        raise InputError(f"phases={phases} must be 2 to {MAX_PHASES}")
     step = float(np.median(np.diff(t)))
     one_cycle = float(t[-1] - t[0] + step)
     cycle = cardiac_cycle(v, t)
@@ -330,6 +334,8 @@ def cohort_model(
         )
     if normalise not in ("size", "none"):
         raise InputError(f"normalise={normalise!r} must be 'size' or 'none'")
+    if not 2 <= phases <= MAX_PHASES:  # before any subject is resampled
+        raise InputError(f"phases={phases} must be 2 to {MAX_PHASES}")
     n = math.prod(g)
     if not 1 <= n_modes <= n:
         raise InputError(f"n_modes={n_modes} is outside 1..{n}")
