@@ -614,6 +614,20 @@ def test_weights_and_smoothing_beyond_any_use_are_refused(field, value, message)
     TrackingSettings(sigma=0.05, appearance=1e6, matching=1e6, anchor=1e6, region=1e6)
 
 
+@pytest.mark.parametrize(
+    "changes", [{"patch_radius": 999.0}, {"search": 500.0, "matching": 1.0}]
+)
+def test_patches_wider_than_the_frame_are_refused_at_the_first_frame(changes):
+    """A 999 mm patch on a 144 mm frame was a MemoryError (the confidence's patches)."""
+    from modalmotion import InputError
+
+    images, affine, mask0, _ = heart_phantom(frames=20, size=40, rng=0)
+    settings = TrackingSettings(**changes)
+    frames = (images[..., t] for t in range(2))
+    with pytest.raises(InputError, match=r"spans .* more than the frame's 144 mm"):
+        next(track(frames, affine, sphere_from_mask(mask0, affine), settings))
+
+
 def test_an_unknown_polarity_is_refused():
     from modalmotion import InputError
 

@@ -833,6 +833,27 @@ class _BlockMatching:
         return _on_nodes(anchored, pick, len(self.previous[3][0]))
 
 
+def _check_patches_fit(
+    s: TrackingSettings, shape: tuple[int, ...], affine: FloatArray
+) -> None:
+    """Refuse patches or search windows wider than the frame.
+
+    Patches are sampled whatever the terms (the confidence's patch
+    correlation): a radius of 999 mm on a 144 mm frame sampled 11 million
+    points a node, a MemoryError or minutes, never a match.
+    """
+    spacing = _spacing(affine)
+    extent = np.array(shape) * spacing
+    inside = extent[np.array(shape) > 1].min()  # the plane's, for a 2D frame
+    for name, mm in (("patch_radius", s.patch_radius), ("search", s.search)):
+        if 2.0 * mm > inside:
+            raise InputError(
+                f"{name}={mm:g} mm spans {2 * mm:g} mm, more than the frame's "
+                f"{inside:.0f} mm; give a few mm (the defaults: patch_radius 4, "
+                "search 6)"
+            )
+
+
 def _matched_nodes(nodes: Any, normals: Any, s: TrackingSettings) -> tuple[Any, Any]:
     """The block-matched nodes (:data:`MATCHED_NODES`) and their patch shifts (mm)."""
     pick = _sample_of(len(nodes), MATCHED_NODES)
@@ -1250,6 +1271,8 @@ def _frames(
             raise InputError(
                 f"valid mask of shape {mask.shape} must be the frame's {image.shape}"
             )
+        if t == 0:
+            _check_patches_fit(s, image.shape, level_affine)
         if s.margin is not None:  # the box around the current surface, once
             box, level_affine = crop_box(image.shape, level_affine, current, s.margin)
             image = image[box]
