@@ -180,16 +180,16 @@ def skin_surface(
     from skimage.measure import marching_cubes
 
     a = np.asarray(affine, dtype=np.float64)
-    if np.ndim(volume) == 3:
-        _check_memory(np.shape(volume), SURFACE_BYTES, "the skin surface")
-    img = np.asarray(volume, dtype=np.float32)
-    extent = float((np.array(img.shape[:3]) * _spacing(a)).min()) if img.ndim else 0.0
     s = as_positive("smoothing", smoothing)
-    if s > 0.25 * extent:  # 3e8 mm hung in the Gaussian; inf overflowed
-        raise InputError(
-            f"smoothing={s:g} mm is over a quarter of the volume's smallest extent "
-            f"({extent:.0f} mm); give a few mm (1 is the default)"
-        )
+    if np.ndim(volume) == 3:  # else skin_mask refuses it
+        _check_memory(np.shape(volume), SURFACE_BYTES, "the skin surface")
+        extent = float((np.array(np.shape(volume)) * _spacing(a)).min())
+        if s > 0.25 * extent:  # 3e8 mm hung in the Gaussian; inf overflowed
+            raise InputError(
+                f"smoothing={s:g} mm is over a quarter of the volume's smallest "
+                f"extent ({extent:.0f} mm); give a few mm (1 is the default)"
+            )
+    img = np.asarray(volume, dtype=np.float32)
     head = skin_mask(img, a, threshold=threshold)
     sigma = s / _spacing(a)
     soft = ndi.gaussian_filter(img, sigma)

@@ -127,6 +127,25 @@ def _guarded(target: Path) -> bool:
 
 def _writable(given: Path) -> tuple[Path, Path]:
     """``(target, tmp)`` of :func:`atomic_path`, the empty ``tmp`` created."""
+    target = _place(given)
+    parent = target.parent
+    tmp = parent / f".{target.name}.tmp-{os.getpid()}{target.suffix}"
+    try:  # the folder may refuse files (read-only, a special file system)
+        os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o666))
+    except OSError as exc:
+        raise InputError(
+            f"cannot write {str(given)!r} ({exc.strerror}); give a file in a "
+            "folder you may write in"
+        ) from exc
+    return target, tmp
+
+
+def _place(given: Path) -> Path:
+    """The file an output ``given`` replaces (through a link), its refusals checked.
+
+    Not an input of :func:`guarding_inputs`, a folder or a special file,
+    and inside an existing folder.
+    """
     target = Path(os.path.realpath(given)) if given.is_symlink() else given
     if _guarded(target):
         raise InputError(
@@ -151,15 +170,7 @@ def _writable(given: Path) -> tuple[Path, Path]:
             f"output {str(given)!r} is inside {str(parent)!r}, which is not a "
             "folder; give a file in a folder"
         )
-    tmp = parent / f".{target.name}.tmp-{os.getpid()}{target.suffix}"
-    try:  # the folder may refuse files (read-only, a special file system)
-        os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o666))
-    except OSError as exc:
-        raise InputError(
-            f"cannot write {str(given)!r} ({exc.strerror}); give a file in a "
-            "folder you may write in"
-        ) from exc
-    return target, tmp
+    return target
 
 
 @contextlib.contextmanager
@@ -264,20 +275,16 @@ def output_folder(path: str | os.PathLike[str]) -> Iterator[Path]:
 def _move_in(stage: Path, target: Path) -> None:
     """Move the files written in ``stage`` to their places in ``target``.
 
-    Every place is checked first (:func:`_writable`'s refusals), then the
-    files are renamed in (a rename within one file system: each appears
-    whole).
+    Every place is checked first (:func:`_place`'s refusals; the folder
+    takes files, the stage was written in it), then the files are renamed
+    in (a rename within one file system: each appears whole).
     """
     moves = []
     for f in sorted(stage.rglob("*")):
         if f.is_file() and not f.is_symlink():
             place = target / f.relative_to(stage)
-            if place.parent.exists():  # else a new subfolder: nothing to check
-                dest, tmp = _writable(place)
-                tmp.unlink()
-            else:
-                dest = place
-            moves.append((f, dest))
+            # a new subfolder holds nothing to check
+            moves.append((f, _place(place) if place.parent.exists() else place))
     for f, dest in moves:
         dest.parent.mkdir(parents=True, exist_ok=True)
         os.replace(f, dest)
