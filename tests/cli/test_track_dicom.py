@@ -1,4 +1,4 @@
-"""``track`` on a multi-frame ultrasound DICOM with a polygon drawn in mm."""
+"""``track`` on multi-frame ultrasound DICOM: 2D clips from polygons, 3D volumes."""
 
 import json
 import sys
@@ -280,3 +280,88 @@ def test_a_long_axis_cine_folder_tracks_from_a_polygon_beside_its_images(
         assert np.abs(v[:, 2]).max() < 1e-6  # in the slice's plane
         rim = np.hypot(v[:, 0] - 35, v[:, 1] - 30)
         assert np.abs(rim - radius[t]).max() < 1.0, (t, rim.min(), rim.max())
+
+
+def test_track_a_3d_ultrasound_volume_dicom_from_a_mask(tmp_path, capsys):
+    """3D+time echo as an Enhanced US Volume, straight from the DICOM.
+
+    A dark ellipsoidal cavity in a speckled wall, nothing outside the
+    scanner's pyramid (zeros), its apex in the near field; the planes placed
+    in the volume frame and the phases timed by their offsets.
+    """
+    import nibabel as nib
+    from pydicom.dataset import Dataset
+    from test_dicom import ENHANCED_US_VOLUME
+
+    rng = np.random.default_rng(4)
+    n, h, frames = 40, 2.0, 8
+    ax = (np.arange(n) - n / 2 + 0.5) * h
+    x, y, z = np.meshgrid(ax, ax, ax, indexing="ij")
+    depth = z + 46.0  # the transducer above the apex (z = -30)
+    pyramid = (np.hypot(x, y) < 0.8 * depth) & (depth > 0)
+    semi = [
+        np.array([16.0, 14.0, 30.0]) * (1 - np.array([0.16, 0.16, 0.08]) * s)
+        for s in (1 - np.cos(2 * np.pi * np.arange(frames) / frames)) / 2
+    ]
+    stack = []
+    for a in semi:
+        r_in = np.sqrt((x / a[0]) ** 2 + (y / a[1]) ** 2 + (z / a[2]) ** 2)
+        r_out = np.sqrt(
+            (x / (a[0] + 8)) ** 2 + (y / (a[1] + 8)) ** 2 + (z / (a[2] + 8)) ** 2
+        )
+        grey = np.where(r_in < 1, 25.0, np.where(r_out < 1, 160.0, 70.0))
+        grey *= rng.rayleigh(0.8, grey.shape)  # speckle, drawn anew each frame
+        stack.append(np.where(pyramid, np.clip(grey, 0, 255), 0).astype(np.uint8))
+    ds = _dataset(ENHANCED_US_VOLUME, n, n)
+    ds.Modality, ds.SamplesPerPixel = "US", 1
+    ds.PhotometricInterpretation = "MONOCHROME2"
+    ds.NumberOfFrames = frames * n
+    shared, measures, plane = Dataset(), Dataset(), Dataset()
+    measures.PixelSpacing = [h, h]
+    plane.ImageOrientationVolume = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0]
+    shared.PixelMeasuresSequence = [measures]
+    shared.PlaneOrientationVolumeSequence = [plane]
+    ds.SharedFunctionalGroupsSequence = [shared]
+    groups = []
+    for t in range(frames):
+        for k in range(n):
+            g, pos, when = Dataset(), Dataset(), Dataset()
+            pos.ImagePositionVolume = [0.0, 0.0, h * k]
+            when.TemporalPositionTimeOffset = 0.05 * t
+            g.PlanePositionVolumeSequence = [pos]
+            g.TemporalPositionSequence = [when]
+            groups.append(g)
+    ds.PerFrameFunctionalGroupsSequence = groups
+    # plane k of frame t: rows along y, columns along x
+    ds.PixelData = np.stack(
+        [stack[t][:, :, k].T for t in range(frames) for k in range(n)]
+    ).tobytes()
+    clip = tmp_path / "echo3d.dcm"
+    ds.save_as(clip, enforce_file_format=True)
+    # the first frame's cavity, drawn on the sequence's own grid
+    from modalmotion.io.images import open_sequence
+
+    affine = open_sequence(clip).affine
+    a0 = semi[0]
+    cavity = (x / a0[0]) ** 2 + (y / a0[1]) ** 2 + (z / a0[2]) ** 2 < 1
+    nib.save(nib.Nifti1Image(cavity.astype(np.uint8), affine), tmp_path / "lv0.nii.gz")
+    code, _, err = run(
+        capsys,
+        "track",
+        str(clip),
+        "--mask",
+        str(tmp_path / "lv0.nii.gz"),
+        "--out",
+        str(tmp_path / "run"),
+    )
+    assert code == 0, err
+    summary = json.loads((tmp_path / "run" / "summary.json").read_text())
+    assert summary["frame_times_s"][1] == pytest.approx(0.05)
+    true = np.array([4 / 3 * np.pi * np.prod(a) / 1e3 for a in semi])
+    volumes = np.array(summary["volumes_ml"])
+    # measured: every volume within 4.1 % (2 mm voxels, strong speckle), EF
+    # 35.8 against 35.1 %, nothing flagged
+    assert np.max(np.abs(volumes / true - 1)) < 0.06, volumes / true
+    true_ef = 100 * (1 - true.min() / true.max())
+    assert abs(summary["ejection_fraction_percent"] - true_ef) < 2.0
+    assert summary["flagged_frames"] == []

@@ -16,6 +16,7 @@ from pydicom.uid import ExplicitVRLittleEndian, generate_uid  # noqa: E402
 
 US_MULTIFRAME = "1.2.840.10008.5.1.4.1.1.3.1"
 ENHANCED_MR = "1.2.840.10008.5.1.4.1.1.4.1"
+ENHANCED_US_VOLUME = "1.2.840.10008.5.1.4.1.1.6.2"
 MR = "1.2.840.10008.5.1.4.1.1.4"
 
 
@@ -225,20 +226,25 @@ def _expected_world(orientation, positions, spacing, i, j, k):
     return p * np.array([-1, -1, 1])
 
 
-def _enhanced_mr(tmp_path, *, when="trigger", n_t=4):
+def _enhanced_mr(tmp_path, *, when="trigger", n_t=4, frame="patient"):
     """An enhanced MR cine file (3 oblique slices x ``n_t`` phases, stored shuffled).
 
     ``when``: what says each frame's phase (``"trigger"`` delay in ms,
     ``"datetime"`` of the frame, a temporal ``"index"``, a ``"dynamic"``
-    series' index with each slice's own acquisition time, or ``"nothing"``).
+    series' index with each slice's own acquisition time, a temporal
+    ``"offset"`` in s, or ``"nothing"``). ``frame="volume"``: an Enhanced
+    US Volume (3D+time echo) instead, its planes placed in the volume frame
+    (``ImagePositionVolume``, ``ImageOrientationVolume``) as the standard's
+    IOD gives them without a patient frame; None: the planes not placed.
     Returns the path and the volumes ``(T, Z, rows, cols)``.
     """
     orientation, positions, spacing = _geometry()
     rows, cols = 6, 5
     rng = np.random.default_rng(1)
     volumes = rng.integers(0, 255, (n_t, 3, rows, cols), dtype=np.uint8)
-    ds = _dataset(ENHANCED_MR, rows, cols)
-    ds.Modality = "MR"
+    us = frame != "patient"
+    ds = _dataset(ENHANCED_US_VOLUME if us else ENHANCED_MR, rows, cols)
+    ds.Modality = "US" if us else "MR"
     ds.SamplesPerPixel = 1
     ds.PhotometricInterpretation = "MONOCHROME2"
     shuffled = [3, 1, 0, 2, *range(4, n_t)][:n_t] if n_t >= 4 else list(range(n_t))
@@ -247,16 +253,22 @@ def _enhanced_mr(tmp_path, *, when="trigger", n_t=4):
     shared = Dataset()
     measures, plane = Dataset(), Dataset()
     measures.PixelSpacing = list(spacing)
-    plane.ImageOrientationPatient = [float(v) for v in orientation]
+    place = "Volume" if us else "Patient"  # the frame the planes are placed in
+    setattr(plane, f"ImageOrientation{place}", [float(v) for v in orientation])
     shared.PixelMeasuresSequence = [measures]
-    shared.PlaneOrientationSequence = [plane]
+    setattr(shared, f"PlaneOrientation{'Volume' if us else ''}Sequence", [plane])
     ds.SharedFunctionalGroupsSequence = [shared]
     groups = []
     for t, z in order:
         g, pos = Dataset(), Dataset()
-        pos.ImagePositionPatient = [float(v) for v in positions[z]]
-        g.PlanePositionSequence = [pos]
-        if when == "trigger":
+        if frame is not None:
+            setattr(pos, f"ImagePosition{place}", [float(v) for v in positions[z]])
+            setattr(g, f"PlanePosition{'Volume' if us else ''}Sequence", [pos])
+        if when == "offset":
+            offset = Dataset()
+            offset.TemporalPositionTimeOffset = 0.1 * t
+            g.TemporalPositionSequence = [offset]
+        elif when == "trigger":
             sync = Dataset()
             sync.NominalCardiacTriggerDelayTime = 100.0 * t
             g.CardiacSynchronizationSequence = [sync]
@@ -274,7 +286,7 @@ def _enhanced_mr(tmp_path, *, when="trigger", n_t=4):
         groups.append(g)
     ds.PerFrameFunctionalGroupsSequence = groups
     ds.PixelData = np.stack([volumes[t, z] for t, z in order]).tobytes()
-    path = tmp_path / "cine.dcm"
+    path = tmp_path / ("echo3d.dcm" if us else "cine.dcm")
     ds.save_as(path, enforce_file_format=True)
     return path, volumes
 
@@ -294,6 +306,39 @@ def test_enhanced_mr_frames_grouped_by_position_and_time(tmp_path):
         assert_allclose(
             world[:3], _expected_world(orientation, positions, spacing, i, j, k)
         )
+
+
+def test_a_3d_ultrasound_volume_is_read_in_its_volume_frame(tmp_path):
+    # before: refused, "lacks PlanePositionSequence > ImagePositionPatient"
+    orientation, positions, spacing = _geometry()
+    path, volumes = _enhanced_mr(tmp_path, when="offset", frame="volume")
+    seq = open_sequence(path)
+    assert seq.shape == (5, 6, 3)
+    assert seq.n_frames == 4
+    assert_allclose(seq.times, [0.0, 0.1, 0.2, 0.3])
+    for t in range(4):
+        assert_array_equal(seq.frame(t), volumes[t].transpose(2, 1, 0))
+    for i, j, k in [(0, 0, 0), (4, 5, 2), (2, 3, 1)]:
+        world = seq.affine @ [i, j, k, 1]
+        assert_allclose(
+            world[:3], _expected_world(orientation, positions, spacing, i, j, k)
+        )
+
+
+def test_a_3d_ultrasound_volume_without_its_planes_or_times_says_what_lacks(
+    tmp_path,
+):
+    path, _ = _enhanced_mr(tmp_path, when="offset", frame=None)
+    with pytest.raises(
+        InputError,
+        match="has no PlanePositionSequence > ImagePositionPatient nor "
+        "PlanePositionVolumeSequence > ImagePositionVolume; it cannot be placed",
+    ):
+        open_sequence(path)
+    path, _ = _enhanced_mr(tmp_path, when="nothing", frame="volume")
+    with pytest.raises(InputError, match="frame-duration"):
+        open_sequence(path)
+    assert open_sequence(path, frame_duration=0.05).n_frames == 4
 
 
 def test_enhanced_mr_phases_from_frame_date_times(tmp_path):

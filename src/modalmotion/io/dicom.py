@@ -2,19 +2,25 @@
 
 Read here (SimpleITK keeps reading single-phase series folders as volumes):
 
-- **multi-frame files**: ultrasound clips (2D+time) and enhanced MR / CT
-  (per-frame functional groups: slices and phases);
+- **multi-frame files**: ultrasound clips (2D+time), enhanced MR / CT
+  (per-frame functional groups: slices and phases) and 3D+time ultrasound
+  (Enhanced US Volume: planes placed in its volume frame, phases by their
+  temporal offsets);
 - **cine series**: a folder of single-frame files, one per phase (2D+time)
   or per slice and phase (3D+time), grouped by position and trigger time.
 
 Geometry. Images with a patient frame (``ImagePositionPatient``,
 ``ImageOrientationPatient``, ``PixelSpacing``) get the usual affine, LPS+
 converted to RAS+ as everywhere in modalmotion. An ultrasound image has no
-patient frame: its pixel size comes from ``SequenceOfUltrasoundRegions``
-(``PhysicalDeltaX`` / ``Y`` in cm) and the world is the image plane scaled to
-mm, ``x = column * dx``, ``y = row * dy`` (down the image), ``z = 0``, so
-pixel ``(row, column)`` is voxel ``(column, row, 0)``. A file with neither
-calibration is refused unless ``pixel_size`` is given.
+patient frame: a 3D ultrasound volume's planes are placed in its volume
+frame (``ImagePositionVolume``, ``ImageOrientationVolume``: mm from the
+transducer, converted as if they were LPS+, so that a file that gives both
+frames reads the same), and a 2D clip's pixel size comes from
+``SequenceOfUltrasoundRegions`` (``PhysicalDeltaX`` / ``Y`` in cm) and the
+world is the image plane scaled to mm, ``x = column * dx``, ``y = row * dy``
+(down the image), ``z = 0``, so pixel ``(row, column)`` is voxel
+``(column, row, 0)``. A file with neither calibration is refused unless
+``pixel_size`` is given.
 
 Pixels. Colour (RGB, YBR) is converted to luminance (ITU-R BT.601 weights);
 frames that are exact copies of the one before (scanners repeat frames when
@@ -509,6 +515,9 @@ def _position_key(position: Any) -> tuple[float, float, float]:
 def _frame_time(group: Any) -> tuple[float | None, float | None, float | None]:
     """A frame's trigger delay (s), date-time (s) and temporal index, where given.
 
+    The delay is the cardiac trigger delay, else (a 3D ultrasound volume)
+    the frame's temporal position offset.
+
     The index (``TemporalPositionIndex``) orders phases but is no time; the
     date-time (``FrameReferenceDateTime``, else ``FrameAcquisitionDateTime``)
     is when the frame itself was taken (slices of one phase differ by their
@@ -527,6 +536,10 @@ def _frame_time(group: Any) -> tuple[float | None, float | None, float | None]:
 
             taken = DT(str(item.get(key))).timestamp()
             break
+    if delay is None:  # Enhanced US Volume: seconds from the first frame
+        temporal = group.get("TemporalPositionSequence")
+        if temporal and "TemporalPositionTimeOffset" in temporal[0]:
+            delay = float(temporal[0].TemporalPositionTimeOffset)
     index = item.get("TemporalPositionIndex")
     return delay, taken, None if index is None else float(index)
 
@@ -588,18 +601,35 @@ def _phase_keys(
     return [(phase[i], w) for i, w in enumerate(where)], False
 
 
+_VOLUME_FRAME = {
+    ("PlanePositionSequence", "ImagePositionPatient"): [
+        ("PlanePositionVolumeSequence", "ImagePositionVolume")
+    ],
+    ("PlaneOrientationSequence", "ImageOrientationPatient"): [
+        ("PlaneOrientationVolumeSequence", "ImageOrientationVolume")
+    ],
+}
+"""Where an Enhanced US Volume without a patient frame places its planes."""
+
+
 def _open_enhanced(ds: Any, path: Path, n: int, frame_duration: float | None) -> Any:
-    """Enhanced MR / CT: frames keyed by plane position and trigger time."""
+    """Enhanced MR / CT / US volume: frames keyed by plane position and time.
+
+    Planes placed in the patient frame, else (an Enhanced US Volume without
+    one) in the volume frame.
+    """
     shared = ds.get("SharedFunctionalGroupsSequence", [None])[0]
 
     def attr(group: Any, seq: str, key: str) -> Any:
-        for g in (group, shared):
-            items = g.get(seq) if g is not None else None
-            if items and key in items[0]:
-                return items[0].get(key)
+        places = [(seq, key), *_VOLUME_FRAME.get((seq, key), [])]
+        for s, k in places:
+            for g in (group, shared):
+                items = g.get(s) if g is not None else None
+                if items and k in items[0]:
+                    return items[0].get(k)
+        named = " nor ".join(f"{s} > {k}" for s, k in places)
         raise InputError(
-            f"DICOM file {str(path)!r} lacks {seq} > {key}; it cannot be placed "
-            "in space"
+            f"DICOM file {str(path)!r} has no {named}; it cannot be placed in space"
         )
 
     groups = ds.PerFrameFunctionalGroupsSequence
