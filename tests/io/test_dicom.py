@@ -664,3 +664,80 @@ def test_the_shipped_manual_contours_close_at_the_valve_plane():
         assert 25.0 < lengths[-1] < 60.0, (c["frame"], lengths[-1])
         assert lengths[:-1].max() < 0.5 * lengths[-1], c["frame"]
         assert len(c["points_px"]) == len(p)
+
+
+def _philips_cartesian(tmp_path, *, implicit=False, truncate=0, slices=4):
+    """Philips QLAB's Cartesian export: 3 volumes of 4 slices of 6 x 5 bytes.
+
+    The layout SlicerHeart reads: the SOP class ``1.2.840.113543.6.6.1.3.10002``,
+    slices and slice step (cm) in ``(3001,1001)`` / ``(3001,1003)``, the
+    pixel size in ``PhysicalDeltaX`` / ``Y`` (cm), the volumes the file's
+    last bytes. ``implicit``: the private elements without their VRs (read
+    as raw bytes).
+    """
+    from pydicom.uid import ImplicitVRLittleEndian
+
+    rows, cols, n_t = 6, 5, 3
+    volumes = np.random.default_rng(3).integers(
+        0, 255, (n_t, slices, rows, cols), dtype=np.uint8
+    )
+    ds = _dataset("1.2.840.113543.6.6.1.3.10002", rows, cols)
+    if implicit:
+        ds.file_meta.TransferSyntaxUID = ImplicitVRLittleEndian
+    ds.Modality = "US"
+    ds.SamplesPerPixel = 1
+    ds.PhotometricInterpretation = "MONOCHROME2"
+    ds.NumberOfFrames = n_t
+    ds.FrameTime = 40.0
+    ds.PhysicalUnitsXDirection = ds.PhysicalUnitsYDirection = 3
+    ds.PhysicalDeltaX, ds.PhysicalDeltaY = 0.08, 0.06  # cm: 0.8 and 0.6 mm
+    ds.add_new((0x3001, 0x1001), "UL", slices)
+    ds.add_new((0x3001, 0x1003), "FD", 0.1)  # 1 mm
+    ds.PixelData = volumes.tobytes()[: volumes.size - truncate]
+    path = tmp_path / "qlab.dcm"
+    ds.save_as(path, enforce_file_format=True, implicit_vr=implicit or None)
+    return path, volumes
+
+
+@pytest.mark.parametrize("implicit", [False, True])
+def test_philips_qlab_cartesian_3d_echo_is_read_as_slicerheart_reads_it(
+    tmp_path, implicit
+):
+    path, volumes = _philips_cartesian(tmp_path, implicit=implicit)
+    seq = open_sequence(path)
+    assert seq.shape == (5, 6, 4)
+    assert seq.n_frames == 3
+    assert_allclose(seq.times, [0.0, 0.04, 0.08])
+    assert_allclose(seq.affine, np.diag([0.8, 0.6, 1.0, 1.0]))
+    for t in range(3):  # voxel (column, row, slice)
+        assert_array_equal(seq.frame(t), volumes[t].transpose(2, 1, 0))
+
+
+def test_a_damaged_philips_cartesian_export_says_what(tmp_path):
+    path, _ = _philips_cartesian(tmp_path, truncate=7)
+    with pytest.raises(
+        InputError, match="bytes of PixelData; the file is truncated or damaged"
+    ):
+        open_sequence(path)
+    ds = pydicom.dcmread(path)
+    ds[(0x3001, 0x1001)].value = 0
+    ds.save_as(path)
+    with pytest.raises(InputError, match=r"number of slices \(3001,1001\) is 0"):
+        open_sequence(path)
+
+
+def test_3d_ultrasound_in_private_fields_is_refused_by_name(tmp_path):
+    # read as they stand: a GE Kretz file's screenshot (one frame), a Philips
+    # Affinity volume's slices taken for time frames
+    kretz = us_clip(fan_frames(t=1)[0])
+    kretz.add_new((0x7FE1, 0x0011), "LO", "KRETZ_US")
+    kretz.add_new((0x7FE1, 0x1101), "OB", b"KRETZFILE 1.0   ")
+    kretz.save_as(tmp_path / "kretz.dcm", enforce_file_format=True)
+    with pytest.raises(InputError, match="GE Kretz 3D ultrasound volume"):
+        open_sequence(tmp_path / "kretz.dcm")
+    affinity = us_clip(fan_frames(t=8)[0])
+    block = affinity.private_block(0x200D, "Philips US Imaging DD 036", create=True)
+    block.add_new(0x03, "DS", [0.5, 0.5, 0.5])
+    affinity.save_as(tmp_path / "affinity.dcm", enforce_file_format=True)
+    with pytest.raises(InputError, match="one Philips 3D ultrasound volume"):
+        open_sequence(tmp_path / "affinity.dcm")

@@ -5,7 +5,10 @@ Read here (SimpleITK keeps reading single-phase series folders as volumes):
 - **multi-frame files**: ultrasound clips (2D+time), enhanced MR / CT
   (per-frame functional groups: slices and phases) and 3D+time ultrasound
   (Enhanced US Volume: planes placed in its volume frame, phases by their
-  temporal offsets);
+  temporal offsets; Philips QLAB's Cartesian export, the layout 3D Slicer's
+  SlicerHeart reads); 3D ultrasound in other vendors' private fields (GE
+  Kretz, a Philips Affinity volume) is refused by name, never read as its
+  screenshot or as slices taken for frames;
 - **cine series**: a folder of single-frame files, one per phase (2D+time)
   or per slice and phase (3D+time), grouped by position and trigger time.
 
@@ -325,10 +328,133 @@ def _sector_mask(
     return np.asarray(convex_hull_image(fan) & inside)  # type: ignore[no-untyped-call]
 
 
+_PHILIPS_CARTESIAN = "1.2.840.113543.6.6.1.3.10002"
+"""The SOP class of Philips QLAB's "Cartesian DICOM" export of 3D+time echo."""
+
+
+def _private_number(ds: Any, tag: tuple[int, int], path: Path, what: str) -> float:
+    """A private element's number (as written, or raw bytes under implicit VR)."""
+    element = ds.get(tag)
+    value = None if element is None else element.value
+    if isinstance(value, bytes):  # no dictionary entry: little-endian bytes
+        kinds = {2: "<u2", 4: "<u4" if "slices" in what else "<f4", 8: "<f8"}
+        kind = kinds.get(len(value))
+        value = None if kind is None else np.frombuffer(value, kind)[0]
+    try:
+        number = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        number = math.nan
+    if not (math.isfinite(number) and number > 0):
+        raise InputError(
+            f"DICOM file {str(path)!r} is a Philips 3D ultrasound export whose "
+            f"{what} ({tag[0]:04X},{tag[1]:04X}) is {value!r}; the file is damaged"
+        )
+    return number
+
+
+def _open_philips_cartesian(
+    ds: Any, path: Path, frame_duration: float | None
+) -> ImageSequence:
+    """Philips QLAB's Cartesian export of 3D+time echo (not quite DICOM).
+
+    The layout 3D Slicer's SlicerHeart reads: ``NumberOfFrames`` volumes of
+    ``(3001,1001)`` slices of ``Rows x Columns`` unsigned bytes in its
+    ``PixelData``, frame by frame and slice by slice; the pixel size
+    ``PhysicalDeltaX`` / ``Y`` and the slice step ``(3001,1003)`` in cm, the
+    frames ``FrameTime`` apart. Voxel ``(column, row, slice)`` lies at
+    ``(column dx, row dy, slice dz)`` mm (the ultrasound world of a 2D clip,
+    with depth slices), as Slicer places it. Frames are read from the file
+    one at a time (a memory map), never held whole.
+    """
+    n = int(ds.get("NumberOfFrames", 1) or 1)
+    cols, rows = int(ds.get("Columns", 0) or 0), int(ds.get("Rows", 0) or 0)
+    slices = int(_private_number(ds, (0x3001, 0x1001), path, "number of slices"))
+    dz = 10.0 * _private_number(ds, (0x3001, 0x1003), path, "slice step (cm)")
+    deltas = [ds.get(k) for k in ("PhysicalDeltaX", "PhysicalDeltaY")]
+    if any(d is None or not float(d) > 0 for d in deltas) or min(cols, rows) < 1:
+        raise InputError(
+            f"DICOM file {str(path)!r} is a Philips 3D ultrasound export without "
+            f"its pixel size (PhysicalDeltaX / Y: {deltas}) or frame size "
+            f"({cols} x {rows}); the file is damaged"
+        )
+    dx, dy = (10.0 * float(d) for d in deltas)
+    _check_frame_size(path, (cols, rows, slices))
+    if int(ds.get("BitsAllocated", 8)) != 8 or int(ds.get("SamplesPerPixel", 1)) != 1:
+        raise InputError(
+            f"DICOM file {str(path)!r} is a Philips 3D ultrasound export of "
+            f"{ds.get('BitsAllocated')} bits x {ds.get('SamplesPerPixel')} samples; "
+            "only 8-bit grey volumes are read (export it again, or as NIfTI)"
+        )
+    need = n * slices * rows * cols
+    size = path.stat().st_size  # a memory map needs the bytes it maps
+    # the volumes are the PixelData element's bytes, as stored (memory-mapped
+    # where they lie: SlicerHeart reads them as the file's last bytes)
+    raw = _pydicom().dcmread(str(path), defer_size=1024).get_item(0x7FE00010)
+    length = 0 if raw is None or raw.length == 0xFFFFFFFF else int(raw.length)
+    start = 0 if raw is None else int(raw.value_tell)
+    if length != need or start + need > size:
+        raise InputError(
+            f"DICOM file {str(path)!r} is a Philips 3D ultrasound export of {n} "
+            f"volumes of {cols} x {rows} x {slices} voxels ({need} bytes) in "
+            f"{length} bytes of PixelData; the file is truncated or damaged"
+        )
+    volumes = np.memmap(
+        path, np.uint8, mode="r", offset=start, shape=(n, slices, rows, cols)
+    )
+    times = _frame_times(ds, path, n, frame_duration)
+    step = float(np.median(np.diff(times))) if n > 1 else 1.0
+    return ImageSequence(
+        path=path,
+        shape=(cols, rows, slices),
+        n_frames=n,
+        affine=np.diag([dx, dy, dz, 1.0]),
+        frame_duration=step,
+        _read=lambda t: np.asarray(volumes[t], dtype=np.float64).transpose(2, 1, 0),
+        times=times,
+        info={
+            "format": "DICOM Philips 3D ultrasound (QLAB Cartesian export)",
+            "modality": str(ds.get("Modality", "US")),
+            "pixel_size_mm": [dx, dy, dz],
+            "calibration": "PhysicalDeltaX / Y and (3001,1003)",
+            "frames_in_file": n,
+        },
+    )
+
+
+def _refuse_private_volumes(ds: Any, path: Path) -> None:
+    """Refuse 3D ultrasound held in a vendor's private fields, by name.
+
+    Read as they stand, their standard pixels are a screenshot, or a
+    volume's slices taken for time frames.
+    """
+    creator = ds.get((0x7FE1, 0x0011))
+    if creator is not None and str(creator.value).strip() == "KRETZ_US":
+        raise InputError(
+            f"DICOM file {str(path)!r} holds a GE Kretz 3D ultrasound volume in "
+            "private fields, which modalmotion cannot decode; export it as NIfTI "
+            "or NRRD (3D Slicer's SlicerHeart reads it)"
+        )
+    try:
+        block = ds.private_block(0x200D, "Philips US Imaging DD 036")
+    except KeyError:
+        return
+    if 0x03 in block:  # its voxel size: one volume, slices stored as frames
+        raise InputError(
+            f"DICOM file {str(path)!r} holds one Philips 3D ultrasound volume (its "
+            "slices stored as frames, its voxel size in private fields): not a "
+            "sequence in time; export the 3D+time loop (QLAB's Cartesian DICOM, "
+            "NIfTI or NRRD)"
+        )
+
+
 def _open_multiframe(
     path: Path, pixel_size: float | None, frame_duration: float | None
 ) -> Any:
+    head = _read(path, stop_before_pixels=True)  # (its pixels are not DICOM's)
+    if str(head.get("SOPClassUID", "")) == _PHILIPS_CARTESIAN:
+        return _open_philips_cartesian(head, path, frame_duration)
     ds = _read(path)
+    _refuse_private_volumes(ds, path)
     if "PixelData" not in ds:
         raise InputError(f"DICOM file {str(path)!r} holds no image (no PixelData)")
     n = int(ds.get("NumberOfFrames", 1) or 1)
@@ -763,8 +889,10 @@ def open_dicom_sequence(
     Parameters
     ----------
     source : path
-        A multi-frame DICOM file (ultrasound, enhanced MR / CT), or a folder
-        of single-frame DICOM files holding two or more trigger times.
+        A multi-frame DICOM file (ultrasound clips, 3D+time ultrasound as an
+        Enhanced US Volume or Philips QLAB's Cartesian export, enhanced MR /
+        CT), or a folder of single-frame DICOM files holding two or more
+        trigger times.
     pixel_size : float, optional
         mm per pixel, used only when the file has no calibration.
     frame_duration : float, optional
