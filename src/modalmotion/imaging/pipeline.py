@@ -309,11 +309,14 @@ class TrackingSettings:
         ``benchmarks/bench_echo.py`` (the README's table). ``"texture"``: 3D
         images whose wall carries a texture that moves with it (the speckle
         of 3D echo, myocardial tags): the patch term (Lucas-Kanade against
-        the previous frame) with the edges, on patches of the default 4 mm
-        radius centred 4 mm along the outward normals, so that each lies
-        wholly in the wall (the blood's speckle is new in every frame): it
-        follows the material, the twist that edges cannot see included
-        (``benchmarks/bench_tracking.twist_rows``).
+        the previous frame) with the edges, weighing twice as much as they
+        do, on patches of the default 4 mm radius centred 4 mm along the
+        outward normals, so that each lies wholly in the wall (the blood's
+        speckle is new in every frame): it follows the material, the twist
+        that edges cannot see included
+        (``benchmarks/bench_tracking.twist_rows``; weighed as the edges, the
+        elastic model held a quarter to a third of the twist back on a
+        speckled ellipsoid that no setting was chosen on).
         """
         if name not in PRESETS:
             raise InputError(
@@ -343,7 +346,7 @@ PATCH_SIGMA = 1.0
 
 PRESETS: dict[str, dict[str, Any]] = {
     "phantom": {},
-    "texture": {"appearance": 1.0, "patch_offset": 4.0},
+    "texture": {"appearance": 2.0, "patch_offset": 4.0},
     "echo": {
         "n_modes": 12,
         "stiffness": 3.0,
