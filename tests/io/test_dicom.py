@@ -542,10 +542,31 @@ def _clip_bytes():
     return _CLIP
 
 
+_BASES: dict = {}
+
+
+def _base_bytes(kind):
+    """A small file of each kind the multi-frame reader takes, as bytes."""
+    if kind not in _BASES:
+        import tempfile
+        from pathlib import Path
+
+        with tempfile.TemporaryDirectory() as folder:
+            if kind == "clip":
+                _BASES[kind] = _clip_bytes()
+            elif kind == "3D ultrasound":
+                path, _ = _enhanced_mr(Path(folder), when="offset", frame="volume")
+                _BASES[kind] = path.read_bytes()
+            else:
+                _BASES[kind] = _philips_cartesian(Path(folder))[0].read_bytes()
+    return _BASES[kind]
+
+
 @given(data=st.data())
-@settings(max_examples=60, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=90, suppress_health_check=[HealthCheck.function_scoped_fixture])
 def test_damaged_dicom_bytes_never_raise_anything_but_input_error(tmp_path, data):
-    raw = bytearray(_clip_bytes())
+    kind = data.draw(st.sampled_from(["clip", "3D ultrasound", "Philips 3D"]))
+    raw = bytearray(_base_bytes(kind))
     cut = data.draw(st.integers(0, len(raw)))
     flips = data.draw(st.lists(st.integers(0, len(raw) - 1), max_size=8))
     for i in flips:
