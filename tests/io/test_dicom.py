@@ -720,13 +720,15 @@ def _philips_cartesian(tmp_path, *, implicit=False, truncate=0, slices=4):
     return path, volumes
 
 
-@pytest.mark.parametrize("implicit", [False, True])
+@pytest.mark.parametrize(("implicit", "slices"), [(False, 4), (True, 4), (False, 60)])
 def test_philips_qlab_cartesian_3d_echo_is_read_as_slicerheart_reads_it(
-    tmp_path, implicit
+    tmp_path, implicit, slices
 ):
-    path, volumes = _philips_cartesian(tmp_path, implicit=implicit)
+    # 60 slices: pixel data over pydicom's deferred size (read where it lies;
+    # it once failed as 'DataElement' object has no attribute 'length')
+    path, volumes = _philips_cartesian(tmp_path, implicit=implicit, slices=slices)
     seq = open_sequence(path)
-    assert seq.shape == (5, 6, 4)
+    assert seq.shape == (5, 6, slices)
     assert seq.n_frames == 3
     assert_allclose(seq.times, [0.0, 0.04, 0.08])
     assert_allclose(seq.affine, np.diag([0.8, 0.6, 1.0, 1.0]))

@@ -389,9 +389,11 @@ def _open_philips_cartesian(
     size = path.stat().st_size  # a memory map needs the bytes it maps
     # the volumes are the PixelData element's bytes, as stored (memory-mapped
     # where they lie: SlicerHeart reads them as the file's last bytes)
-    raw = _pydicom().dcmread(str(path), defer_size=1024).get_item(0x7FE00010)
-    length = 0 if raw is None or raw.length == 0xFFFFFFFF else int(raw.length)
-    start = 0 if raw is None else int(raw.value_tell)
+    deferred = _pydicom().dcmread(str(path), defer_size=1024)
+    raw = deferred.get_item(0x7FE00010, keep_deferred=True)  # where, not what
+    length = int(getattr(raw, "length", 0) or 0)
+    length = 0 if length == 0xFFFFFFFF else length
+    start = int(getattr(raw, "value_tell", 0) or 0)
     if length != need or start + need > size:
         raise InputError(
             f"DICOM file {str(path)!r} is a Philips 3D ultrasound export of {n} "
