@@ -487,7 +487,9 @@ def register(sub: Any) -> None:
         metavar="SEQ",
         help="4D NIfTI (X, Y, Z, T), or one 3D file per frame (a folder or a quoted "
         "glob; NIfTI, MetaImage, NRRD or DICOM; a 4D MetaImage / NRRD or a 3D "
-        "Slicer .seq.nrrd); 2D+time as (X, Y, 1, T)",
+        "Slicer .seq.nrrd); 2D+time as (X, Y, 1, T); a multi-frame DICOM (an "
+        "ultrasound clip or 3D+time volume, enhanced MR / CT) or a DICOM cine "
+        "folder",
     )
     add_subject_options(p)
     add_model_options(p)
