@@ -29,6 +29,12 @@ from modalmotion.imaging.phantom import (
     heart_phantom,
 )
 from modalmotion.imaging.pipeline import TrackingSettings, track
+from modalmotion.imaging.scoring import (
+    ContourScore,
+    SurfaceScore,
+    score_contour,
+    score_surface,
+)
 from modalmotion.imaging.surface import (
     LatticePatch,
     LatticeSurface,
@@ -41,6 +47,7 @@ from modalmotion.imaging.surface import (
 
 __all__ = [
     "CohortSubject",
+    "ContourScore",
     "EchoPhantom",
     "EdgeMap",
     "FitResult",
@@ -49,6 +56,7 @@ __all__ = [
     "LatticeContour",
     "LatticePatch",
     "LatticeSurface",
+    "SurfaceScore",
     "TrackingSettings",
     "canny_edges",
     "contour_from_mask",
@@ -62,6 +70,8 @@ __all__ = [
     "mask_boundary",
     "plane_faces",
     "plane_from_mask",
+    "score_contour",
+    "score_surface",
     "smoothed_gradient",
     "sphere_from_mask",
     "surface_normals",

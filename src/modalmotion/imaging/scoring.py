@@ -1,0 +1,393 @@
+"""Scores of tracked contours and surfaces against reference (manual) ones.
+
+How a tracked outline is compared with one a person traced on the same frame,
+by the figures of the cardiac segmentation studies (the CAMUS challenge's for
+echo, ACDC's for cine MR): the Dice overlap of the two regions, the area (or
+volume) error, the mean distance between the two boundaries and their
+Hausdorff distance (largest). All in world mm.
+
+Contours (:func:`score_contour`) are compared in the contour's plane and
+need no image:
+The regions are rasterised on a grid of their own, fine enough that the Dice
+is within about 1e-3 of the exact overlap (:data:`RASTER_CELLS` cells across
+the larger extent), the areas are the polygons' own (shoelace), the distances
+are from points every :data:`DISTANCE_STEP` of the outline's length to the
+other outline's segments (exact point-to-segment distances).
+
+Surfaces (:func:`score_surface`) are compared with a reference mask on its own
+voxel grid, as those studies compare two masks: the surface's region is its
+voxels (centres inside), the distances are between the two regions' boundary
+voxels (those with a face-neighbour outside), each to the nearest of the other
+(Euclidean distance transform in mm), the average symmetric surface distance
+and the Hausdorff distance of MedPy's ``assd`` and ``hd``; the volumes are the
+surface's own (divergence theorem) and the mask's voxel count.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import numpy as np
+
+from modalmotion._typing import FloatArray
+from modalmotion.errors import InputError
+
+__all__ = [
+    "DISTANCE_STEP",
+    "RASTER_CELLS",
+    "ContourScore",
+    "SurfaceScore",
+    "fractional_change",
+    "plane_of",
+    "score_contour",
+    "score_surface",
+]
+
+RASTER_CELLS = 2000
+"""Cells of the scoring grid across the two outlines' larger extent."""
+
+DISTANCE_STEP = 1.0 / 2000
+"""Spacing of the points sampled along an outline, as a fraction of the larger
+extent (0.05 mm on a 100 mm outline)."""
+
+PLANE_TOLERANCE_MM = 1.0
+"""Farthest a reference point ``(x, y, z)`` may lie off the tracked contour's
+plane (mm)."""
+
+
+@dataclass(frozen=True)
+class ContourScore:
+    """A tracked outline against a reference outline of the same frame.
+
+    Attributes
+    ----------
+    dice : float
+        ``2 |A & R| / (|A| + |R|)`` of the two regions, in [0, 1].
+    area_mm2, reference_area_mm2 : float
+        The enclosed areas (mm^2).
+    area_error_percent : float
+        ``100 (area / reference_area - 1)``.
+    mean_distance_mm : float
+        Mean distance between the outlines, both ways (mm): the mean over the
+        tracked outline's length of the distance to the reference outline and
+        the mean the other way, averaged.
+    hausdorff_mm : float
+        The largest distance from a point of either outline to the other (mm).
+    """
+
+    dice: float
+    area_mm2: float
+    reference_area_mm2: float
+    area_error_percent: float
+    mean_distance_mm: float
+    hausdorff_mm: float
+
+    def as_dict(self) -> dict[str, float]:
+        """The figures as plain floats (for JSON)."""
+        return _floats(self)
+
+
+def _floats(score: Any) -> dict[str, float]:
+    return {k: float(v) for k, v in asdict(score).items()}
+
+
+def _points(name: str, points: Any) -> FloatArray:
+    p = np.asarray(points, dtype=np.float64)
+    if p.ndim != 2 or p.shape[1] not in (2, 3) or len(p) < 3:
+        raise InputError(
+            f"{name} of shape {p.shape} must be (K, 2) or (K, 3) points in mm, K >= 3"
+        )
+    if not np.all(np.isfinite(p)):
+        raise InputError(f"{name} has NaN or infinite coordinates")
+    return p
+
+
+def plane_of(points: Any) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """The plane of an outline: its centroid, two in-plane unit axes and the normal.
+
+    Parameters
+    ----------
+    points : array_like, shape (K, 2) or (K, 3)
+        World mm; ``(x, y)`` points lie in the plane ``z = 0``.
+
+    Returns
+    -------
+    centre : ndarray, shape (3,)
+    axes : ndarray, shape (2, 3)
+        Orthonormal, spanning the plane.
+    normal : ndarray, shape (3,)
+        Unit, pointing to the side of +z (else +y, else +x).
+    """
+    p = _points("outline", points)
+    if p.shape[1] == 2:
+        p = np.column_stack((p, np.zeros(len(p))))
+    centre = p.mean(axis=0)
+    _, sv, vt = np.linalg.svd(p - centre, full_matrices=False)
+    if sv[1] <= 1e-9 * max(sv[0], 1e-300):
+        raise InputError("the outline's points lie on a line; it encloses no area")
+    normal = vt[2]
+    for k in (2, 1, 0):
+        if abs(normal[k]) > 1e-9:
+            normal = normal * np.sign(normal[k])
+            break
+    # in-plane axes fixed by the world frame (the first world axis projected)
+    ref = np.eye(3)[int(np.argmin(np.abs(normal)))]
+    e1 = ref - (ref @ normal) * normal
+    e1 /= np.linalg.norm(e1)
+    return centre, np.stack((e1, np.cross(normal, e1))), normal
+
+
+def _in_plane(
+    name: str, points: FloatArray, frame: tuple[FloatArray, FloatArray, FloatArray]
+) -> FloatArray:
+    """Points ``(K, 2|3)`` as plane coordinates ``(K, 2)`` (mm)."""
+    centre, axes, normal = frame
+    if points.shape[1] == 2:  # (x, y): the plane's point with that x and y
+        if abs(normal[2]) < 0.1:
+            raise InputError(
+                f"{name} is given as (x, y) but the contour's plane (normal "
+                f"{np.round(normal, 3).tolist()}) is nearly parallel to world z; "
+                "give its points as (x, y, z) mm"
+            )
+        xy = points - centre[:2]
+        z = centre[2] - (xy @ normal[:2]) / normal[2]
+        points = np.column_stack((points, z))
+    off = np.abs((points - centre) @ normal)
+    if off.max() > PLANE_TOLERANCE_MM:
+        raise InputError(
+            f"{name} lies up to {off.max():.3g} mm off the tracked contour's plane "
+            f"(at most {PLANE_TOLERANCE_MM:g}); give the outline of the same image"
+        )
+    return np.asarray((points - centre) @ axes.T)
+
+
+def _area(p: FloatArray) -> float:
+    x, y = p[:, 0], p[:, 1]
+    return float(0.5 * abs(x @ np.roll(y, -1) - y @ np.roll(x, -1)))
+
+
+def _sample(p: FloatArray, step: float) -> FloatArray:
+    """Points every ``step`` or closer along a closed polyline, each edge's share."""
+    q = np.roll(p, -1, axis=0)
+    n = np.maximum(np.ceil(np.linalg.norm(q - p, axis=1) / step).astype(np.int64), 1)
+    edge = np.repeat(np.arange(len(p)), n)
+    frac = (np.arange(int(n.sum())) - np.repeat(np.cumsum(n) - n, n)) / n[edge]
+    return np.asarray(p[edge] + frac[:, None] * (q - p)[edge])
+
+
+def _to_polyline(points: FloatArray, p: FloatArray, *, chunk: int = 4096) -> FloatArray:
+    """Distances (mm) of ``points (S, 2)`` to the closed polyline ``p (K, 2)``."""
+    a = p
+    d = np.roll(p, -1, axis=0) - p
+    dd = np.maximum(np.einsum("ij,ij->i", d, d), 1e-300)
+    out = np.empty(len(points))
+    for s in range(0, len(points), chunk):
+        x = points[s : s + chunk, None, :] - a[None]  # (S, K, 2)
+        t = np.clip(np.einsum("skj,kj->sk", x, d) / dd, 0.0, 1.0)
+        r = x - t[..., None] * d[None]
+        out[s : s + chunk] = np.sqrt(np.einsum("skj,skj->sk", r, r).min(axis=1))
+    return out
+
+
+def _raster(p: FloatArray, lo: FloatArray, h: float, shape: tuple[int, int]) -> Any:
+    """Cells ``(i, j)`` (centres ``lo + (i + 0.5, j + 0.5) h``) inside a polygon.
+
+    Even-odd rule by crossings along each column of cells: every edge that
+    crosses the column's centre line toggles the cells beyond the crossing.
+    """
+    q = np.roll(p, -1, axis=0)
+    x0, x1 = (p[:, 0] - lo[0]) / h - 0.5, (q[:, 0] - lo[0]) / h - 0.5
+    y0, y1 = (p[:, 1] - lo[1]) / h - 0.5, (q[:, 1] - lo[1]) / h - 0.5
+    first = np.ceil(np.minimum(x0, x1)).astype(np.int64)
+    last = np.ceil(np.maximum(x0, x1)).astype(np.int64)  # half-open [first, last)
+    n = np.maximum(last - first, 0)
+    edge = np.repeat(np.arange(len(p)), n)
+    i = first[edge] + np.arange(int(n.sum())) - np.repeat(np.cumsum(n) - n, n)
+    t = (i - x0[edge]) / (x1 - x0)[edge]
+    y = y0[edge] + t * (y1 - y0)[edge]
+    j = np.clip(np.ceil(y), 0, shape[1]).astype(np.int64)
+    toggles = np.zeros((shape[0], shape[1] + 1), dtype=np.int32)
+    np.add.at(toggles, (np.clip(i, 0, shape[0] - 1), j), 1)
+    return np.cumsum(toggles, axis=1)[:, : shape[1]] % 2 == 1
+
+
+def _overlap(a: FloatArray, b: FloatArray) -> float:
+    """Dice of two polygons (plane mm) on a grid of their own."""
+    lo = np.minimum(a.min(axis=0), b.min(axis=0))
+    hi = np.maximum(a.max(axis=0), b.max(axis=0))
+    h = float((hi - lo).max()) / RASTER_CELLS
+    nx, ny = (int(v) for v in np.ceil((hi - lo) / h) + 1)
+    ma, mb = _raster(a, lo, h, (nx, ny)), _raster(b, lo, h, (nx, ny))
+    total = int(ma.sum()) + int(mb.sum())
+    return 1.0 if total == 0 else float(2.0 * np.logical_and(ma, mb).sum() / total)
+
+
+def score_contour(contour: Any, reference: Any) -> ContourScore:
+    """Score a tracked outline against a reference outline of the same frame.
+
+    Parameters
+    ----------
+    contour : array_like, shape (K, 3) or (K, 2)
+        The tracked outline's nodes in order, world mm (a tracked contour's
+        nodes, the valve line its closing side); it fixes the plane.
+    reference : array_like, shape (M, 3) or (M, 2)
+        The reference outline's vertices in order, world mm, closing itself:
+        ``(x, y, z)`` within :data:`PLANE_TOLERANCE_MM` of the plane, or
+        ``(x, y)`` (the plane's point with that world ``x`` and ``y``).
+
+    Returns
+    -------
+    ContourScore
+
+    Raises
+    ------
+    InputError
+        Points of another shape, not finite, on a line, or off the plane.
+
+    Examples
+    --------
+    Two concentric squares of sides 20 and 18 mm:
+
+    >>> import numpy as np
+    >>> big = np.array([[0, 0], [20, 0], [20, 20], [0, 20]], float)
+    >>> s = score_contour(big, big[:, :2] * 0.9 + 1.0)
+    >>> round(s.dice, 3), round(s.area_error_percent, 1), round(s.hausdorff_mm, 3)
+    (0.895, 23.5, 1.414)
+    """
+    tracked = _points("the tracked contour", contour)
+    ref = _points("the reference contour", reference)
+    frame = plane_of(tracked)
+    a = _in_plane("the tracked contour", tracked, frame)
+    b = _in_plane("the reference contour", ref, frame)
+    area_a, area_b = _area(a), _area(b)
+    if area_b <= 0.0 or area_a <= 0.0:
+        raise InputError("an outline encloses no area (its points lie on a line)")
+    extent = float(
+        (np.maximum(a.max(0), b.max(0)) - np.minimum(a.min(0), b.min(0))).max()
+    )
+    step = extent * DISTANCE_STEP
+    da = _to_polyline(_sample(a, step), b)
+    db = _to_polyline(_sample(b, step), a)
+    return ContourScore(
+        dice=_overlap(a, b),
+        area_mm2=area_a,
+        reference_area_mm2=area_b,
+        area_error_percent=100.0 * (area_a / area_b - 1.0),
+        mean_distance_mm=0.5 * (float(da.mean()) + float(db.mean())),
+        hausdorff_mm=max(float(da.max()), float(db.max())),
+    )
+
+
+def fractional_change(end_diastole: float, end_systole: float) -> float:
+    """``100 (1 - ES / ED)`` (%): fractional area change or ejection fraction."""
+    if not end_diastole > 0:
+        raise InputError(f"end-diastolic size {end_diastole!r} must be > 0")
+    return 100.0 * (1.0 - end_systole / end_diastole)
+
+
+@dataclass(frozen=True)
+class SurfaceScore:
+    """A tracked closed surface against a reference mask of the same frame.
+
+    Attributes
+    ----------
+    dice : float
+        Of the surface's voxels and the mask's, in [0, 1].
+    volume_ml, reference_volume_ml : float
+        The surface's enclosed volume and the mask's (ml).
+    volume_error_percent : float
+        ``100 (volume / reference_volume - 1)``.
+    mean_distance_mm : float
+        Average symmetric surface distance between the two regions' boundary
+        voxels (mm): the mean over both boundaries' voxels of the distance to
+        the other boundary.
+    hausdorff_mm : float
+        The largest such distance (mm).
+    """
+
+    dice: float
+    volume_ml: float
+    reference_volume_ml: float
+    volume_error_percent: float
+    mean_distance_mm: float
+    hausdorff_mm: float
+
+    def as_dict(self) -> dict[str, float]:
+        """The figures as plain floats (for JSON)."""
+        return _floats(self)
+
+
+def _boundary(region: Any) -> Any:
+    """Voxels of a region with a face-neighbour outside it (or on the grid's edge)."""
+    from scipy import ndimage
+
+    inner = ndimage.binary_erosion(region, border_value=0)
+    return region & ~inner
+
+
+def score_surface(triangles: Any, reference: Any, affine: Any) -> SurfaceScore:
+    """Score a tracked closed surface against a reference mask.
+
+    Parameters
+    ----------
+    triangles : array_like, shape (F, 3, 3)
+        The surface's triangles, world mm, closing it (every edge shared by
+        two; a lattice surface's :meth:`closed_triangles`).
+    reference : array_like of bool, shape (X, Y, Z)
+        The reference region's voxels.
+    affine : array_like, shape (4, 4)
+        The mask's voxel to world (mm).
+
+    Returns
+    -------
+    SurfaceScore
+
+    Raises
+    ------
+    InputError
+        An empty reference, a surface enclosing no voxel of its grid.
+    """
+    from scipy import ndimage
+
+    from modalmotion.core._validate import check_fits_in_memory
+    from modalmotion.imaging.raster import triangles_mask
+
+    ref = np.asarray(reference, dtype=bool)
+    a = np.asarray(affine, dtype=np.float64)
+    if ref.ndim != 3:
+        raise InputError(f"reference mask of shape {ref.shape} must be (X, Y, Z)")
+    if not ref.any():
+        raise InputError("the reference mask is empty; give the frame's traced region")
+    t = np.asarray(triangles, dtype=np.float64)
+    # the distance transform's feature indices and distances, the masks'
+    check_fits_in_memory(
+        ref.size * (8 * ref.ndim + 8 + 4),
+        f"scoring on a {ref.shape} mask",
+        "crop the masks round the region",
+    )
+    region = triangles_mask(t, ref.shape, a)
+    if not region.any():
+        raise InputError(
+            "the tracked surface encloses no voxel of the reference's grid; is the "
+            "mask of the same image (world mm)?"
+        )
+    voxel_ml = abs(float(np.linalg.det(a[:3, :3]))) / 1000.0
+    volume = abs(
+        float(np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])).sum())
+    )
+    volume_ml = volume / 6.0 / 1000.0
+    reference_ml = float(ref.sum()) * voxel_ml
+    spacing = np.linalg.norm(a[:3, :3], axis=0)
+    ba, bb = _boundary(region), _boundary(ref)
+    to_b = ndimage.distance_transform_edt(~bb, sampling=spacing)[ba]
+    to_a = ndimage.distance_transform_edt(~ba, sampling=spacing)[bb]
+    total = int(region.sum()) + int(ref.sum())
+    return SurfaceScore(
+        dice=float(2.0 * np.logical_and(region, ref).sum() / total),
+        volume_ml=volume_ml,
+        reference_volume_ml=reference_ml,
+        volume_error_percent=100.0 * (volume_ml / reference_ml - 1.0),
+        mean_distance_mm=0.5 * (float(to_b.mean()) + float(to_a.mean())),
+        hausdorff_mm=max(float(to_b.max()), float(to_a.max())),
+    )

@@ -1,0 +1,119 @@
+"""Scores of outlines against references: closed forms, quadrature, invariances."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from numpy.testing import assert_allclose
+from scipy.integrate import quad
+from scipy.spatial.transform import Rotation
+
+from modalmotion.errors import InputError
+from modalmotion.imaging.scoring import fractional_change, score_contour
+
+
+def circle(r, centre=(0.0, 0.0), n=720):
+    t = 2 * np.pi * np.arange(n) / n
+    return np.column_stack((centre[0] + r * np.cos(t), centre[1] + r * np.sin(t)))
+
+
+def test_concentric_circles_match_the_closed_forms():
+    s = score_contour(circle(20.0), circle(18.0))
+    assert_allclose(s.dice, 2 * 18**2 / (20**2 + 18**2), atol=1e-3)
+    assert_allclose(s.area_error_percent, 100 * (20**2 / 18**2 - 1), rtol=1e-4)
+    assert_allclose(s.area_mm2, np.pi * 400, rtol=1e-4)
+    assert_allclose(s.mean_distance_mm, 2.0, atol=1e-3)
+    assert_allclose(s.hausdorff_mm, 2.0, atol=1e-3)
+
+
+def test_shifted_circles_match_the_lens_area_and_a_quadrature():
+    r, d = 20.0, 3.0
+    s = score_contour(circle(r), circle(r, (d, 0.0)))
+    half = math.acos(d / (2 * r))
+    lens = 2 * r * r * half - 0.5 * d * math.sqrt(4 * r * r - d * d)
+    assert_allclose(s.dice, lens / (math.pi * r * r), atol=1e-3)
+
+    # from a point of one circle to the other: |distance to its centre - r|
+    def gap(theta):
+        return abs(math.hypot(r * math.cos(theta) - d, r * math.sin(theta)) - r)
+
+    mean = quad(gap, 0.0, 2 * np.pi, limit=200)[0] / (2 * np.pi)
+    assert_allclose(s.mean_distance_mm, mean, atol=2e-3)
+    assert_allclose(s.hausdorff_mm, d, atol=1e-3)
+    assert abs(s.area_error_percent) < 1e-9
+
+
+def test_a_far_vertex_is_the_hausdorff_distance():
+    square = np.array([[0, 0], [10, 0], [10, 10], [0, 10]], float)
+    spike = np.array([[0, 0], [10, 0], [10, 10], [5, 16], [0, 10]], float)
+    s = score_contour(spike, square)
+    assert_allclose(s.hausdorff_mm, 6.0, atol=1e-9)
+    assert_allclose(s.area_mm2, 130.0)
+    assert_allclose(s.dice, 200 / 230, atol=2e-3)
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    angles=st.lists(st.floats(-np.pi, np.pi), min_size=3, max_size=3),
+    shift=st.lists(st.floats(-500, 500), min_size=3, max_size=3),
+    offset=st.floats(0.0, 6.0),
+    start=st.integers(0, 99),
+)
+def test_the_scores_follow_the_outlines_not_the_frame_nor_the_order(
+    angles, shift, offset, start
+):
+    a = circle(15.0, n=100) * [1.0, 1.3]
+    b = circle(14.0, (offset, 1.0), n=80)
+    plain = score_contour(a, b)
+    turn = Rotation.from_euler("xyz", angles)
+
+    def moved(p):
+        return turn.apply(np.column_stack((p, np.zeros(len(p))))) + shift
+
+    # both in a plane anywhere in the world, the traced one from another
+    # vertex and the other way round
+    there = score_contour(moved(a), np.roll(moved(b), start, axis=0)[::-1])
+    for name in ("dice", "mean_distance_mm", "hausdorff_mm"):
+        assert_allclose(getattr(there, name), getattr(plain, name), atol=2e-3)
+    assert_allclose(there.area_error_percent, plain.area_error_percent, atol=1e-6)
+    # symmetric figures
+    back = score_contour(b, a)
+    for name in ("dice", "mean_distance_mm", "hausdorff_mm"):
+        assert_allclose(getattr(back, name), getattr(plain, name), atol=2e-3)
+
+
+def test_xy_points_are_placed_on_an_oblique_plane():
+    normal = np.array([0.0, 0.6, 0.8])
+    e1, e2 = np.array([1.0, 0.0, 0.0]), np.cross(normal, [1.0, 0.0, 0.0])
+    a = circle(20.0)
+    tracked = a[:, :1] * e1 + a[:, 1:] * e2 + [5.0, 2.0, 40.0]
+    reference = circle(18.0)
+    traced = reference[:, :1] * e1 + reference[:, 1:] * e2 + [5.0, 2.0, 40.0]
+    s3 = score_contour(tracked, traced)
+    s2 = score_contour(tracked, traced[:, :2])  # z from the plane
+    assert_allclose(s3.dice, 2 * 18**2 / (20**2 + 18**2), atol=1e-3)
+    assert_allclose(s2.dice, s3.dice, atol=1e-9)
+
+
+def test_bad_outlines_get_one_line():
+    a = circle(10.0)
+    lifted = np.column_stack((circle(9.0), np.full(720, 2.5)))
+    with pytest.raises(InputError, match=r"2\.5 mm off the tracked contour's plane"):
+        score_contour(a, lifted)
+    with pytest.raises(InputError, match="on a line"):
+        score_contour(a, np.column_stack((np.arange(5.0), np.arange(5.0))))
+    with pytest.raises(InputError, match="NaN"):
+        score_contour(a, [[0, 0], [1, np.nan], [1, 1]])
+    with pytest.raises(InputError, match="must be"):
+        score_contour(a, [[0, 0], [1, 1]])
+    upright = np.column_stack((a[:, 0], np.zeros(720), a[:, 1]))  # x-z plane
+    with pytest.raises(InputError, match="nearly parallel to world z"):
+        score_contour(upright, circle(9.0))
+
+
+def test_fractional_change():
+    assert_allclose(fractional_change(100.0, 53.0), 47.0)
+    with pytest.raises(InputError, match="must be > 0"):
+        fractional_change(0.0, 1.0)
