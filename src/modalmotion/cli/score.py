@@ -1,0 +1,314 @@
+"""``modalmotion score DIR --reference REF.json``: a track against traced references."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from rich.console import Console
+from rich.table import Table
+
+from modalmotion.cli.analyze import _read_summary
+from modalmotion.cli.options import track_folder
+from modalmotion.errors import InputError
+from modalmotion.imaging.scoring import (
+    fractional_change,
+    score_contour,
+    score_surface,
+)
+from modalmotion.io import refuse_overwrite, save_json
+from modalmotion.io.atomic import check_output_files
+from modalmotion.io.references import (
+    ReferenceContour,
+    ReferenceMask,
+    load_reference_contours,
+    load_reference_masks,
+    reference_kind,
+)
+from modalmotion.io.tracks import load_track
+
+__all__ = ["register", "scores", "surface_scores"]
+
+
+def scores(
+    nodes: Any, references: list[ReferenceContour], *, first_frame: int = 0
+) -> dict[str, Any]:
+    """Each traced frame's scores and each beat's fractional area change.
+
+    Parameters
+    ----------
+    nodes : array_like, shape (T, N, 3)
+        The tracked contour's nodes at each tracked frame, world mm (frame
+        ``first_frame + t`` of the sequence at ``t``).
+    references : list of ReferenceContour
+        The traced outlines (sequence frames).
+    first_frame : int, keyword-only
+        The sequence's frame of ``nodes[0]``.
+
+    Returns
+    -------
+    dict
+        ``frames``: one dict per traced frame (its ``frame``, ``phase``,
+        ``beat`` and :class:`~modalmotion.imaging.scoring.ContourScore`'s
+        figures); ``beats``: for each beat with an ``ED`` and an ``ES``, the
+        fractional area change (%) tracked and traced; ``min_dice``,
+        ``max_abs_area_error_percent``, ``mean_distance_mm`` over the frames,
+        ``max_fac_difference_points`` over the beats (None without beats).
+    """
+    x = np.asarray(nodes, dtype=np.float64)
+    rows = [
+        {"frame": ref.frame, "phase": ref.phase, "beat": ref.beat}
+        | score_contour(x[_index(ref.frame, first_frame, len(x))], ref.points).as_dict()
+        for ref in sorted(references, key=lambda r: r.frame)
+    ]
+    return _summed(rows, "area", "fac")
+
+
+def surface_scores(
+    triangles_at: Any,
+    frames: int,
+    references: list[ReferenceMask],
+    *,
+    first_frame: int = 0,
+) -> dict[str, Any]:
+    """Each traced frame's scores and each beat's ejection fraction, for a surface.
+
+    Parameters
+    ----------
+    triangles_at : callable
+        ``triangles_at(t)``: the tracked surface's closed triangles ``(F, 3,
+        3)`` (mm) at tracked frame ``t``.
+    frames : int
+        Tracked frames (the sequence's ``first_frame`` to ``first_frame +
+        frames - 1``).
+    references : list of ReferenceMask
+        The traced masks (sequence frames), each read when scored.
+    first_frame : int, keyword-only
+        The sequence's frame of the track's first.
+
+    Returns
+    -------
+    dict
+        As :func:`scores`, with volumes (ml) and ``ef`` for ``fac``.
+    """
+    rows = []
+    for ref in sorted(references, key=lambda r: r.frame):
+        t = _index(ref.frame, first_frame, frames)
+        mask, affine = ref.load()
+        s = score_surface(triangles_at(t), mask, affine)
+        rows.append(
+            {"frame": ref.frame, "phase": ref.phase, "beat": ref.beat} | s.as_dict()
+        )
+    return _summed(rows, "volume", "ef")
+
+
+def _index(frame: int, first: int, n: int) -> int:
+    t = frame - first
+    if not 0 <= t < n:
+        raise InputError(
+            f"reference frame {frame} was not tracked (the track holds frames "
+            f"{first} to {first + n - 1}); track the whole sequence or trace a "
+            "tracked frame"
+        )
+    return t
+
+
+def _summed(rows: list[dict[str, Any]], size: str, change: str) -> dict[str, Any]:
+    """The rows with each beat's change and the figures over them."""
+    unit = "mm2" if size == "area" else "ml"
+    beats = []
+    for beat, ed, es in _beats(rows):
+        tracked = fractional_change(ed[f"{size}_{unit}"], es[f"{size}_{unit}"])
+        traced = fractional_change(
+            ed[f"reference_{size}_{unit}"], es[f"reference_{size}_{unit}"]
+        )
+        beats.append(
+            {
+                "beat": beat,
+                "ed_frame": ed["frame"],
+                "es_frame": es["frame"],
+                f"{change}_percent": tracked,
+                f"reference_{change}_percent": traced,
+                "difference_points": tracked - traced,
+            }
+        )
+    return {
+        "frames": rows,
+        "beats": beats,
+        "min_dice": min(r["dice"] for r in rows),
+        f"max_abs_{size}_error_percent": max(
+            abs(r[f"{size}_error_percent"]) for r in rows
+        ),
+        "mean_distance_mm": float(np.mean([r["mean_distance_mm"] for r in rows])),
+        f"max_{change}_difference_points": (
+            max(abs(b["difference_points"]) for b in beats) if beats else None
+        ),
+    }
+
+
+def _beats(
+    rows: list[dict[str, Any]],
+) -> list[tuple[Any, dict[str, Any], dict[str, Any]]]:
+    """ED / ES pairs: by ``beat`` where given, else each ES after the ED before it."""
+    phased = [r for r in rows if str(r["phase"]).upper() in ("ED", "ES")]
+    pairs = []
+    if phased and all(r["beat"] is not None for r in phased):
+        for beat in sorted({r["beat"] for r in phased}):
+            ed = [r for r in phased if r["beat"] == beat and r["phase"].upper() == "ED"]
+            es = [r for r in phased if r["beat"] == beat and r["phase"].upper() == "ES"]
+            if len(ed) == 1 and len(es) == 1:
+                pairs.append((beat, ed[0], es[0]))
+        return pairs
+    last_ed = None
+    for r in phased:  # in frame order
+        if r["phase"].upper() == "ED":
+            last_ed = r
+        elif last_ed is not None:
+            pairs.append((len(pairs) + 1, last_ed, r))
+            last_ed = None
+    return pairs
+
+
+def run_score(args: argparse.Namespace) -> int:
+    """Score a track against reference outlines; print a table, optionally JSON."""
+    folder = track_folder(args.folder)
+    inputs = [folder / "track.npz", folder / "summary.json", Path(args.reference)]
+    refuse_overwrite([args.json], [p for p in inputs if p.exists()])
+    check_output_files(args.json)
+    kind = reference_kind(args.reference)
+    data = load_track(folder / "track.npz")
+    planar = len(data["grid"]) == 1
+    if planar != (kind == "contours"):
+        raise InputError(
+            f"{str(folder)!r} holds a {'contour' if planar else 'surface'} and "
+            f"{args.reference!r} {kind}; score a 2D clip's contour against contours, "
+            "a volume's surface against masks"
+        )
+    summary = _read_summary(folder)
+    first = summary.get("first_frame", 0)
+    if not isinstance(first, int) or isinstance(first, bool) or first < 0:
+        raise InputError(
+            f"{str(folder / 'summary.json')!r}: first_frame {first!r} is not a frame"
+        )
+    if planar:
+        result = scores(
+            data["nodes"], load_reference_contours(args.reference), first_frame=first
+        )
+    else:
+        masks = load_reference_masks(args.reference, label=args.label)
+        result = surface_scores(
+            _triangles(folder, data), len(data["nodes"]), masks, first_frame=first
+        )
+    result = {"track": str(folder), "reference": str(args.reference)} | result
+    if args.json is not None:
+        save_json(args.json, result)
+    _print(result, start=summary.get("start_frame"), quiet=args.quiet)
+    return 0
+
+
+def _triangles(folder: Path, data: dict[str, Any]) -> Any:
+    """``t -> (F, 3, 3)``: the track's closed surface at frame ``t`` (mm)."""
+    from modalmotion.imaging.surface import LatticeSurface
+
+    nodes, grid = data["nodes"], tuple(int(v) for v in data["grid"])
+    if len(grid) == 2:  # a lattice surface, its end rings fanned as its volume
+        return lambda t: LatticeSurface(nodes=nodes[t], grid=grid).closed_triangles()
+    faces = np.asarray(data.get("faces", np.zeros((0, 3))))
+    if faces.ndim != 2 or faces.shape[1] != 3 or len(faces) == 0:
+        raise InputError(f"{str(folder)!r}: the track's surface has no triangles")
+    edges = np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
+    _, counts = np.unique(edges, axis=0, return_counts=True)
+    if np.any(counts != 2):
+        raise InputError(
+            f"{str(folder)!r}: the tracked surface is open (edges not shared by two "
+            "triangles); it encloses no region to compare with a mask"
+        )
+    return lambda t: nodes[t][faces]
+
+
+def _print(result: dict[str, Any], *, start: Any, quiet: bool) -> None:
+    console = Console(highlight=False, quiet=quiet)
+    area = "area_mm2" in result["frames"][0]
+    size, unit, spec = ("area", "mm2", ".0f") if area else ("volume", "ml", ".1f")
+    table = Table(
+        title=f"{result['track']} against {result['reference']}",
+        caption=f"{size}: tracked and traced, its error; mean / max: the mean and the "
+        "Hausdorff distance between the two boundaries",
+    )
+    for name in (
+        "frame",
+        "phase",
+        "Dice",
+        f"{size} {unit}",
+        f"traced {unit}",
+        "error %",
+        "mean mm",
+        "max mm",
+    ):
+        table.add_column(name, justify="right")
+    for r in result["frames"]:
+        phase = "" if r["phase"] is None else str(r["phase"])[:12]
+        if r["frame"] == start and "start" not in phase:
+            phase = f"{phase} (start)".strip()
+        table.add_row(
+            str(r["frame"]),
+            phase,
+            f"{r['dice']:.3f}",
+            f"{r[f'{size}_{unit}']:{spec}}",
+            f"{r[f'reference_{size}_{unit}']:{spec}}",
+            f"{r[f'{size}_error_percent']:+.1f}",
+            f"{r['mean_distance_mm']:.2f}",
+            f"{r['hausdorff_mm']:.2f}",
+        )
+    console.print(table)
+    change, what = (
+        ("fac", "fractional area change") if area else ("ef", "ejection fraction")
+    )
+    for b in result["beats"]:
+        console.print(
+            f"beat {b['beat']} (ED {b['ed_frame']}, ES {b['es_frame']}): {what} "
+            f"{b[f'{change}_percent']:.1f} % tracked, "
+            f"{b[f'reference_{change}_percent']:.1f} % traced "
+            f"({b['difference_points']:+.1f} points)"
+        )
+    console.print(
+        f"min Dice {result['min_dice']:.3f}, largest {size} error "
+        f"{result[f'max_abs_{size}_error_percent']:.1f} %, mean distance "
+        f"{result['mean_distance_mm']:.2f} mm over {len(result['frames'])} frames"
+    )
+
+
+def register(sub: Any) -> None:
+    """Add the ``score`` subcommand."""
+    p = sub.add_parser(
+        "score",
+        help="a track against outlines or masks traced on some frames",
+        description="Compare a track (DIR from 'track') with references traced on "
+        "some of its frames, listed in a JSON file: a 2D clip's contour with "
+        'outlines in world mm ({"contours": [{"frame": t, "phase": "ED", "beat": 1, '
+        '"points": [[x, y], ...]}, ...]}, as modalmotion\'s manual contours of the '
+        'echo clip), a volume\'s surface with masks ({"masks": [{"frame": t, '
+        '"path": "ed.nii.gz", ...}, ...]}, paths relative to the JSON file). '
+        "Prints the Dice, the area (volume) error, the mean and Hausdorff distance "
+        "at each traced frame and the fractional area change (ejection fraction) "
+        "of each beat with an ED and an ES.",
+    )
+    p.add_argument("folder", metavar="DIR", help="output folder of 'modalmotion track'")
+    p.add_argument(
+        "--reference",
+        required=True,
+        metavar="REF.json",
+        help="the traced outlines or masks (frames numbered as the track's summary)",
+    )
+    p.add_argument(
+        "--label",
+        metavar="VALUE",
+        help="the label of label-map masks without their own (ACDC's LV cavity: 3)",
+    )
+    p.add_argument(
+        "--json", metavar="OUT.json", help="also write the scores to this JSON file"
+    )
+    p.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    p.set_defaults(run=run_score)

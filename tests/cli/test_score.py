@@ -1,0 +1,275 @@
+"""``modalmotion score``: a track against traced outlines and masks."""
+
+import json
+
+import nibabel as nib
+import numpy as np
+import pytest
+from clitools import run
+from numpy.testing import assert_allclose
+
+from modalmotion.imaging.surface import LatticeSurface
+from modalmotion.io import save_json, save_npz
+from modalmotion.io.data import echo_manual_contours
+
+
+def _circle(r, n=64, z=None):
+    t = 2 * np.pi * np.arange(n) / n
+    p = np.column_stack((40 + r * np.cos(t), 50 + r * np.sin(t), np.zeros(n)))
+    return p if z is None else p[:, :2]
+
+
+def _contour_track(folder, radii, *, first_frame=0):
+    folder.mkdir()
+    nodes = np.stack([_circle(r, 64) for r in radii])
+    save_npz(
+        folder / "track.npz",
+        nodes=nodes,
+        grid=np.array([64]),
+        times=np.arange(len(radii)) * 0.04,
+        faces=np.column_stack((np.arange(64), np.roll(np.arange(64), -1))),
+    )
+    save_json(folder / "summary.json", {"first_frame": first_frame, "start_frame": 0})
+    return folder
+
+
+def _reference(path, entries):
+    path.write_text(json.dumps({"contours": entries}))
+    return path
+
+
+def test_a_contour_track_against_traced_outlines(tmp_path, capsys):
+    track = _contour_track(tmp_path / "run", [20, 18, 14, 19, 15])
+    ref = _reference(
+        tmp_path / "ref.json",
+        [  # traced a little off: 20 / 15 traced where 18 / 14 were tracked
+            {"frame": 1, "phase": "ED", "beat": 1, "points": _circle(20, z=0).tolist()},
+            {"frame": 2, "phase": "ES", "beat": 1, "points": _circle(15).tolist()},
+            {"frame": 4, "phase": "ES", "points": _circle(15).tolist()},
+        ],
+    )
+    out = tmp_path / "scores.json"
+    code, stdout, err = run(
+        capsys, "score", str(track), "--reference", str(ref), "--json", str(out)
+    )
+    assert code == 0, err
+    s = json.loads(out.read_text())
+    dice = [r["dice"] for r in s["frames"]]
+    assert_allclose(
+        dice, [2 * 18**2 / (18**2 + 20**2), 2 * 14**2 / (14**2 + 15**2), 1.0], atol=2e-3
+    )
+    assert_allclose(
+        [r["mean_distance_mm"] for r in s["frames"]], [2, 1, 0], atol=0.03
+    )  # 64-gons: sagitta 0.024 mm
+
+    # the area ratio of the inscribed 64-gons, not the circles'
+    def gon(r, n):
+        return 0.5 * n * r * r * np.sin(2 * np.pi / n)
+
+    assert_allclose(
+        s["frames"][0]["area_error_percent"],
+        100 * (gon(18, 64) / gon(20, 64) - 1),
+        rtol=1e-9,
+    )
+    (beat,) = s["beats"]  # frame 4 has no beat of an ED
+    assert_allclose(beat["fac_percent"], 100 * (1 - 14**2 / 18**2), atol=0.1)
+    assert_allclose(beat["reference_fac_percent"], 100 * (1 - 15**2 / 20**2), atol=0.1)
+    assert "fractional area change" in stdout
+    assert "min Dice" in stdout
+
+
+def test_first_frame_numbers_the_sequence_and_untracked_frames_are_refused(
+    tmp_path, capsys
+):
+    track = _contour_track(tmp_path / "run", [20, 18], first_frame=10)
+    ok = _reference(
+        tmp_path / "ok.json", [{"frame": 11, "points": _circle(18).tolist()}]
+    )
+    code, _, err = run(capsys, "score", str(track), "--reference", str(ok))
+    assert code == 0, err
+    late = _reference(
+        tmp_path / "late.json", [{"frame": 2, "points": _circle(18).tolist()}]
+    )
+    code, _, err = run(capsys, "score", str(track), "--reference", str(late))
+    assert code == 2
+    assert "reference frame 2 was not tracked (the track holds frames 10 to 11)" in err
+    assert len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize(
+    ("entries", "message"),
+    [
+        ([{"frame": 0, "points_px": [[1, 2], [3, 4], [5, 1]]}], "is in pixels"),
+        ([{"frame": -1, "points": [[1, 2], [3, 4], [5, 1]]}], "frame -1 must be"),
+        ([{"frame": 0, "points": [[1, 2], [3, 4]]}], "3 to"),
+        ([{"frame": 0, "points": [[1, 2], [3, 4], [5, "a"]]}], "numbers"),
+        (
+            [{"frame": 0, "points": _circle(5).tolist()}] * 2,
+            "frame 0 is traced twice",
+        ),
+    ],
+)
+def test_bad_references_get_one_line(tmp_path, capsys, entries, message):
+    track = _contour_track(tmp_path / "run", [20])
+    ref = _reference(tmp_path / "ref.json", entries)
+    code, _, err = run(capsys, "score", str(track), "--reference", str(ref))
+    assert code == 2
+    assert message in err
+    assert len(err.strip().splitlines()) == 1
+
+
+def test_outputs_never_replace_inputs_and_kinds_must_match(tmp_path, capsys):
+    track = _contour_track(tmp_path / "run", [20])
+    ref = _reference(
+        tmp_path / "ref.json", [{"frame": 0, "points": _circle(5).tolist()}]
+    )
+    before = ref.read_bytes()
+    code, _, err = run(
+        capsys, "score", str(track), "--reference", str(ref), "--json", str(ref)
+    )
+    assert code == 2
+    assert "is also an input" in err
+    assert ref.read_bytes() == before
+    code, _, err = run(
+        capsys,
+        "score",
+        str(track),
+        "--reference",
+        str(ref),
+        "--json",
+        str(track / "track.npz"),
+    )
+    assert code == 2
+    assert "is also an input" in err
+    masks = tmp_path / "masks.json"
+    masks.write_text(json.dumps({"masks": [{"frame": 0, "path": "nowhere.nii.gz"}]}))
+    code, _, err = run(capsys, "score", str(track), "--reference", str(masks))
+    assert code == 2
+    assert "holds a contour" in err
+    (tmp_path / "bad.json").write_text("{not json")
+    code, _, err = run(
+        capsys, "score", str(track), "--reference", str(tmp_path / "bad.json")
+    )
+    assert code == 2
+    assert "not valid JSON" in err
+
+
+def _sphere(r, c, n0=40, n1=80):
+    th = np.pi * np.arange(n0) / (n0 - 1)
+    ps = 2 * np.pi * np.arange(n1) / n1
+    d = np.stack(
+        [
+            np.sin(th)[:, None] * np.cos(ps),
+            np.sin(th)[:, None] * np.sin(ps),
+            np.cos(th)[:, None] * np.ones(n1),
+        ],
+        -1,
+    ).reshape(-1, 3)
+    return c + r * d
+
+
+def test_a_surface_track_against_label_map_masks(tmp_path, capsys):
+    spacing = 1.5
+    affine = np.diag([spacing, spacing, spacing, 1.0])
+    affine[:3, 3] = [-10.0, 5.0, 2.0]
+    centre = affine[:3, 3] + spacing * 31.5
+    folder = tmp_path / "run"
+    folder.mkdir()
+    nodes = np.stack([_sphere(r, centre) for r in (18.0, 15.0, 12.0)])
+    save_npz(
+        folder / "track.npz",
+        nodes=nodes,
+        grid=np.array([40, 80]),
+        times=np.arange(3) * 0.05,
+        faces=LatticeSurface(nodes=nodes[0], grid=(40, 80)).faces(),
+    )
+    save_json(folder / "summary.json", {"first_frame": 0})
+    world = np.indices((64, 64, 64)).transpose(1, 2, 3, 0) * spacing + affine[:3, 3]
+    radius = np.linalg.norm(world - centre, axis=-1)
+    entries, counts = [], []
+    for frame, r, phase in ((0, 18.0, "ED"), (2, 13.0, "ES")):
+        labels = np.where(radius < r, 3, np.where(radius < r + 4, 2, 0)).astype(
+            np.uint8
+        )
+        nib.save(nib.Nifti1Image(labels, affine), tmp_path / f"f{frame}.nii.gz")
+        counts.append(int((labels == 3).sum()))
+        entries.append({"frame": frame, "phase": phase, "path": f"f{frame}.nii.gz"})
+    ref = tmp_path / "masks.json"
+    ref.write_text(json.dumps({"masks": entries}))
+    code, _, err = run(capsys, "score", str(folder), "--reference", str(ref))
+    assert code == 2  # the LV among the myocardium: choose
+    assert "label map" in err
+    out = tmp_path / "s.json"
+    code, stdout, err = run(
+        capsys,
+        "score",
+        str(folder),
+        "--reference",
+        str(ref),
+        "--label",
+        "3",
+        "--json",
+        str(out),
+    )
+    assert code == 0, err
+    s = json.loads(out.read_text())
+    ed, es = s["frames"]
+    assert ed["dice"] > 0.99
+    assert ed["mean_distance_mm"] < 0.3 * spacing
+    assert_allclose(es["dice"], 2 * 12**3 / (12**3 + 13**3), atol=0.02)
+    assert_allclose(es["mean_distance_mm"], 1.0, atol=0.5 * spacing)
+    assert_allclose(ed["reference_volume_ml"], 4 / 3 * np.pi * 18**3 / 1000, rtol=0.01)
+    (beat,) = s["beats"]
+    assert_allclose(beat["ef_percent"], 100 * (1 - (12 / 18) ** 3), atol=0.5)
+    assert_allclose(beat["reference_ef_percent"], 100 * (1 - counts[1] / counts[0]))
+    assert_allclose(es["reference_volume_ml"], counts[1] * spacing**3 / 1000)
+    assert "ejection fraction" in stdout
+
+
+@pytest.mark.slow
+def test_the_real_echo_clip_tracked_and_scored_against_the_bundled_contours(
+    tmp_path, capsys
+):
+    """The bundled manual contours, as they are, score a track of the clip."""
+    from modalmotion.io.data import echo_clip_path
+
+    manual = echo_manual_contours()
+    contours = {c["frame"]: c for c in manual["contours"]}
+    ref = tmp_path / "manual.json"
+    ref.write_text(json.dumps(manual))
+    out = {}
+    for k in (0, 22):
+        start = tmp_path / f"lv{k}.json"
+        start.write_text(json.dumps({"points": contours[k]["points_mm"]}))
+        out[k] = tmp_path / f"run{k}"
+        code, _, err = run(
+            capsys,
+            "track",
+            str(echo_clip_path()),
+            "--contour",
+            str(start),
+            "--valve-plane",
+            "--start-frame",
+            str(k),
+            "--out",
+            str(out[k]),
+            "--quiet",
+        )
+        assert code == 0, err
+    scores = tmp_path / "scores.json"
+    code, stdout, err = run(
+        capsys, "score", str(out[0]), "--reference", str(ref), "--json", str(scores)
+    )
+    assert code == 0, err
+    s = json.loads(scores.read_text())
+    assert [r["frame"] for r in s["frames"]] == sorted(contours)
+    assert s["frames"][0]["dice"] > 0.99  # the start: the traced outline itself
+    # docs/tracking.md's real-clip table, measured on the image's pixels
+    assert s["min_dice"] > 0.86
+    assert s["max_abs_area_error_percent"] < 15
+    assert [b["beat"] for b in s["beats"]] == [1, 2, 3]
+    assert "beat 2 (ED 46, ES 56)" in stdout
+    # from frame 22 the track holds frames 22 on: frame 0 was not tracked
+    code, _, err = run(capsys, "score", str(out[22]), "--reference", str(ref))
+    assert code == 2
+    assert "reference frame 0 was not tracked" in err
