@@ -118,7 +118,7 @@ def test_bad_references_get_one_line(tmp_path, capsys, entries, message):
     assert len(err.strip().splitlines()) == 1
 
 
-def test_outputs_never_replace_inputs_and_kinds_must_match(tmp_path, capsys):
+def test_outputs_never_replace_inputs_and_missing_masks_are_named(tmp_path, capsys):
     track = _contour_track(tmp_path / "run", [20])
     ref = _reference(
         tmp_path / "ref.json", [{"frame": 0, "points": _circle(5).tolist()}]
@@ -145,7 +145,7 @@ def test_outputs_never_replace_inputs_and_kinds_must_match(tmp_path, capsys):
     masks.write_text(json.dumps({"masks": [{"frame": 0, "path": "nowhere.nii.gz"}]}))
     code, _, err = run(capsys, "score", str(track), "--reference", str(masks))
     assert code == 2
-    assert "holds a contour" in err
+    assert "nowhere.nii.gz' does not exist" in err
     (tmp_path / "bad.json").write_text("{not json")
     code, _, err = run(
         capsys, "score", str(track), "--reference", str(tmp_path / "bad.json")
@@ -224,6 +224,44 @@ def test_a_surface_track_against_label_map_masks(tmp_path, capsys):
     assert_allclose(beat["reference_ef_percent"], 100 * (1 - counts[1] / counts[0]))
     assert_allclose(es["reference_volume_ml"], counts[1] * spacing**3 / 1000)
     assert "ejection fraction" in stdout
+    outlines = _reference(
+        tmp_path / "c.json", [{"frame": 0, "points": _circle(5).tolist()}]
+    )
+    code, _, err = run(capsys, "score", str(folder), "--reference", str(outlines))
+    assert code == 2
+    assert "holds a surface" in err
+
+
+def test_a_contour_track_against_label_masks_of_its_image(tmp_path, capsys):
+    """CAMUS's references: label maps of the clip's ED and ES frames (LV = 1)."""
+    pixel = 0.3
+    affine = np.diag([pixel, pixel, 1.0, 1.0])
+    track = _contour_track(tmp_path / "run", [20, 17, 13])
+    world = np.indices((300, 340)).transpose(1, 2, 0) * pixel
+    radius = np.hypot(world[..., 0] - 40, world[..., 1] - 50)
+    entries, counts = [], []
+    for frame, r, phase in ((0, 20.0, "ED"), (2, 14.0, "ES")):
+        labels = np.where(radius < r, 1, np.where(radius < r + 3, 2, 0))
+        nib.save(
+            nib.Nifti1Image(labels[:, :, None].astype(np.uint8), affine),
+            tmp_path / f"m{frame}.nii.gz",
+        )
+        counts.append(int((labels == 1).sum()))
+        entries.append({"frame": frame, "phase": phase, "path": f"m{frame}.nii.gz"})
+    ref = tmp_path / "masks.json"
+    ref.write_text(json.dumps({"label": 1, "masks": entries}))
+    out = tmp_path / "s.json"
+    code, stdout, err = run(
+        capsys, "score", str(track), "--reference", str(ref), "--json", str(out)
+    )
+    assert code == 0, err
+    ed, es = json.loads(out.read_text())["frames"]
+    assert ed["dice"] > 0.99
+    assert ed["mean_distance_mm"] < 1.5 * pixel
+    assert_allclose(es["dice"], 2 * 13**2 / (13**2 + 14**2), atol=0.01)
+    assert_allclose(es["mean_distance_mm"], 1.0, atol=pixel)
+    assert_allclose(es["reference_area_mm2"], counts[1] * pixel**2)
+    assert "fractional area change" in stdout
 
 
 @pytest.mark.slow

@@ -117,3 +117,25 @@ def test_fractional_change():
     assert_allclose(fractional_change(100.0, 53.0), 47.0)
     with pytest.raises(InputError, match="must be > 0"):
         fractional_change(0.0, 1.0)
+
+
+def test_an_outline_against_its_image_mask_matches_the_outline_against_the_circle():
+    from modalmotion.imaging.scoring import score_contour_on_mask
+
+    pixel = 0.25
+    affine = np.diag([pixel, pixel, 1.0, 1.0])
+    centre = np.array([30.0, 30.0])
+    world = np.indices((240, 240)).transpose(1, 2, 0) * pixel
+    disc = np.hypot(*(world - centre).transpose(2, 0, 1)) < 18.0
+    tracked = circle(20.0, tuple(centre))
+    on_mask = score_contour_on_mask(tracked, disc, affine)
+    exact = score_contour(tracked, circle(18.0, tuple(centre)))
+    assert_allclose(on_mask.dice, exact.dice, atol=0.01)
+    assert_allclose(on_mask.mean_distance_mm, exact.mean_distance_mm, atol=pixel)
+    assert_allclose(on_mask.hausdorff_mm, exact.hausdorff_mm, atol=2 * pixel)
+    assert_allclose(on_mask.reference_area_mm2, disc.sum() * pixel**2)
+    assert_allclose(on_mask.area_mm2, exact.area_mm2)
+    with pytest.raises(InputError, match="is empty"):
+        score_contour_on_mask(tracked, np.zeros_like(disc), affine)
+    with pytest.raises(InputError, match="is a volume"):
+        score_contour_on_mask(tracked, np.ones((4, 4, 3), bool), np.eye(4))

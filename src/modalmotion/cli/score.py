@@ -16,6 +16,7 @@ from modalmotion.errors import InputError
 from modalmotion.imaging.scoring import (
     fractional_change,
     score_contour,
+    score_contour_on_mask,
     score_surface,
 )
 from modalmotion.io import refuse_overwrite, save_json
@@ -29,7 +30,7 @@ from modalmotion.io.references import (
 )
 from modalmotion.io.tracks import load_track
 
-__all__ = ["register", "scores", "surface_scores"]
+__all__ = ["mask_scores", "register", "scores"]
 
 
 def scores(
@@ -66,20 +67,22 @@ def scores(
     return _summed(rows, "area", "fac")
 
 
-def surface_scores(
-    triangles_at: Any,
+def mask_scores(
+    shape_at: Any,
     frames: int,
     references: list[ReferenceMask],
     *,
     first_frame: int = 0,
+    planar: bool = False,
 ) -> dict[str, Any]:
-    """Each traced frame's scores and each beat's ejection fraction, for a surface.
+    """Each traced frame's scores and each beat's change, against masks.
 
     Parameters
     ----------
-    triangles_at : callable
-        ``triangles_at(t)``: the tracked surface's closed triangles ``(F, 3,
-        3)`` (mm) at tracked frame ``t``.
+    shape_at : callable
+        ``shape_at(t)`` at tracked frame ``t``: the tracked surface's closed
+        triangles ``(F, 3, 3)`` (mm), or with ``planar`` the contour's nodes
+        ``(N, 3)`` (mm).
     frames : int
         Tracked frames (the sequence's ``first_frame`` to ``first_frame +
         frames - 1``).
@@ -87,21 +90,26 @@ def surface_scores(
         The traced masks (sequence frames), each read when scored.
     first_frame : int, keyword-only
         The sequence's frame of the track's first.
+    planar : bool, keyword-only
+        A 2D clip's contour against its image's masks (areas, the fractional
+        area change), else a surface (volumes, the ejection fraction).
 
     Returns
     -------
     dict
-        As :func:`scores`, with volumes (ml) and ``ef`` for ``fac``.
+        As :func:`scores`; for a surface with volumes (ml) and ``ef`` for
+        ``fac``.
     """
     rows = []
     for ref in sorted(references, key=lambda r: r.frame):
         t = _index(ref.frame, first_frame, frames)
         mask, affine = ref.load()
-        s = score_surface(triangles_at(t), mask, affine)
+        scorer = score_contour_on_mask if planar else score_surface
+        s = scorer(shape_at(t), mask, affine)
         rows.append(
             {"frame": ref.frame, "phase": ref.phase, "beat": ref.beat} | s.as_dict()
         )
-    return _summed(rows, "volume", "ef")
+    return _summed(rows, "area", "fac") if planar else _summed(rows, "volume", "ef")
 
 
 def _index(frame: int, first: int, n: int) -> int:
@@ -180,11 +188,11 @@ def run_score(args: argparse.Namespace) -> int:
     kind = reference_kind(args.reference)
     data = load_track(folder / "track.npz")
     planar = len(data["grid"]) == 1
-    if planar != (kind == "contours"):
+    if not planar and kind == "contours":
         raise InputError(
-            f"{str(folder)!r} holds a {'contour' if planar else 'surface'} and "
-            f"{args.reference!r} {kind}; score a 2D clip's contour against contours, "
-            "a volume's surface against masks"
+            f"{str(folder)!r} holds a surface and {args.reference!r} contours; score "
+            "a volume's surface against masks, a 2D clip's contour against contours "
+            "or masks"
         )
     summary = _read_summary(folder)
     first = summary.get("first_frame", 0)
@@ -192,15 +200,15 @@ def run_score(args: argparse.Namespace) -> int:
         raise InputError(
             f"{str(folder / 'summary.json')!r}: first_frame {first!r} is not a frame"
         )
-    if planar:
+    n = len(data["nodes"])
+    if kind == "contours":
         result = scores(
             data["nodes"], load_reference_contours(args.reference), first_frame=first
         )
     else:
         masks = load_reference_masks(args.reference, label=args.label)
-        result = surface_scores(
-            _triangles(folder, data), len(data["nodes"]), masks, first_frame=first
-        )
+        shape_at = (lambda t: data["nodes"][t]) if planar else _triangles(folder, data)
+        result = mask_scores(shape_at, n, masks, first_frame=first, planar=planar)
     result = {"track": str(folder), "reference": str(args.reference)} | result
     if args.json is not None:
         save_json(args.json, result)

@@ -33,6 +33,7 @@ from modalmotion.imaging.scoring import (
     ContourScore,
     SurfaceScore,
     score_contour,
+    score_contour_on_mask,
     score_surface,
 )
 from modalmotion.imaging.surface import (
@@ -71,6 +72,7 @@ __all__ = [
     "plane_faces",
     "plane_from_mask",
     "score_contour",
+    "score_contour_on_mask",
     "score_surface",
     "smoothed_gradient",
     "sphere_from_mask",

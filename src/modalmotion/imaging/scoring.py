@@ -14,7 +14,8 @@ the larger extent), the areas are the polygons' own (shoelace), the distances
 are from points every :data:`DISTANCE_STEP` of the outline's length to the
 other outline's segments (exact point-to-segment distances).
 
-Surfaces (:func:`score_surface`) are compared with a reference mask on its own
+Surfaces (:func:`score_surface`), and contours given a mask of their image
+(:func:`score_contour_on_mask`), are compared with the reference mask on its own
 voxel grid, as those studies compare two masks: the surface's region is its
 voxels (centres inside), the distances are between the two regions' boundary
 voxels (those with a face-neighbour outside), each to the nearest of the other
@@ -41,6 +42,7 @@ __all__ = [
     "fractional_change",
     "plane_of",
     "score_contour",
+    "score_contour_on_mask",
     "score_surface",
 ]
 
@@ -326,6 +328,102 @@ def _boundary(region: Any) -> Any:
     return region & ~inner
 
 
+def _mask_distances(
+    region: Any, reference: Any, spacing: FloatArray
+) -> tuple[float, float, float]:
+    """Dice, average symmetric surface and Hausdorff distances (mm) of two masks.
+
+    Axes of one voxel (a 2D image's ``Z = 1``) are left out, so that a 2D
+    region's boundary is its outline.
+    """
+    from scipy import ndimage
+
+    keep = [k for k, n in enumerate(region.shape) if n > 1]
+    a = region.reshape([region.shape[k] for k in keep])
+    b = reference.reshape(a.shape)
+    step = spacing[keep]
+    ba, bb = _boundary(a), _boundary(b)
+    to_b = ndimage.distance_transform_edt(~bb, sampling=step)[ba]
+    to_a = ndimage.distance_transform_edt(~ba, sampling=step)[bb]
+    dice = float(2.0 * np.logical_and(a, b).sum() / (int(a.sum()) + int(b.sum())))
+    return (
+        dice,
+        0.5 * (float(to_b.mean()) + float(to_a.mean())),
+        max(float(to_b.max()), float(to_a.max())),
+    )
+
+
+def _check_mask(reference: Any, affine: Any) -> tuple[Any, FloatArray]:
+    from modalmotion.core._validate import check_fits_in_memory
+
+    ref = np.asarray(reference, dtype=bool)
+    a = np.asarray(affine, dtype=np.float64)
+    if ref.ndim != 3 or a.shape != (4, 4):
+        raise InputError(
+            f"reference mask of shape {ref.shape} must be (X, Y, Z), its affine 4x4"
+        )
+    if not ref.any():
+        raise InputError("the reference mask is empty; give the frame's traced region")
+    # the distance transform's feature indices and distances, the masks'
+    check_fits_in_memory(
+        ref.size * (8 * ref.ndim + 8 + 4),
+        f"scoring on a {ref.shape} mask",
+        "crop the masks round the region",
+    )
+    return ref, a
+
+
+def score_contour_on_mask(contour: Any, reference: Any, affine: Any) -> ContourScore:
+    """Score a tracked outline against a reference mask of a 2D image.
+
+    What the echo data sets give (CAMUS: the cavity's mask at ED and ES):
+    compared on the mask's pixels as two masks are (see the module notes),
+    the outline's area its polygon's, the mask's its pixel count.
+
+    Parameters
+    ----------
+    contour : array_like, shape (K, 3) or (K, 2)
+        The tracked outline's nodes in order, world mm, in the image's plane.
+    reference : array_like of bool, shape (X, Y, 1) or (X, Y)
+        The traced region's pixels.
+    affine : array_like, shape (4, 4)
+        The mask's voxel to world (mm).
+
+    Returns
+    -------
+    ContourScore
+
+    Raises
+    ------
+    InputError
+        An empty mask, a volume, an outline off the image's plane or
+        enclosing no pixel centre.
+    """
+    from modalmotion.imaging.contour import polygon_mask
+
+    r = np.asarray(reference, dtype=bool)
+    ref, a = _check_mask(r[:, :, None] if r.ndim == 2 else r, affine)
+    if ref.shape[2] != 1:
+        raise InputError(
+            f"reference mask of shape {ref.shape} is a volume; a contour is scored "
+            "against a 2D image's mask (X, Y, 1)"
+        )
+    tracked = _points("the tracked contour", contour)
+    region = polygon_mask(tracked, ref.shape, a)
+    pixel_mm2 = float(np.linalg.norm(np.cross(a[:3, 0], a[:3, 1])))
+    area = _area(_in_plane("the tracked contour", tracked, plane_of(tracked)))
+    reference_area = float(ref.sum()) * pixel_mm2
+    dice, mean, most = _mask_distances(region, ref, np.linalg.norm(a[:3, :3], axis=0))
+    return ContourScore(
+        dice=dice,
+        area_mm2=area,
+        reference_area_mm2=reference_area,
+        area_error_percent=100.0 * (area / reference_area - 1.0),
+        mean_distance_mm=mean,
+        hausdorff_mm=most,
+    )
+
+
 def score_surface(triangles: Any, reference: Any, affine: Any) -> SurfaceScore:
     """Score a tracked closed surface against a reference mask.
 
@@ -348,24 +446,10 @@ def score_surface(triangles: Any, reference: Any, affine: Any) -> SurfaceScore:
     InputError
         An empty reference, a surface enclosing no voxel of its grid.
     """
-    from scipy import ndimage
-
-    from modalmotion.core._validate import check_fits_in_memory
     from modalmotion.imaging.raster import triangles_mask
 
-    ref = np.asarray(reference, dtype=bool)
-    a = np.asarray(affine, dtype=np.float64)
-    if ref.ndim != 3:
-        raise InputError(f"reference mask of shape {ref.shape} must be (X, Y, Z)")
-    if not ref.any():
-        raise InputError("the reference mask is empty; give the frame's traced region")
+    ref, a = _check_mask(reference, affine)
     t = np.asarray(triangles, dtype=np.float64)
-    # the distance transform's feature indices and distances, the masks'
-    check_fits_in_memory(
-        ref.size * (8 * ref.ndim + 8 + 4),
-        f"scoring on a {ref.shape} mask",
-        "crop the masks round the region",
-    )
     region = triangles_mask(t, ref.shape, a)
     if not region.any():
         raise InputError(
@@ -378,16 +462,12 @@ def score_surface(triangles: Any, reference: Any, affine: Any) -> SurfaceScore:
     )
     volume_ml = volume / 6.0 / 1000.0
     reference_ml = float(ref.sum()) * voxel_ml
-    spacing = np.linalg.norm(a[:3, :3], axis=0)
-    ba, bb = _boundary(region), _boundary(ref)
-    to_b = ndimage.distance_transform_edt(~bb, sampling=spacing)[ba]
-    to_a = ndimage.distance_transform_edt(~ba, sampling=spacing)[bb]
-    total = int(region.sum()) + int(ref.sum())
+    dice, mean, most = _mask_distances(region, ref, np.linalg.norm(a[:3, :3], axis=0))
     return SurfaceScore(
-        dice=float(2.0 * np.logical_and(region, ref).sum() / total),
+        dice=dice,
         volume_ml=volume_ml,
         reference_volume_ml=reference_ml,
         volume_error_percent=100.0 * (volume_ml / reference_ml - 1.0),
-        mean_distance_mm=0.5 * (float(to_b.mean()) + float(to_a.mean())),
-        hausdorff_mm=max(float(to_b.max()), float(to_a.max())),
+        mean_distance_mm=mean,
+        hausdorff_mm=most,
     )

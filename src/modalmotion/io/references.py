@@ -11,9 +11,10 @@ clip hold them)::
         {"frame": 30, "phase": "ES", "beat": 1, "points": [[x, y], ...]}
     ]}
 
-For a volume, mask files (any format :func:`~modalmotion.io.masks.load_mask`
-reads, a path relative to the JSON file's folder), with the label of a
-label map (ACDC's LV cavity is 3; ``"label"`` at the top applies to all)::
+Or mask files, for a volume or a 2D clip (any format
+:func:`~modalmotion.io.masks.load_mask` reads, a path relative to the JSON
+file's folder), with the label of a label map (ACDC's LV cavity is 3,
+CAMUS's 1; ``"label"`` at the top applies to all)::
 
     {"label": 3, "masks": [
         {"frame": 0, "phase": "ED", "beat": 1, "path": "patient001_frame01_gt.nii.gz"},
