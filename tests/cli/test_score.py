@@ -311,3 +311,52 @@ def test_the_real_echo_clip_tracked_and_scored_against_the_bundled_contours(
     code, _, err = run(capsys, "score", str(out[22]), "--reference", str(ref))
     assert code == 2
     assert "reference frame 0 was not tracked" in err
+
+
+def test_an_embedded_mesh_track_against_a_mask_and_an_open_mesh_refused(
+    tmp_path, capsys
+):
+    """A track of any closed mesh (``track --surface``): its own triangles."""
+    from skimage.measure import marching_cubes
+
+    spacing = 1.0
+    affine = np.eye(4)
+    world = np.indices((48, 48, 48)).transpose(1, 2, 3, 0) * spacing
+    radius = np.linalg.norm(world - 23.5, axis=-1)
+    verts, faces, _, _ = marching_cubes(
+        np.pad(radius, 1, constant_values=99.0), 15.0, spacing=(spacing,) * 3
+    )
+    verts -= spacing  # the padding
+    folder = tmp_path / "run"
+    folder.mkdir()
+    save_npz(
+        folder / "track.npz",
+        nodes=verts[None],
+        grid=np.array([4, 4, 4]),
+        times=np.zeros(1),
+        faces=faces,
+        box=np.array([[0.0, 0.0, 0.0], [48.0, 48.0, 48.0]]),
+    )
+    mask = (radius < 15.0).astype(np.uint8)
+    nib.save(nib.Nifti1Image(mask, affine), tmp_path / "m.nii.gz")
+    ref = tmp_path / "masks.json"
+    ref.write_text(json.dumps({"masks": [{"frame": 0, "path": "m.nii.gz"}]}))
+    out = tmp_path / "s.json"
+    code, _, err = run(
+        capsys, "score", str(folder), "--reference", str(ref), "--json", str(out)
+    )
+    assert code == 0, err
+    (row,) = json.loads(out.read_text())["frames"]
+    assert row["dice"] > 0.98
+    assert abs(row["volume_error_percent"]) < 2.0
+    save_npz(
+        folder / "track.npz",
+        nodes=verts[None],
+        grid=np.array([4, 4, 4]),
+        times=np.zeros(1),
+        faces=faces[10:],
+        box=np.array([[0.0, 0.0, 0.0], [48.0, 48.0, 48.0]]),
+    )
+    code, _, err = run(capsys, "score", str(folder), "--reference", str(ref))
+    assert code == 2
+    assert "the tracked surface is open" in err
