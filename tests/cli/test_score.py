@@ -360,3 +360,38 @@ def test_an_embedded_mesh_track_against_a_mask_and_an_open_mesh_refused(
     code, _, err = run(capsys, "score", str(folder), "--reference", str(ref))
     assert code == 2
     assert "the tracked surface is open" in err
+
+
+def test_damaged_reference_files_get_one_line_or_a_score(tmp_path, capsys):
+    """Entries with wrong types, huge, NaN or collinear points, truncated JSON."""
+    import copy
+    import random
+
+    track = _contour_track(tmp_path / "run", [20, 18, 14, 19])
+    base = {
+        "contours": [
+            {"frame": t, "phase": p, "beat": 1, "points": _circle(r).tolist()}
+            for t, p, r in ((0, "ED", 20), (2, "ES", 15), (3, None, 18))
+        ]
+    }
+    values = [None, True, -1, 0, 1.5, "x", [], {}, [[1, 2]], 10**30, "ED"]
+    values += [[[float("nan"), 1], [1, 2], [3, 4]], [[1, 1], [1, 1], [1, 1]]]
+    values += [[[1e308, 1e308], [-1e308, 1e308], [0, -1e308]], [[0, 0, 5]] * 3]
+    rng = random.Random(0)
+    for _ in range(120):
+        doc = copy.deepcopy(base)
+        for _ in range(rng.randint(1, 3)):
+            entry = rng.choice(doc["contours"])
+            key = rng.choice(["frame", "points", "phase", "beat", "units"])
+            entry[key] = rng.choice(values)
+        if rng.random() < 0.1:
+            doc["contours"] = rng.choice(values)
+        text = json.dumps(doc)
+        if rng.random() < 0.15:
+            text = text[: rng.randint(0, len(text))]
+        ref = tmp_path / "ref.json"
+        ref.write_text(text)
+        code, _, err = run(capsys, "score", str(track), "--reference", str(ref))
+        assert code in (0, 2), err
+        if code == 2:
+            assert len(err.strip().splitlines()) == 1, err

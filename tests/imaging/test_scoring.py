@@ -108,6 +108,8 @@ def test_bad_outlines_get_one_line():
         score_contour(a, [[0, 0], [1, np.nan], [1, 1]])
     with pytest.raises(InputError, match="must be"):
         score_contour(a, [[0, 0], [1, 1]])
+    with pytest.raises(InputError, match="beyond 1e"):
+        score_contour(a, [[1e308, 1e308], [-1e308, 1e308], [0, -1e308]])
     upright = np.column_stack((a[:, 0], np.zeros(720), a[:, 1]))  # x-z plane
     with pytest.raises(InputError, match="nearly parallel to world z"):
         score_contour(upright, circle(9.0))
@@ -137,5 +139,7 @@ def test_an_outline_against_its_image_mask_matches_the_outline_against_the_circl
     assert_allclose(on_mask.area_mm2, exact.area_mm2)
     with pytest.raises(InputError, match="is empty"):
         score_contour_on_mask(tracked, np.zeros_like(disc), affine)
+    with pytest.raises(InputError, match="same image"):
+        score_contour_on_mask(tracked + 500.0, disc, affine)
     with pytest.raises(InputError, match="is a volume"):
         score_contour_on_mask(tracked, np.ones((4, 4, 3), bool), np.eye(4))

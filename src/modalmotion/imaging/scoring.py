@@ -53,6 +53,9 @@ DISTANCE_STEP = 1.0 / 2000
 """Spacing of the points sampled along an outline, as a fraction of the larger
 extent (0.05 mm on a 100 mm outline)."""
 
+MAX_COORDINATE_MM = 1e6
+"""Largest coordinate (mm) of an outline: no image reaches a kilometre."""
+
 PLANE_TOLERANCE_MM = 1.0
 """Farthest a reference point ``(x, y, z)`` may lie off the tracked contour's
 plane (mm)."""
@@ -102,6 +105,11 @@ def _points(name: str, points: Any) -> FloatArray:
         )
     if not np.all(np.isfinite(p)):
         raise InputError(f"{name} has NaN or infinite coordinates")
+    if np.abs(p).max() > MAX_COORDINATE_MM:
+        raise InputError(
+            f"{name} has coordinates up to {np.abs(p).max():.3g} mm, beyond "
+            f"{MAX_COORDINATE_MM:g} mm (a kilometre); give them in world mm"
+        )
     return p
 
 
@@ -409,7 +417,13 @@ def score_contour_on_mask(contour: Any, reference: Any, affine: Any) -> ContourS
             "against a 2D image's mask (X, Y, 1)"
         )
     tracked = _points("the tracked contour", contour)
-    region = polygon_mask(tracked, ref.shape, a)
+    try:
+        region = polygon_mask(tracked, ref.shape, a)
+    except InputError:
+        raise InputError(
+            "the tracked contour encloses no pixel of the reference mask's grid (or "
+            "lies off its plane); is the mask of the same image (world mm)?"
+        ) from None
     pixel_mm2 = float(np.linalg.norm(np.cross(a[:3, 0], a[:3, 1])))
     area = _area(_in_plane("the tracked contour", tracked, plane_of(tracked)))
     reference_area = float(ref.sum()) * pixel_mm2

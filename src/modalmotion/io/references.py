@@ -233,7 +233,8 @@ def load_reference_masks(
             raise InputError(f"{where}: 'path' must name the mask file")
         mask = Path(given) if Path(given).is_absolute() else folder / given
         if not mask.is_file():
-            raise InputError(f"{where}: mask file {str(mask)!r} does not exist")
+            what = "is not a file" if mask.exists() else "does not exist"
+            raise InputError(f"{where}: mask file {str(mask)!r} {what}")
         chosen = item.get("label", top)
         if chosen is not None and (
             isinstance(chosen, bool) or not isinstance(chosen, (int, str))
