@@ -287,6 +287,12 @@ def test_demo_quick(capsys, tmp_path):
     assert "ejection_fraction_percent" not in page
     assert not re.search(r"\d\.\d{8,}", page.split("<script")[0])
     assert "echo_contours.png" in page
+    # the quick clip's traced frames scored as 'modalmotion score' does
+    echo = summary["echo"]
+    assert [r["frame"] for r in echo["against_manual"]] == [22, 30]
+    assert min(r["dice"] for r in echo["against_manual"]) > 0.85
+    assert [b["beat"] for b in echo["fac_against_manual"]] == [1]
+    assert "modalmotion score" in page
     # the cohort: 6 subjects tracked on the local Dask cluster, in the report
     cohort = summary["cohort"]
     assert len(cohort["subjects"]) == 6

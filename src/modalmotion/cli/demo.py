@@ -221,12 +221,13 @@ def _echo_figures(
 
 def _echo(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     """Track the real echo clip from its DICOM, against the shipped manual contours."""
-    from modalmotion.imaging.contour import contour_from_polygon, polygon_mask
-    from modalmotion.imaging.cycles import dice
+    from modalmotion.cli.score import scores
+    from modalmotion.imaging.contour import contour_from_polygon
     from modalmotion.imaging.pipeline import TrackingSettings, track
     from modalmotion.imaging.record import TrackRecord
     from modalmotion.io.data import echo_clip_path, echo_manual_contours
     from modalmotion.io.images import open_sequence
+    from modalmotion.io.references import ReferenceContour
 
     seq = open_sequence(echo_clip_path())
     manual = {c["frame"]: c for c in echo_manual_contours()["contours"]}
@@ -241,11 +242,19 @@ def _echo(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     summary = record.summary()
     x = record.positions()
     annotated = [t for t in sorted(manual) if 0 < t < frames]
-    agreement = {}
-    for t in annotated:
-        truth = polygon_mask(manual[t]["points_mm"], seq.shape, seq.affine)
-        ours = polygon_mask(x[t, :, :2], seq.shape, seq.affine)
-        agreement[str(t)] = round(dice(truth, ours), 3)
+    # what 'modalmotion score' prints: each traced frame, each traced beat
+    scored = scores(
+        x,
+        [
+            ReferenceContour(
+                t,
+                np.asarray(manual[t]["points_mm"]),
+                manual[t]["phase"],
+                manual[t]["beat"],
+            )
+            for t in annotated
+        ],
+    )
     px = float(seq.spacing[0])
     _echo_figures(out, seq, images, x, manual, [0, *annotated], summary)
     files += ["echo_contours.png", "echo_area.png"]
@@ -253,7 +262,8 @@ def _echo(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
         "frames_tracked": frames,
         "pixel_size_mm": px,
         "dropped_repeated_frames": seq.info["duplicate_frames_dropped"],
-        "dice_against_manual": agreement,
+        "against_manual": scored["frames"],
+        "fac_against_manual": scored["beats"],
         "per_beat_fac_percent": summary.get("per_beat_change_percent", []),
         "heart_rate_bpm": summary.get("cycle", {}).get("heart_rate_bpm"),
         "flagged_frames": summary["flagged_frames"],

@@ -264,8 +264,17 @@ def _echo_html(echo: dict[str, Any] | None) -> str:
     """The real echo clip's section."""
     if not echo:
         return ""
-    dices = ", ".join(
-        f"frame {t}: {d:.2f}" for t, d in echo["dice_against_manual"].items()
+    rows = "".join(
+        f"<tr><td>{r['frame']} ({html.escape(str(r['phase']))})</td>"
+        f"<td>{r['dice']:.2f}</td><td>{r['area_error_percent']:+.1f} %</td>"
+        f"<td>{r['mean_distance_mm']:.1f} mm</td>"
+        f"<td>{r['hausdorff_mm']:.1f} mm</td></tr>"
+        for r in echo["against_manual"]
+    )
+    beats = ", ".join(
+        f"beat {b['beat']}: {b['fac_percent']:.0f} % (manual "
+        f"{b['reference_fac_percent']:.0f} %)"
+        for b in echo["fac_against_manual"]
     )
     fac = ", ".join(f"{v:.0f} %" for v in echo["per_beat_fac_percent"])
     flagged = ", ".join(str(t) for t in echo["flagged_frames"]) or "none"
@@ -276,7 +285,11 @@ def _echo_html(echo: dict[str, Any] | None) -> str:
 {echo["pixel_size_mm"]:.3f} mm pixels from the ultrasound region), its left
 ventricle tracked from the shipped frame-0 contour with the echo preset, and
 compared with manual contours at the ED and ES frames of three beats.</p>
-<table><tr><td>Dice against the manual contours</td><td>{dices}</td></tr>
+<table><tr><th>manual contour at frame</th><th>Dice</th><th>area error</th>
+<th>mean distance</th><th>largest distance</th></tr>{rows}</table>
+<p>The same figures from the shell: <code>modalmotion score DIR --reference
+echo_manual_contours.json</code>.</p>
+<table><tr><td>fractional area change per traced beat</td><td>{beats or "-"}</td></tr>
 <tr><td>fractional area change per detected beat</td><td>{fac}</td></tr>
 <tr><td>heart rate (from the area curve)</td><td>{echo["heart_rate_bpm"]} bpm</td></tr>
 <tr><td>frames flagged by the confidence checks</td><td>{flagged}</td></tr>
