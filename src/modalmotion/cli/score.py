@@ -312,8 +312,9 @@ def register(sub: Any) -> None:
     )
     p.add_argument(
         "--label",
-        metavar="VALUE",
-        help="the label of label-map masks without their own (ACDC's LV cavity: 3)",
+        metavar="VALUE|NAME",
+        help="the structure of label-map masks without their own label: its value "
+        "(ACDC's LV cavity: 3, CAMUS's: 1) or a .seg.nrrd segment's name",
     )
     p.add_argument(
         "--json", metavar="OUT.json", help="also write the scores to this JSON file"
