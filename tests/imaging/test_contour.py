@@ -187,3 +187,14 @@ def test_points_x_y_on_a_plane_parallel_to_z_are_refused():
     flat_affine = np.diag([1.0, 0.0, 1.0, 1.0])  # no second voxel axis
     with pytest.raises(InputError, match="do not span a plane"):
         in_plane(np.array(square), flat_affine)
+
+
+def test_a_hole_left_out_of_a_2d_cavity_is_filled():
+    r, affine = disc(12.0)
+    cavity = r < 12.0
+    hole = np.zeros_like(cavity)
+    hole[30:33, 22:25] = True  # off the centroid, inside the region
+    assert (cavity & hole).sum() == 9
+    a = contour_from_mask(cavity, affine)
+    b = contour_from_mask(cavity & ~hole, affine)
+    assert_allclose(b.nodes, a.nodes, atol=0.0)

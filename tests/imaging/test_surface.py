@@ -259,3 +259,22 @@ def test_more_nodes_than_a_boundary_resolves_are_refused_up_front(spacing):
     assert contour_from_mask(square, affine, n_nodes=64).nodes.shape == (64, 3)
     with pytest.raises(InputError, match=rf"n_nodes=5000 puts .* at most {nodes:,}"):
         contour_from_mask(square, affine, n_nodes=5000)
+
+
+def test_holes_left_out_of_a_cavity_are_filled_but_not_a_walls_lumen():
+    """Papillary muscles traced as tissue: a hole the rays would stop at."""
+    g = np.indices((56, 56, 64)).transpose(1, 2, 3, 0) - [27.5, 27.5, 31.5]
+    affine = np.diag([1.5, 1.5, 1.5, 1.0])
+    cavity = np.linalg.norm(g * [1.0, 1.0, 0.6], axis=-1) < 15
+    papillary = (np.hypot(g[..., 0] - 7, g[..., 1]) < 2.5) & (np.abs(g[..., 2]) < 8)
+    speckled = cavity & ~papillary
+    speckled[20, 30, 30] = False  # a voxel a threshold missed
+    solid = sphere_from_mask(cavity, affine)
+    assert_array_equal(sphere_from_mask(speckled, affine).nodes, solid.nodes)
+    # the rays from the centroid would have stopped at the muscle's rim
+    radius = np.linalg.norm(solid.nodes - solid.nodes.mean(axis=0), axis=1)
+    assert radius.min() > 10 * 1.5
+    # a closed wall round a lumen that holds the centroid is still refused
+    wall = (np.linalg.norm(g, axis=-1) < 15) & (np.linalg.norm(g, axis=-1) > 10)
+    with pytest.raises(InputError, match="centroid lies outside it"):
+        sphere_from_mask(wall, affine)

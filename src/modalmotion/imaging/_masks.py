@@ -15,6 +15,7 @@ __all__ = [
     "as_region",
     "as_support",
     "check_node_count",
+    "filled",
     "largest_region",
     "regions",
 ]
@@ -103,6 +104,44 @@ def largest_region(mask: Any) -> BoolArray:
     track at its second frame). Ties: the region met first in C order.
     """
     return regions(mask)[0]
+
+
+MOST_FILLED = 0.5
+"""Largest share of a region's own voxels that :func:`filled` adds in holes."""
+
+
+def filled(region: Any) -> BoolArray:
+    """A region with its enclosed holes filled, but not a wall's lumen.
+
+    A cavity's mask may leave out what lies inside it (papillary muscles or
+    trabeculae traced as tissue, voxels a threshold missed): the rays a
+    surface is cast by, from the region's centroid, would stop at such a
+    hole's rim, a dent the image's edges then hold. Holes enclosed by the
+    region (in 3D; in the plane of a 2D image ``(X, Y, 1)``) are filled,
+    except one that holds the region's centroid (a ring, a shell: a wall
+    given for the cavity, which its caller refuses) and unless together they
+    add more than :data:`MOST_FILLED` of its voxels. A region without
+    enclosed holes comes back unchanged.
+    """
+    m = np.asarray(region, dtype=bool)
+    flat = m.ndim == 3 and m.shape[2] == 1
+    whole = ndi.binary_fill_holes(m[:, :, 0] if flat else m)
+    holes = np.asarray(whole, dtype=bool) & ~(m[:, :, 0] if flat else m)
+    if not holes.any():
+        return m
+    labels, _ = ndi.label(holes)
+    centre = np.rint(np.argwhere(m).mean(axis=0)).astype(np.int64)
+    at = labels[tuple(centre[: labels.ndim])]
+    if at:  # the centroid in a hole: a lumen, not a cavity's hole
+        holes &= labels != at
+    if not holes.any() or int(holes.sum()) > MOST_FILLED * int(m.sum()):
+        return m
+    out = m.copy()
+    if flat:
+        out[:, :, 0] |= holes
+    else:
+        out |= holes
+    return out
 
 
 def as_support(support: Any, n: int) -> Any:

@@ -25,6 +25,7 @@ from modalmotion.imaging._masks import (
     as_region,
     as_support,
     check_node_count,
+    filled,
     largest_region,
 )
 from modalmotion.imaging._sampling import to_voxels
@@ -434,7 +435,7 @@ def contour_from_mask(mask: Any, affine: Any, *, n_nodes: int = 64) -> LatticeCo
     -------
     LatticeContour
     """
-    m = largest_region(as_region(slice_mask(mask)))
+    m = filled(largest_region(as_region(slice_mask(mask))))
     a = np.asarray(affine, dtype=np.float64)
     if a.shape != (4, 4):
         raise InputError(f"affine of shape {a.shape} must be 4x4")

@@ -27,6 +27,7 @@ from modalmotion.imaging._masks import (
     as_region,
     as_support,
     check_node_count,
+    filled,
     largest_region,
 )
 from modalmotion.imaging._sampling import to_voxels
@@ -241,9 +242,10 @@ def _principal_frame(
 ]:
     """Mask, affine, centroid, axis (narrow end first), e1, e2 and the axial extent.
 
-    The mask's largest connected region (``_masks.largest_region``).
+    The mask's largest connected region (``_masks.largest_region``), its
+    enclosed holes filled (``_masks.filled``).
     """
-    m = largest_region(as_region(mask))
+    m = filled(largest_region(as_region(mask)))
     a = np.asarray(affine, dtype=np.float64)
     if a.shape != (4, 4):
         raise InputError(f"affine of shape {a.shape} must be 4x4")
