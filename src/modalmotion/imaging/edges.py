@@ -81,7 +81,8 @@ def _smoothed_and_gradient(
 ) -> tuple[FloatArray | None, FloatArray]:
     """The image smoothed by ``sigma`` (voxels, each > 0) and its gradient per mm.
 
-    Nine one-dimensional passes give all four, sharing their first passes
+    Nine one-dimensional passes give all four (five on a 2D image, whose
+    third axis of one voxel needs none), sharing their first passes
     (``ndi.gaussian_filter`` with ``order`` takes nine for the gradient
     alone, three more for the smoothed image), eight the gradient alone
     (``smooth=False``: the smoothed image is ``None``): each output is
@@ -92,6 +93,9 @@ def _smoothed_and_gradient(
     """
 
     def g(values: FloatArray, axis: int, order: int) -> FloatArray:
+        if values.shape[axis] == 1:  # a 2D image's third axis: the pass is the
+            # identity (order 0) or zero (order 1), to rounding: not run
+            return values.copy() if order == 0 else np.zeros_like(values)
         return np.asarray(
             ndi.gaussian_filter1d(values, float(sigma[axis]), axis=axis, order=order)
         )
@@ -297,8 +301,10 @@ def _magnitude(grad: FloatArray, valid: Any, sigma: FloatArray, spacing: Any) ->
             int(2 * r + 1) if n > 1 else 1
             for r, n in zip(reach, mag.shape, strict=True)
         )
-        inner = ndi.binary_erosion(v, structure=np.ones(size, dtype=bool))
-        mag = np.where(inner, mag, 0.0)
+        # the erosion by the box, as separable minimum filters (the same
+        # voxels as binary_erosion's, outside the array counted as out)
+        inner = ndi.minimum_filter(v.view(np.uint8), size=size, mode="constant")
+        mag = np.where(inner.astype(bool), mag, 0.0)
     return mag
 
 
