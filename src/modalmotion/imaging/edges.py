@@ -87,7 +87,8 @@ def _smoothed_and_gradient(
     alone, three more for the smoothed image), eight the gradient alone
     (``smooth=False``: the smoothed image is ``None``): each output is
     filtered along axes 0, 1, 2 in that order by the kernels
-    ``gaussian_filter`` uses, so the values are its own. ``then(smoothed)``
+    ``gaussian_filter`` uses, so the values are its own (on a 2D image to
+    rounding: its third axis's passes are left out). ``then(smoothed)``
     is called as soon as the smoothed image exists (the gradient's last five
     passes after it).
     """
