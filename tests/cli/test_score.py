@@ -395,3 +395,42 @@ def test_damaged_reference_files_get_one_line_or_a_score(tmp_path, capsys):
         assert code in (0, 2), err
         if code == 2:
             assert len(err.strip().splitlines()) == 1, err
+
+
+def test_outlines_in_files_of_their_own_slicer_markups_and_tables(tmp_path, capsys):
+    """What a user draws in 3D Slicer, one markups file a traced frame."""
+    track = _contour_track(tmp_path / "run", [20, 18, 14])
+    ras = _circle(18)  # modalmotion's world is RAS; Slicer writes LPS
+    lps = ras * [-1.0, -1.0, 1.0]
+    markups = {
+        "markups": [
+            {
+                "type": "ClosedCurve",
+                "coordinateSystem": "LPS",
+                "controlPoints": [{"position": p.tolist()} for p in lps],
+            }
+        ]
+    }
+    (tmp_path / "f1.mrk.json").write_text(json.dumps(markups))
+    rows = "x,y\n" + "\n".join(f"{x},{y}" for x, y, _ in _circle(14))
+    (tmp_path / "f2.csv").write_text(rows)
+    ref = _reference(
+        tmp_path / "ref.json",
+        [
+            {"frame": 1, "phase": "ED", "path": "f1.mrk.json"},
+            {"frame": 2, "phase": "ES", "path": "f2.csv"},
+        ],
+    )
+    out = tmp_path / "s.json"
+    code, _, err = run(
+        capsys, "score", str(track), "--reference", str(ref), "--json", str(out)
+    )
+    assert code == 0, err
+    s = json.loads(out.read_text())
+    assert [round(r["dice"], 6) for r in s["frames"]] == [1.0, 1.0]
+    assert s["frames"][0]["mean_distance_mm"] < 1e-9
+    missing = _reference(tmp_path / "m.json", [{"frame": 1, "path": "nowhere.csv"}])
+    code, _, err = run(capsys, "score", str(track), "--reference", str(missing))
+    assert code == 2
+    assert "outline file" in err
+    assert "does not exist" in err

@@ -21,6 +21,13 @@ CAMUS's 1; ``"label"`` at the top applies to all)::
         {"frame": 11, "phase": "ES", "beat": 1, "path": "patient001_frame12_gt.nii.gz"}
     ]}
 
+A contour's ``"path"`` may name a file of its own instead of ``"points"``
+(relative to the JSON file's folder): any outline ``track --contour`` reads,
+a JSON or text table of points in mm or a 3D Slicer markups file
+(``.mrk.json``, the closed curve drawn on the frame)::
+
+    {"contours": [{"frame": 22, "phase": "ED", "path": "ed.mrk.json"}]}
+
 ``"phase"`` and ``"beat"`` are optional; an ``"ED"`` and an ``"ES"`` of one
 beat give its fractional area change (contours) or ejection fraction
 (masks). Other keys are ignored.
@@ -39,7 +46,7 @@ import numpy as np
 
 from modalmotion._typing import BoolArray, FloatArray
 from modalmotion.errors import InputError
-from modalmotion.io.polygons import _numbers
+from modalmotion.io.polygons import _numbers, load_polygon
 
 __all__ = [
     "ReferenceContour",
@@ -177,6 +184,11 @@ def load_reference_contours(path: str | os.PathLike[str]) -> list[ReferenceConto
     for k, item in enumerate(_items(data, "contours", name)):
         where = f"reference file {name!r}, contour {k}"
         frame, phase, beat = _common(item, where, seen)
+        if "path" in item and "points" not in item and "points_mm" not in item:
+            out.append(
+                ReferenceContour(frame, _outline_file(item, where, path), phase, beat)
+            )
+            continue
         points = item.get("points", item.get("points_mm"))
         if item.get("units", "mm") != "mm" or (points is None and "points_px" in item):
             raise InputError(
@@ -198,6 +210,18 @@ def load_reference_contours(path: str | os.PathLike[str]) -> list[ReferenceConto
             raise InputError(f"{where} has NaN or infinite coordinates")
         out.append(ReferenceContour(frame, array, phase, beat))
     return out
+
+
+def _outline_file(item: dict[str, Any], where: str, path: Any) -> FloatArray:
+    """The outline of a contour entry's ``"path"``: a polygon file, read in mm."""
+    given = item.get("path")
+    if not isinstance(given, str) or not given:
+        raise InputError(f"{where}: 'path' must name the outline's file")
+    file = Path(given) if Path(given).is_absolute() else Path(path).parent / given
+    if not file.is_file():
+        what = "is not a file" if file.exists() else "does not exist"
+        raise InputError(f"{where}: outline file {str(file)!r} {what}")
+    return load_polygon(file)
 
 
 def load_reference_masks(
