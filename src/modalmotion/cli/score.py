@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 from rich.console import Console
@@ -24,9 +24,7 @@ from modalmotion.io.atomic import check_output_files
 from modalmotion.io.references import (
     ReferenceContour,
     ReferenceMask,
-    load_reference_contours,
-    load_reference_masks,
-    reference_kind,
+    load_references,
 )
 from modalmotion.io.tracks import load_track
 
@@ -185,7 +183,7 @@ def run_score(args: argparse.Namespace) -> int:
     inputs = [folder / "track.npz", folder / "summary.json", Path(args.reference)]
     refuse_overwrite([args.json], [p for p in inputs if p.exists()])
     check_output_files(args.json)
-    kind = reference_kind(args.reference)
+    kind, references = load_references(args.reference, label=args.label)
     data = load_track(folder / "track.npz")
     planar = len(data["grid"]) == 1
     if not planar and kind == "contours":
@@ -202,11 +200,10 @@ def run_score(args: argparse.Namespace) -> int:
         )
     n = len(data["nodes"])
     if kind == "contours":
-        result = scores(
-            data["nodes"], load_reference_contours(args.reference), first_frame=first
-        )
+        outlines = cast(list[ReferenceContour], references)
+        result = scores(data["nodes"], outlines, first_frame=first)
     else:
-        masks = load_reference_masks(args.reference, label=args.label)
+        masks = cast(list[ReferenceMask], references)
         shape_at = (lambda t: data["nodes"][t]) if planar else _triangles(folder, data)
         result = mask_scores(shape_at, n, masks, first_frame=first, planar=planar)
     result = {"track": str(folder), "reference": str(args.reference)} | result

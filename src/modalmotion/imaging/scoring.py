@@ -329,7 +329,11 @@ class SurfaceScore:
 
 
 def _boundary(region: Any) -> Any:
-    """Voxels of a region with a face-neighbour outside it (or on the grid's edge)."""
+    """Voxels of a region with a face-neighbour outside it (or on the grid's edge).
+
+    :func:`~modalmotion.imaging.edges.mask_boundary`'s, for 2D arrays too (a
+    2D image's mask with its axis of one voxel left out).
+    """
     from scipy import ndimage
 
     inner = ndimage.binary_erosion(region, border_value=0)
@@ -461,6 +465,7 @@ def score_surface(triangles: Any, reference: Any, affine: Any) -> SurfaceScore:
         An empty reference, a surface enclosing no voxel of its grid.
     """
     from modalmotion.imaging.raster import triangles_mask
+    from modalmotion.imaging.surface import enclosed_volume
 
     ref, a = _check_mask(reference, affine)
     t = np.asarray(triangles, dtype=np.float64)
@@ -471,10 +476,7 @@ def score_surface(triangles: Any, reference: Any, affine: Any) -> SurfaceScore:
             "mask of the same image (world mm)?"
         )
     voxel_ml = abs(float(np.linalg.det(a[:3, :3]))) / 1000.0
-    volume = abs(
-        float(np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])).sum())
-    )
-    volume_ml = volume / 6.0 / 1000.0
+    volume_ml = enclosed_volume(t) / 1000.0
     reference_ml = float(ref.sum()) * voxel_ml
     dice, mean, most = _mask_distances(region, ref, np.linalg.norm(a[:3, :3], axis=0))
     return SurfaceScore(

@@ -39,11 +39,23 @@ __all__ = [
     "cylinder_faces",
     "cylinder_from_mask",
     "embedded_from_mask",
+    "enclosed_volume",
     "plane_faces",
     "plane_from_mask",
     "sphere_from_mask",
     "vertex_normals",
 ]
+
+
+def enclosed_volume(triangles: Any) -> float:
+    """Volume (mm^3) a closed triangle surface ``(F, 3, 3)`` (mm) encloses.
+
+    The divergence theorem: the sum of the triangles' signed tetrahedra from
+    the origin, in absolute value (either orientation).
+    """
+    t = np.asarray(triangles, dtype=np.float64)
+    signed = np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])).sum() / 6.0
+    return float(abs(signed))
 
 
 def cylinder_faces(n_rings: int, n_around: int) -> IntArray:
@@ -180,9 +192,7 @@ class LatticeSurface(_GridSurface):
 
     def volume(self) -> float:
         """Enclosed volume (mm^3), the end rings closed by fans to their centroids."""
-        t = self.closed_triangles()
-        signed = np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])).sum() / 6.0
-        return float(abs(signed))
+        return enclosed_volume(self.closed_triangles())
 
 
 def _normal_sums(x: FloatArray, faces: Any) -> FloatArray:
@@ -656,10 +666,7 @@ class EmbeddedSurface:
 
     def volume(self) -> float:
         """Enclosed volume (mm^3) of the closed pieces (divergence theorem)."""
-        t = self.nodes[self.faces()]
-        return float(
-            abs(np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])).sum() / 6.0)
-        )
+        return enclosed_volume(self.nodes[self.faces()])
 
 
 def embedded_from_mask(

@@ -53,7 +53,7 @@ __all__ = [
     "ReferenceMask",
     "load_reference_contours",
     "load_reference_masks",
-    "reference_kind",
+    "load_references",
 ]
 
 _MAX_BYTES = 256 * 2**20
@@ -135,10 +135,18 @@ def _read(path: str | os.PathLike[str]) -> tuple[dict[str, Any], str]:
     return data, name
 
 
-def reference_kind(path: str | os.PathLike[str]) -> str:
-    """``"contours"`` or ``"masks"``: what a reference file holds (checked JSON)."""
-    data, _ = _read(path)
-    return "contours" if isinstance(data.get("contours"), list) else "masks"
+def load_references(
+    path: str | os.PathLike[str], *, label: int | str | None = None
+) -> tuple[str, list[ReferenceContour] | list[ReferenceMask]]:
+    """A reference file read once: its kind (``"contours"``, ``"masks"``) and list.
+
+    As :func:`load_reference_contours` or :func:`load_reference_masks`
+    (``label`` for the masks), whichever list the file has.
+    """
+    data, name = _read(path)
+    if isinstance(data.get("contours"), list):
+        return "contours", _contours(data, name, path)
+    return "masks", _masks(data, name, path, label)
 
 
 def _common(
@@ -178,7 +186,10 @@ def load_reference_contours(path: str | os.PathLike[str]) -> list[ReferenceConto
         A missing, oversized or malformed file, a frame given twice, points
         in other units (pixels) or not finite.
     """
-    data, name = _read(path)
+    return _contours(*_read(path), path)
+
+
+def _contours(data: dict[str, Any], name: str, path: Any) -> list[ReferenceContour]:
     out: list[ReferenceContour] = []
     seen: set[int] = set()
     for k, item in enumerate(_items(data, "contours", name)):
@@ -244,7 +255,12 @@ def load_reference_masks(
         does not exist (the masks themselves are read by
         :meth:`ReferenceMask.load`).
     """
-    data, name = _read(path)
+    return _masks(*_read(path), path, label)
+
+
+def _masks(
+    data: dict[str, Any], name: str, path: Any, label: int | str | None
+) -> list[ReferenceMask]:
     folder = Path(path).parent
     top = data.get("label", label)
     out: list[ReferenceMask] = []
