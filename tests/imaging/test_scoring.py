@@ -143,3 +143,46 @@ def test_an_outline_against_its_image_mask_matches_the_outline_against_the_circl
         score_contour_on_mask(tracked + 500.0, disc, affine)
     with pytest.raises(InputError, match="is a volume"):
         score_contour_on_mask(tracked, np.ones((4, 4, 3), bool), np.eye(4))
+
+
+def test_a_track_is_scored_frame_by_frame_and_beat_by_beat_from_any_outlines():
+    """score_track: the per-frame scores of score_contour, each beat's FAC from the areas.
+
+    References are duck-typed (a named tuple here, not io's class); beats are
+    paired by their numbers where given, else each ES with the ED before it.
+    """
+    from collections import namedtuple
+
+    from modalmotion.imaging.scoring import score_track
+
+    traced = namedtuple("traced", "frame points phase beat")
+    radii = [20.0, 21.0, 15.0, 20.5, 14.0]  # tracked frames 3..7
+    nodes = np.stack([np.column_stack([circle(r, n=256), np.zeros(256)]) for r in radii])
+    manual = {4: 22.0, 5: 16.0, 6: 21.0, 7: 14.5}
+    phases = {4: "ED", 5: "ES", 6: "ED", 7: "ES"}
+    refs = [traced(t, circle(r), phases[t], None) for t, r in manual.items()]
+    out = score_track(nodes, refs, first_frame=3)
+    assert [r["frame"] for r in out["frames"]] == [4, 5, 6, 7]
+    for row, t in zip(out["frames"], manual, strict=True):
+        direct = score_contour(nodes[t - 3], circle(manual[t])).as_dict()
+        assert {k: row[k] for k in direct} == direct
+    fac = [(b["fac_percent"], b["reference_fac_percent"]) for b in out["beats"]]
+    # closed forms: areas of the circles (polygon areas within 1e-4)
+    expect = [
+        (100 * (1 - (15 / 21) ** 2), 100 * (1 - (16 / 22) ** 2)),
+        (100 * (1 - (14 / 20.5) ** 2), 100 * (1 - (14.5 / 21) ** 2)),
+    ]
+    assert_allclose(fac, expect, atol=0.05)
+    assert_allclose(
+        out["max_fac_difference_points"],
+        max(abs(a - b) for a, b in expect),
+        atol=0.05,
+    )
+    assert out["min_dice"] == min(r["dice"] for r in out["frames"])
+    # numbered beats pair across frames; an ED without its ES is no beat
+    numbered = [traced(4, circle(22.0), "ED", 1), traced(7, circle(14.5), "ES", 1)]
+    numbered.append(traced(6, circle(21.0), "ED", 2))
+    beats = score_track(nodes, numbered, first_frame=3)["beats"]
+    assert [(b["beat"], b["ed_frame"], b["es_frame"]) for b in beats] == [(1, 4, 7)]
+    with pytest.raises(InputError, match="frame 9 was not tracked"):
+        score_track(nodes, [traced(9, circle(20.0), "ED", None)], first_frame=3)

@@ -221,10 +221,10 @@ def _echo_figures(
 
 def _echo(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     """Track the real echo clip from its DICOM, against the shipped manual contours."""
-    from modalmotion.cli.score import scores
     from modalmotion.imaging.contour import contour_from_polygon
     from modalmotion.imaging.pipeline import TrackingSettings, track
     from modalmotion.imaging.record import TrackRecord
+    from modalmotion.imaging.scoring import score_track
     from modalmotion.io.data import echo_clip_path, echo_manual_contours
     from modalmotion.io.images import open_sequence
     from modalmotion.io.references import ReferenceContour
@@ -243,7 +243,7 @@ def _echo(out: Path, files: list[str], *, quick: bool) -> dict[str, Any]:
     x = record.positions()
     annotated = [t for t in sorted(manual) if 0 < t < frames]
     # what 'modalmotion score' prints: each traced frame, each traced beat
-    scored = scores(
+    scored = score_track(
         x,
         [
             ReferenceContour(

@@ -13,12 +13,7 @@ from rich.table import Table
 from modalmotion.cli.analyze import _read_summary
 from modalmotion.cli.options import track_folder
 from modalmotion.errors import InputError
-from modalmotion.imaging.scoring import (
-    fractional_change,
-    score_contour,
-    score_contour_on_mask,
-    score_surface,
-)
+from modalmotion.imaging.scoring import score_track, score_track_on_masks
 from modalmotion.io import refuse_overwrite, save_json
 from modalmotion.io.atomic import check_output_files
 from modalmotion.io.references import (
@@ -28,153 +23,7 @@ from modalmotion.io.references import (
 )
 from modalmotion.io.tracks import load_track
 
-__all__ = ["mask_scores", "register", "scores"]
-
-
-def scores(
-    nodes: Any, references: list[ReferenceContour], *, first_frame: int = 0
-) -> dict[str, Any]:
-    """Each traced frame's scores and each beat's fractional area change.
-
-    Parameters
-    ----------
-    nodes : array_like, shape (T, N, 3)
-        The tracked contour's nodes at each tracked frame, world mm (frame
-        ``first_frame + t`` of the sequence at ``t``).
-    references : list of ReferenceContour
-        The traced outlines (sequence frames).
-    first_frame : int, keyword-only
-        The sequence's frame of ``nodes[0]``.
-
-    Returns
-    -------
-    dict
-        ``frames``: one dict per traced frame (its ``frame``, ``phase``,
-        ``beat`` and :class:`~modalmotion.imaging.scoring.ContourScore`'s
-        figures); ``beats``: for each beat with an ``ED`` and an ``ES``, the
-        fractional area change (%) tracked and traced; ``min_dice``,
-        ``max_abs_area_error_percent``, ``mean_distance_mm`` over the frames,
-        ``max_fac_difference_points`` over the beats (None without beats).
-    """
-    x = np.asarray(nodes, dtype=np.float64)
-    rows = [
-        {"frame": ref.frame, "phase": ref.phase, "beat": ref.beat}
-        | score_contour(x[_index(ref.frame, first_frame, len(x))], ref.points).as_dict()
-        for ref in sorted(references, key=lambda r: r.frame)
-    ]
-    return _summed(rows, "area", "fac")
-
-
-def mask_scores(
-    shape_at: Any,
-    frames: int,
-    references: list[ReferenceMask],
-    *,
-    first_frame: int = 0,
-    planar: bool = False,
-) -> dict[str, Any]:
-    """Each traced frame's scores and each beat's change, against masks.
-
-    Parameters
-    ----------
-    shape_at : callable
-        ``shape_at(t)`` at tracked frame ``t``: the tracked surface's closed
-        triangles ``(F, 3, 3)`` (mm), or with ``planar`` the contour's nodes
-        ``(N, 3)`` (mm).
-    frames : int
-        Tracked frames (the sequence's ``first_frame`` to ``first_frame +
-        frames - 1``).
-    references : list of ReferenceMask
-        The traced masks (sequence frames), each read when scored.
-    first_frame : int, keyword-only
-        The sequence's frame of the track's first.
-    planar : bool, keyword-only
-        A 2D clip's contour against its image's masks (areas, the fractional
-        area change), else a surface (volumes, the ejection fraction).
-
-    Returns
-    -------
-    dict
-        As :func:`scores`; for a surface with volumes (ml) and ``ef`` for
-        ``fac``.
-    """
-    rows = []
-    for ref in sorted(references, key=lambda r: r.frame):
-        t = _index(ref.frame, first_frame, frames)
-        mask, affine = ref.load()
-        scorer = score_contour_on_mask if planar else score_surface
-        s = scorer(shape_at(t), mask, affine)
-        rows.append(
-            {"frame": ref.frame, "phase": ref.phase, "beat": ref.beat} | s.as_dict()
-        )
-    return _summed(rows, "area", "fac") if planar else _summed(rows, "volume", "ef")
-
-
-def _index(frame: int, first: int, n: int) -> int:
-    t = frame - first
-    if not 0 <= t < n:
-        raise InputError(
-            f"reference frame {frame} was not tracked (the track holds frames "
-            f"{first} to {first + n - 1}); track the whole sequence or trace a "
-            "tracked frame"
-        )
-    return t
-
-
-def _summed(rows: list[dict[str, Any]], size: str, change: str) -> dict[str, Any]:
-    """The rows with each beat's change and the figures over them."""
-    unit = "mm2" if size == "area" else "ml"
-    beats = []
-    for beat, ed, es in _beats(rows):
-        tracked = fractional_change(ed[f"{size}_{unit}"], es[f"{size}_{unit}"])
-        traced = fractional_change(
-            ed[f"reference_{size}_{unit}"], es[f"reference_{size}_{unit}"]
-        )
-        beats.append(
-            {
-                "beat": beat,
-                "ed_frame": ed["frame"],
-                "es_frame": es["frame"],
-                f"{change}_percent": tracked,
-                f"reference_{change}_percent": traced,
-                "difference_points": tracked - traced,
-            }
-        )
-    return {
-        "frames": rows,
-        "beats": beats,
-        "min_dice": min(r["dice"] for r in rows),
-        f"max_abs_{size}_error_percent": max(
-            abs(r[f"{size}_error_percent"]) for r in rows
-        ),
-        "mean_distance_mm": float(np.mean([r["mean_distance_mm"] for r in rows])),
-        f"max_{change}_difference_points": (
-            max(abs(b["difference_points"]) for b in beats) if beats else None
-        ),
-    }
-
-
-def _beats(
-    rows: list[dict[str, Any]],
-) -> list[tuple[Any, dict[str, Any], dict[str, Any]]]:
-    """ED / ES pairs: by ``beat`` where given, else each ES after the ED before it."""
-    phased = [r for r in rows if str(r["phase"]).upper() in ("ED", "ES")]
-    pairs = []
-    if phased and all(r["beat"] is not None for r in phased):
-        for beat in sorted({r["beat"] for r in phased}):
-            ed = [r for r in phased if r["beat"] == beat and r["phase"].upper() == "ED"]
-            es = [r for r in phased if r["beat"] == beat and r["phase"].upper() == "ES"]
-            if len(ed) == 1 and len(es) == 1:
-                pairs.append((beat, ed[0], es[0]))
-        return pairs
-    last_ed = None
-    for r in phased:  # in frame order
-        if r["phase"].upper() == "ED":
-            last_ed = r
-        elif last_ed is not None:
-            pairs.append((len(pairs) + 1, last_ed, r))
-            last_ed = None
-    return pairs
+__all__ = ["register"]
 
 
 def run_score(args: argparse.Namespace) -> int:
@@ -201,11 +50,13 @@ def run_score(args: argparse.Namespace) -> int:
     n = len(data["nodes"])
     if kind == "contours":
         outlines = cast(list[ReferenceContour], references)
-        result = scores(data["nodes"], outlines, first_frame=first)
+        result = score_track(data["nodes"], outlines, first_frame=first)
     else:
         masks = cast(list[ReferenceMask], references)
         shape_at = (lambda t: data["nodes"][t]) if planar else _triangles(folder, data)
-        result = mask_scores(shape_at, n, masks, first_frame=first, planar=planar)
+        result = score_track_on_masks(
+            shape_at, n, masks, first_frame=first, planar=planar
+        )
     result = {"track": str(folder), "reference": str(args.reference)} | result
     if args.json is not None:
         save_json(args.json, result)

@@ -35,6 +35,8 @@ from modalmotion.imaging.scoring import (
     score_contour,
     score_contour_on_mask,
     score_surface,
+    score_track,
+    score_track_on_masks,
 )
 from modalmotion.imaging.surface import (
     LatticePatch,
@@ -74,6 +76,8 @@ __all__ = [
     "score_contour",
     "score_contour_on_mask",
     "score_surface",
+    "score_track",
+    "score_track_on_masks",
     "smoothed_gradient",
     "sphere_from_mask",
     "surface_normals",
