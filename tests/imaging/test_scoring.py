@@ -146,7 +146,7 @@ def test_an_outline_against_its_image_mask_matches_the_outline_against_the_circl
 
 
 def test_a_track_is_scored_frame_by_frame_and_beat_by_beat_from_any_outlines():
-    """score_track: the per-frame scores of score_contour, each beat's FAC from the areas.
+    """score_track: score_contour at each traced frame, each beat's FAC from the areas.
 
     References are duck-typed (a named tuple here, not io's class); beats are
     paired by their numbers where given, else each ES with the ED before it.
@@ -157,7 +157,8 @@ def test_a_track_is_scored_frame_by_frame_and_beat_by_beat_from_any_outlines():
 
     traced = namedtuple("traced", "frame points phase beat")
     radii = [20.0, 21.0, 15.0, 20.5, 14.0]  # tracked frames 3..7
-    nodes = np.stack([np.column_stack([circle(r, n=256), np.zeros(256)]) for r in radii])
+    flat = [np.column_stack([circle(r, n=256), np.zeros(256)]) for r in radii]
+    nodes = np.stack(flat)
     manual = {4: 22.0, 5: 16.0, 6: 21.0, 7: 14.5}
     phases = {4: "ED", 5: "ES", 6: "ED", 7: "ES"}
     refs = [traced(t, circle(r), phases[t], None) for t, r in manual.items()]
