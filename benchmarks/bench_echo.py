@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import statistics
 import time
+from typing import Any
 
 import numpy as np
 
@@ -796,6 +797,97 @@ def phantom_table(results):
             f"| {r['case']} | {r['method']} | {r['min_dice']:.3f} / "
             f"{r['median_dice']:.3f} | {r['max_abs_area_error_percent']:.1f} "
             f"| {r['drift_mm']:.2f} | {flagged} | {r['seconds_per_frame']:.3f} |"
+        )
+    return "\n".join(lines)
+
+
+def random_phantoms(
+    count: int = 10, *, seed: int = 7
+) -> list[tuple[str, Any, Any, int]]:
+    """Echo phantoms drawn at random for :func:`random_phantom_rows`.
+
+    Hearts of EDV 70-200 ml, EF 0.3-0.7, walls 7-12 mm, long axes 45-65 mm,
+    twist 0-20 degrees, each with an atrium (the valve opens), half with
+    papillary muscles and an apex receding 0-8 mm; rendered with speckle
+    0.3-0.9, near-field clutter 0-0.8, noise 0.02-0.1, pixels of 0.4-0.8 mm,
+    the clip starting at end-diastole, early or mid-systole. Phantom seeds
+    900 on. ``(name, heart, rendering, seed)`` each.
+    """
+    import random
+
+    from modalmotion.imaging import HeartPhantom
+
+    r = random.Random(seed)
+    cases = []
+    for k in range(count):
+        heart = {
+            "edv_ml": round(r.uniform(70, 200)),
+            "ef": round(r.uniform(0.3, 0.7), 2),
+            "thickness": round(r.uniform(7, 12), 1),
+            "long_axis": round(r.uniform(45, 65)),
+            "twist": round(r.uniform(0, 20)),
+            "atrium": True,
+            "papillary": r.random() < 0.5,
+        }
+        heart["apex_recession"] = round(r.uniform(0, 8)) if heart["papillary"] else 0
+        look = {
+            "speckle": round(r.uniform(0.3, 0.9), 2),
+            "clutter": round(r.uniform(0, 0.8), 2),
+            "noise": round(r.uniform(0.02, 0.1), 2),
+            "first_phase": r.choice([0.0, 0.0, 0.25, 0.5]),
+            "pixel": round(r.uniform(0.4, 0.8), 2),
+        }
+        name = (
+            f"EDV {heart['edv_ml']}, EF {heart['ef']}"
+            + (
+                f", papillary, apex {heart['apex_recession']}"
+                if heart["papillary"]
+                else ""
+            )
+            + f"; speckle {look['speckle']}, clutter {look['clutter']}, "
+            f"noise {look['noise']}, {look['pixel']} mm, from phase {look['first_phase']}"
+        )
+        cases.append((name, HeartPhantom(**heart), look, 900 + k))
+    return cases
+
+
+def random_phantom_rows(*, quick: bool = False):
+    """The echo preset on :func:`random_phantoms` (two beats of 30 frames).
+
+    Drawn after the preset was chosen, run once as they came: the lowest
+    and median Dice and the largest area error against the true cavity over
+    every frame, and the frames flagged.
+    """
+    from modalmotion.imaging import echo_phantom
+
+    rows = []
+    for name, heart, look, seed in random_phantoms(2 if quick else 10):
+        e = echo_phantom(
+            frames=20 if quick else 30, beats=2, params=heart, rng=seed, **look
+        )
+        images = np.asarray(e.images, dtype=np.float64)
+        low, median, error = _phantom_scores(e, images, TrackingSettings.preset("echo"))
+        rows.append(
+            {
+                "case": f"{name}, seed {seed}",
+                "min_dice": low,
+                "median_dice": median,
+                "max_abs_area_error_percent": error,
+            }
+        )
+    return rows
+
+
+def random_phantom_table(rows):
+    lines = [
+        "| echo phantom drawn at random (echo preset, 2 beats) | min / median Dice "
+        "| max area error % |",
+        "|---|---:|---:|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['case']} | {r['min_dice']:.3f} / {r['median_dice']:.3f} "
+            f"| {r['max_abs_area_error_percent']:.1f} |"
         )
     return "\n".join(lines)
 

@@ -961,13 +961,16 @@ def _variant_row(case, out, affine, truth, params, reference):
     }
 
 
-def random_variants(count: int = 14, *, seed: int = 2026) -> list[tuple[Any, ...]]:
+def random_variants(
+    count: int = 14, *, seed: int = 2026, first: int = 100
+) -> list[tuple[Any, ...]]:
     """Phantom variants drawn at random (:func:`random_rows`), as :data:`UNSEEN` lists them.
 
     EDV 60-220 ml, EF 0.25-0.75, walls 6-13 mm, long axes 40-65 mm, twist
     0-25 degrees, shortening 0.08-0.25; six in ten with an atrium (its valve
     plane carried), papillary muscles half of those, the apex receding 0-14
-    mm and breathing 0-7 mm; four in ten noisier (0.04-0.15). Seeds 100 on.
+    mm and breathing 0-7 mm; four in ten noisier (0.04-0.15). Phantom seeds
+    ``first`` on (100: the first draw's, 5100 the second's).
     """
     import random
 
@@ -1003,13 +1006,22 @@ def random_variants(count: int = 14, *, seed: int = 2026) -> list[tuple[Any, ...
             )
         if "noise" in extra:
             words.append(f"noise {extra['noise']}")
-        cases.append((", ".join(words), params, 100 + k, extra))
+        cases.append((", ".join(words), params, first + k, extra))
     return cases
 
 
 def random_rows(*, quick: bool = False):
     """The defaults on :func:`random_variants` (64^3, 10 frames), as :func:`unseen_rows`."""
     return unseen_rows(cases=random_variants(3 if quick else 14))
+
+
+def random_rows_second(*, quick: bool = False):
+    """A second draw of :func:`random_variants` (24, another seed), run once as it came.
+
+    Drawn after every setting had been chosen, to see how the first draw's
+    13 of 14 holds on cases nobody had looked at.
+    """
+    return unseen_rows(cases=random_variants(3 if quick else 24, seed=2031, first=5100))
 
 
 def unseen_rows(

@@ -256,6 +256,13 @@ def main():
                 ),
             ),
             (
+                "tracking_random_second",
+                bench_tracking.random_rows_second,
+                functools.partial(
+                    bench_tracking.unseen_table, label="defaults, a second draw"
+                ),
+            ),
+            (
                 "tracking_slices",
                 bench_tracking.slice_rows,
                 functools.partial(
@@ -292,6 +299,8 @@ def main():
         tables.append(bench_echo.tracing_offset_table(results["echo_tracing"]))
         results["echo_phantom"] = bench_echo.phantom_rows(quick=args.quick)
         tables.append(bench_echo.phantom_table(results["echo_phantom"]))
+        results["echo_random"] = bench_echo.random_phantom_rows(quick=args.quick)
+        tables.append(bench_echo.random_phantom_table(results["echo_random"]))
         results["echo_variants"] = bench_echo.variant_rows(quick=args.quick)
         tables.append(bench_echo.variant_table(results["echo_variants"]))
         results["echo_noise"] = bench_echo.noise_rows(quick=args.quick)

@@ -86,6 +86,10 @@ def test_the_random_variants_are_fixed_valid_and_varied():
     assert max(edv) <= 220
     assert len(set(edv)) > len(cases) // 2
     assert all(0.25 <= p["ef"] <= 0.75 for _, p, _, _ in cases)
+    # the second draw: other cases, phantom seeds of their own
+    second = random_variants(24, seed=2031, first=5100)
+    assert [seed for _, _, seed, _ in second] == list(range(5100, 5124))
+    assert [c[1] for c in second[:14]] != [c[1] for c in cases]
 
 
 def test_the_turned_grid_keeps_the_world():
@@ -191,3 +195,16 @@ def test_term_pull_rows_evaluate_every_term_at_both_contours():
     # the same terms at two places: the edge map's pull differs between them
     assert rows[0]["tracked"]["edges"] != rows[0]["manual"]["edges"]
     assert bench_echo.term_pull_table(rows).count("\n") == len(rows) + 1
+
+
+def test_the_random_echo_phantoms_are_fixed_valid_and_varied():
+    """``bench_echo.random_phantoms``: the same draw every run, every case renders."""
+    from bench_echo import random_phantoms
+
+    cases = random_phantoms()
+    assert [c[0] for c in cases] == [c[0] for c in random_phantoms()]
+    assert [c[3] for c in cases] == list(range(900, 910))
+    assert len({c[1].edv_ml for c in cases}) > 5
+    assert all(c[1].atrium for c in cases)
+    assert all(0.4 <= c[2]["pixel"] <= 0.8 for c in cases)
+    assert 0 < sum(c[1].papillary for c in cases) < len(cases)
