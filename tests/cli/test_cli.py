@@ -274,8 +274,10 @@ def test_help_on_every_subcommand(capsys, sub):
 
 @pytest.mark.slow
 def test_demo_quick(capsys, tmp_path):
-    code, _out, _ = run(capsys, "demo", "--out", str(tmp_path / "d"), "--quick")
+    code, out, _ = run(capsys, "demo", "--out", str(tmp_path / "d"), "--quick")
     assert code == 0
+    # the terminal names the real clip's scores, as the summary holds them
+    assert "real echo clip" in out
     summary = json.loads((tmp_path / "d" / "summary.json").read_text())
     for name, info in summary["modes"].items():
         assert info["max_abs_error_vs_numeric"] < 1e-10, name
@@ -292,6 +294,8 @@ def test_demo_quick(capsys, tmp_path):
     assert [r["frame"] for r in echo["against_manual"]] == [22, 30]
     assert min(r["dice"] for r in echo["against_manual"]) > 0.85
     assert [b["beat"] for b in echo["fac_against_manual"]] == [1]
+    low = min(r["dice"] for r in echo["against_manual"])
+    assert f"min Dice {low:.3f}" in " ".join(out.split())
     assert "modalmotion score" in page
     # the cohort: 6 subjects tracked on the local Dask cluster, in the report
     cohort = summary["cohort"]
