@@ -586,6 +586,24 @@ def run(out: Path, *, console: Console, quick: bool = False) -> int:
     return 0
 
 
+def _echo_line(echo: dict[str, Any]) -> str:
+    """The real clip's line of the summary: its scores against the manual contours."""
+    rows = echo["against_manual"]
+    beats = echo["fac_against_manual"]
+    errors = [r["area_error_percent"] for r in rows]
+    return (
+        f"real echo clip ({echo['frames_tracked']} frames from its DICOM, "
+        f"{echo['pixel_size_mm']:.3g} mm pixels, {len(echo['flagged_frames'])} "
+        f"flagged) against the manual contours: min Dice "
+        f"{min(r['dice'] for r in rows):.3f}, area error {min(errors):+.1f} to "
+        f"{max(errors):+.1f} %; FAC per beat "
+        + " / ".join(f"{b['fac_percent']:.0f}" for b in beats)
+        + " % (traced "
+        + " / ".join(f"{b['reference_fac_percent']:.0f}" for b in beats)
+        + ")"
+    )
+
+
 def _print_tables(console: Console, summary: dict[str, Any], out: Path) -> None:
     """The terminal's summary: modes, transform, heart, echo clip, cohort."""
     table = Table(title="lowest modes (omega^2) of the report's topologies")
@@ -633,21 +651,7 @@ def _print_tables(console: Console, summary: dict[str, Any], out: Path) -> None:
         f"motion: true {heart['true_motion_modes_for_95_99']}, tracked "
         f"{heart['tracked_motion_modes_for_95_99']}"
     )
-    echo = summary["echo"]
-    rows = echo["against_manual"]
-    beats = echo["fac_against_manual"]
-    errors = [r["area_error_percent"] for r in rows]
-    console.print(
-        f"real echo clip ({echo['frames_tracked']} frames from its DICOM, "
-        f"{echo['pixel_size_mm']:.3g} mm pixels, {len(echo['flagged_frames'])} "
-        f"flagged) against the manual contours: min Dice "
-        f"{min(r['dice'] for r in rows):.3f}, area error {min(errors):+.1f} to "
-        f"{max(errors):+.1f} %; FAC per beat "
-        + " / ".join(f"{b['fac_percent']:.0f}" for b in beats)
-        + " % (traced "
-        + " / ".join(f"{b['reference_fac_percent']:.0f}" for b in beats)
-        + ")"
-    )
+    console.print(_echo_line(summary["echo"]))
     c = summary["cohort"]
     console.print(
         f"phantom cohort of {len(c['subjects'])} subjects on 2 Dask workers "
