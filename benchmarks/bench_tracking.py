@@ -1015,6 +1015,31 @@ def random_rows(*, quick: bool = False):
     return unseen_rows(cases=random_variants(3 if quick else 14))
 
 
+def carried_valve_rows(*, quick: bool = False):
+    """The defaults and the ``texture`` preset on a third, held-out draw.
+
+    The first 12 variants with a carried valve plane (an atrium) of
+    ``random_variants(30, seed=2032, first=6100)``, 64^3, 10 frames: the
+    defaults lose a base there that the preset's patch term, in the wall,
+    holds; the preset's ejection fractions run lower. Rows of
+    :func:`unseen_rows` with ``settings`` naming which.
+    """
+    cases = [
+        c for c in random_variants(30, seed=2032, first=6100) if c[3].get("valve_plane")
+    ]
+    cases = cases[: 2 if quick else 12]
+    rows = []
+    for label, settings in (
+        ("defaults", TrackingSettings()),
+        ("texture preset", TrackingSettings.preset("texture")),
+    ):
+        rows += [
+            r | {"case": f"{r['case']}, {label}"}
+            for r in unseen_rows(cases=cases, settings=settings)
+        ]
+    return rows
+
+
 def random_rows_second(*, quick: bool = False):
     """A second draw of :func:`random_variants` (24, another seed), run once as it came.
 

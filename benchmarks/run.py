@@ -263,6 +263,13 @@ def main():
                 ),
             ),
             (
+                "tracking_carried_valve",
+                bench_tracking.carried_valve_rows,
+                functools.partial(
+                    bench_tracking.unseen_table, label="a third draw, carried valve"
+                ),
+            ),
+            (
                 "tracking_slices",
                 bench_tracking.slice_rows,
                 functools.partial(

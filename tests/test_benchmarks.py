@@ -90,6 +90,9 @@ def test_the_random_variants_are_fixed_valid_and_varied():
     second = random_variants(24, seed=2031, first=5100)
     assert [seed for _, _, seed, _ in second] == list(range(5100, 5124))
     assert [c[1] for c in second[:14]] != [c[1] for c in cases]
+    third = random_variants(30, seed=2032, first=6100)
+    with_valve = [c for c in third if c[3].get("valve_plane")]
+    assert len(with_valve) >= 12  # carried_valve_rows takes the first 12
 
 
 def test_the_turned_grid_keeps_the_world():

@@ -187,3 +187,5 @@ def test_a_track_is_scored_frame_by_frame_and_beat_by_beat_from_any_outlines():
     assert [(b["beat"], b["ed_frame"], b["es_frame"]) for b in beats] == [(1, 4, 7)]
     with pytest.raises(InputError, match="frame 9 was not tracked"):
         score_track(nodes, [traced(9, circle(20.0), "ED", None)], first_frame=3)
+    with pytest.raises(InputError, match="no traced frame"):
+        score_track(nodes, [])

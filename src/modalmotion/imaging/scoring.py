@@ -629,6 +629,8 @@ def _index(frame: int, first: int, n: int) -> int:
 
 def _summed(rows: list[dict[str, Any]], size: str, change: str) -> dict[str, Any]:
     """The rows with each beat's change and the figures over them."""
+    if not rows:
+        raise InputError("no traced frame to score against; give one or more")
     unit = "mm2" if size == "area" else "ml"
     beats = []
     for beat, ed, es in _beats(rows):
