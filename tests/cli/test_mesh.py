@@ -177,3 +177,22 @@ def test_view_opens_a_mesh_file_directly_as_an_embedded_scene(capsys, tmp_path):
         emb.reconstruct(verts, scene.amplitudes[-1]),
         atol=1e-3,
     )
+
+
+def test_the_summary_gives_the_size_read_and_a_note_on_a_mesh_in_metres(
+    capsys, tmp_path
+):
+    """The size as read (mm) is printed; a mesh under 1 mm across gets a note."""
+    verts, faces = _blob(16)
+    extent = np.ptp(verts, axis=0)
+    for scale, noted in ((1.0, False), (1e-3, True)):
+        path = tmp_path / f"blob{scale:g}.obj"
+        meshio.write(path, meshio.Mesh(verts * scale, [("triangle", faces)]))
+        code, out, err = run(
+            capsys, "mesh", str(path), "--out", str(tmp_path / f"o{scale:g}"),
+            "--frames", "2", "--size", "64x64", "--modes", "6",
+        )  # fmt: skip
+        assert code == 0, err
+        text = " ".join(out.split())
+        assert " x ".join(f"{e * scale:.3g}" for e in extent) in text
+        assert ("scale it by 1000" in text) is noted

@@ -95,6 +95,11 @@ class MeshMedia:
         self.eye = eye  # the viewer's camera direction (default: from the view)
 
 
+SMALL_MESH_MM = 1.0
+"""A mesh less than this across (mm) gets a note on its units: no anatomy is
+that small, and meshes exported in metres are (a 20 cm head: 0.2)."""
+
+
 def facing_vertex(points: Any, toward: Any) -> int:
     """The vertex farthest along ``toward`` (the camera's side), to push."""
     x = np.asarray(points)
@@ -353,10 +358,12 @@ def run_mesh(args: argparse.Namespace) -> int:
             folder, name, mesh.points, mesh.faces, options, console=console
         )
     push = figures["pushes"]["push"]
+    extent = np.ptp(np.asarray(mesh.points, dtype=np.float64), axis=0)
     print_summary(
         console,
         f"{name}: {figures['vertices']:,} vertices, {figures['faces']:,} triangles",
         [
+            ("size (mm, as read)", " x ".join(f"{e:.3g}" for e in extent)),
             ("embedding lattice", "x".join(map(str, figures["lattice"]))),
             ("modes", str(figures["modes"])),
             ("set-up (s)", figures["setup_seconds"]),
@@ -367,6 +374,11 @@ def run_mesh(args: argparse.Namespace) -> int:
         ],
         [out / n for n in figures["written"]],
     )
+    if extent.max() < SMALL_MESH_MM:  # a CAD or scanner export in metres
+        console.print(
+            f"note: the mesh is {extent.max():.3g} across, read as mm; if its "
+            "units are metres, scale it by 1000 (every output is in mm)"
+        )
     return 0
 
 
