@@ -11,7 +11,12 @@ from scipy.spatial import cKDTree
 from skimage.measure import marching_cubes
 
 from modalmotion.errors import InputError
-from modalmotion.imaging.head import face_landmarks, skin_mask, skin_surface
+from modalmotion.imaging.head import (
+    face_landmarks,
+    landmark_notes,
+    skin_mask,
+    skin_surface,
+)
 from modalmotion.io.data import load_mr_head, mr_head_path
 
 pytestmark = pytest.mark.slow
@@ -98,11 +103,12 @@ def test_landmarks_follow_a_resampled_cropped_rotated_head(head, tmp_path, capsy
     path = tmp_path / "other_head.nii.gz"
     nib.save(nib.Nifti1Image(resampled.astype(np.float32), new_affine), path)
     out = tmp_path / "out"
-    code, _, err = run(
+    code, said, err = run(
         capsys, "head", str(path), "--out", str(out), "--frames", "4",
         "--size", "128x128", "--modes", "12", "--pushes", "nose,chin", "--no-scene",
     )  # fmt: skip
     assert code == 0, err
+    assert "note:" not in said  # a turned, cropped head keeps its face
     figures = json.loads((out / "head.json").read_text())
     assert 0.25 < figures["vertices"] / len(points) < 0.6  # coarser voxels
     for name in ("nose", "chin"):
@@ -118,6 +124,27 @@ def test_landmarks_follow_a_resampled_cropped_rotated_head(head, tmp_path, capsy
         "head_cycle.glb",
     ):
         assert (out / name).stat().st_size > 0
+
+
+def test_a_head_without_its_face_or_its_chin_gets_a_note_not_a_nose(head):
+    """landmark_notes: the whole head none; defaced or cut above the chin, named."""
+    _, _, points, _ = head
+    marks = face_landmarks(points)
+    assert landmark_notes(points, marks) == []
+    _, ny, nz = points[marks["nose"]]
+    # defaced as pydeface does: the skin in front of the face cut away
+    face = (points[:, 1] > ny - 40) & (points[:, 2] < nz + 30)
+    defaced = points[~face]
+    notes = landmark_notes(defaced, face_landmarks(defaced))
+    assert len(notes) >= 1
+    assert notes[0].startswith("no nose found")
+    # the volume ending below the nose: the nose kept, the chin gone
+    upper = points[points[:, 2] > nz - 40]
+    upper_marks = face_landmarks(upper)
+    assert np.linalg.norm(upper[upper_marks["nose"]] - points[marks["nose"]]) < 1.0
+    notes = landmark_notes(upper, upper_marks)
+    assert len(notes) == 1
+    assert notes[0].startswith("no chin found")
 
 
 @pytest.mark.parametrize(("fill", "expected"), [(0.0, "constant"), (1.0, "constant")])

@@ -75,7 +75,7 @@ def _head_volume(path: str) -> tuple[Any, Any]:
 
 def run_head(args: argparse.Namespace) -> int:
     """Extract the skin, embed it, push it, write the files."""
-    from modalmotion.imaging.head import face_landmarks, skin_surface
+    from modalmotion.imaging.head import face_landmarks, landmark_notes, skin_surface
     from modalmotion.io.meshes import save_ply
 
     out = Path(args.out)
@@ -130,6 +130,8 @@ def run_head(args: argparse.Namespace) -> int:
         ],
         [out / n for n in ("head.ply", *figures["written"])],
     )
+    for note in landmark_notes(points, marks):
+        console.print(f"note: {note}")
     return 0
 
 

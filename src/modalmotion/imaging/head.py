@@ -25,6 +25,7 @@ from modalmotion.imaging.surface import LatticePatch, plane_from_mask
 __all__ = [
     "face_landmarks",
     "face_patch",
+    "landmark_notes",
     "otsu_threshold",
     "skin_mask",
     "skin_surface",
@@ -258,3 +259,64 @@ def face_landmarks(points: Any) -> dict[str, int]:
         (x[:, 0] > nx + 30) & (x[:, 0] < nx + 50) & (np.abs(x[:, 2] - nz) < 15), nose
     )
     return {"nose": nose, "chin": chin, "cheek": cheek}
+
+
+NOSE_DEPTH_MM = 10.0
+"""Least depth (mm) of a nose tip in front of the skin 30-50 mm to its sides.
+
+Measured as the mean over both sides of the tip's lead on the most anterior
+skin there, within 15 mm of its height: pydeface's head 21.5 mm (24.7 / 18.4),
+turned 20 degrees 22.0, at 2 mm voxels 21.7; the same head defaced (the face
+cut away) 6.1, cropped above the nose (its most anterior point on the
+forehead) 5.9."""
+
+
+def landmark_notes(points: Any, marks: dict[str, int]) -> list[str]:
+    """One line for each of :func:`face_landmarks`' vertices that is not what it names.
+
+    The nose tip is the most anterior vertex whatever the head is: where it
+    stands less than :data:`NOSE_DEPTH_MM` in front of the skin beside it,
+    no nose is there (a defaced head, a volume cropped above the nose, a
+    face looking elsewhere) and the chin and cheek, placed from it, are
+    named for the places they would have. A chin or cheek found nowhere in
+    its box falls back on the nose; each is named.
+
+    Parameters
+    ----------
+    points : array_like, shape (N, 3)
+        The skin's vertices, RAS+ world mm.
+    marks : dict of str to int
+        :func:`face_landmarks`' vertices.
+
+    Returns
+    -------
+    list of str
+        Empty where each landmark is found as its name says.
+    """
+    x = np.asarray(points, dtype=np.float64)
+    notes = []
+    nose = marks["nose"]
+    nx, ny, nz = x[nose]
+    beside = []
+    for side in (1.0, -1.0):
+        off = side * (x[:, 0] - nx)
+        near = (off > 30) & (off < 50) & (np.abs(x[:, 2] - nz) < 15)
+        if near.any():
+            beside.append(ny - float(x[near, 1].max()))
+    depth = float(np.mean(beside)) if beside else 0.0
+    at = ", ".join(f"{v:.0f}" for v in x[nose])
+    if depth < NOSE_DEPTH_MM:
+        notes.append(
+            f"no nose found: the most anterior point ({at} mm) stands {depth:.0f} mm "
+            f"in front of the skin 30-50 mm to its sides (a nose: over "
+            f"{NOSE_DEPTH_MM:.0f}); a defaced or cropped head, or a face not "
+            "toward +y (anterior)? The pushes are named for the places they "
+            "would have"
+        )
+    notes.extend(
+        f"no {name} found where it would lie from the nose (the volume may end "
+        "before it): its push is at the nose"
+        for name in ("chin", "cheek")
+        if marks.get(name) == nose
+    )
+    return notes
