@@ -110,6 +110,7 @@ def test_landmarks_follow_a_resampled_cropped_rotated_head(head, tmp_path, capsy
     assert code == 0, err
     assert "note:" not in said  # a turned, cropped head keeps its face
     figures = json.loads((out / "head.json").read_text())
+    assert figures["notes"] == []
     assert 0.25 < figures["vertices"] / len(points) < 0.6  # coarser voxels
     for name in ("nose", "chin"):
         want = rot @ (points[marks[name]] - centre) + centre

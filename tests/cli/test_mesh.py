@@ -185,14 +185,17 @@ def test_the_summary_gives_the_size_read_and_a_note_on_a_mesh_in_metres(
     """The size as read (mm) is printed; a mesh under 1 mm across gets a note."""
     verts, faces = _blob(16)
     extent = np.ptp(verts, axis=0)
-    for scale, noted in ((1.0, False), (1e-3, True)):
-        path = tmp_path / f"blob{scale:g}.obj"
+    for key, scale, noted in (("mm", 1.0, False), ("metres", 1e-3, True)):
+        path = tmp_path / f"blob_{key}.obj"
         meshio.write(path, meshio.Mesh(verts * scale, [("triangle", faces)]))
         code, out, err = run(
-            capsys, "mesh", str(path), "--out", str(tmp_path / f"o{scale:g}"),
+            capsys, "mesh", str(path), "--out", str(tmp_path / key),
             "--frames", "2", "--size", "64x64", "--modes", "6",
         )  # fmt: skip
         assert code == 0, err
         text = " ".join(out.split())
         assert " x ".join(f"{e * scale:.3g}" for e in extent) in text
         assert ("scale it by 1000" in text) is noted
+        figures = json.loads((tmp_path / key / f"blob_{key}.json").read_text())
+        assert_allclose(figures["size_mm"], extent * scale, rtol=1e-9)
+        assert bool(figures["notes"]) is noted

@@ -105,11 +105,13 @@ def run_head(args: argparse.Namespace) -> int:
     extract_s = time.perf_counter() - t0
     marks = face_landmarks(points)
     pushes = {k: marks[k] for k in chosen}
+    notes = landmark_notes(points, marks)
     with output_folder(out) as folder:
         save_ply(folder / "head.ply", points, faces)
         figures = write_mesh_media(
-            folder, "head", points, faces, options, console=console, pushes=pushes
-        )
+            folder, "head", points, faces, options, console=console, pushes=pushes,
+            notes=notes,
+        )  # fmt: skip
     nose = next(iter(figures["pushes"].values()))
     print_summary(
         console,
@@ -130,7 +132,7 @@ def run_head(args: argparse.Namespace) -> int:
         ],
         [out / n for n in ("head.ply", *figures["written"])],
     )
-    for note in landmark_notes(points, marks):
+    for note in notes:
         console.print(f"note: {note}")
     return 0
 

@@ -115,8 +115,12 @@ def write_mesh_media(
     *,
     console: Console,
     pushes: dict[str, int] | None = None,
+    notes: list[str] | None = None,
 ) -> dict[str, Any]:
-    """Embed, animate, render and write the mesh's files; return the figures."""
+    """Embed, animate, render and write the mesh's files; return the figures.
+
+    ``notes`` (what the terminal warns of) go into ``NAME.json`` as well.
+    """
     from modalmotion.io.render import camera_direction
 
     x = np.asarray(points, dtype=np.float64)
@@ -133,10 +137,12 @@ def write_mesh_media(
     figures: dict[str, Any] = {
         "vertices": len(x),
         "faces": len(f),
+        "size_mm": [float(e) for e in np.ptp(x, axis=0)],
         "lattice": list(emb.lattice.shape),
         "modes": emb.n_modes,
         "setup_seconds": setup_s,
         "pushes": {},
+        "notes": list(notes or []),
     }
     with progress_bar(console) as bar:
         task = bar.add_task("animating", total=len(where) + 2)
@@ -353,12 +359,18 @@ def run_mesh(args: argparse.Namespace) -> int:
     refuse_overwrite([out / f"{name}{s}" for s in suffixes], [args.mesh])
     mesh = load_mesh(args.mesh)
     console = Console(highlight=False)
+    extent = np.ptp(np.asarray(mesh.points, dtype=np.float64), axis=0)
+    notes = []
+    if extent.max() < SMALL_MESH_MM:  # a CAD or scanner export in metres
+        notes.append(
+            f"the mesh is {extent.max():.3g} across, read as mm; if its units are "
+            "metres, scale it by 1000 (every output is in mm)"
+        )
     with output_folder(out) as folder:
         figures = write_mesh_media(
-            folder, name, mesh.points, mesh.faces, options, console=console
+            folder, name, mesh.points, mesh.faces, options, console=console, notes=notes
         )
     push = figures["pushes"]["push"]
-    extent = np.ptp(np.asarray(mesh.points, dtype=np.float64), axis=0)
     print_summary(
         console,
         f"{name}: {figures['vertices']:,} vertices, {figures['faces']:,} triangles",
@@ -374,11 +386,8 @@ def run_mesh(args: argparse.Namespace) -> int:
         ],
         [out / n for n in figures["written"]],
     )
-    if extent.max() < SMALL_MESH_MM:  # a CAD or scanner export in metres
-        console.print(
-            f"note: the mesh is {extent.max():.3g} across, read as mm; if its "
-            "units are metres, scale it by 1000 (every output is in mm)"
-        )
+    for note in notes:
+        console.print(f"note: {note}")
     return 0
 
 
