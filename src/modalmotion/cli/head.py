@@ -73,6 +73,38 @@ def _head_volume(path: str) -> tuple[Any, Any]:
     return volume, affine
 
 
+def _print_head(
+    console: Console,
+    out: Path,
+    figures: dict[str, Any],
+    sizes: tuple[int, int],
+    extract_s: float,
+) -> None:
+    """The summary table, the files written and the notes on the landmarks."""
+    nose = next(iter(figures["pushes"].values()))
+    print_summary(
+        console,
+        f"the whole head: {sizes[0]:,} vertices, {sizes[1]:,} triangles",
+        [
+            ("skin extraction (s)", extract_s),
+            ("embedding lattice", "x".join(map(str, figures["lattice"]))),
+            ("modes", str(figures["modes"])),
+            ("modes set-up (s)", figures["setup_seconds"]),
+            ("reconstruction per frame (s)", nose["reconstruct_seconds_per_frame"]),
+            (
+                "pushes at (mm)",
+                "; ".join(
+                    f"{k} {', '.join(f'{v:.0f}' for v in p['position_mm'])}"
+                    for k, p in figures["pushes"].items()
+                ),
+            ),
+        ],
+        [out / n for n in ("head.ply", *figures["written"])],
+    )
+    for note in figures["notes"]:
+        console.print(f"note: {note}")
+
+
 def run_head(args: argparse.Namespace) -> int:
     """Extract the skin, embed it, push it, write the files."""
     from modalmotion.imaging.head import face_landmarks, landmark_notes, skin_surface
@@ -112,28 +144,7 @@ def run_head(args: argparse.Namespace) -> int:
             folder, "head", points, faces, options, console=console, pushes=pushes,
             notes=notes,
         )  # fmt: skip
-    nose = next(iter(figures["pushes"].values()))
-    print_summary(
-        console,
-        f"the whole head: {len(points):,} vertices, {len(faces):,} triangles",
-        [
-            ("skin extraction (s)", extract_s),
-            ("embedding lattice", "x".join(map(str, figures["lattice"]))),
-            ("modes", str(figures["modes"])),
-            ("modes set-up (s)", figures["setup_seconds"]),
-            ("reconstruction per frame (s)", nose["reconstruct_seconds_per_frame"]),
-            (
-                "pushes at (mm)",
-                "; ".join(
-                    f"{k} {', '.join(f'{v:.0f}' for v in p['position_mm'])}"
-                    for k, p in figures["pushes"].items()
-                ),
-            ),
-        ],
-        [out / n for n in ("head.ply", *figures["written"])],
-    )
-    for note in notes:
-        console.print(f"note: {note}")
+    _print_head(console, out, figures, (len(points), len(faces)), extract_s)
     return 0
 
 
