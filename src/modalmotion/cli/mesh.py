@@ -119,7 +119,8 @@ def write_mesh_media(
 ) -> dict[str, Any]:
     """Embed, animate, render and write the mesh's files; return the figures.
 
-    ``notes`` (what the terminal warns of) go into ``NAME.json`` as well.
+    ``notes`` (what the terminal warns of) go into ``NAME.json`` as well,
+    after a note on the units of a mesh under :data:`SMALL_MESH_MM` across.
     """
     from modalmotion.io.render import camera_direction
 
@@ -128,7 +129,15 @@ def write_mesh_media(
     t0 = time.perf_counter()
     emb = EmbeddedModes.around(x, options.modes, nodes=options.nodes)
     setup_s = time.perf_counter() - t0
-    extent = float(np.ptp(x, axis=0).max())
+    size = np.ptp(x, axis=0)
+    extent = float(size.max())
+    said = list(notes or [])
+    if extent < SMALL_MESH_MM:  # a CAD or scanner export in metres
+        said.insert(
+            0,
+            f"the mesh is {extent:.3g} across, read as mm; if its units are "
+            "metres, scale it by 1000 (every output is in mm)",
+        )
     peak = options.amplitude if options.amplitude is not None else 0.04 * extent
     times = np.linspace(0.0, options.duration, options.frames)
     toward = camera_direction(*options.view)
@@ -137,12 +146,12 @@ def write_mesh_media(
     figures: dict[str, Any] = {
         "vertices": len(x),
         "faces": len(f),
-        "size_mm": [float(e) for e in np.ptp(x, axis=0)],
+        "size_mm": [float(e) for e in size],
         "lattice": list(emb.lattice.shape),
         "modes": emb.n_modes,
         "setup_seconds": setup_s,
         "pushes": {},
-        "notes": list(notes or []),
+        "notes": said,
     }
     with progress_bar(console) as bar:
         task = bar.add_task("animating", total=len(where) + 2)
@@ -359,23 +368,16 @@ def run_mesh(args: argparse.Namespace) -> int:
     refuse_overwrite([out / f"{name}{s}" for s in suffixes], [args.mesh])
     mesh = load_mesh(args.mesh)
     console = Console(highlight=False)
-    extent = np.ptp(np.asarray(mesh.points, dtype=np.float64), axis=0)
-    notes = []
-    if extent.max() < SMALL_MESH_MM:  # a CAD or scanner export in metres
-        notes.append(
-            f"the mesh is {extent.max():.3g} across, read as mm; if its units are "
-            "metres, scale it by 1000 (every output is in mm)"
-        )
     with output_folder(out) as folder:
         figures = write_mesh_media(
-            folder, name, mesh.points, mesh.faces, options, console=console, notes=notes
+            folder, name, mesh.points, mesh.faces, options, console=console
         )
     push = figures["pushes"]["push"]
     print_summary(
         console,
         f"{name}: {figures['vertices']:,} vertices, {figures['faces']:,} triangles",
         [
-            ("size (mm, as read)", " x ".join(f"{e:.3g}" for e in extent)),
+            ("size (mm, as read)", " x ".join(f"{e:.3g}" for e in figures["size_mm"])),
             ("embedding lattice", "x".join(map(str, figures["lattice"]))),
             ("modes", str(figures["modes"])),
             ("set-up (s)", figures["setup_seconds"]),
@@ -386,7 +388,7 @@ def run_mesh(args: argparse.Namespace) -> int:
         ],
         [out / n for n in figures["written"]],
     )
-    for note in notes:
+    for note in figures["notes"]:
         console.print(f"note: {note}")
     return 0
 

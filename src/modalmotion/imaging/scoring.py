@@ -40,6 +40,7 @@ __all__ = [
     "RASTER_CELLS",
     "ContourScore",
     "SurfaceScore",
+    "TracedFrame",
     "TracedMask",
     "TracedOutline",
     "fractional_change",
@@ -182,13 +183,28 @@ def _area(p: FloatArray) -> float:
     return float(0.5 * abs(x @ np.roll(y, -1) - y @ np.roll(x, -1)))
 
 
-def _sample(p: FloatArray, step: float) -> FloatArray:
-    """Points every ``step`` or closer along a closed polyline, each edge's share."""
+def _sample(p: FloatArray, step: float) -> tuple[FloatArray, FloatArray]:
+    """Points every ``step`` or closer along a closed polyline, in order.
+
+    Each edge is cut into equal pieces (its vertices among the points); the
+    lengths ``(S,)`` are each point's piece, from it to the next point.
+    """
     q = np.roll(p, -1, axis=0)
-    n = np.maximum(np.ceil(np.linalg.norm(q - p, axis=1) / step).astype(np.int64), 1)
+    length = np.linalg.norm(q - p, axis=1)
+    n = np.maximum(np.ceil(length / step).astype(np.int64), 1)
     edge = np.repeat(np.arange(len(p)), n)
     frac = (np.arange(int(n.sum())) - np.repeat(np.cumsum(n) - n, n)) / n[edge]
-    return np.asarray(p[edge] + frac[:, None] * (q - p)[edge])
+    return np.asarray(p[edge] + frac[:, None] * (q - p)[edge]), length[edge] / n[edge]
+
+
+def _mean_along(d: FloatArray, pieces: FloatArray) -> float:
+    """The mean over the outline's length of ``d`` sampled by :func:`_sample`.
+
+    Trapezoids between consecutive points: the same mean however the
+    outline is cut (a plain mean of the samples weighs each edge by its
+    rounded count of pieces, which moves with the step).
+    """
+    return float(np.sum(pieces * 0.5 * (d + np.roll(d, -1))) / np.sum(pieces))
 
 
 def _to_polyline(points: FloatArray, p: FloatArray, *, chunk: int = 4096) -> FloatArray:
@@ -282,14 +298,14 @@ def score_contour(contour: Any, reference: Any) -> ContourScore:
         (np.maximum(a.max(0), b.max(0)) - np.minimum(a.min(0), b.min(0))).max()
     )
     step = extent * DISTANCE_STEP
-    da = _to_polyline(_sample(a, step), b)
-    db = _to_polyline(_sample(b, step), a)
+    (sa, la), (sb, lb) = _sample(a, step), _sample(b, step)
+    da, db = _to_polyline(sa, b), _to_polyline(sb, a)
     return ContourScore(
         dice=_overlap(a, b),
         area_mm2=area_a,
         reference_area_mm2=area_b,
         area_error_percent=100.0 * (area_a / area_b - 1.0),
-        mean_distance_mm=0.5 * (float(da.mean()) + float(db.mean())),
+        mean_distance_mm=0.5 * (_mean_along(da, la) + _mean_along(db, lb)),
         hausdorff_mm=max(float(da.max()), float(db.max())),
     )
 
@@ -494,40 +510,32 @@ def score_surface(triangles: Any, reference: Any, affine: Any) -> SurfaceScore:
     )
 
 
-class TracedOutline(Protocol):
-    """A reference outline traced on one frame of a sequence (duck-typed)."""
+class TracedFrame(Protocol):
+    """What every reference traced on one frame of a sequence has (duck-typed)."""
 
     @property
     def frame(self) -> int:
         """The sequence's frame (0-based)."""
+
+    @property
+    def phase(self) -> str | None:
+        """``"ED"``, ``"ES"``, another label or None."""
+
+    @property
+    def beat(self) -> int | None:
+        """The beat of the frame, where given."""
+
+
+class TracedOutline(TracedFrame, Protocol):
+    """A reference outline traced on one frame: a :class:`TracedFrame` with points."""
 
     @property
     def points(self) -> Any:
         """Vertices ``(K, 2)`` or ``(K, 3)`` in order, world mm."""
 
-    @property
-    def phase(self) -> str | None:
-        """``"ED"``, ``"ES"``, another label or None."""
 
-    @property
-    def beat(self) -> int | None:
-        """The beat of the frame, where given."""
-
-
-class TracedMask(Protocol):
-    """A reference mask traced on one frame of a sequence (duck-typed)."""
-
-    @property
-    def frame(self) -> int:
-        """The sequence's frame (0-based)."""
-
-    @property
-    def phase(self) -> str | None:
-        """``"ED"``, ``"ES"``, another label or None."""
-
-    @property
-    def beat(self) -> int | None:
-        """The beat of the frame, where given."""
+class TracedMask(TracedFrame, Protocol):
+    """A reference mask traced on one frame: a :class:`TracedFrame` read on demand."""
 
     def load(self) -> tuple[Any, Any]:
         """The region ``(X, Y, Z)`` (bool) and its affine ``(4, 4)`` (mm)."""
