@@ -100,6 +100,16 @@ SMALL_MESH_MM = 1.0
 that small, and meshes exported in metres are (a 20 cm head: 0.2)."""
 
 
+def _unit_notes(extent: float) -> list[str]:
+    """A note on the units of a mesh ``extent`` mm across, if it is that small."""
+    if extent >= SMALL_MESH_MM:
+        return []
+    return [  # a CAD or scanner export in metres
+        f"the mesh is {extent:.3g} across, read as mm; if its units are metres, "
+        "scale it by 1000 (every output is in mm)"
+    ]
+
+
 def facing_vertex(points: Any, toward: Any) -> int:
     """The vertex farthest along ``toward`` (the camera's side), to push."""
     x = np.asarray(points)
@@ -131,13 +141,7 @@ def write_mesh_media(
     setup_s = time.perf_counter() - t0
     size = np.ptp(x, axis=0)
     extent = float(size.max())
-    said = list(notes or [])
-    if extent < SMALL_MESH_MM:  # a CAD or scanner export in metres
-        said.insert(
-            0,
-            f"the mesh is {extent:.3g} across, read as mm; if its units are "
-            "metres, scale it by 1000 (every output is in mm)",
-        )
+    said = [*_unit_notes(extent), *(notes or [])]
     peak = options.amplitude if options.amplitude is not None else 0.04 * extent
     times = np.linspace(0.0, options.duration, options.frames)
     toward = camera_direction(*options.view)
