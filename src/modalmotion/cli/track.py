@@ -203,6 +203,7 @@ _OPTIONS = {
     "matching": "matching",
     "anchor": "anchor",
     "region": "region",
+    "base": "base",
     "search": "search",
     "predict": "predict",
     "free_scale": "free_scale",
@@ -704,7 +705,7 @@ def _add_fit_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
 
 
 def _add_force_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
-    """The image forces beyond edges: patches, block matching, anchor, region."""
+    """The image forces beyond edges: patches, block matching, anchor, region, base."""
     p.add_argument(
         "--appearance",
         type=float,
@@ -731,6 +732,13 @@ def _add_force_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
         type=float,
         help="weight of the inside/outside intensity term learned on the first "
         "frame (default 0, echo 1)",
+        **d,
+    )
+    p.add_argument(
+        "--base",
+        type=float,
+        help="weight of the base term: a carried valve plane's ring held where the "
+        "wall outside it ends, along the long axis (default 1; 0: off)",
         **d,
     )
     _add_search_options(p, d, suppress=suppress)

@@ -39,6 +39,7 @@ from modalmotion.imaging.appearance import (
     search_windows,
     window_geometry,
 )
+from modalmotion.imaging.base import BaseProfile, base_term, learn_base
 from modalmotion.imaging.edges import (
     EdgeMap,
     _canny_edge_map,
@@ -188,6 +189,18 @@ class TrackingSettings:
         a later beat the tissue looks as it did, and the anchor pulls the
         nodes back where they were, against the drift of frame-to-frame
         tracking; 0 leaves it out.
+    base : float
+        Weight of the base term (:mod:`~modalmotion.imaging.base`): on a
+        surface whose valve plane is carried (``support`` 0), the ring of
+        nodes around it held, along the long axis, at the height where the
+        wall just outside ends, found each frame by matching that band's
+        profile along the axis against the first frame's. No edge marks a
+        base whose blood goes on into the atrium, and without it the nodes
+        next to the cap slid up the atrium's wall in systole (measured on 81
+        carried-valve phantom variants: ``bench_tracking.base_rows``). 0
+        leaves it out; a shape without carried nodes, or a first frame
+        without a wall end near its annulus, gets no term whatever the
+        weight.
     free_scale : bool
         Measure the model's elastic energy from the reference scaled to the
         current size (:func:`~modalmotion.imaging.fit.fit_surface`): a
@@ -245,6 +258,7 @@ class TrackingSettings:
     search: float = 6.0
     predict: bool = False
     anchor: float = 0.0
+    base: float = 1.0
     free_scale: bool = False
     max_iterations: int = 200
     tol: float = 0.01
@@ -260,7 +274,7 @@ class TrackingSettings:
                 "narrow does not smooth; give 0.05 or more (1 is the default)"
             )
         as_count("levels", self.levels, high=4)
-        for name in ("appearance", "region", "matching", "anchor"):
+        for name in ("appearance", "region", "matching", "anchor", "base"):
             weight = as_non_negative(name, getattr(self, name))
             if weight > MAX_WEIGHT:  # 1e308 overflowed the fit's normal equations
                 raise InputError(
@@ -1134,6 +1148,7 @@ class _Run:
     largest: float = 0.0
     far_first: float | None = None  # the first frame's 95th-percentile edge distance
     region: RegionModel | None = None
+    base: BaseProfile | None = None  # the first frame's, for the base term
     kept: dict[str, Any] = field(default_factory=dict)  # the anchor's patches
 
 
@@ -1154,6 +1169,7 @@ class _FinestTerms:
     acquired: Any = None  # the frames' voxel size as acquired (mm)
     terms: list[tuple[float, ForceTerm]] | None = None
     forces: EdgeMap | None = None
+    base: ForceTerm | None = None  # the base term (on the whole frame)
 
     def edge_map(self) -> EdgeMap:
         """The finest level's edge map, built once (a refit uses it again)."""
@@ -1191,6 +1207,8 @@ class _FinestTerms:
                 terms.append((weight, term))
         if region is not None:
             terms.append((s.region, region))
+        if self.base is not None:
+            terms.append((s.base, self.base))
         self.terms = terms
         return terms
 
@@ -1276,6 +1294,12 @@ def _frames(
             )
         if t == 0:
             _check_patches_fit(s, image.shape, level_affine)
+            if s.base > 0:  # on the whole frame: its profile reaches past the crop
+                run.base = learn_base(reference, image, level_affine, valid=mask)
+        # the base term on the whole frame (its profile reaches past the crop)
+        held = None
+        if run.base is not None:
+            held, _ = base_term(run.base, image, level_affine, current, valid=mask)
         if s.margin is not None:  # the box around the current surface, once
             box, level_affine = crop_box(image.shape, level_affine, current, s.margin)
             image = image[box]
@@ -1349,6 +1373,7 @@ def _frames(
             gradient,
             run.edge_fraction,
             acquired,
+            base=held,
         )
         del gradient  # the finest terms drop it once their edge map is built
         # the patches for the next frame's windows, on the pool's thread as

@@ -1,0 +1,237 @@
+"""The base term: a carried valve plane held where the wall outside it ends."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.spatial.transform import Rotation
+
+from modalmotion.imaging import base as B
+from modalmotion.imaging.surface import sphere_from_mask
+
+SIZE = 64
+
+
+def _ventricle(top: float = 8.0) -> tuple[np.ndarray, np.ndarray]:
+    """Labels and cavity mask of a ventricle cut at ``z = top`` (1 mm voxels).
+
+    Blood 1.0 in a half ellipsoid (radius 13, depth 30 below ``top``), a
+    myocardium 0.35 around it 8 mm thick ending at ``top``, above it a
+    narrower atrium (blood, a 2 mm wall), background 0.08: the anatomy of
+    the realistic phantoms, built here on its own.
+    """
+    c = (np.arange(SIZE) - SIZE / 2 + 0.5).astype(np.float64)
+    x, y, z = np.meshgrid(c, c, c, indexing="ij")
+    rho2 = x * x + y * y
+    below = z <= top
+    cavity = below & (rho2 / 13.0**2 + (z - top + 4.0) ** 2 / 30.0**2 <= 1.0)
+    wall = below & (rho2 / 21.0**2 + (z - top + 4.0) ** 2 / 38.0**2 <= 1.0)
+    atrium = ~below & (rho2 <= 11.0**2) & (z < top + 20.0)
+    atrial_wall = ~below & (rho2 <= 13.0**2) & (z < top + 22.0) & ~atrium
+    out = np.full(x.shape, 0.08)
+    out[wall | atrial_wall] = 0.35
+    out[cavity | atrium] = 1.0
+    return out, cavity
+
+
+def _affine(rotation: np.ndarray, along: float = 0.0) -> np.ndarray:
+    """Voxel-to-world: 1 mm voxels turned about the box's centre, moved ``along`` z'."""
+    a = np.eye(4)
+    a[:3, :3] = rotation
+    centre = np.full(3, SIZE / 2 - 0.5)
+    a[:3, 3] = -rotation @ centre + along * rotation[:, 2]
+    return a
+
+
+@pytest.fixture(scope="module")
+def ventricle():
+    image, mask = _ventricle()
+    affine = _affine(np.eye(3))
+    return image, mask, affine, sphere_from_mask(mask, affine, valve_plane=True)
+
+
+def test_the_ring_is_supported_and_borders_the_carried_cap(ventricle):
+    *_, shape = ventricle
+    ring = B.annulus_ring(shape)
+    support = np.asarray(shape.support)
+    assert ring is not None
+    assert len(ring) >= shape.grid[1]
+    assert np.all(support[ring] > 0)
+    n0, n1 = shape.grid
+    carried = (support <= 0).reshape(n0, n1)
+    for node in ring:
+        i, j = divmod(int(node), n1)
+        beside = [
+            ((i + di) % n0, (j + dj) % n1)
+            for di, dj in ((1, 0), (-1, 0), (0, 1), (0, -1))
+        ]
+        assert any(carried[k] for k in beside)
+    # every supported node next to the cap is in it
+    assert set(ring) == {
+        i * n1 + j
+        for i in range(n0)
+        for j in range(n1)
+        if not carried[i, j]
+        and (
+            (i + 1 < n0 and carried[i + 1, j])
+            or (i > 0 and carried[i - 1, j])
+            or carried[i, (j + 1) % n1]
+            or carried[i, (j - 1) % n1]
+        )
+    }
+
+
+def test_no_ring_without_carried_nodes(ventricle):
+    _, mask, affine, _ = ventricle
+    assert B.annulus_ring(sphere_from_mask(mask, affine)) is None
+    image, *_ = ventricle
+    assert B.learn_base(sphere_from_mask(mask, affine), image, affine) is None
+
+
+def test_the_axis_points_to_the_cap(ventricle):
+    image, _, affine, shape = ventricle
+    base = B.learn_base(shape, image, affine)
+    assert base is not None
+    np.testing.assert_allclose(base.axis, [0.0, 0.0, 1.0], atol=0.02)
+    # the profile falls from the wall to the background above the wall's end
+    assert base.profile[0] > base.profile[-1] + 0.2
+
+
+@settings(max_examples=12, deadline=None)
+@given(
+    along=st.floats(-9.0, 9.0),
+    turn=st.lists(st.floats(-np.pi, np.pi), min_size=3, max_size=3),
+)
+def test_a_moved_base_is_found_whatever_the_turn(along, turn):
+    """The image moved ``along`` its long axis: the shift found is that far.
+
+    Any voxel layout (the whole scene turned by the affine): the shift is
+    measured in world mm along the learned axis.
+    """
+    image, mask = _ventricle()
+    rotation = Rotation.from_euler("xyz", turn).as_matrix()
+    first = _affine(rotation)
+    shape = sphere_from_mask(mask, first, valve_plane=True)
+    base = B.learn_base(shape, image, first)
+    assert base is not None
+    np.testing.assert_allclose(base.axis, rotation[:, 2], atol=0.02)
+    found = B.base_shift(base, image, _affine(rotation, along), shape.nodes)
+    assert found is not None
+    shift, score = found
+    assert score > 0.95
+    assert shift == pytest.approx(along, abs=0.25)
+
+
+def test_a_moved_wall_end_is_found_with_the_blood_unmoved(ventricle):
+    """Only the myocardium's end moves (the base descends in systole)."""
+    _, _, affine, shape = ventricle
+    base = B.learn_base(shape, _ventricle(8.0)[0], affine)
+    assert base is not None
+    found = B.base_shift(base, _ventricle(3.0)[0], affine, shape.nodes)
+    assert found is not None
+    assert found[0] == pytest.approx(-5.0, abs=1.0)
+
+
+def test_nothing_is_said_where_nothing_is_seen(ventricle):
+    image, _, affine, shape = ventricle
+    flat = np.full_like(image, 0.5)
+    assert B.learn_base(shape, flat, affine) is None  # no wall end on the first frame
+    base = B.learn_base(shape, image, affine)
+    assert base is not None
+    assert B.base_shift(base, flat, affine, shape.nodes) is None  # nothing to match
+    term, shift = B.base_term(base, flat, affine, shape.nodes)
+    assert term is None
+    assert shift is None
+    # beyond the search: the best match lies on its border, not a term
+    far = _affine(np.eye(3), B.BASE_SEARCH + 6.0)
+    assert B.base_shift(base, image, far, shape.nodes) is None
+
+
+@pytest.mark.parametrize("along", [4.0, -3.0])
+def test_the_term_pulls_the_ring_along_the_axis_alone(ventricle, along):
+    """Moved ``along`` z: each ring node pulled toward its place moved that far."""
+    image, _, affine, shape = ventricle
+    base = B.learn_base(shape, image, affine)
+    assert base is not None
+    term, shift = B.base_term(base, image, _affine(np.eye(3), along), shape.nodes)
+    assert term is not None
+    assert shift == pytest.approx(along, abs=0.25)
+    rng = np.random.default_rng(3)
+    x = shape.nodes + rng.normal(0.0, 1.0, shape.nodes.shape)  # anywhere near
+    a, b = term.linear_force(x)
+    force = b - np.einsum("nij,nj->ni", a, x)
+    others = np.setdiff1d(np.arange(len(x)), base.ring)
+    assert not force[others].any()
+    assert not a[others].any()
+    axis = base.axis  # along it alone: to the previous position moved by the shift
+    target = shape.nodes[base.ring] + shift * axis
+    expected = ((target - x[base.ring]) @ axis)[:, None] * axis
+    np.testing.assert_allclose(force[base.ring] - expected, 0.0, atol=1e-9)
+    np.testing.assert_allclose(a[base.ring] - np.outer(axis, axis), 0.0, atol=1e-12)
+
+
+def test_the_tracker_keeps_a_base_that_slid_up_the_atrium():
+    """A realistic-anatomy phantom whose base the edges alone lost (against truth).
+
+    The second random draw's seed 5109 (``benchmarks/bench_tracking``), here
+    at 48^3: EF 0.68, the long axis shortening 23 %, breathing 7 mm. By
+    edges alone, in systole the nodes next to the carried cap slide up the
+    atrium's wall; with the base term they stay at the annulus.
+    """
+    from scipy.spatial import cKDTree
+
+    from modalmotion.imaging import HeartPhantom, heart_phantom
+    from modalmotion.imaging.pipeline import TrackingSettings, track
+
+    p = HeartPhantom(
+        edv_ml=156, ef=0.68, thickness=7.2, long_axis=61, twist=24, shortening=0.23,
+        atrium=True, papillary=True, apex_recession=1, breathing=7,
+    )  # fmt: skip
+    images, affine, mask0, truth = heart_phantom(
+        frames=10, rng=5109, params=p, size=48, noise=0.08
+    )
+    reference = sphere_from_mask(mask0, affine, valve_plane=True)
+    voxel = float(np.linalg.norm(affine[:3, :3], axis=0).min())
+    worst = {}
+    for weight in (0.0, 1.0):
+        frames = track(
+            (images[..., t] for t in range(10)),
+            affine,
+            reference,
+            TrackingSettings(base=weight),
+        )
+        worst[weight] = max(
+            np.percentile(
+                cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)[0], 95
+            )
+            / voxel
+            for t, f in enumerate(frames)
+        )
+    assert worst[1.0] < 0.7
+    assert worst[0.0] > worst[1.0] + 0.5
+
+
+def test_without_a_carried_cap_the_term_changes_nothing():
+    """No carried nodes, no term: the same nodes with the weight 0 or 1."""
+    from modalmotion.imaging import heart_phantom
+    from modalmotion.imaging.pipeline import TrackingSettings, track
+
+    images, affine, mask0, _ = heart_phantom(frames=4, rng=2, size=32)
+    reference = sphere_from_mask(mask0, affine)
+    nodes = [
+        np.array(
+            [
+                f.fit.surface.nodes
+                for f in track(
+                    (images[..., t] for t in range(4)),
+                    affine,
+                    reference,
+                    TrackingSettings(base=weight),
+                )
+            ]
+        )
+        for weight in (0.0, 1.0)
+    ]
+    np.testing.assert_array_equal(nodes[0], nodes[1])
