@@ -1049,6 +1049,95 @@ def random_rows_second(*, quick: bool = False):
     return unseen_rows(cases=random_variants(3 if quick else 24, seed=2031, first=5100))
 
 
+BASE_DRAWS = (
+    ("first draw", 14, 2026, 100, None),
+    ("second draw", 24, 2031, 5100, None),
+    ("third draw", 30, 2032, 6100, 12),
+    ("fourth draw", 40, 2033, 7100, 16),
+    ("fifth draw", 40, 2034, 8100, 16),
+)
+"""The random draws whose carried-valve variants :func:`base_rows` tracks:
+(name, count, seed, first phantom seed, how many carried ones at most).
+The fourth was drawn while the base term was built (a profile 10 mm either
+side of the ring lost one of it; that chose the window), the fifth after
+every setting was chosen, and run once."""
+
+
+def base_cases(*, quick: bool = False) -> list[tuple[Any, ...]]:
+    """The carried-valve variants of :data:`BASE_DRAWS` and :data:`SLICES`."""
+    cases = []
+    for name, count, seed, first, most in BASE_DRAWS:
+        carried = [
+            (f"{name}: {c[0]}", *c[1:])
+            for c in random_variants(count, seed=seed, first=first)
+            if c[3].get("valve_plane")
+        ]
+        cases += carried[: (1 if quick else most)]
+    cases += [
+        (f"slices {n}", params, seed, {"spacing": spacing, "valve_plane": True})
+        for n, params, seed, spacing in SLICES
+        if params.get("atrium")
+    ][: 1 if quick else None]
+    return cases
+
+
+def base_rows(*, quick: bool = False):
+    """The defaults with the base term off and on, side by side, per carried case.
+
+    :func:`base_cases` (the valve plane carried, an atrium above it), 64^3
+    or the slices' voxels, 10 frames: rows of :func:`unseen_rows` with
+    ``base`` 0 or 1 (the default).
+    """
+    cases = base_cases(quick=quick)
+    rows = []
+    for weight in (0.0, 1.0):
+        for r in unseen_rows(cases=cases, settings=TrackingSettings(base=weight)):
+            rows.append(r | {"base": weight})
+    return rows
+
+
+def _met(r) -> bool:
+    return (
+        r["worst_mean_voxels"] <= 0.4
+        and r["worst_p95_voxels"] <= 1.2
+        and abs(r["ef_percent"] - r["true_ef_percent"]) <= 2
+    )
+
+
+def base_table(rows):
+    """:func:`base_rows` as one line a case, off and on side by side."""
+    off = [r for r in rows if r["base"] == 0.0]
+    on = {r["case"]: r for r in rows if r["base"] != 0.0}
+    lines = [
+        "| carried valve plane (10 frames) | base off: mean / p95 (voxels), EF "
+        "tracked / true | base on (the default) | met off / on |",
+        "|---|---:|---:|---|",
+    ]
+    for a in off:
+        b = on[a["case"]]
+        cells = [
+            f"{r['worst_mean_voxels']:.3f} / {r['worst_p95_voxels']:.2f}, "
+            f"{r['ef_percent']:.1f} / {r['true_ef_percent']:.1f}"
+            for r in (a, b)
+        ]
+        marks = " / ".join("met" if _met(r) else "not met" for r in (a, b))
+        lines.append(f"| {a['case']} | {cells[0]} | {cells[1]} | {marks} |")
+    lines.append(
+        f"| **targets met** | {sum(map(_met, off))} of {len(off)} "
+        f"| {sum(map(_met, on.values()))} of {len(on)} | |"
+    )
+    return "\n".join(lines)
+
+
+def random_rows_all_kinds(*, quick: bool = False):
+    """A draw of all kinds (24, seed 2035, phantom seeds 9100 on), run once as it came.
+
+    Drawn with the fifth (:data:`BASE_DRAWS`) after the base term was chosen:
+    carried valve planes and not, the defaults.
+    """
+    return unseen_rows(cases=random_variants(3 if quick else 24, seed=2035, first=9100))
+
+
 def unseen_rows(
     *,
     quick: bool = False,

@@ -269,6 +269,14 @@ def main():
                     bench_tracking.unseen_table, label="a third draw, carried valve"
                 ),
             ),
+            ("tracking_base", bench_tracking.base_rows, bench_tracking.base_table),
+            (
+                "tracking_random_all_kinds",
+                bench_tracking.random_rows_all_kinds,
+                functools.partial(
+                    bench_tracking.unseen_table, label="defaults, a draw of all kinds"
+                ),
+            ),
             (
                 "tracking_slices",
                 bench_tracking.slice_rows,

@@ -95,6 +95,20 @@ def test_the_random_variants_are_fixed_valid_and_varied():
     assert len(with_valve) >= 12  # carried_valve_rows takes the first 12
 
 
+def test_the_base_cases_all_carry_their_valve_plane():
+    """``base_cases``: every draw's carried variants, each seed once, none without."""
+    from bench_tracking import BASE_DRAWS, base_cases
+
+    cases = base_cases()
+    assert all(extra["valve_plane"] for *_, extra in cases)
+    assert all(params.get("atrium") for _, params, _, _ in cases)
+    seeds = [seed for _, _, seed, _ in cases]
+    assert len(seeds) == len(set(seeds))
+    for name, *_ in BASE_DRAWS:  # every draw has some
+        assert any(case.startswith(name) for case, *_ in cases)
+    assert len(base_cases(quick=True)) == len(BASE_DRAWS) + 1
+
+
 def test_the_turned_grid_keeps_the_world():
     """``on_turned_grid`` resamples in world mm: a linear field, a sphere.
 
