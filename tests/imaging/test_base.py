@@ -83,6 +83,20 @@ def test_the_ring_is_supported_and_borders_the_carried_cap(ventricle):
     }
 
 
+def test_a_plane_patch_does_not_wrap_around():
+    """On a plane patch the first and last columns are not neighbours."""
+    from modalmotion.imaging.surface import LatticePatch
+
+    n0, n1 = 4, 6
+    i, j = np.meshgrid(np.arange(n0), np.arange(n1), indexing="ij")
+    nodes = np.stack([i.ravel(), j.ravel(), np.zeros(n0 * n1)], -1).astype(float)
+    support = np.ones(n0 * n1)
+    support[j.ravel() == 0] = 0.0  # the first column carried
+    ring = B.annulus_ring(LatticePatch(nodes=nodes, grid=(n0, n1), support=support))
+    assert ring is not None
+    np.testing.assert_array_equal(np.sort(ring), np.arange(n0) * n1 + 1)
+
+
 def test_no_ring_without_carried_nodes(ventricle):
     _, mask, affine, _ = ventricle
     assert B.annulus_ring(sphere_from_mask(mask, affine)) is None

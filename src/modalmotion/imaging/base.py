@@ -46,6 +46,7 @@ import scipy.ndimage as ndi
 
 from modalmotion._typing import FloatArray, IntArray
 from modalmotion.imaging._sampling import to_voxels
+from modalmotion.imaging.surface import LatticePatch
 
 __all__ = [
     "BASE_FLOOR",
@@ -91,9 +92,10 @@ MIN_CONTRAST = 3.0
 def annulus_ring(shape: Any) -> IntArray | None:
     """The supported nodes next to the carried ones, on a surface's lattice.
 
-    Grid neighbours (along either lattice axis, around a closed one) of a
-    node with ``support`` 0. ``None`` when the shape has no carried nodes,
-    is not a 2D lattice (a contour) or has no such neighbour.
+    Grid neighbours (along either lattice axis; around the second, which
+    closes on itself, but on a plane patch) of a node with ``support`` 0.
+    ``None`` when the shape has no carried nodes, is not a 2D lattice (a
+    contour) or has no such neighbour.
     """
     support = getattr(shape, "support", None)
     grid = getattr(shape, "grid", None)
@@ -105,7 +107,11 @@ def annulus_ring(shape: Any) -> IntArray | None:
     near = np.zeros_like(carried)
     near[:-1] |= carried[1:]
     near[1:] |= carried[:-1]
-    near |= np.roll(carried, 1, axis=1) | np.roll(carried, -1, axis=1)
+    if isinstance(shape, LatticePatch):  # a plane: its second axis does not close
+        near[:, :-1] |= carried[:, 1:]
+        near[:, 1:] |= carried[:, :-1]
+    else:
+        near |= np.roll(carried, 1, axis=1) | np.roll(carried, -1, axis=1)
     ring = np.nonzero((near & ~carried).ravel())[0]
     return ring if len(ring) >= 3 else None
 
