@@ -1407,11 +1407,7 @@ def unseen_table(rows, *, label="defaults"):
         "|---|---:|---:|---:|---:|---|---:|",
     ]
     for r in rows:
-        ok = (
-            r["worst_mean_voxels"] <= 0.4
-            and r["worst_p95_voxels"] <= 1.2
-            and abs(r["ef_percent"] - r["true_ef_percent"]) <= 2
-        )
+        ok = _met(r)
         lines.append(
             f"| {r['case']} | {r['worst_mean_voxels']:.3f} / "
             f"{r['worst_p95_voxels']:.2f} | {r['ef_percent']:.1f} / "

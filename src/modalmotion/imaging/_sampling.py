@@ -94,12 +94,18 @@ def sample(volume: Any, affine: FloatArray, points: FloatArray) -> FloatArray:
     return _at_voxels(volume, vox).reshape(points.shape[:-1])
 
 
-def _at_voxels(volume: Any, vox: FloatArray) -> FloatArray:
-    """Trilinear samples at voxel coordinates ``vox (3, ...)`` (edge-clamped)."""
+def _at_voxels(volume: Any, vox: FloatArray, *, output: Any = None) -> FloatArray:
+    """Trilinear samples at voxel coordinates ``vox (3, ...)`` (edge-clamped).
+
+    ``output``: the samples' dtype (``map_coordinates``' own: the volume's
+    unless given; ``np.float64`` interpolates an integer frame as read).
+    """
     if volume.shape[2] == 1:
-        out = ndi.map_coordinates(volume[:, :, 0], vox[:2], order=1, mode="nearest")
+        out = ndi.map_coordinates(
+            volume[:, :, 0], vox[:2], order=1, mode="nearest", output=output
+        )
     else:
-        out = ndi.map_coordinates(volume, vox, order=1, mode="nearest")
+        out = ndi.map_coordinates(volume, vox, order=1, mode="nearest", output=output)
     return np.asarray(out)
 
 

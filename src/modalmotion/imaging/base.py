@@ -42,10 +42,9 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-import scipy.ndimage as ndi
 
 from modalmotion._typing import FloatArray, IntArray
-from modalmotion.imaging._sampling import to_voxels
+from modalmotion.imaging._sampling import _at_voxels, to_voxels
 from modalmotion.imaging.surface import LatticePatch
 
 __all__ = [
@@ -143,18 +142,6 @@ def _heights(extra: float = 0.0) -> FloatArray:
     return BASE_STEP * np.arange(-lo, hi + 1, dtype=np.float64)
 
 
-def _trilinear(image: Any, vox: FloatArray) -> FloatArray:
-    """Trilinear samples (float64, edge-clamped) at voxel coordinates ``(P, 3)``.
-
-    Any real dtype (a frame as read: int16 too), computed in float64.
-    """
-    return np.asarray(
-        ndi.map_coordinates(
-            np.asarray(image), vox.T, order=1, mode="nearest", output=np.float64
-        )
-    )
-
-
 def _band(
     image: Any,
     affine: FloatArray,
@@ -177,16 +164,20 @@ def _band(
         + offsets[None, None, :, None] * out[None, :, None, :]
     )
     vox = to_voxels(affine, points.reshape(-1, 3))
-    values = _trilinear(image, vox).reshape(len(heights), -1)
+    values = _at_voxels(np.asarray(image), vox.T, output=np.float64)  # int16 too
+    values = values.reshape(len(heights), -1)
     if valid is not None:
         v = np.asarray(valid, dtype=bool)
         at = np.clip(np.rint(vox).astype(np.int64), 0, np.array(v.shape) - 1)
         inside = v[at[:, 0], at[:, 1], at[:, 2]].reshape(values.shape)
         values = np.where(inside, values, np.nan)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        count = np.sum(np.isfinite(values), axis=1)
-        mean = np.nanmean(values, axis=1) if np.all(count > 0) else np.nan + heights
-        error = np.nanstd(values, axis=1) / np.sqrt(np.maximum(count, 1))
+    count = np.sum(np.isfinite(values), axis=1)
+    total = np.nansum(values, axis=1)
+    mean = np.where(count > 0, total / np.maximum(count, 1), np.nan)
+    spread = np.sqrt(
+        np.nansum((values - mean[:, None]) ** 2, axis=1) / np.maximum(count, 1)
+    )
+    error = spread / np.sqrt(np.maximum(count, 1))
     return mean, error
 
 

@@ -1294,7 +1294,7 @@ def _frames(
             )
         if t == 0:
             _check_patches_fit(s, image.shape, level_affine)
-            if s.base > 0:  # on the whole frame: its profile reaches past the crop
+            if s.base > 0:
                 run.base = learn_base(reference, image, level_affine, valid=mask)
         # the base term on the whole frame (its profile reaches past the crop)
         held = None
