@@ -37,6 +37,8 @@ def test_the_truth_is_the_cavity_closed_at_the_valve_plane():
 def test_bad_echo_phantom_requests():
     with pytest.raises(InputError, match="pixel"):
         echo_phantom(pixel=0)
+    with pytest.raises(InputError, match="over 10 mm"):  # 1e308 overflowed (fuzz)
+        echo_phantom(pixel=1e308)
     with pytest.raises(InputError, match="frames"):
         echo_phantom(frames=2)
     with pytest.raises(InputError, match="clutter"):

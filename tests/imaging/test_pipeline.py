@@ -598,6 +598,9 @@ def test_lengths_no_image_holds_are_refused(field, value, message):
         ("matching", 1e7, "matching=1e[+]07 is a weight"),
         ("anchor", 1e308, "give 0 to 1e[+]06"),
         ("region", 1e308, "region=1e[+]308"),  # a LinAlgError traceback before
+        # the patches' Gaussian weights overflowed (found by the fuzz test)
+        ("patch_radius", 1e-300, "patch_radius=1e-300 mm is under 0.01 mm"),
+        ("search", 1e-5, "search=1e-05 mm is under 0.01 mm"),
     ],
 )
 def test_weights_and_smoothing_beyond_any_use_are_refused(field, value, message):
@@ -612,6 +615,7 @@ def test_weights_and_smoothing_beyond_any_use_are_refused(field, value, message)
     with pytest.raises(InputError, match=message):
         TrackingSettings(**{field: value})
     TrackingSettings(sigma=0.05, appearance=1e6, matching=1e6, anchor=1e6, region=1e6)
+    TrackingSettings(patch_radius=0.01, region_reach=0.01, search=0.01)
 
 
 @pytest.mark.parametrize(

@@ -42,6 +42,9 @@ from modalmotion.imaging.phantom import (
 
 __all__ = ["EchoPhantom", "echo_phantom"]
 
+MAX_PIXEL = 10.0
+"""Largest pixel (mm) of :func:`echo_phantom`: the fan then spans a few dozen."""
+
 #: Echo grey levels of the phantom's classes (blood dark, tissue bright).
 _ECHO = {"blood": 0.1, "myocardium": 0.9, "background": 0.35}
 
@@ -126,6 +129,11 @@ def echo_phantom(
     per_beat = as_count("frames", frames, low=4)
     n_beats = as_count("beats", beats)
     h = as_positive("pixel", pixel)
+    if h > MAX_PIXEL:  # 1e308 overflowed the pixels' coordinates
+        raise InputError(
+            f"pixel={pixel!r} mm is over {MAX_PIXEL:g} mm, coarser than any echo "
+            "resolves a ventricle; give 0.2-1 mm"
+        )
     amount = as_non_negative("speckle", speckle)
     if amount > 1.0:
         raise InputError(f"speckle={speckle!r} must lie in [0, 1]")

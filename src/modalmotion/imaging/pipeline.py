@@ -282,7 +282,13 @@ class TrackingSettings:
                     f"0 to {MAX_WEIGHT:g}"
                 )
         for name in ("patch_radius", "region_reach", "search"):
-            _within_a_metre(name, as_positive(name, getattr(self, name)))
+            mm = as_positive(name, getattr(self, name))
+            _within_a_metre(name, mm)
+            if mm < MIN_REACH:  # 1e-300 overflowed the patches' Gaussian weights
+                raise InputError(
+                    f"{name}={mm:g} mm is under {MIN_REACH:g} mm, less than any "
+                    "voxel; give a few mm"
+                )
         offset = float(self.patch_offset)
         if not np.isfinite(offset):
             raise InputError(f"patch_offset={offset} must be a finite number (mm)")
@@ -351,6 +357,9 @@ def _within_a_metre(name: str, mm: float) -> None:
 
 MIN_SIGMA = 0.05
 """Least edge smoothing (voxels): a narrower Gaussian is a copy of the image."""
+
+MIN_REACH = 0.01
+"""Least patch radius, region reach and search (mm): far under any voxel."""
 
 MAX_WEIGHT = 1e6
 """Largest weight of a term beyond the edges (relative to the edges' 1)."""
