@@ -478,6 +478,8 @@ def test_a_3d_mask_carries_its_valve_plane_unless_told_not_to(
     assert code == 0
     other = json.loads((plain / "summary.json").read_text())
     assert other["valve_plane_carried"] is False
+    assert other["base_term"] is False  # no carried cap, no base term
+    assert len(summary["base_shift_mm"]) == summary["frames_tracked"]
     # both follow the same ventricle (the phantom's base is dark: an edge)
     assert other["edv_ml"] == pytest.approx(summary["edv_ml"], rel=0.03)
     assert other["ejection_fraction_percent"] == pytest.approx(
@@ -793,3 +795,28 @@ def test_start_frame_tracks_as_the_clip_cut_at_that_frame(capsys, tmp_path):
     assert main(bad) == 2
     err = capsys.readouterr().err
     assert f"--start-frame 99 is outside 0..{seq.n_frames - 1}" in err, err
+
+
+def test_frames_where_the_base_term_sees_no_wall_end_are_named(tmp_path, capsys):
+    """A frame without its myocardium: said on the terminal and in summary.json."""
+    from scenes import ventricle
+
+    image, cavity = ventricle()
+    affine = np.eye(4)
+    affine[:3, 3] = -31.5
+    frames = [image, image, np.where(image == 0.35, 0.08, image), image]
+    for t, frame in enumerate(frames):
+        save_volume(tmp_path / f"f{t}.nii.gz", frame.astype(np.float32), affine)
+    save_volume(tmp_path / "m.nii.gz", cavity.astype(np.uint8), affine)
+    out = tmp_path / "run"
+    args = ["track", str(tmp_path / "f*.nii.gz"), "--mask", str(tmp_path / "m.nii.gz")]
+    code = main([*args, "--grid", "12x24", "--levels", "1", "--out", str(out)])
+    assert code == 0
+    said = " ".join(capsys.readouterr().out.split())
+    assert "the base term found no wall end at 1 frame(s) (2)" in said
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["base_term"] is True
+    assert summary["base_unmatched_frames"] == [2]
+    assert summary["base_shift_mm"][0] is None
+    assert summary["base_shift_mm"][2] is None
+    assert abs(summary["base_shift_mm"][1]) < 0.5

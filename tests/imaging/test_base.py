@@ -6,34 +6,12 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from scenes import SIZE
+from scenes import ventricle as _ventricle
 from scipy.spatial.transform import Rotation
 
 from modalmotion.imaging import base as B
 from modalmotion.imaging.surface import sphere_from_mask
-
-SIZE = 64
-
-
-def _ventricle(top: float = 8.0) -> tuple[np.ndarray, np.ndarray]:
-    """Labels and cavity mask of a ventricle cut at ``z = top`` (1 mm voxels).
-
-    Blood 1.0 in a half ellipsoid (radius 13, depth 30 below ``top``), a
-    myocardium 0.35 around it 8 mm thick ending at ``top``, above it a
-    narrower atrium (blood, a 2 mm wall), background 0.08: the anatomy of
-    the realistic phantoms, built here on its own.
-    """
-    c = (np.arange(SIZE) - SIZE / 2 + 0.5).astype(np.float64)
-    x, y, z = np.meshgrid(c, c, c, indexing="ij")
-    rho2 = x * x + y * y
-    below = z <= top
-    cavity = below & (rho2 / 13.0**2 + (z - top + 4.0) ** 2 / 30.0**2 <= 1.0)
-    wall = below & (rho2 / 21.0**2 + (z - top + 4.0) ** 2 / 38.0**2 <= 1.0)
-    atrium = ~below & (rho2 <= 11.0**2) & (z < top + 20.0)
-    atrial_wall = ~below & (rho2 <= 13.0**2) & (z < top + 22.0) & ~atrium
-    out = np.full(x.shape, 0.08)
-    out[wall | atrial_wall] = 0.35
-    out[cavity | atrium] = 1.0
-    return out, cavity
 
 
 def _affine(rotation: np.ndarray, along: float = 0.0) -> np.ndarray:
@@ -210,12 +188,16 @@ def test_the_tracker_keeps_a_base_that_slid_up_the_atrium():
     voxel = float(np.linalg.norm(affine[:3, :3], axis=0).min())
     worst = {}
     for weight in (0.0, 1.0):
-        frames = track(
-            (images[..., t] for t in range(10)),
-            affine,
-            reference,
-            TrackingSettings(base=weight),
+        frames = list(
+            track(
+                (images[..., t] for t in range(10)),
+                affine,
+                reference,
+                TrackingSettings(base=weight),
+            )
         )
+        matched = [f.base_matched for f in frames]
+        assert matched == ([None] * 10 if weight == 0 else [None] + [True] * 9)
         worst[weight] = max(
             np.percentile(
                 cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)[0], 95
@@ -249,3 +231,44 @@ def test_without_a_carried_cap_the_term_changes_nothing():
         for weight in (0.0, 1.0)
     ]
     np.testing.assert_array_equal(nodes[0], nodes[1])
+
+
+def test_a_frame_without_the_wall_end_is_reported_unmatched(ventricle, tmp_path):
+    """A frame without the myocardium (the blood alone): no wall end, no match.
+
+    Said per frame and in the summary.
+    """
+    from modalmotion.imaging.pipeline import TrackingSettings, track
+    from modalmotion.imaging.record import TrackRecord
+
+    image, _, affine, shape = ventricle
+    wallless = np.where(image == 0.35, 0.08, image)
+    frames = [image, image, wallless, image]
+    settings = TrackingSettings(levels=1)
+    record = TrackRecord(start=shape, times=np.arange(4.0), settings=settings)
+    for done in track(iter(frames), affine, shape, settings):
+        record.add(done)
+    assert [m for m, _ in record.base] == [None, True, False, True]
+    shifts = [s for _, s in record.base]
+    assert shifts[0] is None
+    assert shifts[2] is None
+    assert abs(shifts[1]) < 0.5  # the same image: the annulus did not move
+    summary = record.summary()
+    assert summary["base_term"] is True
+    assert summary["base_unmatched_frames"] == [2]
+    assert summary["base_shift_mm"][2] is None
+
+
+def test_a_run_without_a_base_term_says_so(ventricle):
+    from modalmotion.imaging.pipeline import TrackingSettings, track
+    from modalmotion.imaging.record import TrackRecord
+
+    image, _, affine, shape = ventricle
+    settings = TrackingSettings(levels=1, base=0.0)
+    record = TrackRecord(start=shape, times=np.arange(2.0), settings=settings)
+    for done in track(iter([image, image]), affine, shape, settings):
+        record.add(done)
+    summary = record.summary()
+    assert summary["base_term"] is False
+    assert summary["base_shift_mm"] == [None, None]
+    assert summary["base_unmatched_frames"] == []

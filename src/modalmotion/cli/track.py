@@ -314,6 +314,19 @@ _SHOWN = (
 )
 
 
+def _print_reliability(console: Console, summary: dict[str, Any]) -> None:
+    """The confidence checks' verdict, and the frames the base term did not see."""
+    style = "bold red" if summary["flagged_frames"] else "green"
+    console.print(f"[{style}]{summary['reliability']}[/]")
+    if unmatched := summary["base_unmatched_frames"]:
+        listed = ", ".join(str(t) for t in unmatched[:10])
+        more = ", ..." if len(unmatched) > 10 else ""
+        console.print(
+            f"[yellow]the base term found no wall end at {len(unmatched)} frame(s) "
+            f"({listed}{more}): the carried base followed the model alone there[/]"
+        )
+
+
 def run_track(args: argparse.Namespace) -> int:
     """Track a surface through the sequence and write track.npz and summary.json."""
     out = Path(args.out)
@@ -361,8 +374,7 @@ def run_track(args: argparse.Namespace) -> int:
         [(k, summary[k]) for k in _SHOWN if k in summary],
         outputs + masks,
     )
-    style = "bold red" if summary["flagged_frames"] else "green"
-    console.print(f"[{style}]{summary['reliability']}[/]")
+    _print_reliability(console, summary)
     if status:
         console.print(f"interrupted: the {len(record.nodes)} frames done were saved")
     if failure is not None:

@@ -625,6 +625,16 @@ class TrackedFrame:
     polarity : {"any", "along", "against"}
         The edge polarity the fit used (the one learned on the first frame
         for ``TrackingSettings(polarity="auto")``).
+    base_matched : bool or None
+        Whether the base term (:mod:`~modalmotion.imaging.base`) found the
+        wall's end at this frame: ``None`` where the run has none (no carried
+        cap, a first frame without contrast there, ``base=0``) and at the
+        first frame; ``False`` where it found no match, so that the carried
+        base followed the model alone.
+    base_shift_mm : float or None
+        How far (mm) the base term found the annulus moved along the long
+        axis (toward the carried cap) since the frame tracked before; ``None``
+        where ``base_matched`` is not ``True``.
     """
 
     index: int
@@ -634,6 +644,8 @@ class TrackedFrame:
     quality: FrameQuality
     refitted: bool = False
     polarity: str = "any"
+    base_matched: bool | None = None
+    base_shift_mm: float | None = None
 
 
 def _patch_args(
@@ -1306,9 +1318,9 @@ def _frames(
             if s.base > 0:
                 run.base = learn_base(reference, image, level_affine, valid=mask)
         # the base term on the whole frame (its profile reaches past the crop)
-        held = None
-        if run.base is not None:
-            held, _ = base_term(run.base, image, level_affine, current, valid=mask)
+        held = shift = None
+        if run.base is not None:  # (the first frame's holds the ring where it is)
+            held, shift = base_term(run.base, image, level_affine, current, valid=mask)
         if s.margin is not None:  # the box around the current surface, once
             box, level_affine = crop_box(image.shape, level_affine, current, s.margin)
             image = image[box]
@@ -1442,6 +1454,8 @@ def _frames(
             quality=quality,
             refitted=refitted,
             polarity=options["polarity"],
+            base_matched=None if run.base is None or t == 0 else shift is not None,
+            base_shift_mm=None if t == 0 else shift,
         )
 
 

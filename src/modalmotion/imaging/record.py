@@ -179,10 +179,12 @@ class TrackRecord:
     seconds: list[float] = field(default_factory=list)
     refitted: list[int] = field(default_factory=list)
     polarity: str | None = None
+    base: list[tuple[bool | None, float | None]] = field(default_factory=list)
 
     def add(self, frame: TrackedFrame) -> None:
         """Keep one tracked frame."""
         self.polarity = frame.polarity
+        self.base.append((frame.base_matched, frame.base_shift_mm))
         if frame.refitted:
             self.refitted.append(len(self.nodes))
         self.nodes.append(np.array(frame.fit.surface.nodes, copy=True))
@@ -263,11 +265,30 @@ class TrackRecord:
             refitted=sorted(n - i for i in back.refitted if i > 0)
             + [n + i for i in self.refitted],
             polarity=self.polarity,
+            base=back.base[:0:-1] + self.base,
         )
 
     def flagged(self) -> list[int]:
         """Frames whose confidence checks failed."""
         return [t for t, q in enumerate(self.quality) if q["flagged"]]
+
+    def base_summary(self) -> dict[str, Any]:
+        """What the base term (:mod:`~modalmotion.imaging.base`) found, per frame.
+
+        ``base_term``: whether the run had one (a carried cap whose first
+        frame showed the wall's end); ``base_shift_mm``: the annulus's motion
+        along the long axis found at each frame (``None`` at the first frame
+        and where none was found); ``base_unmatched_frames``: the frames where
+        it found no match, so that the carried base followed the model alone
+        (not flagged: the other checks judge the fit).
+        """
+        pad = [(None, None)] * (len(self.nodes) - len(self.base))  # (built without)
+        both = pad + self.base
+        return {
+            "base_term": any(m is not None for m, _ in both),
+            "base_shift_mm": [s for _, s in both],
+            "base_unmatched_frames": [t for t, (m, _) in enumerate(both) if m is False],
+        }
 
     def summary(self) -> dict[str, Any]:
         """The run's figures under the keys ``summary.json`` documents."""
@@ -301,6 +322,7 @@ class TrackRecord:
             ),
             "mean_edge_distance_mm": self.distances,
             "refitted_frames": self.refitted,
+            **self.base_summary(),
             "seconds_per_frame": float(np.median(self.seconds)),
             "edge_polarity": self.polarity,  # the one used (settings: "auto")
             "settings": {  # the keys of earlier releases, then every field
