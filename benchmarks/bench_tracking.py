@@ -25,6 +25,7 @@
 from __future__ import annotations
 
 import contextlib
+import math
 import statistics
 import time
 import tracemalloc
@@ -1104,17 +1105,12 @@ def _met(r) -> bool:
     )
 
 
-def base_table(rows):
-    """:func:`base_rows` as one line a case, off and on side by side."""
-    off = [r for r in rows if r["base"] == 0.0]
-    on = {r["case"]: r for r in rows if r["base"] != 0.0}
-    lines = [
-        "| carried valve plane (10 frames) | base off: mean / p95 (voxels), EF "
-        "tracked / true | base on (the default) | met off / on |",
-        "|---|---:|---:|---|",
-    ]
+def _side_by_side(off, on, head):
+    """Rows of one setting ``off`` and ``on`` (lists, the same cases), one line a case."""
+    by_case = {r["case"]: r for r in on}
+    lines = [head, "|---|---:|---:|---|"]
     for a in off:
-        b = on[a["case"]]
+        b = by_case[a["case"]]
         cells = [
             f"{r['worst_mean_voxels']:.3f} / {r['worst_p95_voxels']:.2f}, "
             f"{r['ef_percent']:.1f} / {r['true_ef_percent']:.1f}"
@@ -1124,9 +1120,19 @@ def base_table(rows):
         lines.append(f"| {a['case']} | {cells[0]} | {cells[1]} | {marks} |")
     lines.append(
         f"| **targets met** | {sum(map(_met, off))} of {len(off)} "
-        f"| {sum(map(_met, on.values()))} of {len(on)} | |"
+        f"| {sum(map(_met, on))} of {len(on)} | |"
     )
     return "\n".join(lines)
+
+
+def base_table(rows):
+    """:func:`base_rows` as one line a case, off and on side by side."""
+    return _side_by_side(
+        [r for r in rows if r["base"] == 0.0],
+        [r for r in rows if r["base"] != 0.0],
+        "| carried valve plane (10 frames) | base off: mean / p95 (voxels), EF "
+        "tracked / true | base on (the default) | met off / on |",
+    )
 
 
 def random_rows_all_kinds(*, quick: bool = False):
@@ -1136,6 +1142,39 @@ def random_rows_all_kinds(*, quick: bool = False):
     carried valve planes and not, the defaults.
     """
     return unseen_rows(cases=random_variants(3 if quick else 24, seed=2035, first=9100))
+
+
+def turned_refit_rows(*, quick: bool = False):
+    """A sixth draw of all kinds, the turned-wall refit off and on, side by side.
+
+    ``random_variants(24, seed=2036, first=9200)``, drawn after the refit
+    (:data:`~modalmotion.imaging.pipeline.TURNED_REFIT`) was chosen on the
+    all-kinds draw's seed 9121, run once as it came: rows of
+    :func:`unseen_rows` with ``turned_refit`` False (the threshold raised past
+    1, so that no frame is fitted again) or True (the default).
+    """
+    import modalmotion.imaging.pipeline as pipeline
+
+    cases = random_variants(3 if quick else 24, seed=2036, first=9200)
+    rows = []
+    kept = pipeline.TURNED_REFIT
+    try:
+        for on in (False, True):
+            pipeline.TURNED_REFIT = kept if on else math.inf
+            rows += [r | {"turned_refit": on} for r in unseen_rows(cases=cases)]
+    finally:
+        pipeline.TURNED_REFIT = kept
+    return rows
+
+
+def turned_refit_table(rows):
+    """:func:`turned_refit_rows`, one line a case, off and on side by side."""
+    return _side_by_side(
+        [r for r in rows if not r["turned_refit"]],
+        [r for r in rows if r["turned_refit"]],
+        "| a sixth draw (10 frames) | refit off: mean / p95 (voxels), EF tracked "
+        "/ true | refit on (the default) | met off / on |",
+    )
 
 
 def unseen_rows(

@@ -278,6 +278,11 @@ def main():
                 ),
             ),
             (
+                "tracking_turned_refit",
+                bench_tracking.turned_refit_rows,
+                bench_tracking.turned_refit_table,
+            ),
+            (
                 "tracking_slices",
                 bench_tracking.slice_rows,
                 functools.partial(

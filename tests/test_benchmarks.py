@@ -225,3 +225,34 @@ def test_the_random_echo_phantoms_are_fixed_valid_and_varied():
     assert all(c[1].atrium for c in cases)
     assert all(0.4 <= c[2]["pixel"] <= 0.8 for c in cases)
     assert 0 < sum(c[1].papillary for c in cases) < len(cases)
+
+
+def test_the_turned_refit_rows_run_each_case_off_then_on(monkeypatch):
+    """``turned_refit_rows``: the threshold past 1 (off), then the default; restored."""
+    import bench_tracking
+
+    import modalmotion.imaging.pipeline as pipeline
+
+    seen = []
+
+    def fake(*, cases):
+        seen.append(pipeline.TURNED_REFIT)
+        return [
+            {
+                "case": c[0],
+                "worst_mean_voxels": 0.2,
+                "worst_p95_voxels": 0.5 if seen[-1] < 1 else 3.0,
+                "ef_percent": 50.0,
+                "true_ef_percent": 50.0,
+            }
+            for c in cases
+        ]
+
+    monkeypatch.setattr(bench_tracking, "unseen_rows", fake)
+    default = pipeline.TURNED_REFIT
+    rows = bench_tracking.turned_refit_rows(quick=True)
+    assert seen == [float("inf"), default]
+    assert pipeline.TURNED_REFIT == default
+    assert [r["turned_refit"] for r in rows] == [False] * 3 + [True] * 3
+    table = bench_tracking.turned_refit_table(rows)
+    assert "| **targets met** | 0 of 3 | 3 of 3 | |" in table

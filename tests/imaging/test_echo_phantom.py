@@ -1,5 +1,7 @@
 """The 2D+time echo phantom: its truth, and the echo preset tracked against it."""
 
+import math
+
 import numpy as np
 import pytest
 
@@ -194,14 +196,19 @@ def test_a_start_drawn_inside_the_cavity_raises_no_flag():
 
 
 @pytest.mark.slow
-def test_a_contour_that_slides_onto_the_epicardium_is_flagged():
+def test_a_contour_that_slides_onto_the_epicardium_is_flagged(monkeypatch):
     """Edges alone, no valve plane, heavy clutter: the walls go to the epicardium.
 
-    The median contrast still looks fine (most of the outline is right), the
+    Without the refit of the boundary's own polarity (``TURNED_REFIT``) the
+    median contrast still looks fine (most of the outline is right), the
     fraction of the wall turned round (myocardium inside, the dark
-    surroundings outside) does not; the echo preset on the same clip keeps
-    the cavity and flags nothing.
+    surroundings outside) does not. With it (the default), those frames are
+    fitted again with the edges of the cavity's polarity and the contour
+    stays on the endocardium (worst Dice 0.931 -> 0.963). The echo preset
+    on the same clip keeps the cavity and flags nothing.
     """
+    import modalmotion.imaging.pipeline as pipeline
+
     e = echo_phantom(
         frames=20,
         beats=1,
@@ -210,29 +217,32 @@ def test_a_contour_that_slides_onto_the_epicardium_is_flagged():
         clutter=0.8,
         noise=0.1,
     )
-    runs = {}
-    for name, settings, valve in (
-        ("edges", TrackingSettings(), False),
-        ("echo", TrackingSettings.preset("echo"), True),
-    ):
+
+    def tracked(settings, valve):
         start = contour_from_polygon(e.start.tolist(), e.affine, valve_plane=valve)
         frames = (e.images[..., t] for t in range(20))
-        runs[name] = list(track(frames, e.affine, start, settings, valid=e.valid))
+        return list(track(frames, e.affine, start, settings, valid=e.valid))
 
     def score(f):
         mask = polygon_mask(f.fit.surface.nodes.tolist(), e.images.shape[:3], e.affine)
         return dice(mask, e.cavity[..., f.index])
 
+    held = tracked(TrackingSettings(), False)
+    assert min(score(f) for f in held) > 0.95
+    assert any(f.refitted for f in held)
+    echo = tracked(TrackingSettings.preset("echo"), True)
+    assert min(score(f) for f in echo) > 0.96
+    monkeypatch.setattr(pipeline, "TURNED_REFIT", math.inf)
+    edges = tracked(TrackingSettings(), False)
     # worst Dice 0.931 (0.887 before the fit stopped at a flip-flop's midpoint:
     # its steps ran to 200 iterations there and the contour slid further)
-    lost = {f.index for f in runs["edges"] if score(f) < 0.95}
+    lost = {f.index for f in edges if score(f) < 0.95}
     turned = {
         f.index
-        for f in runs["edges"]
+        for f in edges
         if any(r.startswith("wall on the wrong side") for r in f.quality.reasons)
     }
     assert len(lost) >= 3, lost  # the failure this test is about happens
     assert lost <= turned, (lost, turned)
-    assert all(score(runs["edges"][t]) < 0.97 for t in turned)  # no false alarm
-    assert min(score(f) for f in runs["echo"]) > 0.96
-    assert not [f.index for f in runs["echo"] if f.quality.flagged]
+    assert all(score(edges[t]) < 0.97 for t in turned)  # no false alarm
+    assert not [f.index for f in echo if f.quality.flagged]

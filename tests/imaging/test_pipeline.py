@@ -1073,3 +1073,42 @@ def test_a_refit_goes_one_level_coarser_only_where_the_frame_can_halve_again():
     assert not _coarser_refit((24, 24, 24), 2)  # 12^3: no axis of 16 left
     assert _coarser_refit((24, 24, 40), 2)  # the long axis halves on
     assert not _coarser_refit((200, 200, 1), 2)  # 2D: never coarser
+
+
+def test_a_wall_turned_onto_the_epicardium_is_fitted_again_with_its_own_edges(
+    monkeypatch,
+):
+    """A draw no setting was chosen on (seed 9121, EF 0.74, the apex receding 11 mm).
+
+    At frame 2, the fastest of systole, one side of the wall (rows 12-18, a
+    quarter of the way round) stayed on the epicardium, 4-5 voxels out, as
+    the endocardium moved past it: every edge pulls at the defaults, and the
+    epicardium's was the nearest. 4.5 % of the nodes then have their wall on
+    the wrong side (too few to flag); fitted again with the edges of the
+    boundary's own polarity (learned on frame 0) alone, it follows the
+    endocardium.
+    """
+    import modalmotion.imaging.pipeline as pipeline
+
+    p = HeartPhantom(
+        edv_ml=140, ef=0.74, thickness=6.8, long_axis=56, twist=21,
+        shortening=0.21, atrium=True, apex_recession=11, breathing=5,
+    )  # fmt: skip
+    images, affine, mask0, truth = heart_phantom(frames=10, rng=9121, params=p, size=64)
+    reference = sphere_from_mask(mask0, affine, valve_plane=True)
+    voxel = float(np.linalg.norm(affine[:3, :3], axis=0).min())
+
+    def worst():
+        frames = track((images[..., t] for t in range(3)), affine, reference)
+        return max(
+            np.percentile(
+                cKDTree(truth.cavity_boundary(p, t)).query(f.fit.surface.nodes)[0],
+                95,
+            )
+            / voxel
+            for t, f in enumerate(frames)
+        )
+
+    assert worst() <= 1.2
+    monkeypatch.setattr(pipeline, "TURNED_REFIT", np.inf)  # without the refit
+    assert worst() > 2.0

@@ -390,8 +390,8 @@ def auto_preset(frame_shape: tuple[int, ...]) -> str:
     clip (``Z = 1``: echo, cine MR slices) gets the ``echo`` preset and a
     volume the defaults. Measured (``docs/tracking.md``): on the real echo
     clip from its frame-0 contour the defaults lose the ventricle (min Dice
-    0.72, FAC 6 / -3 / 2 % against 47 / 53 / 47) where the echo preset
-    keeps it (0.877); on 2D phantoms without speckle (MR-like, dark or bright
+    0.77, FAC 9 / 8 / 8 % against 47 / 53 / 47) where the echo preset
+    keeps it (0.880); on 2D phantoms without speckle (MR-like, dark or bright
     blood, 1-1.5 mm pixels) the two are within 0.01 Dice (0.965-0.974
     against 0.971-0.980). The 3D presets are left to the user: the patch
     term follows a textured wall's twist, but costs volume accuracy on
@@ -619,9 +619,11 @@ class TrackedFrame:
     quality : FrameQuality
         The frame's confidence (:mod:`~modalmotion.imaging.quality`).
     refitted : bool
-        Whether the frame was fitted again from its half-resolution image
-        first (a one-level fit that was flagged or whose mean edge distance
-        jumped, :data:`REFIT_DISTANCE`), and that fit kept.
+        Whether the frame was fitted again and that fit kept: from its
+        half-resolution image first (a one-level fit that was flagged or
+        whose mean edge distance jumped, :data:`REFIT_DISTANCE`), or with
+        the edges of the boundary's own polarity alone (part of its wall
+        turned round, :data:`TURNED_REFIT`).
     polarity : {"any", "along", "against"}
         The edge polarity the fit used (the one learned on the first frame
         for ``TrackingSettings(polarity="auto")``).
@@ -1170,6 +1172,7 @@ class _Run:
     far_first: float | None = None  # the first frame's 95th-percentile edge distance
     region: RegionModel | None = None
     base: BaseProfile | None = None  # the first frame's, for the base term
+    wall_polarity: str = "any"  # the tracked boundary's, learned on frame 0
     kept: dict[str, Any] = field(default_factory=dict)  # the anchor's patches
 
 
@@ -1331,11 +1334,10 @@ def _frames(
                 image, level_affine, crop_valid, max_aspect=s.max_aspect
             )
         full = (image, level_affine)
-        if t == 0 and s.polarity == "auto":
-            options = {
-                **options,
-                "polarity": _learned_polarity(reference, *full, crop_valid),
-            }
+        if t == 0 and s.polarity in ("auto", "any"):
+            run.wall_polarity = _learned_polarity(reference, *full, crop_valid)
+            if s.polarity == "auto":
+                options = {**options, "polarity": run.wall_polarity}
 
         matching = None
         if previous is not None and (s.matching > 0 or s.anchor > 0):
@@ -1417,7 +1419,7 @@ def _frames(
             t=t,
         )
         fit, judged, t_fit = fit_at(s.levels, then=ahead_of)
-        refitted = False
+        refitted, kept_levels = False, s.levels
         if _needs_refit(s, t, fit, judged[0], run):
             # lost at one level (the motion beyond the edges' reach): again from
             # a coarse image first, kept if it is better on both counts; a 3D
@@ -1431,7 +1433,16 @@ def _frames(
                 again, second, t_again = fit_at(levels)
                 t_fit += t_again
                 if _refit_is_better(again, second, fit, judged, run):
-                    fit, judged, refitted = again, second, True
+                    fit, judged, refitted, kept_levels = again, second, True, levels
+        if _turned_round(s, t, judged[0], run, options):
+            # part of the wall on an edge of the other polarity (the epicardium
+            # where the endocardium moved past it): again with the edges of
+            # the boundary's own polarity alone, kept if fewer nodes are turned
+            own = {**options, "polarity": run.wall_polarity}
+            again, second, t_again = fit_at(kept_levels, options=own)
+            t_fit += t_again
+            if _fewer_turned(second, judged, run):
+                fit, judged, refitted = again, second, True
         del fit_at, finest_terms, matching  # this frame's edge map and terms
         quality = judged[0]
         run.q = fit.amplitudes
@@ -1506,6 +1517,35 @@ def _refit_is_better(
         # the same boundary: no further from the frames' typical inside /
         # outside contrast (a CT surface moved onto the epicardium's clean
         # edges is nearer them, its contrast 4x)
+        and _contrast_change(second[1], run)
+        <= _contrast_change(judged[1], run) + REFIT_CONTRAST
+    )
+
+
+TURNED_REFIT = 0.02
+"""Least fraction of turned nodes (and twice the typical) that fits a frame
+again with the boundary's own edge polarity alone (:func:`track`)."""
+
+
+def _turned_round(
+    s: TrackingSettings, t: int, quality: FrameQuality, run: _Run, options: Any
+) -> bool:
+    """Whether part of the wall turned round where every edge pulls (see above)."""
+    typical = float(np.median(run.wrong_sides)) if run.wrong_sides else 0.0
+    return bool(
+        t > 0
+        and options["polarity"] == "any"
+        and run.wall_polarity in ("along", "against")
+        and quality.wrong_side > max(TURNED_REFIT, 2.0 * typical)
+    )
+
+
+def _fewer_turned(second: Any, judged: Any, run: _Run) -> bool:
+    """Whether a refit of the boundary's own polarity is kept (fewer turned nodes)."""
+    return bool(
+        second[0].wrong_side < judged[0].wrong_side
+        and second[0].flagged <= judged[0].flagged
+        and len(second[0].reasons) <= len(judged[0].reasons)
         and _contrast_change(second[1], run)
         <= _contrast_change(judged[1], run) + REFIT_CONTRAST
     )
