@@ -802,7 +802,7 @@ def phantom_table(results):
 
 
 def random_phantoms(
-    count: int = 10, *, seed: int = 7
+    count: int = 10, *, seed: int = 7, first: int = 900
 ) -> list[tuple[str, Any, Any, int]]:
     """Echo phantoms drawn at random for :func:`random_phantom_rows`.
 
@@ -811,7 +811,8 @@ def random_phantoms(
     papillary muscles and an apex receding 0-8 mm; rendered with speckle
     0.3-0.9, near-field clutter 0-0.8, noise 0.02-0.1, pixels of 0.4-0.8 mm,
     the clip starting at end-diastole, early or mid-systole. Phantom seeds
-    900 on. ``(name, heart, rendering, seed)`` each.
+    ``first`` on (900: the first draw's). ``(name, heart, rendering, seed)``
+    each.
     """
     import random
 
@@ -847,11 +848,11 @@ def random_phantoms(
             + f"; speckle {look['speckle']}, clutter {look['clutter']}, "
             f"noise {look['noise']}, {look['pixel']} mm, from phase {look['first_phase']}"
         )
-        cases.append((name, HeartPhantom(**heart), look, 900 + k))
+        cases.append((name, HeartPhantom(**heart), look, first + k))
     return cases
 
 
-def random_phantom_rows(*, quick: bool = False):
+def random_phantom_rows(*, quick: bool = False, seed: int = 7, first: int = 900):
     """The echo preset on :func:`random_phantoms` (two beats of 30 frames).
 
     Drawn after the preset was chosen, run once as they came: the lowest
@@ -861,21 +862,32 @@ def random_phantom_rows(*, quick: bool = False):
     from modalmotion.imaging import echo_phantom
 
     rows = []
-    for name, heart, look, seed in random_phantoms(2 if quick else 10):
+    for name, heart, look, phantom_seed in random_phantoms(
+        2 if quick else 10, seed=seed, first=first
+    ):
         e = echo_phantom(
-            frames=20 if quick else 30, beats=2, params=heart, rng=seed, **look
+            frames=20 if quick else 30, beats=2, params=heart, rng=phantom_seed, **look
         )
         images = np.asarray(e.images, dtype=np.float64)
         low, median, error = _phantom_scores(e, images, TrackingSettings.preset("echo"))
         rows.append(
             {
-                "case": f"{name}, seed {seed}",
+                "case": f"{name}, seed {phantom_seed}",
                 "min_dice": low,
                 "median_dice": median,
                 "max_abs_area_error_percent": error,
             }
         )
     return rows
+
+
+def second_draw_rows(*, quick: bool = False):
+    """A second draw of :func:`random_phantoms` (seed 8, phantom seeds 920 on).
+
+    Drawn after every 2D setting was chosen (the base term, the refit of
+    the boundary's own polarity), run once as it came.
+    """
+    return random_phantom_rows(quick=quick, seed=8, first=920)
 
 
 def random_phantom_table(rows):

@@ -1144,6 +1144,15 @@ def random_rows_all_kinds(*, quick: bool = False):
     return unseen_rows(cases=random_variants(3 if quick else 24, seed=2035, first=9100))
 
 
+def seventh_draw_rows(*, quick: bool = False):
+    """A seventh draw of all kinds (24, seed 2037, phantom seeds 9300 on), run once.
+
+    Drawn after every setting was chosen (the base term, the refit of the
+    boundary's own polarity): :func:`unseen_rows` at the defaults.
+    """
+    return unseen_rows(cases=random_variants(3 if quick else 24, seed=2037, first=9300))
+
+
 def turned_refit_rows(*, quick: bool = False):
     """A sixth draw of all kinds, the turned-wall refit off and on, side by side.
 

@@ -283,6 +283,13 @@ def main():
                 bench_tracking.turned_refit_table,
             ),
             (
+                "tracking_seventh_draw",
+                bench_tracking.seventh_draw_rows,
+                functools.partial(
+                    bench_tracking.unseen_table, label="defaults, a seventh draw"
+                ),
+            ),
+            (
                 "tracking_slices",
                 bench_tracking.slice_rows,
                 functools.partial(
@@ -321,6 +328,8 @@ def main():
         tables.append(bench_echo.phantom_table(results["echo_phantom"]))
         results["echo_random"] = bench_echo.random_phantom_rows(quick=args.quick)
         tables.append(bench_echo.random_phantom_table(results["echo_random"]))
+        results["echo_random_second"] = bench_echo.second_draw_rows(quick=args.quick)
+        tables.append(bench_echo.random_phantom_table(results["echo_random_second"]))
         results["echo_variants"] = bench_echo.variant_rows(quick=args.quick)
         tables.append(bench_echo.variant_table(results["echo_variants"]))
         results["echo_noise"] = bench_echo.noise_rows(quick=args.quick)
