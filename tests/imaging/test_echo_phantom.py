@@ -47,6 +47,31 @@ def test_bad_echo_phantom_requests():
         echo_phantom(clutter=-1)
     with pytest.raises(InputError, match="speckle"):
         echo_phantom(speckle=2.0)
+    with pytest.raises(InputError, match="reverberation"):
+        echo_phantom(reverberation=-0.1)
+    with pytest.raises(InputError, match="reverberation"):
+        echo_phantom(reverberation=1e300)
+
+
+def test_reverberation_is_one_speckled_pattern_that_stays_still_and_fades():
+    """The same pattern added to every frame, grainy, brightest at the probe."""
+    kw = {"frames": 6, "beats": 1, "pixel": 0.8, "speckle": 0.0, "noise": 0.0}
+    plain = echo_phantom(**kw, rng=2)
+    echoes = echo_phantom(**kw, reverberation=0.5, rng=2)
+    added = (echoes.images - plain.images)[:, :, 0, :]
+    fan = echoes.valid[:, :, 0]
+    # frame after frame the same, whatever the heart does
+    for t in range(1, added.shape[-1]):
+        np.testing.assert_allclose(added[..., t], added[..., 0], atol=1e-5)
+    first = added[..., 0]
+    rows = np.nonzero(fan.any(axis=0))[0]
+    near, far = rows[: len(rows) // 6], rows[-len(rows) // 6 :]
+    near_values = first[:, near][fan[:, near]]
+    assert near_values.mean() > 5 * first[:, far][fan[:, far]].mean()
+    # a speckle's grain, not a smooth haze: it varies from pixel to pixel
+    assert near_values.std() > 0.2 * near_values.mean()
+    # the heart and its truth are the phantom's without it
+    np.testing.assert_array_equal(echoes.cavity, plain.cavity)
 
 
 def _echo_preset_dice(e):
@@ -73,6 +98,8 @@ def _echo_preset_dice(e):
         # a hazier, noisier clip recorded from mid-systole, papillary muscles
         # and a receding apex: none of these chose a parameter of the preset
         {"clutter": 0.8, "noise": 0.1, "first_phase": 0.25, "seed": 3},
+        # speckled clutter that stays where it is while the heart moves
+        {"clutter": 0.3, "reverberation": 0.6, "seed": 4},
     ],
 )
 def test_the_echo_preset_follows_the_phantom_without_drift(variant):

@@ -109,6 +109,7 @@ def run_echo(args: argparse.Namespace) -> int:
         pixel=args.pixel,
         speckle=args.speckle,
         clutter=args.clutter,
+        reverberation=args.reverberation,
         noise=args.noise,
         first_phase=args.first_phase,
         params=HeartPhantom(
@@ -308,6 +309,12 @@ def _register_echo(kinds: Any) -> None:
     )
     e.add_argument(
         "--clutter", type=float, default=0.3, help="near-field haze (default 0.3)"
+    )
+    e.add_argument(
+        "--reverberation",
+        type=float,
+        default=0.0,
+        help="near-field clutter that stays still, speckled (default 0: none)",
     )
     e.add_argument("--noise", type=float, default=0.03, help="noise (default 0.03)")
     e.add_argument(

@@ -6,7 +6,10 @@ fan-shaped sector from a transducer above the apex, dark blood, bright
 myocardium with multiplicative speckle that moves and twists with the wall
 (the blood's drawn anew each frame), a Gaussian point-spread function,
 optional near-field clutter (a haze that fades with depth, as reverberation
-fills the apex of real apical views) and additive noise. Pixel sizes are
+fills the apex of real apical views), optional reverberation (the same haze
+with a speckle grain that stays where it is, frame after frame, whatever the
+tissue does: what a real clip's near field shows, and what block matching
+finds unmoved) and additive noise. Pixel sizes are
 those of echo (0.5 mm by default), not of the 3D phantom's voxels.
 
 The truth is exact: the cavity's cross-section in the plane at every frame
@@ -88,6 +91,7 @@ def echo_phantom(
     pixel: float = 0.5,
     speckle: float = 0.8,
     clutter: float = 0.0,
+    reverberation: float = 0.0,
     noise: float = 0.03,
     blur: float = 1.0,
     first_phase: float = 0.0,
@@ -110,6 +114,12 @@ def echo_phantom(
     clutter : float, default 0.0
         Near-field haze at the transducer, fading over about 15 mm of depth
         (0: none; 0.3 is about the real clip's at its apex).
+    reverberation : float, default 0.0
+        Stationary near-field clutter: a Rayleigh speckle pattern of mean
+        ``reverberation`` drawn once and added to every frame, fading over
+        the same 15 mm of depth as ``clutter`` (0: none). It does not move
+        with the heart, so it holds a frame-to-frame match to no motion
+        where it outshines the tissue's own speckle.
     noise : float, default 0.03
         Additive Gaussian noise (of the 0-1 grey scale).
     blur : float, default 1.0
@@ -138,6 +148,11 @@ def echo_phantom(
     if amount > 1.0:
         raise InputError(f"speckle={speckle!r} must lie in [0, 1]")
     haze = as_non_negative("clutter", clutter)
+    echoes = as_non_negative("reverberation", reverberation)
+    if echoes > 1e6:  # relative to intensities of order 1
+        raise InputError(
+            f"reverberation={reverberation!r} must be at most 1e6 (intensities are ~1)"
+        )
     noise_sd = as_non_negative("noise", noise)
     if noise_sd > 1e6:  # relative to intensities of order 1; beyond: float overflow
         raise InputError(f"noise={noise!r} must be at most 1e6 (intensities are ~1)")
@@ -166,6 +181,9 @@ def echo_phantom(
     reach = np.hypot(cols[:, None], rows[None, :] - probe)
     fan = (np.abs(angle) < math.radians(40.0)) & (reach < depth)
     texture = _material_texture(p.speckle, gen) if p.speckle > 0 else None
+    near = np.exp(-(rows[None, :] - probe) / 15.0)  # the near field's fade
+    # drawn once (and only when asked: the other draws as they were)
+    still = echoes * _rayleigh((nx, ny), 1.0, gen) * near if echoes > 0 else 0.0
     sub = (np.arange(2) + 0.5) / 2 - 0.5
 
     def points(dx: float = 0.0, dz: float = 0.0) -> FloatArray:
@@ -195,7 +213,7 @@ def echo_phantom(
                     _ECHO["background"],
                 )
                 acc += echo * grain
-        img = acc / 4.0 + haze * np.exp(-(rows[None, :] - probe) / 15.0)
+        img = acc / 4.0 + haze * near + still
         if blur_px > 0:
             img = scipy.ndimage.gaussian_filter(img, blur_px)
         if noise_sd > 0:
