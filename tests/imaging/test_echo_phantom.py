@@ -51,6 +51,30 @@ def test_bad_echo_phantom_requests():
         echo_phantom(reverberation=-0.1)
     with pytest.raises(InputError, match="reverberation"):
         echo_phantom(reverberation=1e300)
+    with pytest.raises(InputError, match="ramp"):
+        echo_phantom(ramp=1.5)
+
+
+def test_the_ramp_greys_the_blood_next_to_the_wall_and_leaves_the_truth():
+    """Blood a pixel from the myocardium greys, blood 15 mm from it does not."""
+    import scipy.ndimage
+
+    kw = {"frames": 4, "beats": 1, "pixel": 0.8, "speckle": 0.0, "noise": 0.0}
+    kw |= {"blur": 0.0}
+    plain = echo_phantom(**kw, rng=2)
+    grey = echo_phantom(**kw, ramp=0.5, rng=2)
+    np.testing.assert_array_equal(grey.cavity, plain.cavity)
+    added = (grey.images - plain.images)[:, :, 0, 0]
+    cavity = plain.cavity[:, :, 0, 0]
+    depth = scipy.ndimage.distance_transform_edt(cavity) * 0.8  # mm from its rim
+    rim = cavity & (depth <= 1.0) & (depth > 0)
+    core = cavity & (depth >= 15.0)
+    assert rim.any()
+    assert core.any()
+    # half of the blood-to-wall step (0.8) at the wall, fading over RAMP_MM
+    assert 0.2 < np.median(added[rim]) < 0.4
+    assert np.abs(added[core]).max() < 0.01
+    assert np.all(added[~grey.valid[:, :, 0]] == 0)  # the sector as it was
 
 
 def test_reverberation_is_one_speckled_pattern_that_stays_still_and_fades():

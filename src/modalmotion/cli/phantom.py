@@ -110,6 +110,7 @@ def run_echo(args: argparse.Namespace) -> int:
         speckle=args.speckle,
         clutter=args.clutter,
         reverberation=args.reverberation,
+        ramp=args.ramp,
         noise=args.noise,
         first_phase=args.first_phase,
         params=HeartPhantom(
@@ -315,6 +316,12 @@ def _register_echo(kinds: Any) -> None:
         type=float,
         default=0.0,
         help="near-field clutter that stays still, speckled (default 0: none)",
+    )
+    e.add_argument(
+        "--ramp",
+        type=float,
+        default=0.0,
+        help="grey in the blood next to the wall, 0..1 (default 0: none)",
     )
     e.add_argument("--noise", type=float, default=0.03, help="noise (default 0.03)")
     e.add_argument(

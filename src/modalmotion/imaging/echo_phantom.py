@@ -9,7 +9,9 @@ optional near-field clutter (a haze that fades with depth, as reverberation
 fills the apex of real apical views), optional reverberation (the same haze
 with a speckle grain that stays where it is, frame after frame, whatever the
 tissue does: what a real clip's near field shows, and what block matching
-finds unmoved) and additive noise. Pixel sizes are
+finds unmoved), an optional grey rim of the cavity (the blood greying
+toward the endocardium over a few mm, as trabeculae and a wide beam make
+it: a boundary that is a ramp, not a step) and additive noise. Pixel sizes are
 those of echo (0.5 mm by default), not of the 3D phantom's voxels.
 
 The truth is exact: the cavity's cross-section in the plane at every frame
@@ -47,6 +49,9 @@ __all__ = ["EchoPhantom", "echo_phantom"]
 
 MAX_PIXEL = 10.0
 """Largest pixel (mm) of :func:`echo_phantom`: the fan then spans a few dozen."""
+
+RAMP_MM = 4.0
+"""Depth (mm) into the cavity over which :func:`echo_phantom`'s ``ramp`` fades."""
 
 #: Echo grey levels of the phantom's classes (blood dark, tissue bright).
 _ECHO = {"blood": 0.1, "myocardium": 0.9, "background": 0.35}
@@ -92,6 +97,7 @@ def echo_phantom(
     speckle: float = 0.8,
     clutter: float = 0.0,
     reverberation: float = 0.0,
+    ramp: float = 0.0,
     noise: float = 0.03,
     blur: float = 1.0,
     first_phase: float = 0.0,
@@ -120,6 +126,12 @@ def echo_phantom(
         the same 15 mm of depth as ``clutter`` (0: none). It does not move
         with the heart, so it holds a frame-to-frame match to no motion
         where it outshines the tissue's own speckle.
+    ramp : float, default 0.0
+        Grey in the blood near the myocardium, in [0, 1]: at the wall the
+        blood takes this fraction of the way to the wall's grey level,
+        fading over :data:`RAMP_MM` into the blood (0: none; the truth
+        stays the wall). The real clip's apical cavity greys over 10-15 mm
+        toward its wall.
     noise : float, default 0.03
         Additive Gaussian noise (of the 0-1 grey scale).
     blur : float, default 1.0
@@ -149,6 +161,9 @@ def echo_phantom(
         raise InputError(f"speckle={speckle!r} must lie in [0, 1]")
     haze = as_non_negative("clutter", clutter)
     echoes = as_non_negative("reverberation", reverberation)
+    grey = as_non_negative("ramp", ramp)
+    if grey > 1.0:
+        raise InputError(f"ramp={ramp!r} must lie in [0, 1]")
     if echoes > 1e6:  # relative to intensities of order 1
         raise InputError(
             f"reverberation={reverberation!r} must be at most 1e6 (intensities are ~1)"
@@ -214,12 +229,20 @@ def echo_phantom(
                 )
                 acc += echo * grain
         img = acc / 4.0 + haze * near + still
+        inside = p.cavity_mask(points(), phase)
+        if grey > 0:  # the blood greying toward the wall (not the valve plane)
+            classes = p.labels(points(), phase)
+            blood = np.isclose(classes, 1.0)
+            wall = np.isclose(classes, 0.35)
+            depth_in = scipy.ndimage.distance_transform_edt(~wall) * h
+            step = _ECHO["myocardium"] - _ECHO["blood"]
+            img = img + blood * step * grey * np.exp(-depth_in / RAMP_MM)
         if blur_px > 0:
             img = scipy.ndimage.gaussian_filter(img, blur_px)
         if noise_sd > 0:
             img = img + gen.normal(0.0, noise_sd, img.shape)
         images[:, :, 0, t] = np.where(fan, np.clip(img, 0.0, None), 0.0)
-        cavity[:, :, 0, t] = p.cavity_mask(points(), phase)
+        cavity[:, :, 0, t] = inside
         areas[t] = float(cavity[:, :, 0, t].sum()) * h * h
     # the first frame's outline: the cavity's ellipse x^2/a^2 + z^2/c^2 = 1
     # below the valve plane z = beta c, as x = a sin u, z = -c cos u from one
