@@ -40,6 +40,8 @@ from modalmotion.core._validate import (
 from modalmotion.errors import InputError
 from modalmotion.imaging.phantom import (
     _BETA,
+    _BLOOD,
+    _MYO,
     HeartPhantom,
     _material_texture,
     _rayleigh,
@@ -87,6 +89,14 @@ class EchoPhantom:
     cavity: Any
     start: FloatArray
     areas_mm2: FloatArray
+
+
+def _intensity(name: str, value: float) -> float:
+    """``value`` >= 0 of the 0-1 grey scale, at most 1e6 (beyond: float overflow)."""
+    amount = as_non_negative(name, value)
+    if amount > 1e6:
+        raise InputError(f"{name}={value!r} must be at most 1e6 (intensities are ~1)")
+    return amount
 
 
 def echo_phantom(
@@ -160,17 +170,11 @@ def echo_phantom(
     if amount > 1.0:
         raise InputError(f"speckle={speckle!r} must lie in [0, 1]")
     haze = as_non_negative("clutter", clutter)
-    echoes = as_non_negative("reverberation", reverberation)
+    echoes = _intensity("reverberation", reverberation)
     grey = as_non_negative("ramp", ramp)
     if grey > 1.0:
         raise InputError(f"ramp={ramp!r} must lie in [0, 1]")
-    if echoes > 1e6:  # relative to intensities of order 1
-        raise InputError(
-            f"reverberation={reverberation!r} must be at most 1e6 (intensities are ~1)"
-        )
-    noise_sd = as_non_negative("noise", noise)
-    if noise_sd > 1e6:  # relative to intensities of order 1; beyond: float overflow
-        raise InputError(f"noise={noise!r} must be at most 1e6 (intensities are ~1)")
+    noise_sd = _intensity("noise", noise)
     blur_px = as_non_negative("blur", blur)
     phase0 = as_non_negative("first_phase", first_phase) % 1.0
     base = params if params is not None else HeartPhantom()
@@ -223,17 +227,18 @@ def echo_phantom(
                     textured, plain, out=np.ones_like(plain), where=plain > 0
                 )
                 echo = np.select(
-                    [np.isclose(plain, 1.0), np.isclose(plain, 0.35)],
+                    [np.isclose(plain, _BLOOD), np.isclose(plain, _MYO)],
                     [_ECHO["blood"], _ECHO["myocardium"]],
                     _ECHO["background"],
                 )
                 acc += echo * grain
         img = acc / 4.0 + haze * near + still
-        inside = p.cavity_mask(points(), phase)
+        centres = points()
+        inside = p.cavity_mask(centres, phase)
         if grey > 0:  # the blood greying toward the wall (not the valve plane)
-            classes = p.labels(points(), phase)
-            blood = np.isclose(classes, 1.0)
-            wall = np.isclose(classes, 0.35)
+            classes = p.labels(centres, phase)
+            blood = np.isclose(classes, _BLOOD)
+            wall = np.isclose(classes, _MYO)
             depth_in = scipy.ndimage.distance_transform_edt(~wall) * h
             step = _ECHO["myocardium"] - _ECHO["blood"]
             img = img + blood * step * grey * np.exp(-depth_in / RAMP_MM)

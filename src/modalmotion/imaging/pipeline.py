@@ -1510,13 +1510,22 @@ def _refit_is_better(
     return bool(
         second[0].confidence >= judged[0].confidence
         and again.mean_distance < fit.mean_distance
-        and second[0].flagged <= judged[0].flagged
-        # no new failure: a contour collapsed onto the edges of a coarse
-        # image is near them too, but it turns and jumps
+        and _no_worse(second, judged, run)
+    )
+
+
+def _no_worse(second: Any, judged: Any, run: _Run) -> bool:
+    """Whether a refit's judgement (``second``) fails no check the first passed.
+
+    No more flags and no new failure (a contour collapsed onto the edges of
+    a coarse image is near them too, but it turns and jumps), and the same
+    boundary: no further from the frames' typical inside / outside contrast
+    (a CT surface moved onto the epicardium's clean edges is nearer them,
+    its contrast 4x).
+    """
+    return bool(
+        second[0].flagged <= judged[0].flagged
         and len(second[0].reasons) <= len(judged[0].reasons)
-        # the same boundary: no further from the frames' typical inside /
-        # outside contrast (a CT surface moved onto the epicardium's clean
-        # edges is nearer them, its contrast 4x)
         and _contrast_change(second[1], run)
         <= _contrast_change(judged[1], run) + REFIT_CONTRAST
     )
@@ -1543,11 +1552,7 @@ def _turned_round(
 def _fewer_turned(second: Any, judged: Any, run: _Run) -> bool:
     """Whether a refit of the boundary's own polarity is kept (fewer turned nodes)."""
     return bool(
-        second[0].wrong_side < judged[0].wrong_side
-        and second[0].flagged <= judged[0].flagged
-        and len(second[0].reasons) <= len(judged[0].reasons)
-        and _contrast_change(second[1], run)
-        <= _contrast_change(judged[1], run) + REFIT_CONTRAST
+        second[0].wrong_side < judged[0].wrong_side and _no_worse(second, judged, run)
     )
 
 
