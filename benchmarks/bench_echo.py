@@ -402,6 +402,113 @@ def tracing_offset_table(rows):
     return "\n".join(lines)
 
 
+APICAL_FRACTION = 1 / 3
+"""The apical segment of an apical view: the third of the long axis at the apex (ASE)."""
+
+
+def _long_axis(points):
+    """The valve's midpoint, the apex (the point farthest from it) and their distance.
+
+    ``points`` (M, 2) run from one mitral hinge round the apex to the other,
+    as the manual contours do: the first and last are the hinges.
+    """
+    p = np.asarray(points, dtype=np.float64)[:, :2]
+    mid = 0.5 * (p[0] + p[-1])
+    apex = p[np.argmax(np.linalg.norm(p - mid, axis=1))]
+    return mid, apex, float(np.linalg.norm(apex - mid))
+
+
+def _fac(masks, keep, ed, es):
+    """The FAC (%) of ``masks[ed]`` to ``masks[es]``, counting the pixels ``keep``."""
+    return float(100 * (1 - (masks[es] & keep).sum() / (masks[ed] & keep).sum()))
+
+
+def apical_rows(*, quick: bool = False, fraction: float = APICAL_FRACTION):
+    """Where the echo preset's FAC falls short: the apical third against the rest.
+
+    The echo preset tracked from the frame-0 contour (as in :func:`rows`).
+    For each of the first three beats (one with ``quick``) the ED manual
+    contour's long axis, from the valve's midpoint to the apex, splits the
+    image at ``1 - fraction`` of its length: the apical segment beyond, the
+    basal and mid segments before (ASE). Two figures on each side:
+
+    - How much the image changes where the manual contours say the boundary
+      passed: over the pixels inside the ED contour and outside the ES one,
+      the mean of each pixel's grey-level range (max - min) over the
+      systole's frames (smoothed 1 mm), beside the same for the blood deep
+      in the cavity (5 mm or more inside the ES contour), which no boundary
+      crosses.
+    - The FAC of the manual and the tracked contours, from their pixel
+      areas, over the whole cavity and over the part before the apical
+      segment alone.
+    """
+    import scipy.ndimage as ndi
+
+    seq = open_sequence(echo_clip_path())
+    contours = {c["frame"]: c["points_mm"] for c in manual_contours()}
+    beats = BEATS[:1] if quick else BEATS
+    nodes, _ = _ours(seq, beats[-1][1] + 1, TrackingSettings.preset("echo"), True)
+    a = seq.affine
+    i, j = np.meshgrid(np.arange(seq.shape[0]), np.arange(seq.shape[1]), indexing="ij")
+    x = a[0, 0] * i + a[0, 1] * j + a[0, 3]
+    y = a[1, 0] * i + a[1, 1] * j + a[1, 3]
+    pixel = float(np.asarray(seq.spacing)[0])
+    out = []
+    for ed, es in beats:
+        mid, apex, length = _long_axis(contours[ed])
+        u = (apex - mid) / length
+        apical = ((x - mid[0]) * u[0] + (y - mid[1]) * u[1]) / length > 1 - fraction
+        frames = np.stack(
+            [
+                ndi.gaussian_filter(seq.frame(t)[:, :, 0], 1.0 / pixel)
+                for t in range(ed, es + 1)
+            ],
+            axis=-1,
+        )
+        change = frames.max(axis=-1) - frames.min(axis=-1)
+        manual = {t: _mask(seq, contours[t]) for t in (ed, es)}
+        tracked = {t: _mask(seq, nodes[t].tolist()) for t in (ed, es)}
+        swept = manual[ed] & ~manual[es]
+        deep = ndi.binary_erosion(manual[es], iterations=max(1, round(5.0 / pixel)))
+
+        whole = np.ones_like(apical)
+        out.append(
+            {
+                "beat": (ed, es),
+                "long_axis_mm": length,
+                "swept_change_apical": float(change[swept & apical].mean()),
+                "swept_change_rest": float(change[swept & ~apical].mean()),
+                "blood_change": float(change[deep].mean()),
+                "fac_whole": (
+                    _fac(manual, whole, ed, es),
+                    _fac(tracked, whole, ed, es),
+                ),
+                "fac_without_apical": (
+                    _fac(manual, ~apical, ed, es),
+                    _fac(tracked, ~apical, ed, es),
+                ),
+            }
+        )
+    return out
+
+
+def apical_table(rows):
+    lines = [
+        "| beat (ED -> ES) | grey-level change over systole where our contours "
+        "sweep: apical third / basal two-thirds / deep blood | FAC % manual:tracked, "
+        "whole cavity | the same without the apical third |",
+        "|---|---:|---:|---:|",
+    ]
+    for r in rows:
+        (m, t), (m2, t2) = r["fac_whole"], r["fac_without_apical"]
+        lines.append(
+            f"| {r['beat'][0]} -> {r['beat'][1]} | {r['swept_change_apical']:.0f} / "
+            f"{r['swept_change_rest']:.0f} / {r['blood_change']:.0f} | {m:.1f}:{t:.1f} "
+            f"| {m2:.1f}:{t2:.1f} |"
+        )
+    return "\n".join(lines)
+
+
 TERM_NAMES = ("edges", "block matching", "anchor", "region")
 
 

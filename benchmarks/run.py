@@ -324,6 +324,8 @@ def main():
         tables.append(bench_echo.both_ways_table(results["echo_both_ways"]))
         results["echo_tracing"] = bench_echo.tracing_offset_rows(quick=args.quick)
         tables.append(bench_echo.tracing_offset_table(results["echo_tracing"]))
+        results["echo_apical"] = bench_echo.apical_rows(quick=args.quick)
+        tables.append(bench_echo.apical_table(results["echo_apical"]))
         results["echo_phantom"] = bench_echo.phantom_rows(quick=args.quick)
         tables.append(bench_echo.phantom_table(results["echo_phantom"]))
         results["echo_random"] = bench_echo.random_phantom_rows(quick=args.quick)

@@ -66,6 +66,28 @@ def test_tracing_offset_rows_sample_both_sides_of_the_manual_contours():
     assert bench_echo.tracing_offset_table(rows).count("\n") == len(rows) + 1
 
 
+def test_apical_rows_split_the_fac_at_the_long_axis():
+    """The apical third against the rest (private helpers, the first beat)."""
+    import bench_echo
+
+    rows = bench_echo.apical_rows(quick=True)
+    assert [r["beat"] for r in rows] == [bench_echo.BEATS[0]]
+    (r,) = rows
+    assert 60 < r["long_axis_mm"] < 100  # an adult's end-diastolic LV
+    # where the walls sweep the image changes more than in still blood
+    assert r["swept_change_rest"] > 3 * r["blood_change"]
+    # the pixel FAC of the manual contours is the polygons' (bench_echo._score)
+    contours = {c["frame"]: c["points_mm"] for c in bench_echo.manual_contours()}
+    ed, es = r["beat"]
+    polygon = 100 * (
+        1 - bench_echo._area(contours[es]) / bench_echo._area(contours[ed])
+    )
+    assert abs(r["fac_whole"][0] - polygon) < 1.0
+    # the base and mid segments lose less of their area than the whole
+    assert r["fac_without_apical"][0] < r["fac_whole"][0]
+    assert bench_echo.apical_table(rows).count("\n") == len(rows) + 1
+
+
 def test_the_random_variants_are_fixed_valid_and_varied():
     """``random_variants`` draws the same cases every run, each a valid phantom."""
     from bench_tracking import random_variants
