@@ -198,3 +198,13 @@ def test_a_hole_left_out_of_a_2d_cavity_is_filled():
     a = contour_from_mask(cavity, affine)
     b = contour_from_mask(cavity & ~hole, affine)
     assert_allclose(b.nodes, a.nodes, atol=0.0)
+    # a hole at the centroid itself, a few pixels of the disc's hundreds
+    centre = np.rint(np.argwhere(cavity).mean(axis=0)).astype(int)
+    pierced = cavity.copy()
+    pierced[centre[0] - 1 : centre[0] + 2, centre[1] - 1 : centre[1] + 2] = False
+    assert (cavity & ~pierced).sum() == 9
+    assert_allclose(contour_from_mask(pierced, affine).nodes, a.nodes, atol=0.0)
+    # a ring round a lumen is refused
+    ring = cavity & (r > 6.0)
+    with pytest.raises(InputError, match="centroid lies outside it"):
+        contour_from_mask(ring, affine)

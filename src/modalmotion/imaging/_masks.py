@@ -109,6 +109,16 @@ def largest_region(mask: Any) -> BoolArray:
 MOST_FILLED = 0.5
 """Largest share of a region's own voxels that :func:`filled` adds in holes."""
 
+LUMEN_SHARE = 0.05
+"""Least size of a hole holding a region's centroid, as a share of the
+region's voxels, for :func:`filled` to take it for a wall's lumen.
+
+A wall given for the cavity encloses a lumen of a fifth of its voxels or
+more (a thick-walled ventricle at end-systole: about 30 ml of blood in 150
+ml of myocardium); a papillary muscle or a voxel a threshold missed, which
+may lie at the centroid too, is a few percent at most.
+"""
+
 
 def filled(region: Any) -> BoolArray:
     """A region with its enclosed holes filled, but not a wall's lumen.
@@ -118,10 +128,11 @@ def filled(region: Any) -> BoolArray:
     surface is cast by, from the region's centroid, would stop at such a
     hole's rim, a dent the image's edges then hold. Holes enclosed by the
     region (in 3D; in the plane of a 2D image ``(X, Y, 1)``) are filled,
-    except one that holds the region's centroid (a ring, a shell: a wall
-    given for the cavity, which its caller refuses) and unless together they
-    add more than :data:`MOST_FILLED` of its voxels. A region without
-    enclosed holes comes back unchanged.
+    except one that holds the region's centroid and :data:`LUMEN_SHARE` of
+    its voxels or more (a ring, a shell: a wall given for the cavity, which
+    its caller refuses), and unless together they add more than
+    :data:`MOST_FILLED` of its voxels. A region without enclosed holes comes
+    back unchanged.
     """
     m = np.asarray(region, dtype=bool)
     flat = m.ndim == 3 and m.shape[2] == 1
@@ -132,8 +143,8 @@ def filled(region: Any) -> BoolArray:
     labels, _ = ndi.label(holes)
     centre = np.rint(np.argwhere(m).mean(axis=0)).astype(np.int64)
     at = labels[tuple(centre[: labels.ndim])]
-    if at:  # the centroid in a hole: a lumen, not a cavity's hole
-        holes &= labels != at
+    if at and int((labels == at).sum()) >= LUMEN_SHARE * int(m.sum()):
+        holes &= labels != at  # the centroid in a large hole: a wall's lumen
     if not holes.any() or int(holes.sum()) > MOST_FILLED * int(m.sum()):
         return m
     out = m.copy()
