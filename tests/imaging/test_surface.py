@@ -282,7 +282,8 @@ def test_holes_left_out_of_a_cavity_are_filled_but_not_a_walls_lumen():
     centre = tuple(np.rint(np.argwhere(cavity).mean(axis=0)).astype(int))
     pierced = cavity.copy()
     pierced[tuple(slice(c - 1, c + 2) for c in centre)] = False
-    assert not pierced[centre] and 0 < (cavity & ~pierced).sum() < 0.05 * cavity.sum()
+    assert not pierced[centre]
+    assert 0 < (cavity & ~pierced).sum() < 0.05 * cavity.sum()
     assert_array_equal(sphere_from_mask(pierced, affine).nodes, solid.nodes)
     # a lumen of about a twentieth of the wall still is one
     thick = (np.linalg.norm(g, axis=-1) < 15) & (np.linalg.norm(g, axis=-1) > 5.7)
