@@ -36,14 +36,14 @@ demo: $(STAMP)   ## the main job on bundled defaults: writes demo-out/
 	$(BIN)/modalmotion demo --out demo-out
 
 test: $(STAMP) $(NPM_STAMP) browser  ## the whole suite: Python (unit, property, doctests, CLI, slow) and browser
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n auto
 	cd viewer && MODALMOTION=$(CURDIR)/$(BIN)/modalmotion MODALMOTION_PYTHON=$(CURDIR)/$(BIN)/python CHROMIUM=$(CHROMIUM) npm test --silent
 
 test-browser: $(STAMP) $(NPM_STAMP) browser  ## the viewer's JS and Playwright tests only
 	cd viewer && MODALMOTION=$(CURDIR)/$(BIN)/modalmotion MODALMOTION_PYTHON=$(CURDIR)/$(BIN)/python CHROMIUM=$(CHROMIUM) npm test --silent
 
 test-fast: $(STAMP)  ## the suite without tests marked slow
-	$(BIN)/python -m pytest -m "not slow"
+	$(BIN)/python -m pytest -n auto -m "not slow"
 
 lint: $(STAMP)   ## style, format, types, architecture (import layers)
 	$(BIN)/ruff check .
