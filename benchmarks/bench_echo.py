@@ -465,7 +465,7 @@ def apical_rows(*, quick: bool = False, fraction: float = APICAL_FRACTION):
             ],
             axis=-1,
         )
-        change = frames.max(axis=-1) - frames.min(axis=-1)
+        change = np.ptp(frames, axis=-1)
         manual = {t: _mask(seq, contours[t]) for t in (ed, es)}
         tracked = {t: _mask(seq, nodes[t].tolist()) for t in (ed, es)}
         swept = manual[ed] & ~manual[es]
