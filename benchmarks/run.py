@@ -354,6 +354,8 @@ def main():
     if args.only in (None, "modes"):
         results["modes"] = bench_modes.rows(quick=args.quick)
         tables.append(modes_table(results["modes"]))
+        results["mode_search"] = bench_modes.search_rows(quick=args.quick)
+        tables.append(bench_modes.search_table(results["mode_search"]))
     text = "\n\n".join(tables)
     print()
     print(

@@ -278,3 +278,14 @@ def test_the_turned_refit_rows_run_each_case_off_then_on(monkeypatch):
     assert [r["turned_refit"] for r in rows] == [False] * 3 + [True] * 3
     table = bench_tracking.turned_refit_table(rows)
     assert "| **targets met** | 0 of 3 | 3 of 3 | |" in table
+
+
+def test_search_rows_compare_the_threshold_search_with_the_heap(monkeypatch):
+    import bench_modes
+
+    monkeypatch.setattr(bench_modes, "SEARCH_COUNTS", (1, 7, 300))
+    rows = bench_modes.search_rows(quick=True)
+    assert len(rows) == 3 * len(bench_modes.SEARCH_CASES)
+    assert all(r["same"] for r in rows)  # the same modes as the heap found
+    assert all(r["ours_s"] > 0 and r["heap_s"] > 0 for r in rows)
+    assert bench_modes.search_table(rows).count("\n") == len(rows) + 1

@@ -75,6 +75,34 @@ def test_modes_note_when_count_cuts_a_cluster(capsys):
 
 
 @pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--save", "m.npz"], "--save: vectors of 1000000000000000 x 1000000 float64"),
+        (["--json"], "--json for 1000000 modes would need 381.5 MiB"),
+        ([], "the 1000000 lowest modes of 1000000000000000 nodes would need 91.6 MiB"),
+    ],
+)
+def test_modes_that_would_not_fit_in_memory_are_refused_before_the_search(
+    capsys, tmp_path, monkeypatch, extra, message
+):
+    import modalmotion.core._validate as validate
+    from modalmotion.core import ordering
+
+    monkeypatch.setattr(validate, "available_memory", lambda: 64 * 2**20)
+    monkeypatch.setattr(ordering, "_lowest_sums", lambda *a: pytest.fail("searched"))
+    monkeypatch.chdir(tmp_path)
+    code, _, err = run(
+        capsys, "modes", "--topology", "volume", "--shape", "100000x100000x100000",
+        "--closed", "0,0,1", "--count", "1000000", *extra,
+    )  # fmt: skip
+    assert code == 2
+    assert err.count("\n") == 1
+    assert message in err
+    assert "more than the 64.0 MiB of memory available" in err
+    assert not list(tmp_path.iterdir())
+
+
+@pytest.mark.parametrize(
     ("argv", "message"),
     [
         (["--topology", "sphere", "--shape", "7"], "--topology 'sphere' is unknown"),

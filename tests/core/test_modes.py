@@ -144,17 +144,19 @@ def test_size_one_lattice_has_the_rigid_mode_only():
 
 
 @given(
-    shape=st.lists(st.integers(1, 9), min_size=1, max_size=3),
+    shape=st.lists(st.integers(1, 13), min_size=1, max_size=3),
     closed_bits=st.integers(0, 7),
     stiffness=st.lists(
         st.sampled_from([0.5, 1.0, 1.0, 2.0, 3.7]), min_size=3, max_size=3
     ),
     mass=st.sampled_from([0.3, 1.0, 4.0]),
     frac=st.floats(0.0, 1.0),
+    start=st.sampled_from([1, 2, 3, 256]),
 )
-def test_best_first_search_equals_sorting_all_modes(
-    shape, closed_bits, stiffness, mass, frac
+def test_threshold_search_equals_sorting_all_modes(
+    shape, closed_bits, stiffness, mass, frac, start
 ):
+    # start < shape: the per-axis prefixes are widened from that length
     from modalmotion.core.ordering import _cluster_ids, _search
 
     closed = tuple(bool(closed_bits >> a & 1) for a in range(len(shape)))
@@ -166,7 +168,7 @@ def test_best_first_search_equals_sorting_all_modes(
     r = int(np.searchsorted(ids, ids[p - 1], side="right"))  # p plus the cut cluster
     from modalmotion.core.ordering import _order
 
-    index, vals = _search(lat, p)
+    index, vals = _search(lat, p, start=start)
     got = np.ravel_multi_index(tuple(index.T), lat.shape)
     order = _order(vals, got)
     got, vals = got[order], vals[order]

@@ -18,6 +18,7 @@ from modalmotion.cli.options import (
     lattice_from_args,
 )
 from modalmotion.core import Lattice, ModeSet, dispersion_along_axis, truncation_error
+from modalmotion.core._validate import check_fits_in_memory
 from modalmotion.errors import InputError
 from modalmotion.io import load_field, refuse_overwrite, save_npy, save_npz
 from modalmotion.io.atomic import check_output_files
@@ -71,15 +72,50 @@ def _cut_note(modes: ModeSet) -> str:
     )
 
 
-def run_modes(args: argparse.Namespace) -> int:
-    """Print the lowest modes of a lattice."""
-    lattice = lattice_from_args(args)
-    count = check_count(args.count, lattice)
+LONG_SEARCH = 10**6
+"""Modes from which ``modes`` shows a spinner while it searches (about a second)."""
+
+JSON_BYTES = 400
+"""Bytes of memory a mode takes in ``modes --json`` (measured 290: lists and text)."""
+
+
+def _check_modes_request(
+    args: argparse.Namespace, lattice: Lattice, count: int
+) -> None:
+    """The output and memory checks of ``modes``, before the search (not after)."""
     if args.save is not None:
         refuse_overwrite([args.save], [])
         check_named("--save", args.save, ".npz")
         check_output_files(args.save)
-    modes = lattice.lowest_modes(count)
+        check_fits_in_memory(
+            8 * lattice.n_nodes * count,
+            f"--save: vectors of {lattice.n_nodes} x {count} float64",
+            "ask for fewer modes, or leave out --save (the table needs no vectors)",
+        )
+    if args.json:
+        check_fits_in_memory(
+            JSON_BYTES * count,
+            f"--json for {count} modes",
+            "ask for fewer modes, or use --save (binary)",
+        )
+
+
+def _search_modes(lattice: Lattice, count: int) -> ModeSet:
+    """The lowest modes, with a spinner on stderr from :data:`LONG_SEARCH` modes."""
+    if count < LONG_SEARCH:
+        return lattice.lowest_modes(count)
+    with Console(stderr=True, highlight=False).status(
+        f"searching the {count} lowest modes of {lattice.n_nodes} nodes"
+    ):
+        return lattice.lowest_modes(count)
+
+
+def run_modes(args: argparse.Namespace) -> int:
+    """Print the lowest modes of a lattice."""
+    lattice = lattice_from_args(args)
+    count = check_count(args.count, lattice)
+    _check_modes_request(args, lattice, count)
+    modes = _search_modes(lattice, count)
     if args.save is not None:
         save_npz(
             args.save,

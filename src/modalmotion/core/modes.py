@@ -326,6 +326,13 @@ class MatrixModes(ModeSet):
         return np.asarray(self.explicit_vectors @ q, dtype=np.float64)
 
 
+SEARCH_BYTES = 24
+"""Bytes the lowest-mode search takes per mode and index component (measured 18)."""
+
+SORT_BYTES = 64
+"""Bytes per node when all modes are sorted (measured 54)."""
+
+
 def lowest_modes(lattice: Lattice, n_modes: int) -> ModeSet:
     """The ``n_modes`` lowest analytic modes of a lattice.
 
@@ -346,9 +353,12 @@ def lowest_modes(lattice: Lattice, n_modes: int) -> ModeSet:
     Notes
     -----
     The search visits only the ``p`` lowest modes (and the rest of the last
-    degenerate cluster): its cost grows with ``p``, not with ``N``. When
-    ``p`` is a large fraction of ``N``, all modes are sorted instead; both
-    paths give the same result.
+    degenerate cluster, :func:`~modalmotion.core.ordering._search`): its
+    cost grows with ``p``, not with ``N`` (a million modes of a lattice of
+    :math:`10^{15}` nodes in about a second, ``benchmarks/bench_modes.py``).
+    When ``p`` is half of ``N`` or more, all modes are sorted instead; both
+    paths give the same result. A request whose search would not fit in the
+    memory available is refused before it starts.
 
     Examples
     --------
@@ -361,7 +371,13 @@ def lowest_modes(lattice: Lattice, n_modes: int) -> ModeSet:
     """
     n = lattice.n_nodes
     p = as_count("n_modes", n_modes, low=1, high=n)
-    if 8 * p * lattice.ndim >= n:  # cheaper to sort everything
+    sort_all = 2 * p >= n  # as cheap to sort everything
+    check_fits_in_memory(
+        SORT_BYTES * n if sort_all else SEARCH_BYTES * (lattice.ndim + 1) * p,
+        f"the {p} lowest modes of {n} nodes",
+        "ask for fewer modes",
+    )
+    if sort_all:
         flat, values = mode_order(lattice)
         ids = _cluster_ids(values)
         stop = int(np.searchsorted(ids, ids[p - 1], side="right"))
