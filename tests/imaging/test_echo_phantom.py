@@ -45,6 +45,8 @@ def test_bad_echo_phantom_requests():
         echo_phantom(frames=2)
     with pytest.raises(InputError, match="clutter"):
         echo_phantom(clutter=-1)
+    with pytest.raises(InputError, match=r"clutter=1e\+308 must be at most 1e6"):
+        echo_phantom(clutter=1e308)  # overflowed the float32 frames (fuzz)
     with pytest.raises(InputError, match="speckle"):
         echo_phantom(speckle=2.0)
     with pytest.raises(InputError, match="reverberation"):

@@ -169,7 +169,7 @@ def echo_phantom(
     amount = as_non_negative("speckle", speckle)
     if amount > 1.0:
         raise InputError(f"speckle={speckle!r} must lie in [0, 1]")
-    haze = as_non_negative("clutter", clutter)
+    haze = _intensity("clutter", clutter)
     echoes = _intensity("reverberation", reverberation)
     grey = as_non_negative("ramp", ramp)
     if grey > 1.0:
