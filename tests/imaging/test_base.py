@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -272,3 +274,47 @@ def test_a_run_without_a_base_term_says_so(ventricle):
     assert summary["base_term"] is False
     assert summary["base_shift_mm"] == [None, None]
     assert summary["base_unmatched_frames"] == []
+
+
+@pytest.mark.parametrize(("tops", "flagged"), [((8, 2, 8), [2]), ((8, 5, 8), [])])
+def test_a_base_moved_back_and_forth_is_flagged(ventricle, tops, flagged):
+    """The wall's end 6 mm down and back up at the next frame: flagged there.
+
+    A real annulus turns where it moves least (the shifts of good tracks
+    reverse by at most 2.24 mm between frames); 3 mm down and back is not
+    flagged.
+    """
+    from modalmotion.imaging.pipeline import TrackingSettings, track
+    from modalmotion.imaging.record import TrackRecord
+
+    _, _, affine, shape = ventricle
+    settings = TrackingSettings(levels=1)
+    record = TrackRecord(start=shape, times=np.arange(3.0), settings=settings)
+    frames = (_ventricle(float(top))[0] for top in tops)
+    for done in track(frames, affine, shape, settings):
+        record.add(done)
+    shifts = [s for _, s in record.base]
+    drop = tops[0] - tops[1]
+    assert shifts[1] == pytest.approx(-drop, abs=1.0)
+    assert shifts[2] == pytest.approx(drop, abs=1.0)
+    assert record.flagged() == flagged
+    said = [r for q in record.quality for r in q["reasons"]]
+    pattern = (
+        r"base moved back and forth: -6\.\d then \+[56]\.\d mm along the long axis"
+    )
+    assert len(said) == len(flagged)
+    assert all(re.fullmatch(pattern, r) for r in said)
+    assert record.summary()["reliable"] is not flagged
+
+
+def test_the_base_reversal_needs_both_shifts_large_and_opposite():
+    from modalmotion.imaging.quality import BASE_REVERSAL, base_reversal
+
+    big = BASE_REVERSAL + 0.1
+    assert base_reversal(-big, big) is not None
+    assert base_reversal(big, -big) is not None
+    assert base_reversal(big, big) is None  # one way: motion
+    assert base_reversal(-big, BASE_REVERSAL - 0.1) is None  # back by less
+    assert base_reversal(None, big) is None  # no match before
+    assert base_reversal(big, None) is None
+    assert base_reversal(0.0, big) is None

@@ -1112,3 +1112,40 @@ def test_a_wall_turned_onto_the_epicardium_is_fitted_again_with_its_own_edges(
     assert worst() <= 1.2
     monkeypatch.setattr(pipeline, "TURNED_REFIT", np.inf)  # without the refit
     assert worst() > 2.0
+
+
+@pytest.mark.slow
+def test_a_thick_stack_whose_base_jumps_between_slices_is_flagged():
+    """1.5 x 1.5 x 8 mm voxels with an atrium carried, seed 14 (:data:`THICK`).
+
+    The base term's match jumps between slices: -7.5, +7.2, -8.0, +5.4 mm
+    at frames 2-5 (the truth moves 0.7-3.1 mm a frame); frame 3 is the
+    worst (95th percentile 9.5 mm). Nothing was flagged before; the three
+    frames whose base came back are now, and the EF is called unreliable.
+    """
+    from modalmotion.imaging import HeartPhantom
+    from modalmotion.imaging.record import TrackRecord
+
+    p = HeartPhantom(atrium=True, papillary=True)
+    frames = 10
+    images, affine, mask0, truth = heart_phantom(
+        frames=frames, rng=14, params=p, spacing=(1.5, 1.5, 8.0)
+    )
+    reference = sphere_from_mask(mask0, affine, valve_plane=True)
+    settings = TrackingSettings()
+    record = TrackRecord(
+        start=reference, times=np.arange(float(frames)), settings=settings
+    )
+    p95 = []
+    for t, done in enumerate(
+        track((images[..., t] for t in range(frames)), affine, reference, settings)
+    ):
+        record.add(done)
+        d = cKDTree(truth.cavity_boundary(p, t)).query(done.fit.surface.nodes)[0]
+        p95.append(np.percentile(d, 95))
+    flagged = record.flagged()
+    assert int(np.argmax(p95)) in flagged
+    assert set(flagged) <= {3, 4, 5}
+    summary = record.summary()
+    assert summary["reliable"] is False
+    assert "ejection fraction is unreliable" in summary["reliability"]

@@ -58,6 +58,7 @@ from modalmotion.imaging.fit import (
 from modalmotion.imaging.quality import (
     FrameQuality,
     band_measures,
+    base_reversal,
     frame_quality,
     self_intersects,
     wrong_side_fraction,
@@ -1172,6 +1173,7 @@ class _Run:
     far_first: float | None = None  # the first frame's 95th-percentile edge distance
     region: RegionModel | None = None
     base: BaseProfile | None = None  # the first frame's, for the base term
+    base_shift: float | None = None  # the base term's at the previous frame (mm)
     wall_polarity: str = "any"  # the tracked boundary's, learned on frame 0
     kept: dict[str, Any] = field(default_factory=dict)  # the anchor's patches
 
@@ -1444,6 +1446,10 @@ def _frames(
             if _fewer_turned(second, judged, run):
                 fit, judged, refitted = again, second, True
         del fit_at, finest_terms, matching  # this frame's edge map and terms
+        reversed_base = base_reversal(run.base_shift, shift if t > 0 else None)
+        if reversed_base is not None:  # a report: nothing above can mend it
+            judged = (_flag(judged[0], reversed_base), *judged[1:])
+        run.base_shift = shift if t > 0 else None  # (the first frame's is 0)
         quality = judged[0]
         run.q = fit.amplitudes
         current = fit.surface.nodes
@@ -1594,6 +1600,11 @@ def _needs_refit(
         and t > 0
         and (quality.flagged or fit.mean_distance > REFIT_DISTANCE * typical)
     )
+
+
+def _flag(quality: FrameQuality, reason: str) -> FrameQuality:
+    """``quality`` flagged for one more reason."""
+    return replace(quality, flagged=True, reasons=(*quality.reasons, reason))
 
 
 def _rms_radius(points: Any) -> float:

@@ -46,6 +46,12 @@ lost contour breaks:
   contour tracked well (12.7 at the real clip's first frame, drawn by hand;
   4.1 in the same clip with another grey map, whose frames then reach 3-4
   times that);
+- **the base back and forth**: a carried valve plane's annulus that the
+  base term (:mod:`~modalmotion.imaging.base`) moved one way by
+  :data:`BASE_REVERSAL` mm or more at the frame before and back by as much
+  at this one; its match has jumped between two positions the profile
+  cannot tell apart (on a stack of 8 mm slices across the long axis the
+  profile's side peak one slice away matches within 0.006 of the best);
 - **size jump**: the area or volume changing from one frame to the next by
   more than ``jump`` (50 %) of the largest size seen so far (a heart imaged
   at 10 frames a cycle changes by up to about 25 % of its ED size between
@@ -53,7 +59,7 @@ lost contour breaks:
 
 ``confidence = clip(min(contrast, match), 0, 1)``; a frame is flagged when
 it is below ``threshold`` (0.5), self-intersects, has its wall on the wrong
-side, leaves its edges or jumps.
+side, leaves its edges, has its base moved back and forth or jumps.
 """
 
 from __future__ import annotations
@@ -68,6 +74,7 @@ from modalmotion.imaging._sampling import sample_profiles
 from modalmotion.imaging.contour import polygon_crosses
 
 __all__ = [
+    "BASE_REVERSAL",
     "OFF_EDGES",
     "OFF_EDGES_FLOOR",
     "OFF_EDGES_SHAPE",
@@ -77,6 +84,7 @@ __all__ = [
     "FrameQuality",
     "band_contrast",
     "band_measures",
+    "base_reversal",
     "frame_quality",
     "self_intersects",
     "turned_area_fraction",
@@ -93,6 +101,35 @@ On the real echo clip tracked with the echo preset the fraction is 0-0.12
 (0.05 typical); on the echo phantom whose contour slides onto the
 epicardium without a carried valve plane it rises from 0.06 to 0.33.
 """
+
+
+BASE_REVERSAL = 5.0
+"""Least motion (mm) of the annulus along the axis, one way and back, that flags.
+
+A real annulus moves 12-17 mm over systole and turns at end-systole and
+end-diastole, where it moves least: on the phantoms tracked at 10 frames a
+cycle (81 carried-valve variants, slices up to 3.9 mm), the base term's
+shifts reverse by at most 2.24 mm from one frame to the next; on a stack of
+8 mm slices with an atrium, whose base term jumps between slices, by 7.2
+mm (-7.5 then +7.2, then -8.0). At fewer frames a cycle a real reversal
+grows (at 4 a cycle the whole excursion each way).
+"""
+
+
+def base_reversal(before: float | None, now: float | None) -> str | None:
+    """The reason a frame is flagged for its base's motion back and forth, or ``None``.
+
+    ``before`` and ``now``: the base term's shifts (mm along the long axis)
+    at the previous frame and this one (``None`` where it found none).
+    """
+    if before is None or now is None or before * now >= 0:
+        return None
+    if min(abs(before), abs(now)) < BASE_REVERSAL:
+        return None
+    return (
+        f"base moved back and forth: {before:+.1f} then {now:+.1f} mm along the "
+        "long axis"
+    )
 
 
 OFF_EDGES = 3.0
