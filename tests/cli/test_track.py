@@ -820,3 +820,46 @@ def test_frames_where_the_base_term_sees_no_wall_end_are_named(tmp_path, capsys)
     assert summary["base_shift_mm"][0] is None
     assert summary["base_shift_mm"][2] is None
     assert abs(summary["base_shift_mm"][1]) < 0.5
+
+
+def test_a_valve_plane_carried_across_thick_slices_is_said_to_be_coarse(
+    tmp_path, capsys
+):
+    """An atrium above the mask's flat end, 8 mm slices: the base to about a slice."""
+    seq = tmp_path / "seq.nii.gz"
+    code = main(
+        [
+            *("phantom", "heart", "--out", str(seq), "--frames", "2", "--atrium"),
+            *("--spacing", "3,3,8", "--noise", "0"),
+        ]
+    )
+    assert code == 0
+    capsys.readouterr()
+    out = tmp_path / "run"
+    code = main(_track_args(tmp_path, out))
+    assert code == 0
+    printed = " ".join(capsys.readouterr().out.split())
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["valve_plane_carried"] is True
+    assert summary["base_axial_sampling_mm"] == pytest.approx(8.0, rel=0.02)
+    assert summary["base_axis_coarse"] is True
+    assert "carried across voxels 8.0 mm apart along the long axis" in printed
+
+
+def test_a_valve_plane_carried_across_isotropic_voxels_is_not_coarse(tracked):
+    code, stdout, folder = tracked
+    summary = json.loads((folder / "summary.json").read_text())
+    assert code == 0
+    assert summary["valve_plane_carried"] is True  # the mask's flat base
+    assert summary["base_axial_sampling_mm"] == pytest.approx(3.6, rel=0.02)
+    assert summary["base_axis_coarse"] is False
+    assert "carried across voxels" not in stdout
+
+
+def test_no_carried_valve_plane_no_base_sampling(phantom, tmp_path):
+    out = tmp_path / "run"
+    assert main([*_track_args(phantom, out, "--no-valve-plane"), "--quiet"]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["valve_plane_carried"] is False
+    assert summary["base_axial_sampling_mm"] is None
+    assert summary["base_axis_coarse"] is False

@@ -15,6 +15,7 @@ from modalmotion.core._validate import check_fits_in_memory
 from modalmotion.errors import InputError
 from modalmotion.imaging import cylinder_from_mask, sphere_from_mask
 from modalmotion.imaging._masks import regions
+from modalmotion.imaging.base import COARSE_AXIS, axial_spacing, carried_axis
 from modalmotion.imaging.contour import (
     contour_from_mask,
     contour_from_polygon,
@@ -318,6 +319,12 @@ def _print_reliability(console: Console, summary: dict[str, Any]) -> None:
     """The confidence checks' verdict, and the frames the base term did not see."""
     style = "bold red" if summary["flagged_frames"] else "green"
     console.print(f"[{style}]{summary['reliability']}[/]")
+    if summary.get("base_axis_coarse"):
+        console.print(
+            "[yellow]the valve plane is carried across voxels "
+            f"{summary['base_axial_sampling_mm']:.1f} mm apart along the long axis: "
+            "the base, and the volume near it, are placed to about that[/]"
+        )
     if unmatched := summary["base_unmatched_frames"]:
         listed = ", ".join(str(t) for t in unmatched[:10])
         more = ", ..." if len(unmatched) > 10 else ""
@@ -453,6 +460,25 @@ def _track_frames(
     return record, status, failure
 
 
+def _base_sampling(start: Any, affine: Any) -> dict[str, Any]:
+    """How finely the image samples a carried valve plane's long axis (mm).
+
+    ``base_axial_sampling_mm``: the voxels' spacing along the axis toward the
+    carried cap (:func:`~modalmotion.imaging.base.axial_spacing`; ``None``
+    without one); ``base_axis_coarse``: it is :data:`COARSE_AXIS` times the
+    finest voxel side or more, so the base is placed to about that.
+    """
+    axis = carried_axis(start)
+    if axis is None:
+        return {"base_axial_sampling_mm": None, "base_axis_coarse": False}
+    along = axial_spacing(axis, affine)
+    finest = float(np.linalg.norm(np.asarray(affine)[:3, :3], axis=0).min())
+    return {
+        "base_axial_sampling_mm": round(along, 4),
+        "base_axis_coarse": bool(along >= COARSE_AXIS * finest),
+    }
+
+
 def _run_summary(
     args: argparse.Namespace,
     seq: Any,
@@ -479,6 +505,7 @@ def _run_summary(
         "grid": list(grid),
         "modes": settings.n_modes,
         "valve_plane_carried": bool(np.any(getattr(start, "support", None) == 0)),
+        **_base_sampling(start, seq.affine),
         "preset": _preset(args, seq.shape),
         "preset_requested": str(getattr(args, "preset", "auto")),
         "source": seq.info,

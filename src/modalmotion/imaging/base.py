@@ -49,10 +49,13 @@ from modalmotion.imaging.surface import LatticePatch
 
 __all__ = [
     "BASE_FLOOR",
+    "COARSE_AXIS",
     "AxialTargets",
     "BaseProfile",
     "annulus_ring",
+    "axial_spacing",
     "base_shift",
+    "carried_axis",
     "learn_base",
 ]
 
@@ -113,6 +116,58 @@ def annulus_ring(shape: Any) -> IntArray | None:
         near |= np.roll(carried, 1, axis=1) | np.roll(carried, -1, axis=1)
     ring = np.nonzero((near & ~carried).ravel())[0]
     return ring if len(ring) >= 3 else None
+
+
+def carried_axis(shape: Any) -> FloatArray | None:
+    """The long axis toward a surface's carried cap: its nodes' mean normal, unit.
+
+    ``None`` without carried nodes or where their normals cancel out.
+    """
+    if annulus_ring(shape) is None:
+        return None
+    support = np.asarray(shape.support)
+    normals = np.asarray(shape.normals(), dtype=np.float64)
+    axis = normals[support <= 0].mean(axis=0)
+    size = float(np.linalg.norm(axis))
+    return None if size < 1e-6 else axis / size
+
+
+def axial_spacing(axis: Any, affine: Any) -> float:
+    """How far apart (mm) a grid's voxels lie along a direction, at the finest.
+
+    Parameters
+    ----------
+    axis : array_like, shape (3,)
+        A unit direction in world mm.
+    affine : array_like, shape (4, 4)
+        The grid's voxel-to-world matrix.
+
+    Returns
+    -------
+    float
+        ``1 / max_i |(R^-1 axis)_i|``: the distance along ``axis`` between
+        the planes of the voxel index that changes fastest along it (a stack
+        of 8 mm slices across the axis: 8; the axis at 45 degrees to 1.5 mm
+        pixels: 2.1).
+
+    Examples
+    --------
+    >>> round(axial_spacing([0, 0, 1], np.diag([1.5, 1.5, 8.0, 1.0])), 6)
+    8.0
+    """
+    a = np.asarray(affine, dtype=np.float64)[:3, :3]
+    rate = np.abs(np.linalg.solve(a, np.asarray(axis, dtype=np.float64)))
+    return float(1.0 / rate.max())
+
+
+COARSE_AXIS = 2.0
+"""Ratio to the finest voxel side from which the long axis counts as coarse.
+
+A valve plane carried across voxels twice as long as the finest side or
+more (a cine MR short-axis stack: 8-10 mm slices, 1.2-1.5 mm pixels) is
+resolved to about a voxel along the axis: the base term's shifts on 8 mm
+slices come in steps of about a slice (:func:`base_shift`).
+"""
 
 
 @dataclass(frozen=True)
@@ -212,13 +267,10 @@ def learn_base(
     ring = annulus_ring(shape)
     if ring is None:
         return None
-    support = np.asarray(shape.support)
     nodes = np.asarray(shape.nodes, dtype=np.float64)
-    normals = np.asarray(shape.normals(), dtype=np.float64)
-    axis = normals[support <= 0].mean(axis=0)
-    if np.linalg.norm(axis) < 1e-6:
+    axis = carried_axis(shape)
+    if axis is None:
         return None
-    axis = axis / np.linalg.norm(axis)
     a = np.asarray(affine, dtype=np.float64)
     mean, error = _band(image, a, nodes, ring, axis, _heights(), valid)
     if not np.all(np.isfinite(mean)):
