@@ -102,78 +102,33 @@ SEARCH_CASES = (
 )  # fmt: skip
 """Lattices of :func:`search_rows`: from 10^7 to 10^15 nodes, 1 to 3 axes."""
 
-SEARCH_COUNTS = (10**3, 10**4, 10**5, 10**6)
-
-
-def _heap_search(lattice, p):
-    """The best-first heap search the threshold search replaced (the baseline).
-
-    Pops sums in ascending order from the all-zero multi-index, each index
-    pushed by its one parent, on per-axis prefixes of ``2 p + 16`` values
-    (enough here: no axis is widened at these sizes), completing the last
-    cluster; ``O(q d log q)`` Python heap operations for ``q`` indices.
-    """
-    import heapq
-
-    from modalmotion.core import CLUSTER_RTOL, axis_omega2
-
-    axis_values = [
-        axis_omega2(
-            lattice.shape[a],
-            closed=lattice.closed[a],
-            stiffness=lattice.stiffness[a],
-            mass=lattice.mass,
-            n_values=2 * p + 16,
-        )
-        for a in range(lattice.ndim)
-    ]
-    d = len(axis_values)
-    values = [v.tolist() for v in axis_values]
-    shape = [len(v) for v in values]
-    heap = [(sum(v[0] for v in values), (0,) * d, 0)]
-    found_index, found_value = [], []
-    while heap:
-        value, index, first_axis = heap[0]
-        if len(found_value) >= p and value - found_value[-1] > CLUSTER_RTOL * abs(
-            value
-        ):
-            break
-        heapq.heappop(heap)
-        found_index.append(index)
-        found_value.append(value)
-        for a in range(first_axis, d):
-            k = index[a]
-            if k + 1 < shape[a]:
-                step = values[a][k + 1] - values[a][k]
-                item = (value + step, (*index[:a], k + 1, *index[a + 1 :]), a)
-                heapq.heappush(heap, item)
-    idx = np.array(found_index, dtype=np.int64).reshape(-1, d)
-    vals = np.zeros(len(idx))
-    for a in range(d):
-        vals = vals + axis_values[a][idx[:, a]]
-    return idx, vals
+SEARCH_COUNTS = (50, 10**3, 10**4, 10**5, 10**6)
 
 
 def search_rows(*, quick: bool = False):
-    """The ``p`` lowest modes' search (``_search``) against the heap it replaced.
+    """The threshold search (``_search`` with ``heap=0``) against the best-first heap.
 
-    Both find the ``p`` lowest multi-indices and the rest of the last
-    cluster; the sets are checked equal. Median seconds (3 repeats, 1 for
+    The heap was the only search before; ``lowest_modes`` now takes it up to
+    ``ordering.HEAP_MODES`` modes and the threshold search beyond. Both find
+    the ``p`` lowest multi-indices and the rest of the last cluster; the
+    sets are checked equal. Median seconds (3 repeats, 1 for
     the heap above 10^5 modes), peak traced MiB and the ratio, side by side
     in one run. The heap stops at 10^5 modes in ``--quick``.
     """
-    from modalmotion.core.ordering import _search
+    from modalmotion.core.ordering import _heap_search, _search
 
-    counts = SEARCH_COUNTS[:3] if quick else SEARCH_COUNTS
+    counts = SEARCH_COUNTS[:4] if quick else SEARCH_COUNTS
     out = []
     for name, shape, closed, stiffness in SEARCH_CASES:
         lat = Lattice(shape, closed=[bool(c) for c in closed], stiffness=stiffness)
         for p in counts:
-            ours, ours_mib, _ = measure(functools.partial(_search, lat, p), repeats=3)
+            ours, ours_mib, _ = measure(
+                functools.partial(_search, lat, p, heap=0), repeats=3
+            )
             heap, heap_mib, _ = measure(
                 functools.partial(_heap_search, lat, p), repeats=1 if p > 10**5 else 3
             )
-            a, b = _search(lat, p), _heap_search(lat, p)
+            a, b = _search(lat, p, heap=0), _heap_search(lat, p)
             key_a = np.ravel_multi_index(tuple(a[0].T), shape)
             key_b = np.ravel_multi_index(tuple(b[0].T), shape)
             same = np.array_equal(np.sort(key_a), np.sort(key_b))
@@ -193,8 +148,8 @@ def search_rows(*, quick: bool = False):
 
 def search_table(rows):
     lines = [
-        "| lowest-mode search (no vectors) | modes | ours ms | MiB | heap search "
-        "ms | MiB | heap / ours | same modes |",
+        "| lowest-mode search (no vectors) | modes | threshold ms | MiB | heap "
+        "ms | MiB | heap / threshold | same modes |",
         "|---|---:|---:|---:|---:|---:|---:|---|",
     ]
     for r in rows:

@@ -152,11 +152,13 @@ def test_size_one_lattice_has_the_rigid_mode_only():
     mass=st.sampled_from([0.3, 1.0, 4.0]),
     frac=st.floats(0.0, 1.0),
     start=st.sampled_from([1, 2, 3, 256]),
+    heap=st.sampled_from([0, 10**9]),
 )
-def test_threshold_search_equals_sorting_all_modes(
-    shape, closed_bits, stiffness, mass, frac, start
+def test_both_searches_equal_sorting_all_modes(
+    shape, closed_bits, stiffness, mass, frac, start, heap
 ):
-    # start < shape: the per-axis prefixes are widened from that length
+    # heap 0: the threshold search, its per-axis prefixes widened from start
+    # (< shape); 10**9: the best-first heap
     from modalmotion.core.ordering import _cluster_ids, _search
 
     closed = tuple(bool(closed_bits >> a & 1) for a in range(len(shape)))
@@ -168,7 +170,7 @@ def test_threshold_search_equals_sorting_all_modes(
     r = int(np.searchsorted(ids, ids[p - 1], side="right"))  # p plus the cut cluster
     from modalmotion.core.ordering import _order
 
-    index, vals = _search(lat, p, start=start)
+    index, vals = _search(lat, p, start=start, heap=heap)
     got = np.ravel_multi_index(tuple(index.T), lat.shape)
     order = _order(vals, got)
     got, vals = got[order], vals[order]

@@ -3,12 +3,14 @@
 Modes are sorted by ascending ``omega^2``; values that agree to a relative
 :data:`CLUSTER_RTOL` form one degenerate cluster, ordered inside by the
 lexicographic multi-index (``docs/conventions.md``). The lowest ``p`` are
-found by a vectorised threshold search over prefixes of the per-axis
-eigenvalues, without sorting all ``N``.
+found over prefixes of the per-axis eigenvalues, without sorting all ``N``:
+by a best-first heap up to :data:`HEAP_MODES` modes, by a vectorised
+threshold search beyond.
 """
 
 from __future__ import annotations
 
+import heapq
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -23,6 +25,13 @@ __all__ = ["CLUSTER_RTOL", "cluster_sizes", "mode_order"]
 
 #: Relative tolerance under which two squared frequencies form one degenerate cluster.
 CLUSTER_RTOL = 1e-12
+
+HEAP_MODES = 256
+"""Modes up to which the best-first heap is faster than the threshold search.
+
+Measured side by side (``benchmarks/bench_modes.py``): at 50 modes the heap
+takes 0.24-0.33 ms against 1.3-1.6 ms (the bisection's few dozen numpy
+calls), at 1000 modes 4.0-4.3 ms against 2.1-2.7 ms."""
 
 
 def _cluster_ids(sorted_values: FloatArray, atol: float = 0.0) -> IntArray:
@@ -79,6 +88,46 @@ def mode_order(lattice: Lattice) -> tuple[IntArray, FloatArray]:
     values = lattice.omega2_grid().ravel()
     order = _order(values, np.arange(values.size, dtype=np.int64))
     return order, values[order]
+
+
+def _best_first(
+    axis_values: list[FloatArray], n_modes: int, shape: tuple[int, ...]
+) -> tuple[IntArray, FloatArray]:
+    """Smallest sums over a multi-index grid, completing the last cluster.
+
+    Each per-axis sequence is non-decreasing, so a best-first search from the
+    all-zero index visits sums in ascending order. Every multi-index has one
+    parent (decrement its last non-zero axis), so no index is pushed twice.
+    The cost is ``O(q d log q)`` for ``q`` returned indices, independent of N.
+    """
+    d = len(axis_values)
+    values = [v.tolist() for v in axis_values]  # Python floats: fast scalar access
+    heap: list[tuple[float, tuple[int, ...], int]] = [
+        (sum(v[0] for v in values), (0,) * d, 0)
+    ]
+    found_index: list[tuple[int, ...]] = []
+    found_value: list[float] = []
+    push, pop = heapq.heappush, heapq.heappop
+    while heap:
+        value, index, first_axis = heap[0]
+        if len(found_value) >= n_modes and value - found_value[-1] > CLUSTER_RTOL * abs(
+            value
+        ):
+            break
+        pop(heap)
+        found_index.append(index)
+        found_value.append(value)
+        for a in range(first_axis, d):
+            k = index[a]
+            if k + 1 < shape[a]:
+                step = values[a][k + 1] - values[a][k]
+                push(heap, (value + step, (*index[:a], k + 1, *index[a + 1 :]), a))
+    # Re-sum each candidate from scratch so the value does not depend on the path.
+    idx = np.array(found_index, dtype=np.int64).reshape(-1, d)
+    vals = np.zeros(len(idx))
+    for a in range(d):
+        vals = vals + axis_values[a][idx[:, a]]
+    return idx, vals
 
 
 def _count_below(axis_values: list[FloatArray], limit: float, cap: int) -> int:
@@ -154,7 +203,10 @@ def _lowest_sums(
     )
     ordered = [axis_values[a] for a in order]
     cap = n_modes + max(64, n_modes // 8)
-    lo, hi = low, top * (1.0 + eps)
+    # the first n_modes values of one axis, the others at their first: n_modes
+    # sums under their largest (the tightest such bound, when an axis has them)
+    reach = [v[n_modes - 1] - v[0] for v in axis_values if v.size >= n_modes]
+    lo, hi = low, (low + min(reach) if reach else top) * (1.0 + eps)
     if _count_below(ordered, lo, cap) >= n_modes:
         hi = lo
     # bisection: the count under hi stays >= n_modes, under lo below it
@@ -190,30 +242,52 @@ def _lowest_sums(
         hi = limit + max(limit - low, 1e-9 * abs(limit), min(steps))
 
 
+def _axis_values(lattice: Lattice, lengths: list[int]) -> list[FloatArray]:
+    """The first ``lengths[a]`` eigenvalues of each axis of ``lattice``."""
+    return [
+        axis_omega2(
+            lattice.shape[a],
+            closed=lattice.closed[a],
+            stiffness=lattice.stiffness[a],
+            mass=lattice.mass,
+            n_values=lengths[a],
+        )
+        for a in range(lattice.ndim)
+    ]
+
+
+def _heap_search(lattice: Lattice, p: int) -> tuple[IntArray, FloatArray]:
+    """:func:`_best_first` on prefixes of ``2 p + 16`` values, widened if reached."""
+    length = 2 * p + 16
+    while True:
+        axis_values = _axis_values(lattice, [length] * lattice.ndim)
+        sizes = tuple(v.size for v in axis_values)
+        index, values = _best_first(axis_values, p, sizes)
+        short = [a for a in range(lattice.ndim) if sizes[a] < lattice.shape[a]]
+        if not any(int(index[:, a].max()) >= sizes[a] - 1 for a in short):
+            return index, values
+        length *= 4
+
+
 def _search(
-    lattice: Lattice, p: int, *, start: int = 256
+    lattice: Lattice, p: int, *, start: int = 256, heap: int = HEAP_MODES
 ) -> tuple[IntArray, FloatArray]:
     """The ``p`` lowest modes (and the rest of the last cluster) on per-axis prefixes.
 
     A mode with index ``k_a`` on axis ``a`` comes after (or ties with) the
     ``k_a`` modes below it on that axis, so only short prefixes of each
-    axis's values take part: each starts at ``start`` values (at most the
-    axis) and is widened fourfold until it holds every value that a sum
-    under the threshold of :func:`_lowest_sums` could use (checked before
-    any sum is enumerated). The prefixes, not ``N``, set the cost.
+    axis's values take part. Up to ``heap`` modes, the best-first heap
+    (:func:`_best_first`, on prefixes of ``2 p + 16`` values); beyond, the
+    threshold search (:func:`_lowest_sums`), whose prefixes start at
+    ``start`` values (at most the axis) and are widened fourfold until they
+    hold every value that a sum under the threshold could use (checked
+    before any sum is enumerated). The prefixes, not ``N``, set the cost.
     """
+    if p <= heap:
+        return _heap_search(lattice, p)
     lengths = [min(n, start) for n in lattice.shape]
     while True:
-        axis_values = [
-            axis_omega2(
-                lattice.shape[a],
-                closed=lattice.closed[a],
-                stiffness=lattice.stiffness[a],
-                mass=lattice.mass,
-                n_values=lengths[a],
-            )
-            for a in range(lattice.ndim)
-        ]
+        axis_values = _axis_values(lattice, lengths)
         found = _lowest_sums(
             axis_values,
             p,
