@@ -64,12 +64,14 @@ def rows(*, quick: bool = False):
                     functools.partial(_eigsh_factory, topology, n), timeout_s=TIMEOUT_S
                 )
                 row["eigsh_s"] = None if res is None else res[0]
-                if n * n <= 10_000:
+                if n * n <= (1024 if quick else 10_000):
                     res = measure_with_timeout(
                         functools.partial(_dense_factory, topology, n),
                         timeout_s=TIMEOUT_S,
                     )
                     row["dense_s"] = None if res is None else res[0]
+                elif n * n <= 10_000:  # minutes at 100x100: not in a quick run
+                    row["dense_s"] = "not quick"
                 else:
                     row["dense_s"] = "memory"  # (N, N) float64: 80 GB at 316x316
             fn = _laplacian_nd(topology, n)

@@ -205,8 +205,8 @@ def _lowest_sums(
     cap = n_modes + max(64, n_modes // 8)
     # the first n_modes values of one axis, the others at their first: n_modes
     # sums under their largest (the tightest such bound, when an axis has them)
-    reach = [v[n_modes - 1] - v[0] for v in axis_values if v.size >= n_modes]
-    lo, hi = low, (low + min(reach) if reach else top) * (1.0 + eps)
+    bounds = [v[n_modes - 1] - v[0] for v in axis_values if v.size >= n_modes]
+    lo, hi = low, (low + min(bounds) if bounds else top) * (1.0 + eps)
     if _count_below(ordered, lo, cap) >= n_modes:
         hi = lo
     # bisection: the count under hi stays >= n_modes, under lo below it
