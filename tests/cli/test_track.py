@@ -863,3 +863,37 @@ def test_no_carried_valve_plane_no_base_sampling(phantom, tmp_path):
     assert summary["valve_plane_carried"] is False
     assert summary["base_axial_sampling_mm"] is None
     assert summary["base_axis_coarse"] is False
+
+
+def test_a_dropped_frame_is_flagged_and_the_track_goes_on(tmp_path, capsys):
+    """A black frame in the clip: flagged, carried, said; a black first: refused."""
+    from modalmotion.io.images import open_sequence, save_sequence
+
+    clip = tmp_path / "echo.nii.gz"
+    assert main(["phantom", "echo", "--out", str(clip), "--frames", "8",
+                 "--beats", "1", "--pixel", "1.0"]) == 0  # fmt: skip
+    seq = open_sequence(clip)
+    frames = np.stack([seq.frame(t) for t in range(seq.n_frames)], axis=-1)
+    start = ["--contour", str(tmp_path / "echo_start.json")]
+    for name, dropped in (("dropped", 4), ("black", 0)):
+        images = frames.copy()
+        images[..., dropped] = 0
+        path = tmp_path / f"{name}.nii.gz"
+        save_sequence(path, images, seq.affine, frame_duration=seq.frame_duration)
+        capsys.readouterr()
+        code = main(["track", str(path), *start, "--out", str(tmp_path / name)])
+        if dropped == 0:
+            assert code == 2
+            err = capsys.readouterr().err.strip()
+            assert err.startswith("error: the first frame holds the one value 0")
+            assert len(err.splitlines()) == 1
+            assert not (tmp_path / name).exists()
+            continue
+        assert code == 0
+        out = capsys.readouterr().out
+        summary = json.loads((tmp_path / name / "summary.json").read_text())
+        assert summary["flagged_frames"] == [4]
+        assert not summary["reliable"]
+        assert summary["frames_tracked"] == seq.n_frames
+        assert summary["frame_quality"][4]["reasons"][0].startswith("blank frame")
+        assert "unreliable: 1 frame(s) flagged (4)" in out

@@ -299,3 +299,88 @@ def test_a_contour_that_slides_onto_the_epicardium_is_flagged(monkeypatch):
     assert lost <= turned, (lost, turned)
     assert all(score(edges[t]) < 0.97 for t in turned)  # no false alarm
     assert not [f.index for f in echo if f.quality.flagged]
+
+
+def _echo_nodes(images, e, frames=8):
+    start = contour_from_polygon(e.start.tolist(), e.affine, valve_plane=True)
+    out = track(
+        (images[..., t] for t in range(frames)),
+        e.affine,
+        start,
+        TrackingSettings.preset("echo"),
+        valid=e.valid,
+    )
+    return list(out)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("factor", [2.0**-40, 2.0**70, 1e-300, 1e-9, 1e20, 1e300])
+def test_the_track_does_not_depend_on_the_intensity_unit(factor):
+    """The same clip in other units tracks to the same nodes.
+
+    The grey levels times 1e-5 or 1e20 tracked otherwise before
+    (``pipeline.INTENSITY_RANGE``): a floor of the region term's spread and
+    the confidence's contrast ratio are absolute, and the block matching's
+    float32 transforms overflow beyond about 1e19. Powers of two are exact
+    (the same nodes to rounding); other factors round every grey level, so
+    the nodes agree to well within a pixel's hundredth.
+    """
+    e = echo_phantom(frames=12, beats=1, params=HeartPhantom(atrium=True), rng=0)
+    plain = np.array([f.fit.surface.nodes for f in _echo_nodes(e.images, e)])
+    images = e.images.astype(np.float64) * factor  # (float32 holds neither end)
+    other = np.array([f.fit.surface.nodes for f in _echo_nodes(images, e)])
+    pixel = float(np.linalg.norm(e.affine[:3, 0]))
+    exact = math.frexp(factor)[0] == 0.5
+    assert np.abs(other - plain).max() < (1e-9 if exact else 0.01) * pixel
+
+
+def test_intensity_scale_is_one_in_usual_units_and_a_power_of_two_beyond():
+    from modalmotion.imaging.pipeline import INTENSITY_RANGE, intensity_scale
+
+    image = np.zeros((3, 3, 1))
+    for peak in (1.0, 255.0, 4095.0, -1024.0, 65535.0, 1e9, *INTENSITY_RANGE):
+        image[1, 1, 0] = peak
+        assert intensity_scale(image) == 1.0, peak
+    for peak in (3e-6, -1e-30, 1e12, 1e300):
+        image[1, 1, 0] = peak
+        scale = intensity_scale(image)
+        assert 0.5 <= abs(peak) * scale < 1.0
+        assert math.frexp(scale)[0] == 0.5  # a power of two: exact
+    # outside the valid region nothing counts; nothing, zero or NaN: 1
+    valid = np.zeros((3, 3, 1), dtype=bool)
+    valid[0, 0, 0] = True
+    assert intensity_scale(image, valid) == 1.0
+    assert intensity_scale(np.zeros((3, 3, 1))) == 1.0
+    assert intensity_scale(np.full((3, 3, 1), np.nan)) == 1.0
+
+
+@pytest.mark.parametrize("value", [0.0, 0.37])
+def test_a_blank_frame_is_flagged_and_carried_and_the_track_goes_on(value):
+    """A dropped frame (black, or one grey: nothing around the surface).
+
+    It stopped the track before ("no edge voxels"). Now the frame before's
+    nodes are carried and the frame is flagged with confidence 0; the next
+    frame is matched against the last frame that showed the image.
+    """
+    e = echo_phantom(frames=12, beats=1, params=HeartPhantom(atrium=True), rng=0)
+    images = e.images.copy()
+    images[..., 5] = value
+    out = _echo_nodes(images, e, frames=12)
+    assert [f.index for f in out] == list(range(12))
+    assert [f.index for f in out if f.quality.flagged] == [5]
+    blank = out[5].quality
+    assert blank.confidence == 0.0
+    assert blank.reasons[0].startswith("blank frame")
+    np.testing.assert_array_equal(out[5].fit.surface.nodes, out[4].fit.surface.nodes)
+    shape = e.images.shape[:3]
+    for f in out[6:]:  # tracking resumed on the frames after it
+        mask = polygon_mask(f.fit.surface.nodes[:, :2], shape, e.affine)
+        assert dice(mask, e.cavity[..., f.index]) > 0.95, f.index
+
+
+def test_a_blank_first_frame_is_refused():
+    e = echo_phantom(frames=12, beats=1, params=HeartPhantom(atrium=True), rng=0)
+    images = e.images.copy()
+    images[..., 0] = 3.0
+    with pytest.raises(InputError, match="first frame holds the one value 3"):
+        _echo_nodes(images, e, frames=2)

@@ -1176,6 +1176,102 @@ class _Run:
     base_shift: float | None = None  # the base term's at the previous frame (mm)
     wall_polarity: str = "any"  # the tracked boundary's, learned on frame 0
     kept: dict[str, Any] = field(default_factory=dict)  # the anchor's patches
+    scale: float = 1.0  # the frames' intensity factor, from the first frame
+    last: TrackedFrame | None = None  # the frame tracked last (a blank frame's)
+
+
+INTENSITY_RANGE = (2.0**-12, 2.0**32)
+"""Largest intensities (absolute) that :func:`track` takes as they are.
+
+A first frame whose largest absolute value lies outside is scaled, with all
+the frames after it, by the power of two that brings it into [0.5, 1): a
+factor that is exact in floating point, so nothing but the units changes. The
+terms are relative to the image's own contrast, but a few floors are not
+(the region term's spread, the confidence's contrast ratio), and the block
+matching's float32 transforms overflow beyond about 1e19: the real echo
+clip's phantom at 1e-5 times its grey levels, or 1e20, tracked otherwise
+(FAC 42.2 / 47.1 against 42.3 %). Images in any usual unit (0-1, 0-255,
+12- or 16-bit, Hounsfield units, raw MR to 1e9) are taken as they are,
+bit for bit.
+"""
+
+
+def intensity_scale(image: Any, valid: Any = None) -> float:
+    """The power of two that brings a frame's intensities into range, or 1.
+
+    Parameters
+    ----------
+    image : array_like, shape (X, Y, Z)
+        The first frame.
+    valid : array_like of bool, shape (X, Y, Z), optional
+        Where it holds data.
+
+    Returns
+    -------
+    float
+        ``1.0`` where the largest absolute value (inside ``valid``) lies in
+        :data:`INTENSITY_RANGE`, is 0 or is not finite (the caller refuses
+        those); else ``2 ** -e`` with the largest value in ``[2 ** (e - 1),
+        2 ** e)``.
+
+    Examples
+    --------
+    >>> intensity_scale(np.full((2, 2, 1), 255.0))
+    1.0
+    >>> intensity_scale(np.full((2, 2, 1), 3e-6)) == 2.0**18
+    True
+    """
+    values = np.asarray(image)
+    if valid is not None:
+        values = values[np.asarray(valid, dtype=bool)]
+    if values.size == 0:
+        return 1.0
+    peak = max(abs(float(values.min())), abs(float(values.max())))  # no copy
+    low, high = INTENSITY_RANGE
+    if not np.isfinite(peak) or peak == 0.0 or low <= peak <= high:
+        return 1.0
+    return float(2.0 ** -math.frexp(peak)[1])
+
+
+def _blank(image: Any, valid: Any) -> float | None:
+    """The one value a frame (or its box) holds everywhere it is valid, or ``None``."""
+    values = np.asarray(image)
+    if valid is not None:
+        values = values[np.asarray(valid, dtype=bool)]
+    if values.size == 0:
+        return None
+    low = values.min()
+    return float(low) if low == values.max() else None
+
+
+def _carried(t: int, last: TrackedFrame, value: float, began: float) -> TrackedFrame:
+    """A blank frame's record: the frame before's nodes, flagged with no evidence."""
+    reason = (
+        f"blank frame (every voxel around the surface is {value:g}): "
+        "the frame before's nodes carried"
+    )
+    quality = replace(
+        last.quality,
+        confidence=0.0,
+        contrast=0.0,
+        match=0.0,
+        ncc=0.0,
+        size_jump=0.0,
+        wrong_side=0.0,
+        off_edges=1.0,
+        flagged=True,
+        reasons=(reason,),
+    )
+    return replace(
+        last,
+        index=t,
+        seconds_forces=time.perf_counter() - began,
+        seconds_fit=0.0,
+        quality=quality,
+        refitted=False,
+        base_matched=None,
+        base_shift_mm=None,
+    )
 
 
 @dataclass
@@ -1318,6 +1414,26 @@ def _frames(
             raise InputError(
                 f"valid mask of shape {mask.shape} must be the frame's {image.shape}"
             )
+        if t == 0:  # intensities in any unit: an exact power of two, if any
+            run.scale = intensity_scale(image, mask)
+        if run.scale != 1.0:
+            image = image * run.scale
+        box = None  # the box around the current surface, once
+        if s.margin is not None:
+            box, crop_affine = crop_box(image.shape, level_affine, current, s.margin)
+        value = _blank(
+            image if box is None else image[box],
+            mask if box is None or mask is None else mask[box],
+        )
+        if value is not None:  # a dropped frame: nothing to fit
+            if run.last is None:
+                raise InputError(
+                    f"the first frame holds the one value {value:g} around the start "
+                    "surface: nothing to fit; start from a frame that shows the image"
+                )
+            run.last = _carried(t, run.last, value, frame_start)
+            yield run.last
+            continue
         if t == 0:
             _check_patches_fit(s, image.shape, level_affine)
             if s.base > 0:
@@ -1326,9 +1442,8 @@ def _frames(
         held = shift = None
         if run.base is not None:  # (the first frame's holds the ring where it is)
             held, shift = base_term(run.base, image, level_affine, current, valid=mask)
-        if s.margin is not None:  # the box around the current surface, once
-            box, level_affine = crop_box(image.shape, level_affine, current, s.margin)
-            image = image[box]
+        if box is not None:
+            image, level_affine = image[box], crop_affine
             crop_valid = None if mask is None else mask[box]
         image = np.ascontiguousarray(image, dtype=np.float64)  # the crop alone
         if s.max_aspect is not None:  # thick slices interpolated, the crop alone
@@ -1463,7 +1578,7 @@ def _frames(
             ahead = None
         if t == 0:
             first = previous
-        yield TrackedFrame(
+        run.last = TrackedFrame(
             index=t,
             fit=fit,
             seconds_forces=time.perf_counter() - frame_start - t_fit,
@@ -1474,6 +1589,7 @@ def _frames(
             base_matched=None if run.base is None or t == 0 else shift is not None,
             base_shift_mm=None if t == 0 else shift,
         )
+        yield run.last
 
 
 def _fit_and_judge(
