@@ -384,3 +384,11 @@ def test_a_blank_first_frame_is_refused():
     images[..., 0] = 3.0
     with pytest.raises(InputError, match="first frame holds the one value 3"):
         _echo_nodes(images, e, frames=2)
+
+
+def test_a_frame_of_infinities_is_refused_not_carried_as_blank():
+    e = echo_phantom(frames=12, beats=1, params=HeartPhantom(atrium=True), rng=0)
+    images = e.images.copy()
+    images[..., 2] = np.inf
+    with pytest.raises(InputError, match="NaN or infinite"):
+        _echo_nodes(images, e, frames=4)

@@ -1241,7 +1241,9 @@ def _blank(image: Any, valid: Any) -> float | None:
     if values.size == 0:
         return None
     low = values.min()
-    return float(low) if low == values.max() else None
+    if low != values.max() or not np.isfinite(low):  # (NaN, inf: refused later)
+        return None
+    return float(low)
 
 
 def _carried(t: int, last: TrackedFrame, value: float, began: float) -> TrackedFrame:
