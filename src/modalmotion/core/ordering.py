@@ -130,6 +130,27 @@ def _best_first(
     return idx, vals
 
 
+def _reserved(axis_values: list[FloatArray]) -> FloatArray:
+    """For each axis, the sum of the later axes' first values (a completion's least)."""
+    rest = np.cumsum([v[0] for v in axis_values][::-1])[::-1]
+    return np.append(rest[1:], 0.0)
+
+
+def _expand(
+    partial: FloatArray, counts: IntArray, values: FloatArray
+) -> tuple[FloatArray, IntArray, IntArray]:
+    """Each partial sum followed by the first ``counts`` values of the next axis.
+
+    Returns the new partial sums, the index of the value each took on that
+    axis, and the position of the partial sum it extends (empty ``counts``
+    drop theirs).
+    """
+    parent = np.repeat(np.arange(partial.size), counts)
+    starts = np.cumsum(counts) - counts
+    k = np.arange(parent.size, dtype=np.int64) - starts[parent]
+    return partial[parent] + values[k], k, parent
+
+
 def _count_below(axis_values: list[FloatArray], limit: float, cap: int) -> int:
     """Number of multi-indices whose sum is at most ``limit``, or ``cap + 1`` if more.
 
@@ -138,36 +159,26 @@ def _count_below(axis_values: list[FloatArray], limit: float, cap: int) -> int:
     first values are reserved for them), so the work never exceeds the
     count: it stops as soon as the partial indices alone pass ``cap``.
     """
-    rest = np.cumsum([v[0] for v in axis_values][::-1])[::-1]
-    rest = np.append(rest[1:], 0.0)
+    rest = _reserved(axis_values)
     partial = np.zeros(1)
     for a, v in enumerate(axis_values):
         counts = np.searchsorted(v, limit - rest[a] - partial, side="right")
         total = int(counts.sum())
         if a == len(axis_values) - 1 or total > cap:
             return min(total, cap + 1)
-        keep = counts > 0
-        partial, counts = partial[keep], counts[keep]
-        starts = np.cumsum(counts) - counts
-        k = np.arange(total) - np.repeat(starts, counts)
-        partial = np.repeat(partial, counts) + v[k]
+        partial = _expand(partial, counts, v)[0]
     raise AssertionError("unreachable")  # pragma: no cover
 
 
 def _indices_below(axis_values: list[FloatArray], limit: float) -> IntArray:
     """Every multi-index whose sum (in the given axis order) is at most ``limit``."""
-    rest = np.cumsum([v[0] for v in axis_values][::-1])[::-1]
-    rest = np.append(rest[1:], 0.0)
+    rest = _reserved(axis_values)
     partial = np.zeros(1)
     index = np.zeros((1, 0), dtype=np.int64)
     for a, v in enumerate(axis_values):
         counts = np.searchsorted(v, limit - rest[a] - partial, side="right")
-        keep = counts > 0
-        partial, index, counts = partial[keep], index[keep], counts[keep]
-        starts = np.cumsum(counts) - counts
-        k = np.arange(int(counts.sum()), dtype=np.int64) - np.repeat(starts, counts)
-        partial = np.repeat(partial, counts) + v[k]
-        index = np.column_stack((np.repeat(index, counts, axis=0), k))
+        partial, k, parent = _expand(partial, counts, v)
+        index = np.column_stack((index[parent], k))
     return index
 
 
