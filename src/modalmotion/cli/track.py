@@ -15,7 +15,7 @@ from modalmotion.core._validate import check_fits_in_memory
 from modalmotion.errors import InputError
 from modalmotion.imaging import cylinder_from_mask, sphere_from_mask
 from modalmotion.imaging._masks import regions
-from modalmotion.imaging.base import COARSE_AXIS, axial_spacing, carried_axis
+from modalmotion.imaging.base import axial_sampling
 from modalmotion.imaging.contour import (
     contour_from_mask,
     contour_from_polygon,
@@ -463,20 +463,14 @@ def _track_frames(
 def _base_sampling(start: Any, affine: Any) -> dict[str, Any]:
     """How finely the image samples a carried valve plane's long axis (mm).
 
-    ``base_axial_sampling_mm``: the voxels' spacing along the axis toward the
-    carried cap (:func:`~modalmotion.imaging.base.axial_spacing`; ``None``
-    without one); ``base_axis_coarse``: it is :data:`COARSE_AXIS` times the
-    finest voxel side or more, so the base is placed to about that.
+    ``base_axial_sampling_mm`` and ``base_axis_coarse``: the two of
+    :func:`~modalmotion.imaging.base.axial_sampling` (``None`` and false
+    without a carried cap).
     """
-    axis = carried_axis(start)
-    if axis is None:
+    found = axial_sampling(start, affine)
+    if found is None:
         return {"base_axial_sampling_mm": None, "base_axis_coarse": False}
-    along = axial_spacing(axis, affine)
-    finest = float(np.linalg.norm(np.asarray(affine)[:3, :3], axis=0).min())
-    return {
-        "base_axial_sampling_mm": round(along, 4),
-        "base_axis_coarse": bool(along >= COARSE_AXIS * finest),
-    }
+    return {"base_axial_sampling_mm": round(found[0], 4), "base_axis_coarse": found[1]}
 
 
 def _run_summary(

@@ -170,6 +170,32 @@ slices come in steps of about a slice (:func:`base_shift`).
 """
 
 
+def axial_sampling(shape: Any, affine: Any) -> tuple[float, bool] | None:
+    """How finely a grid samples the long axis toward a shape's carried cap.
+
+    Parameters
+    ----------
+    shape : LatticeSurface or LatticeContour
+        The start shape (a carried valve plane's nodes have ``support`` 0).
+    affine : array_like, shape (4, 4)
+        The grid's voxel-to-world matrix.
+
+    Returns
+    -------
+    (float, bool) or None
+        The voxels' spacing (mm) along the axis (:func:`axial_spacing` of
+        :func:`carried_axis`), and whether it is :data:`COARSE_AXIS` times the
+        finest voxel side or more, so that the base is placed to about that;
+        ``None`` without a carried cap.
+    """
+    axis = carried_axis(shape)
+    if axis is None:
+        return None
+    along = axial_spacing(axis, affine)
+    finest = float(np.linalg.norm(np.asarray(affine)[:3, :3], axis=0).min())
+    return along, bool(along >= COARSE_AXIS * finest)
+
+
 @dataclass(frozen=True)
 class BaseProfile:
     """The first frame's band profile along the long axis (:func:`learn_base`).
