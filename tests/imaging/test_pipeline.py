@@ -1149,3 +1149,31 @@ def test_a_thick_stack_whose_base_jumps_between_slices_is_flagged():
     summary = record.summary()
     assert summary["reliable"] is False
     assert "ejection fraction is unreliable" in summary["reliability"]
+
+
+@pytest.mark.parametrize("terms", [False, True])
+def test_a_blank_volume_is_carried_and_the_frames_after_it_tracked_as_before(terms):
+    """A dropped 3D frame: flagged, the frame before's surface carried, no loss.
+
+    The frames after it are matched against the last one that showed the
+    image: within a tenth of a voxel of the track without the gap at the
+    defaults (0.016 mm measured), and within half a voxel with block
+    matching, anchor and region (0.35 voxel at the next frame, falling).
+    """
+    images, affine, mask0, _ = heart_phantom(frames=10, size=48, rng=0)
+    reference = sphere_from_mask(mask0, affine)
+    s = TrackingSettings()
+    if terms:
+        s = s.with_(matching=1.0, anchor=1.0, region=1.0)
+    plain = list(track((images[..., t] for t in range(10)), affine, reference, s))
+    gap = images.copy()
+    gap[..., 4] = 0
+    out = list(track((gap[..., t] for t in range(10)), affine, reference, s))
+    assert [f.index for f in out if f.quality.flagged] == [4]
+    np.testing.assert_array_equal(out[4].fit.surface.nodes, out[3].fit.surface.nodes)
+    voxel = float(affine[0, 0])
+    worst = max(
+        np.abs(out[t].fit.surface.nodes - plain[t].fit.surface.nodes).max()
+        for t in range(5, 10)
+    )
+    assert worst < (0.5 if terms else 0.1) * voxel
