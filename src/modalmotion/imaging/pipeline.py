@@ -1023,7 +1023,12 @@ def track(
     (:func:`refit_levels`; a 3D frame still flagged, once more from one
     level coarser; each kept if better, :attr:`TrackedFrame.refitted`). A
     generator: frames are read lazily and a caller can stop (or be
-    interrupted) at any frame, keeping the frames done.
+    interrupted) at any frame, keeping the frames done. A frame that holds
+    one value around the surface (a dropped frame) is flagged with
+    confidence 0 and the frame before's surface carried into it; the next
+    is matched against the last frame that showed the image. Intensities in
+    any unit: a first frame beyond :data:`INTENSITY_RANGE` is scaled, with
+    every frame after it, by an exact power of two (:func:`intensity_scale`).
 
     Parameters
     ----------
@@ -1431,7 +1436,8 @@ def _frames(
             if run.last is None:
                 raise InputError(
                     f"the first frame holds the one value {value:g} around the start "
-                    "surface: nothing to fit; start from a frame that shows the image"
+                    "surface: nothing to fit; start from a frame that shows the image "
+                    "(track --start-frame N)"
                 )
             run.last = _carried(t, run.last, value, frame_start)
             yield run.last
