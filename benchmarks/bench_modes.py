@@ -114,21 +114,24 @@ def search_rows(*, quick: bool = False):
     ``ordering.HEAP_MODES`` modes and the threshold search beyond. Both find
     the ``p`` lowest multi-indices and the rest of the last cluster; the
     sets are checked equal. Median seconds (3 repeats, 1 for
-    the heap above 10^5 modes), peak traced MiB and the ratio, side by side
-    in one run. The heap stops at 10^5 modes in ``--quick``.
+    the heap above 10^5 modes; 1 with ``quick``), peak traced MiB and the
+    ratio, side by side in one run. The heap stops at 10^5 modes in
+    ``--quick``.
     """
     from modalmotion.core.ordering import _heap_search, _search
 
     counts = SEARCH_COUNTS[:4] if quick else SEARCH_COUNTS
+    repeats = 1 if quick else 3
     out = []
     for name, shape, closed, stiffness in SEARCH_CASES:
         lat = Lattice(shape, closed=[bool(c) for c in closed], stiffness=stiffness)
         for p in counts:
             ours, ours_mib, _ = measure(
-                functools.partial(_search, lat, p, heap=0), repeats=3
+                functools.partial(_search, lat, p, heap=0), repeats=repeats
             )
             heap, heap_mib, _ = measure(
-                functools.partial(_heap_search, lat, p), repeats=1 if p > 10**5 else 3
+                functools.partial(_heap_search, lat, p),
+                repeats=1 if p > 10**5 else repeats,
             )
             a, b = _search(lat, p, heap=0), _heap_search(lat, p)
             key_a = np.ravel_multi_index(tuple(a[0].T), shape)
