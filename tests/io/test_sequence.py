@@ -51,3 +51,28 @@ def test_a_view_from_frame_k_is_the_sequence_from_k_read_lazily():
 def test_a_first_frame_outside_the_sequence_is_refused(first):
     with pytest.raises(InputError, match="first frame"):
         _sequence().from_frame(first)
+
+
+def test_non_finite_voxels_are_refused_by_count_and_place_with_the_fix(tmp_path):
+    """A volume or a frame with NaN / inf: how many, where the first is, the fix."""
+    import nibabel as nib
+
+    from modalmotion.io.images import load_volume, open_sequence
+
+    volume = np.zeros((4, 5, 6))
+    volume[2, 3, 4] = np.inf
+    volume[3, 0, 1] = np.nan
+    nib.save(nib.Nifti1Image(volume, np.eye(4)), tmp_path / "v.nii.gz")
+    with pytest.raises(InputError) as err:
+        load_volume(tmp_path / "v.nii.gz")
+    said = str(err.value)
+    assert "has NaN or infinite voxels (2 of 120; the first at voxel (2, 3, 4))" in said
+    assert said.endswith("numpy.nan_to_num, for one)")
+    frames = np.zeros((4, 5, 6, 3))
+    frames[..., 1] = 1.0
+    frames[1, 1, 1, 2] = np.nan
+    nib.save(nib.Nifti1Image(frames, np.eye(4)), tmp_path / "s.nii.gz")
+    seq = open_sequence(tmp_path / "s.nii.gz", frame_duration=0.1)
+    seq.frame(1)  # the frames before it are read as they are
+    with pytest.raises(InputError, match=r"frame 2 has NaN .* \(1 of 120; the first"):
+        seq.frame(2)

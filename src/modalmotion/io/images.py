@@ -34,7 +34,7 @@ from modalmotion.core._validate import check_fits_in_memory
 from modalmotion.errors import InputError
 from modalmotion.io._itk import _LPS_TO_RAS, _read_itk, _sitk
 from modalmotion.io.atomic import atomic_path
-from modalmotion.io.sequence import ImageSequence, check_affine
+from modalmotion.io.sequence import ImageSequence, check_affine, non_finite_detail
 from modalmotion.io.stacks import open_stack, stack_frames
 
 __all__ = [
@@ -157,7 +157,9 @@ def _read_volume(path: Path) -> tuple[FloatArray, FloatArray]:
         )
     out = np.asarray(data, dtype=np.float64)
     if not np.all(np.isfinite(out)):
-        raise InputError(f"image {str(path)!r} has NaN or infinite voxels")
+        raise InputError(
+            f"image {str(path)!r} has NaN or infinite voxels{non_finite_detail(out)}"
+        )
     return out, check_affine(f"image {str(path)!r}", affine)
 
 

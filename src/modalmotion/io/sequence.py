@@ -22,6 +22,20 @@ from modalmotion.errors import InputError
 __all__ = ["ImageSequence", "check_affine"]
 
 
+def non_finite_detail(data: Any) -> str:
+    """How many voxels of ``data`` are NaN or infinite, where the first is, the fix.
+
+    The tail of a refusal: ``" (3 of 1000; the first at voxel (4, 0, 2)): fill
+    them with the background value first (numpy.nan_to_num, for one)"``.
+    """
+    bad = ~np.isfinite(np.asarray(data))
+    first = tuple(int(i) for i in np.argwhere(bad)[0]) if bad.any() else ()
+    return (
+        f" ({int(bad.sum())} of {bad.size}; the first at voxel {first}): fill them "
+        "with the background value first (numpy.nan_to_num, for one)"
+    )
+
+
 def check_affine(what: str, affine: Any) -> FloatArray:
     """``affine`` as a float64 (4, 4) voxel-to-world matrix that maps a volume.
 
@@ -146,6 +160,7 @@ class ImageSequence:
         if not np.all(np.isfinite(data)):
             raise InputError(
                 f"image {str(self.path)!r}: frame {number} has NaN or infinite voxels"
+                f"{non_finite_detail(data)}"
             )
         return data
 
