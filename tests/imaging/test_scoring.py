@@ -189,3 +189,14 @@ def test_a_track_is_scored_frame_by_frame_and_beat_by_beat_from_any_outlines():
         score_track(nodes, [traced(9, circle(20.0), "ED", None)], first_frame=3)
     with pytest.raises(InputError, match="no traced frame"):
         score_track(nodes, [])
+
+
+def test_a_reference_outline_that_crosses_itself_is_refused():
+    """A figure of eight of unequal lobes (points out of order) has an area, the
+    lobes' difference, that was scored as if it were the outline's."""
+    square = np.array([[0, 0], [20, 0], [20, 20], [0, 20]], float)
+    eight = np.array([[0, 0], [20, 10], [20, 0], [0, 20]], float)  # two triangles
+    eight = np.vstack((eight, [[-10, 25], [-10, -5]]))  # one lobe larger
+    with pytest.raises(InputError, match="reference outline crosses itself"):
+        score_contour(square, eight)
+    assert score_contour(square, square * 0.9 + 1.0).dice > 0.85  # in order: scored

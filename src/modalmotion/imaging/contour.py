@@ -264,6 +264,19 @@ a loop between two of them, a fraction of the outline, is left to the
 resampling to :attr:`LatticeContour.nodes`)."""
 
 
+def outline_crosses(points: Any) -> bool:
+    """:func:`polygon_crosses` on at most :data:`CROSSING_POINTS` outline vertices.
+
+    ``points (N, 2)``, a closed outline in its plane; the vertices tested are
+    evenly spread along it (a hand-drawn outline has hundreds, a file up to
+    100,000: the test is ``O(N^2)``).
+    """
+    p = np.asarray(points, dtype=np.float64)
+    return polygon_crosses(
+        p[np.unique(np.linspace(0, len(p) - 1, CROSSING_POINTS).astype(int))]
+    )
+
+
 def contour_from_polygon(
     points: Any,
     affine: Any,
@@ -310,10 +323,7 @@ def contour_from_polygon(
     origin = a[:3, 3]
     world = in_plane(pts, a)
     uv = np.column_stack(((world - origin) @ e1, (world - origin) @ e2))
-    # a hand-drawn outline has hundreds of points, a file up to 100,000: the
-    # O(N^2) test on at most CROSSING_POINTS of them, evenly spread
-    test = uv[np.unique(np.linspace(0, len(uv) - 1, CROSSING_POINTS).astype(int))]
-    if polygon_crosses(test):
+    if outline_crosses(uv):
         raise InputError(
             "polygon crosses itself (a figure of eight, or its points out of order); "
             "give its outline in order round the region"

@@ -34,6 +34,7 @@ import numpy as np
 
 from modalmotion._typing import FloatArray
 from modalmotion.errors import InputError
+from modalmotion.imaging.contour import outline_crosses
 
 __all__ = [
     "DISTANCE_STEP",
@@ -291,6 +292,11 @@ def score_contour(contour: Any, reference: Any) -> ContourScore:
     frame = plane_of(tracked)
     a = _in_plane("the tracked contour", tracked, frame)
     b = _in_plane("the reference contour", ref, frame)
+    if outline_crosses(b):  # its area and overlap would mean nothing
+        raise InputError(
+            "the reference outline crosses itself (a figure of eight, or its points "
+            "out of order); give it in order round the region"
+        )
     area_a, area_b = _area(a), _area(b)
     if area_b <= 0.0 or area_a <= 0.0:
         raise InputError("an outline encloses no area (its points lie on a line)")
