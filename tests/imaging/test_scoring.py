@@ -192,8 +192,11 @@ def test_a_track_is_scored_frame_by_frame_and_beat_by_beat_from_any_outlines():
 
 
 def test_a_reference_outline_that_crosses_itself_is_refused():
-    """A figure of eight of unequal lobes (points out of order) has an area, the
-    lobes' difference, that was scored as if it were the outline's."""
+    """A figure of eight of unequal lobes: refused, not scored.
+
+    Its area is the lobes' difference, which was scored as if it were the
+    outline's.
+    """
     square = np.array([[0, 0], [20, 0], [20, 20], [0, 20]], float)
     eight = np.array([[0, 0], [20, 10], [20, 0], [0, 20]], float)  # two triangles
     eight = np.vstack((eight, [[-10, 25], [-10, -5]]))  # one lobe larger
