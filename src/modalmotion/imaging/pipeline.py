@@ -1226,29 +1226,38 @@ def intensity_scale(image: Any, valid: Any = None) -> float:
     >>> intensity_scale(np.full((2, 2, 1), 3e-6)) == 2.0**18
     True
     """
-    values = np.asarray(image)
-    if valid is not None:
-        values = values[np.asarray(valid, dtype=bool)]
-    if values.size == 0:
+    span = _value_range(image, valid)
+    if span is None:
         return 1.0
-    peak = max(abs(float(values.min())), abs(float(values.max())))  # no copy
+    peak = max(abs(span[0]), abs(span[1]))
     low, high = INTENSITY_RANGE
     if not np.isfinite(peak) or peak == 0.0 or low <= peak <= high:
         return 1.0
     return float(2.0 ** -math.frexp(peak)[1])
 
 
+def _value_range(image: Any, valid: Any) -> tuple[float, float] | None:
+    """The least and largest value of ``image`` where ``valid`` (no copy), or ``None``.
+
+    ``None`` where nothing is valid.
+    """
+    values = np.asarray(image)
+    if valid is None:
+        return (float(values.min()), float(values.max())) if values.size else None
+    where = np.asarray(valid, dtype=bool)
+    if not where.any():
+        return None
+    seen = values[np.unravel_index(int(np.argmax(where)), where.shape)]  # a valid one
+    low = values.min(where=where, initial=seen)
+    return float(low), float(values.max(where=where, initial=seen))
+
+
 def _blank(image: Any, valid: Any) -> float | None:
     """The one value a frame (or its box) holds everywhere it is valid, or ``None``."""
-    values = np.asarray(image)
-    if valid is not None:
-        values = values[np.asarray(valid, dtype=bool)]
-    if values.size == 0:
-        return None
-    low = values.min()
-    if low != values.max() or not np.isfinite(low):  # (NaN, inf: refused later)
-        return None
-    return float(low)
+    span = _value_range(image, valid)
+    if span is None or span[0] != span[1] or not np.isfinite(span[0]):
+        return None  # (NaN, inf: refused later)
+    return span[0]
 
 
 def _carried(t: int, last: TrackedFrame, value: float, began: float) -> TrackedFrame:
