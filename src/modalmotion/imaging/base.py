@@ -53,6 +53,7 @@ __all__ = [
     "AxialTargets",
     "BaseProfile",
     "annulus_ring",
+    "axial_sampling",
     "axial_spacing",
     "base_shift",
     "carried_axis",
