@@ -434,3 +434,72 @@ def test_outlines_in_files_of_their_own_slicer_markups_and_tables(tmp_path, caps
     assert code == 2
     assert "outline file" in err
     assert "does not exist" in err
+
+
+def test_references_far_off_or_unpaired_are_warned_and_both_lists_refused(
+    tmp_path, capsys
+):
+    """Pixels taken for mm get a units hint, phases any spelling, one list a file.
+
+    A reference outline at twice its mm coordinates (pixels of 0.5 mm) lies
+    far from every frame the contour went: scored (Dice 0), with a warning
+    naming the frame and the fix, in the JSON too. ED and ES that pair into
+    no beat are warned of; "end-diastole" and "End Systole" are ED and ES.
+    """
+    track = _contour_track(tmp_path / "run", [20, 15])
+    pixels = _circle(20, z=0) * 2.0
+    ref = _reference(
+        tmp_path / "px.json",
+        [
+            {"frame": 0, "phase": "end-diastole", "points": pixels.tolist()},
+            {"frame": 1, "phase": "End Systole", "points": _circle(15).tolist()},
+        ],
+    )
+    out = tmp_path / "scores.json"
+    code, stdout, err = run(
+        capsys, "score", str(track), "--reference", str(ref), "--json", str(out)
+    )
+    assert code == 0, err
+    s = json.loads(out.read_text())
+    assert s["frames"][0]["dice"] == 0.0
+    assert [r["phase"] for r in s["frames"]] == ["ED", "ES"]
+    assert len(s["beats"]) == 1
+    (warning,) = s["warnings"]
+    assert "frame 0 does not overlap" in warning
+    assert "in pixels" in warning
+    assert "warning:" in stdout
+    assert "in pixels" in stdout
+    # a lost track (frame 1 gone 100 mm off): Dice 0, but no units warning
+    lost = _contour_track(tmp_path / "lost", [20, 15])
+    data = dict(np.load(lost / "track.npz"))
+    data["nodes"][1, :, 0] += 100.0
+    save_npz(lost / "track.npz", **data)
+    ref = _reference(
+        tmp_path / "at.json", [{"frame": 1, "points": _circle(15).tolist()}]
+    )
+    code, stdout, err = run(
+        capsys, "score", str(lost), "--reference", str(ref), "--json", str(out)
+    )
+    assert code == 0, err
+    s = json.loads(out.read_text())
+    assert s["frames"][0]["dice"] == 0.0
+    assert s["warnings"] == []
+    assert "warning" not in stdout
+    # an ED and an ES of different beats: no beat, and it says so
+    apart = _reference(
+        tmp_path / "apart.json",
+        [
+            {"frame": 0, "phase": "ED", "beat": 1, "points": _circle(20).tolist()},
+            {"frame": 1, "phase": "ES", "beat": 2, "points": _circle(15).tolist()},
+        ],
+    )
+    code, stdout, err = run(capsys, "score", str(track), "--reference", str(apart))
+    assert code == 0, err
+    assert "pair into no beat" in stdout
+    both = tmp_path / "both.json"
+    entry = {"frame": 0, "points": _circle(20).tolist()}
+    both.write_text(json.dumps({"contours": [entry], "masks": [entry]}))
+    code, _, err = run(capsys, "score", str(track), "--reference", str(both))
+    assert code == 2
+    assert "both 'contours' and 'masks'" in err
+    assert len(err.strip().splitlines()) == 1

@@ -129,6 +129,8 @@ def _print(result: dict[str, Any], *, start: Any, quiet: bool) -> None:
             f"{b[f'reference_{change}_percent']:.1f} % traced "
             f"({b['difference_points']:+.1f} points)"
         )
+    for line in result.get("warnings", []):
+        console.print(f"[yellow]warning:[/yellow] {line}")
     console.print(
         f"min Dice {result['min_dice']:.3f}, largest {size} error "
         f"{result[f'max_abs_{size}_error_percent']:.1f} %, mean distance "

@@ -572,15 +572,50 @@ def score_track(
         figures); ``beats``: for each beat with an ``ED`` and an ``ES``, the
         fractional area change (%) tracked and traced; ``min_dice``,
         ``max_abs_area_error_percent``, ``mean_distance_mm`` over the frames,
-        ``max_fac_difference_points`` over the beats (None without beats).
+        ``max_fac_difference_points`` over the beats (None without beats);
+        ``warnings``: a line for each reference outline apart from
+        everywhere the contour went (not overlapping it, its centre outside
+        the contour's bounding box over all frames: in pixels, about another
+        origin?) and for an ED and ES that pair into no beat.
     """
     x = np.asarray(nodes, dtype=np.float64)
+    ordered = sorted(references, key=lambda r: r.frame)
     rows = [
         {"frame": ref.frame, "phase": ref.phase, "beat": ref.beat}
         | score_contour(x[_index(ref.frame, first_frame, len(x))], ref.points).as_dict()
-        for ref in sorted(references, key=lambda r: r.frame)
+        for ref in ordered
     ]
-    return _summed(rows, "area", "fac")
+    result = _summed(rows, "area", "fac")
+    far = [
+        _far_off(x, ref.points, ref.frame, float(r["dice"] or 0.0))
+        for ref, r in zip(ordered, rows, strict=True)
+    ]
+    result["warnings"] = [w for w in far if w] + result["warnings"]
+    return result
+
+
+def _far_off(nodes: FloatArray, points: Any, frame: int, dice: float) -> str | None:
+    """A warning when a reference outline lies apart from everywhere tracked.
+
+    Apart: it does not overlap the contour of its frame, and its centroid
+    lies outside the contour's bounding box over all frames (mm). A lost
+    track has been where the heart was, at its start at least; an outline
+    outside all of it is in other units (pixels), about another origin or
+    of another structure, and its Dice of 0 says nothing of the track.
+    """
+    p = np.asarray(points, dtype=np.float64)
+    x = nodes.reshape(-1, 3)[:, : p.shape[1]]
+    lo, hi = x.min(axis=0), x.max(axis=0)
+    c = p.mean(axis=0)
+    gap = float(np.linalg.norm(np.maximum(0.0, np.maximum(lo - c, c - hi))))
+    if dice > 0.0 or gap == 0.0:
+        return None
+    return (
+        f"the reference outline of frame {frame} does not overlap the tracked "
+        f"contour, and its centre lies {gap:.3g} mm outside everywhere the contour "
+        "went: are its points in pixels, about another origin, or of another "
+        "structure? give them in world mm, where the image's affine puts the pixels"
+    )
 
 
 def score_track_on_masks(
@@ -662,9 +697,18 @@ def _summed(rows: list[dict[str, Any]], size: str, change: str) -> dict[str, Any
                 "difference_points": tracked - traced,
             }
         )
+    warnings = []
+    if {"ED", "ES"} <= {str(r["phase"]).upper() for r in rows} and not beats:
+        what = "fractional area change" if size == "area" else "ejection fraction"
+        warnings.append(
+            f"the ED and ES frames pair into no beat, so no {what}: give each beat's "
+            "ED and ES the same 'beat' (or no 'beat' at all, each ES then paired "
+            "with the ED before it)"
+        )
     return {
         "frames": rows,
         "beats": beats,
+        "warnings": warnings,
         "min_dice": min(r["dice"] for r in rows),
         f"max_abs_{size}_error_percent": max(
             abs(r[f"{size}_error_percent"]) for r in rows

@@ -30,7 +30,9 @@ a JSON or text table of points in mm or a 3D Slicer markups file
 
 ``"phase"`` and ``"beat"`` are optional; an ``"ED"`` and an ``"ES"`` of one
 beat give its fractional area change (contours) or ejection fraction
-(masks). Other keys are ignored.
+(masks). The phases may be spelled in any case, and as ``"end-diastole"``,
+``"end systolic"`` and the like; other labels are kept as given. A file holds
+``"contours"`` or ``"masks"``, not both. Other keys are ignored.
 """
 
 from __future__ import annotations
@@ -124,6 +126,11 @@ def _read(path: str | os.PathLike[str]) -> tuple[dict[str, Any], str]:
         )
     except (json.JSONDecodeError, UnicodeDecodeError, RecursionError) as exc:
         raise InputError(f"reference file {name!r} is not valid JSON ({exc})") from None
+    if isinstance(data, dict) and "contours" in data and "masks" in data:
+        raise InputError(
+            f"reference file {name!r} holds both 'contours' and 'masks'; keep one "
+            "list (score against each in a file of its own)"
+        )
     if not isinstance(data, dict) or not (
         isinstance(data.get("contours"), list) or isinstance(data.get("masks"), list)
     ):
@@ -165,7 +172,19 @@ def _common(
     beat = item.get("beat")
     if beat is not None and (not isinstance(beat, int) or isinstance(beat, bool)):
         raise InputError(f"{where}: beat {beat!r} must be an integer")
-    return frame, None if phase is None else str(phase), beat
+    return frame, None if phase is None else _phase(str(phase)), beat
+
+
+_PHASES = {
+    "ED": ("ed", "enddiastole", "enddiastolic", "diastole"),
+    "ES": ("es", "endsystole", "endsystolic", "systole"),
+}
+
+
+def _phase(given: str) -> str:
+    """``"ED"`` or ``"ES"`` for their usual spellings, else the label as given."""
+    key = "".join(c for c in given.lower() if c.isalnum())
+    return next((p for p, names in _PHASES.items() if key in names), given)
 
 
 def _items(data: dict[str, Any], key: str, name: str) -> list[Any]:
