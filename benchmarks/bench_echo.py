@@ -619,12 +619,12 @@ class Variant:
         reverse=False,
         rotate=0.0,
         mirror=False,
-        halve=False,
+        block=1,
         tone=None,
         noise=0.0,
         seed=0,
     ):
-        self.step, self.reverse, self.tone, self.halve = step, reverse, tone, halve
+        self.step, self.reverse, self.tone, self.block = step, reverse, tone, block
         self.noise, self.rng = noise, np.random.default_rng(seed)
         dx = float(seq.spacing[0])
         shape = np.array(seq.shape[:2])
@@ -636,14 +636,14 @@ class Variant:
         self.r, self.dx = r, dx
         self.affine = np.array(seq.affine, dtype=np.float64)
         self.valid = None if seq.valid is None else np.asarray(seq.valid)
-        if halve:  # block means of 2 x 2 pixels: a scanner at twice the pixel
-            self.affine[:3, :2] *= 2
-            self.affine[:2, 3] += 0.5 * dx
+        if block > 1:  # block means of b x b pixels: a scanner at b times the pixel
+            self.affine[:3, :2] *= block
+            self.affine[:2, 3] += 0.5 * (block - 1) * dx
         if self.valid is not None:  # the sector moved as the frames are
             v = self.valid.astype(np.float64)
             if rotate or mirror:
                 v = self._moved(v, order=0)
-            self.valid = (self._halved(v) == 1.0) if halve else v > 0.5
+            self.valid = (self._blocks(v) == 1.0) if block > 1 else v > 0.5
 
     def order(self, last):
         """The clip's frames, in tracking order, from 0 (or ``last``) on."""
@@ -660,17 +660,17 @@ class Variant:
             :, :, None
         ]
 
-    @staticmethod
-    def _halved(img):
-        x, y = img.shape[0] // 2 * 2, img.shape[1] // 2 * 2
-        return img[:x, :y].reshape(x // 2, 2, y // 2, 2, 1).mean(axis=(1, 3))
+    def _blocks(self, img):
+        b = self.block
+        x, y = img.shape[0] // b * b, img.shape[1] // b * b
+        return img[:x, :y].reshape(x // b, b, y // b, b, 1).mean(axis=(1, 3))
 
     def image(self, frame):
         out = np.asarray(frame, dtype=np.float64)
         if not np.allclose(self.r, np.eye(2)):
             out = self._moved(out)
-        if self.halve:
-            out = self._halved(out)
+        if self.block > 1:
+            out = self._blocks(out)
         if self.tone is not None:
             out = self.tone(out)
         if self.noise:
@@ -689,7 +689,8 @@ VARIANTS = (
     ("mirrored left-right", {"mirror": True}),
     ("rotated 15 degrees (the probe turned)", {"rotate": 15.0}),
     ("rotated -15 degrees", {"rotate": -15.0}),
-    ("2 x 2 pixels averaged (1.02 mm)", {"halve": True}),
+    ("2 x 2 pixels averaged (1.02 mm)", {"block": 2}),
+    ("3 x 3 pixels averaged (1.53 mm)", {"block": 3}),
     (
         "another grey map: sqrt, gain 3, offset 10",
         {"tone": lambda x: 3.0 * np.sqrt(np.maximum(x, 0.0)) + 10.0},
@@ -715,7 +716,7 @@ def noise_rows(*, quick: bool = False):
     return variant_rows(quick=quick, cases=NOISE_VARIANTS)
 
 
-def variant_rows(*, quick: bool = False, cases=VARIANTS):
+def variant_rows(*, quick: bool = False, cases=VARIANTS, settings=None):
     """The echo preset on the real clip changed in ways that keep its truth.
 
     The clip as read first (the baseline of the same run), then each change
@@ -724,7 +725,7 @@ def variant_rows(*, quick: bool = False, cases=VARIANTS):
     pixels, another grey map. The manual contours are moved with the image
     and every method starts from the first tracked frame's manual contour;
     Dice and area error at the annotated frames after it (frames 0-30 with
-    ``quick``).
+    ``quick``). ``settings``: in place of the echo preset.
     """
     seq = open_sequence(echo_clip_path())
     contours = {c["frame"]: c["points_mm"] for c in manual_contours()}
@@ -740,10 +741,10 @@ def variant_rows(*, quick: bool = False, cases=VARIANTS):
         start = contour_from_polygon(
             moved[order[0]].tolist(), v.affine, valve_plane=True
         )
-        settings = TrackingSettings.preset("echo")
+        chosen = settings or TrackingSettings.preset("echo")
         tracked, seconds = [], []
         t0 = time.perf_counter()
-        for done in track(iter(frames), v.affine, start, settings, valid=v.valid):
+        for done in track(iter(frames), v.affine, start, chosen, valid=v.valid):
             tracked.append((done.fit.surface.nodes[:, :2].copy(), done.quality.flagged))
             t1 = time.perf_counter()
             seconds.append(t1 - t0)
@@ -776,6 +777,64 @@ def variant_rows(*, quick: bool = False, cases=VARIANTS):
             }
         )
     return out
+
+
+PIXEL_VARIANTS = tuple(
+    (
+        f"{b} x {b} pixels averaged ({0.5105 * b:.2f} mm)" if b > 1 else "as read",
+        {"block": b},
+    )
+    for b in (1, 2, 3, 4)
+)
+"""The real clip at its pixel and averaged over 2 x 2 to 4 x 4 (:func:`pixel_rows`)."""
+
+
+def pixel_rows(*, quick: bool = False, draws: int = 3):
+    """The edge smoothing in voxels (before) and in mm (the echo preset's 0.5 mm).
+
+    :func:`variant_rows` of :data:`PIXEL_VARIANTS` with each smoothing, each
+    clip also times ``1 + 0.001 n`` for ``draws`` draws of ``n`` (standard
+    normal; the figures' noise floor, :data:`NOISE_VARIANTS`): one row a
+    clip and smoothing, the min Dice and largest area error of each draw.
+    """
+    voxels = TrackingSettings.preset("echo", sigma_mm=None)  # sigma 1 voxel
+    mm = TrackingSettings.preset("echo")
+    out = []
+    for name, change in PIXEL_VARIANTS:
+        for label, settings in (("1 voxel (before)", voxels), ("0.5 mm", mm)):
+            cases = [
+                (name, {**change, "noise": 1e-3 * (d > 0), "seed": d})
+                for d in range(draws + 1)
+            ]
+            rows = variant_rows(quick=quick, cases=cases, settings=settings)
+            out.append(
+                {
+                    "variant": name,
+                    "smoothing": label,
+                    "min_dice": [r["min_dice"] for r in rows],
+                    "max_abs_area_error_percent": [
+                        r["max_abs_area_error_percent"] for r in rows
+                    ],
+                    "flagged": [r["flagged"] for r in rows],
+                }
+            )
+    return out
+
+
+def pixel_table(rows):
+    lines = [
+        "| the real clip | edge smoothing | min Dice: as read; x (1 + 0.001 n), draws "
+        "1-3 | max area error % | flagged |",
+        "|---|---|---|---|---|",
+    ]
+    for r in rows:
+        dices = "; ".join(f"{d:.3f}" for d in r["min_dice"])
+        errors = "; ".join(f"{e:.1f}" for e in r["max_abs_area_error_percent"])
+        flagged = "; ".join(str(f) for f in r["flagged"])
+        lines.append(
+            f"| {r['variant']} | {r['smoothing']} | {dices} | {errors} | {flagged} |"
+        )
+    return "\n".join(lines)
 
 
 def variant_table(results):

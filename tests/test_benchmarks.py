@@ -289,3 +289,29 @@ def test_search_rows_compare_the_threshold_search_with_the_heap(monkeypatch):
     assert all(r["same"] for r in rows)  # the same modes as the heap found
     assert all(r["ours_s"] > 0 and r["heap_s"] > 0 for r in rows)
     assert bench_modes.search_table(rows).count("\n") == len(rows) + 1
+
+
+def test_block_variants_average_pixels_and_keep_the_world():
+    """``Variant(block=b)``: b x b pixel means, the affine's pixel b times, centred."""
+    import bench_echo
+    import numpy as np
+
+    class Clip:
+        spacing = (0.5, 0.5, 1.0)
+        shape = (7, 6, 1)
+        affine = np.diag([0.5, 0.5, 1.0, 1.0])
+        valid = np.ones((7, 6, 1), bool)
+
+    frame = np.arange(42.0).reshape(7, 6, 1)
+    v = bench_echo.Variant(Clip(), block=3)
+    out = v.image(frame)
+    assert out.shape == (2, 2, 1)
+    assert out[0, 0, 0] == frame[:3, :3, 0].mean()
+    # coarse pixel 0's centre is fine pixel 1's: the block's middle, in mm
+    np.testing.assert_allclose(v.affine @ [0, 0, 0, 1], [0.5, 0.5, 0, 1])
+    np.testing.assert_allclose(np.diag(v.affine)[:2], [1.5, 1.5])
+    assert v.valid.shape == (2, 2, 1)
+    assert v.valid.all()
+    names = [name for name, _ in bench_echo.PIXEL_VARIANTS]
+    assert names[0] == "as read"
+    assert names[1] == "2 x 2 pixels averaged (1.02 mm)"

@@ -348,6 +348,10 @@ def test_track_2d_time_with_a_contour(tmp_path):
     assert summary["settings"]["polarity"] == "auto"
     assert summary["edge_polarity"] == "against"  # the phantom's blood is bright
     assert summary["preset"] == "echo"  # auto, for a 2D+time clip
+    # the preset's smoothing in mm, recorded in this clip's pixels too
+    assert summary["settings"]["sigma_mm"] == 0.5
+    pixel = float(np.linalg.norm(plane[:3, 0]))
+    assert summary["settings"]["sigma_voxels"] == pytest.approx(max(0.5 / pixel, 0.25))
     assert summary["topology"] == "contour"
     assert len(summary["areas_mm2"]) == 4
     assert 10 < summary["fractional_area_change_percent"] < 90
@@ -555,6 +559,55 @@ def test_free_scale_reaches_the_settings(flags, phantom, echo):
     assert _settings(preset, 64, (90, 80, 1)).free_scale is echo
     with pytest.raises(InputError, match="free_scale needs the modal model"):
         TrackingSettings(model="nodal", free_scale=True)
+
+
+@pytest.mark.parametrize(
+    ("flags", "sigma", "sigma_mm"),
+    [
+        ([], 1.0, 0.5),
+        (["--sigma", "2"], 2.0, None),
+        (["--sigma-mm", "0.8"], 1.0, 0.8),
+    ],
+)
+def test_the_smoothing_in_voxels_or_mm_reaches_the_settings(flags, sigma, sigma_mm):
+    # the echo preset smooths 0.5 mm; --sigma gives voxels instead, --sigma-mm mm
+    from modalmotion.cli.main import build_parser
+    from modalmotion.cli.track import _settings
+
+    args = build_parser().parse_args(
+        ["track", "c.dcm", "--out", "o", "--preset", "echo", *flags]
+    )
+    got = _settings(args, 64, (90, 80, 1))
+    assert (got.sigma, got.sigma_mm) == (sigma, sigma_mm)
+
+
+def test_sigma_and_sigma_mm_together_are_refused(capsys, phantom, tmp_path):
+    code, _, err = _run_track(
+        capsys, phantom, tmp_path, "--sigma", "1", "--sigma-mm", "0.5"
+    )
+    assert code == 2
+    assert "--sigma (voxels) or --sigma-mm (mm), not both" in err
+    assert len(err.strip().splitlines()) == 1
+    code, _, err = _run_track(capsys, phantom, tmp_path, "--sigma-mm", "1e7")
+    assert code == 2
+    assert "sigma_mm=1e+07 mm is over a metre" in err
+    assert not (tmp_path / "o").exists()
+
+
+def _run_track(capsys, phantom, tmp_path, *extra):
+    code = main(
+        [
+            "track",
+            str(phantom / "seq.nii.gz"),
+            "--mask",
+            str(phantom / "seq_mask0.nii.gz"),
+            *extra,
+            "--out",
+            str(tmp_path / "o"),
+        ]
+    )
+    captured = capsys.readouterr()
+    return code, captured.out, captured.err
 
 
 def test_a_label_map_mask_tracks_the_chosen_label_and_is_refused_without(

@@ -63,7 +63,9 @@ def test_frames_whose_hinge_comes_off_the_annulus_are_flagged():
     broken toward the least motion (``appearance.MATCH_PRIOR``) the contrast
     of frames 59-62 is 0.54 / 0.40 / 0.28 / 0.50 of the typical frame's
     (0.46 / 0.39 / 0.37 / 0.63 before): frames 60-61 flagged, 59 and 62
-    just above the threshold (0.5).
+    just above the threshold (0.5). The edges are smoothed one pixel here,
+    as before the preset's smoothing was in mm: with its 0.5 mm (0.98 pixel)
+    the cusp is milder still, and frame 61 alone is flagged.
     """
     from modalmotion.io.data import echo_clip_path, echo_manual_contours
     from modalmotion.io.images import open_sequence
@@ -71,7 +73,7 @@ def test_frames_whose_hinge_comes_off_the_annulus_are_flagged():
     seq = open_sequence(echo_clip_path())
     manual = {c["frame"]: c for c in echo_manual_contours()["contours"]}
     start = contour_from_polygon(manual[0]["points_mm"], seq.affine, valve_plane=True)
-    settings = TrackingSettings.preset("echo", polarity="any")
+    settings = TrackingSettings.preset("echo", polarity="any", sigma=1.0)
     frames = (seq.frame(t) for t in range(68))
     out = list(track(frames, seq.affine, start, settings, valid=seq.valid))
     low = [f.index for f in out if "low contrast inside/outside" in f.quality.reasons]
@@ -112,9 +114,11 @@ def test_the_clip_at_half_resolution_tracks_as_the_full_one():
     Its ultrasound region was left at the full frame's pixels, so it needs
     ``pixel_size`` (twice the full clip's; the halved pixel's centre lies a
     quarter of it, half a full pixel, before the full pixels' it averages).
-    Every setting of the preset is in mm: from the same frame-0 contour the
-    first ED's Dice against the manual contour is within 0.04 of the full
-    clip's (measured 0.912 against 0.881; 0.905 against 0.894 before block
+    Every setting of the preset is in mm (its edge smoothing too, since
+    ``sigma_mm``): from the same frame-0 contour the first ED's Dice against
+    the manual contour is within 0.04 of the full clip's (measured 0.901
+    against 0.884; smoothed one pixel, before, 0.915 against 0.902, the
+    halved clip's pixel twice the smoothing; 0.905 against 0.894 before block
     matches on their window's border stopped pulling; the two tracked
     contours 2.0-2.4 mm apart there, about two of the halved clip's pixels),
     and nothing is flagged.
@@ -177,3 +181,29 @@ def test_the_preset_tracks_the_clip_changed_in_ways_that_keep_its_truth():
             assert d > 0.82, (name, t, d)
             assert d > base[t] - 0.06, (name, t, d, base[t])
         assert r["max_abs_area_error_percent"] < 25, (name, r)
+
+
+@pytest.mark.slow
+def test_the_clip_averaged_to_coarser_pixels_tracks_as_the_clip_as_read():
+    """2 x 2 and 3 x 3 pixels averaged (1.02, 1.53 mm): the same smoothing in mm.
+
+    The echo preset smooths the edges 0.5 mm, not one pixel: an image of
+    coarser pixels is smoothed no more than the anatomy of the clip as read.
+    Measured through the first beat (frames 22 and 30): Dice 0.919 / 0.887
+    and 0.935 / 0.882, the end-systole 16 and 15 % large; smoothed one
+    pixel, as before, 0.930 / 0.848 and 0.919 / 0.838, the end-systole 28
+    and 27 % large, so this fails (``bench_echo.pixel_rows``: the whole
+    clip).
+    """
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parents[2] / "benchmarks"))
+    from bench_echo import PIXEL_VARIANTS, variant_rows
+
+    cases = [v for v in PIXEL_VARIANTS if v[1]["block"] in (2, 3)]
+    for r in variant_rows(quick=True, cases=cases):
+        got = {f["frame"]: f["dice"] for f in r["frames"]}
+        assert set(got) == {22, 30}, r["variant"]
+        assert min(got.values()) > 0.86, (r["variant"], got)
+        assert r["max_abs_area_error_percent"] < 21, (r["variant"], r)

@@ -1177,3 +1177,45 @@ def test_a_blank_volume_is_carried_and_the_frames_after_it_tracked_as_before(ter
         for t in range(5, 10)
     )
     assert worst < (0.5 if terms else 0.1) * voxel
+
+
+def test_the_smoothing_in_mm_is_the_same_anatomy_smoothed_at_any_pixel_size():
+    """``sigma_mm``: ``sigma`` becomes it over the finest voxel side, at the start.
+
+    The echo preset's 0.5 mm on a 0.6 mm-pixel phantom tracks to the very
+    nodes of ``sigma = 0.5 / 0.6`` voxels; changing ``sigma`` alone turns it
+    off; on coarse voxels it stops at a quarter voxel (a narrower Gaussian's
+    derivative has no samples but its centre's: no gradient at all).
+    """
+    from modalmotion.imaging import HeartPhantom, echo_phantom
+    from modalmotion.imaging.contour import contour_from_polygon
+    from modalmotion.imaging.pipeline import MIN_SIGMA_FROM_MM
+
+    echo = TrackingSettings.preset("echo")
+    assert echo.sigma_mm == 0.5
+    assert TrackingSettings.preset("echo", sigma=2.0).sigma_mm is None
+    assert echo.with_(sigma=2.0).sigma_mm is None
+    assert echo.with_(sigma=2.0, sigma_mm=0.3).sigma_mm == 0.3
+    assert TrackingSettings().sigma_mm is None  # the 3D defaults: voxels
+    plane = np.diag([0.6, 0.6, 1.0, 1.0])
+    assert echo.voxel_sigma((90, 80, 1), plane) == pytest.approx(0.5 / 0.6)
+    # the finest side of the axes of more than one voxel: not the plane's 1 mm
+    assert echo.voxel_sigma((90, 80, 1), np.diag([2.0, 2.0, 1.0, 1.0])) == 0.25
+    assert echo.voxel_sigma((9, 8, 7), np.diag([4.0, 3.0, 9.0, 1.0])) == (
+        MIN_SIGMA_FROM_MM
+    )
+    for bad in (-1.0, 0.0, float("nan"), 2e3):
+        with pytest.raises(InputError, match="sigma_mm"):
+            TrackingSettings(sigma_mm=bad)
+
+    e = echo_phantom(frames=4, beats=1, pixel=0.6, params=HeartPhantom(), rng=2)
+    start = contour_from_polygon(e.start.tolist(), e.affine, valve_plane=True)
+
+    def nodes(settings):
+        frames = (e.images[..., t] for t in range(4))
+        out = track(frames, e.affine, start, settings, valid=e.valid)
+        return np.stack([f.fit.surface.nodes for f in out])
+
+    in_mm = nodes(echo)
+    np.testing.assert_array_equal(in_mm, nodes(echo.with_(sigma=0.5 / 0.6)))
+    assert np.abs(in_mm - nodes(echo.with_(sigma=1.0))).max() > 1e-3  # it differs

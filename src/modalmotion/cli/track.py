@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -199,6 +200,7 @@ _OPTIONS = {
     "modes": "n_modes",
     "stiffness": "stiffness",
     "sigma": "sigma",
+    "sigma_mm": "sigma_mm",
     "levels": "levels",
     "appearance": "appearance",
     "matching": "matching",
@@ -236,10 +238,30 @@ def _settings(
         changes["max_aspect"] = None
     if args.as_drawn:
         changes["fit_first"] = False
+    if "sigma" in changes and "sigma_mm" in changes:
+        raise InputError(
+            "give --sigma (voxels) or --sigma-mm (mm), not both: they set one smoothing"
+        )
     modes = changes.get("n_modes", PRESETS[preset].get("n_modes", 60))
     if not 1 <= modes <= n_nodes:
         raise InputError(f"--modes {modes} is outside 1..{n_nodes}")
     return TrackingSettings.preset(preset, **changes)
+
+
+def _voxel_sigma(settings: TrackingSettings, seq: Any) -> TrackingSettings:
+    """The settings with the edge smoothing in this sequence's voxels (recorded)."""
+    sigma = settings.voxel_sigma(seq.shape, seq.affine)
+    if sigma > max(seq.shape):
+        given = (
+            f"--sigma {sigma:g} voxels"
+            if settings.sigma_mm is None
+            else f"the edge smoothing of {settings.sigma_mm:g} mm ({sigma:g} voxels)"
+        )
+        raise InputError(
+            f"{given} exceeds the image ({seq.shape}); give a few voxels (--sigma), "
+            "or check the voxel size"
+        )
+    return replace(settings, sigma=sigma)
 
 
 def _write(
@@ -354,12 +376,7 @@ def run_track(args: argparse.Namespace) -> int:
     seq = _from_start_frame(args, whole)
     first = seq.frame(0)
     start, grid = _start(args, seq, first)
-    settings = _settings(args, start.lattice.n_nodes, seq.shape)
-    if settings.sigma > max(seq.shape):
-        raise InputError(
-            f"--sigma {settings.sigma:g} voxels exceeds the image ({seq.shape}); give "
-            "a few voxels"
-        )
+    settings = _voxel_sigma(_settings(args, start.lattice.n_nodes, seq.shape), seq)
     console = Console(highlight=False, quiet=args.quiet)
     if getattr(args, "preset", "auto") == "auto":
         kind = "2D+time frames" if seq.shape[2] == 1 else "volumes"
@@ -630,6 +647,7 @@ def add_model_options(p: Any, *, suppress: bool = False) -> None:
     d: dict[str, Any] = {"default": argparse.SUPPRESS} if suppress else {}
     _add_shape_options(p, d, suppress=suppress)
     _add_fit_options(p, d, suppress=suppress)
+    _add_edge_options(p, d)
     _add_force_options(p, d, suppress=suppress)
 
 
@@ -676,7 +694,7 @@ def _add_shape_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
 
 
 def _add_fit_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
-    """The model and its fit: preset, modes, stiffness, smoothing, crop, levels."""
+    """The model and its fit: preset, modes, stiffness, free scale, levels."""
     p.add_argument(
         "--preset",
         choices=["auto", *sorted(PRESETS)],
@@ -708,9 +726,28 @@ def _add_fit_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
         "the current size, so that only changes of shape cost (default off; echo on)",
     )
     p.add_argument(
+        "--levels",
+        type=int,
+        choices=[1, 2, 3, 4],
+        help="2-4: fit images halved 1-3 times first (large motion between frames; "
+        "default 1: a lost frame is fitted again from voxels of about 6 mm)",
+        **d,
+    )
+
+
+def _add_edge_options(p: Any, d: dict[str, Any]) -> None:
+    """The edges: their smoothing (voxels or mm), the crop, the polarity kept."""
+    p.add_argument(
         "--sigma",
         type=float,
         help="edge smoothing in voxels (default 1), along longer voxels in half-slices",
+        **d,
+    )
+    p.add_argument(
+        "--sigma-mm",
+        type=float,
+        metavar="MM",
+        help="edge smoothing in mm instead, the same at any pixel size (echo 0.5)",
         **d,
     )
     p.add_argument(
@@ -725,14 +762,6 @@ def _add_fit_options(p: Any, d: dict[str, Any], *, suppress: bool) -> None:
         choices=["any", "along", "against", "auto"],
         help="edges kept: any (default), along / against (the intensity rising "
         "outward / inward), auto (learned on the first frame: the echo preset)",
-        **d,
-    )
-    p.add_argument(
-        "--levels",
-        type=int,
-        choices=[1, 2, 3, 4],
-        help="2-4: fit images halved 1-3 times first (large motion between frames; "
-        "default 1: a lost frame is fitted again from voxels of about 6 mm)",
         **d,
     )
 

@@ -93,6 +93,20 @@ class TrackingSettings:
         Edge smoothing in voxels: along an axis of longer voxels, half a
         slice times ``sigma``, within ``sigma`` finest voxels and ``sigma``
         of its own (:func:`edge_sigma`).
+    sigma_mm : float or None
+        Edge smoothing in mm in place of ``sigma``: ``sigma`` becomes
+        ``sigma_mm`` over the sequence's finest voxel side (of the axes of
+        more than one voxel), at least :data:`MIN_SIGMA_FROM_MM` voxels, when
+        tracking starts (:meth:`voxel_sigma`), so that the same anatomy is
+        smoothed alike at any pixel size. None (the default): ``sigma``
+        voxels. The echo preset: 0.5 mm, since speckle and the endocardium
+        have sizes in mm, not pixels. Measured on the real clip averaged
+        over 2 x 2 to 4 x 4 pixels (1.02-2.04 mm, four draws each,
+        ``bench_echo.pixel_rows``): min Dice 0.79-0.85 -> 0.87-0.89 against
+        the manual contours, the largest area error 18-38 -> 10-16 %; as
+        read, within the clip's noise floor (``docs/tracking.md``).
+        Changing ``sigma`` alone through :meth:`preset` or :meth:`with_`
+        turns it off.
     low, high : float
         Hysteresis thresholds (fractions of the largest gradient).
     margin : float or None
@@ -240,6 +254,7 @@ class TrackingSettings:
     n_modes: int = 60
     stiffness: float = 0.3
     sigma: float = 1.0
+    sigma_mm: float | None = None
     low: float = 0.1
     high: float = 0.25
     margin: float | None = 15.0
@@ -274,6 +289,8 @@ class TrackingSettings:
                 f"sigma={self.sigma:g} voxels is below {MIN_SIGMA}: a Gaussian that "
                 "narrow does not smooth; give 0.05 or more (1 is the default)"
             )
+        if self.sigma_mm is not None:
+            _within_a_metre("sigma_mm", as_positive("sigma_mm", self.sigma_mm))
         as_count("levels", self.levels, high=4)
         for name in ("appearance", "region", "matching", "anchor", "base"):
             weight = as_non_negative(name, getattr(self, name))
@@ -343,11 +360,47 @@ class TrackingSettings:
             raise InputError(
                 f"preset {name!r} is unknown; choose from {', '.join(sorted(PRESETS))}"
             )
-        return replace(cls(**PRESETS[name]), **changes)
+        return cls(**PRESETS[name]).with_(**changes)
 
     def with_(self, **changes: Any) -> TrackingSettings:
-        """A copy with some fields changed."""
+        """A copy with some fields changed (``sigma`` alone: ``sigma_mm`` None)."""
+        if "sigma" in changes and "sigma_mm" not in changes:
+            changes = {**changes, "sigma_mm": None}
         return replace(self, **changes)
+
+    def voxel_sigma(self, shape: tuple[int, ...], affine: Any) -> float:
+        """The edge smoothing in voxels for frames of this shape and affine.
+
+        ``sigma``, or with ``sigma_mm`` that over the finest voxel side of
+        the axes of more than one voxel (at least :data:`MIN_SIGMA_FROM_MM`).
+
+        Parameters
+        ----------
+        shape : tuple of int
+            A frame's ``(X, Y, Z)``.
+        affine : array_like, shape (4, 4)
+            Its voxel to world (mm).
+
+        Returns
+        -------
+        float
+            Voxels.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> s = TrackingSettings.preset("echo")
+        >>> round(s.voxel_sigma((640, 480, 1), np.diag([0.25, 0.25, 1.0, 1.0])), 6)
+        2.0
+        >>> s.with_(sigma=1.5).voxel_sigma((640, 480, 1), np.eye(4))
+        1.5
+        """
+        if self.sigma_mm is None:
+            return float(self.sigma)
+        spacing = _spacing(np.asarray(affine, dtype=np.float64))
+        many = np.asarray(shape) > 1
+        finest = float(spacing[many].min() if many.any() else spacing.min())
+        return max(float(self.sigma_mm) / finest, MIN_SIGMA_FROM_MM)
 
 
 def _within_a_metre(name: str, mm: float) -> None:
@@ -358,6 +411,11 @@ def _within_a_metre(name: str, mm: float) -> None:
 
 MIN_SIGMA = 0.05
 """Least edge smoothing (voxels): a narrower Gaussian is a copy of the image."""
+
+MIN_SIGMA_FROM_MM = 0.25
+"""Least edge smoothing (voxels) that ``sigma_mm`` gives on coarse voxels: a
+Gaussian's derivative narrower than a quarter voxel has no samples but its
+centre's (scipy's kernel of radius 0 below 0.125 voxel: no gradient at all)."""
 
 MIN_REACH = 0.01
 """Least patch radius, region reach and search (mm): far under any voxel."""
@@ -380,6 +438,7 @@ PRESETS: dict[str, dict[str, Any]] = {
         "fit_first": False,
         "polarity": "auto",
         "free_scale": True,
+        "sigma_mm": 0.5,
     },
 }
 
@@ -1432,6 +1491,8 @@ def _frames(
             )
         if t == 0:  # intensities in any unit: an exact power of two, if any
             run.scale = intensity_scale(image, mask)
+            if s.sigma_mm is not None:  # the smoothing in this sequence's voxels
+                s = replace(s, sigma=s.voxel_sigma(image.shape, affine), sigma_mm=None)
         if run.scale != 1.0:
             image = image * run.scale
         box = None  # the box around the current surface, once
