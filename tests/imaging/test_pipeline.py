@@ -1218,4 +1218,11 @@ def test_the_smoothing_in_mm_is_the_same_anatomy_smoothed_at_any_pixel_size():
 
     in_mm = nodes(echo)
     np.testing.assert_array_equal(in_mm, nodes(echo.with_(sigma=0.5 / 0.6)))
+    # and one frame's edges, as image_forces gives them
+    frame = e.images[..., 0]
+    edges = image_forces(frame, e.affine, echo, around=start.nodes).edges
+    same = image_forces(
+        frame, e.affine, echo.with_(sigma=0.5 / 0.6), around=start.nodes
+    )
+    np.testing.assert_array_equal(edges, same.edges)
     assert np.abs(in_mm - nodes(echo.with_(sigma=1.0))).max() > 1e-3  # it differs

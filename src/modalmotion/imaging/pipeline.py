@@ -528,7 +528,8 @@ def image_forces(
     affine : array_like, shape (4, 4)
         Voxel to world (mm).
     settings : TrackingSettings
-        ``sigma``, ``low``, ``high`` and ``margin`` are used.
+        ``sigma`` (or ``sigma_mm``, :meth:`TrackingSettings.voxel_sigma`),
+        ``low``, ``high`` and ``margin`` are used.
     around : array_like, shape (N, 3), optional
         World points (the current surface) to crop around.
     valid : array_like of bool, shape (X, Y, Z), optional
@@ -553,12 +554,13 @@ def image_forces(
     a = np.asarray(affine, dtype=np.float64)
     if img.ndim != 3:
         raise InputError(f"frame of shape {img.shape} must be 3D (X, Y, Z)")
+    voxels = settings.voxel_sigma(img.shape, a)  # of the whole frame's voxels
     if around is not None and settings.margin is not None:
         box, a = crop_box(img.shape, a, around, settings.margin)
         img = img[box]
         valid = None if valid is None else np.asarray(valid)[box]
         gradient = None if gradient is None else np.asarray(gradient)[box]
-    sigma = edge_sigma(settings.sigma, a, img.shape, acquired=acquired)
+    sigma = edge_sigma(voxels, a, img.shape, acquired=acquired)
     # Canny and the map sharing the suppression's samples (the same numbers)
     return _canny_edge_map(
         img,
