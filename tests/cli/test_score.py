@@ -503,3 +503,38 @@ def test_references_far_off_or_unpaired_are_warned_and_both_lists_refused(
     assert code == 2
     assert "both 'contours' and 'masks'" in err
     assert len(err.strip().splitlines()) == 1
+
+
+def test_a_mask_apart_from_the_track_is_warned_of(tmp_path, capsys):
+    """A mask of the image's grid whose region lies beyond everywhere tracked.
+
+    The track's circle (centre 40, 50 mm) and a region traced at 80, 90 mm
+    (another structure, or a mask shifted by another origin): scored, Dice 0,
+    with a warning naming the frame and the affine; a mask on the track is
+    not warned of.
+    """
+    pixel = 0.5
+    affine = np.diag([pixel, pixel, 1.0, 1.0])
+    track = _contour_track(tmp_path / "run", [20, 17])
+    world = np.indices((240, 240)).transpose(1, 2, 0) * pixel
+    entries = []
+    for frame, centre in ((0, (40, 50)), (1, (80, 95))):
+        region = np.hypot(world[..., 0] - centre[0], world[..., 1] - centre[1]) < 12
+        nib.save(
+            nib.Nifti1Image(region[:, :, None].astype(np.uint8), affine),
+            tmp_path / f"m{frame}.nii.gz",
+        )
+        entries.append({"frame": frame, "path": f"m{frame}.nii.gz"})
+    ref = tmp_path / "masks.json"
+    ref.write_text(json.dumps({"masks": entries}))
+    out = tmp_path / "s.json"
+    code, stdout, err = run(
+        capsys, "score", str(track), "--reference", str(ref), "--json", str(out)
+    )
+    assert code == 0, err
+    s = json.loads(out.read_text())
+    assert [r["dice"] > 0.5 for r in s["frames"]] == [True, False]
+    (warning,) = s["warnings"]
+    assert "the reference mask of frame 1 does not overlap the track" in warning
+    assert "affine" in warning
+    assert "warning:" in stdout

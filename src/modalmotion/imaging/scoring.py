@@ -594,14 +594,17 @@ def score_track(
     return result
 
 
-def _far_off(nodes: FloatArray, points: Any, frame: int, dice: float) -> str | None:
-    """A warning when a reference outline lies apart from everywhere tracked.
+def _far_off(
+    nodes: FloatArray, points: Any, frame: int, dice: float, *, what: str = "outline"
+) -> str | None:
+    """A warning when a reference lies apart from everywhere tracked.
 
-    Apart: it does not overlap the contour of its frame, and its centroid
-    lies outside the contour's bounding box over all frames (mm). A lost
-    track has been where the heart was, at its start at least; an outline
-    outside all of it is in other units (pixels), about another origin or
-    of another structure, and its Dice of 0 says nothing of the track.
+    Apart: it does not overlap the contour (surface) of its frame, and its
+    centroid lies outside the track's bounding box over all frames (mm). A
+    lost track has been where the heart was, at its start at least; a
+    reference outside all of it is in other units (pixels), about another
+    origin or of another structure, and its Dice of 0 says nothing of the
+    track. ``points``: the outline's vertices, or the mask's centroid.
     """
     p = np.asarray(points, dtype=np.float64)
     x = nodes.reshape(-1, 3)[:, : p.shape[1]]
@@ -610,11 +613,16 @@ def _far_off(nodes: FloatArray, points: Any, frame: int, dice: float) -> str | N
     gap = float(np.linalg.norm(np.maximum(0.0, np.maximum(lo - c, c - hi))))
     if dice > 0.0 or gap == 0.0:
         return None
+    why = (
+        "are its points in pixels, about another origin, or of another structure? "
+        "give them in world mm, where the image's affine puts the pixels"
+        if what == "outline"
+        else "is its affine another image's, or is it of another structure? give "
+        "the mask of this image, with its affine"
+    )
     return (
-        f"the reference outline of frame {frame} does not overlap the tracked "
-        f"contour, and its centre lies {gap:.3g} mm outside everywhere the contour "
-        "went: are its points in pixels, about another origin, or of another "
-        "structure? give them in world mm, where the image's affine puts the pixels"
+        f"the reference {what} of frame {frame} does not overlap the track, and "
+        f"its centre lies {gap:.3g} mm outside everywhere the track went: {why}"
     )
 
 
@@ -650,10 +658,13 @@ def score_track_on_masks(
     Returns
     -------
     dict
-        As :func:`score_track`; for a surface with volumes (ml) and ``ef`` for
-        ``fac``.
+        As :func:`score_track` (its ``warnings`` for a mask apart from
+        everywhere the track went: its affine another image's?); for a
+        surface with volumes (ml) and ``ef`` for ``fac``.
     """
     rows = []
+    far: list[str] = []
+    everywhere: FloatArray | None = None  # the track's points, all frames, if asked
     for ref in sorted(references, key=lambda r: r.frame):
         t = _index(ref.frame, first_frame, frames)
         mask, affine = ref.load()
@@ -662,7 +673,28 @@ def score_track_on_masks(
         rows.append(
             {"frame": ref.frame, "phase": ref.phase, "beat": ref.beat} | s.as_dict()
         )
-    return _summed(rows, "area", "fac") if planar else _summed(rows, "volume", "ef")
+        if s.dice == 0.0:  # apart from everywhere the track went?
+            if everywhere is None:
+                everywhere = np.concatenate(
+                    [
+                        np.asarray(shape_at(k), float).reshape(-1, 3)
+                        for k in range(frames)
+                    ]
+                )
+            centre = _mask_centre(mask, affine)
+            w = _far_off(everywhere, centre[None], ref.frame, 0.0, what="mask")
+            far += [w] if w else []
+    result = _summed(rows, "area", "fac") if planar else _summed(rows, "volume", "ef")
+    result["warnings"] = far + result["warnings"]
+    return result
+
+
+def _mask_centre(mask: Any, affine: Any) -> FloatArray:
+    """The centroid (mm) of a mask's region ``(X, Y, Z)`` (values above 0.5)."""
+    region = np.asarray(mask)
+    ijk = np.argwhere(region.reshape((*region.shape[:2], -1)) > 0.5).mean(axis=0)
+    a = np.asarray(affine, dtype=np.float64)
+    return np.asarray(a[:3, :3] @ ijk + a[:3, 3])
 
 
 def _index(frame: int, first: int, n: int) -> int:
