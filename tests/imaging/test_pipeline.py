@@ -593,7 +593,9 @@ def test_lengths_no_image_holds_are_refused(field, value, message):
 @pytest.mark.parametrize(
     ("field", "value", "message"),
     [
-        ("sigma", 1e-300, "sigma=1e-300 voxels is below 0.05"),  # 1 / 0 in the kernel
+        ("sigma", 1e-300, "sigma=1e-300 voxels is below 0.125"),  # 1 / 0 in the kernel
+        # a kernel of radius 0: no gradient, "no edge voxels" from the track
+        ("sigma", 0.1, "sigma=0.1 voxels is below 0.125: a Gaussian that narrow"),
         ("appearance", 1e308, "appearance=1e[+]308 is a weight relative to the edges"),
         ("matching", 1e7, "matching=1e[+]07 is a weight"),
         ("anchor", 1e308, "give 0 to 1e[+]06"),
@@ -614,7 +616,7 @@ def test_weights_and_smoothing_beyond_any_use_are_refused(field, value, message)
 
     with pytest.raises(InputError, match=message):
         TrackingSettings(**{field: value})
-    TrackingSettings(sigma=0.05, appearance=1e6, matching=1e6, anchor=1e6, region=1e6)
+    TrackingSettings(sigma=0.125, appearance=1e6, matching=1e6, anchor=1e6, region=1e6)
     TrackingSettings(patch_radius=0.01, region_reach=0.01, search=0.01)
 
 

@@ -287,7 +287,8 @@ class TrackingSettings:
         if as_positive("sigma", self.sigma) < MIN_SIGMA:  # 1e-300: 1 / 0 in the kernel
             raise InputError(
                 f"sigma={self.sigma:g} voxels is below {MIN_SIGMA}: a Gaussian that "
-                "narrow does not smooth; give 0.05 or more (1 is the default)"
+                f"narrow has no derivative, so no edges; give {MIN_SIGMA} or more (1 "
+                "is the default)"
             )
         if self.sigma_mm is not None:
             _within_a_metre("sigma_mm", as_positive("sigma_mm", self.sigma_mm))
@@ -409,8 +410,11 @@ def _within_a_metre(name: str, mm: float) -> None:
         raise InputError(f"{name}={mm:g} mm is over a metre; give it in mm")
 
 
-MIN_SIGMA = 0.05
-"""Least edge smoothing (voxels): a narrower Gaussian is a copy of the image."""
+MIN_SIGMA = 0.125
+"""Least edge smoothing (voxels): a narrower Gaussian's kernel is its centre
+alone (scipy's radius ``int(4 sigma + 0.5)`` is 0), a copy of the image, and
+its derivative is zero: no edges at all (``--sigma 0.1`` stopped the track
+with "no edge voxels")."""
 
 MIN_SIGMA_FROM_MM = 0.25
 """Least edge smoothing (voxels) that ``sigma_mm`` gives on coarse voxels: a
