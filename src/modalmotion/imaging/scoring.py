@@ -664,7 +664,7 @@ def score_track_on_masks(
     """
     rows = []
     far: list[str] = []
-    everywhere: FloatArray | None = None  # the track's points, all frames, if asked
+    box: FloatArray | None = None  # the track's bounding box over all frames
     for ref in sorted(references, key=lambda r: r.frame):
         t = _index(ref.frame, first_frame, frames)
         mask, affine = ref.load()
@@ -674,19 +674,21 @@ def score_track_on_masks(
             {"frame": ref.frame, "phase": ref.phase, "beat": ref.beat} | s.as_dict()
         )
         if s.dice == 0.0:  # apart from everywhere the track went?
-            if everywhere is None:
-                everywhere = np.concatenate(
-                    [
-                        np.asarray(shape_at(k), float).reshape(-1, 3)
-                        for k in range(frames)
-                    ]
-                )
+            if box is None:  # its corners, a frame at a time (a mesh may be large)
+                ends = [_corners(shape_at(k)) for k in range(frames)]
+                box = np.stack((np.min(ends, axis=0)[0], np.max(ends, axis=0)[1]))
             centre = _mask_centre(mask, affine)
-            w = _far_off(everywhere, centre[None], ref.frame, 0.0, what="mask")
+            w = _far_off(box, centre[None], ref.frame, 0.0, what="mask")
             far += [w] if w else []
     result = _summed(rows, "area", "fac") if planar else _summed(rows, "volume", "ef")
     result["warnings"] = far + result["warnings"]
     return result
+
+
+def _corners(points: Any) -> FloatArray:
+    """The least and largest coordinates ``(2, 3)`` of points ``(..., 3)`` (mm)."""
+    x = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    return np.stack((x.min(axis=0), x.max(axis=0)))
 
 
 def _mask_centre(mask: Any, affine: Any) -> FloatArray:
