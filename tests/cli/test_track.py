@@ -316,7 +316,7 @@ def test_a_mask_with_stray_voxels_tracks_its_largest_region(tmp_path, capsys):
     assert areas[0] == pytest.approx(areas[1], abs=1e-9)
 
 
-def test_track_2d_time_with_a_contour(tmp_path):
+def test_track_2d_time_with_a_contour(tmp_path, capsys):
     from modalmotion.imaging import heart_phantom
     from modalmotion.io.images import save_sequence
 
@@ -344,6 +344,9 @@ def test_track_2d_time_with_a_contour(tmp_path):
         ]
     )
     assert code == 0
+    shown = " ".join(capsys.readouterr().out.split())  # as rich wrapped it
+    assert "preset echo (auto, for 2D+time frames" in shown
+    assert "edges smoothed 0.5 mm (0.25 voxel; --sigma for voxels)" in shown
     summary = json.loads((out / "summary.json").read_text())
     assert summary["settings"]["polarity"] == "auto"
     assert summary["edge_polarity"] == "against"  # the phantom's blood is bright

@@ -264,6 +264,16 @@ def _voxel_sigma(settings: TrackingSettings, seq: Any) -> TrackingSettings:
     return replace(settings, sigma=sigma)
 
 
+def _smoothing(settings: TrackingSettings) -> str:
+    """``"; edges smoothed 0.5 mm (0.98 voxel)"`` where the smoothing is in mm."""
+    if settings.sigma_mm is None:
+        return ""
+    return (
+        f"; edges smoothed {settings.sigma_mm:g} mm ({settings.sigma:.2g} voxel; "
+        "--sigma for voxels)"
+    )
+
+
 def _write(
     out: Path,
     outputs: list[Path],
@@ -382,7 +392,7 @@ def run_track(args: argparse.Namespace) -> int:
         kind = "2D+time frames" if seq.shape[2] == 1 else "volumes"
         console.print(
             f"preset {_preset(args, seq.shape)} (auto, for {kind}; --preset names "
-            "another)"
+            f"another){_smoothing(settings)}"
         )
     record, status, failure, seq = _tracked(
         args, whole, seq, (first, start, settings), console
