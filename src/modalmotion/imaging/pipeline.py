@@ -344,7 +344,8 @@ class TrackingSettings:
         (``polarity="auto"``: a dark cavity keeps only the edges that
         brighten outward), and the model's size left free
         (``free_scale``: its elastic energy measured from the first frame's
-        shape scaled to the current size). Measured on the real clip in
+        shape scaled to the current size), the edges smoothed 0.5 mm at any
+        pixel size (``sigma_mm``). Measured on the real clip in
         ``benchmarks/bench_echo.py`` (the README's table). ``"texture"``: 3D
         images whose wall carries a texture that moves with it (the speckle
         of 3D echo, myocardial tags): the patch term (Lucas-Kanade against
