@@ -837,6 +837,67 @@ def pixel_table(rows):
     return "\n".join(lines)
 
 
+def spread_rows(*, quick: bool = False, draws: int = 10, first_seed: int = 101):
+    """The clip as read times ``1 + 0.001 n``, ``draws`` fresh draws, both smoothings.
+
+    The echo preset with the edges smoothed one pixel (before) and 0.5 mm,
+    from the frame-0 manual contour (frames 0-30 and 3 draws with
+    ``quick``): the spread of the issue's figures under a change no reader
+    would see (seeds ``first_seed`` on, drawn after the smoothing was
+    chosen), for each smoothing the min Dice, the largest area error and
+    the FAC per beat of every draw.
+    """
+    seq = open_sequence(echo_clip_path())
+    frames = 31 if quick else BEATS[-1][1] + 1
+    clip = [seq.frame(t) for t in range(frames)]
+    start = contour_from_polygon(
+        manual_contours()[0]["points_mm"], seq.affine, valve_plane=True
+    )
+    out = []
+    for label, settings in (
+        ("1 voxel (before)", TrackingSettings.preset("echo", sigma_mm=None)),
+        ("0.5 mm", TrackingSettings.preset("echo")),
+    ):
+        row = {"smoothing": label, "min_dice": [], "max_area": [], "fac": []}
+        for d in range(3 if quick else draws):
+            v = Variant(seq, noise=1e-3, seed=first_seed + d)
+            images = (v.image(f) for f in clip)
+            x = np.array(
+                [
+                    done.fit.surface.nodes[:, :2].copy()
+                    for done in track(
+                        images, seq.affine, start, settings, valid=seq.valid
+                    )
+                ]
+            )
+            r = _score(seq, label, x, [0.0, 0.0])
+            row["min_dice"].append(r["min_dice"])
+            row["max_area"].append(r["max_abs_area_error_percent"])
+            row["fac"].append([tracked for _, tracked in r["fac_manual_tracked"]])
+        out.append(row)
+    return out
+
+
+def spread_table(rows):
+    lines = [
+        "| echo preset, edges smoothed | min Dice: median (range) | draws >= 0.88 "
+        "| largest area error %: median (range) | FAC % per beat: median (range) |",
+        "|---|---|---:|---|---|",
+    ]
+    for r in rows:
+        d, a = np.array(r["min_dice"]), np.array(r["max_area"])
+        fac = np.array(r["fac"])
+        facs = " / ".join(
+            f"{np.median(f):.1f} ({f.min():.1f}-{f.max():.1f})" for f in fac.T
+        )
+        lines.append(
+            f"| {r['smoothing']} | {np.median(d):.3f} ({d.min():.3f}-{d.max():.3f}) "
+            f"| {int((d >= 0.88).sum())} of {len(d)} | {np.median(a):.1f} "
+            f"({a.min():.1f}-{a.max():.1f}) | {facs} |"
+        )
+    return "\n".join(lines)
+
+
 def variant_table(results):
     lines = [
         "| the real clip, echo preset from the first frame's manual contour | "

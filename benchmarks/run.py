@@ -338,6 +338,8 @@ def main():
         tables.append(bench_echo.variant_table(results["echo_noise"]))
         results["echo_pixels"] = bench_echo.pixel_rows(quick=args.quick)
         tables.append(bench_echo.pixel_table(results["echo_pixels"]))
+        results["echo_spread"] = bench_echo.spread_rows(quick=args.quick)
+        tables.append(bench_echo.spread_table(results["echo_spread"]))
         results["echo_terms"] = bench_echo.term_pull_rows(quick=args.quick)
         tables.append(bench_echo.term_pull_table(results["echo_terms"]))
         results["echo_auto"] = bench_echo.auto_rows(quick=args.quick)

@@ -315,3 +315,22 @@ def test_block_variants_average_pixels_and_keep_the_world():
     names = [name for name, _ in bench_echo.PIXEL_VARIANTS]
     assert names[0] == "as read"
     assert names[1] == "2 x 2 pixels averaged (1.02 mm)"
+
+
+def test_the_spread_table_gives_medians_ranges_and_counts():
+    """``spread_table``: one row a smoothing, the draws' medians and ranges."""
+    import bench_echo
+
+    rows = [
+        {
+            "smoothing": "0.5 mm",
+            "min_dice": [0.879, 0.881, 0.883],
+            "max_area": [9.8, 10.5, 11.4],
+            "fac": [[35.1, 52.0, 37.6], [36.2, 52.1, 39.0], [37.3, 53.9, 42.0]],
+        }
+    ]
+    (line,) = bench_echo.spread_table(rows).splitlines()[2:]
+    assert line == (
+        "| 0.5 mm | 0.881 (0.879-0.883) | 2 of 3 | 10.5 (9.8-11.4) "
+        "| 36.2 (35.1-37.3) / 52.1 (52.0-53.9) / 39.0 (37.6-42.0) |"
+    )
