@@ -580,15 +580,18 @@ def score_track(
     """
     x = np.asarray(nodes, dtype=np.float64)
     ordered = sorted(references, key=lambda r: r.frame)
-    rows = [
-        {"frame": ref.frame, "phase": ref.phase, "beat": ref.beat}
-        | score_contour(x[_index(ref.frame, first_frame, len(x))], ref.points).as_dict()
+    scores = [
+        score_contour(x[_index(ref.frame, first_frame, len(x))], ref.points)
         for ref in ordered
+    ]
+    rows = [
+        {"frame": ref.frame, "phase": ref.phase, "beat": ref.beat} | s.as_dict()
+        for ref, s in zip(ordered, scores, strict=True)
     ]
     result = _summed(rows, "area", "fac")
     far = [
-        _far_off(x, ref.points, ref.frame, float(r["dice"] or 0.0))
-        for ref, r in zip(ordered, rows, strict=True)
+        _far_off(x, ref.points, ref.frame, s.dice)
+        for ref, s in zip(ordered, scores, strict=True)
     ]
     result["warnings"] = [w for w in far if w] + result["warnings"]
     return result
