@@ -696,8 +696,11 @@ def _corners(points: Any) -> FloatArray:
 
 def _mask_centre(mask: Any, affine: Any) -> FloatArray:
     """The centroid (mm) of a mask's region ``(X, Y, Z)`` (values above 0.5)."""
+    import scipy.ndimage as ndi
+
     region = np.asarray(mask)
-    ijk = np.argwhere(region.reshape((*region.shape[:2], -1)) > 0.5).mean(axis=0)
+    region = region.reshape((*region.shape[:2], -1)) > 0.5
+    ijk = np.asarray(ndi.center_of_mass(region), dtype=np.float64)  # no index list
     a = np.asarray(affine, dtype=np.float64)
     return np.asarray(a[:3, :3] @ ijk + a[:3, 3])
 
